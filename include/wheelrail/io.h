@@ -1,0 +1,41 @@
+/* wheelrail/io.h -- atomic output files and small text helpers.
+ *
+ * Results are never written in place: wr_afile_open() creates a temporary file
+ * next to the target, and only wr_afile_commit() moves it over the target with
+ * rename(2), which is atomic on POSIX file systems.  An error or an interrupt
+ * calls wr_afile_abort(), which removes the temporary, so a failed run leaves
+ * the previous output (or nothing) and never a half-written file.
+ *
+ *   wr_afile *af; FILE *fp;
+ *   if (wr_afile_open("out.csv", &af, &fp, &err) == WR_OK) {
+ *     fprintf(fp, "...");
+ *     st = wr_afile_commit(af, &err);   // or wr_afile_abort(af)
+ *   }
+ */
+#ifndef WHEELRAIL_IO_H
+#define WHEELRAIL_IO_H
+
+#include <stdio.h>
+
+#include "wheelrail/status.h"
+
+typedef struct wr_afile wr_afile;
+
+/* Open a temporary file for `path`.  On success *fp is the stream to write.
+ * Returns WR_EIO (with err naming the path) when the directory is not writable. */
+wr_status wr_afile_open(const char *path, wr_afile **out, FILE **fp, wr_error *err);
+
+/* Flush, close and rename the temporary over the target.  Frees af.  A write
+ * error detected here (disk full) removes the temporary and returns WR_EIO. */
+wr_status wr_afile_commit(wr_afile *af, wr_error *err);
+
+/* Close and remove the temporary; the target is untouched.  Frees af.  NULL is a no-op. */
+void wr_afile_abort(wr_afile *af);
+
+/* Path of the temporary file (for tests). */
+const char *wr_afile_tmppath(const wr_afile *af);
+
+/* Create a directory and its parents (like mkdir -p).  WR_EIO on failure. */
+wr_status wr_mkdir_p(const char *path, wr_error *err);
+
+#endif

@@ -1,0 +1,11 @@
+/* wheelrail/wheelrail.h -- the whole public API of libwheelrail.
+ * Each header is one concept; see docs/architecture.md for the layers. */
+#ifndef WHEELRAIL_H
+#define WHEELRAIL_H
+
+#include "wheelrail/status.h"
+#include "wheelrail/io.h"
+#include "wheelrail/profile.h"
+#include "wheelrail/contact.h"
+
+#endif

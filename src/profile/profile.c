@@ -1,0 +1,459 @@
+/* profile.c -- the profile object: construction, validation, cubic spline on
+ * the chord-length parameter, evaluation, highest point and level crossings.
+ *
+ * Spline: GSL's natural cubic spline (gsl_interp_cspline) through (s_i, y_i)
+ * and (s_i, z_i), with s the cumulative chord length.  The derivatives at the
+ * knots are stored, and evaluation uses the cubic Hermite form on a segment,
+ * which reproduces the spline exactly (a cubic is fixed by its end values and
+ * end slopes) without GSL's mutable accelerator: evaluation is reentrant.
+ *
+ * Validation (wr_profile_validate_points): enough points, finite values, no
+ * duplicate consecutive points, no turn between consecutive segments sharper
+ * than opt->reversal_angle (a reversed segment: points out of order), and no
+ * two non-adjacent segments that intersect (a self-intersecting outline). */
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_spline.h>
+
+#include "core/internal.h"
+#include "profile/profile_internal.h"
+
+void wr_profile_options_default(wr_profile_options *opt) {
+  opt->min_points = 10;
+  opt->duplicate_tol = 1e-9;
+  opt->reversal_angle = 0.75 * WR_PI;
+  opt->smooth = 0.0;
+  opt->smooth_knot_spacing = 0.5e-3;
+}
+
+wr_profile *wr_profile_new(size_t n) {
+  wr_profile *p = calloc(1, sizeof *p);
+  if (p == NULL) {
+    return NULL;
+  }
+  double *blk = calloc(5 * n, sizeof *blk);
+  if (blk == NULL) {
+    free(p);
+    return NULL;
+  }
+  p->n = n;
+  p->y = blk;
+  p->z = blk + n;
+  p->s = blk + 2 * n;
+  p->dy = blk + 3 * n;
+  p->dz = blk + 4 * n;
+  return p;
+}
+
+void wr_profile_free(wr_profile *p) {
+  if (p == NULL) {
+    return;
+  }
+  free(p->y); /* one block holds all arrays */
+  free(p);
+}
+
+static long line_of(const long *lines, size_t i) { return lines ? lines[i] : 0; }
+
+/* Error about point i: names the file line when known, else the point number. */
+static wr_status point_error(wr_error *err, wr_status s, const char *file, const long *lines,
+                             size_t i, const char *what, double y, double z) {
+  if (lines) {
+    return wr_error_set(err, s, file, lines[i], "%s (point y=%.6g mm, z=%.6g mm)", what, y * 1e3,
+                        z * 1e3);
+  }
+  return wr_error_set(err, s, file, 0, "%s at point %zu (y=%.6g mm, z=%.6g mm)", what, i + 1,
+                      y * 1e3, z * 1e3);
+}
+
+/* Orientation of the triangle (a, b, c): >0 counter-clockwise. */
+static double orient(double ay, double az, double by, double bz, double cy, double cz) {
+  return (by - ay) * (cz - az) - (bz - az) * (cy - ay);
+}
+
+static int on_segment(double ay, double az, double by, double bz, double py, double pz) {
+  return fmin(ay, by) <= py && py <= fmax(ay, by) && fmin(az, bz) <= pz && pz <= fmax(az, bz);
+}
+
+/* Do segments [p0,p1] and [q0,q1] intersect (including touching)? */
+static int segments_intersect(const double *y, const double *z, size_t i, size_t j) {
+  double o1 = orient(y[i], z[i], y[i + 1], z[i + 1], y[j], z[j]);
+  double o2 = orient(y[i], z[i], y[i + 1], z[i + 1], y[j + 1], z[j + 1]);
+  double o3 = orient(y[j], z[j], y[j + 1], z[j + 1], y[i], z[i]);
+  double o4 = orient(y[j], z[j], y[j + 1], z[j + 1], y[i + 1], z[i + 1]);
+  if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0))) {
+    return 1;
+  }
+  if (o1 == 0 && on_segment(y[i], z[i], y[i + 1], z[i + 1], y[j], z[j])) {
+    return 1;
+  }
+  if (o2 == 0 && on_segment(y[i], z[i], y[i + 1], z[i + 1], y[j + 1], z[j + 1])) {
+    return 1;
+  }
+  if (o3 == 0 && on_segment(y[j], z[j], y[j + 1], z[j + 1], y[i], z[i])) {
+    return 1;
+  }
+  if (o4 == 0 && on_segment(y[j], z[j], y[j + 1], z[j + 1], y[i + 1], z[i + 1])) {
+    return 1;
+  }
+  return 0;
+}
+
+typedef struct seg_key {
+  double ymin, ymax;
+  size_t i;
+} seg_key;
+
+static int cmp_seg(const void *a, const void *b) {
+  const seg_key *x = a, *y = b;
+  return (x->ymin > y->ymin) - (x->ymin < y->ymin);
+}
+
+wr_status wr_profile_validate_points(const double *y, const double *z, size_t n,
+                                     const wr_profile_options *opt, const char *file,
+                                     const long *lines, wr_error *err) {
+  wr_profile_options def;
+  if (opt == NULL) {
+    wr_profile_options_default(&def);
+    opt = &def;
+  }
+  if (n < opt->min_points || n < 4) {
+    return wr_error_set(err, WR_EPROFILE, file, 0, "too few points: %zu (need at least %zu)", n,
+                        opt->min_points < 4 ? (size_t)4 : opt->min_points);
+  }
+  for (size_t i = 0; i < n; ++i) {
+    if (!isfinite(y[i]) || !isfinite(z[i])) {
+      return wr_error_set(err, WR_EDOM, file, line_of(lines, i), "non-finite coordinate in point %zu",
+                          i + 1);
+    }
+  }
+  for (size_t i = 0; i + 1 < n; ++i) {
+    if (hypot(y[i + 1] - y[i], z[i + 1] - z[i]) <= opt->duplicate_tol) {
+      return point_error(err, WR_EPROFILE, file, lines, i + 1, "duplicate point", y[i + 1],
+                         z[i + 1]);
+    }
+  }
+  double cmax = cos(opt->reversal_angle);
+  for (size_t i = 0; i + 2 < n; ++i) {
+    double ay = y[i + 1] - y[i], az = z[i + 1] - z[i];
+    double by = y[i + 2] - y[i + 1], bz = z[i + 2] - z[i + 1];
+    double c = (ay * by + az * bz) / (hypot(ay, az) * hypot(by, bz));
+    if (c < cmax) {
+      return point_error(err, WR_EPROFILE, file, lines, i + 1,
+                         "reversed segment (the outline turns back on itself)", y[i + 1], z[i + 1]);
+    }
+  }
+  size_t m = n - 1;
+  seg_key *keys = malloc(m * sizeof *keys);
+  if (keys == NULL) {
+    return wr_error_set(err, WR_ENOMEM, file, 0, "out of memory");
+  }
+  for (size_t i = 0; i < m; ++i) {
+    keys[i].ymin = fmin(y[i], y[i + 1]);
+    keys[i].ymax = fmax(y[i], y[i + 1]);
+    keys[i].i = i;
+  }
+  qsort(keys, m, sizeof *keys, cmp_seg);
+  for (size_t a = 0; a < m; ++a) {
+    for (size_t b = a + 1; b < m && keys[b].ymin <= keys[a].ymax; ++b) {
+      size_t i = keys[a].i, j = keys[b].i;
+      if (i + 1 == j || j + 1 == i) {
+        continue; /* adjacent segments share a point */
+      }
+      if (segments_intersect(y, z, i < j ? i : j, i < j ? j : i)) {
+        size_t k = i > j ? i : j;
+        free(keys);
+        return point_error(err, WR_EPROFILE, file, lines, k, "self-intersecting profile", y[k],
+                           z[k]);
+      }
+    }
+  }
+  free(keys);
+  return WR_OK;
+}
+
+wr_status wr_profile_build_spline(wr_profile *p) {
+  size_t n = p->n;
+  p->s[0] = 0.0;
+  for (size_t i = 1; i < n; ++i) {
+    p->s[i] = p->s[i - 1] + hypot(p->y[i] - p->y[i - 1], p->z[i] - p->z[i - 1]);
+  }
+  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  gsl_interp *iy = gsl_interp_alloc(gsl_interp_cspline, n);
+  gsl_interp *iz = gsl_interp_alloc(gsl_interp_cspline, n);
+  wr_status st = WR_OK;
+  if (iy == NULL || iz == NULL) {
+    st = WR_ENOMEM;
+  } else if (gsl_interp_init(iy, p->s, p->y, n) != GSL_SUCCESS ||
+             gsl_interp_init(iz, p->s, p->z, n) != GSL_SUCCESS) {
+    st = WR_EPROFILE;
+  } else {
+    gsl_interp_accel *acc = gsl_interp_accel_alloc();
+    if (acc == NULL) {
+      st = WR_ENOMEM;
+    } else {
+      for (size_t i = 0; i < n; ++i) {
+        p->dy[i] = gsl_interp_eval_deriv(iy, p->s, p->y, p->s[i], acc);
+        p->dz[i] = gsl_interp_eval_deriv(iz, p->s, p->z, p->s[i], acc);
+      }
+      gsl_interp_accel_free(acc);
+    }
+  }
+  gsl_interp_free(iy);
+  gsl_interp_free(iz);
+  gsl_set_error_handler(old);
+  return st;
+}
+
+wr_status wr_profile_from_points(wr_profile_kind kind, const double *y, const double *z, size_t n,
+                                 const wr_profile_options *opt, const char *file,
+                                 const long *lines, wr_profile **out, wr_error *err) {
+  *out = NULL;
+  wr_profile_options def;
+  if (opt == NULL) {
+    wr_profile_options_default(&def);
+    opt = &def;
+  }
+  if (!(opt->smooth >= 0.0) || !isfinite(opt->smooth)) {
+    return wr_error_set(err, WR_EDOM, file, 0, "smoothing parameter must be finite and >= 0");
+  }
+  wr_status st = wr_profile_validate_points(y, z, n, opt, file, lines, err);
+  if (st != WR_OK) {
+    return st;
+  }
+  const double *py = y, *pz = z;
+  double *sy = NULL, *sz = NULL;
+  size_t m = n;
+  if (opt->smooth > 0.0) {
+    st = wr_profile_smooth_points(y, z, n, opt->smooth,
+                                  opt->smooth_knot_spacing, &sy, &sz, &m);
+    if (st != WR_OK) {
+      return wr_error_set(err, st, file, 0, "profile smoothing failed: %s", wr_strerror(st));
+    }
+    py = sy;
+    pz = sz;
+  }
+  wr_profile *p = wr_profile_new(m);
+  if (p == NULL) {
+    free(sy);
+    free(sz);
+    return wr_error_set(err, WR_ENOMEM, file, 0, "out of memory");
+  }
+  p->kind = kind;
+  int reverse = py[0] > py[m - 1];
+  for (size_t i = 0; i < m; ++i) {
+    size_t k = reverse ? m - 1 - i : i;
+    p->y[i] = py[k];
+    p->z[i] = pz[k];
+  }
+  free(sy);
+  free(sz);
+  st = wr_profile_build_spline(p);
+  if (st != WR_OK) {
+    wr_profile_free(p);
+    return wr_error_set(err, st, file, 0, "cannot build the profile spline");
+  }
+  if (file != NULL) {
+    const char *base = strrchr(file, '/');
+    wr_profile_set_name(p, base ? base + 1 : file);
+  }
+  *out = p;
+  return WR_OK;
+}
+
+wr_status wr_profile_transform(const wr_profile *p, double angle, double dy, double dz,
+                               wr_profile **out, wr_error *err) {
+  *out = NULL;
+  if (!isfinite(angle) || !isfinite(dy) || !isfinite(dz)) {
+    return wr_error_set(err, WR_EDOM, NULL, 0, "non-finite transformation");
+  }
+  wr_profile *q = wr_profile_new(p->n);
+  if (q == NULL) {
+    return wr_error_set(err, WR_ENOMEM, NULL, 0, "out of memory");
+  }
+  double c = cos(angle), s = sin(angle);
+  for (size_t i = 0; i < p->n; ++i) {
+    q->y[i] = c * p->y[i] + s * p->z[i] + dy;
+    q->z[i] = -s * p->y[i] + c * p->z[i] + dz;
+  }
+  q->kind = p->kind;
+  memcpy(q->name, p->name, sizeof q->name);
+  wr_status st = wr_profile_build_spline(q);
+  if (st != WR_OK) {
+    wr_profile_free(q);
+    return wr_error_set(err, st, NULL, 0, "cannot build the profile spline");
+  }
+  *out = q;
+  return WR_OK;
+}
+
+size_t wr_profile_npoints(const wr_profile *p) { return p->n; }
+const double *wr_profile_ydata(const wr_profile *p) { return p->y; }
+const double *wr_profile_zdata(const wr_profile *p) { return p->z; }
+const double *wr_profile_sdata(const wr_profile *p) { return p->s; }
+double wr_profile_length(const wr_profile *p) { return p->s[p->n - 1]; }
+wr_profile_kind wr_profile_get_kind(const wr_profile *p) { return p->kind; }
+const char *wr_profile_name(const wr_profile *p) { return p->name; }
+void wr_profile_set_name(wr_profile *p, const char *name) {
+  snprintf(p->name, sizeof p->name, "%s", name ? name : "");
+}
+
+size_t wr_profile_segment(const wr_profile *p, double s) {
+  size_t lo = 0, hi = p->n - 1;
+  if (!(s > p->s[0])) {
+    return 0;
+  }
+  if (s >= p->s[hi]) {
+    return hi - 1;
+  }
+  while (hi - lo > 1) {
+    size_t mid = (lo + hi) / 2;
+    if (p->s[mid] <= s) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  return lo;
+}
+
+wr_status wr_profile_eval(const wr_profile *p, double s, wr_profile_point *pt) {
+  if (!(s >= 0.0 && s <= p->s[p->n - 1])) {
+    pt->s = pt->y = pt->z = pt->ty = pt->tz = pt->kappa = NAN;
+    return WR_EDOM;
+  }
+  size_t i = wr_profile_segment(p, s);
+  double y, z, y1, z1, y2, z2;
+  wr_profile_eval_seg(p, i, s, &y, &z, &y1, &z1, &y2, &z2);
+  double sp = hypot(y1, z1);
+  pt->s = s;
+  pt->y = y;
+  pt->z = z;
+  pt->ty = y1 / sp;
+  pt->tz = z1 / sp;
+  pt->kappa = (y1 * z2 - z1 * y2) / (sp * sp * sp);
+  return WR_OK;
+}
+
+/* Roots of the cubic z(t) - zc on t in [0,1] of segment i, by bracketing on a
+ * fine subdivision and bisection-secant refinement; appends to s_out. */
+static size_t seg_roots(const wr_profile *p, size_t i, double zc, double *s_out, size_t max,
+                        size_t n) {
+  enum { SUB = 8 };
+  double s0 = p->s[i], s1 = p->s[i + 1];
+  double y, z, y1, z1, y2, z2;
+  double prev_s = s0, prev_f;
+  wr_profile_eval_seg(p, i, s0, &y, &z, &y1, &z1, &y2, &z2);
+  prev_f = z - zc;
+  if (prev_f == 0.0 && i == 0 && n < max) {
+    s_out[n++] = s0;
+  }
+  for (int k = 1; k <= SUB; ++k) {
+    double sk = s0 + (s1 - s0) * k / SUB;
+    wr_profile_eval_seg(p, i, sk, &y, &z, &y1, &z1, &y2, &z2);
+    double f = z - zc;
+    if (f == 0.0) {
+      if (n < max) {
+        s_out[n++] = sk;
+      }
+    } else if (prev_f != 0.0 && (f > 0) != (prev_f > 0)) {
+      double a = prev_s, b = sk, fa = prev_f;
+      for (int it = 0; it < 60 && b - a > 1e-15; ++it) {
+        double m = 0.5 * (a + b);
+        wr_profile_eval_seg(p, i, m, &y, &z, &y1, &z1, &y2, &z2);
+        double fm = z - zc;
+        if ((fm > 0) == (fa > 0)) {
+          a = m;
+          fa = fm;
+        } else {
+          b = m;
+        }
+      }
+      if (n < max) {
+        s_out[n++] = 0.5 * (a + b);
+      }
+    }
+    prev_s = sk;
+    prev_f = f;
+  }
+  return n;
+}
+
+wr_status wr_profile_cross_z(const wr_profile *p, double zc, double *s_out, size_t max, size_t *n) {
+  *n = 0;
+  if (!isfinite(zc)) {
+    return WR_EDOM;
+  }
+  size_t k = 0;
+  for (size_t i = 0; i + 1 < p->n; ++i) {
+    double lo = fmin(p->z[i], p->z[i + 1]), hi = fmax(p->z[i], p->z[i + 1]);
+    double pad = 0.5 * (p->s[i + 1] - p->s[i]); /* the cubic may bulge past its end values */
+    if (zc < lo - pad || zc > hi + pad) {
+      continue;
+    }
+    k = seg_roots(p, i, zc, s_out, max, k);
+  }
+  *n = k;
+  return WR_OK;
+}
+
+wr_status wr_profile_highest(const wr_profile *p, double *s_best, double *y_best, double *z_best) {
+  size_t imin = 0;
+  for (size_t i = 1; i < p->n; ++i) {
+    if (p->z[i] < p->z[imin]) {
+      imin = i;
+    }
+  }
+  /* The spline minimum lies in a segment next to the lowest knot: golden
+   * section on each neighbour, which is unimodal there for any sane profile. */
+  double best_s = p->s[imin], best_z = p->z[imin];
+  for (int side = -1; side <= 0; ++side) {
+    if ((side == -1 && imin == 0) || (side == 0 && imin + 1 >= p->n)) {
+      continue;
+    }
+    size_t i = (size_t)((long)imin + side);
+    double a = p->s[i], b = p->s[i + 1];
+    const double g = 0.6180339887498949;
+    double y, z1v, y1, zz1, y2, z2;
+    double c = b - g * (b - a), d = a + g * (b - a), fc, fd;
+    wr_profile_eval_seg(p, i, c, &y, &fc, &y1, &zz1, &y2, &z2);
+    wr_profile_eval_seg(p, i, d, &y, &fd, &y1, &zz1, &y2, &z2);
+    for (int it = 0; it < 100 && b - a > 1e-14; ++it) {
+      if (fc < fd) {
+        b = d;
+        d = c;
+        fd = fc;
+        c = b - g * (b - a);
+        wr_profile_eval_seg(p, i, c, &y, &fc, &y1, &zz1, &y2, &z2);
+      } else {
+        a = c;
+        c = d;
+        fc = fd;
+        d = a + g * (b - a);
+        wr_profile_eval_seg(p, i, d, &y, &fd, &y1, &zz1, &y2, &z2);
+      }
+    }
+    double sm = 0.5 * (a + b);
+    wr_profile_eval_seg(p, i, sm, &y, &z1v, &y1, &zz1, &y2, &z2);
+    if (z1v < best_z) {
+      best_z = z1v;
+      best_s = sm;
+    }
+  }
+  wr_profile_point pt;
+  wr_profile_eval(p, best_s, &pt);
+  if (s_best) {
+    *s_best = best_s;
+  }
+  if (y_best) {
+    *y_best = pt.y;
+  }
+  if (z_best) {
+    *z_best = pt.z;
+  }
+  return WR_OK;
+}

@@ -1,0 +1,76 @@
+/* testutil.c -- see testutil.h. */
+#include "testutil.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+int wr_test_failures = 0;
+int wr_test_checks = 0;
+
+static void report(int ok, const char *file, int line, const char *fmt_what, const char *detail) {
+  wr_test_checks++;
+  if (!ok) {
+    wr_test_failures++;
+  }
+  printf("%s %s -- %s (%s:%d)\n", ok ? "ok  " : "FAIL", fmt_what, detail, file, line);
+}
+
+int wr_check_near(const char *what, double got, double want, double tol, const char *file, int line) {
+  char buf[256];
+  int ok = isfinite(got) && fabs(got - want) <= tol;
+  snprintf(buf, sizeof buf, "got %.10g, want %.10g, |diff| %.3g <= %.3g", got, want, fabs(got - want), tol);
+  report(ok, file, line, what, buf);
+  return ok;
+}
+
+int wr_check_rel(const char *what, double got, double want, double rtol, const char *file, int line) {
+  char buf[256];
+  double rel = fabs(got - want) / fabs(want);
+  int ok = isfinite(got) && rel <= rtol;
+  snprintf(buf, sizeof buf, "got %.10g, want %.10g, rel diff %.3g <= %.3g", got, want, rel, rtol);
+  report(ok, file, line, what, buf);
+  return ok;
+}
+
+int wr_check_true(const char *what, int cond, const char *file, int line) {
+  report(cond != 0, file, line, what, cond ? "true" : "false");
+  return cond != 0;
+}
+
+int wr_check_status(const char *what, int got, int want, const char *file, int line) {
+  char buf[128];
+  snprintf(buf, sizeof buf, "status %d, want %d", got, want);
+  report(got == want, file, line, what, buf);
+  return got == want;
+}
+
+const char *wr_test_shared_profile(const char *name) {
+  static char path[1024];
+  snprintf(path, sizeof path, "%s/data/profiles/%s", WR_SHARED_DIR, name);
+  if (access(path, R_OK) != 0) {
+    printf("skip: shared profile %s not present (../shared absent)\n", path);
+    return NULL;
+  }
+  return path;
+}
+
+const char *wr_test_tmpdir(void) {
+  static char dir[1024];
+  if (dir[0] == '\0') {
+    snprintf(dir, sizeof dir, "%s/test_tmp_%ld", WR_BINARY_DIR, (long)getpid());
+    mkdir(dir, 0777);
+  }
+  return dir;
+}
+
+int wr_test_done(void) {
+  printf("%d checks, %d failed\n", wr_test_checks, wr_test_failures);
+  if (wr_test_checks == 0) {
+    return 77;
+  }
+  return wr_test_failures ? 1 : 0;
+}
