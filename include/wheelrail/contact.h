@@ -75,6 +75,7 @@ typedef struct wr_patch {
                      half length and half width of the area's bounding box */
   int elliptic;   /* 1: Hertzian ellipsoidal pressure; 0: not elliptic */
   double delta;   /* approach (maximum interpenetration of the undeformed surfaces) [m] */
+  double stiffness; /* d fn / d delta at this state [N/m] (for load-sharing Newton iterations) */
   double u_p0, x_p0; /* position of the maximum pressure [m] */
   double u_c, x_c;   /* centroid of the pressure [m] */
   int nstrip;
