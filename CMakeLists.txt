@@ -37,7 +37,7 @@ file(GLOB_RECURSE WR_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.c)
 add_library(wheelrail ${WR_SOURCES})
 target_include_directories(wheelrail PUBLIC ${CMAKE_SOURCE_DIR}/include
                                      PRIVATE ${CMAKE_SOURCE_DIR}/src)
-target_compile_options(wheelrail PRIVATE ${WR_WARNINGS})
+target_compile_options(wheelrail PRIVATE ${WR_WARNINGS} -fno-math-errno)
 target_compile_definitions(wheelrail PRIVATE _POSIX_C_SOURCE=200809L
   WR_COMPILER_ID="${CMAKE_C_COMPILER_ID} ${CMAKE_C_COMPILER_VERSION}"
   WR_COMPILE_FLAGS="${CMAKE_C_FLAGS} ${CMAKE_C_FLAGS_${CMAKE_BUILD_TYPE}}")

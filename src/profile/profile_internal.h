@@ -21,6 +21,24 @@ wr_profile *wr_profile_new(size_t n);
  * WR_EPROFILE when the spline cannot be built. */
 wr_status wr_profile_build_spline(wr_profile *p);
 
+/* Evaluate on a known segment i (no search): position and first derivative
+ * with respect to s (the cheap form for Newton iterations). */
+static inline void wr_profile_eval_seg1(const wr_profile *p, size_t i, double s, double *y,
+                                        double *z, double *y1, double *z1) {
+  double h = p->s[i + 1] - p->s[i];
+  double t = (s - p->s[i]) / h;
+  double ya = p->y[i], yb = p->y[i + 1], za = p->z[i], zb = p->z[i + 1];
+  double ma = h * p->dy[i], mb = h * p->dy[i + 1], na = h * p->dz[i], nb = h * p->dz[i + 1];
+  /* cubic in Hermite form as a0 + t (a1 + t (a2 + t a3)) */
+  double dyv = yb - ya, dzv = zb - za;
+  double ay2 = 3.0 * dyv - 2.0 * ma - mb, ay3 = -2.0 * dyv + ma + mb;
+  double az2 = 3.0 * dzv - 2.0 * na - nb, az3 = -2.0 * dzv + na + nb;
+  *y = ya + t * (ma + t * (ay2 + t * ay3));
+  *z = za + t * (na + t * (az2 + t * az3));
+  *y1 = (ma + t * (2.0 * ay2 + 3.0 * t * ay3)) / h;
+  *z1 = (na + t * (2.0 * az2 + 3.0 * t * az3)) / h;
+}
+
 /* Evaluate on a known segment i (no search): position, first and second
  * derivatives with respect to s. */
 static inline void wr_profile_eval_seg(const wr_profile *p, size_t i, double s, double *y,
@@ -40,6 +58,23 @@ static inline void wr_profile_eval_seg(const wr_profile *p, size_t i, double s, 
   *z1 = (d00 * za + d10 * na + d01 * zb + d11 * nb) / h;
   *y2 = (e00 * ya + e10 * ma + e01 * yb + e11 * mb) / (h * h);
   *z2 = (e00 * za + e10 * na + e01 * zb + e11 * nb) / (h * h);
+}
+
+/* Segment containing s, trying the hint and its neighbours before the binary
+ * search (hot loops evaluate near the previous point). */
+static inline size_t wr_profile_segment_near(const wr_profile *p, double s, size_t hint) {
+  if (hint + 1 < p->n) {
+    if (p->s[hint] <= s && s <= p->s[hint + 1]) {
+      return hint;
+    }
+    if (hint + 2 < p->n && p->s[hint + 1] <= s && s <= p->s[hint + 2]) {
+      return hint + 1;
+    }
+    if (hint > 0 && p->s[hint - 1] <= s && s <= p->s[hint]) {
+      return hint - 1;
+    }
+  }
+  return wr_profile_segment(p, s);
 }
 
 /* Validate points (finite, count, duplicates, reversals, self-intersection);

@@ -1,0 +1,168 @@
+/* wheelrail/geometry.h -- rigid contact geometry of a wheelset on straight track.
+ *
+ * Given the wheelset's lateral displacement y and yaw angle psi, find the roll
+ * angle and height at which both wheels touch their rails without penetration,
+ * and every contact point on each wheel (tread, flange, concave throat,
+ * two-point contact), in the Manchester benchmark's coordinate systems
+ * (seed 001 sec. 6.3; docs/conventions.md).
+ *
+ * Method (docs/geometry.md): the wheel is a body of revolution and the rail a
+ * prism along x, so at a contact point the wheel's surface normal has no x
+ * component.  For each meridian point of the wheel profile that condition
+ * fixes the angle theta on the wheel circle (sin theta = tan psi * N_q / N_r),
+ * giving the wheel's "silhouette" seen along x: a plane curve with the lead or
+ * lag x of each point (the contact locus; cf. seed 000 sec. 2.1).  The yaw is
+ * exact in 3-D; the roll is a rotation about x, under which the silhouette is
+ * rigid.  The rigid contact is the minimum of the vertical gap between the
+ * silhouette and the rail's top envelope: a discrete scan at the profile knots
+ * finds every local minimum (convex tread, flange, and the concave throat
+ * between them alike), each is refined on the splines to the exact tangency
+ * condition, and the roll is iterated (safeguarded Newton) until both wheels
+ * touch.  Every local minimum whose gap is within max_gap is reported.
+ *
+ * Conventions (SI, radians):
+ *   track: x in the direction of rolling, y to the right, z down; y = 0 on the
+ *          track centre line, z = 0 on the plane resting on both rails.
+ *   y      lateral displacement of the wheelset centre (> 0 to the right).
+ *   yaw    rotation about z, positive clockwise seen from above (nose to the right).
+ *   roll   rotation about x, positive clockwise looking forward (right side down).
+ *   zc     height of the wheelset centre (z down); dz = zc - zc(y = 0, yaw = 0).
+ *   local wheel/rail systems: right side right-handed, left side mirrored
+ *          (y positive toward the field side on both): see wheelrail/profile.h.
+ *   angle  contact angle: inclination of the tangent plane to the track plane,
+ *          positive when the contact normal leans toward the track centre
+ *          (coned tread on an inclined rail ~ +0.025, flange ~ +1.2 rad on
+ *          either side).
+ *   x      lead (> 0, ahead) of the contact point relative to the wheel centre.
+ *   delta_r = r_left - r_right of the primary contacts.
+ *
+ * Lifecycle (FFTW-like: set up once, solve many times):
+ *   wr_geom *g;
+ *   wr_geom_alloc(wl, wr, rl, rr, NULL, NULL, NULL, &g, &err);
+ *   wr_geom_state st;
+ *   wr_geom_solve(g, 0.004, 0.0, &st);        // y = 4 mm, no yaw
+ *   wr_geom_free(g);
+ * A wr_geom caches the silhouette of the last yaw angle: one wr_geom per
+ * thread.  The solve functions do not allocate. */
+#ifndef WHEELRAIL_GEOMETRY_H
+#define WHEELRAIL_GEOMETRY_H
+
+#include "wheelrail/contact.h"
+#include "wheelrail/profile.h"
+#include "wheelrail/status.h"
+
+enum { WR_LEFT = 0, WR_RIGHT = 1 };
+
+typedef struct wr_wheelset_params {
+  double flange_back_spacing; /* distance between the wheels' flange backs [m]; default 1.360 */
+  double tape_radius;         /* rolling radius at the tape circle r0 [m]; default 0.460 */
+  double tape_offset;         /* tape circle distance from the flange back [m]; default 0.070 */
+} wr_wheelset_params;
+
+typedef struct wr_track_params {
+  double gauge;       /* distance between the gauge points [m]; default 1.435 */
+  double gauge_depth; /* depth of the gauge points below the top of the rails [m]; default 0.014 */
+  double rail_rotation; /* rotation applied to both rail profiles before placing
+                           them [rad] (wr_profile_transform sense: > 0 cants the
+                           head toward the track centre); default 0: rail files
+                           are taken as already inclined, like the benchmark's */
+} wr_track_params;
+
+typedef struct wr_geom_options {
+  double max_gap;  /* report secondary contacts whose vertical gap is <= max_gap [m]; default 0 */
+  double env_step; /* grid of the rail's top envelope used by the scan [m]; default 0.02e-3 */
+  double tol;      /* tolerance of the contact conditions (gap equality, tangency) [m]; default 1e-11 */
+  int max_iter;    /* roll iterations; default 50 */
+} wr_geom_options;
+
+void wr_wheelset_params_default(wr_wheelset_params *w);
+void wr_track_params_default(wr_track_params *t);
+void wr_geom_options_default(wr_geom_options *o);
+
+typedef struct wr_geom wr_geom;
+
+/* Set up the wheelset on the track.  Profiles are in their local conventions
+ * (wheelrail/profile.h); the same profile may be passed for both sides.  The
+ * rails are moved so that their highest point is the local origin (the
+ * benchmark's rail system), then placed so that the gauge points are `gauge`
+ * apart.  The profiles are copied: the caller may free them afterwards.
+ * NULL parameter structs take the defaults (the Manchester benchmark's).
+ * Errors: WR_EINVAL (wrong profile kinds), WR_EDOM (parameters), WR_EPROFILE
+ * (no gauge point at gauge_depth), WR_ENOMEM. */
+wr_status wr_geom_alloc(const wr_profile *wheel_left, const wr_profile *wheel_right,
+                        const wr_profile *rail_left, const wr_profile *rail_right,
+                        const wr_wheelset_params *ws, const wr_track_params *tr,
+                        const wr_geom_options *opt, wr_geom **out, wr_error *err);
+void wr_geom_free(wr_geom *g); /* NULL is a no-op */
+
+#define WR_GEOM_MAX_CONTACTS 6
+
+typedef struct wr_contact_point {
+  double gap;            /* vertical gap at this point [m]: 0 at rigid contact, < 0 interpenetration */
+  double gap_n;          /* the same, measured along the contact normal [m] */
+  double x;              /* lead of the contact point relative to the wheel centre [m] */
+  double x_track;        /* x in the track system (relative to the axle centre) [m] */
+  double y_track, z_track; /* contact point on the rail in the track system [m] */
+  double y_wheel, z_wheel; /* contact point in the wheel's local profile coordinates [m] */
+  double y_rail, z_rail;   /* contact point in the rail's local coordinates [m] */
+  double s_wheel, s_rail;  /* profile parameters of the points */
+  double theta;          /* angular position on the wheel circle (0 = below the centre) [rad] */
+  double angle;          /* contact angle [rad] (see the conventions above) */
+  double rolling_radius; /* wheel radius at the contact point [m] */
+  double k_wheel_lat;    /* wheel profile curvature, convex > 0 [1/m] */
+  double k_wheel_roll;   /* wheel curvature in the rolling direction, cos(gamma)/r [1/m] */
+  double k_rail_lat;     /* rail profile curvature, convex > 0 [1/m] */
+  double dgap_droll;     /* d gap / d roll at this point (fixed material point) [m/rad] */
+  double ny, nz;         /* unit normal from rail into wheel in the track system */
+} wr_contact_point;
+
+typedef struct wr_geom_state {
+  double y, yaw;   /* prescribed [m], [rad] */
+  double roll;     /* [rad] */
+  double zc, dz;   /* centre height and its change from the centred position [m] */
+  double delta_r;  /* r_left - r_right of the primary contacts [m] */
+  int n[2];        /* contacts per side (index WR_LEFT, WR_RIGHT), primary first */
+  wr_contact_point c[2][WR_GEOM_MAX_CONTACTS];
+  int iterations;  /* roll iterations used */
+} wr_geom_state;
+
+/* Rigid contact at lateral displacement y [m] and yaw [rad].  Returns WR_OK;
+ * WR_EDGE (signal) when a contact lies on the last segment of a profile's
+ * data; WR_NOCONTACT when a wheel has no rail under it; WR_ENOCONV; WR_EDOM. */
+wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out);
+
+/* Contacts at a prescribed pose (zc, roll): every local minimum of the vertical
+ * gap with gap <= max_gap (may be negative: interpenetration, for the elastic
+ * models).  Same returns as wr_geom_solve. */
+wr_status wr_geom_at_pose(wr_geom *g, double y, double yaw, double zc, double roll,
+                          double max_gap, wr_geom_state *out);
+
+/* Undeformed normal gap around contact k on `side` at the pose in st, in the
+ * contact-patch frame of that contact (wheelrail/contact.h): strips of width
+ * du [m] across the rail, extending until the gap exceeds h_stop [m], the gap
+ * passes a positive local maximum (the next contact's region), or half_width
+ * [m] is reached.  Returns WR_OK, WR_EDOM, WR_ERANGE (more than WR_STRIPS_MAX strips). */
+wr_status wr_geom_strips(const wr_geom *g, const wr_geom_state *st, int side, int k, double du,
+                         double h_stop, double half_width, wr_strips *out);
+
+/* The centre height of the centred wheelset (y = 0, yaw = 0) [m], and the
+ * lateral position of each rail's local origin in the track system [m]. */
+double wr_geom_zc0(const wr_geom *g);
+double wr_geom_rail_origin(const wr_geom *g, int side);
+double wr_geom_tape_radius(const wr_geom *g);
+
+/* Local profiles as placed (rails re-origined at their highest point). */
+const wr_profile *wr_geom_wheel(const wr_geom *g, int side);
+const wr_profile *wr_geom_rail(const wr_geom *g, int side);
+
+/* Equivalent conicity (EN 15302:2008+A1:2010, definition by the wavelength of
+ * the kinematic oscillation).  dr[i] = delta_r at y[i] (n points, y increasing,
+ * uniform or not) [m]; for each amplitude amp[k] [m] integrates the nonlinear
+ * Klingel equation y'' = -delta_r(y) / (2 r0 e0) (GSL odeiv2) over one period
+ * with peak-to-peak 2 amp, and returns tan_gamma_e[k] = (2 pi)^2 r0 e0 / lambda^2
+ * (independent of r0 e0).  WR_ERANGE when the table does not cover an amplitude;
+ * WR_ENOCONV when the motion is not oscillatory (delta_r has the wrong sign). */
+wr_status wr_conicity(const double *y, const double *dr, size_t n, const double *amp, size_t namp,
+                      double *tan_gamma_e);
+
+#endif

@@ -1,0 +1,401 @@
+/* geom.c -- the wheelset on the track: placing wheels and rails, the rails'
+ * top envelopes, and the wheel silhouette (the contact locus under yaw).
+ *
+ * Placement (Manchester benchmark, seed 001 sec. 6.1, figs 6.1-6.2): the wheel's
+ * local origin (tape circle) lies tape_offset from the flange back, the flange
+ * backs flange_back_spacing apart, so in the wheelset frame the right wheel's
+ * profile point (y_w, z_w) is the circle of axial position q = B/2 + d + y_w and
+ * radius r = r0 + z_w.  Each rail is moved so that its highest point is its
+ * local origin (the benchmark's rail system) and placed on the plane z = 0 with
+ * its gauge point -- the gauge-side crossing of the level gauge_depth below the
+ * top -- at y = gauge/2.
+ *
+ * Silhouette (docs/geometry.md, eqs G1-G4): a wheel point on the circle of
+ * profile point s at angle theta from the bottom has, after the yaw psi about z,
+ * the outward normal N_q e_y' + N_r (sin theta e_x' + cos theta e_z) with
+ * (N_q, N_r) = (-t_r, t_q) from the profile tangent.  A rail is a prism along
+ * x, so a contact needs n_x = 0:
+ *     sin theta = tan psi * N_q / N_r                              (G1)
+ *     x = -q sin psi + r sin theta cos psi                         (G2)
+ *     y =  q cos psi + r sin theta sin psi,   z = r cos theta      (G3)
+ * and the roll about x turns (y, z) rigidly.  (G1) has no solution where the
+ * profile is vertical (N_r <= 0) or |tan psi N_q / N_r| >= 1. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/internal.h"
+#include "geometry/geom_internal.h"
+
+void wr_wheelset_params_default(wr_wheelset_params *w) {
+  w->flange_back_spacing = 1.360;
+  w->tape_radius = 0.460;
+  w->tape_offset = 0.070;
+}
+
+void wr_track_params_default(wr_track_params *t) {
+  t->gauge = 1.435;
+  t->gauge_depth = 0.014;
+  t->rail_rotation = 0.0;
+}
+
+void wr_geom_options_default(wr_geom_options *o) {
+  o->max_gap = 0.0;
+  o->env_step = 0.02e-3;
+  o->tol = 1e-11;
+  o->max_iter = 50;
+}
+
+void wr_geom_pose_init(pose *p, double sign, double y, double yaw, double zc, double roll) {
+  p->yl = sign * y;
+  p->zc = zc;
+  p->cr = cos(sign * roll);
+  p->sr = sin(sign * roll);
+  p->cy = cos(sign * yaw);
+  p->sy = sin(sign * yaw);
+  p->ty = tan(sign * yaw);
+}
+
+void wr_geom_sil_eval(const struct wr_geom *g, const side_data *sd, const pose *p, double s,
+                      size_t *hint, sil_point *o) {
+  const wr_profile *w = sd->wheel;
+  double L = w->s[w->n - 1];
+  if (s < 0.0) {
+    s = 0.0;
+  } else if (s > L) {
+    s = L;
+  }
+  size_t i = wr_profile_segment_near(w, s, *hint);
+  *hint = i;
+  double y, z, y1, z1, y2, z2;
+  wr_profile_eval_seg(w, i, s, &y, &z, &y1, &z1, &y2, &z2);
+  double sp = sqrt(y1 * y1 + z1 * z1);
+  o->pp.s = s;
+  o->pp.y = y;
+  o->pp.z = z;
+  o->pp.ty = y1 / sp;
+  o->pp.tz = z1 / sp;
+  o->pp.kappa = (y1 * z2 - z1 * y2) / (sp * sp * sp);
+  double q = sd->q0 + y, r = g->r0 + z;
+  o->q = q;
+  o->r = r;
+  if (!(y1 > 0.0)) { /* N_r = t_q <= 0: vertical or overhanging meridian */
+    o->ok = 0;
+    return;
+  }
+  double u = -z1 / y1;                          /* N_q / N_r */
+  double du = -(y1 * z2 - z1 * y2) / (y1 * y1); /* d u / ds */
+  double S = p->ty * u, dS = p->ty * du;
+  if (!(fabs(S) < 1.0)) {
+    o->ok = 0;
+    return;
+  }
+  double C = sqrt(1.0 - S * S), dC = -S * dS / C;
+  double Yw = q * p->cy + r * S * p->sy;
+  double Zw = r * C;
+  double dYw = y1 * p->cy + (z1 * S + r * dS) * p->sy;
+  double dZw = z1 * C + r * dC;
+  o->ok = 1;
+  o->sin_theta = S;
+  o->Yw = Yw;
+  o->Zw = Zw;
+  o->lead = r * S * p->cy;
+  o->xt = -q * p->sy + r * S * p->cy;
+  o->Y = Yw * p->cr - Zw * p->sr + p->yl;
+  o->Z = Yw * p->sr + Zw * p->cr + p->zc;
+  o->dY = dYw * p->cr - dZw * p->sr;
+  o->dZ = dYw * p->sr + dZw * p->cr;
+}
+
+int wr_geom_rail_at(const side_data *sd, double yr, double *s, size_t *hint, double *z,
+                    double *slope) {
+  double t = (yr - sd->e_y0) / sd->e_h;
+  if (!(t >= 0.0) || t > (double)(sd->ne - 1)) {
+    return -1;
+  }
+  size_t k = (size_t)t;
+  if (k >= sd->ne - 1) {
+    k = sd->ne - 2;
+  }
+  if (!isfinite(sd->e_z[k]) || !isfinite(sd->e_z[k + 1])) {
+    return -1;
+  }
+  const wr_profile *r = sd->rail;
+  double sa = sd->e_s[k], sb = sd->e_s[k + 1];
+  double s0 = sa + (t - (double)k) * (sb - sa);
+  if (fabs(sb - sa) > 4.0 * sd->e_h) { /* the envelope jumps between branches here */
+    s0 = (t - (double)k) < 0.5 ? sa : sb;
+  }
+  size_t i = *hint;
+  /* Newton on y(s) = yr from the envelope's interpolated parameter (already
+   * within ~1e-8 m), safeguarded by the bracket around it */
+  double lo = (sa < sb ? sa : sb) - 2.0 * sd->e_h, hi = (sa < sb ? sb : sa) + 2.0 * sd->e_h;
+  double L = r->s[r->n - 1];
+  if (lo < 0.0) {
+    lo = 0.0;
+  }
+  if (hi > L) {
+    hi = L;
+  }
+  double ss = s0, yv, zv, y1, z1;
+  i = wr_profile_segment_near(r, ss, i);
+  wr_profile_eval_seg1(r, i, ss, &yv, &zv, &y1, &z1);
+  for (int it = 0; it < 30; ++it) {
+    double f = yv - yr;
+    if (fabs(f) < 1e-13) {
+      break;
+    }
+    double sn = ss - f / y1;
+    if (!(sn > lo && sn < hi)) {
+      sn = 0.5 * (ss + (f > 0 ? (y1 > 0 ? lo : hi) : (y1 > 0 ? hi : lo)));
+    }
+    ss = sn;
+    i = wr_profile_segment_near(r, ss, i);
+    wr_profile_eval_seg1(r, i, ss, &yv, &zv, &y1, &z1);
+  }
+  *hint = i;
+  *s = ss;
+  *z = zv;
+  *slope = z1 / y1;
+  return 0;
+}
+
+/* Copy of a rail moved so its highest point is the origin, rotated first by rot. */
+static wr_status place_rail(const wr_profile *rail, double rot, wr_profile **out, wr_error *err) {
+  wr_profile *tmp;
+  wr_status st = wr_profile_transform(rail, rot, 0.0, 0.0, &tmp, err);
+  if (st != WR_OK) {
+    return st;
+  }
+  double ty, tz;
+  wr_profile_highest(tmp, NULL, &ty, &tz);
+  st = wr_profile_transform(tmp, 0.0, -ty, -tz, out, err);
+  wr_profile_free(tmp);
+  return st;
+}
+
+/* Top envelope of the rail on a uniform y grid: for every spline sub-segment
+ * the y-grid points it spans get the linearly interpolated z if lower. */
+static wr_status build_envelope(side_data *sd, double h) {
+  const wr_profile *r = sd->rail;
+  double ymin = INFINITY, ymax = -INFINITY;
+  for (size_t i = 0; i < r->n; ++i) {
+    ymin = fmin(ymin, r->y[i]);
+    ymax = fmax(ymax, r->y[i]);
+  }
+  sd->e_y0 = ymin;
+  sd->e_h = h;
+  sd->ne = (size_t)floor((ymax - ymin) / h) + 1;
+  if (sd->ne < 2) {
+    return WR_EPROFILE;
+  }
+  sd->e_z = malloc(sd->ne * sizeof *sd->e_z);
+  sd->e_s = malloc(sd->ne * sizeof *sd->e_s);
+  if (sd->e_z == NULL || sd->e_s == NULL) {
+    return WR_ENOMEM;
+  }
+  for (size_t k = 0; k < sd->ne; ++k) {
+    sd->e_z[k] = INFINITY;
+    sd->e_s[k] = NAN;
+  }
+  for (size_t i = 0; i + 1 < r->n; ++i) {
+    double seglen = r->s[i + 1] - r->s[i];
+    int sub = (int)ceil(seglen / (0.25 * h)) + 1;
+    double y, z, y1, z1, y2, z2, py = 0, pz = 0, ps = 0;
+    for (int k = 0; k <= sub; ++k) {
+      double s = r->s[i] + seglen * k / sub;
+      wr_profile_eval_seg(r, i, s, &y, &z, &y1, &z1, &y2, &z2);
+      if (k > 0) {
+        double lo = fmin(py, y), hi = fmax(py, y);
+        long ka = (long)ceil((lo - sd->e_y0) / h), kb = (long)floor((hi - sd->e_y0) / h);
+        for (long m = ka < 0 ? 0 : ka; m <= kb && m < (long)sd->ne; ++m) {
+          double ym = sd->e_y0 + (double)m * h;
+          double f = hi > lo ? (ym - py) / (y - py) : 0.0;
+          double zm = pz + f * (z - pz);
+          if (zm < sd->e_z[m]) {
+            sd->e_z[m] = zm;
+            sd->e_s[m] = ps + f * (s - ps);
+          }
+        }
+      }
+      py = y;
+      pz = z;
+      ps = s;
+    }
+  }
+  return WR_OK;
+}
+
+/* Lateral position (local) of the gauge point: the gauge-side (smallest y)
+ * crossing of z = depth. */
+static wr_status gauge_point(const wr_profile *rail, double depth, double *yg) {
+  double s[64];
+  size_t n;
+  wr_profile_cross_z(rail, depth, s, 64, &n);
+  if (n == 0) {
+    return WR_EPROFILE;
+  }
+  double best = INFINITY;
+  for (size_t i = 0; i < n; ++i) {
+    wr_profile_point pt;
+    wr_profile_eval(rail, s[i], &pt);
+    best = fmin(best, pt.y);
+  }
+  *yg = best;
+  return WR_OK;
+}
+
+static void side_free(side_data *sd) {
+  wr_profile_free(sd->wheel);
+  wr_profile_free(sd->rail);
+  free(sd->e_z);
+  free(sd->e_s);
+  free(sd->kq);
+}
+
+void wr_geom_free(wr_geom *g) {
+  if (g == NULL) {
+    return;
+  }
+  side_free(&g->sd[0]);
+  side_free(&g->sd[1]);
+  free(g);
+}
+
+wr_status wr_geom_alloc(const wr_profile *wheel_left, const wr_profile *wheel_right,
+                        const wr_profile *rail_left, const wr_profile *rail_right,
+                        const wr_wheelset_params *ws, const wr_track_params *tr,
+                        const wr_geom_options *opt, wr_geom **out, wr_error *err) {
+  *out = NULL;
+  if (!wheel_left || !wheel_right || !rail_left || !rail_right) {
+    return wr_error_set(err, WR_EINVAL, NULL, 0, "a wheel or rail profile is missing");
+  }
+  const wr_profile *wheels[2] = {wheel_left, wheel_right}, *rails[2] = {rail_left, rail_right};
+  for (int k = 0; k < 2; ++k) {
+    if (wheels[k]->kind == WR_PROFILE_RAIL) {
+      return wr_error_set(err, WR_EINVAL, NULL, 0, "profile \"%s\" is a rail, given as a wheel",
+                          wheels[k]->name);
+    }
+    if (rails[k]->kind == WR_PROFILE_WHEEL) {
+      return wr_error_set(err, WR_EINVAL, NULL, 0, "profile \"%s\" is a wheel, given as a rail",
+                          rails[k]->name);
+    }
+  }
+  wr_geom *g = calloc(1, sizeof *g);
+  if (g == NULL) {
+    return wr_error_set(err, WR_ENOMEM, NULL, 0, "out of memory");
+  }
+  if (ws) {
+    g->ws = *ws;
+  } else {
+    wr_wheelset_params_default(&g->ws);
+  }
+  if (tr) {
+    g->tr = *tr;
+  } else {
+    wr_track_params_default(&g->tr);
+  }
+  if (opt) {
+    g->opt = *opt;
+  } else {
+    wr_geom_options_default(&g->opt);
+  }
+  wr_status st = WR_OK;
+  if (!(g->ws.flange_back_spacing > 0.5 && g->ws.flange_back_spacing < 2.5) ||
+      !(g->ws.tape_radius > 0.1 && g->ws.tape_radius < 2.0) ||
+      !(g->ws.tape_offset >= 0.0 && g->ws.tape_offset < 0.3) ||
+      !(g->tr.gauge > 0.5 && g->tr.gauge < 2.5) ||
+      !(g->tr.gauge_depth >= 0.0 && g->tr.gauge_depth < 0.05) ||
+      !(fabs(g->tr.rail_rotation) < 0.3) || !(g->opt.env_step > 0.0 && g->opt.env_step < 1e-3) ||
+      !(g->opt.tol > 0.0) || g->opt.max_iter < 1 || !(g->opt.max_gap >= 0.0)) {
+    wr_geom_free(g);
+    return wr_error_set(err, WR_EDOM, NULL, 0, "wheelset, track or search parameter out of range");
+  }
+  g->r0 = g->ws.tape_radius;
+  for (int k = 0; k < 2 && st == WR_OK; ++k) {
+    side_data *sd = &g->sd[k];
+    sd->sign = k == WR_RIGHT ? 1.0 : -1.0;
+    st = wr_profile_transform(wheels[k], 0.0, 0.0, 0.0, &sd->wheel, err);
+    if (st != WR_OK) {
+      break;
+    }
+    st = place_rail(rails[k], g->tr.rail_rotation, &sd->rail, err);
+    if (st != WR_OK) {
+      break;
+    }
+    double yg;
+    st = gauge_point(sd->rail, g->tr.gauge_depth, &yg);
+    if (st != WR_OK) {
+      wr_error_set(err, st, NULL, 0, "rail \"%s\" has no gauge point %.4g mm below its top",
+                   rails[k]->name, g->tr.gauge_depth * 1e3);
+      break;
+    }
+    sd->yr0 = 0.5 * g->tr.gauge - yg;
+    sd->q0 = 0.5 * g->ws.flange_back_spacing + g->ws.tape_offset;
+    st = build_envelope(sd, g->opt.env_step);
+    if (st != WR_OK) {
+      wr_error_set(err, st, NULL, 0, "cannot build the rail envelope");
+      break;
+    }
+    const wr_profile *w = sd->wheel;
+    size_t n = w->n;
+    sd->kq = malloc(5 * n * sizeof(double));
+    if (sd->kq == NULL) {
+      st = wr_error_set(err, WR_ENOMEM, NULL, 0, "out of memory");
+      break;
+    }
+    sd->kr = sd->kq + n;
+    sd->ku = sd->kq + 2 * n;
+    sd->wt = sd->kq + 3 * n;
+    sd->wz = sd->kq + 4 * n;
+    sd->krmin = INFINITY;
+    sd->krmax = -INFINITY;
+    for (size_t i = 0; i < n; ++i) {
+      sd->kq[i] = sd->q0 + w->y[i];
+      sd->kr[i] = g->r0 + w->z[i];
+      sd->ku[i] = w->dy[i] > 0.0 ? -w->dz[i] / w->dy[i] : NAN;
+      sd->krmin = fmin(sd->krmin, sd->kr[i]);
+      sd->krmax = fmax(sd->krmax, sd->kr[i]);
+    }
+    /* the valid knots: one block with q increasing?  Then a scan bisects for
+     * the knots over the rail instead of visiting all. */
+    size_t v0 = 0, v1 = n;
+    while (v0 < n && isnan(sd->ku[v0])) {
+      ++v0;
+    }
+    while (v1 > v0 && isnan(sd->ku[v1 - 1])) {
+      --v1;
+    }
+    int mono = v1 > v0 + 1;
+    for (size_t i = v0 + 1; i < v1 && mono; ++i) {
+      if (isnan(sd->ku[i]) || !(sd->kq[i] > sd->kq[i - 1])) {
+        mono = 0;
+      }
+    }
+    sd->kmono = mono;
+    sd->kv0 = v0;
+    sd->kv1 = v1 > v0 ? v1 - 1 : v0;
+  }
+  if (st != WR_OK) {
+    wr_geom_free(g);
+    return st;
+  }
+  wr_geom_state s0;
+  st = wr_geom_solve(g, 0.0, 0.0, &s0);
+  if (wr_is_error(st) || st == WR_NOCONTACT) {
+    wr_geom_free(g);
+    return wr_error_set(err, st == WR_NOCONTACT ? WR_EPROFILE : st, NULL, 0,
+                        "the centred wheelset finds no contact: check the profiles' conventions");
+  }
+  g->zc0 = s0.zc;
+  *out = g;
+  return WR_OK;
+}
+
+double wr_geom_zc0(const wr_geom *g) { return g->zc0; }
+double wr_geom_rail_origin(const wr_geom *g, int side) {
+  return g->sd[side].sign * g->sd[side].yr0;
+}
+double wr_geom_tape_radius(const wr_geom *g) { return g->r0; }
+const wr_profile *wr_geom_wheel(const wr_geom *g, int side) { return g->sd[side].wheel; }
+const wr_profile *wr_geom_rail(const wr_geom *g, int side) { return g->sd[side].rail; }

@@ -1,0 +1,79 @@
+/* geometry/geom_internal.h -- the wheelset-on-track object and the silhouette
+ * evaluation shared by the search and the strip sampler (not public).
+ *
+ * Everything on one side is computed in that side's "side-local track frame":
+ * the track frame for the right side, its mirror image y -> -y for the left.
+ * There the left wheel and rail look exactly like right ones, and the pose
+ * (y, yaw, roll) becomes (s y, s yaw, s roll) with s = -1 for the left side
+ * (a reflection conjugates rotations about z and x into their inverses). */
+#ifndef WR_GEOM_INTERNAL_H
+#define WR_GEOM_INTERNAL_H
+
+#include "profile/profile_internal.h"
+#include "wheelrail/geometry.h"
+
+typedef struct side_data {
+  wr_profile *wheel, *rail; /* owned local copies (rail re-origined at its top) */
+  double sign;              /* +1 right, -1 left */
+  double q0;                /* lateral position of the wheel's local origin from the wheelset centre [m] */
+  double yr0;               /* lateral position of the rail's local origin (side-local track) [m] */
+  /* top envelope of the rail: e_z[k] = min z of the rail at y = e_y0 + k e_h (local) */
+  size_t ne;
+  double e_y0, e_h;
+  double *e_z, *e_s;
+  /* the wheel at the knots, for the scan: axial position q, radius r, and
+   * u = N_q / N_r of the outward normal (NaN where the meridian is vertical
+   * or overhanging: no silhouette point) */
+  double *kq, *kr, *ku;
+  int kmono;            /* q increases strictly over the knots [kv0, kv1] and u is finite there */
+  size_t kv0, kv1;
+  double krmin, krmax;  /* range of r over the knots */
+  double *wt, *wz;      /* scan scratch: envelope coordinate and Z per knot */
+} side_data;
+
+struct wr_geom {
+  side_data sd[2];
+  wr_wheelset_params ws;
+  wr_track_params tr;
+  wr_geom_options opt;
+  double r0;
+  double zc0;
+  double last_roll, last_y, last_yaw;
+  int have_last;
+  int prev_n[2];      /* contacts of the last solve: warm start of the next */
+  double prev_s[2][8];
+};
+
+/* A point of the silhouette, continuous in the wheel profile parameter s,
+ * in the side-local track frame at pose (yl = side-local lateral displacement,
+ * cr/sr = cos/sin of side-local roll, zc); yaw enters via cy/sy/ty = cos, sin,
+ * tan of the side-local yaw. */
+typedef struct sil_point {
+  int ok;             /* 0 when no point of this wheel circle has n_x = 0 */
+  double Y, Z;        /* position (side-local track frame) [m] */
+  double dY, dZ;      /* derivatives with respect to s */
+  double Yw, Zw;      /* before roll and translation (wheelset frame) */
+  double lead;        /* x relative to the wheel centre [m] */
+  double xt;          /* x in the track frame (relative to the axle centre) [m] */
+  double sin_theta;
+  double q, r;        /* axial position and radius */
+  wr_profile_point pp; /* the profile point */
+} sil_point;
+
+typedef struct pose {
+  double yl, zc;      /* side-local lateral displacement, centre height */
+  double cr, sr;      /* cos, sin of side-local roll */
+  double cy, sy, ty;  /* cos, sin, tan of side-local yaw */
+} pose;
+
+void wr_geom_pose_init(pose *p, double sign, double y, double yaw, double zc, double roll);
+/* hint: segment index guess, updated (in/out) */
+void wr_geom_sil_eval(const struct wr_geom *g, const side_data *sd, const pose *p, double s,
+                      size_t *hint, sil_point *o);
+
+/* Rail top surface at local lateral position yr: parameter, z, slope dz/dy.
+ * s is the starting guess on input.  Returns 0, or -1 when yr is off the rail. */
+int wr_geom_rail_at(const side_data *sd, double yr, double *s, size_t *hint, double *z,
+                    double *slope);
+
+#endif

@@ -1,0 +1,681 @@
+/* search.c -- the rigid contact search of a wheelset on straight track.
+ *
+ * Algorithm (docs/geometry.md sec. 3):
+ *  1. Silhouettes of both wheels for the yaw angle (geom.c, eqs G1-G3), at the
+ *     profile knots; cached while the yaw does not change.
+ *  2. Discrete scan: at the current roll, the vertical gap between each knot's
+ *     silhouette point and the rail's top envelope; every local minimum of the
+ *     gap along the wheel is a candidate contact: tread, flange, and the
+ *     concave throat between them (a concave region has a wide, flat gap whose
+ *     minimum the scan finds like any other; seed 000 sec. 2.1.2 needs a
+ *     separate concave search only because it works with convex surface
+ *     normals).
+ *  3. Refinement: each candidate's gap is minimised on the splines, i.e. the
+ *     root of d gap / ds = m_rail Y'(s) - Z'(s) = 0 (equal slopes: tangency),
+ *     bracketed by walking along the knots and solved by Brent's method (GSL).
+ *  4. Roll: F(roll) = min gap right - min gap left is decreasing in roll; a
+ *     Newton iteration with the envelope-theorem derivative d gap/d roll at the
+ *     minimising material point, safeguarded by bisection on a bracket, gives
+ *     F = 0.  The height then puts both minima at zero gap.
+ *  5. Check: a final scan at the converged roll; a local minimum not yet known
+ *     and lower than the contact restarts 3-4 with it (the contact jumped, e.g.
+ *     from the tread to the flange).
+ * The functions do not allocate. */
+#include <math.h>
+#include <string.h>
+
+#include "core/internal.h"
+#include "geometry/geom_internal.h"
+
+enum { MAXC = 10 };
+
+typedef struct cand {
+  size_t seg;       /* wheel segment containing s */
+  double s;         /* wheel parameter */
+  double g;         /* vertical gap at the current pose */
+  double droll;     /* d gap / d roll (track roll), material point fixed */
+  double sr, slope; /* rail parameter and slope dz/dy there */
+  int edge;         /* the minimum sits at the end of the valid data */
+  int warm;         /* s is a refined minimum from an earlier pose */
+} cand;
+
+typedef struct gp_ctx {
+  const wr_geom *g;
+  const side_data *sd;
+  const pose *p;
+  double sr;            /* last rail parameter (starting guess) */
+  size_t whint, rhint;  /* segment hints on wheel and rail */
+} gp_ctx;
+
+/* d gap / ds at wheel parameter s; NaN where there is no silhouette or rail. */
+static double gap_slope(double s, gp_ctx *c) {
+  sil_point sp;
+  wr_geom_sil_eval(c->g, c->sd, c->p, s, &c->whint, &sp);
+  if (!sp.ok) {
+    return NAN;
+  }
+  double z, m;
+  if (wr_geom_rail_at(c->sd, sp.Y - c->sd->yr0, &c->sr, &c->rhint, &z, &m) != 0) {
+    return NAN;
+  }
+  return m * sp.dY - sp.dZ;
+}
+
+/* Gap and derivative data of the silhouette point at s. Returns 0 or -1. */
+static int gap_at(const wr_geom *g, const side_data *sd, const pose *p, double s, cand *c) {
+  sil_point sp;
+  size_t wh = c->seg, rh = 0;
+  wr_geom_sil_eval(g, sd, p, s, &wh, &sp);
+  if (!sp.ok) {
+    return -1;
+  }
+  double z, m, sr = c->sr;
+  if (!isfinite(sr)) {
+    sr = 0.5 * sd->rail->s[sd->rail->n - 1];
+  }
+  if (wr_geom_rail_at(sd, sp.Y - sd->yr0, &sr, &rh, &z, &m) != 0) {
+    return -1;
+  }
+  c->s = s;
+  c->seg = wh;
+  c->g = z - sp.Z;
+  c->sr = sr;
+  c->slope = m;
+  /* d/d(local roll) of (z_rail(Y) - Z) with the material point fixed:
+   * dY = -(Z - zc) droll, dZ = (Y - yl) droll; track roll = sign * local roll */
+  c->droll = sd->sign * (-m * (sp.Z - p->zc) - (sp.Y - p->yl));
+  return 0;
+}
+
+/* Refine a candidate: minimise the gap near c->s.  Returns 0, or -1 when the
+ * candidate has no minimum nearby (it vanished or merged). */
+static int refine(wr_geom *g, const side_data *sd, const pose *p, cand *c) {
+  const wr_profile *w = sd->wheel;
+  gp_ctx ctx = {g, sd, p, c->sr, c->seg, 0};
+  if (!isfinite(ctx.sr)) {
+    ctx.sr = 0.5 * sd->rail->s[sd->rail->n - 1];
+  }
+  long i = (long)c->seg;
+  long last = (long)w->n - 2;
+  double a, b, fa, fb;
+  int edge = 0;
+  if (c->warm) {
+    /* a refined minimum from a nearby pose: secant steps on d gap/ds from a
+     * tight pair around it usually land next to the new minimum; the first
+     * sign change gives the bracket */
+    const double d = 1e-6, L = w->s[w->n - 1];
+    double x0 = fmax(c->s - d, 0.0), x1 = fmin(c->s + d, L);
+    double f0 = gap_slope(x0, &ctx), f1 = gap_slope(x1, &ctx);
+    for (int it = 0; it < 6 && !isnan(f0) && !isnan(f1); ++it) {
+      if ((f0 <= 0.0) != (f1 <= 0.0)) {
+        a = fmin(x0, x1);
+        b = fmax(x0, x1);
+        fa = a == x0 ? f0 : f1;
+        fb = a == x0 ? f1 : f0;
+        if (fa <= 0.0 && fb >= 0.0) {
+          goto bracketed;
+        }
+        break; /* a maximum in between: leave it to the walk */
+      }
+      if (f1 == f0) {
+        break;
+      }
+      double x2 = x1 - f1 * (x1 - x0) / (f1 - f0);
+      if (!(x2 >= 0.0 && x2 <= L) || fabs(x2 - x1) > 5e-3) {
+        break;
+      }
+      /* step slightly past the secant root so that the pair straddles it */
+      double over = 1e-7 * (x2 > x1 ? 1.0 : -1.0);
+      x0 = x1;
+      f0 = f1;
+      x1 = fmin(fmax(x2 + over, 0.0), L);
+      f1 = gap_slope(x1, &ctx);
+    }
+    i = (long)wr_profile_segment(w, fmin(fmax(x1, 0.0), L));
+    if (i > last) {
+      i = last;
+    }
+  }
+  a = w->s[i];
+  b = w->s[i + 1];
+  fa = gap_slope(a, &ctx);
+  fb = gap_slope(b, &ctx);
+  for (int walk = 0; walk < 64; ++walk) {
+    if (isnan(fa) && isnan(fb)) {
+      return -1;
+    }
+    if (!isnan(fa) && fa > 0.0) { /* gap still decreasing to the left */
+      if (i == 0) {
+        edge = 1;
+        break;
+      }
+      --i;
+      b = a;
+      fb = fa;
+      a = w->s[i];
+      fa = gap_slope(a, &ctx);
+      if (isnan(fa)) {
+        edge = 1; /* minimum at the start of the valid data */
+        break;
+      }
+      continue;
+    }
+    if (!isnan(fb) && fb < 0.0) {
+      if (i == last) {
+        edge = 2;
+        break;
+      }
+      ++i;
+      a = b;
+      fa = fb;
+      b = w->s[i + 1];
+      fb = gap_slope(b, &ctx);
+      if (isnan(fb)) {
+        edge = 2;
+        break;
+      }
+      continue;
+    }
+    if (isnan(fa)) {
+      edge = 1;
+      break;
+    }
+    if (isnan(fb)) {
+      edge = 2;
+      break;
+    }
+    break; /* fa <= 0 <= fb: bracketed */
+  }
+bracketed:;
+  double s;
+  if (edge == 1) {
+    s = isnan(fa) ? b : a;
+  } else if (edge == 2) {
+    s = isnan(fb) ? a : b;
+  } else if (fa == 0.0) {
+    s = a;
+  } else if (fb == 0.0) {
+    s = b;
+  } else {
+    /* Illinois (modified regula falsi): keeps the bracket and converges
+     * superlinearly; d gap/ds is nearly linear over one segment, so the first
+     * secant step is already close.  Hand-written rather than GSL's Brent to
+     * keep the hot path free of indirect calls and segment re-searches. */
+    double x0 = a, f0 = fa, x1 = b, f1 = fb;
+    int side = 0;
+    s = a - fa * (b - a) / (fb - fa);
+    for (int it = 0; it < 60; ++it) {
+      double x = (f0 * x1 - f1 * x0) / (f0 - f1);
+      double fx = gap_slope(x, &ctx);
+      if (isnan(fx)) {
+        break;
+      }
+      s = x;
+      /* |d gap/ds| < 1e-12 puts s within 1e-12 m / (relative curvature in
+       * 1/m) of the minimum, and the gap within ~1e-24 m of it */
+      if (fabs(fx) < 1e-12 || x1 - x0 < 1e-14) {
+        break;
+      }
+      if ((fx > 0.0) == (f1 > 0.0)) {
+        x1 = x;
+        f1 = fx;
+        if (side == 1) {
+          f0 *= 0.5;
+        }
+        side = 1;
+      } else {
+        x0 = x;
+        f0 = fx;
+        if (side == -1) {
+          f1 *= 0.5;
+        }
+        side = -1;
+      }
+    }
+  }
+  c->sr = ctx.sr;
+  c->seg = ctx.whint;
+  if (gap_at(g, sd, p, s, c) != 0) {
+    return -1;
+  }
+  c->edge = edge != 0;
+  c->warm = 1;
+  return 0;
+}
+
+/* First knot index in [kv0, kv1] with q >= v (q increasing there). */
+static size_t lower_knot(const side_data *sd, double v) {
+  size_t lo = sd->kv0, hi = sd->kv1;
+  if (sd->kq[lo] >= v) {
+    return lo;
+  }
+  if (sd->kq[hi] < v) {
+    return hi;
+  }
+  while (hi - lo > 1) {
+    size_t mid = (lo + hi) / 2;
+    if (sd->kq[mid] < v) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  return hi;
+}
+
+/* Insert (i, gi) into the list sorted by gap, keeping the `max` lowest. */
+static void insert_min(size_t *idx, double *gap, int *m, int max, size_t i, double gi) {
+  int pos = *m < max ? *m : max;
+  while (pos > 0 && gap[pos - 1] > gi) {
+    if (pos < max) {
+      gap[pos] = gap[pos - 1];
+      idx[pos] = idx[pos - 1];
+    }
+    --pos;
+  }
+  if (pos < max) {
+    gap[pos] = gi;
+    idx[pos] = i;
+    if (*m < max) {
+      ++*m;
+    }
+  }
+}
+
+/* Discrete scan: the vertical gap between each knot's silhouette point (eqs
+ * G1, G3 at the knot) and the rail's top envelope (linear between its grid
+ * points); local minima along the wheel (knot index, gap), sorted by gap. */
+static int scan(side_data *sd, const pose *p, size_t *idx, double *gap, int max) {
+  size_t n = sd->wheel->n;
+  size_t i0 = 0, i1 = n; /* knots that can lie over the rail */
+  double ymin = sd->yr0 + sd->e_y0, ymax = ymin + sd->e_h * (double)(sd->ne - 1);
+  if (sd->kmono) {
+    /* Y = (q cy + r S sy) cr - r C sr + yl: bound q with |r S sy| <= r |sy|
+     * and r in [krmin, krmax] */
+    double rs_lo = fmin(sd->krmin * p->sr, sd->krmax * p->sr);
+    double rs_hi = fmax(sd->krmin * p->sr, sd->krmax * p->sr);
+    double slack = sd->krmax * fabs(p->sy) + 1e-4;
+    double c = p->cr * p->cy;
+    i0 = lower_knot(sd, (ymin - p->yl + rs_lo) / c - slack);
+    i0 = i0 > 0 ? i0 - 1 : 0;
+    i1 = lower_knot(sd, (ymax - p->yl + rs_hi) / c + slack) + 2;
+    if (i1 > n) {
+      i1 = n;
+    }
+  }
+  const double *q = sd->kq, *r = sd->kr, *u = sd->ku, *ez = sd->e_z;
+  double *wt = sd->wt, *wz = sd->wz;
+  double inv_h = 1.0 / sd->e_h, off = sd->yr0 + sd->e_y0, tmax = (double)(sd->ne - 1);
+  const double ty = p->ty, cy = p->cy, sy = p->sy, cr = p->cr, sr = p->sr, yl = p->yl, zc = p->zc;
+  /* pass 1, branch-free (vectorisable): silhouette point and envelope
+   * coordinate; NaN propagates where there is no silhouette point */
+  for (size_t i = i0; i < i1; ++i) {
+    double S = ty * u[i];
+    double C = sqrt(1.0 - S * S);
+    double Yw = q[i] * cy + r[i] * S * sy, Zw = r[i] * C;
+    wt[i] = ((Yw * cr - Zw * sr + yl) - off) * inv_h;
+    wz[i] = Yw * sr + Zw * cr + zc;
+  }
+  /* pass 2: envelope lookup and local minima */
+  int m = 0;
+  double g2 = INFINITY, g1 = INFINITY; /* gaps at knots i-2 and i-1 */
+  for (size_t i = i0; i < i1; ++i) {
+    double gi = INFINITY, t = wt[i];
+    if (t >= 0.0 && t < tmax) { /* false for NaN */
+      size_t k = (size_t)t;
+      double za = ez[k], zb = ez[k + 1];
+      if (za != INFINITY && zb != INFINITY) {
+        gi = za + (t - (double)k) * (zb - za) - wz[i];
+      }
+    }
+    if (g1 != INFINITY && g1 <= g2 && g1 < gi) {
+      insert_min(idx, gap, &m, max, i - 1, g1);
+    }
+    g2 = g1;
+    g1 = gi;
+  }
+  if (g1 != INFINITY && g1 <= g2) {
+    insert_min(idx, gap, &m, max, i1 - 1, g1);
+  }
+  return m;
+}
+
+/* Candidate from knot i: start in the segment to the right of the knot, or the
+ * left one for the last knot. */
+static void cand_init(const side_data *sd, size_t i, cand *c) {
+  size_t n = sd->wheel->n;
+  c->seg = i + 1 < n ? i : n - 2;
+  c->s = sd->wheel->s[i];
+  c->sr = NAN;
+  c->g = INFINITY;
+  c->edge = 0;
+  c->warm = 0;
+}
+
+static int known(const cand *c, int nc, size_t knot) {
+  for (int k = 0; k < nc; ++k) {
+    long d = (long)c[k].seg - (long)knot;
+    if (d >= -2 && d <= 2) {
+      return 1;
+    }
+  }
+  return 0;
+}
+
+/* Refine the candidates, drop vanished ones and duplicates; index of the
+ * lowest.  lazy: a refined candidate that the roll step `droll` cannot make
+ * the lowest only gets its gap predicted, g + (dg/droll) droll: within one
+ * wheel, gaps move relative to each other by at most ~1.5 m x droll (the
+ * lever arm of the points' lateral shift times the rail slope difference). */
+static int refine_all(wr_geom *g, const side_data *sd, const pose *p, cand *c, int *nc, int lazy,
+                      double droll) {
+  /* lazy == 2: confirm at an unchanged pose, refining only predicted ones */
+  double gmin_pred = INFINITY;
+  if (lazy == 1) {
+    for (int k = 0; k < *nc; ++k) {
+      if (c[k].warm && isfinite(c[k].g)) {
+        gmin_pred = fmin(gmin_pred, c[k].g + c[k].droll * droll);
+      }
+    }
+  }
+  double margin = 1e-5 + 2.0 * fabs(droll);
+  int m = 0;
+  for (int k = 0; k < *nc; ++k) {
+    cand t = c[k];
+    if (lazy == 2 && t.warm == 1) {
+      c[m++] = t; /* refined at this very pose already */
+      continue;
+    }
+    if (lazy == 1 && t.warm && isfinite(t.g) && t.g + t.droll * droll > gmin_pred + margin) {
+      t.g += t.droll * droll;
+      t.warm = 2; /* predicted, not refined at this pose */
+      c[m++] = t;
+      continue;
+    }
+    if (refine(g, sd, p, &t) != 0) {
+      continue;
+    }
+    int dup = 0;
+    for (int j = 0; j < m; ++j) {
+      if (fabs(c[j].s - t.s) < 1e-9) {
+        dup = 1;
+        break;
+      }
+    }
+    if (!dup) {
+      c[m++] = t;
+    }
+  }
+  *nc = m;
+  int best = -1;
+  for (int k = 0; k < m; ++k) {
+    if (best < 0 || c[k].g < c[best].g) {
+      best = k;
+    }
+  }
+  return best;
+}
+
+static void sort_cands(cand *c, int n) {
+  for (int i = 1; i < n; ++i) {
+    cand t = c[i];
+    int j = i;
+    while (j > 0 && c[j - 1].g > t.g) {
+      c[j] = c[j - 1];
+      --j;
+    }
+    c[j] = t;
+  }
+}
+
+/* Fill the output contact from a refined candidate. */
+static void fill_contact(const wr_geom *g, const side_data *sd, const pose *p, const cand *c,
+                         wr_contact_point *o) {
+  sil_point sp;
+  size_t hint = c->seg;
+  wr_geom_sil_eval(g, sd, p, c->s, &hint, &sp);
+  wr_profile_point rp;
+  wr_profile_eval(sd->rail, c->sr, &rp);
+  o->gap = c->g;
+  o->angle = -atan2(rp.tz, rp.ty);
+  o->gap_n = c->g * cos(o->angle);
+  o->x = sp.lead;
+  o->x_track = sp.xt;
+  o->y_track = sd->sign * (rp.y + sd->yr0);
+  o->z_track = rp.z;
+  o->y_wheel = sp.pp.y;
+  o->z_wheel = sp.pp.z;
+  o->y_rail = rp.y;
+  o->z_rail = rp.z;
+  o->s_wheel = c->s;
+  o->s_rail = c->sr;
+  o->theta = asin(sp.sin_theta);
+  o->rolling_radius = sp.r;
+  o->k_wheel_lat = -sp.pp.kappa;
+  o->k_wheel_roll = sp.pp.ty / sp.r;
+  o->k_rail_lat = rp.kappa;
+  o->dgap_droll = c->droll;
+  o->ny = sd->sign * rp.tz;
+  o->nz = -rp.ty;
+}
+
+static int is_edge(const side_data *sd, const cand *c) {
+  const wr_profile *w = sd->wheel, *r = sd->rail;
+  if (c->edge) {
+    return 1;
+  }
+  if (c->s <= w->s[1] || c->s >= w->s[w->n - 2]) {
+    return 1;
+  }
+  return c->sr <= r->s[1] || c->sr >= r->s[r->n - 2];
+}
+
+/* Contacts at a pose: scan, refine, report those with gap <= gmax (absolute),
+ * or, when rel is set, gap <= min gap + gmax. */
+static wr_status collect(wr_geom *g, int k, const pose *p, cand *c, int *nc, double window) {
+  side_data *sd = &g->sd[k];
+  size_t idx[MAXC];
+  double gd[MAXC];
+  int m = scan(sd, p, idx, gd, MAXC);
+  if (m == 0) {
+    *nc = 0;
+    return WR_NOCONTACT;
+  }
+  int n = 0;
+  for (int j = 0; j < m; ++j) {
+    if (gd[j] <= gd[0] + window) {
+      cand_init(sd, idx[j], &c[n++]);
+    }
+  }
+  *nc = n;
+  return WR_OK;
+}
+
+static void finish(wr_geom *g, const pose pz[2], cand c[2][MAXC], const int nc[2], double y,
+                   double yaw, double zc, double roll, double gmax, int rel, wr_geom_state *out,
+                   wr_status *st) {
+  out->y = y;
+  out->yaw = yaw;
+  out->roll = roll;
+  out->zc = zc;
+  out->dz = zc - g->zc0;
+  for (int k = 0; k < 2; ++k) {
+    sort_cands(c[k], nc[k]);
+    double ref = rel && nc[k] > 0 ? c[k][0].g : 0.0;
+    int n = 0;
+    for (int j = 0; j < nc[k] && n < WR_GEOM_MAX_CONTACTS; ++j) {
+      if (j > 0 && c[k][j].g > ref + gmax) {
+        break;
+      }
+      if (j == 0 && !rel && c[k][j].g > gmax) {
+        break;
+      }
+      fill_contact(g, &g->sd[k], &pz[k], &c[k][j], &out->c[k][n]);
+      if (is_edge(&g->sd[k], &c[k][j]) && *st == WR_OK) {
+        *st = WR_EDGE;
+      }
+      ++n;
+    }
+    out->n[k] = n;
+  }
+  if (out->n[0] > 0 && out->n[1] > 0) {
+    out->delta_r = out->c[0][0].rolling_radius - out->c[1][0].rolling_radius;
+  } else {
+    out->delta_r = NAN;
+  }
+}
+
+static void state_nan(wr_geom_state *out, double y, double yaw) {
+  memset(out, 0, sizeof *out);
+  out->y = y;
+  out->yaw = yaw;
+  out->roll = out->zc = out->dz = out->delta_r = NAN;
+}
+
+wr_status wr_geom_at_pose(wr_geom *g, double y, double yaw, double zc, double roll, double max_gap,
+                          wr_geom_state *out) {
+  if (!isfinite(y) || !isfinite(yaw) || !isfinite(zc) || !isfinite(roll) || !(fabs(yaw) < 0.3) ||
+      !(fabs(roll) < 0.3) || isnan(max_gap)) {
+    state_nan(out, y, yaw);
+    return WR_EDOM;
+  }
+  pose pz[2];
+  cand c[2][MAXC];
+  int nc[2];
+  wr_status st = WR_OK;
+  for (int k = 0; k < 2; ++k) {
+    wr_geom_pose_init(&pz[k], g->sd[k].sign, y, yaw, zc, roll);
+    if (collect(g, k, &pz[k], c[k], &nc[k], INFINITY) == WR_NOCONTACT) {
+      st = WR_NOCONTACT;
+    }
+    refine_all(g, &g->sd[k], &pz[k], c[k], &nc[k], 0, 0.0);
+  }
+  finish(g, pz, c, nc, y, yaw, zc, roll, max_gap, 0, out, &st);
+  out->iterations = 0;
+  return st;
+}
+
+wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
+  if (!isfinite(y) || !isfinite(yaw) || !(fabs(yaw) < 0.3) || !(fabs(y) < 0.2)) {
+    state_nan(out, y, yaw);
+    return WR_EDOM;
+  }
+  /* initial candidates: window wide enough for what a roll change can bring */
+  const double window = 3e-3;
+  double roll = g->have_last ? g->last_roll : 0.0;
+  pose pz[2];
+  cand c[2][MAXC];
+  int nc[2];
+  for (int k = 0; k < 2; ++k) {
+    wr_geom_pose_init(&pz[k], g->sd[k].sign, y, yaw, 0.0, roll);
+    if (g->have_last && g->prev_n[k] > 0) {
+      /* warm start: the last solve's contacts; the final scan adds what's new */
+      nc[k] = g->prev_n[k];
+      for (int j = 0; j < nc[k]; ++j) {
+        double sj = g->prev_s[k][j];
+        cand_init(&g->sd[k], wr_profile_segment(g->sd[k].wheel, sj), &c[k][j]);
+        c[k][j].s = sj;
+      }
+    } else if (collect(g, k, &pz[k], c[k], &nc[k], window) == WR_NOCONTACT) {
+      state_nan(out, y, yaw);
+      return WR_NOCONTACT;
+    }
+  }
+  double lo = -0.25, hi = 0.25;
+  int iter = 0, converged = 0;
+  int best[2] = {-1, -1};
+  double prev_roll = roll;
+  int lazy = 0;
+  for (int pass = 0; pass < 8 && !converged; ++pass) {
+    for (; iter < g->opt.max_iter; ++iter) {
+      for (int k = 0; k < 2; ++k) {
+        wr_geom_pose_init(&pz[k], g->sd[k].sign, y, yaw, 0.0, roll);
+        best[k] = refine_all(g, &g->sd[k], &pz[k], c[k], &nc[k], lazy, roll - prev_roll);
+        if (best[k] < 0) { /* all candidates vanished: rescan */
+          collect(g, k, &pz[k], c[k], &nc[k], window);
+          best[k] = refine_all(g, &g->sd[k], &pz[k], c[k], &nc[k], 0, 0.0);
+          if (best[k] < 0) {
+            state_nan(out, y, yaw);
+            return WR_NOCONTACT;
+          }
+        }
+      }
+      double F = c[1][best[1]].g - c[0][best[0]].g;
+      if (fabs(F) <= g->opt.tol) {
+        if (lazy != 1) {
+          break;
+        }
+        /* converged on partly predicted gaps: confirm with all refined */
+        lazy = 2;
+        prev_roll = roll;
+        continue;
+      }
+      if (F > 0.0) {
+        lo = roll;
+      } else {
+        hi = roll;
+      }
+      double dF = c[1][best[1]].droll - c[0][best[0]].droll;
+      double next = dF < 0.0 ? roll - F / dF : NAN;
+      if (!(next > lo && next < hi)) {
+        next = 0.5 * (lo + hi);
+      }
+      if (hi - lo < 1e-15) {
+        break;
+      }
+      prev_roll = roll;
+      roll = next;
+      lazy = 1;
+    }
+    /* check for minima the candidates missed */
+    converged = 1;
+    for (int k = 0; k < 2; ++k) {
+      size_t idx[MAXC];
+      double gd[MAXC];
+      int m = scan(&g->sd[k], &pz[k], idx, gd, MAXC);
+      double gmin = c[k][best[k]].g;
+      for (int j = 0; j < m; ++j) {
+        if (known(c[k], nc[k], idx[j])) {
+          continue;
+        }
+        if (gd[j] > gmin + g->opt.max_gap + 1e-9) {
+          break; /* sorted: the rest are higher */
+        }
+        if (nc[k] < MAXC) {
+          cand t;
+          cand_init(&g->sd[k], idx[j], &t);
+          if (refine(g, &g->sd[k], &pz[k], &t) == 0 && t.g < gmin - g->opt.tol) {
+            converged = 0; /* the contact jumped: iterate the roll again */
+          }
+          c[k][nc[k]++] = t;
+        }
+      }
+    }
+  }
+  if (!converged || iter >= g->opt.max_iter) {
+    state_nan(out, y, yaw);
+    return WR_ENOCONV;
+  }
+  /* height: both minima to zero gap (gap = z_rail - Z decreases as zc grows) */
+  double m = 0.5 * (c[0][best[0]].g + c[1][best[1]].g);
+  for (int k = 0; k < 2; ++k) {
+    pz[k].zc = m;
+    for (int j = 0; j < nc[k]; ++j) {
+      c[k][j].g -= m;
+    }
+  }
+  wr_status st = WR_OK;
+  finish(g, pz, c, nc, y, yaw, m, roll, g->opt.max_gap, 1, out, &st);
+  out->iterations = iter;
+  g->last_roll = roll;
+  g->last_y = y;
+  g->last_yaw = yaw;
+  g->have_last = 1;
+  for (int k = 0; k < 2; ++k) {
+    g->prev_n[k] = nc[k] < 8 ? nc[k] : 8;
+    for (int j = 0; j < g->prev_n[k]; ++j) {
+      g->prev_s[k][j] = c[k][j].s;
+    }
+  }
+  return st;
+}

@@ -1,0 +1,173 @@
+/* strips.c -- the undeformed normal gap around a contact point, strip by
+ * strip in the contact-patch frame (wheelrail/contact.h), for the
+ * non-Hertzian and exact normal-contact models.
+ *
+ * The patch frame of contact k: origin at the rail contact point P, u along the
+ * rail's unit tangent t (pointing to the field side), n = (t_z, -t_y) from rail
+ * into wheel.  For each strip position u the line P + u t + zeta n meets the
+ * rail at zeta_r and the wheel silhouette (at the current pose) at zeta_w;
+ * the normal gap is h = zeta_w - zeta_r.  Both intersections are found by
+ * Newton's method on the spline parameter, continued from the previous strip.
+ * Longitudinally the gap is the parabola of the wheel's circumferential
+ * curvature cos(gamma)/r (the rail is straight): ax = cos(gamma) / (2 r). */
+#include <math.h>
+
+#include "core/internal.h"
+#include "geometry/geom_internal.h"
+
+/* Solve (R(s) - Q) . t = 0 on the rail near s; returns zeta = (R - Q) . n. */
+static int rail_cross(const side_data *sd, double Qy, double Qz, double ty, double tz,
+                      double *s, double *zeta, double *ang) {
+  const wr_profile *r = sd->rail;
+  double L = r->s[r->n - 1], ss = *s;
+  double y, z, y1, z1, y2, z2;
+  for (int it = 0; it < 40; ++it) {
+    size_t i = wr_profile_segment(r, ss);
+    wr_profile_eval_seg(r, i, ss, &y, &z, &y1, &z1, &y2, &z2);
+    double f = (y + sd->yr0 - Qy) * ty + (z - Qz) * tz;
+    double fp = y1 * ty + z1 * tz;
+    if (!(fabs(fp) > 1e-6)) {
+      return -1;
+    }
+    double sn = ss - f / fp;
+    if (sn < 0.0 || sn > L) {
+      return -1;
+    }
+    double d = fabs(sn - ss);
+    ss = sn;
+    if (d < 1e-14) {
+      break;
+    }
+  }
+  size_t i = wr_profile_segment(r, ss);
+  wr_profile_eval_seg(r, i, ss, &y, &z, &y1, &z1, &y2, &z2);
+  *s = ss;
+  *zeta = (y + sd->yr0 - Qy) * tz - (z - Qz) * ty;
+  *ang = -atan2(z1, y1);
+  return 0;
+}
+
+/* Solve (W(s) - Q) . t = 0 on the wheel silhouette near s. */
+static int wheel_cross(const wr_geom *g, const side_data *sd, const pose *p, double Qy, double Qz,
+                       double ty, double tz, double *s, double *zeta, sil_point *sp) {
+  const wr_profile *w = sd->wheel;
+  double L = w->s[w->n - 1], ss = *s;
+  size_t hint = wr_profile_segment(w, ss);
+  for (int it = 0; it < 40; ++it) {
+    wr_geom_sil_eval(g, sd, p, ss, &hint, sp);
+    if (!sp->ok) {
+      return -1;
+    }
+    double f = (sp->Y - Qy) * ty + (sp->Z - Qz) * tz;
+    double fp = sp->dY * ty + sp->dZ * tz;
+    if (!(fabs(fp) > 1e-6)) {
+      return -1;
+    }
+    double sn = ss - f / fp;
+    if (sn < 0.0 || sn > L) {
+      return -1;
+    }
+    double d = fabs(sn - ss);
+    ss = sn;
+    if (d < 1e-14) {
+      break;
+    }
+  }
+  wr_geom_sil_eval(g, sd, p, ss, &hint, sp);
+  if (!sp->ok) {
+    return -1;
+  }
+  *s = ss;
+  *zeta = (sp->Y - Qy) * tz - (sp->Z - Qz) * ty;
+  return 0;
+}
+
+wr_status wr_geom_strips(const wr_geom *g, const wr_geom_state *st, int side, int k, double du,
+                         double h_stop, double half_width, wr_strips *out) {
+  out->n = 0;
+  if ((side != WR_LEFT && side != WR_RIGHT) || k < 0 || k >= st->n[side] || !(du > 0.0) ||
+      !(h_stop > 0.0) || !(half_width > 0.0)) {
+    return WR_EDOM;
+  }
+  const side_data *sd = &g->sd[side];
+  const wr_contact_point *c = &st->c[side][k];
+  pose p;
+  wr_geom_pose_init(&p, sd->sign, st->y, st->yaw, st->zc, st->roll);
+  wr_profile_point rp;
+  wr_profile_eval(sd->rail, c->s_rail, &rp);
+  double Py = rp.y + sd->yr0, Pz = rp.z, ty = rp.ty, tz = rp.tz;
+  sil_point sp0;
+  size_t h0 = wr_profile_segment(sd->wheel, c->s_wheel);
+  wr_geom_sil_eval(g, sd, &p, c->s_wheel, &h0, &sp0);
+  /* march from the reference point to each side; store in a temporary order */
+  static const int dirs[2] = {-1, 1};
+  double tu[2][WR_STRIPS_MAX], th[2][WR_STRIPS_MAX], tax[2][WR_STRIPS_MAX], txc[2][WR_STRIPS_MAX],
+      tr[2][WR_STRIPS_MAX], ta[2][WR_STRIPS_MAX];
+  int cnt[2] = {0, 0};
+  int kmax = (int)floor(half_width / du);
+  if (2 * kmax + 1 > WR_STRIPS_MAX) {
+    kmax = (WR_STRIPS_MAX - 1) / 2;
+  }
+  int truncated = 0;
+  for (int d = 0; d < 2; ++d) {
+    double sr = c->s_rail, sw = c->s_wheel, hprev = -INFINITY;
+    int rising = 0;
+    for (int j = (d == 0 ? 1 : 0); j <= kmax; ++j) {
+      double u = dirs[d] * j * du;
+      double Qy = Py + u * ty, Qz = Pz + u * tz;
+      double zr, zw, ang;
+      sil_point sp;
+      if (rail_cross(sd, Qy, Qz, ty, tz, &sr, &zr, &ang) != 0 ||
+          wheel_cross(g, sd, &p, Qy, Qz, ty, tz, &sw, &zw, &sp) != 0) {
+        break;
+      }
+      double h = zw - zr;
+      if (h > h_stop) {
+        break;
+      }
+      /* a positive local maximum: the next contact's region starts */
+      if (h < hprev) {
+        if (rising && hprev > 0.0) {
+          break;
+        }
+      } else if (j > 1) {
+        rising = 1;
+      }
+      int m = cnt[d]++;
+      tu[d][m] = u;
+      th[d][m] = h;
+      tax[d][m] = 0.5 * sp.pp.ty / sp.r;
+      txc[d][m] = sp.lead - sp0.lead;
+      tr[d][m] = sp.r;
+      ta[d][m] = ang;
+      hprev = h;
+      if (j == kmax) {
+        truncated = 1;
+      }
+    }
+  }
+  int n = 0;
+  for (int m = cnt[0] - 1; m >= 0; --m, ++n) {
+    out->u[n] = tu[0][m];
+    out->h[n] = th[0][m];
+    out->ax[n] = tax[0][m];
+    out->xc[n] = txc[0][m];
+    out->r[n] = tr[0][m];
+    out->ang[n] = ta[0][m];
+  }
+  out->iref = n;
+  for (int m = 0; m < cnt[1]; ++m, ++n) {
+    out->u[n] = tu[1][m];
+    out->h[n] = th[1][m];
+    out->ax[n] = tax[1][m];
+    out->xc[n] = txc[1][m];
+    out->r[n] = tr[1][m];
+    out->ang[n] = ta[1][m];
+  }
+  out->n = n;
+  out->du = du;
+  if (n == 0) {
+    return WR_NOCONTACT;
+  }
+  return truncated ? WR_ERANGE : WR_OK;
+}
