@@ -155,14 +155,24 @@ double wr_geom_tape_radius(const wr_geom *g);
 const wr_profile *wr_geom_wheel(const wr_geom *g, int side);
 const wr_profile *wr_geom_rail(const wr_geom *g, int side);
 
-/* Equivalent conicity (EN 15302:2008+A1:2010, definition by the wavelength of
- * the kinematic oscillation).  dr[i] = delta_r at y[i] (n points, y increasing,
- * uniform or not) [m]; for each amplitude amp[k] [m] integrates the nonlinear
- * Klingel equation y'' = -delta_r(y) / (2 r0 e0) (GSL odeiv2) over one period
- * with peak-to-peak 2 amp, and returns tan_gamma_e[k] = (2 pi)^2 r0 e0 / lambda^2
- * (independent of r0 e0).  WR_ERANGE when the table does not cover an amplitude;
- * WR_ENOCONV when the motion is not oscillatory (delta_r has the wrong sign). */
-wr_status wr_conicity(const double *y, const double *dr, size_t n, const double *amp, size_t namp,
-                      double *tan_gamma_e);
+/* Equivalent conicity (EN 15302:2008+A1:2010) from a rolling radius
+ * difference table: dr[i] = delta_r at y[i] (n points, y increasing, not
+ * necessarily uniform) [m]; for each amplitude amp[k] [m]:
+ *  WR_CONICITY_WAVELENGTH (the standard's definition, sec. 3): the conicity of
+ *    the coned wheelset whose kinematic oscillation has the same wavelength,
+ *    from the exact period of the nonlinear Klingel equation
+ *    y'' = -(r_right - r_left)(y) / (2 r0 e0) with peak-to-peak 2 amp;
+ *  WR_CONICITY_REGRESSION: half the slope of the least-squares straight line
+ *    through delta_r over [-amp, amp] (the standard's linear regression method).
+ * Returns WR_ERANGE when the table does not reach an amplitude's turning
+ * points, WR_ENOCONV when the motion is not oscillatory (delta_r restoring
+ * the wrong way), WR_EDOM for bad input.  Outputs NaN on error. */
+typedef enum wr_conicity_method {
+  WR_CONICITY_WAVELENGTH = 0,
+  WR_CONICITY_REGRESSION = 1
+} wr_conicity_method;
+
+wr_status wr_conicity(wr_conicity_method method, const double *y, const double *dr, size_t n,
+                      const double *amp, size_t namp, double *tan_gamma_e);
 
 #endif

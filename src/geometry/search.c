@@ -397,7 +397,7 @@ static int refine_all(wr_geom *g, const side_data *sd, const pose *p, cand *c, i
     }
     int dup = 0;
     for (int j = 0; j < m; ++j) {
-      if (fabs(c[j].s - t.s) < 1e-9) {
+      if (fabs(c[j].s - t.s) < 1e-7) { /* the same minimum (s converges to << 1e-7 m) */
         dup = 1;
         break;
       }
@@ -555,13 +555,40 @@ wr_status wr_geom_at_pose(wr_geom *g, double y, double yaw, double zc, double ro
   return st;
 }
 
+/* The lowest candidate of each side at roll, after refining (lazy: see
+ * refine_all) or, with fresh set, after a new scan.  Returns 0, or -1 when a
+ * side has no contact at this roll. */
+static int eval_roll(wr_geom *g, double y, double yaw, double roll, double prev_roll, int lazy,
+                     int fresh, double window, pose pz[2], cand c[2][MAXC], int nc[2],
+                     int best[2]) {
+  for (int k = 0; k < 2; ++k) {
+    wr_geom_pose_init(&pz[k], g->sd[k].sign, y, yaw, 0.0, roll);
+    if (fresh) {
+      collect(g, k, &pz[k], c[k], &nc[k], window);
+      best[k] = refine_all(g, &g->sd[k], &pz[k], c[k], &nc[k], 0, 0.0);
+    } else {
+      best[k] = refine_all(g, &g->sd[k], &pz[k], c[k], &nc[k], lazy, roll - prev_roll);
+      if (best[k] < 0) { /* all candidates vanished: rescan */
+        collect(g, k, &pz[k], c[k], &nc[k], window);
+        best[k] = refine_all(g, &g->sd[k], &pz[k], c[k], &nc[k], 0, 0.0);
+      }
+    }
+    if (best[k] < 0) {
+      return -1;
+    }
+  }
+  return 0;
+}
+
 wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
   if (!isfinite(y) || !isfinite(yaw) || !(fabs(yaw) < 0.3) || !(fabs(y) < 0.2)) {
     state_nan(out, y, yaw);
     return WR_EDOM;
   }
-  /* initial candidates: window wide enough for what a roll change can bring */
-  const double window = 3e-3;
+  /* Candidates: window wide enough for what a roll change can bring.  The roll
+   * of a wheelset on rails stays within +-30 mrad (flange climbing at 10 mm
+   * lateral displacement needs ~11 mrad): that is the bracket. */
+  const double window = 3e-3, roll_max = 0.03;
   double roll = g->have_last ? g->last_roll : 0.0;
   pose pz[2];
   cand c[2][MAXC];
@@ -581,26 +608,27 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
       return WR_NOCONTACT;
     }
   }
-  double lo = -0.25, hi = 0.25;
   int iter = 0, converged = 0;
   int best[2] = {-1, -1};
-  double prev_roll = roll;
-  int lazy = 0;
-  for (int pass = 0; pass < 8 && !converged; ++pass) {
+  double F = NAN;
+  /* Pass 0 tracks the candidates (fast); if it fails -- a jump of the contact
+   * not caught, the bracket collapsing on a discontinuity of the tracked F --
+   * the later passes rescan at every roll, where F is continuous. */
+  for (int pass = 0; pass < 4 && !converged; ++pass) {
+    int robust = pass > 0;
+    double lo = -roll_max, hi = roll_max, prev_roll = roll;
+    int lazy = 0, first = 1;
     for (; iter < g->opt.max_iter; ++iter) {
-      for (int k = 0; k < 2; ++k) {
-        wr_geom_pose_init(&pz[k], g->sd[k].sign, y, yaw, 0.0, roll);
-        best[k] = refine_all(g, &g->sd[k], &pz[k], c[k], &nc[k], lazy, roll - prev_roll);
-        if (best[k] < 0) { /* all candidates vanished: rescan */
-          collect(g, k, &pz[k], c[k], &nc[k], window);
-          best[k] = refine_all(g, &g->sd[k], &pz[k], c[k], &nc[k], 0, 0.0);
-          if (best[k] < 0) {
-            state_nan(out, y, yaw);
-            return WR_NOCONTACT;
-          }
-        }
+      int fresh = robust || (!first && fabs(roll - prev_roll) > 1e-3);
+      if (eval_roll(g, y, yaw, roll, prev_roll, lazy, fresh, robust ? INFINITY : window, pz, c,
+                    nc, best) != 0) {
+        /* a wheel has no rail under it at this roll: treat its gap as +inf */
+        int right_missing = best[1] < 0;
+        F = right_missing ? INFINITY : -INFINITY;
+      } else {
+        F = c[1][best[1]].g - c[0][best[0]].g;
       }
-      double F = c[1][best[1]].g - c[0][best[0]].g;
+      first = 0;
       if (fabs(F) <= g->opt.tol) {
         if (lazy != 1) {
           break;
@@ -615,8 +643,11 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
       } else {
         hi = roll;
       }
-      double dF = c[1][best[1]].droll - c[0][best[0]].droll;
-      double next = dF < 0.0 ? roll - F / dF : NAN;
+      double next = NAN;
+      if (isfinite(F)) {
+        double dF = c[1][best[1]].droll - c[0][best[0]].droll;
+        next = dF < 0.0 ? roll - F / dF : NAN;
+      }
       if (!(next > lo && next < hi)) {
         next = 0.5 * (lo + hi);
       }
@@ -626,6 +657,9 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
       prev_roll = roll;
       roll = next;
       lazy = 1;
+    }
+    if (!(fabs(F) <= g->opt.tol)) {
+      continue; /* next pass, robust */
     }
     /* check for minima the candidates missed */
     converged = 1;
@@ -644,17 +678,20 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
         if (nc[k] < MAXC) {
           cand t;
           cand_init(&g->sd[k], idx[j], &t);
-          if (refine(g, &g->sd[k], &pz[k], &t) == 0 && t.g < gmin - g->opt.tol) {
-            converged = 0; /* the contact jumped: iterate the roll again */
+          if (refine(g, &g->sd[k], &pz[k], &t) == 0) {
+            if (t.g < gmin - g->opt.tol) {
+              converged = 0; /* the contact jumped: iterate the roll again */
+            }
+            c[k][nc[k]++] = t;
           }
-          c[k][nc[k]++] = t;
         }
       }
     }
   }
-  if (!converged || iter >= g->opt.max_iter) {
+  if (!converged) {
     state_nan(out, y, yaw);
-    return WR_ENOCONV;
+    g->have_last = 0;
+    return iter >= g->opt.max_iter ? WR_ENOCONV : WR_NOCONTACT;
   }
   /* height: both minima to zero gap (gap = z_rail - Z decreases as zc grows) */
   double m = 0.5 * (c[0][best[0]].g + c[1][best[1]].g);
