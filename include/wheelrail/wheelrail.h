@@ -7,5 +7,7 @@
 #include "wheelrail/io.h"
 #include "wheelrail/profile.h"
 #include "wheelrail/contact.h"
+#include "wheelrail/geometry.h"
+#include "wheelrail/tables.h"
 
 #endif

@@ -1,0 +1,80 @@
+/* cli.h -- shared pieces of the wheelrail command: option parsing, profile
+ * loading by file or standard name, error reporting, progress, interrupts,
+ * and running the plotting scripts. */
+#ifndef WR_CLI_H
+#define WR_CLI_H
+
+#include <signal.h>
+#include <stddef.h>
+
+#include "wheelrail/wheelrail.h"
+
+/* exit codes */
+enum { EXIT_OK = 0, EXIT_FAIL = 1, EXIT_USAGE = 2, EXIT_INTERRUPTED = 130 };
+
+extern volatile sig_atomic_t cli_interrupted;
+void cli_install_signals(void);
+
+/* Print "wheelrail: <what>: <message>" for an error report. */
+int cli_fail(const char *what, const wr_error *err);
+int cli_failf(const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 1, 2)))
+#endif
+    ;
+int cli_usage_error(const char *cmd, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+/* Option scanning: cli_opt(argc, argv, &i, "--name", &value) returns 1 when
+ * argv[i] is --name VALUE or --name=VALUE (advancing i), 0 otherwise;
+ * -1 when the value is missing (message printed). */
+int cli_opt(int argc, char **argv, int *i, const char *name, const char **value);
+int cli_flag(char **argv, int i, const char *name);
+
+/* Numbers: 0 ok, -1 (message printed) when not a finite number. */
+int cli_number(const char *cmd, const char *opt, const char *s, double *out);
+/* Inclination "1:40", "1/40" or a slope "0.025". */
+int cli_inclination(const char *cmd, const char *s, double *out);
+/* List "1:6" (step 1), "1:0.5:6" or "1,2,3.5". Up to max values. */
+int cli_list(const char *cmd, const char *opt, const char *s, double *out, size_t max, size_t *n);
+
+/* A wheel or rail given as a file or a standard name; generated rails get
+ * the inclination. */
+wr_status cli_load_profile(const char *spec, wr_profile_kind kind, double inclination,
+                           wr_profile **out, wr_error *err);
+
+/* The geometry options shared by geometry/conicity/manchester. */
+typedef struct cli_geom_args {
+  const char *wheel, *rail, *wheel_left, *rail_left;
+  double inclination;
+  wr_wheelset_params ws;
+  wr_track_params tr;
+  wr_geom_options go;
+} cli_geom_args;
+void cli_geom_args_default(cli_geom_args *a);
+/* 1 when argv[*i] was a geometry option (consumed), 0 when not, -1 on error. */
+int cli_geom_option(const char *cmd, int argc, char **argv, int *i, cli_geom_args *a);
+/* Build the wheelset on the track; prints the error and returns NULL on failure. */
+wr_geom *cli_geom_build(const cli_geom_args *a);
+extern const char *const cli_geom_usage;
+
+/* Progress on a terminal (stderr is a tty): "\r<label> done/total". */
+int cli_progress(void *label, size_t done, size_t total);
+void cli_progress_end(void);
+
+/* Run tools/<script> with the Python that has matplotlib; args NULL-terminated.
+ * Returns 0 when the script succeeded. */
+int cli_run_python(const char *script, const char *const *args);
+
+/* Directory of the file path (for temporary side files), in buf. */
+void cli_dirname(const char *path, char *buf, size_t n);
+
+int cmd_profile(int argc, char **argv);
+int cmd_geometry(int argc, char **argv);
+int cmd_conicity(int argc, char **argv);
+int cmd_manchester(int argc, char **argv);
+
+#endif

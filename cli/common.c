@@ -1,0 +1,358 @@
+/* common.c -- option parsing, profile loading, errors, progress, interrupts
+ * and the plotting scripts for the wheelrail command (cli.h). */
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "cli.h"
+
+volatile sig_atomic_t cli_interrupted = 0;
+
+static void on_signal(int sig) {
+  if (cli_interrupted) {
+    /* second interrupt: give up at once (temporary files may remain) */
+    signal(sig, SIG_DFL);
+    raise(sig);
+  }
+  cli_interrupted = 1;
+}
+
+void cli_install_signals(void) {
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, NULL);
+  sigaction(SIGTERM, &sa, NULL);
+}
+
+int cli_fail(const char *what, const wr_error *err) {
+  char buf[1200];
+  wr_error_format(err, buf, sizeof buf);
+  if (what && what[0]) {
+    fprintf(stderr, "wheelrail: %s: %s\n", what, buf);
+  } else {
+    fprintf(stderr, "wheelrail: %s\n", buf);
+  }
+  return err && err->status == WR_EINTR ? EXIT_INTERRUPTED : EXIT_FAIL;
+}
+
+int cli_failf(const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  fputs("wheelrail: ", stderr);
+  vfprintf(stderr, fmt, ap);
+  fputc('\n', stderr);
+  va_end(ap);
+  return EXIT_FAIL;
+}
+
+int cli_usage_error(const char *cmd, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  fprintf(stderr, "wheelrail %s: ", cmd);
+  vfprintf(stderr, fmt, ap);
+  fprintf(stderr, "\n(see: wheelrail %s --help)\n", cmd);
+  va_end(ap);
+  return EXIT_USAGE;
+}
+
+int cli_opt(int argc, char **argv, int *i, const char *name, const char **value) {
+  size_t n = strlen(name);
+  const char *a = argv[*i];
+  if (strncmp(a, name, n) != 0) {
+    return 0;
+  }
+  if (a[n] == '=') {
+    *value = a + n + 1;
+    return 1;
+  }
+  if (a[n] != '\0') {
+    return 0;
+  }
+  if (*i + 1 >= argc) {
+    fprintf(stderr, "wheelrail: option %s needs a value\n", name);
+    return -1;
+  }
+  *value = argv[++*i];
+  return 1;
+}
+
+int cli_flag(char **argv, int i, const char *name) { return strcmp(argv[i], name) == 0; }
+
+int cli_number(const char *cmd, const char *opt, const char *s, double *out) {
+  char *end;
+  errno = 0;
+  double v = strtod(s, &end);
+  if (end == s || *end != '\0' || !isfinite(v)) {
+    cli_usage_error(cmd, "%s: \"%s\" is not a finite number", opt, s);
+    return -1;
+  }
+  *out = v;
+  return 0;
+}
+
+int cli_inclination(const char *cmd, const char *s, double *out) {
+  const char *sep = strpbrk(s, ":/");
+  if (sep) {
+    char a[64];
+    size_t n = (size_t)(sep - s);
+    if (n == 0 || n >= sizeof a) {
+      cli_usage_error(cmd, "--inclination: \"%s\" is not 1:N", s);
+      return -1;
+    }
+    memcpy(a, s, n);
+    a[n] = '\0';
+    double p, q;
+    if (cli_number(cmd, "--inclination", a, &p) || cli_number(cmd, "--inclination", sep + 1, &q)) {
+      return -1;
+    }
+    if (!(q > 0.0) || !(p >= 0.0)) {
+      cli_usage_error(cmd, "--inclination: \"%s\" must be p:q with q > 0", s);
+      return -1;
+    }
+    *out = p / q;
+    return 0;
+  }
+  return cli_number(cmd, "--inclination", s, out);
+}
+
+int cli_list(const char *cmd, const char *opt, const char *s, double *out, size_t max, size_t *n) {
+  *n = 0;
+  char buf[512];
+  snprintf(buf, sizeof buf, "%s", s);
+  if (strchr(buf, ':')) {
+    double v[3];
+    int k = 0;
+    for (char *tok = strtok(buf, ":"); tok; tok = strtok(NULL, ":")) {
+      if (k >= 3 || cli_number(cmd, opt, tok, &v[k])) {
+        if (k >= 3) {
+          cli_usage_error(cmd, "%s: \"%s\" is not from:to or from:step:to", opt, s);
+        }
+        return -1;
+      }
+      ++k;
+    }
+    double a = v[0], step = k == 3 ? v[1] : 1.0, b = k == 3 ? v[2] : v[1];
+    if (k < 2 || !(step > 0.0) || b < a) {
+      cli_usage_error(cmd, "%s: \"%s\" is not from:to or from:step:to", opt, s);
+      return -1;
+    }
+    for (double x = a; x <= b + 1e-9 * step && *n < max; x += step) {
+      out[(*n)++] = x;
+    }
+    return 0;
+  }
+  for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
+    if (*n >= max) {
+      cli_usage_error(cmd, "%s: more than %zu values", opt, max);
+      return -1;
+    }
+    if (cli_number(cmd, opt, tok, &out[*n])) {
+      return -1;
+    }
+    (*n)++;
+  }
+  return *n ? 0 : (cli_usage_error(cmd, "%s: empty list", opt), -1);
+}
+
+wr_status cli_load_profile(const char *spec, wr_profile_kind kind, double inclination,
+                           wr_profile **out, wr_error *err) {
+  wr_profile_kind std = wr_profile_standard_kind(spec);
+  if (std != WR_PROFILE_UNKNOWN) {
+    if (std != kind) {
+      return (wr_error_clear(err), err->status = WR_EINVAL,
+              snprintf(err->msg, sizeof err->msg, "%s is a %s profile, not a %s", spec,
+                       std == WR_PROFILE_WHEEL ? "wheel" : "rail",
+                       kind == WR_PROFILE_WHEEL ? "wheel" : "rail"),
+              WR_EINVAL);
+    }
+    wr_profile_gen g;
+    wr_profile_gen_default(&g);
+    g.inclination = inclination;
+    return wr_profile_generate(spec, &g, out, err);
+  }
+  return wr_profile_read(spec, kind, NULL, out, err);
+}
+
+const char *const cli_geom_usage =
+    "  --wheel FILE|NAME     wheel profile (both sides); default S1002 (generated)\n"
+    "  --rail FILE|NAME      rail profile (both sides); default UIC60-MB (generated,\n"
+    "                        the Manchester benchmark's UIC60)\n"
+    "  --wheel-left, --rail-left FILE|NAME   a different profile on the left side\n"
+    "  --inclination 1:N     cant of generated rails (default 1:40); rail files are\n"
+    "                        taken as already inclined\n"
+    "  --rail-rotation MRAD  extra rotation of the rails (positive cants the head\n"
+    "                        toward the track centre); default 0\n"
+    "  --gauge MM            track gauge (default 1435)\n"
+    "  --gauge-depth MM      depth of the gauge points below the top (default 14)\n"
+    "  --flange-back MM      flange-back spacing (default 1360)\n"
+    "  --tape-radius MM      rolling radius at the tape circle (default 460)\n"
+    "  --tape-offset MM      tape circle distance from the flange back (default 70)\n"
+    "  --max-gap MM          also report secondary contacts whose gap is below this\n"
+    "                        (default 0: only touching points)\n";
+
+void cli_geom_args_default(cli_geom_args *a) {
+  a->wheel = "S1002";
+  a->rail = "UIC60-MB";
+  a->wheel_left = NULL;
+  a->rail_left = NULL;
+  a->inclination = 1.0 / 40.0;
+  wr_wheelset_params_default(&a->ws);
+  wr_track_params_default(&a->tr);
+  wr_geom_options_default(&a->go);
+}
+
+int cli_geom_option(const char *cmd, int argc, char **argv, int *i, cli_geom_args *a) {
+  const char *v;
+  int r;
+  if ((r = cli_opt(argc, argv, i, "--wheel-left", &v))) {
+    return r < 0 ? -1 : (a->wheel_left = v, 1);
+  }
+  if ((r = cli_opt(argc, argv, i, "--rail-left", &v))) {
+    return r < 0 ? -1 : (a->rail_left = v, 1);
+  }
+  if ((r = cli_opt(argc, argv, i, "--wheel", &v))) {
+    return r < 0 ? -1 : (a->wheel = v, 1);
+  }
+  if ((r = cli_opt(argc, argv, i, "--rail", &v))) {
+    return r < 0 ? -1 : (a->rail = v, 1);
+  }
+  if ((r = cli_opt(argc, argv, i, "--inclination", &v))) {
+    return r < 0 || cli_inclination(cmd, v, &a->inclination) ? -1 : 1;
+  }
+  struct { const char *name; double *dst; double scale; } num[] = {
+      {"--rail-rotation", &a->tr.rail_rotation, 1e-3}, {"--gauge", &a->tr.gauge, 1e-3},
+      {"--gauge-depth", &a->tr.gauge_depth, 1e-3},     {"--flange-back", &a->ws.flange_back_spacing, 1e-3},
+      {"--tape-radius", &a->ws.tape_radius, 1e-3},     {"--tape-offset", &a->ws.tape_offset, 1e-3},
+      {"--max-gap", &a->go.max_gap, 1e-3}};
+  for (size_t k = 0; k < sizeof num / sizeof num[0]; ++k) {
+    if ((r = cli_opt(argc, argv, i, num[k].name, &v))) {
+      double x;
+      if (r < 0 || cli_number(cmd, num[k].name, v, &x)) {
+        return -1;
+      }
+      *num[k].dst = x * num[k].scale;
+      return 1;
+    }
+  }
+  return 0;
+}
+
+wr_geom *cli_geom_build(const cli_geom_args *a) {
+  wr_error err;
+  wr_error_clear(&err);
+  wr_profile *w = NULL, *r = NULL, *wl = NULL, *rl = NULL;
+  wr_geom *g = NULL;
+  if (cli_load_profile(a->wheel, WR_PROFILE_WHEEL, a->inclination, &w, &err) != WR_OK) {
+    cli_fail("wheel", &err);
+    goto done;
+  }
+  if (cli_load_profile(a->rail, WR_PROFILE_RAIL, a->inclination, &r, &err) != WR_OK) {
+    cli_fail("rail", &err);
+    goto done;
+  }
+  if (a->wheel_left && cli_load_profile(a->wheel_left, WR_PROFILE_WHEEL, a->inclination, &wl, &err) != WR_OK) {
+    cli_fail("left wheel", &err);
+    goto done;
+  }
+  if (a->rail_left && cli_load_profile(a->rail_left, WR_PROFILE_RAIL, a->inclination, &rl, &err) != WR_OK) {
+    cli_fail("left rail", &err);
+    goto done;
+  }
+  if (wr_geom_alloc(wl ? wl : w, w, rl ? rl : r, r, &a->ws, &a->tr, &a->go, &g, &err) != WR_OK) {
+    cli_fail("wheelset on track", &err);
+    g = NULL;
+  }
+done:
+  wr_profile_free(w);
+  wr_profile_free(r);
+  wr_profile_free(wl);
+  wr_profile_free(rl);
+  return g;
+}
+
+static int progress_shown = 0;
+
+int cli_progress(void *label, size_t done, size_t total) {
+  if (isatty(STDERR_FILENO) && (done == total || done % 16 == 0)) {
+    fprintf(stderr, "\r%s %zu/%zu", (const char *)label, done, total);
+    progress_shown = 1;
+  }
+  return cli_interrupted ? 1 : 0;
+}
+
+void cli_progress_end(void) {
+  if (progress_shown) {
+    fputc('\n', stderr);
+    progress_shown = 0;
+  }
+}
+
+static int python_ok(const char *py) {
+  char cmd[1024];
+  snprintf(cmd, sizeof cmd, "'%s' -c 'import matplotlib, numpy' >/dev/null 2>&1", py);
+  return system(cmd) == 0;
+}
+
+int cli_run_python(const char *script, const char *const *args) {
+  const char *py = getenv("WHEELRAIL_PYTHON");
+  const char *cands[] = {py, "/usr/bin/python3", "python3"};
+  const char *use = NULL;
+  for (size_t k = 0; k < 3 && !use; ++k) {
+    if (cands[k] && python_ok(cands[k])) {
+      use = cands[k];
+    }
+  }
+  if (use == NULL) {
+    fprintf(stderr, "wheelrail: no Python 3 with matplotlib found for the plots "
+                    "(apt-get install python3-matplotlib, or set WHEELRAIL_PYTHON)\n");
+    return -1;
+  }
+  const char *dir = getenv("WHEELRAIL_TOOLS");
+  if (dir == NULL) {
+    dir = WR_TOOLS_DIR;
+  }
+  char path[1024];
+  snprintf(path, sizeof path, "%s/%s", dir, script);
+  const char *argv[64];
+  int n = 0;
+  argv[n++] = use;
+  argv[n++] = path;
+  for (int k = 0; args[k] && n < 63; ++k) {
+    argv[n++] = args[k];
+  }
+  argv[n] = NULL;
+  pid_t pid = fork();
+  if (pid < 0) {
+    return -1;
+  }
+  if (pid == 0) {
+    execvp(use, (char *const *)argv);
+    _exit(127);
+  }
+  int status;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) {
+      return -1;
+    }
+  }
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? 0 : -1;
+}
+
+void cli_dirname(const char *path, char *buf, size_t n) {
+  const char *slash = strrchr(path, '/');
+  if (slash == NULL) {
+    snprintf(buf, n, ".");
+  } else if (slash == path) {
+    snprintf(buf, n, "/");
+  } else {
+    snprintf(buf, n, "%.*s", (int)(slash - path), path);
+  }
+}
