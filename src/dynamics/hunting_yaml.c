@@ -10,8 +10,10 @@
  *   - a value that is not a number (or a boolean where one is expected)
  *                                    -> WR_EPARSE, line of the value
  *   - a missing required key         -> WR_EPARSE, line of its section (or 1)
+ *   - a duplicate key                -> WR_EPARSE (libfyaml refuses it as a syntax error)
  *   - a value out of range           -> WR_EDOM, line of the value
- * Lines are 1-based (libfyaml marks are 0-based).  libfyaml's diagnostics are
+ * Lines are 1-based (libfyaml's node marks are 0-based, its collected
+ * diagnostics 1-based).  libfyaml's diagnostics are
  * collected (FYPCF_COLLECT_DIAG) instead of printed: the library never prints.
  *
  * Uses fy_document_build_from_file, fy_node_mapping_iterate and the scalar
@@ -121,9 +123,12 @@ typedef struct reader {
   long section_line[NSECTIONS];
 } reader;
 
-static wr_status set_value(reader *r, size_t k, struct fy_node *val) {
+static wr_status set_value(reader *r, size_t k, struct fy_node *val, long key_line) {
   const key_rule *ru = &rules[k];
   long line = node_line(val);
+  if (line == 0) {
+    line = key_line; /* sequences and empty values have no scalar mark */
+  }
   char buf[128];
   if (!fy_node_is_scalar(val) || scalar_text(val, buf, sizeof buf) != 0) {
     return wr_error_set(r->err, WR_EPARSE, r->path, line, "%s.%s: expected a %s", ru->section,
@@ -187,7 +192,7 @@ static wr_status read_section(reader *r, size_t si, struct fy_node *sec, long ke
                           sections[si], key);
     }
     r->seen[k] = 1;
-    wr_status st = set_value(r, k, fy_node_pair_value(p));
+    wr_status st = set_value(r, k, fy_node_pair_value(p), node_line(kn));
     if (st != WR_OK) {
       return st;
     }
@@ -287,6 +292,9 @@ wr_status wr_hunting_model_read(const char *path, wr_hunting_model *m, wr_error 
   dc.output_fn = NULL;
   dc.level = FYET_ERROR;
   struct fy_diag *diag = fy_diag_create(&dc);
+  if (diag != NULL) {
+    fy_diag_set_collect_errors(diag, true);
+  }
   struct fy_parse_cfg pc = {NULL, FYPCF_QUIET | FYPCF_COLLECT_DIAG, NULL, diag};
   struct fy_document *doc = fy_document_build_from_file(&pc, path);
   wr_status st;
@@ -296,7 +304,7 @@ wr_status wr_hunting_model_read(const char *path, wr_hunting_model *m, wr_error 
     void *it = NULL;
     struct fy_diag_error *de = diag != NULL ? fy_diag_errors_iterate(diag, &it) : NULL;
     if (de != NULL) {
-      line = de->line + 1;
+      line = de->line; /* diagnostics count lines from 1, marks from 0 */
       if (de->msg != NULL) {
         snprintf(msg, sizeof msg, "YAML syntax error: %s", de->msg);
       }
