@@ -241,9 +241,9 @@ wr_status wr_hunting_stepper_parse(const char *name, wr_hunting_stepper *s);
 typedef struct wr_hunting_sim wr_hunting_sim;
 
 /* Create a solver for model m (copied; checked) with the contact provider fn and
- * its user_data (may be NULL).  Defaults: rkf45, rtol 1e-6, atol 1e-9 m / rad on
- * positions and 1e-8 m/s, rad/s on velocities, initial step 1e-3 s, room for
- * 4096 peaks.  WR_EDOM (invalid model), WR_EINVAL (fn NULL), WR_ENOMEM. */
+ * its user_data (may be NULL).  Defaults: rkf45, rtol 1e-4, atol 1e-7 m / rad on
+ * positions and 1e-6 m/s, rad/s on velocities (chosen by measurement, see
+ * docs/hunting.md), initial step 1e-3 s, room for 4096 peaks.  WR_EDOM (invalid model), WR_EINVAL (fn NULL), WR_ENOMEM. */
 wr_status wr_hunting_sim_create(const wr_hunting_model *m, wr_hunting_contact_fn fn,
                                 void *user_data, wr_hunting_sim **out);
 void wr_hunting_sim_free(wr_hunting_sim *s); /* NULL is a no-op */
@@ -322,7 +322,7 @@ typedef struct wr_hunting_decay_opts {
   double v_tol;     /* refinement of the zero crossing [m/s]; 0: linear interpolation only */
 } wr_hunting_decay_opts;
 
-/* Defaults: y0 = 1 mm, t_end = 6 s, skip = 2, max_peaks = 8, p_floor = 1e-7 m,
+/* Defaults: y0 = 1 mm, t_end = 6 s, skip = 2, max_peaks = 8, p_floor = 1e-6 m,
  * v_tol = 0.01 m/s. */
 void wr_hunting_decay_opts_default(wr_hunting_decay_opts *o);
 

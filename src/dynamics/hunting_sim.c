@@ -202,9 +202,12 @@ wr_status wr_hunting_sim_create(const wr_hunting_model *m, wr_hunting_contact_fn
   s->fn = fn;
   s->ud = user_data;
   s->stepper = WR_HUNTING_RKF45;
-  s->rtol = 1e-6;
-  s->atol_pos = 1e-9;
-  s->atol_vel = 1e-8;
+  /* Defaults from the measurement in bench/hunting.c (docs/hunting.md): rkf45
+   * at rtol 1e-4 is within 0.3 um of the reference in flange contact, and below
+   * flange contact the step is limited by stability, not accuracy. */
+  s->rtol = 1e-4;
+  s->atol_pos = 1e-7;
+  s->atol_vel = 1e-6;
   s->h0 = 1e-3;
   s->sys.function = rhs;
   s->sys.jacobian = jac;

@@ -33,7 +33,7 @@ void wr_hunting_decay_opts_default(wr_hunting_decay_opts *o) {
   o->t_end = 6.0;
   o->skip = 2;
   o->max_peaks = 8;
-  o->p_floor = 1e-7;
+  o->p_floor = 1e-6; /* 10 x the default absolute tolerance on y */
   o->v_tol = 0.01;
 }
 

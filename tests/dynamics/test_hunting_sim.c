@@ -48,6 +48,7 @@ static void test_steppers(void) {
   exact_linear(&m, V, x0, T, xe);
   wr_hunting_sim *s;
   CHECK_STATUS("create", wr_hunting_sim_create(&m, wr_hunting_contact_linear, NULL, &s), WR_OK);
+  CHECK_STATUS("tolerances", wr_hunting_sim_set_tolerances(s, 1e-6, 1e-9, 1e-8), WR_OK);
   for (int k = WR_HUNTING_RKF45; k <= WR_HUNTING_MSBDF; ++k) {
     CHECK_STATUS("set stepper", wr_hunting_sim_set_stepper(s, (wr_hunting_stepper)k), WR_OK);
     if (k == WR_HUNTING_RK4_FIXED) {
@@ -224,6 +225,7 @@ static void test_callback_contract(void) {
     fault q = {0, 0, k == 0 ? 7 : 11, 0.0};
     wr_hunting_sim *s;
     wr_hunting_sim_create(&m, faulty, &q, &s);
+    wr_hunting_sim_set_tolerances(s, 1e-6, 1e-9, 1e-8);
     wr_hunting_sim_set_stepper(s, stp);
     wr_hunting_sim_set_step(s, 2e-3);
     wr_hunting_sim_init(s, 50.0, x0);
