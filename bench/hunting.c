@@ -16,13 +16,13 @@
  * second: divide 20 ms by the RHS count to get the budget per contact call.
  *
  * Usage: hunting [repetitions]   (default 31) */
+#include "wheelrail/hunting.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
-
-#include "wheelrail/hunting.h"
 
 static double cpu_now(void) {
   struct timespec ts;
@@ -57,9 +57,9 @@ static void cpu_model(char *buf, size_t n) {
 }
 
 typedef struct run {
-  double y1;   /* y at t = 1 s */
-  long nrhs;   /* per simulated second */
-  double cpu;  /* median CPU per simulated second [s] */
+  double y1;  /* y at t = 1 s */
+  long nrhs;  /* per simulated second */
+  double cpu; /* median CPU per simulated second [s] */
   int status;
 } run;
 

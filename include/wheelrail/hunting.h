@@ -60,19 +60,19 @@
 typedef struct wr_hunting_model {
   char name[WR_HUNTING_NAME_MAX]; /* label used in output tables ("B") */
   /* wheelset */
-  double m;      /* wheelset mass [kg] (> 0) */
-  double iz;     /* yaw moment of inertia [kg m^2] (> 0) */
-  double r0;     /* rolling radius in the central position [m] (> 0) */
-  double l0;     /* half the lateral distance between the contact points [m] (> 0) */
-  double W;      /* axle load: vertical force of the wheelset on the rails [N] (>= 0) */
+  double m;  /* wheelset mass [kg] (> 0) */
+  double iz; /* yaw moment of inertia [kg m^2] (> 0) */
+  double r0; /* rolling radius in the central position [m] (> 0) */
+  double l0; /* half the lateral distance between the contact points [m] (> 0) */
+  double W;  /* axle load: vertical force of the wheelset on the rails [N] (>= 0) */
   /* contact (the tread contact in the central position) */
-  double lambda; /* conicity [-] (>= 0) */
-  double a, b;   /* contact ellipse semi-axes, a along rolling, b lateral [m] (> 0) */
+  double lambda;             /* conicity [-] (>= 0) */
+  double a, b;               /* contact ellipse semi-axes, a along rolling, b lateral [m] (> 0) */
   double c11, c22, c23, c33; /* Kalker's coefficients [-] (c23, c33 used when spin = 1) */
-  double E, nu;  /* Young's modulus [Pa], Poisson's ratio [-] -> G = E / (2 (1 + nu)) */
-  double mu;     /* friction coefficient for creep saturation [-] (> 0) */
+  double E, nu;              /* Young's modulus [Pa], Poisson's ratio [-] -> G = E / (2 (1 + nu)) */
+  double mu;                 /* friction coefficient for creep saturation [-] (> 0) */
   /* primary suspension, per side (two axleboxes) */
-  double l;      /* distance between the two longitudinal suspensions [m] (>= 0) */
+  double l;        /* distance between the two longitudinal suspensions [m] (>= 0) */
   double k1x, c1x; /* longitudinal stiffness [N/m] and damping [N s/m] per side */
   double k1y, c1y; /* lateral stiffness [N/m] and damping [N s/m] per side */
   /* flange (used by wr_hunting_contact_flange) */
@@ -86,13 +86,13 @@ typedef struct wr_hunting_model {
 
 /* Coefficients derived from a model (what eq. 16 actually uses). */
 typedef struct wr_hunting_coef {
-  double G;        /* shear modulus [Pa] */
-  double f11, f22; /* G a b c11, G a b c22 [N] */
-  double f23;      /* G (ab)^1.5 c23 [N m] (0 when spin = 0) */
-  double f33;      /* G (ab)^2 c33 [N m^2] (0 when spin = 0) */
-  double ky, cy;   /* lateral suspension stiffness 2 k1y [N/m], damping 2 c1y [N s/m] */
+  double G;          /* shear modulus [Pa] */
+  double f11, f22;   /* G a b c11, G a b c22 [N] */
+  double f23;        /* G (ab)^1.5 c23 [N m] (0 when spin = 0) */
+  double f33;        /* G (ab)^2 c33 [N m^2] (0 when spin = 0) */
+  double ky, cy;     /* lateral suspension stiffness 2 k1y [N/m], damping 2 c1y [N s/m] */
   double kpsi, cpsi; /* yaw suspension stiffness 2 k1x (l/2)^2 [N m/rad], damping [N m s/rad] */
-  double kg;       /* gravitational stiffness W lambda / l0 [N/m] (0 when gravity = 0) */
+  double kg;         /* gravitational stiffness W lambda / l0 [N/m] (0 when gravity = 0) */
 } wr_hunting_coef;
 
 /* Fill *m with a built-in model: "A", "B" or "C" of seed document 000 sec. 4.3
@@ -122,12 +122,12 @@ wr_status wr_hunting_linear_matrix(const wr_hunting_model *m, double V, double A
 /* The modes at one speed.  A complex pair is one mode (listed once, im > 0);
  * a real eigenvalue is a mode of its own.  Modes are sorted least damped first. */
 typedef struct wr_hunting_modes {
-  double V;      /* speed [m/s] */
-  int n;         /* number of modes, 2 .. 4 */
-  double re[4];  /* real part of the eigenvalue [1/s] */
-  double im[4];  /* imaginary part (>= 0) [rad/s] */
-  double freq[4]; /* damped frequency im / (2 pi) [Hz] */
-  double zeta[4]; /* damping ratio -re / |eig| [-]: < 0 unstable; +-1 for a real eigenvalue */
+  double V;        /* speed [m/s] */
+  int n;           /* number of modes, 2 .. 4 */
+  double re[4];    /* real part of the eigenvalue [1/s] */
+  double im[4];    /* imaginary part (>= 0) [rad/s] */
+  double freq[4];  /* damped frequency im / (2 pi) [Hz] */
+  double zeta[4];  /* damping ratio -re / |eig| [-]: < 0 unstable; +-1 for a real eigenvalue */
   double psi_y[4]; /* mode shape: |psi| / |y| of the eigenvector [rad/m] (Inf: pure yaw) */
   double phase[4]; /* phase of psi relative to y in the eigenvector [rad] */
   double eig_re[4], eig_im[4]; /* all four eigenvalues as GSL returned them */
@@ -149,43 +149,43 @@ double wr_hunting_linear_growth(const wr_hunting_model *m, double V);
  * eigenvalue that crosses; NULL allowed).  Returns WR_ERANGE with *vc = NaN when
  * the wheelset is already unstable at vmin (model A: unstable at every speed) or
  * still stable at vmax. */
-wr_status wr_hunting_linear_critical(const wr_hunting_model *m, double vmin, double vmax,
-                                     int nscan, double *vc, double *freq);
+wr_status wr_hunting_linear_critical(const wr_hunting_model *m, double vmin, double vmax, int nscan,
+                                     double *vc, double *freq);
 
 /* ------------------------------------------------------------------------- */
 /* Contact provider: the wheel-rail forces of the time-domain model            */
 
 /* What the provider is given: the wheelset's kinematics on straight track. */
 typedef struct wr_hunting_kin {
-  double t;      /* time [s] */
-  double V;      /* forward speed [m/s] (> 0) */
-  double omega;  /* axle spin speed [rad/s] (= V / r0 in the 2-DOF model) */
-  double y, psi; /* lateral displacement [m], yaw angle [rad] */
+  double t;        /* time [s] */
+  double V;        /* forward speed [m/s] (> 0) */
+  double omega;    /* axle spin speed [rad/s] (= V / r0 in the 2-DOF model) */
+  double y, psi;   /* lateral displacement [m], yaw angle [rad] */
   double yd, psid; /* their rates [m/s], [rad/s] */
-  int detail;    /* non-zero: fill wr_hunting_forces.wheel[] (output points);
-                    zero: only fy, mz are needed (inside the integrator) */
+  int detail;      /* non-zero: fill wr_hunting_forces.wheel[] (output points);
+                      zero: only fy, mz are needed (inside the integrator) */
 } wr_hunting_kin;
 
 /* One wheel's contact, for output.  Track axes; NaN where a provider does not
  * model a quantity. */
 typedef struct wr_hunting_wheel {
-  double fn;        /* normal force of the tread contact [N] */
-  double fx, fy;    /* creep forces of the tread contact on the wheel [N] */
-  double mz;        /* spin moment of the tread contact [N m] */
+  double fn;           /* normal force of the tread contact [N] */
+  double fx, fy;       /* creep forces of the tread contact on the wheel [N] */
+  double mz;           /* spin moment of the tread contact [N m] */
   double xi, eta, phi; /* longitudinal, lateral [-] and spin [1/m] creepages */
-  double r;         /* rolling radius [m] */
-  double fy_flange; /* lateral force of the flange contact on the wheel [N] (0: none) */
-  double fn_flange; /* normal force of the flange contact [N] (0: none; NaN: not modelled) */
-  double fy_total;  /* all lateral wheel-rail force on this wheel [N] (creep,
-                       flange, lateral components of the normal forces) */
-  int flange;       /* 1 while the flange is in contact */
+  double r;            /* rolling radius [m] */
+  double fy_flange;    /* lateral force of the flange contact on the wheel [N] (0: none) */
+  double fn_flange;    /* normal force of the flange contact [N] (0: none; NaN: not modelled) */
+  double fy_total;     /* all lateral wheel-rail force on this wheel [N] (creep,
+                          flange, lateral components of the normal forces) */
+  int flange;          /* 1 while the flange is in contact */
 } wr_hunting_wheel;
 
 /* What the provider returns: the resultant of all wheel-rail forces on the
  * wheelset (the suspension is added by the solver). */
 typedef struct wr_hunting_forces {
-  double fy;  /* lateral force on the wheelset [N] */
-  double mz;  /* yaw moment about the wheelset centre, positive as psi [N m] */
+  double fy;                 /* lateral force on the wheelset [N] */
+  double mz;                 /* yaw moment about the wheelset centre, positive as psi [N m] */
   wr_hunting_wheel wheel[2]; /* 0 left, 1 right; filled when kin->detail != 0 */
 } wr_hunting_forces;
 
@@ -243,7 +243,8 @@ typedef struct wr_hunting_sim wr_hunting_sim;
 /* Create a solver for model m (copied; checked) with the contact provider fn and
  * its user_data (may be NULL).  Defaults: rkf45, rtol 1e-4, atol 1e-7 m / rad on
  * positions and 1e-6 m/s, rad/s on velocities (chosen by measurement, see
- * docs/hunting.md), initial step 1e-3 s, room for 4096 peaks.  WR_EDOM (invalid model), WR_EINVAL (fn NULL), WR_ENOMEM. */
+ * docs/hunting.md), initial step 1e-3 s, room for 4096 peaks.  WR_EDOM (invalid model), WR_EINVAL
+ * (fn NULL), WR_ENOMEM. */
 wr_status wr_hunting_sim_create(const wr_hunting_model *m, wr_hunting_contact_fn fn,
                                 void *user_data, wr_hunting_sim **out);
 void wr_hunting_sim_free(wr_hunting_sim *s); /* NULL is a no-op */
@@ -269,16 +270,16 @@ wr_status wr_hunting_sim_advance(wr_hunting_sim *s, double tout, double x[4]);
 
 /* One time-series sample (output point). */
 typedef struct wr_hunting_sample {
-  double t;              /* [s] */
-  double x[4];           /* y [m], psi [rad], yd [m/s], psid [rad/s] */
-  wr_hunting_forces f;   /* wheel-rail forces with per-wheel details */
+  double t;            /* [s] */
+  double x[4];         /* y [m], psi [rad], yd [m/s], psid [rad/s] */
+  wr_hunting_forces f; /* wheel-rail forces with per-wheel details */
 } wr_hunting_sample;
 
 /* Integrate from the current time to t_end, writing samples at the current time
  * and every dt_out (> 0) after it into out[0 .. cap-1] (caller-owned); *n is the
  * number written.  Stops early with WR_ERANGE when out is full. */
-wr_status wr_hunting_sim_run(wr_hunting_sim *s, double t_end, double dt_out,
-                             wr_hunting_sample *out, size_t cap, size_t *n);
+wr_status wr_hunting_sim_run(wr_hunting_sim *s, double t_end, double dt_out, wr_hunting_sample *out,
+                             size_t cap, size_t *n);
 
 /* Forces at an arbitrary state (calls the provider with detail = 1). */
 wr_status wr_hunting_sim_forces(wr_hunting_sim *s, double t, const double x[4],
@@ -291,13 +292,13 @@ wr_status wr_hunting_sim_peaks(const wr_hunting_sim *s, const double **t, const 
                                size_t *n);
 
 typedef struct wr_hunting_stats {
-  double t;          /* current time [s] */
-  long nrhs;         /* right-hand-side (provider) evaluations, incl. Jacobians */
-  long nsteps;       /* accepted steps */
-  long nfailed;      /* rejected steps (error control or provider retries) */
-  long nretries;     /* recoverable provider failures */
-  size_t npeaks;     /* peaks recorded */
-  int npeaks_lost;   /* 1 if the peak record overflowed */
+  double t;        /* current time [s] */
+  long nrhs;       /* right-hand-side (provider) evaluations, incl. Jacobians */
+  long nsteps;     /* accepted steps */
+  long nfailed;    /* rejected steps (error control or provider retries) */
+  long nretries;   /* recoverable provider failures */
+  size_t npeaks;   /* peaks recorded */
+  int npeaks_lost; /* 1 if the peak record overflowed */
 } wr_hunting_stats;
 wr_status wr_hunting_sim_get_stats(const wr_hunting_sim *s, wr_hunting_stats *st);
 
@@ -340,21 +341,20 @@ wr_status wr_hunting_logdec_critical(wr_hunting_sim *s, const double *V, size_t 
 
 /* A limit cycle (or a decayed response) at one speed. */
 typedef struct wr_hunting_cycle {
-  double V;          /* speed [m/s] */
-  double y_amp;      /* max |y| over the measuring window [m] */
-  double psi_amp;    /* max |psi| [rad] */
-  double freq;       /* frequency from the peak times [Hz] (NaN with < 2 peaks) */
-  double fy_max;     /* max |fy_total| of either wheel [N] */
+  double V;            /* speed [m/s] */
+  double y_amp;        /* max |y| over the measuring window [m] */
+  double psi_amp;      /* max |psi| [rad] */
+  double freq;         /* frequency from the peak times [Hz] (NaN with < 2 peaks) */
+  double fy_max;       /* max |fy_total| of either wheel [N] */
   double fyflange_max; /* max |fy_flange| of either wheel [N] */
-  int flange;        /* 1 if the flange was in contact during the window */
-  double x_end[4];   /* final state (start of the next speed in a continuation) */
+  int flange;          /* 1 if the flange was in contact during the window */
+  double x_end[4];     /* final state (start of the next speed in a continuation) */
 } wr_hunting_cycle;
 
 /* Run from x0 (NULL: y = 1 mm, rest 0) at speed V for t_settle [s] (>= 0), then
  * measure over t_measure [s] (> 0), checking the forces every dt_check [s] (> 0). */
-wr_status wr_hunting_limit_cycle(wr_hunting_sim *s, double V, const double x0[4],
-                                 double t_settle, double t_measure, double dt_check,
-                                 wr_hunting_cycle *out);
+wr_status wr_hunting_limit_cycle(wr_hunting_sim *s, double V, const double x0[4], double t_settle,
+                                 double t_measure, double dt_check, wr_hunting_cycle *out);
 
 /* ------------------------------------------------------------------------- */
 /* Writers (atomic, through wheelrail/io.h)                                   */
@@ -367,8 +367,8 @@ typedef struct wr_hunting_critical_row {
 } wr_hunting_critical_row;
 
 /* critical.csv: columns model,method,critical_speed_kmh (NaN written as "nan"). */
-wr_status wr_hunting_critical_write(const char *path, const wr_hunting_critical_row *rows,
-                                    size_t n, wr_error *err);
+wr_status wr_hunting_critical_write(const char *path, const wr_hunting_critical_row *rows, size_t n,
+                                    wr_error *err);
 
 /* Damping table: model,speed_kmh,mode,re_1ps,im_radps,freq_Hz,zeta. */
 wr_status wr_hunting_damping_write(const char *path, const char *model,
@@ -380,7 +380,7 @@ wr_status wr_hunting_series_write(const char *path, const wr_hunting_sample *s, 
                                   wr_error *err);
 
 /* Limit cycles: model,speed_kmh,y_amp_mm,psi_amp_mrad,freq_Hz,fy_max_kN,fy_flange_max_kN,flange. */
-wr_status wr_hunting_cycles_write(const char *path, const char *model,
-                                  const wr_hunting_cycle *c, size_t n, wr_error *err);
+wr_status wr_hunting_cycles_write(const char *path, const char *model, const wr_hunting_cycle *c,
+                                  size_t n, wr_error *err);
 
 #endif

@@ -174,8 +174,8 @@ static double growth_fn(double V, void *p) {
   return wr_hunting_linear_growth(g->m, V);
 }
 
-wr_status wr_hunting_linear_critical(const wr_hunting_model *m, double vmin, double vmax,
-                                     int nscan, double *vc, double *freq) {
+wr_status wr_hunting_linear_critical(const wr_hunting_model *m, double vmin, double vmax, int nscan,
+                                     double *vc, double *freq) {
   if (vc == NULL) {
     return WR_EINVAL;
   }

@@ -87,13 +87,20 @@ wr_status wr_hunting_stepper_parse(const char *name, wr_hunting_stepper *s) {
 
 static const gsl_odeiv2_step_type *step_type(wr_hunting_stepper s) {
   switch (s) {
-    case WR_HUNTING_RKF45: return gsl_odeiv2_step_rkf45;
-    case WR_HUNTING_RKCK: return gsl_odeiv2_step_rkck;
-    case WR_HUNTING_RK8PD: return gsl_odeiv2_step_rk8pd;
-    case WR_HUNTING_RK4: return gsl_odeiv2_step_rk4;
-    case WR_HUNTING_RK4_FIXED: return gsl_odeiv2_step_rk4;
-    case WR_HUNTING_RK4IMP: return gsl_odeiv2_step_rk4imp;
-    case WR_HUNTING_MSBDF: return gsl_odeiv2_step_msbdf;
+    case WR_HUNTING_RKF45:
+      return gsl_odeiv2_step_rkf45;
+    case WR_HUNTING_RKCK:
+      return gsl_odeiv2_step_rkck;
+    case WR_HUNTING_RK8PD:
+      return gsl_odeiv2_step_rk8pd;
+    case WR_HUNTING_RK4:
+      return gsl_odeiv2_step_rk4;
+    case WR_HUNTING_RK4_FIXED:
+      return gsl_odeiv2_step_rk4;
+    case WR_HUNTING_RK4IMP:
+      return gsl_odeiv2_step_rk4imp;
+    case WR_HUNTING_MSBDF:
+      return gsl_odeiv2_step_msbdf;
   }
   return NULL;
 }
@@ -171,8 +178,8 @@ static wr_status rebuild(wr_hunting_sim *s) {
     s->drv = NULL;
   }
   const double scale[4] = {1.0, 1.0, s->atol_vel / s->atol_pos, s->atol_vel / s->atol_pos};
-  s->drv = gsl_odeiv2_driver_alloc_scaled_new(&s->sys, step_type(s->stepper), s->h0,
-                                               s->atol_pos, s->rtol, 1.0, 0.0, scale);
+  s->drv = gsl_odeiv2_driver_alloc_scaled_new(&s->sys, step_type(s->stepper), s->h0, s->atol_pos,
+                                              s->rtol, 1.0, 0.0, scale);
   if (s->drv == NULL) {
     return WR_ENOMEM;
   }
@@ -486,8 +493,8 @@ wr_status wr_hunting_sim_forces(wr_hunting_sim *s, double t, const double x[4],
   return WR_OK;
 }
 
-wr_status wr_hunting_sim_run(wr_hunting_sim *s, double t_end, double dt_out,
-                             wr_hunting_sample *out, size_t cap, size_t *n) {
+wr_status wr_hunting_sim_run(wr_hunting_sim *s, double t_end, double dt_out, wr_hunting_sample *out,
+                             size_t cap, size_t *n) {
   if (n != NULL) {
     *n = 0;
   }

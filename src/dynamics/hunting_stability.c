@@ -88,8 +88,7 @@ wr_status wr_hunting_logdec_at(wr_hunting_sim *s, double V, const wr_hunting_dec
   size_t np;
   wr_hunting_sim_peaks(s, &pt, &py, &np);
   size_t end = o->skip;
-  while (end < np && (o->max_peaks == 0 || end - o->skip < o->max_peaks) &&
-         py[end] > o->p_floor) {
+  while (end < np && (o->max_peaks == 0 || end - o->skip < o->max_peaks) && py[end] > o->p_floor) {
     ++end;
   }
   if (end < o->skip + 2) {
@@ -172,9 +171,8 @@ wr_status wr_hunting_logdec_critical(wr_hunting_sim *s, const double *V, size_t 
   return WR_OK;
 }
 
-wr_status wr_hunting_limit_cycle(wr_hunting_sim *s, double V, const double x0[4],
-                                 double t_settle, double t_measure, double dt_check,
-                                 wr_hunting_cycle *out) {
+wr_status wr_hunting_limit_cycle(wr_hunting_sim *s, double V, const double x0[4], double t_settle,
+                                 double t_measure, double dt_check, wr_hunting_cycle *out) {
   if (s == NULL || out == NULL) {
     return WR_EINVAL;
   }

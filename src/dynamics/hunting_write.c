@@ -30,8 +30,8 @@ static int csv_safe(const char *s) {
   return 1;
 }
 
-wr_status wr_hunting_critical_write(const char *path, const wr_hunting_critical_row *rows,
-                                    size_t n, wr_error *err) {
+wr_status wr_hunting_critical_write(const char *path, const wr_hunting_critical_row *rows, size_t n,
+                                    wr_error *err) {
   if (rows == NULL && n > 0) {
     return wr_error_set(err, WR_EINVAL, path, 0, "no rows");
   }
@@ -129,8 +129,8 @@ wr_status wr_hunting_series_write(const char *path, const wr_hunting_sample *s, 
   return wr_afile_commit(af, err);
 }
 
-wr_status wr_hunting_cycles_write(const char *path, const char *model,
-                                  const wr_hunting_cycle *c, size_t n, wr_error *err) {
+wr_status wr_hunting_cycles_write(const char *path, const char *model, const wr_hunting_cycle *c,
+                                  size_t n, wr_error *err) {
   if ((c == NULL && n > 0) || model == NULL) {
     return wr_error_set(err, WR_EINVAL, path, 0, "no cycles or model name");
   }
@@ -146,8 +146,8 @@ wr_status wr_hunting_cycles_write(const char *path, const char *model,
   fputs("model,speed_kmh,y_amp_mm,psi_amp_mrad,freq_Hz,fy_max_kN,fy_flange_max_kN,flange\n", fp);
   for (size_t i = 0; i < n; ++i) {
     fprintf(fp, "%s", model);
-    double v[6] = {c[i].V * 3.6,   c[i].y_amp * 1e3,  c[i].psi_amp * 1e3,
-                   c[i].freq,      c[i].fy_max * 1e-3, c[i].fyflange_max * 1e-3};
+    double v[6] = {c[i].V * 3.6, c[i].y_amp * 1e3,   c[i].psi_amp * 1e3,
+                   c[i].freq,    c[i].fy_max * 1e-3, c[i].fyflange_max * 1e-3};
     for (int j = 0; j < 6; ++j) {
       fputc(',', fp);
       num(fp, v[j]);

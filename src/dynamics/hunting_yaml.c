@@ -255,8 +255,8 @@ static wr_status read_root(reader *r, struct fy_node *root) {
     }
   }
   /* Keys that become required with an option. */
-  if (r->m->spin && (!r->seen[rule_index("contact", "c23")] ||
-                      !r->seen[rule_index("contact", "c33")])) {
+  if (r->m->spin &&
+      (!r->seen[rule_index("contact", "c23")] || !r->seen[rule_index("contact", "c33")])) {
     return wr_error_set(r->err, WR_EPARSE, r->path, r->section_line[1],
                         "options.spin: true needs contact.c23 and contact.c33");
   }

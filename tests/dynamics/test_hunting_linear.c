@@ -164,8 +164,8 @@ static void test_matrix_vs_provider(void) {
     }
     CHECK_REL(i == 0 ? "A x = provider ydd" : "A x = provider psidd", ax, acc[i], 1e-12);
   }
-  CHECK_REL("per-wheel lateral forces add up to fy",
-            f.wheel[0].fy_total + f.wheel[1].fy_total, f.fy, 1e-12);
+  CHECK_REL("per-wheel lateral forces add up to fy", f.wheel[0].fy_total + f.wheel[1].fy_total,
+            f.fy, 1e-12);
   CHECK_NEAR("left/right longitudinal creep forces opposite", f.wheel[0].fx + f.wheel[1].fx, 0.0,
              1e-9);
   /* Mirror symmetry: (y, psi, yd, psid) -> -(...) reverses the forces. */

@@ -152,10 +152,11 @@ static void test_limit_cycles(void) {
   for (int i = 0; i < 4; ++i) {
     double x0[4] = {8e-3, 0.0, 0.0, 0.0};
     CHECK_STATUS("limit cycle", wr_hunting_limit_cycle(s, V[i], x0, 15.0, 2.0, 1e-3, &c[i]), WR_OK);
-    printf("C at %5.1f km/h: |y| %.3f mm, |psi| %.3f mrad, %.3f Hz, max wheel Y %.2f kN, "
-           "flange %.2f kN\n",
-           V[i] * 3.6, c[i].y_amp * 1e3, c[i].psi_amp * 1e3, c[i].freq, c[i].fy_max * 1e-3,
-           c[i].fyflange_max * 1e-3);
+    printf(
+        "C at %5.1f km/h: |y| %.3f mm, |psi| %.3f mrad, %.3f Hz, max wheel Y %.2f kN, "
+        "flange %.2f kN\n",
+        V[i] * 3.6, c[i].y_amp * 1e3, c[i].psi_amp * 1e3, c[i].freq, c[i].fy_max * 1e-3,
+        c[i].fyflange_max * 1e-3);
   }
   CHECK("below vc (216 km/h): response decays, no flange contact",
         c[0].y_amp < 1e-3 && !c[0].flange);
@@ -178,9 +179,10 @@ static void test_limit_cycles(void) {
   wr_hunting_sim_create(&mb, wr_hunting_contact_flange, NULL, &sb);
   double x0[4] = {8e-3, 0.0, 0.0, 0.0};
   wr_hunting_limit_cycle(sb, 85.0, x0, 15.0, 2.0, 1e-3, &cb);
-  printf("B (no flange) at 306 km/h: |y| %.1f mm after 17 s (the conical tread has no "
-         "geometric limit: the amplitude grows without bound)\n",
-         cb.y_amp * 1e3);
+  printf(
+      "B (no flange) at 306 km/h: |y| %.1f mm after 17 s (the conical tread has no "
+      "geometric limit: the amplitude grows without bound)\n",
+      cb.y_amp * 1e3);
   CHECK("no flange: amplitude well beyond the flange play", cb.y_amp > 2.0 * c[2].y_amp);
   wr_hunting_sim_free(sb);
   wr_hunting_sim_free(s);
@@ -188,7 +190,7 @@ static void test_limit_cycles(void) {
 
 /* A provider wrapper for fault injection. */
 typedef struct fault {
-  int mode;  /* 0: every `every`-th call returns 1; 1: fatal after t_fail; 2: always 1 */
+  int mode; /* 0: every `every`-th call returns 1; 1: fatal after t_fail; 2: always 1 */
   long calls;
   long every;
   double t_fail;
@@ -229,7 +231,8 @@ static void test_callback_contract(void) {
     wr_hunting_sim_set_stepper(s, stp);
     wr_hunting_sim_set_step(s, 2e-3);
     wr_hunting_sim_init(s, 50.0, x0);
-    CHECK_STATUS("recoverable failures: advance succeeds", wr_hunting_sim_advance(s, 1.0, x), WR_OK);
+    CHECK_STATUS("recoverable failures: advance succeeds", wr_hunting_sim_advance(s, 1.0, x),
+                 WR_OK);
     wr_hunting_stats ss;
     wr_hunting_sim_get_stats(s, &ss);
     printf("%s with every %ldth call failing: %ld retries, %ld rejected steps\n",
@@ -261,8 +264,8 @@ static void test_run_and_errors(void) {
   CHECK("create failure leaves NULL", s == NULL);
   wr_hunting_model bad = m;
   bad.iz = 0.0;
-  CHECK_STATUS("create: bad model", wr_hunting_sim_create(&bad, wr_hunting_contact_flange, NULL, &s),
-               WR_EDOM);
+  CHECK_STATUS("create: bad model",
+               wr_hunting_sim_create(&bad, wr_hunting_contact_flange, NULL, &s), WR_EDOM);
   CHECK_STATUS("create", wr_hunting_sim_create(&m, wr_hunting_contact_flange, NULL, &s), WR_OK);
   double x0[4] = {8e-3, 0.0, 0.0, 0.0}, x[4];
   CHECK_STATUS("advance before init", wr_hunting_sim_advance(s, 1.0, x), WR_EINVAL);
@@ -319,8 +322,8 @@ static void test_run_and_errors(void) {
   CHECK_STATUS("logdec_at bad opts", wr_hunting_logdec_at(s, 50.0, &o, &d), WR_EDOM);
   wr_hunting_decay_opts_default(&o);
   double Vd[2] = {70.0, 60.0}, vc;
-  CHECK_STATUS("logdec_critical decreasing speeds", wr_hunting_logdec_critical(s, Vd, 2, &o, NULL, &vc),
-               WR_EDOM);
+  CHECK_STATUS("logdec_critical decreasing speeds",
+               wr_hunting_logdec_critical(s, Vd, 2, &o, NULL, &vc), WR_EDOM);
   double Vn[2] = {30.0, 40.0};
   CHECK_STATUS("logdec_critical without a crossing",
                wr_hunting_logdec_critical(s, Vn, 2, &o, NULL, &vc), WR_ERANGE);

@@ -12,34 +12,34 @@
 #include "wheelrail/hunting.h"
 
 static const char *model_b =
-    "# model B of seed 000 sec. 4.3\n"         /* 1 */
-    "name: B\n"                                /* 2 */
-    "wheelset:\n"                              /* 3 */
-    "  mass: 1568          # kg\n"             /* 4 */
-    "  yaw_inertia: 656    # kg m^2\n"         /* 5 */
-    "  r0: 0.4566          # m\n"              /* 6 */
-    "  l0: 0.7175          # m\n"              /* 7 */
-    "  axle_load: 98915    # N\n"              /* 8 */
-    "contact:\n"                               /* 9 */
-    "  conicity: 0.025\n"                      /* 10 */
-    "  a: 5.667e-3\n"                          /* 11 */
-    "  b: 4.284e-3\n"                          /* 12 */
-    "  c11: 4.523\n"                           /* 13 */
-    "  c22: 4.121\n"                           /* 14 */
-    "  c23: 1.861\n"                           /* 15 */
-    "  c33: 0.996\n"                           /* 16 */
-    "  E: 2.1e11\n"                            /* 17 */
-    "  nu: 0.28\n"                             /* 18 */
-    "  mu: 0.3\n"                              /* 19 */
-    "suspension:\n"                            /* 20 */
-    "  spacing: 1.8\n"                         /* 21 */
-    "  k1x: 135e3\n"                           /* 22 */
-    "  c1x: 0\n"                               /* 23 */
-    "  k1y: 250e3\n"                           /* 24 */
-    "  c1y: 0\n"                               /* 25 */
-    "options:\n"                               /* 26 */
-    "  gravitational_stiffness: false\n"       /* 27 */
-    "  spin: false\n";                         /* 28 */
+    "# model B of seed 000 sec. 4.3\n"   /* 1 */
+    "name: B\n"                          /* 2 */
+    "wheelset:\n"                        /* 3 */
+    "  mass: 1568          # kg\n"       /* 4 */
+    "  yaw_inertia: 656    # kg m^2\n"   /* 5 */
+    "  r0: 0.4566          # m\n"        /* 6 */
+    "  l0: 0.7175          # m\n"        /* 7 */
+    "  axle_load: 98915    # N\n"        /* 8 */
+    "contact:\n"                         /* 9 */
+    "  conicity: 0.025\n"                /* 10 */
+    "  a: 5.667e-3\n"                    /* 11 */
+    "  b: 4.284e-3\n"                    /* 12 */
+    "  c11: 4.523\n"                     /* 13 */
+    "  c22: 4.121\n"                     /* 14 */
+    "  c23: 1.861\n"                     /* 15 */
+    "  c33: 0.996\n"                     /* 16 */
+    "  E: 2.1e11\n"                      /* 17 */
+    "  nu: 0.28\n"                       /* 18 */
+    "  mu: 0.3\n"                        /* 19 */
+    "suspension:\n"                      /* 20 */
+    "  spacing: 1.8\n"                   /* 21 */
+    "  k1x: 135e3\n"                     /* 22 */
+    "  c1x: 0\n"                         /* 23 */
+    "  k1y: 250e3\n"                     /* 24 */
+    "  c1y: 0\n"                         /* 25 */
+    "options:\n"                         /* 26 */
+    "  gravitational_stiffness: false\n" /* 27 */
+    "  spin: false\n";                   /* 28 */
 
 static const char *write_file(const char *name, const char *text) {
   static char path[1200];
@@ -128,14 +128,15 @@ static void test_read_ok(void) {
 static void test_read_errors(void) {
   wr_hunting_model m;
   wr_error err;
-  CHECK_STATUS("missing file", wr_hunting_model_read("/nonexistent/hunting.yaml", &m, &err), WR_EIO);
+  CHECK_STATUS("missing file", wr_hunting_model_read("/nonexistent/hunting.yaml", &m, &err),
+               WR_EIO);
   CHECK("missing file: message names it", strcmp(err.file, "/nonexistent/hunting.yaml") == 0);
   expect_error("unknown key", variant("e1.yaml", 22, "  k1z: 135e3\n"), WR_EPARSE, 22, "k1z");
   expect_error("unknown section", variant("e2.yaml", 26, "option:\n"), WR_EPARSE, 26, "option");
   expect_error("missing required key", variant("e3.yaml", 5, ""), WR_EPARSE, 3, "yaw_inertia");
   expect_error("non-numeric", variant("e4.yaml", 11, "  a: five\n"), WR_EPARSE, 11, "number");
-  expect_error("number with trailing text", variant("e5.yaml", 11, "  a: 5.667mm\n"), WR_EPARSE,
-               11, "5.667mm");
+  expect_error("number with trailing text", variant("e5.yaml", 11, "  a: 5.667mm\n"), WR_EPARSE, 11,
+               "5.667mm");
   expect_error("out of range", variant("e6.yaml", 4, "  mass: -1568\n"), WR_EDOM, 4, "mass");
   expect_error("nu out of range", variant("e7.yaml", 18, "  nu: 0.6\n"), WR_EDOM, 18, "nu");
   expect_error("not finite", variant("e8.yaml", 13, "  c11: .inf\n"), WR_EPARSE, 13, "c11");
@@ -143,17 +144,19 @@ static void test_read_errors(void) {
   /* libfyaml itself refuses duplicate keys, as a syntax error at the second one. */
   expect_error("duplicate key", variant("e10.yaml", 23, "  k1x: 1\n"), WR_EPARSE, 23, "uplicate");
   expect_error("section not a mapping",
-               write_file("e11.yaml", "wheelset: {mass: 1, yaw_inertia: 1, r0: 1, l0: 1,"
-                                      " axle_load: 1}\n"
-                                      "contact: 3\n"),
+               write_file("e11.yaml",
+                          "wheelset: {mass: 1, yaw_inertia: 1, r0: 1, l0: 1,"
+                          " axle_load: 1}\n"
+                          "contact: 3\n"),
                WR_EPARSE, 2, "mapping");
   expect_error("value not a scalar", variant("e12.yaml", 17, "  E: [1, 2]\n"), WR_EPARSE, 17,
                "number");
-  expect_error("spin without c23", write_file("e13.yaml",
-                                              "wheelset: {mass: 1, yaw_inertia: 1, r0: 1, l0: 1,"
-                                              " axle_load: 1}\n"
-                                              "contact: {conicity: 0.1, a: 1, b: 1, c11: 1, c22: 1}\n"
-                                              "options: {spin: true}\n"),
+  expect_error("spin without c23",
+               write_file("e13.yaml",
+                          "wheelset: {mass: 1, yaw_inertia: 1, r0: 1, l0: 1,"
+                          " axle_load: 1}\n"
+                          "contact: {conicity: 0.1, a: 1, b: 1, c11: 1, c22: 1}\n"
+                          "options: {spin: true}\n"),
                WR_EPARSE, 2, "c23");
   /* An unclosed flow sequence on line 12: the parser notices at line 14, the
    * next token that cannot continue it; the line is libfyaml's. */
@@ -177,13 +180,15 @@ static void test_writers(void) {
     fclose(fp);
   }
   CHECK("critical.csv content",
-        strcmp(text, "model,method,critical_speed_kmh\nB,linear-eigenvalue,234.9561924\n"
-                     "A,linear-eigenvalue,nan\n") == 0);
+        strcmp(text,
+               "model,method,critical_speed_kmh\nB,linear-eigenvalue,234.9561924\n"
+               "A,linear-eigenvalue,nan\n") == 0);
   printf("%s", text);
   CHECK_STATUS("critical.csv into a missing directory",
                wr_hunting_critical_write("/nonexistent/dir/critical.csv", rows, 2, &err), WR_EIO);
   wr_hunting_critical_row bad = {"B,C", "x", 1.0};
-  CHECK_STATUS("model name with a comma", wr_hunting_critical_write(path, &bad, 1, &err), WR_EINVAL);
+  CHECK_STATUS("model name with a comma", wr_hunting_critical_write(path, &bad, 1, &err),
+               WR_EINVAL);
   CHECK("refused write left the previous file", access(path, R_OK) == 0);
 
   wr_hunting_model m;
