@@ -277,7 +277,9 @@ typedef struct wr_hunting_sample {
 
 /* Integrate from the current time to t_end, writing samples at the current time
  * and every dt_out (> 0) after it into out[0 .. cap-1] (caller-owned); *n is the
- * number written.  Stops early with WR_ERANGE when out is full. */
+ * number written.  Stops early with WR_ERANGE when out is full.  Samples are
+ * step ends (steps are clipped to them, no interpolation), so a dt_out below the
+ * natural step (~5 ms here) costs extra steps. */
 wr_status wr_hunting_sim_run(wr_hunting_sim *s, double t_end, double dt_out, wr_hunting_sample *out,
                              size_t cap, size_t *n);
 

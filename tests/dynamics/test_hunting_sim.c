@@ -107,6 +107,30 @@ static void test_logdec_vs_eigen(void) {
   wr_hunting_sim_free(s);
 }
 
+/* Model A in the time domain: the decrement is negative at low and high speed. */
+static void test_model_A_time_domain(void) {
+  wr_hunting_model m;
+  wr_hunting_model_builtin("A", &m);
+  wr_hunting_sim *s;
+  wr_hunting_sim_create(&m, wr_hunting_contact_linear, NULL, &s);
+  wr_hunting_decay_opts o;
+  wr_hunting_decay_opts_default(&o);
+  o.t_end = 12.0;
+  const double Vs[2] = {10.0, 40.0};
+  for (int i = 0; i < 2; ++i) {
+    double d;
+    wr_hunting_logdec_at(s, Vs[i], &o, &d);
+    wr_hunting_modes md;
+    wr_hunting_linear_modes(&m, Vs[i], &md);
+    printf("model A at %.0f m/s: log decrement %.5f (eigenvalue: %.5f)\n", Vs[i], d,
+           -2.0 * 3.14159265358979323846 * md.re[0] / md.im[0]);
+    CHECK("model A: growing oscillation in the time domain (delta < 0)", d < 0.0);
+    CHECK_NEAR("model A: delta = -2 pi Re/Im", d,
+               -2.0 * 3.14159265358979323846 * md.re[0] / md.im[0], 2e-4);
+  }
+  wr_hunting_sim_free(s);
+}
+
 static void test_critical_agreement(void) {
   const double V[9] = {50, 55, 60, 62, 64, 66, 68, 70, 75};
   wr_hunting_decay_opts o;
@@ -338,6 +362,7 @@ static void test_run_and_errors(void) {
 int main(void) {
   test_steppers();
   test_logdec_vs_eigen();
+  test_model_A_time_domain();
   test_critical_agreement();
   test_limit_cycles();
   test_callback_contract();
