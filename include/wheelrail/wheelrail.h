@@ -9,5 +9,6 @@
 #include "wheelrail/contact.h"
 #include "wheelrail/geometry.h"
 #include "wheelrail/tables.h"
+#include "wheelrail/hunting.h"
 
 #endif
