@@ -22,6 +22,9 @@
 #include "core/internal.h"
 #include "profile/profile_internal.h"
 
+/* A cubic needs 4 points; opt->min_points can only raise this. */
+#define WR_PROFILE_MIN_POINTS 4
+
 void wr_profile_options_default(wr_profile_options *opt) {
   opt->min_points = 10;
   opt->duplicate_tol = 1e-9;
@@ -70,16 +73,23 @@ static wr_status point_error(wr_error *err, wr_status s, const char *file, const
                       y * 1e3, z * 1e3);
 }
 
-/* Orientation of the triangle (a, b, c): >0 counter-clockwise. */
+/* Orientation of the triangle (a, b, c): > 0 counter-clockwise in (y, z). */
 static double orient(double ay, double az, double by, double bz, double cy, double cz) {
   return (by - ay) * (cz - az) - (bz - az) * (cy - ay);
 }
 
+/* Is p, known to be collinear with [a, b], inside the segment's bounding box? */
 static int on_segment(double ay, double az, double by, double bz, double py, double pz) {
   return fmin(ay, by) <= py && py <= fmax(ay, by) && fmin(az, bz) <= pz && pz <= fmax(az, bz);
 }
 
-/* Do segments [p0,p1] and [q0,q1] intersect (including touching)? */
+/* Do the segments [P_i, P_i+1] and [P_j, P_j+1] (non-adjacent) intersect or
+ * touch?  The classic orientation test (Cormen et al., Introduction to
+ * Algorithms, sec. 33.1): a proper crossing has the end points of each
+ * segment strictly on both sides of the other; a zero orientation is a touch
+ * when the point lies on the other segment.  The orientations are exact in
+ * sign for the collinear points that matter here (equal y on a vertical
+ * flange back gives an exact 0 and the bounding-box test then decides). */
 static int segments_intersect(const double *y, const double *z, size_t i, size_t j) {
   double o1 = orient(y[i], z[i], y[i + 1], z[i + 1], y[j], z[j]);
   double o2 = orient(y[i], z[i], y[i + 1], z[i + 1], y[j + 1], z[j + 1]);
@@ -103,14 +113,86 @@ static int segments_intersect(const double *y, const double *z, size_t i, size_t
   return 0;
 }
 
+/* Adjacent segments [P_i, P_i+1], [P_i+1, P_i+2] share P_i+1; they overlap
+ * beyond it only when they fold back exactly onto each other (collinear and
+ * opposite).  The reversal-angle test catches this for any reversal_angle < pi. */
+static int adjacent_overlap(const double *y, const double *z, size_t i) {
+  double o = orient(y[i], z[i], y[i + 1], z[i + 1], y[i + 2], z[i + 2]);
+  double dot = (y[i + 1] - y[i]) * (y[i + 2] - y[i + 1]) + (z[i + 1] - z[i]) * (z[i + 2] - z[i + 1]);
+  return o == 0 && dot < 0;
+}
+
 typedef struct seg_key {
-  double ymin, ymax;
+  double lo, hi; /* extent of the segment along the sweep axis */
   size_t i;
 } seg_key;
 
 static int cmp_seg(const void *a, const void *b) {
   const seg_key *x = a, *y = b;
-  return (x->ymin > y->ymin) - (x->ymin < y->ymin);
+  if (x->lo != y->lo) {
+    return (x->lo > y->lo) - (x->lo < y->lo);
+  }
+  return (x->i > y->i) - (x->i < y->i); /* deterministic order for equal keys */
+}
+
+/* First self-intersection of the polyline: the pair (i, j), i < j, of
+ * intersecting segments with the smallest j (then i), found by a sweep:
+ * the segments are sorted by the lower end of their extent along the axis in
+ * which the polyline is widest, and only pairs whose extents overlap are
+ * tested.  Returns 1 and the pair when there is an intersection, 0 if none,
+ * -1 when out of memory.  The cost is O(n log n + k), k the number of pairs
+ * with overlapping extents (a few per segment for a profile). */
+static int find_self_intersection(const double *y, const double *z, size_t n, size_t *pi, size_t *pj) {
+  size_t m = n - 1;
+  for (size_t i = 0; i + 2 < n; ++i) {
+    if (adjacent_overlap(y, z, i)) {
+      *pi = i;
+      *pj = i + 1;
+      return 1;
+    }
+  }
+  double ylo = y[0], yhi = y[0], zlo = z[0], zhi = z[0];
+  for (size_t i = 1; i < n; ++i) {
+    ylo = fmin(ylo, y[i]);
+    yhi = fmax(yhi, y[i]);
+    zlo = fmin(zlo, z[i]);
+    zhi = fmax(zhi, z[i]);
+  }
+  const double *ax = (yhi - ylo >= zhi - zlo) ? y : z;
+  seg_key *keys = malloc(m * sizeof *keys);
+  if (keys == NULL) {
+    return -1;
+  }
+  for (size_t i = 0; i < m; ++i) {
+    keys[i].lo = fmin(ax[i], ax[i + 1]);
+    keys[i].hi = fmax(ax[i], ax[i + 1]);
+    keys[i].i = i;
+  }
+  qsort(keys, m, sizeof *keys, cmp_seg);
+  int found = 0;
+  size_t bi = 0, bj = 0;
+  for (size_t a = 0; a < m; ++a) {
+    for (size_t b = a + 1; b < m && keys[b].lo <= keys[a].hi; ++b) {
+      size_t i = keys[a].i, j = keys[b].i;
+      if (i > j) {
+        size_t t = i;
+        i = j;
+        j = t;
+      }
+      if (j == i + 1) {
+        continue; /* adjacent segments share a point: handled above */
+      }
+      if (segments_intersect(y, z, i, j) && (!found || j < bj || (j == bj && i < bi))) {
+        found = 1;
+        bi = i;
+        bj = j;
+      }
+    }
+  }
+  free(keys);
+  *pi = bi;
+  *pj = bj;
+  return found;
 }
 
 wr_status wr_profile_validate_points(const double *y, const double *z, size_t n,
@@ -121,58 +203,66 @@ wr_status wr_profile_validate_points(const double *y, const double *z, size_t n,
     wr_profile_options_default(&def);
     opt = &def;
   }
-  if (n < opt->min_points || n < 4) {
-    return wr_error_set(err, WR_EPROFILE, file, 0, "too few points: %zu (need at least %zu)", n,
-                        opt->min_points < 4 ? (size_t)4 : opt->min_points);
+  if (!(opt->duplicate_tol >= 0.0) || !isfinite(opt->duplicate_tol)) {
+    return wr_error_set(err, WR_EDOM, file, 0, "duplicate_tol must be finite and >= 0");
+  }
+  if (!(opt->reversal_angle > 0.0 && opt->reversal_angle <= WR_PI)) {
+    return wr_error_set(err, WR_EDOM, file, 0, "reversal_angle must be in (0, pi]");
+  }
+  size_t need = opt->min_points < WR_PROFILE_MIN_POINTS ? WR_PROFILE_MIN_POINTS : opt->min_points;
+  if (n < need) {
+    return wr_error_set(err, WR_EPROFILE, file, n > 0 ? line_of(lines, n - 1) : 0,
+                        "too few points: %zu (need at least %zu)", n, need);
   }
   for (size_t i = 0; i < n; ++i) {
     if (!isfinite(y[i]) || !isfinite(z[i])) {
-      return wr_error_set(err, WR_EDOM, file, line_of(lines, i), "non-finite coordinate in point %zu",
-                          i + 1);
+      return point_error(err, WR_EDOM, file, lines, i, "non-finite coordinate", y[i], z[i]);
     }
   }
   for (size_t i = 0; i + 1 < n; ++i) {
     if (hypot(y[i + 1] - y[i], z[i + 1] - z[i]) <= opt->duplicate_tol) {
-      return point_error(err, WR_EPROFILE, file, lines, i + 1, "duplicate point", y[i + 1],
-                         z[i + 1]);
+      return point_error(err, WR_EPROFILE, file, lines, i + 1,
+                         "duplicate point (same as the previous one)", y[i + 1], z[i + 1]);
     }
   }
+  /* A turn sharper than reversal_angle between consecutive segments: the
+   * outline goes back on itself (points out of order).  Measured as the angle
+   * between the segment directions, cos = a.b / (|a||b|); segments of zero
+   * length (possible only with duplicate_tol = 0) are skipped. */
   double cmax = cos(opt->reversal_angle);
   for (size_t i = 0; i + 2 < n; ++i) {
     double ay = y[i + 1] - y[i], az = z[i + 1] - z[i];
     double by = y[i + 2] - y[i + 1], bz = z[i + 2] - z[i + 1];
-    double c = (ay * by + az * bz) / (hypot(ay, az) * hypot(by, bz));
+    double la = hypot(ay, az), lb = hypot(by, bz);
+    if (la == 0.0 || lb == 0.0) {
+      continue;
+    }
+    double c = (ay * by + az * bz) / (la * lb);
     if (c < cmax) {
       return point_error(err, WR_EPROFILE, file, lines, i + 1,
-                         "reversed segment (the outline turns back on itself)", y[i + 1], z[i + 1]);
+                         "reversed segment: the outline turns back on itself (points out of order?)",
+                         y[i + 1], z[i + 1]);
     }
   }
-  size_t m = n - 1;
-  seg_key *keys = malloc(m * sizeof *keys);
-  if (keys == NULL) {
+  size_t i, j;
+  int r = find_self_intersection(y, z, n, &i, &j);
+  if (r < 0) {
     return wr_error_set(err, WR_ENOMEM, file, 0, "out of memory");
   }
-  for (size_t i = 0; i < m; ++i) {
-    keys[i].ymin = fmin(y[i], y[i + 1]);
-    keys[i].ymax = fmax(y[i], y[i + 1]);
-    keys[i].i = i;
-  }
-  qsort(keys, m, sizeof *keys, cmp_seg);
-  for (size_t a = 0; a < m; ++a) {
-    for (size_t b = a + 1; b < m && keys[b].ymin <= keys[a].ymax; ++b) {
-      size_t i = keys[a].i, j = keys[b].i;
-      if (i + 1 == j || j + 1 == i) {
-        continue; /* adjacent segments share a point */
-      }
-      if (segments_intersect(y, z, i < j ? i : j, i < j ? j : i)) {
-        size_t k = i > j ? i : j;
-        free(keys);
-        return point_error(err, WR_EPROFILE, file, lines, k, "self-intersecting profile", y[k],
-                           z[k]);
-      }
+  if (r > 0) {
+    char what[160];
+    if (lines) {
+      snprintf(what, sizeof what,
+               "self-intersecting profile: the segment from line %ld to %ld crosses the one from "
+               "line %ld to %ld",
+               lines[j], lines[j + 1], lines[i], lines[i + 1]);
+    } else {
+      snprintf(what, sizeof what,
+               "self-intersecting profile: segment %zu-%zu crosses segment %zu-%zu", j + 1, j + 2,
+               i + 1, i + 2);
     }
+    return point_error(err, WR_EPROFILE, file, lines, j, what, y[j], z[j]);
   }
-  free(keys);
   return WR_OK;
 }
 
@@ -232,10 +322,25 @@ wr_status wr_profile_from_points(wr_profile_kind kind, const double *y, const do
     st = wr_profile_smooth_points(y, z, n, opt->smooth,
                                   opt->smooth_knot_spacing, &sy, &sz, &m);
     if (st != WR_OK) {
+      if (st == WR_EDOM) {
+        return wr_error_set(err, st, file, 0,
+                            "profile smoothing failed: the fit is singular or a parameter is out "
+                            "of range (smooth = 0 needs data in every knot interval; "
+                            "smooth_knot_spacing must be > 0)");
+      }
       return wr_error_set(err, st, file, 0, "profile smoothing failed: %s", wr_strerror(st));
     }
     py = sy;
     pz = sz;
+    /* The fit keeps the order of the points but can still fold a sparse or
+     * very noisy outline: check the smoothed points like the input.  Their
+     * lines are those of the input points. */
+    st = wr_profile_validate_points(py, pz, m, opt, file, m == n ? lines : NULL, err);
+    if (st != WR_OK) {
+      free(sy);
+      free(sz);
+      return st;
+    }
   }
   wr_profile *p = wr_profile_new(m);
   if (p == NULL) {
