@@ -222,8 +222,8 @@ static int parse_row(const char *s, double *v, int min, int max, const char *com
         ++q;
         sep = 1;
       }
-      if (at_end(q, comment) && k >= min) {
-        return ROW_OK;
+      if (at_end(q, comment)) {
+        return k >= min ? ROW_OK : ROW_ONE;
       }
       if (!sep) {
         return ROW_GARBAGE; /* "1.5abc" or "1.5-2": numbers must be separated */
