@@ -144,11 +144,14 @@ static int cmp_seg(const void *a, const void *b) {
  * with overlapping extents (a few per segment for a profile). */
 static int find_self_intersection(const double *y, const double *z, size_t n, size_t *pi, size_t *pj) {
   size_t m = n - 1;
+  int found = 0;
+  size_t bi = 0, bj = 0;
   for (size_t i = 0; i + 2 < n; ++i) {
     if (adjacent_overlap(y, z, i)) {
-      *pi = i;
-      *pj = i + 1;
-      return 1;
+      found = 1;
+      bi = i;
+      bj = i + 1;
+      break;
     }
   }
   double ylo = y[0], yhi = y[0], zlo = z[0], zhi = z[0];
@@ -169,8 +172,6 @@ static int find_self_intersection(const double *y, const double *z, size_t n, si
     keys[i].i = i;
   }
   qsort(keys, m, sizeof *keys, cmp_seg);
-  int found = 0;
-  size_t bi = 0, bj = 0;
   for (size_t a = 0; a < m; ++a) {
     for (size_t b = a + 1; b < m && keys[b].lo <= keys[a].hi; ++b) {
       size_t i = keys[a].i, j = keys[b].i;
@@ -253,12 +254,12 @@ wr_status wr_profile_validate_points(const double *y, const double *z, size_t n,
     char what[160];
     if (lines) {
       snprintf(what, sizeof what,
-               "self-intersecting profile: the segment from line %ld to %ld crosses the one from "
-               "line %ld to %ld",
+               "self-intersecting profile: the segment from line %ld to %ld crosses or touches "
+               "the one from line %ld to %ld",
                lines[j], lines[j + 1], lines[i], lines[i + 1]);
     } else {
       snprintf(what, sizeof what,
-               "self-intersecting profile: segment %zu-%zu crosses segment %zu-%zu", j + 1, j + 2,
+               "self-intersecting profile: segment %zu-%zu crosses or touches segment %zu-%zu", j + 1, j + 2,
                i + 1, i + 2);
     }
     return point_error(err, WR_EPROFILE, file, lines, j, what, y[j], z[j]);
