@@ -17,6 +17,7 @@
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_poly.h>
 #include <gsl/gsl_spline.h>
 
 #include "core/internal.h"
@@ -445,46 +446,82 @@ wr_status wr_profile_eval(const wr_profile *p, double s, wr_profile_point *pt) {
   return WR_OK;
 }
 
-/* Roots of the cubic z(t) - zc on t in [0,1] of segment i, by bracketing on a
- * fine subdivision and bisection-secant refinement; appends to s_out. */
+/* z on segment i is a cubic in t = (s - s_i)/h.  Its critical points split
+ * [0, 1] into pieces on which z is monotone: a root of z - zc is bracketed by
+ * the ends of exactly one piece, and the minimum of z is at a piece end.  So
+ * both queries are exact (up to the bisection tolerance) for any spline,
+ * including a level that grazes the curve between two knots. */
+static size_t seg_pieces(const wr_profile *p, size_t i, double t[4]) {
+  double h = p->s[i + 1] - p->s[i];
+  double z0 = p->z[i], z1 = p->z[i + 1], m0 = h * p->dz[i], m1 = h * p->dz[i + 1];
+  double c1 = m0, c2 = 3 * (z1 - z0) - 2 * m0 - m1, c3 = 2 * (z0 - z1) + m0 + m1;
+  double r0, r1;
+  int nr = gsl_poly_solve_quadratic(3 * c3, 2 * c2, c1, &r0, &r1); /* z'(t) = 0, r0 <= r1 */
+  size_t k = 0;
+  t[k++] = 0.0;
+  if (nr > 0 && r0 > 0.0 && r0 < 1.0) {
+    t[k++] = r0;
+  }
+  if (nr > 1 && r1 > r0 && r1 > 0.0 && r1 < 1.0) {
+    t[k++] = r1;
+  }
+  t[k++] = 1.0;
+  return k;
+}
+
+static double seg_z(const wr_profile *p, size_t i, double s) {
+  double y, z, y1, z1, y2, z2;
+  wr_profile_eval_seg(p, i, s, &y, &z, &y1, &z1, &y2, &z2);
+  return z;
+}
+
+/* Parameter of piece end t of segment i (the knots exactly). */
+static double seg_s(const wr_profile *p, size_t i, double t) {
+  return t == 0.0 ? p->s[i] : t == 1.0 ? p->s[i + 1] : p->s[i] + t * (p->s[i + 1] - p->s[i]);
+}
+
+/* Roots of z - zc on segment i, appended to s_out in increasing s.  A root at
+ * a knot is counted once: by the segment that ends there (or, for s = 0, by
+ * the first segment). */
 static size_t seg_roots(const wr_profile *p, size_t i, double zc, double *s_out, size_t max,
                         size_t n) {
-  enum { SUB = 8 };
-  double s0 = p->s[i], s1 = p->s[i + 1];
-  double y, z, y1, z1, y2, z2;
-  double prev_s = s0, prev_f;
-  wr_profile_eval_seg(p, i, s0, &y, &z, &y1, &z1, &y2, &z2);
-  prev_f = z - zc;
-  if (prev_f == 0.0 && i == 0 && n < max) {
-    s_out[n++] = s0;
+  double t[4];
+  size_t k = seg_pieces(p, i, t);
+  double sa = p->s[i], fa = seg_z(p, i, sa) - zc;
+  if (fa == 0.0 && i == 0 && n < max) {
+    s_out[n++] = sa;
   }
-  for (int k = 1; k <= SUB; ++k) {
-    double sk = s0 + (s1 - s0) * k / SUB;
-    wr_profile_eval_seg(p, i, sk, &y, &z, &y1, &z1, &y2, &z2);
-    double f = z - zc;
-    if (f == 0.0) {
+  for (size_t j = 1; j < k; ++j) {
+    double sb = seg_s(p, i, t[j]), fb = seg_z(p, i, sb) - zc;
+    if (fb == 0.0) {
       if (n < max) {
-        s_out[n++] = sk;
+        s_out[n++] = sb;
       }
-    } else if (prev_f != 0.0 && (f > 0) != (prev_f > 0)) {
-      double a = prev_s, b = sk, fa = prev_f;
-      for (int it = 0; it < 60 && b - a > 1e-15; ++it) {
-        double m = 0.5 * (a + b);
-        wr_profile_eval_seg(p, i, m, &y, &z, &y1, &z1, &y2, &z2);
-        double fm = z - zc;
-        if ((fm > 0) == (fa > 0)) {
-          a = m;
-          fa = fm;
+    } else if (fa != 0.0 && (fa > 0) != (fb > 0)) {
+      double lo = sa, hi = sb, flo = fa;
+      for (int it = 0; it < 200 && hi - lo > 1e-15 * (1.0 + fabs(hi)); ++it) {
+        double m = 0.5 * (lo + hi);
+        if (m <= lo || m >= hi) {
+          break;
+        }
+        double fm = seg_z(p, i, m) - zc;
+        if (fm == 0.0) {
+          lo = hi = m;
+          break;
+        }
+        if ((fm > 0) == (flo > 0)) {
+          lo = m;
+          flo = fm;
         } else {
-          b = m;
+          hi = m;
         }
       }
       if (n < max) {
-        s_out[n++] = 0.5 * (a + b);
+        s_out[n++] = 0.5 * (lo + hi);
       }
     }
-    prev_s = sk;
-    prev_f = f;
+    sa = sb;
+    fa = fb;
   }
   return n;
 }
@@ -496,11 +533,6 @@ wr_status wr_profile_cross_z(const wr_profile *p, double zc, double *s_out, size
   }
   size_t k = 0;
   for (size_t i = 0; i + 1 < p->n; ++i) {
-    double lo = fmin(p->z[i], p->z[i + 1]), hi = fmax(p->z[i], p->z[i + 1]);
-    double pad = 0.5 * (p->s[i + 1] - p->s[i]); /* the cubic may bulge past its end values */
-    if (zc < lo - pad || zc > hi + pad) {
-      continue;
-    }
     k = seg_roots(p, i, zc, s_out, max, k);
   }
   *n = k;
@@ -508,46 +540,18 @@ wr_status wr_profile_cross_z(const wr_profile *p, double zc, double *s_out, size
 }
 
 wr_status wr_profile_highest(const wr_profile *p, double *s_best, double *y_best, double *z_best) {
-  size_t imin = 0;
-  for (size_t i = 1; i < p->n; ++i) {
-    if (p->z[i] < p->z[imin]) {
-      imin = i;
-    }
-  }
-  /* The spline minimum lies in a segment next to the lowest knot: golden
-   * section on each neighbour, which is unimodal there for any sane profile. */
-  double best_s = p->s[imin], best_z = p->z[imin];
-  for (int side = -1; side <= 0; ++side) {
-    if ((side == -1 && imin == 0) || (side == 0 && imin + 1 >= p->n)) {
-      continue;
-    }
-    size_t i = (size_t)((long)imin + side);
-    double a = p->s[i], b = p->s[i + 1];
-    const double g = 0.6180339887498949;
-    double y, z1v, y1, zz1, y2, z2;
-    double c = b - g * (b - a), d = a + g * (b - a), fc, fd;
-    wr_profile_eval_seg(p, i, c, &y, &fc, &y1, &zz1, &y2, &z2);
-    wr_profile_eval_seg(p, i, d, &y, &fd, &y1, &zz1, &y2, &z2);
-    for (int it = 0; it < 100 && b - a > 1e-14; ++it) {
-      if (fc < fd) {
-        b = d;
-        d = c;
-        fd = fc;
-        c = b - g * (b - a);
-        wr_profile_eval_seg(p, i, c, &y, &fc, &y1, &zz1, &y2, &z2);
-      } else {
-        a = c;
-        c = d;
-        fc = fd;
-        d = a + g * (b - a);
-        wr_profile_eval_seg(p, i, d, &y, &fd, &y1, &zz1, &y2, &z2);
+  /* The minimum of z over each segment is at a knot or at a critical point of
+   * its cubic: all of them are visited, O(n). */
+  double best_s = p->s[0], best_z = p->z[0];
+  for (size_t i = 0; i + 1 < p->n; ++i) {
+    double t[4];
+    size_t k = seg_pieces(p, i, t);
+    for (size_t j = 1; j < k; ++j) {
+      double sj = seg_s(p, i, t[j]), zj = seg_z(p, i, sj);
+      if (zj < best_z) {
+        best_z = zj;
+        best_s = sj;
       }
-    }
-    double sm = 0.5 * (a + b);
-    wr_profile_eval_seg(p, i, sm, &y, &z1v, &y1, &zz1, &y2, &z2);
-    if (z1v < best_z) {
-      best_z = z1v;
-      best_s = sm;
     }
   }
   wr_profile_point pt;
