@@ -38,17 +38,23 @@ typedef enum wr_profile_kind {
 
 typedef struct wr_profile wr_profile;
 
-/* Options of profile construction and validation. */
+/* Options of profile construction and validation (docs/profiles.md). */
 typedef struct wr_profile_options {
-  size_t min_points;     /* fewer points is an error; default 10 */
-  double duplicate_tol;  /* consecutive points closer than this are duplicates [m]; default 1e-9 */
+  size_t min_points;     /* fewer points is an error; default 10 (4 at least in any case) */
+  double duplicate_tol;  /* consecutive points closer than this are duplicates [m], >= 0;
+                            default 1e-9 */
   double reversal_angle; /* a turn between consecutive segments larger than this
-                            is a reversed segment [rad]; default 3*pi/4 (135 deg) */
-  double smooth;         /* smoothing of measured profiles: 0 interpolates the
-                            points; > 0 fits a penalised cubic B-spline (P-spline,
+                            is a reversed segment [rad], in (0, pi]; default 3*pi/4
+                            (135 deg; real profiles turn < 10 deg per point) */
+  double smooth;         /* smoothing of measured profiles, lambda >= 0: 0 interpolates
+                            the points; > 0 fits a penalised cubic B-spline (P-spline,
                             Eilers & Marx 1996) with this weight of the squared
-                            second differences relative to the data misfit [-] */
-  double smooth_knot_spacing; /* knot spacing of the smoothing spline [m]; default 0.5e-3 */
+                            second differences of the coefficients relative to the
+                            data misfit [-].  With m points per knot interval h, the
+                            fit passes wavelengths longer than w_c = 2 pi h (lambda/m)^(1/4)
+                            (gain 1/2 at w_c): lambda = m (w_c / (2 pi h))^4.  Useful
+                            range up to ~1e6; default 0 */
+  double smooth_knot_spacing; /* knot spacing h of the smoothing spline [m], > 0; default 0.5e-3 */
 } wr_profile_options;
 
 /* Fill the defaults listed above. */
@@ -58,27 +64,45 @@ void wr_profile_options_default(wr_profile_options *opt);
  * `lines` (may be NULL) gives the source line of each point and `file` (may be
  * NULL) the source name, for error messages.  Validates: n >= min_points,
  * finite values, no duplicate consecutive points, no reversed segment, no
- * self-intersection.  Returns WR_EDOM (non-finite), WR_EPROFILE (geometry) or
- * WR_ENOMEM; err names the offending point. */
+ * self-intersection (crossing, touching, fold-back); smoothed points are
+ * validated again.  The points may come in either y order (stored
+ * y-increasing).  Returns WR_EDOM (non-finite value, option out of range, or
+ * a singular smoothing fit), WR_EPROFILE (geometry) or WR_ENOMEM; err names
+ * the offending point (its line when `lines` is given). */
 wr_status wr_profile_from_points(wr_profile_kind kind, const double *y, const double *z, size_t n,
                                  const wr_profile_options *opt, const char *file,
                                  const long *lines, wr_profile **out, wr_error *err);
 
-/* Read a profile file.  The format follows the extension: .prw/.prr SIMPACK
- * profile (header flags mirror.y/mirror.z/shift/rotate/units applied), .ban/.whl
- * MiniProf (ColumnDef X,Y; X = -y), anything else a plain table "y_mm z_mm"
- * with '#' comments.  kind WR_PROFILE_UNKNOWN takes the kind from the file
- * (SIMPACK type, .whl = wheel, .ban = rail) or leaves it unknown.  Errors name
- * the file and line (WR_EIO, WR_EPARSE, WR_EDOM, WR_EPROFILE). */
+/* Read a profile file (docs/profiles.md has the exact rules).  The format
+ * follows the extension: .prw/.prr SIMPACK profile (processing flags
+ * point.dist.min, shift, rotate, bounds, mirror, inversion, units applied in
+ * SIMPACK's numbered order; approx.smooth and weights not applied), .ban/.whl
+ * MiniProf (ColumnDef=X,Y; y = -X, z = Y, checked for rails, assumed for
+ * wheels; XYPoints must match; non-zero offsets refused), anything else a
+ * plain table of exactly two numbers "y_mm z_mm" per line with '#' comments.
+ * CRLF and a UTF-8 BOM are accepted.  The points are not moved: the file must
+ * be in the local convention above.  kind WR_PROFILE_UNKNOWN takes the kind
+ * from the file (SIMPACK header type, else .prw/.whl = wheel, .prr/.ban =
+ * rail) or leaves it unknown; a kind that contradicts the SIMPACK header type
+ * is WR_EINVAL.  Errors name the file and line: WR_EIO (cannot open/read),
+ * WR_EPARSE (malformed text), WR_EDOM (non-finite number), WR_EPROFILE (no or
+ * too few points, bad geometry), WR_EUNSUP (MiniProf variant not supported).
+ * On error *out is NULL. */
 wr_status wr_profile_read(const char *path, wr_profile_kind kind, const wr_profile_options *opt,
                           wr_profile **out, wr_error *err);
 
-/* Write the points as a plain table (columns y_mm z_mm, '#' header naming the
- * profile), atomically (temporary file, then rename). */
+/* Write the points as a plain table (columns y_mm z_mm, 10 significant
+ * digits, '#' header naming the kind and the profile), atomically (temporary
+ * file, then rename): on failure (WR_EIO) the previous file is untouched and
+ * no temporary is left.  Reading the file back gives the same points to the
+ * printed precision. */
 wr_status wr_profile_write(const wr_profile *p, const char *path, wr_error *err);
 
-/* Write as a SIMPACK .prw/.prr (by kind) or MiniProf .ban/.whl file, chosen by
- * the extension of path like wr_profile_read; plain otherwise. */
+/* Write as a SIMPACK .prw/.prr (neutral flags, header type from the kind) or
+ * MiniProf .ban/.whl file (X = -y), chosen by the extension of path like
+ * wr_profile_read; plain otherwise.  The extension must fit the kind (.prw,
+ * .whl wheel; .prr, .ban rail): WR_EINVAL otherwise; a profile of unknown
+ * kind takes the extension's.  Atomic like wr_profile_write. */
 wr_status wr_profile_write_as(const wr_profile *p, const char *path, wr_error *err);
 
 void wr_profile_free(wr_profile *p); /* NULL is a no-op */
@@ -116,11 +140,15 @@ wr_status wr_profile_eval(const wr_profile *p, double s, wr_profile_point *pt);
 /* Index i of the segment [s_i, s_{i+1}] containing s (clamped to the ends). */
 size_t wr_profile_segment(const wr_profile *p, double s);
 
-/* The highest point: minimum of z over the spline [m]. */
+/* The highest point: minimum of z over the spline [m] (exact: each segment's
+ * cubic is examined at its critical points).  Any output may be NULL. */
 wr_status wr_profile_highest(const wr_profile *p, double *s, double *y, double *z);
 
 /* Intersections of the spline with the horizontal line z = zc: up to `max`
- * parameters written to s_out in increasing s, count in *n. */
+ * parameters written to s_out in increasing s, count in *n (each segment's
+ * cubic is split into monotone pieces, so a level grazing the curve between
+ * knots is found; a crossing at a knot is counted once).  WR_EDOM for a
+ * non-finite zc. */
 wr_status wr_profile_cross_z(const wr_profile *p, double zc, double *s_out, size_t max, size_t *n);
 
 /* Standard profiles generated from their published definitions

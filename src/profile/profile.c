@@ -10,7 +10,14 @@
  * Validation (wr_profile_validate_points): enough points, finite values, no
  * duplicate consecutive points, no turn between consecutive segments sharper
  * than opt->reversal_angle (a reversed segment: points out of order), and no
- * two non-adjacent segments that intersect (a self-intersecting outline). */
+ * self-intersection: no two non-adjacent segments that cross or touch, no
+ * segment folding back exactly onto its predecessor.  The intersection test
+ * is a sweep over the segments sorted along the profile's wider axis, tested
+ * in tests/profile/test_validate.c against an O(n^2) brute force.
+ *
+ * Queries (wr_profile_highest, wr_profile_cross_z) split each segment's cubic
+ * at its critical points into monotone pieces, so they are exact for any
+ * spline, not only near the knots. */
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
