@@ -40,20 +40,20 @@ typedef struct wr_profile wr_profile;
 
 /* Options of profile construction and validation (docs/profiles.md). */
 typedef struct wr_profile_options {
-  size_t min_points;     /* fewer points is an error; default 10 (4 at least in any case) */
-  double duplicate_tol;  /* consecutive points closer than this are duplicates [m], >= 0;
-                            default 1e-9 */
-  double reversal_angle; /* a turn between consecutive segments larger than this
-                            is a reversed segment [rad], in (0, pi]; default 3*pi/4
-                            (135 deg; real profiles turn < 10 deg per point) */
-  double smooth;         /* smoothing of measured profiles, lambda >= 0: 0 interpolates
-                            the points; > 0 fits a penalised cubic B-spline (P-spline,
-                            Eilers & Marx 1996) with this weight of the squared
-                            second differences of the coefficients relative to the
-                            data misfit [-].  With m points per knot interval h, the
-                            fit passes wavelengths longer than w_c = 2 pi h (lambda/m)^(1/4)
-                            (gain 1/2 at w_c): lambda = m (w_c / (2 pi h))^4.  Useful
-                            range up to ~1e6; default 0 */
+  size_t min_points;          /* fewer points is an error; default 10 (4 at least in any case) */
+  double duplicate_tol;       /* consecutive points closer than this are duplicates [m], >= 0;
+                                 default 1e-9 */
+  double reversal_angle;      /* a turn between consecutive segments larger than this
+                                 is a reversed segment [rad], in (0, pi]; default 3*pi/4
+                                 (135 deg; real profiles turn < 10 deg per point) */
+  double smooth;              /* smoothing of measured profiles, lambda >= 0: 0 interpolates
+                                 the points; > 0 fits a penalised cubic B-spline (P-spline,
+                                 Eilers & Marx 1996) with this weight of the squared
+                                 second differences of the coefficients relative to the
+                                 data misfit [-].  With m points per knot interval h, the
+                                 fit passes wavelengths longer than w_c = 2 pi h (lambda/m)^(1/4)
+                                 (gain 1/2 at w_c): lambda = m (w_c / (2 pi h))^4.  Useful
+                                 range up to ~1e6; default 0 */
   double smooth_knot_spacing; /* knot spacing h of the smoothing spline [m], > 0; default 0.5e-3 */
 } wr_profile_options;
 
@@ -70,8 +70,8 @@ void wr_profile_options_default(wr_profile_options *opt);
  * a singular smoothing fit), WR_EPROFILE (geometry) or WR_ENOMEM; err names
  * the offending point (its line when `lines` is given). */
 wr_status wr_profile_from_points(wr_profile_kind kind, const double *y, const double *z, size_t n,
-                                 const wr_profile_options *opt, const char *file,
-                                 const long *lines, wr_profile **out, wr_error *err);
+                                 const wr_profile_options *opt, const char *file, const long *lines,
+                                 wr_profile **out, wr_error *err);
 
 /* Read a profile file (docs/profiles.md has the exact rules).  The format
  * follows the extension: .prw/.prr SIMPACK profile (processing flags
@@ -118,7 +118,7 @@ size_t wr_profile_npoints(const wr_profile *p);
 const double *wr_profile_ydata(const wr_profile *p);
 const double *wr_profile_zdata(const wr_profile *p);
 const double *wr_profile_sdata(const wr_profile *p); /* knot parameters, s[0] = 0 */
-double wr_profile_length(const wr_profile *p);      /* parameter range [m] */
+double wr_profile_length(const wr_profile *p);       /* parameter range [m] */
 wr_profile_kind wr_profile_get_kind(const wr_profile *p);
 const char *wr_profile_name(const wr_profile *p);
 void wr_profile_set_name(wr_profile *p, const char *name);

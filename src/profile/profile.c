@@ -19,13 +19,12 @@
  * at its critical points into monotone pieces, so they are exact for any
  * spline, not only near the knots. */
 #include <float.h>
-#include <math.h>
-#include <stdlib.h>
-#include <string.h>
-
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_poly.h>
 #include <gsl/gsl_spline.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include "core/internal.h"
 #include "profile/profile_internal.h"
@@ -68,7 +67,9 @@ void wr_profile_free(wr_profile *p) {
   free(p);
 }
 
-static long line_of(const long *lines, size_t i) { return lines ? lines[i] : 0; }
+static long line_of(const long *lines, size_t i) {
+  return lines ? lines[i] : 0;
+}
 
 /* Error about point i: names the file line when known, else the point number. */
 static wr_status point_error(wr_error *err, wr_status s, const char *file, const long *lines,
@@ -126,7 +127,8 @@ static int segments_intersect(const double *y, const double *z, size_t i, size_t
  * opposite).  The reversal-angle test catches this for any reversal_angle < pi. */
 static int adjacent_overlap(const double *y, const double *z, size_t i) {
   double o = orient(y[i], z[i], y[i + 1], z[i + 1], y[i + 2], z[i + 2]);
-  double dot = (y[i + 1] - y[i]) * (y[i + 2] - y[i + 1]) + (z[i + 1] - z[i]) * (z[i + 2] - z[i + 1]);
+  double dot =
+      (y[i + 1] - y[i]) * (y[i + 2] - y[i + 1]) + (z[i + 1] - z[i]) * (z[i + 2] - z[i + 1]);
   return o == 0 && dot < 0;
 }
 
@@ -150,7 +152,8 @@ static int cmp_seg(const void *a, const void *b) {
  * tested.  Returns 1 and the pair when there is an intersection, 0 if none,
  * -1 when out of memory.  The cost is O(n log n + k), k the number of pairs
  * with overlapping extents (a few per segment for a profile). */
-static int find_self_intersection(const double *y, const double *z, size_t n, size_t *pi, size_t *pj) {
+static int find_self_intersection(const double *y, const double *z, size_t n, size_t *pi,
+                                  size_t *pj) {
   size_t m = n - 1;
   int found = 0;
   size_t bi = 0, bj = 0;
@@ -248,9 +251,10 @@ wr_status wr_profile_validate_points(const double *y, const double *z, size_t n,
     }
     double c = (ay * by + az * bz) / (la * lb);
     if (c < cmax) {
-      return point_error(err, WR_EPROFILE, file, lines, i + 1,
-                         "reversed segment: the outline turns back on itself (points out of order?)",
-                         y[i + 1], z[i + 1]);
+      return point_error(
+          err, WR_EPROFILE, file, lines, i + 1,
+          "reversed segment: the outline turns back on itself (points out of order?)", y[i + 1],
+          z[i + 1]);
     }
   }
   size_t i, j;
@@ -267,8 +271,8 @@ wr_status wr_profile_validate_points(const double *y, const double *z, size_t n,
                lines[j], lines[j + 1], lines[i], lines[i + 1]);
     } else {
       snprintf(what, sizeof what,
-               "self-intersecting profile: segment %zu-%zu crosses or touches segment %zu-%zu", j + 1, j + 2,
-               i + 1, i + 2);
+               "self-intersecting profile: segment %zu-%zu crosses or touches segment %zu-%zu",
+               j + 1, j + 2, i + 1, i + 2);
     }
     return point_error(err, WR_EPROFILE, file, lines, j, what, y[j], z[j]);
   }
@@ -309,8 +313,8 @@ wr_status wr_profile_build_spline(wr_profile *p) {
 }
 
 wr_status wr_profile_from_points(wr_profile_kind kind, const double *y, const double *z, size_t n,
-                                 const wr_profile_options *opt, const char *file,
-                                 const long *lines, wr_profile **out, wr_error *err) {
+                                 const wr_profile_options *opt, const char *file, const long *lines,
+                                 wr_profile **out, wr_error *err) {
   *out = NULL;
   wr_profile_options def;
   if (opt == NULL) {
@@ -328,8 +332,7 @@ wr_status wr_profile_from_points(wr_profile_kind kind, const double *y, const do
   double *sy = NULL, *sz = NULL;
   size_t m = n;
   if (opt->smooth > 0.0) {
-    st = wr_profile_smooth_points(y, z, n, opt->smooth,
-                                  opt->smooth_knot_spacing, &sy, &sz, &m);
+    st = wr_profile_smooth_points(y, z, n, opt->smooth, opt->smooth_knot_spacing, &sy, &sz, &m);
     if (st != WR_OK) {
       if (st == WR_EDOM) {
         return wr_error_set(err, st, file, 0,
@@ -405,13 +408,27 @@ wr_status wr_profile_transform(const wr_profile *p, double angle, double dy, dou
   return WR_OK;
 }
 
-size_t wr_profile_npoints(const wr_profile *p) { return p->n; }
-const double *wr_profile_ydata(const wr_profile *p) { return p->y; }
-const double *wr_profile_zdata(const wr_profile *p) { return p->z; }
-const double *wr_profile_sdata(const wr_profile *p) { return p->s; }
-double wr_profile_length(const wr_profile *p) { return p->s[p->n - 1]; }
-wr_profile_kind wr_profile_get_kind(const wr_profile *p) { return p->kind; }
-const char *wr_profile_name(const wr_profile *p) { return p->name; }
+size_t wr_profile_npoints(const wr_profile *p) {
+  return p->n;
+}
+const double *wr_profile_ydata(const wr_profile *p) {
+  return p->y;
+}
+const double *wr_profile_zdata(const wr_profile *p) {
+  return p->z;
+}
+const double *wr_profile_sdata(const wr_profile *p) {
+  return p->s;
+}
+double wr_profile_length(const wr_profile *p) {
+  return p->s[p->n - 1];
+}
+wr_profile_kind wr_profile_get_kind(const wr_profile *p) {
+  return p->kind;
+}
+const char *wr_profile_name(const wr_profile *p) {
+  return p->name;
+}
 void wr_profile_set_name(wr_profile *p, const char *name) {
   snprintf(p->name, sizeof p->name, "%s", name ? name : "");
 }

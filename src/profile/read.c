@@ -160,7 +160,8 @@ static wr_status rd_next(rd *r, char **line, wr_error *err) {
   r->lineno++;
   char *s = r->buf;
   if (memchr(s, '\0', (size_t)len) != NULL) {
-    return wr_error_set(err, WR_EPARSE, r->path, r->lineno, "NUL byte in the line: not a text file");
+    return wr_error_set(err, WR_EPARSE, r->path, r->lineno,
+                        "NUL byte in the line: not a text file");
   }
   while (len > 0 && (s[len - 1] == '\n' || s[len - 1] == '\r')) {
     s[--len] = '\0';
@@ -170,8 +171,9 @@ static wr_status rd_next(rd *r, char **line, wr_error *err) {
     s += 3; /* UTF-8 byte-order mark */
   }
   if (strchr(s, '\r') != NULL) {
-    return wr_error_set(err, WR_EPARSE, r->path, r->lineno,
-                        "carriage return inside a line (old Mac line endings?): convert to LF or CRLF");
+    return wr_error_set(
+        err, WR_EPARSE, r->path, r->lineno,
+        "carriage return inside a line (old Mac line endings?): convert to LF or CRLF");
   }
   *line = s;
   return WR_OK;
@@ -329,22 +331,22 @@ static wr_status simpack_number(const char *path, long line, const char *key, co
   const char *p = val;
   int r = parse_num(&p, out);
   if (r != NUM_OK || !at_end(p, NULL)) {
-    return wr_error_set(err, WR_EPARSE, path, line, "bad value \"%.60s\" for %s (expected a finite number)",
-                        val, key);
+    return wr_error_set(err, WR_EPARSE, path, line,
+                        "bad value \"%.60s\" for %s (expected a finite number)", val, key);
   }
   return WR_OK;
 }
 
-static wr_status simpack_flag(const char *path, long line, const char *key, const char *val, int *out,
-                              wr_error *err) {
+static wr_status simpack_flag(const char *path, long line, const char *key, const char *val,
+                              int *out, wr_error *err) {
   double v = 0.0;
   wr_status st = simpack_number(path, line, key, val, &v, err);
   if (st != WR_OK) {
     return st;
   }
   if (v != 0.0 && v != 1.0) {
-    return wr_error_set(err, WR_EPARSE, path, line, "bad value \"%.60s\" for %s (expected 0 or 1)", val,
-                        key);
+    return wr_error_set(err, WR_EPARSE, path, line, "bad value \"%.60s\" for %s (expected 0 or 1)",
+                        val, key);
   }
   *out = (int)v;
   return WR_OK;
@@ -589,10 +591,11 @@ static wr_status read_miniprof(rd *r, pts *out, wr_error *err) {
           return wr_error_set(err, WR_EPARSE, r->path, r->lineno, "bad %s value \"%.60s\"", key, v);
         }
         if (x != 0.0) {
-          return wr_error_set(err, WR_EUNSUP, r->path, r->lineno,
-                              "MiniProf %s=%.60s is not supported (only 0 or empty): it is not known "
-                              "whether the points already include it",
-                              key, v);
+          return wr_error_set(
+              err, WR_EUNSUP, r->path, r->lineno,
+              "MiniProf %s=%.60s is not supported (only 0 or empty): it is not known "
+              "whether the points already include it",
+              key, v);
         }
       }
       continue;
@@ -616,7 +619,8 @@ static wr_status read_miniprof(rd *r, pts *out, wr_error *err) {
     return st;
   }
   if (!in_data) {
-    return wr_error_set(err, WR_EPARSE, r->path, r->lineno, "no ColumnDef line: not a MiniProf file");
+    return wr_error_set(err, WR_EPARSE, r->path, r->lineno,
+                        "no ColumnDef line: not a MiniProf file");
   }
   if (xy_points >= 0 && (size_t)xy_points != out->n) {
     return wr_error_set(err, WR_EPARSE, r->path, xy_line,
@@ -671,13 +675,15 @@ wr_status wr_profile_read(const char *path, wr_profile_kind kind, const wr_profi
   if (f == FMT_SIMPACK) {
     simpack_flags fl;
     st = read_simpack(&r, &p, &fl, err);
-    wr_profile_kind fk = fl.type == 1 ? WR_PROFILE_WHEEL
+    wr_profile_kind fk = fl.type == 1   ? WR_PROFILE_WHEEL
                          : fl.type == 0 ? WR_PROFILE_RAIL
                                         : kind_of_ext(path);
     if (st == WR_OK && kind != WR_PROFILE_UNKNOWN && fl.type >= 0 && kind != fk) {
-      st = wr_error_set(err, WR_EINVAL, path, 0, "the file is a %s profile (header type = %d), "
-                        "but a %s was asked for", fk == WR_PROFILE_WHEEL ? "wheel" : "rail",
-                        fl.type, kind == WR_PROFILE_WHEEL ? "wheel" : "rail");
+      st = wr_error_set(err, WR_EINVAL, path, 0,
+                        "the file is a %s profile (header type = %d), "
+                        "but a %s was asked for",
+                        fk == WR_PROFILE_WHEEL ? "wheel" : "rail", fl.type,
+                        kind == WR_PROFILE_WHEEL ? "wheel" : "rail");
     }
     if (kind == WR_PROFILE_UNKNOWN) {
       kind = fk;
@@ -697,8 +703,9 @@ wr_status wr_profile_read(const char *path, wr_profile_kind kind, const wr_profi
   free(r.buf);
   fclose(fp);
   if (st == WR_OK && p.n == 0) {
-    st = wr_error_set(err, WR_EPROFILE, path, last,
-                      last == 0 ? "empty file: no profile points" : "no profile points in the file");
+    st =
+        wr_error_set(err, WR_EPROFILE, path, last,
+                     last == 0 ? "empty file: no profile points" : "no profile points in the file");
   }
   if (st == WR_OK) {
     st = wr_profile_from_points(kind, p.y, p.z, p.n, opt, path, p.line, out, err);
@@ -752,25 +759,28 @@ static wr_status write_points(const wr_profile *p, const char *path, fmt f, wr_p
     /* All processing flags neutral: the points are already in the local frame. */
     fprintf(fp, "! SIMPACK %s profile%s%s, written by wheelrail\n", kind_word(kind),
             name[0] ? ": " : "", name);
-    fprintf(fp, "header.begin\n  version = 1\n  type = %d  ! 0=rail profile, 1=wheel profile\n"
-                "header.end\n",
+    fprintf(fp,
+            "header.begin\n  version = 1\n  type = %d  ! 0=rail profile, 1=wheel profile\n"
+            "header.end\n",
             kind == WR_PROFILE_WHEEL ? 1 : 0);
-    fprintf(fp, "spline.begin\n"
-                "  approx.smooth = 0.0\n"
-                "  point.dist.min = 0.0\n"
-                "  shift.y = 0.0\n  shift.z = 0.0\n  rotate = 0.0\n"
-                "  bound.y.min = 1.0\n  bound.y.max = 0.0\n"
-                "  bound.z.min = 1.0\n  bound.z.max = 0.0\n"
-                "  mirror.y = 0\n  mirror.z = 0\n  inversion = 0\n"
-                "  units.len.f = 1000.\n  units.ang.f = 1.\n"
-                "  point.begin\n");
+    fprintf(fp,
+            "spline.begin\n"
+            "  approx.smooth = 0.0\n"
+            "  point.dist.min = 0.0\n"
+            "  shift.y = 0.0\n  shift.z = 0.0\n  rotate = 0.0\n"
+            "  bound.y.min = 1.0\n  bound.y.max = 0.0\n"
+            "  bound.z.min = 1.0\n  bound.z.max = 0.0\n"
+            "  mirror.y = 0\n  mirror.z = 0\n  inversion = 0\n"
+            "  units.len.f = 1000.\n  units.ang.f = 1.\n"
+            "  point.begin\n");
     for (size_t i = 0; i < p->n; ++i) {
       fprintf(fp, "    %.*g %.*g\n", D, p->y[i] * 1e3, D, p->z[i] * 1e3);
     }
     fprintf(fp, "  point.end\nspline.end\n");
   } else {
-    fprintf(fp, "Filename=%s\nProgramName=wheelrail\nXYPoints=%zu\nXOffset=0.0000\nYOffset=0.0000\n"
-                "ColumnDef=X,Y\n\n",
+    fprintf(fp,
+            "Filename=%s\nProgramName=wheelrail\nXYPoints=%zu\nXOffset=0.0000\nYOffset=0.0000\n"
+            "ColumnDef=X,Y\n\n",
             name, p->n);
     for (size_t i = 0; i < p->n; ++i) {
       fprintf(fp, "%.*g\t%.*g\n", D, -p->y[i] * 1e3, D, p->z[i] * 1e3);
@@ -791,8 +801,9 @@ wr_status wr_profile_write_as(const wr_profile *p, const char *path, wr_error *e
   wr_profile_kind ek = kind_of_ext(path), kind = p->kind;
   if (f != FMT_PLAIN) {
     if (kind != WR_PROFILE_UNKNOWN && kind != ek) {
-      return wr_error_set(err, WR_EINVAL, path, 0, "a %s profile cannot be written as .%s (a %s format)",
-                          kind_word(kind), ext_of(path), kind_word(ek));
+      return wr_error_set(err, WR_EINVAL, path, 0,
+                          "a %s profile cannot be written as .%s (a %s format)", kind_word(kind),
+                          ext_of(path), kind_word(ek));
     }
     kind = ek;
   }

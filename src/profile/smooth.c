@@ -30,13 +30,12 @@
  *
  * The smoothed curve is returned sampled at the data's parameters, so the
  * point count and order are kept. */
-#include <math.h>
-#include <stdlib.h>
-
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_linalg.h>
 #include <gsl/gsl_matrix.h>
 #include <gsl/gsl_vector.h>
+#include <math.h>
+#include <stdlib.h>
 
 #include "profile/profile_internal.h"
 
@@ -55,7 +54,9 @@ typedef struct basis {
   double L, delta;
 } basis;
 
-static double knot(const basis *b, long q) { return (double)(q - (ORDER - 1)) * b->delta; }
+static double knot(const basis *b, long q) {
+  return (double)(q - (ORDER - 1)) * b->delta;
+}
 
 /* The 4 non-zero cubic B-splines at x, B_{i0} ... B_{i0+3}: the Cox-de Boor
  * recurrence (C. de Boor, A Practical Guide to Splines, 1978, ch. X,

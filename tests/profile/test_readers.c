@@ -90,7 +90,8 @@ static double max_point_diff(const wr_profile *a, const wr_profile *b, double dy
   return d;
 }
 
-static void compare_shared(const char *raw, const char *txt, double dy_mm, wr_profile_kind want_kind) {
+static void compare_shared(const char *raw, const char *txt, double dy_mm,
+                           wr_profile_kind want_kind) {
   char rawname[256];
   snprintf(rawname, sizeof rawname, "raw/eve70a_CONTACT/%s", raw);
   const char *f = wr_test_shared_profile(rawname);
@@ -115,7 +116,8 @@ static void compare_shared(const char *raw, const char *txt, double dy_mm, wr_pr
   snprintf(what, sizeof what, "read %s", txt);
   CHECK_STATUS(what, wr_profile_read(g, WR_PROFILE_UNKNOWN, NULL, &b, &err), WR_OK);
   if (a && b) {
-    snprintf(what, sizeof what, "%s kind (%s)", raw, want_kind == WR_PROFILE_WHEEL ? "wheel" : "rail");
+    snprintf(what, sizeof what, "%s kind (%s)", raw,
+             want_kind == WR_PROFILE_WHEEL ? "wheel" : "rail");
     CHECK(what, wr_profile_get_kind(a) == want_kind);
     snprintf(what, sizeof what, "%s%s = %s point for point [m]", raw,
              dy_mm != 0.0 ? " shifted by y - 70 mm" : "", txt);
@@ -283,11 +285,12 @@ static void test_simpack_flags(void) {
     CHECK_NEAR("  first kept y [m]", wr_profile_ydata(p)[0], -10e-3, 1e-15);
     wr_profile_free(p);
   }
-  p = read_ok("SIMPACK bound.z.min = 0, bound.z.max = 0.3 (inactive y bound: min > max)",
-              simpack_file("boundz.prr",
-                           "  bound.y.min = 1\n  bound.y.max = 0\n  bound.z.min = 0\n  bound.z.max = 0.3\n",
-                           n),
-              WR_PROFILE_UNKNOWN);
+  p = read_ok(
+      "SIMPACK bound.z.min = 0, bound.z.max = 0.3 (inactive y bound: min > max)",
+      simpack_file("boundz.prr",
+                   "  bound.y.min = 1\n  bound.y.max = 0\n  bound.z.min = 0\n  bound.z.max = 0.3\n",
+                   n),
+      WR_PROFILE_UNKNOWN);
   if (p) {
     /* z = y^2/512 <= 0.3 for |y| <= 12.4: y = -12 ... 12 step 2 */
     CHECK("  13 points with z <= 0.3 mm kept", wr_profile_npoints(p) == 13);
@@ -311,7 +314,8 @@ static void test_simpack_flags(void) {
     arc_lines(buf, sizeof buf, n, "    %.10g %.10g\n");
     strcat(buf, "  point.end\nspline.end\n");
     /* the numbers are the mm values: read as metres they are 1000 times larger */
-    p = read_ok("SIMPACK units.len.f = 1 (metres)", write_text("metres.prr", buf), WR_PROFILE_UNKNOWN);
+    p = read_ok("SIMPACK units.len.f = 1 (metres)", write_text("metres.prr", buf),
+                WR_PROFILE_UNKNOWN);
     if (p) {
       arc_point(0, n, &y0, &z0);
       CHECK_NEAR("  y[0] = value in metres", wr_profile_ydata(p)[0], y0 * 1e3, 1e-12);
@@ -356,7 +360,8 @@ static void test_text_robustness(void) {
   /* BOM directly before a number */
   strcpy(buf, "\xEF\xBB\xBF");
   arc_lines(buf, sizeof buf, n, "%.10g %.10g\n");
-  p = read_ok("plain table starting with BOM + number", write_text("bomnum.txt", buf), WR_PROFILE_RAIL);
+  p = read_ok("plain table starting with BOM + number", write_text("bomnum.txt", buf),
+              WR_PROFILE_RAIL);
   wr_profile_free(p);
   /* A very long comment line and a long blank run before a number */
   {
@@ -377,7 +382,8 @@ static void test_text_robustness(void) {
   /* MiniProf with CRLF and '"' markers */
   strcpy(buf, "Filename=x.ban\r\nXYPoints=21\r\nXOffset=0.0000\r\nTilt=\r\nColumnDef=X,Y\r\n\r\n");
   arc_lines(buf, sizeof buf, n, "\" %.7E\t%.7E\r\n");
-  p = read_ok("MiniProf .ban with CRLF and '\"' markers", write_text("m.ban", buf), WR_PROFILE_UNKNOWN);
+  p = read_ok("MiniProf .ban with CRLF and '\"' markers", write_text("m.ban", buf),
+              WR_PROFILE_UNKNOWN);
   if (p) {
     CHECK("  kind rail (.ban)", wr_profile_get_kind(p) == WR_PROFILE_RAIL);
     /* X = -y: the file's X runs -20 ... 20, so y runs 20 ... -20 and is stored reversed */
@@ -393,7 +399,8 @@ static void test_parse_errors(void) {
   read_fails("a directory", wr_test_tmpdir(), WR_EIO, 1);
   read_fails("empty file (0 bytes)", write_text("empty.txt", ""), WR_EPROFILE, 0);
   read_fails("only comments", write_text("comments.txt", "# a\n# b\n\n"), WR_EPROFILE, 3);
-  read_fails("non-numeric text", write_text("text.txt", "# y z\n1 2\n3 4\nfoo bar\n"), WR_EPARSE, 4);
+  read_fails("non-numeric text", write_text("text.txt", "# y z\n1 2\n3 4\nfoo bar\n"), WR_EPARSE,
+             4);
   read_fails("uncommented header line", write_text("hdr.txt", "y_mm z_mm\n1 2\n"), WR_EPARSE, 1);
   read_fails("one number only", write_text("one.txt", "1 2\n3\n"), WR_EPARSE, 2);
   read_fails("trailing garbage", write_text("trail.txt", "1 2\n3 4 xyz\n"), WR_EPARSE, 2);
@@ -413,9 +420,10 @@ static void test_parse_errors(void) {
   }
   read_fails("bare CR line endings", write_text("cr.txt", "1 2\r3 4\r5 6\r"), WR_EPARSE, 1);
   /* SIMPACK */
-  read_fails("SIMPACK without point.begin",
-             write_text("nopts.prr", "header.begin\n type = 0\nheader.end\nspline.begin\nspline.end\n"),
-             WR_EPARSE, 5);
+  read_fails(
+      "SIMPACK without point.begin",
+      write_text("nopts.prr", "header.begin\n type = 0\nheader.end\nspline.begin\nspline.end\n"),
+      WR_EPARSE, 5);
   snprintf(buf, sizeof buf, "%s point.begin\n", SP_HEAD);
   arc_lines(buf, sizeof buf, 12, "%.10g %.10g\n");
   read_fails("SIMPACK without point.end (truncated)", write_text("noend.prr", buf), WR_EPARSE, 18);
@@ -424,32 +432,40 @@ static void test_parse_errors(void) {
   strcat(buf, " point.end\n point.begin\n 1 2\n point.end\nspline.end\n");
   read_fails("SIMPACK second point block", write_text("two.prr", buf), WR_EPARSE, 20);
   read_fails("SIMPACK bad header value (mirror.y = yes)",
-             write_text("badval.prr", "header.begin\n type = 0\nheader.end\nspline.begin\n"
-                                      " mirror.y = yes\n point.begin\n 1 2\n point.end\nspline.end\n"),
+             write_text("badval.prr",
+                        "header.begin\n type = 0\nheader.end\nspline.begin\n"
+                        " mirror.y = yes\n point.begin\n 1 2\n point.end\nspline.end\n"),
              WR_EPARSE, 5);
-  read_fails("SIMPACK mirror.y = 2",
-             write_text("badflag.prr", "spline.begin\n mirror.y = 2\n point.begin\n 1 2\n point.end\n"),
-             WR_EPARSE, 2);
+  read_fails(
+      "SIMPACK mirror.y = 2",
+      write_text("badflag.prr", "spline.begin\n mirror.y = 2\n point.begin\n 1 2\n point.end\n"),
+      WR_EPARSE, 2);
   read_fails("SIMPACK type = 3 in the header",
              write_text("badtype.prr", "header.begin\n type = 3\nheader.end\n"), WR_EPARSE, 2);
   read_fails("SIMPACK shift.y = 1.0mm",
-             write_text("badshift.prr", "spline.begin\n shift.y = 1.0mm\n point.begin\n 1 2\n point.end\n"),
+             write_text("badshift.prr",
+                        "spline.begin\n shift.y = 1.0mm\n point.begin\n 1 2\n point.end\n"),
              WR_EPARSE, 2);
-  read_fails("SIMPACK units.len.f = 0",
-             write_text("badunit.prr", "spline.begin\n units.len.f = 0\n point.begin\n 1 2\n point.end\n"),
-             WR_EPARSE, 2);
+  read_fails(
+      "SIMPACK units.len.f = 0",
+      write_text("badunit.prr", "spline.begin\n units.len.f = 0\n point.begin\n 1 2\n point.end\n"),
+      WR_EPARSE, 2);
   read_fails("SIMPACK stray line in the header",
-             write_text("stray.prr", "header.begin\n type = 0\n hello world\nheader.end\n"), WR_EPARSE, 3);
+             write_text("stray.prr", "header.begin\n type = 0\n hello world\nheader.end\n"),
+             WR_EPARSE, 3);
   read_fails("SIMPACK non-numeric point",
              write_text("badpt.prr", "spline.begin\n point.begin\n 1 2\n 3 four\n point.end\n"),
              WR_EPARSE, 4);
   read_fails("SIMPACK nan point",
-             write_text("nanpt.prr", "spline.begin\n point.begin\n 1 2\n 3 NaN\n point.end\n"), WR_EDOM, 4);
-  read_fails("SIMPACK point block of too few points",
-             write_text("few.prr", "spline.begin\n point.begin\n 1 2\n 3 4\n point.end\nspline.end\n"),
-             WR_EPROFILE, 4);
+             write_text("nanpt.prr", "spline.begin\n point.begin\n 1 2\n 3 NaN\n point.end\n"),
+             WR_EDOM, 4);
+  read_fails(
+      "SIMPACK point block of too few points",
+      write_text("few.prr", "spline.begin\n point.begin\n 1 2\n 3 4\n point.end\nspline.end\n"),
+      WR_EPROFILE, 4);
   /* MiniProf */
-  read_fails("MiniProf without ColumnDef", write_text("nocd.ban", "Filename=a\nXYPoints=3\n"), WR_EPARSE, 2);
+  read_fails("MiniProf without ColumnDef", write_text("nocd.ban", "Filename=a\nXYPoints=3\n"),
+             WR_EPARSE, 2);
   read_fails("MiniProf unsupported ColumnDef",
              write_text("cd.ban", "Filename=a\nColumnDef=X,Y,Z\n1 2 3\n"), WR_EUNSUP, 2);
   read_fails("MiniProf header line without '='",
@@ -461,10 +477,14 @@ static void test_parse_errors(void) {
   arc_lines(buf, sizeof buf, 21, "%.7E\t%.7E\n");
   strcat(buf, "End=1\n");
   read_fails("MiniProf text after the data", write_text("after.ban", buf), WR_EPARSE, 24);
-  read_fails("MiniProf bad XYPoints", write_text("xyp.ban", "XYPoints=many\nColumnDef=X,Y\n"), WR_EPARSE, 1);
-  read_fails("MiniProf non-zero XOffset", write_text("xoff.ban", "XOffset=1.5\nColumnDef=X,Y\n"), WR_EUNSUP, 1);
-  read_fails("MiniProf non-zero Tilt", write_text("tilt.ban", "Tilt=0.025\nColumnDef=X,Y\n"), WR_EUNSUP, 1);
-  read_fails("MiniProf one number", write_text("one.ban", "ColumnDef=X,Y\n1\t2\n3\n"), WR_EPARSE, 3);
+  read_fails("MiniProf bad XYPoints", write_text("xyp.ban", "XYPoints=many\nColumnDef=X,Y\n"),
+             WR_EPARSE, 1);
+  read_fails("MiniProf non-zero XOffset", write_text("xoff.ban", "XOffset=1.5\nColumnDef=X,Y\n"),
+             WR_EUNSUP, 1);
+  read_fails("MiniProf non-zero Tilt", write_text("tilt.ban", "Tilt=0.025\nColumnDef=X,Y\n"),
+             WR_EUNSUP, 1);
+  read_fails("MiniProf one number", write_text("one.ban", "ColumnDef=X,Y\n1\t2\n3\n"), WR_EPARSE,
+             3);
   /* .whl: a wheel whose flange comes out at y > 0 (file in another convention) */
   strcpy(buf, "ColumnDef=X,Y\n");
   for (int i = 0; i <= 20; ++i) {
@@ -507,8 +527,9 @@ static void round_trip(const wr_profile *p, const char *name) {
   /* the plain format does not record the kind: give it; the others must restore it */
   int plain = strstr(name, ".txt") != NULL;
   snprintf(what, sizeof what, "read back %s%s", name, plain ? "" : " (kind from the file)");
-  if (!CHECK_STATUS(what, wr_profile_read(path, plain ? wr_profile_get_kind(p) : WR_PROFILE_UNKNOWN,
-                                          NULL, &q, &err),
+  if (!CHECK_STATUS(what,
+                    wr_profile_read(path, plain ? wr_profile_get_kind(p) : WR_PROFILE_UNKNOWN, NULL,
+                                    &q, &err),
                     WR_OK)) {
     char buf[1200];
     wr_error_format(&err, buf, sizeof buf);
@@ -529,7 +550,8 @@ static void round_trip(const wr_profile *p, const char *name) {
       double tol_z = 5e-10 * fabs(wr_profile_zdata(p)[i]) + 1e-18;
       worst = fmax(worst, fmax(ey / tol_y, ez / tol_z));
     }
-    snprintf(what, sizeof what, "%s: points equal to the printed precision (error / tolerance)", name);
+    snprintf(what, sizeof what, "%s: points equal to the printed precision (error / tolerance)",
+             name);
     CHECK_NEAR(what, worst, 0.0, 1.0 + 1e-6);
   }
   snprintf(what, sizeof what, "%s: kind kept", name);
@@ -583,16 +605,18 @@ static void test_writers(void) {
     free(t);
   }
   /* kind and extension must agree */
-  CHECK_STATUS("write a wheel as .prr -> WR_EINVAL", wr_profile_write_as(w, tmp_path("x.prr"), &err),
-               WR_EINVAL);
+  CHECK_STATUS("write a wheel as .prr -> WR_EINVAL",
+               wr_profile_write_as(w, tmp_path("x.prr"), &err), WR_EINVAL);
   CHECK_STATUS("write a rail as .whl -> WR_EINVAL", wr_profile_write_as(r, tmp_path("x.whl"), &err),
                WR_EINVAL);
-  CHECK("  ... nothing written", access(tmp_path("x.prr"), F_OK) != 0 && access(tmp_path("x.whl"), F_OK) != 0);
+  CHECK("  ... nothing written",
+        access(tmp_path("x.prr"), F_OK) != 0 && access(tmp_path("x.whl"), F_OK) != 0);
 
   /* atomic output: a missing directory */
   const char *nodir = tmp_path("no_such_dir/out.txt");
   wr_error_clear(&err);
-  CHECK_STATUS("write into a missing directory -> WR_EIO", wr_profile_write(w, nodir, &err), WR_EIO);
+  CHECK_STATUS("write into a missing directory -> WR_EIO", wr_profile_write(w, nodir, &err),
+               WR_EIO);
   CHECK("  err names the output file", strcmp(err.file, nodir) == 0);
   CHECK("  no file and no directory created", access(tmp_path("no_such_dir"), F_OK) != 0);
   /* the parent is a regular file */
@@ -605,12 +629,14 @@ static void test_writers(void) {
     mkdir(ro, 0555);
     char out[1100];
     snprintf(out, sizeof out, "%s/out.txt", ro);
-    CHECK_STATUS("write into a read-only directory -> WR_EIO", wr_profile_write(w, out, &err), WR_EIO);
+    CHECK_STATUS("write into a read-only directory -> WR_EIO", wr_profile_write(w, out, &err),
+                 WR_EIO);
     CHECK("  nothing left there", access(out, F_OK) != 0 && no_temporaries(ro, "out"));
     chmod(ro, 0755);
   } else {
-    printf("     (running as root: the read-only directory case is skipped; "
-           "the file-size limit below makes the write fail instead)\n");
+    printf(
+        "     (running as root: the read-only directory case is skipped; "
+        "the file-size limit below makes the write fail instead)\n");
   }
   /* a write that fails in the middle (file size limit) leaves the old file */
   const char *target = write_text("keep.txt", "# the previous results\n1 2\n");

@@ -24,14 +24,13 @@
  *  - Errors: lambda < 0 or NaN, knot spacing 0, lambda = 0 with more knots
  *    than the data determine (singular) -> WR_EDOM; through
  *    wr_profile_options.smooth on a measured file the count and order are kept. */
+#include <gsl/gsl_linalg.h>
+#include <gsl/gsl_matrix.h>
+#include <gsl/gsl_vector.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
-
-#include <gsl/gsl_linalg.h>
-#include <gsl/gsl_matrix.h>
-#include <gsl/gsl_vector.h>
 
 #include "core/internal.h"
 #include "profile/profile_internal.h"
@@ -45,7 +44,9 @@ static double urand(void) {
   rng ^= rng << 17;
   return ((double)(rng >> 11) + 0.5) * (1.0 / 9007199254740992.0);
 }
-static double gauss(void) { return sqrt(-2.0 * log(urand())) * cos(2.0 * WR_PI * urand()); }
+static double gauss(void) {
+  return sqrt(-2.0 * log(urand())) * cos(2.0 * WR_PI * urand());
+}
 
 /* The cardinal cubic B-spline on [0, 4) (closed form, e.g. de Boor 1978,
  * ch. IX): independent of the recurrence used in smooth.c. */
@@ -192,7 +193,8 @@ static void test_vs_dense(void) {
         z1[i] = zo[i];
         d = fmax(d, hypot(y1[i] - y2[i], z1[i] - z2[i]));
       }
-      snprintf(what, sizeof what, "lambda = %g: banded = dense reference, max |diff| / 0.06 m", lambdas[k]);
+      snprintf(what, sizeof what, "lambda = %g: banded = dense reference, max |diff| / 0.06 m",
+               lambdas[k]);
       CHECK_NEAR(what, d / 0.06, 0.0, 1e-10);
     }
     free(yo);
@@ -231,8 +233,8 @@ static void test_reproduce(void) {
   wr_error err;
   if (wr_profile_generate("S1002", &g, &s, &err) == WR_OK) {
     n = wr_profile_npoints(s);
-    if (wr_profile_smooth_points(wr_profile_ydata(s), wr_profile_zdata(s), n, 0.0, 0.5e-3, &yo, &zo, &m) ==
-        WR_OK) {
+    if (wr_profile_smooth_points(wr_profile_ydata(s), wr_profile_zdata(s), n, 0.0, 0.5e-3, &yo, &zo,
+                                 &m) == WR_OK) {
       d = 0;
       size_t hint = 0;
       for (size_t i = 0; i < n; ++i) {
@@ -240,7 +242,8 @@ static void test_reproduce(void) {
       }
       free(yo);
       free(zo);
-      CHECK_NEAR("lambda = 0, knots 0.5 mm: S1002 reproduced (normal distance) [mm]", d * 1e3, 0.0, 2e-3);
+      CHECK_NEAR("lambda = 0, knots 0.5 mm: S1002 reproduced (normal distance) [mm]", d * 1e3, 0.0,
+                 2e-3);
     }
     wr_profile_free(s);
   }
@@ -290,14 +293,16 @@ static void test_noise(void) {
   wr_profile_options opt;
   wr_profile_options_default(&opt);
   wr_profile *noisy = NULL, *smooth = NULL;
-  CHECK_STATUS("noisy S1002 interpolated", wr_profile_from_points(WR_PROFILE_WHEEL, y, z, n, &opt, NULL, NULL,
-                                                                  &noisy, &err), WR_OK);
+  CHECK_STATUS("noisy S1002 interpolated",
+               wr_profile_from_points(WR_PROFILE_WHEEL, y, z, n, &opt, NULL, NULL, &noisy, &err),
+               WR_OK);
   /* lambda from the rule: cutoff wavelength 3 mm, h = 0.5 mm, m = 5 points per knot */
   double h = 0.5e-3, m = h / g.ds, wc = 3e-3;
   opt.smooth = m * pow(wc / (2 * WR_PI * h), 4);
   printf("     lambda for a 3 mm cutoff: %.4g\n", opt.smooth);
-  CHECK_STATUS("noisy S1002 smoothed", wr_profile_from_points(WR_PROFILE_WHEEL, y, z, n, &opt, NULL, NULL,
-                                                              &smooth, &err), WR_OK);
+  CHECK_STATUS("noisy S1002 smoothed",
+               wr_profile_from_points(WR_PROFILE_WHEEL, y, z, n, &opt, NULL, NULL, &smooth, &err),
+               WR_OK);
   if (noisy && smooth) {
     double e0 = 0, e1 = 0;
     size_t hint0 = 0, hint1 = 0;
@@ -312,17 +317,22 @@ static void test_noise(void) {
     CHECK_NEAR("noisy points: RMS distance to the clean S1002 = sigma [um]", e0 * 1e6, 10.0, 1.0);
     CHECK("smoothed: RMS distance < sigma / 2", e1 < 0.5 * e0);
     printf("     RMS distance: noisy %.3g um, smoothed %.3g um\n", e0 * 1e6, e1 * 1e6);
-    /* curvature on the tread, y in [-15, 25] mm: inside one smooth section (B), away from the joins */
-    double k0 = kappa_rms(noisy, clean, -15e-3, 25e-3), k1 = kappa_rms(smooth, clean, -15e-3, 25e-3);
+    /* curvature on the tread, y in [-15, 25] mm: inside one smooth section (B), away from the joins
+     */
+    double k0 = kappa_rms(noisy, clean, -15e-3, 25e-3),
+           k1 = kappa_rms(smooth, clean, -15e-3, 25e-3);
     printf("     RMS curvature error on the tread: noisy %.4g 1/m, smoothed %.4g 1/m\n", k0, k1);
     CHECK("smoothed: RMS curvature error on the tread 20 times smaller", k1 < k0 / 20);
     /* a longer cutoff for curvature: noise in kappa ~ sigma (2 pi / w_c)^2 sqrt(ds / w_c) */
     wr_profile *s10 = NULL;
     opt.smooth = m * pow(10e-3 / (2 * WR_PI * h), 4);
-    if (CHECK_STATUS("noisy S1002 smoothed with a 10 mm cutoff",
-                     wr_profile_from_points(WR_PROFILE_WHEEL, y, z, n, &opt, NULL, NULL, &s10, &err), WR_OK)) {
+    if (CHECK_STATUS(
+            "noisy S1002 smoothed with a 10 mm cutoff",
+            wr_profile_from_points(WR_PROFILE_WHEEL, y, z, n, &opt, NULL, NULL, &s10, &err),
+            WR_OK)) {
       double k2 = kappa_rms(s10, clean, -15e-3, 25e-3);
-      printf("     10 mm cutoff (lambda %.4g): RMS curvature error on the tread %.4g 1/m\n", opt.smooth, k2);
+      printf("     10 mm cutoff (lambda %.4g): RMS curvature error on the tread %.4g 1/m\n",
+             opt.smooth, k2);
       CHECK("  below 1 1/m (tread radii >= 0.3 m: kappa <= 3.3 1/m)", k2 < 1.0);
       wr_profile_free(s10);
     }
@@ -388,8 +398,10 @@ static void test_large_lambda(void) {
         sss += sp[i] * sp[i];
         ssy += sp[i] * y[i];
       }
-      double dn = (double)n, b = (dn * ssy - ss * sy) / (dn * sss - ss * ss), a = (sy - b * ss) / dn;
-      CHECK_NEAR("lambda 1e12: first point on the least-squares line y(s) = a + b s [m]", yo[0], a, 1e-5);
+      double dn = (double)n, b = (dn * ssy - ss * sy) / (dn * sss - ss * ss),
+             a = (sy - b * ss) / dn;
+      CHECK_NEAR("lambda 1e12: first point on the least-squares line y(s) = a + b s [m]", yo[0], a,
+                 1e-5);
       CHECK_NEAR("  last point [m]", yo[n - 1], a + b * sp[n - 1], 1e-5);
       free(sp);
     }
@@ -434,8 +446,10 @@ static void test_cutoff_rule(void) {
   double lambda = m * pow(wc / (2 * WR_PI * h), 4);
   printf("     cutoff 4 mm, h 0.5 mm, m 5: lambda = %.4g\n", lambda);
   CHECK_NEAR("gain at w = w_c (rule: 1/2)", gain(wc, lambda, ds, h), 0.5, 0.08);
-  CHECK_NEAR("gain at w = 4 w_c (rule: 1/(1 + 1/256) = 0.996)", gain(4 * wc, lambda, ds, h), 0.996, 0.02);
-  CHECK_NEAR("gain at w = w_c / 2 (rule: 1/17 = 0.059)", gain(0.5 * wc, lambda, ds, h), 0.059, 0.03);
+  CHECK_NEAR("gain at w = 4 w_c (rule: 1/(1 + 1/256) = 0.996)", gain(4 * wc, lambda, ds, h), 0.996,
+             0.02);
+  CHECK_NEAR("gain at w = w_c / 2 (rule: 1/17 = 0.059)", gain(0.5 * wc, lambda, ds, h), 0.059,
+             0.03);
 }
 
 static void test_cost(void) {
@@ -469,10 +483,14 @@ static void test_errors(void) {
     y[i] = i * 1e-3;
     z[i] = 1e-4 * sin(i);
   }
-  CHECK_STATUS("lambda < 0 -> WR_EDOM", wr_profile_smooth_points(y, z, 50, -1, 0.5e-3, &yo, &zo, &m), WR_EDOM);
-  CHECK_STATUS("lambda NaN -> WR_EDOM", wr_profile_smooth_points(y, z, 50, NAN, 0.5e-3, &yo, &zo, &m), WR_EDOM);
-  CHECK_STATUS("knot spacing 0 -> WR_EDOM", wr_profile_smooth_points(y, z, 50, 1, 0, &yo, &zo, &m), WR_EDOM);
-  CHECK_STATUS("3 points -> WR_EDOM", wr_profile_smooth_points(y, z, 3, 1, 0.5e-3, &yo, &zo, &m), WR_EDOM);
+  CHECK_STATUS("lambda < 0 -> WR_EDOM",
+               wr_profile_smooth_points(y, z, 50, -1, 0.5e-3, &yo, &zo, &m), WR_EDOM);
+  CHECK_STATUS("lambda NaN -> WR_EDOM",
+               wr_profile_smooth_points(y, z, 50, NAN, 0.5e-3, &yo, &zo, &m), WR_EDOM);
+  CHECK_STATUS("knot spacing 0 -> WR_EDOM", wr_profile_smooth_points(y, z, 50, 1, 0, &yo, &zo, &m),
+               WR_EDOM);
+  CHECK_STATUS("3 points -> WR_EDOM", wr_profile_smooth_points(y, z, 3, 1, 0.5e-3, &yo, &zo, &m),
+               WR_EDOM);
   /* points every 1 mm, knots every 0.1 mm, lambda 0: empty knot intervals */
   CHECK_STATUS("lambda 0 with knots denser than the data -> WR_EDOM (singular)",
                wr_profile_smooth_points(y, z, 50, 0, 0.1e-3, &yo, &zo, &m), WR_EDOM);
@@ -490,8 +508,8 @@ static void test_errors(void) {
   wr_profile *p = NULL;
   wr_error err;
   /* smooth = 0 means "interpolate": the knot spacing is then irrelevant */
-  CHECK_STATUS("from_points with smooth = 0 interpolates", wr_profile_from_points(WR_PROFILE_RAIL, y, z, 50,
-                                                                                  &opt, NULL, NULL, &p, &err),
+  CHECK_STATUS("from_points with smooth = 0 interpolates",
+               wr_profile_from_points(WR_PROFILE_RAIL, y, z, 50, &opt, NULL, NULL, &p, &err),
                WR_OK);
   wr_profile_free(p);
   /* a measured profile read with smoothing */
@@ -500,8 +518,10 @@ static void test_errors(void) {
     wr_profile *raw = NULL, *sm = NULL;
     wr_profile_options_default(&opt);
     opt.smooth = 1.0;
-    CHECK_STATUS("worn rail read without smoothing", wr_profile_read(f, WR_PROFILE_RAIL, NULL, &raw, &err), WR_OK);
-    CHECK_STATUS("worn rail read with smooth = 1", wr_profile_read(f, WR_PROFILE_RAIL, &opt, &sm, &err), WR_OK);
+    CHECK_STATUS("worn rail read without smoothing",
+                 wr_profile_read(f, WR_PROFILE_RAIL, NULL, &raw, &err), WR_OK);
+    CHECK_STATUS("worn rail read with smooth = 1",
+                 wr_profile_read(f, WR_PROFILE_RAIL, &opt, &sm, &err), WR_OK);
     if (raw && sm) {
       CHECK("  same point count", wr_profile_npoints(raw) == wr_profile_npoints(sm));
       double d = 0;

@@ -130,7 +130,8 @@ static void test_circles(void) {
     if (p) {
       wr_profile_point pt;
       wr_profile_eval(p, 0.0, &pt);
-      CHECK_NEAR("R13: kappa at the first point is 0 (natural end condition) [1/m]", pt.kappa, 0.0, 1e-9);
+      CHECK_NEAR("R13: kappa at the first point is 0 (natural end condition) [1/m]", pt.kappa, 0.0,
+                 1e-9);
       wr_profile_free(p);
     }
   }
@@ -150,7 +151,8 @@ static void test_sign(void) {
   wr_profile_point pt;
   if (p) {
     wr_profile_eval(p, 0.5 * wr_profile_length(p), &pt);
-    CHECK_REL("rail crown z = y^2/2R, R300: kappa at the top = +1/R [1/m]", pt.kappa, 1.0 / 0.3, 1e-4);
+    CHECK_REL("rail crown z = y^2/2R, R300: kappa at the top = +1/R [1/m]", pt.kappa, 1.0 / 0.3,
+              1e-4);
     wr_profile_free(p);
   }
   for (int i = 0; i <= 100; ++i) {
@@ -207,7 +209,8 @@ static void test_lines(void) {
   wr_profile_point pt;
   CHECK_STATUS("eval at s = -1e-9 -> WR_EDOM", wr_profile_eval(p, -1e-9, &pt), WR_EDOM);
   CHECK("  fields NaN", isnan(pt.y) && isnan(pt.z) && isnan(pt.kappa) && isnan(pt.ty));
-  CHECK_STATUS("eval at s = length * (1 + 1e-12) -> WR_EDOM", wr_profile_eval(p, L * (1 + 1e-12), &pt), WR_EDOM);
+  CHECK_STATUS("eval at s = length * (1 + 1e-12) -> WR_EDOM",
+               wr_profile_eval(p, L * (1 + 1e-12), &pt), WR_EDOM);
   CHECK_STATUS("eval at s = NaN -> WR_EDOM", wr_profile_eval(p, NAN, &pt), WR_EDOM);
   CHECK_STATUS("eval at s = 0 and s = length -> WR_OK",
                wr_profile_eval(p, 0.0, &pt) | wr_profile_eval(p, L, &pt), WR_OK);
@@ -337,7 +340,8 @@ static void cross_case(const char *name, const wr_profile *p, double zc) {
   wr_profile_cross_z(p, zc, s, 64, &n);
   nb = brute_cross(p, zc, sb, 64);
   char what[240];
-  snprintf(what, sizeof what, "%s, z = %.6g mm: %zu crossings (brute force %zu)", name, zc * 1e3, n, nb);
+  snprintf(what, sizeof what, "%s, z = %.6g mm: %zu crossings (brute force %zu)", name, zc * 1e3, n,
+           nb);
   int same = n == nb;
   CHECK(what, same);
   if (same) {
@@ -345,7 +349,8 @@ static void cross_case(const char *name, const wr_profile *p, double zc) {
     for (size_t i = 0; i < n; ++i) {
       d = fmax(d, fabs(s[i] - sb[i]));
     }
-    snprintf(what, sizeof what, "%s, z = %.6g mm: crossing parameters vs brute force [m]", name, zc * 1e3);
+    snprintf(what, sizeof what, "%s, z = %.6g mm: crossing parameters vs brute force [m]", name,
+             zc * 1e3);
     CHECK_NEAR(what, d, 0.0, 1e-9);
     int inc = 1;
     for (size_t i = 1; i < n; ++i) {

@@ -61,17 +61,25 @@ static void expect_error(const char *what, const char *path, wr_status want, lon
   CHECK_STATUS(label, st, want);
   snprintf(label, sizeof label, "%s: file and line %ld in err and in the message", what, line);
   snprintf(head, sizeof head, "%s:%ld: ", path, line);
-  CHECK(label, strcmp(err.file, path) == 0 && err.line == line && strncmp(buf, head, strlen(head)) == 0);
+  CHECK(label,
+        strcmp(err.file, path) == 0 && err.line == line && strncmp(buf, head, strlen(head)) == 0);
   printf("     message: %s\n", buf);
   wr_profile_free(p);
 }
 
 static void test_real_profiles(void) {
-  static const char *files[] = {"S1002.txt", "S1002_analytic.txt", "UIC60.txt",
-                                "60E1_head_analytic.txt", "60E1_head_analytic_cant1in40.txt",
-                                "EN15302_WheelA.txt", "EN15302_WheelB.txt", "EN15302_WheelH.txt",
-                                "EN15302_WheelI.txt", "EN15302_RailA.txt",
-                                "worn_wheel_NA_heavyhaul.txt", "worn_rail_NA_heavyhaul_high.txt",
+  static const char *files[] = {"S1002.txt",
+                                "S1002_analytic.txt",
+                                "UIC60.txt",
+                                "60E1_head_analytic.txt",
+                                "60E1_head_analytic_cant1in40.txt",
+                                "EN15302_WheelA.txt",
+                                "EN15302_WheelB.txt",
+                                "EN15302_WheelH.txt",
+                                "EN15302_WheelI.txt",
+                                "EN15302_RailA.txt",
+                                "worn_wheel_NA_heavyhaul.txt",
+                                "worn_rail_NA_heavyhaul_high.txt",
                                 "raw/eve70a_CONTACT/worn_high_mileage.prw",
                                 "raw/eve70a_CONTACT/site_b_hr.prr",
                                 "raw/eve70a_CONTACT/MBench_S1002_v3.prw",
@@ -124,9 +132,10 @@ static void test_real_profiles(void) {
       z[i] = wr_profile_zdata(s)[n - 1 - i] * 1e3;
     }
     wr_profile *r = NULL;
-    if (CHECK_STATUS("S1002 in reverse order: read",
-                     wr_profile_read(write_points("rev.txt", y, z, n), WR_PROFILE_WHEEL, NULL, &r, &err),
-                     WR_OK)) {
+    if (CHECK_STATUS(
+            "S1002 in reverse order: read",
+            wr_profile_read(write_points("rev.txt", y, z, n), WR_PROFILE_WHEEL, NULL, &r, &err),
+            WR_OK)) {
       double d = 0.0;
       for (size_t i = 0; i < n; ++i) {
         d = fmax(d, fabs(wr_profile_ydata(r)[i] - wr_profile_ydata(s)[i]));
@@ -160,25 +169,30 @@ static void test_errors(void) {
   wr_profile_options_default(&opt);
   opt.min_points = 30;
   arc(y, z, 20);
-  expect_error("20 points with min_points = 30", write_points("twenty.txt", y, z, 20), WR_EPROFILE, 21, &opt);
+  expect_error("20 points with min_points = 30", write_points("twenty.txt", y, z, 20), WR_EPROFILE,
+               21, &opt);
   /* duplicate consecutive points: point 7 (line 8) repeats point 6 */
   arc(y, z, 21);
   y[6] = y[5];
   z[6] = z[5];
-  expect_error("duplicate consecutive point", write_points("dup.txt", y, z, 21), WR_EPROFILE, 8, NULL);
+  expect_error("duplicate consecutive point", write_points("dup.txt", y, z, 21), WR_EPROFILE, 8,
+               NULL);
   /* a duplicate below duplicate_tol = 1 nm: 0.5 nm apart */
   arc(y, z, 21);
   y[6] = y[5] + 0.5e-6;
   z[6] = z[5];
-  expect_error("points 0.5 nm apart (duplicate_tol 1 nm)", write_points("dup2.txt", y, z, 21), WR_EPROFILE, 8, NULL);
-  /* reversed segment: points 10 and 11 swapped; the turn at the new point 10 (line 11) is ~180 deg */
+  expect_error("points 0.5 nm apart (duplicate_tol 1 nm)", write_points("dup2.txt", y, z, 21),
+               WR_EPROFILE, 8, NULL);
+  /* reversed segment: points 10 and 11 swapped; the turn at the new point 10 (line 11) is ~180 deg
+   */
   arc(y, z, 21);
   double ty = y[9], tz = z[9];
   y[9] = y[10];
   z[9] = z[10];
   y[10] = ty;
   z[10] = tz;
-  expect_error("reversed segment (two points swapped)", write_points("swap.txt", y, z, 21), WR_EPROFILE, 11, NULL);
+  expect_error("reversed segment (two points swapped)", write_points("swap.txt", y, z, 21),
+               WR_EPROFILE, 11, NULL);
   /* figure-eight (lemniscate of Gerono, y = sin 2t, z = sin t), no sharp turn:
    * the two passes through the origin (t = pi, 2 pi) cross; the message names
    * the line of the later segment's first point (brute force below) */
@@ -217,7 +231,8 @@ static void test_errors(void) {
     }
     y[n - 1] = y[0];
     z[n - 1] = z[0];
-    expect_error("closed loop (last point = first)", write_points("loop.txt", y, z, n), WR_EPROFILE, 40, NULL);
+    expect_error("closed loop (last point = first)", write_points("loop.txt", y, z, n), WR_EPROFILE,
+                 40, NULL);
   }
   /* a vertex exactly on another segment (touching, not crossing): a "U" whose
    * right arm comes back to touch the bottom.  Points (mm): */
@@ -225,8 +240,10 @@ static void test_errors(void) {
     double uy[] = {0, 0, 0, 0, 1, 2, 3, 4, 4, 4, 3, 2, 2};
     double uz[] = {3, 2, 1, 0, 0, 0, 0, 0, 1, 2, 2, 2, 0};
     size_t n = sizeof uy / sizeof uy[0];
-    /* point 13 (line 14) ends on the bottom segment (2,0): the segment from line 13 to 14 touches it */
-    expect_error("vertex touching another segment", write_points("touch.txt", uy, uz, n), WR_EPROFILE, 13, NULL);
+    /* point 13 (line 14) ends on the bottom segment (2,0): the segment from line 13 to 14 touches
+     * it */
+    expect_error("vertex touching another segment", write_points("touch.txt", uy, uz, n),
+                 WR_EPROFILE, 13, NULL);
   }
   /* exact fold-back with reversal_angle = pi (the turn test is off): the
    * straight run y = 0 ... 10 mm, z = 0, and then back to y = 9.5: the
@@ -256,12 +273,15 @@ static void test_errors(void) {
     wr_profile *p = NULL;
     wr_error err;
     CHECK_STATUS("NaN coordinate -> WR_EDOM",
-                 wr_profile_from_points(WR_PROFILE_RAIL, y, z, 21, NULL, "api", lines, &p, &err), WR_EDOM);
-    CHECK("  names the point's line (104)", err.line == 104 && strcmp(err.file, "api") == 0 && p == NULL);
+                 wr_profile_from_points(WR_PROFILE_RAIL, y, z, 21, NULL, "api", lines, &p, &err),
+                 WR_EDOM);
+    CHECK("  names the point's line (104)",
+          err.line == 104 && strcmp(err.file, "api") == 0 && p == NULL);
     z[4] = INFINITY;
     y[4] = 0;
     CHECK_STATUS("inf coordinate, no lines -> WR_EDOM",
-                 wr_profile_from_points(WR_PROFILE_RAIL, y, z, 21, NULL, NULL, NULL, &p, &err), WR_EDOM);
+                 wr_profile_from_points(WR_PROFILE_RAIL, y, z, 21, NULL, NULL, NULL, &p, &err),
+                 WR_EDOM);
     char buf[600];
     wr_error_format(&err, buf, sizeof buf);
     CHECK("  names the point number (5)", strstr(buf, "point 5") != NULL);
@@ -279,23 +299,28 @@ static void test_errors(void) {
     wr_profile_options_default(&opt);
     opt.duplicate_tol = -1;
     CHECK_STATUS("duplicate_tol < 0 -> WR_EDOM",
-                 wr_profile_from_points(WR_PROFILE_RAIL, y, z, 21, &opt, NULL, NULL, &p, &err), WR_EDOM);
+                 wr_profile_from_points(WR_PROFILE_RAIL, y, z, 21, &opt, NULL, NULL, &p, &err),
+                 WR_EDOM);
     wr_profile_options_default(&opt);
     opt.reversal_angle = 0;
     CHECK_STATUS("reversal_angle = 0 -> WR_EDOM",
-                 wr_profile_from_points(WR_PROFILE_RAIL, y, z, 21, &opt, NULL, NULL, &p, &err), WR_EDOM);
+                 wr_profile_from_points(WR_PROFILE_RAIL, y, z, 21, &opt, NULL, NULL, &p, &err),
+                 WR_EDOM);
     opt.reversal_angle = 4;
     CHECK_STATUS("reversal_angle > pi -> WR_EDOM",
-                 wr_profile_from_points(WR_PROFILE_RAIL, y, z, 21, &opt, NULL, NULL, &p, &err), WR_EDOM);
+                 wr_profile_from_points(WR_PROFILE_RAIL, y, z, 21, &opt, NULL, NULL, &p, &err),
+                 WR_EDOM);
     wr_profile_options_default(&opt);
     opt.smooth = NAN;
     CHECK_STATUS("smooth = NaN -> WR_EDOM",
-                 wr_profile_from_points(WR_PROFILE_RAIL, y, z, 21, &opt, NULL, NULL, &p, &err), WR_EDOM);
+                 wr_profile_from_points(WR_PROFILE_RAIL, y, z, 21, &opt, NULL, NULL, &p, &err),
+                 WR_EDOM);
     wr_profile_options_default(&opt);
     opt.smooth = 1.0;
     opt.smooth_knot_spacing = 0.0;
     CHECK_STATUS("smooth_knot_spacing = 0 -> WR_EDOM",
-                 wr_profile_from_points(WR_PROFILE_RAIL, y, z, 21, &opt, NULL, NULL, &p, &err), WR_EDOM);
+                 wr_profile_from_points(WR_PROFILE_RAIL, y, z, 21, &opt, NULL, NULL, &p, &err),
+                 WR_EDOM);
     CHECK("  nothing returned", p == NULL);
   }
 }
@@ -309,7 +334,8 @@ static void expect_ok(const char *what, const double *y, const double *z, size_t
     ym[i] = y[i] * 1e-3;
     zm[i] = z[i] * 1e-3;
   }
-  if (!CHECK_STATUS(what, wr_profile_from_points(WR_PROFILE_WHEEL, ym, zm, n, opt, NULL, NULL, &p, &err),
+  if (!CHECK_STATUS(what,
+                    wr_profile_from_points(WR_PROFILE_WHEEL, ym, zm, n, opt, NULL, NULL, &p, &err),
                     WR_OK)) {
     char buf[600];
     wr_error_format(&err, buf, sizeof buf);
@@ -380,7 +406,9 @@ static double orient(double ay, double az, double by, double bz, double cy, doub
   return (by - ay) * (cz - az) - (bz - az) * (cy - ay);
 }
 
-static int within(double a, double b, double p) { return fmin(a, b) <= p && p <= fmax(a, b); }
+static int within(double a, double b, double p) {
+  return fmin(a, b) <= p && p <= fmax(a, b);
+}
 
 /* Closed segments [a,b] and [c,d] share a point? */
 static int closed_intersect(const double *y, const double *z, size_t a, size_t c) {
@@ -389,7 +417,8 @@ static int closed_intersect(const double *y, const double *z, size_t a, size_t c
   double o2 = orient(y[a], z[a], y[b], z[b], y[d], z[d]);
   double o3 = orient(y[c], z[c], y[d], z[d], y[a], z[a]);
   double o4 = orient(y[c], z[c], y[d], z[d], y[b], z[b]);
-  if (((o1 > 0) != (o2 > 0)) && o1 != 0 && o2 != 0 && ((o3 > 0) != (o4 > 0)) && o3 != 0 && o4 != 0) {
+  if (((o1 > 0) != (o2 > 0)) && o1 != 0 && o2 != 0 && ((o3 > 0) != (o4 > 0)) && o3 != 0 &&
+      o4 != 0) {
     return 1;
   }
   if (o1 == 0 && within(y[a], y[b], y[c]) && within(z[a], z[b], z[c])) {
@@ -486,8 +515,8 @@ static void test_sweep_vs_brute_force(void) {
     if (got == want && (st == WR_OK || st == WR_EPROFILE)) {
       agree++;
     } else if (agree + 5 > trials) {
-      printf("     trial %d (%s, n=%zu): sweep %d, brute force %d (%s)\n", t, grid ? "grid" : "real", m,
-             got, want, err.msg);
+      printf("     trial %d (%s, n=%zu): sweep %d, brute force %d (%s)\n", t,
+             grid ? "grid" : "real", m, got, want, err.msg);
     }
     if (want) {
       with_x++;
