@@ -161,7 +161,7 @@ static wr_status rd_next(rd *r, char **line, wr_error *err) {
   char *s = r->buf;
   if (memchr(s, '\0', (size_t)len) != NULL) {
     return wr_error_set(err, WR_EPARSE, r->path, r->lineno,
-                        "NUL byte in the line: not a text file");
+                        "NUL byte in the line: not a text file (binary, or UTF-16?)");
   }
   while (len > 0 && (s[len - 1] == '\n' || s[len - 1] == '\r')) {
     s[--len] = '\0';
