@@ -10,17 +10,27 @@
  * Validation (wr_profile_validate_points): enough points, finite values, no
  * duplicate consecutive points, no turn between consecutive segments sharper
  * than opt->reversal_angle (a reversed segment: points out of order), and no
- * two non-adjacent segments that intersect (a self-intersecting outline). */
+ * self-intersection: no two non-adjacent segments that cross or touch, no
+ * segment folding back exactly onto its predecessor.  The intersection test
+ * is a sweep over the segments sorted along the profile's wider axis, tested
+ * in tests/profile/test_validate.c against an O(n^2) brute force.
+ *
+ * Queries (wr_profile_highest, wr_profile_cross_z) split each segment's cubic
+ * at its critical points into monotone pieces, so they are exact for any
+ * spline, not only near the knots. */
 #include <float.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_poly.h>
+#include <gsl/gsl_spline.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_spline.h>
-
 #include "core/internal.h"
 #include "profile/profile_internal.h"
+
+/* A cubic needs 4 points; opt->min_points can only raise this. */
+#define WR_PROFILE_MIN_POINTS 4
 
 void wr_profile_options_default(wr_profile_options *opt) {
   opt->min_points = 10;
@@ -57,7 +67,9 @@ void wr_profile_free(wr_profile *p) {
   free(p);
 }
 
-static long line_of(const long *lines, size_t i) { return lines ? lines[i] : 0; }
+static long line_of(const long *lines, size_t i) {
+  return lines ? lines[i] : 0;
+}
 
 /* Error about point i: names the file line when known, else the point number. */
 static wr_status point_error(wr_error *err, wr_status s, const char *file, const long *lines,
@@ -70,16 +82,23 @@ static wr_status point_error(wr_error *err, wr_status s, const char *file, const
                       y * 1e3, z * 1e3);
 }
 
-/* Orientation of the triangle (a, b, c): >0 counter-clockwise. */
+/* Orientation of the triangle (a, b, c): > 0 counter-clockwise in (y, z). */
 static double orient(double ay, double az, double by, double bz, double cy, double cz) {
   return (by - ay) * (cz - az) - (bz - az) * (cy - ay);
 }
 
+/* Is p, known to be collinear with [a, b], inside the segment's bounding box? */
 static int on_segment(double ay, double az, double by, double bz, double py, double pz) {
   return fmin(ay, by) <= py && py <= fmax(ay, by) && fmin(az, bz) <= pz && pz <= fmax(az, bz);
 }
 
-/* Do segments [p0,p1] and [q0,q1] intersect (including touching)? */
+/* Do the segments [P_i, P_i+1] and [P_j, P_j+1] (non-adjacent) intersect or
+ * touch?  The classic orientation test (Cormen et al., Introduction to
+ * Algorithms, sec. 33.1): a proper crossing has the end points of each
+ * segment strictly on both sides of the other; a zero orientation is a touch
+ * when the point lies on the other segment.  The orientations are exact in
+ * sign for the collinear points that matter here (equal y on a vertical
+ * flange back gives an exact 0 and the bounding-box test then decides). */
 static int segments_intersect(const double *y, const double *z, size_t i, size_t j) {
   double o1 = orient(y[i], z[i], y[i + 1], z[i + 1], y[j], z[j]);
   double o2 = orient(y[i], z[i], y[i + 1], z[i + 1], y[j + 1], z[j + 1]);
@@ -103,14 +122,89 @@ static int segments_intersect(const double *y, const double *z, size_t i, size_t
   return 0;
 }
 
+/* Adjacent segments [P_i, P_i+1], [P_i+1, P_i+2] share P_i+1; they overlap
+ * beyond it only when they fold back exactly onto each other (collinear and
+ * opposite).  The reversal-angle test catches this for any reversal_angle < pi. */
+static int adjacent_overlap(const double *y, const double *z, size_t i) {
+  double o = orient(y[i], z[i], y[i + 1], z[i + 1], y[i + 2], z[i + 2]);
+  double dot =
+      (y[i + 1] - y[i]) * (y[i + 2] - y[i + 1]) + (z[i + 1] - z[i]) * (z[i + 2] - z[i + 1]);
+  return o == 0 && dot < 0;
+}
+
 typedef struct seg_key {
-  double ymin, ymax;
+  double lo, hi; /* extent of the segment along the sweep axis */
   size_t i;
 } seg_key;
 
 static int cmp_seg(const void *a, const void *b) {
   const seg_key *x = a, *y = b;
-  return (x->ymin > y->ymin) - (x->ymin < y->ymin);
+  if (x->lo != y->lo) {
+    return (x->lo > y->lo) - (x->lo < y->lo);
+  }
+  return (x->i > y->i) - (x->i < y->i); /* deterministic order for equal keys */
+}
+
+/* First self-intersection of the polyline: the pair (i, j), i < j, of
+ * intersecting segments with the smallest j (then i), found by a sweep:
+ * the segments are sorted by the lower end of their extent along the axis in
+ * which the polyline is widest, and only pairs whose extents overlap are
+ * tested.  Returns 1 and the pair when there is an intersection, 0 if none,
+ * -1 when out of memory.  The cost is O(n log n + k), k the number of pairs
+ * with overlapping extents (a few per segment for a profile). */
+static int find_self_intersection(const double *y, const double *z, size_t n, size_t *pi,
+                                  size_t *pj) {
+  size_t m = n - 1;
+  int found = 0;
+  size_t bi = 0, bj = 0;
+  for (size_t i = 0; i + 2 < n; ++i) {
+    if (adjacent_overlap(y, z, i)) {
+      found = 1;
+      bi = i;
+      bj = i + 1;
+      break;
+    }
+  }
+  double ylo = y[0], yhi = y[0], zlo = z[0], zhi = z[0];
+  for (size_t i = 1; i < n; ++i) {
+    ylo = fmin(ylo, y[i]);
+    yhi = fmax(yhi, y[i]);
+    zlo = fmin(zlo, z[i]);
+    zhi = fmax(zhi, z[i]);
+  }
+  const double *ax = (yhi - ylo >= zhi - zlo) ? y : z;
+  seg_key *keys = malloc(m * sizeof *keys);
+  if (keys == NULL) {
+    return -1;
+  }
+  for (size_t i = 0; i < m; ++i) {
+    keys[i].lo = fmin(ax[i], ax[i + 1]);
+    keys[i].hi = fmax(ax[i], ax[i + 1]);
+    keys[i].i = i;
+  }
+  qsort(keys, m, sizeof *keys, cmp_seg);
+  for (size_t a = 0; a < m; ++a) {
+    for (size_t b = a + 1; b < m && keys[b].lo <= keys[a].hi; ++b) {
+      size_t i = keys[a].i, j = keys[b].i;
+      if (i > j) {
+        size_t t = i;
+        i = j;
+        j = t;
+      }
+      if (j == i + 1) {
+        continue; /* adjacent segments share a point: handled above */
+      }
+      if (segments_intersect(y, z, i, j) && (!found || j < bj || (j == bj && i < bi))) {
+        found = 1;
+        bi = i;
+        bj = j;
+      }
+    }
+  }
+  free(keys);
+  *pi = bi;
+  *pj = bj;
+  return found;
 }
 
 wr_status wr_profile_validate_points(const double *y, const double *z, size_t n,
@@ -121,58 +215,67 @@ wr_status wr_profile_validate_points(const double *y, const double *z, size_t n,
     wr_profile_options_default(&def);
     opt = &def;
   }
-  if (n < opt->min_points || n < 4) {
-    return wr_error_set(err, WR_EPROFILE, file, 0, "too few points: %zu (need at least %zu)", n,
-                        opt->min_points < 4 ? (size_t)4 : opt->min_points);
+  if (!(opt->duplicate_tol >= 0.0) || !isfinite(opt->duplicate_tol)) {
+    return wr_error_set(err, WR_EDOM, file, 0, "duplicate_tol must be finite and >= 0");
+  }
+  if (!(opt->reversal_angle > 0.0 && opt->reversal_angle <= WR_PI)) {
+    return wr_error_set(err, WR_EDOM, file, 0, "reversal_angle must be in (0, pi]");
+  }
+  size_t need = opt->min_points < WR_PROFILE_MIN_POINTS ? WR_PROFILE_MIN_POINTS : opt->min_points;
+  if (n < need) {
+    return wr_error_set(err, WR_EPROFILE, file, n > 0 ? line_of(lines, n - 1) : 0,
+                        "too few points: %zu (need at least %zu)", n, need);
   }
   for (size_t i = 0; i < n; ++i) {
     if (!isfinite(y[i]) || !isfinite(z[i])) {
-      return wr_error_set(err, WR_EDOM, file, line_of(lines, i), "non-finite coordinate in point %zu",
-                          i + 1);
+      return point_error(err, WR_EDOM, file, lines, i, "non-finite coordinate", y[i], z[i]);
     }
   }
   for (size_t i = 0; i + 1 < n; ++i) {
     if (hypot(y[i + 1] - y[i], z[i + 1] - z[i]) <= opt->duplicate_tol) {
-      return point_error(err, WR_EPROFILE, file, lines, i + 1, "duplicate point", y[i + 1],
-                         z[i + 1]);
+      return point_error(err, WR_EPROFILE, file, lines, i + 1,
+                         "duplicate point (same as the previous one)", y[i + 1], z[i + 1]);
     }
   }
+  /* A turn sharper than reversal_angle between consecutive segments: the
+   * outline goes back on itself (points out of order).  Measured as the angle
+   * between the segment directions, cos = a.b / (|a||b|); segments of zero
+   * length (possible only with duplicate_tol = 0) are skipped. */
   double cmax = cos(opt->reversal_angle);
   for (size_t i = 0; i + 2 < n; ++i) {
     double ay = y[i + 1] - y[i], az = z[i + 1] - z[i];
     double by = y[i + 2] - y[i + 1], bz = z[i + 2] - z[i + 1];
-    double c = (ay * by + az * bz) / (hypot(ay, az) * hypot(by, bz));
+    double la = hypot(ay, az), lb = hypot(by, bz);
+    if (la == 0.0 || lb == 0.0) {
+      continue;
+    }
+    double c = (ay * by + az * bz) / (la * lb);
     if (c < cmax) {
-      return point_error(err, WR_EPROFILE, file, lines, i + 1,
-                         "reversed segment (the outline turns back on itself)", y[i + 1], z[i + 1]);
+      return point_error(
+          err, WR_EPROFILE, file, lines, i + 1,
+          "reversed segment: the outline turns back on itself (points out of order?)", y[i + 1],
+          z[i + 1]);
     }
   }
-  size_t m = n - 1;
-  seg_key *keys = malloc(m * sizeof *keys);
-  if (keys == NULL) {
+  size_t i, j;
+  int r = find_self_intersection(y, z, n, &i, &j);
+  if (r < 0) {
     return wr_error_set(err, WR_ENOMEM, file, 0, "out of memory");
   }
-  for (size_t i = 0; i < m; ++i) {
-    keys[i].ymin = fmin(y[i], y[i + 1]);
-    keys[i].ymax = fmax(y[i], y[i + 1]);
-    keys[i].i = i;
-  }
-  qsort(keys, m, sizeof *keys, cmp_seg);
-  for (size_t a = 0; a < m; ++a) {
-    for (size_t b = a + 1; b < m && keys[b].ymin <= keys[a].ymax; ++b) {
-      size_t i = keys[a].i, j = keys[b].i;
-      if (i + 1 == j || j + 1 == i) {
-        continue; /* adjacent segments share a point */
-      }
-      if (segments_intersect(y, z, i < j ? i : j, i < j ? j : i)) {
-        size_t k = i > j ? i : j;
-        free(keys);
-        return point_error(err, WR_EPROFILE, file, lines, k, "self-intersecting profile", y[k],
-                           z[k]);
-      }
+  if (r > 0) {
+    char what[160];
+    if (lines) {
+      snprintf(what, sizeof what,
+               "self-intersecting profile: the segment from line %ld to %ld crosses or touches "
+               "the one from line %ld to %ld",
+               lines[j], lines[j + 1], lines[i], lines[i + 1]);
+    } else {
+      snprintf(what, sizeof what,
+               "self-intersecting profile: segment %zu-%zu crosses or touches segment %zu-%zu",
+               j + 1, j + 2, i + 1, i + 2);
     }
+    return point_error(err, WR_EPROFILE, file, lines, j, what, y[j], z[j]);
   }
-  free(keys);
   return WR_OK;
 }
 
@@ -210,8 +313,8 @@ wr_status wr_profile_build_spline(wr_profile *p) {
 }
 
 wr_status wr_profile_from_points(wr_profile_kind kind, const double *y, const double *z, size_t n,
-                                 const wr_profile_options *opt, const char *file,
-                                 const long *lines, wr_profile **out, wr_error *err) {
+                                 const wr_profile_options *opt, const char *file, const long *lines,
+                                 wr_profile **out, wr_error *err) {
   *out = NULL;
   wr_profile_options def;
   if (opt == NULL) {
@@ -229,13 +332,27 @@ wr_status wr_profile_from_points(wr_profile_kind kind, const double *y, const do
   double *sy = NULL, *sz = NULL;
   size_t m = n;
   if (opt->smooth > 0.0) {
-    st = wr_profile_smooth_points(y, z, n, opt->smooth,
-                                  opt->smooth_knot_spacing, &sy, &sz, &m);
+    st = wr_profile_smooth_points(y, z, n, opt->smooth, opt->smooth_knot_spacing, &sy, &sz, &m);
     if (st != WR_OK) {
+      if (st == WR_EDOM) {
+        return wr_error_set(err, st, file, 0,
+                            "profile smoothing failed: the fit is singular or a parameter is out "
+                            "of range (smooth = 0 needs data in every knot interval; "
+                            "smooth_knot_spacing must be > 0)");
+      }
       return wr_error_set(err, st, file, 0, "profile smoothing failed: %s", wr_strerror(st));
     }
     py = sy;
     pz = sz;
+    /* The fit keeps the order of the points but can still fold a sparse or
+     * very noisy outline: check the smoothed points like the input.  Their
+     * lines are those of the input points. */
+    st = wr_profile_validate_points(py, pz, m, opt, file, m == n ? lines : NULL, err);
+    if (st != WR_OK) {
+      free(sy);
+      free(sz);
+      return st;
+    }
   }
   wr_profile *p = wr_profile_new(m);
   if (p == NULL) {
@@ -291,13 +408,27 @@ wr_status wr_profile_transform(const wr_profile *p, double angle, double dy, dou
   return WR_OK;
 }
 
-size_t wr_profile_npoints(const wr_profile *p) { return p->n; }
-const double *wr_profile_ydata(const wr_profile *p) { return p->y; }
-const double *wr_profile_zdata(const wr_profile *p) { return p->z; }
-const double *wr_profile_sdata(const wr_profile *p) { return p->s; }
-double wr_profile_length(const wr_profile *p) { return p->s[p->n - 1]; }
-wr_profile_kind wr_profile_get_kind(const wr_profile *p) { return p->kind; }
-const char *wr_profile_name(const wr_profile *p) { return p->name; }
+size_t wr_profile_npoints(const wr_profile *p) {
+  return p->n;
+}
+const double *wr_profile_ydata(const wr_profile *p) {
+  return p->y;
+}
+const double *wr_profile_zdata(const wr_profile *p) {
+  return p->z;
+}
+const double *wr_profile_sdata(const wr_profile *p) {
+  return p->s;
+}
+double wr_profile_length(const wr_profile *p) {
+  return p->s[p->n - 1];
+}
+wr_profile_kind wr_profile_get_kind(const wr_profile *p) {
+  return p->kind;
+}
+const char *wr_profile_name(const wr_profile *p) {
+  return p->name;
+}
 void wr_profile_set_name(wr_profile *p, const char *name) {
   snprintf(p->name, sizeof p->name, "%s", name ? name : "");
 }
@@ -339,46 +470,82 @@ wr_status wr_profile_eval(const wr_profile *p, double s, wr_profile_point *pt) {
   return WR_OK;
 }
 
-/* Roots of the cubic z(t) - zc on t in [0,1] of segment i, by bracketing on a
- * fine subdivision and bisection-secant refinement; appends to s_out. */
+/* z on segment i is a cubic in t = (s - s_i)/h.  Its critical points split
+ * [0, 1] into pieces on which z is monotone: a root of z - zc is bracketed by
+ * the ends of exactly one piece, and the minimum of z is at a piece end.  So
+ * both queries are exact (up to the bisection tolerance) for any spline,
+ * including a level that grazes the curve between two knots. */
+static size_t seg_pieces(const wr_profile *p, size_t i, double t[4]) {
+  double h = p->s[i + 1] - p->s[i];
+  double z0 = p->z[i], z1 = p->z[i + 1], m0 = h * p->dz[i], m1 = h * p->dz[i + 1];
+  double c1 = m0, c2 = 3 * (z1 - z0) - 2 * m0 - m1, c3 = 2 * (z0 - z1) + m0 + m1;
+  double r0, r1;
+  int nr = gsl_poly_solve_quadratic(3 * c3, 2 * c2, c1, &r0, &r1); /* z'(t) = 0, r0 <= r1 */
+  size_t k = 0;
+  t[k++] = 0.0;
+  if (nr > 0 && r0 > 0.0 && r0 < 1.0) {
+    t[k++] = r0;
+  }
+  if (nr > 1 && r1 > r0 && r1 > 0.0 && r1 < 1.0) {
+    t[k++] = r1;
+  }
+  t[k++] = 1.0;
+  return k;
+}
+
+static double seg_z(const wr_profile *p, size_t i, double s) {
+  double y, z, y1, z1, y2, z2;
+  wr_profile_eval_seg(p, i, s, &y, &z, &y1, &z1, &y2, &z2);
+  return z;
+}
+
+/* Parameter of piece end t of segment i (the knots exactly). */
+static double seg_s(const wr_profile *p, size_t i, double t) {
+  return t == 0.0 ? p->s[i] : t == 1.0 ? p->s[i + 1] : p->s[i] + t * (p->s[i + 1] - p->s[i]);
+}
+
+/* Roots of z - zc on segment i, appended to s_out in increasing s.  A root at
+ * a knot is counted once: by the segment that ends there (or, for s = 0, by
+ * the first segment). */
 static size_t seg_roots(const wr_profile *p, size_t i, double zc, double *s_out, size_t max,
                         size_t n) {
-  enum { SUB = 8 };
-  double s0 = p->s[i], s1 = p->s[i + 1];
-  double y, z, y1, z1, y2, z2;
-  double prev_s = s0, prev_f;
-  wr_profile_eval_seg(p, i, s0, &y, &z, &y1, &z1, &y2, &z2);
-  prev_f = z - zc;
-  if (prev_f == 0.0 && i == 0 && n < max) {
-    s_out[n++] = s0;
+  double t[4];
+  size_t k = seg_pieces(p, i, t);
+  double sa = p->s[i], fa = seg_z(p, i, sa) - zc;
+  if (fa == 0.0 && i == 0 && n < max) {
+    s_out[n++] = sa;
   }
-  for (int k = 1; k <= SUB; ++k) {
-    double sk = s0 + (s1 - s0) * k / SUB;
-    wr_profile_eval_seg(p, i, sk, &y, &z, &y1, &z1, &y2, &z2);
-    double f = z - zc;
-    if (f == 0.0) {
+  for (size_t j = 1; j < k; ++j) {
+    double sb = seg_s(p, i, t[j]), fb = seg_z(p, i, sb) - zc;
+    if (fb == 0.0) {
       if (n < max) {
-        s_out[n++] = sk;
+        s_out[n++] = sb;
       }
-    } else if (prev_f != 0.0 && (f > 0) != (prev_f > 0)) {
-      double a = prev_s, b = sk, fa = prev_f;
-      for (int it = 0; it < 60 && b - a > 1e-15; ++it) {
-        double m = 0.5 * (a + b);
-        wr_profile_eval_seg(p, i, m, &y, &z, &y1, &z1, &y2, &z2);
-        double fm = z - zc;
-        if ((fm > 0) == (fa > 0)) {
-          a = m;
-          fa = fm;
+    } else if (fa != 0.0 && (fa > 0) != (fb > 0)) {
+      double lo = sa, hi = sb, flo = fa;
+      for (int it = 0; it < 200 && hi - lo > 1e-15 * (1.0 + fabs(hi)); ++it) {
+        double m = 0.5 * (lo + hi);
+        if (m <= lo || m >= hi) {
+          break;
+        }
+        double fm = seg_z(p, i, m) - zc;
+        if (fm == 0.0) {
+          lo = hi = m;
+          break;
+        }
+        if ((fm > 0) == (flo > 0)) {
+          lo = m;
+          flo = fm;
         } else {
-          b = m;
+          hi = m;
         }
       }
       if (n < max) {
-        s_out[n++] = 0.5 * (a + b);
+        s_out[n++] = 0.5 * (lo + hi);
       }
     }
-    prev_s = sk;
-    prev_f = f;
+    sa = sb;
+    fa = fb;
   }
   return n;
 }
@@ -390,11 +557,6 @@ wr_status wr_profile_cross_z(const wr_profile *p, double zc, double *s_out, size
   }
   size_t k = 0;
   for (size_t i = 0; i + 1 < p->n; ++i) {
-    double lo = fmin(p->z[i], p->z[i + 1]), hi = fmax(p->z[i], p->z[i + 1]);
-    double pad = 0.5 * (p->s[i + 1] - p->s[i]); /* the cubic may bulge past its end values */
-    if (zc < lo - pad || zc > hi + pad) {
-      continue;
-    }
     k = seg_roots(p, i, zc, s_out, max, k);
   }
   *n = k;
@@ -402,46 +564,18 @@ wr_status wr_profile_cross_z(const wr_profile *p, double zc, double *s_out, size
 }
 
 wr_status wr_profile_highest(const wr_profile *p, double *s_best, double *y_best, double *z_best) {
-  size_t imin = 0;
-  for (size_t i = 1; i < p->n; ++i) {
-    if (p->z[i] < p->z[imin]) {
-      imin = i;
-    }
-  }
-  /* The spline minimum lies in a segment next to the lowest knot: golden
-   * section on each neighbour, which is unimodal there for any sane profile. */
-  double best_s = p->s[imin], best_z = p->z[imin];
-  for (int side = -1; side <= 0; ++side) {
-    if ((side == -1 && imin == 0) || (side == 0 && imin + 1 >= p->n)) {
-      continue;
-    }
-    size_t i = (size_t)((long)imin + side);
-    double a = p->s[i], b = p->s[i + 1];
-    const double g = 0.6180339887498949;
-    double y, z1v, y1, zz1, y2, z2;
-    double c = b - g * (b - a), d = a + g * (b - a), fc, fd;
-    wr_profile_eval_seg(p, i, c, &y, &fc, &y1, &zz1, &y2, &z2);
-    wr_profile_eval_seg(p, i, d, &y, &fd, &y1, &zz1, &y2, &z2);
-    for (int it = 0; it < 100 && b - a > 1e-14; ++it) {
-      if (fc < fd) {
-        b = d;
-        d = c;
-        fd = fc;
-        c = b - g * (b - a);
-        wr_profile_eval_seg(p, i, c, &y, &fc, &y1, &zz1, &y2, &z2);
-      } else {
-        a = c;
-        c = d;
-        fc = fd;
-        d = a + g * (b - a);
-        wr_profile_eval_seg(p, i, d, &y, &fd, &y1, &zz1, &y2, &z2);
+  /* The minimum of z over each segment is at a knot or at a critical point of
+   * its cubic: all of them are visited, O(n). */
+  double best_s = p->s[0], best_z = p->z[0];
+  for (size_t i = 0; i + 1 < p->n; ++i) {
+    double t[4];
+    size_t k = seg_pieces(p, i, t);
+    for (size_t j = 1; j < k; ++j) {
+      double sj = seg_s(p, i, t[j]), zj = seg_z(p, i, sj);
+      if (zj < best_z) {
+        best_z = zj;
+        best_s = sj;
       }
-    }
-    double sm = 0.5 * (a + b);
-    wr_profile_eval_seg(p, i, sm, &y, &z1v, &y1, &zz1, &y2, &z2);
-    if (z1v < best_z) {
-      best_z = z1v;
-      best_s = sm;
     }
   }
   wr_profile_point pt;
