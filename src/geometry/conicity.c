@@ -69,22 +69,50 @@ static double potential(const table *t, double y) {
 
 typedef struct qctx {
   const table *t;
-  double m, A, V2;
+  double y1, y2, m, A;
 } qctx;
 
-/* Integrand of (C3) after y = m + A sin(u): A cos u / sqrt(2 (V2 - V(y))). */
+/* int_a^b f for a < b, exact for the piecewise-linear f, summed piece by piece
+ * so that short intervals near a turning point keep their relative accuracy
+ * (V(b) - V(a) would cancel to rounding noise there). */
+static double integral(const table *t, double a, double b) {
+  double sum = 0.0;
+  size_t i = find(t, a);
+  double x0 = a;
+  while (x0 < b) {
+    double x1 = (i + 1 < t->n - 1 && t->y[i + 1] < b) ? t->y[i + 1] : b;
+    double slope = (t->f[i + 1] - t->f[i]) / (t->y[i + 1] - t->y[i]);
+    double f0 = t->f[i] + slope * (x0 - t->y[i]), f1 = t->f[i] + slope * (x1 - t->y[i]);
+    sum += 0.5 * (f0 + f1) * (x1 - x0);
+    if (x1 >= b) {
+      break;
+    }
+    x0 = x1;
+    ++i;
+  }
+  return sum;
+}
+
+/* Integrand of (C3) after y = m + A sin(u): A cos u / sqrt(2 (V2 - V(y))).
+ * Near the turning points the distance to them is A cos^2 u / (1 -+ sin u)
+ * (no cancellation) and V2 - V(y) the integral of f from there. */
 static double integrand(double u, void *vp) {
   const qctx *q = vp;
-  double c = cos(u);
+  double su = sin(u), c = cos(u);
   if (c <= 0.0) {
     c = 0.0;
   }
-  double y = q->m + q->A * sin(u);
-  double d = q->V2 - potential(q->t, y);
+  double d;
+  if (su >= 0.0) {
+    double dist = q->A * c * c / (1.0 + su); /* y2 - y */
+    d = integral(q->t, q->y2 - dist, q->y2);
+  } else {
+    double dist = q->A * c * c / (1.0 - su); /* y - y1 */
+    d = -integral(q->t, q->y1, q->y1 + dist);
+  }
   if (!(d > 0.0)) {
-    /* rounding at a turning point: the integrand's limit there is sqrt(A / |f|) */
-    size_t i = find(q->t, y);
-    double fy = fabs(q->t->f[i]);
+    /* at a turning point: the integrand's limit there is sqrt(A / |f|) */
+    double fy = fabs(q->t->f[find(q->t, su >= 0.0 ? q->y2 : q->y1)]);
     return fy > 0.0 ? sqrt(q->A / fy) : 0.0;
   }
   return q->A * c / sqrt(2.0 * d);
@@ -227,7 +255,7 @@ wr_status wr_conicity(wr_conicity_method method, const double *y, const double *
       st = restoring ? WR_ERANGE : WR_ENOCONV;
       break;
     }
-    qctx q = {&t, 0.5 * (y1 + y2), 0.5 * (y2 - y1), V2};
+    qctx q = {&t, y1, y2, 0.5 * (y1 + y2), 0.5 * (y2 - y1)};
     gsl_function F = {integrand, &q};
     double half, abserr;
     int rc = gsl_integration_qag(&F, -0.5 * WR_PI, 0.5 * WR_PI, 0.0, 1e-10, 1000,

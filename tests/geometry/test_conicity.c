@@ -78,11 +78,16 @@ int main(void) {
   CHECK_NEAR("cubic: wavelength method vs independent RK4 period (relative)", worst, 0.0, 1e-5);
 
   /* EN 15302 case E1 */
-  const char *wf = wr_test_shared_profile("EN15302_WheelA.txt");
-  const char *rf_ = wr_test_shared_profile("EN15302_RailA.txt");
-  if (wf && rf_) {
-    char rf[1024];
-    snprintf(rf, sizeof rf, "%s", rf_);
+  char wf[1024] = "", rf[1024] = "";
+  const char *p1 = wr_test_shared_profile("EN15302_WheelA.txt");
+  if (p1) {
+    snprintf(wf, sizeof wf, "%s", p1); /* the helper returns a static buffer */
+  }
+  const char *p2 = wr_test_shared_profile("EN15302_RailA.txt");
+  if (p2) {
+    snprintf(rf, sizeof rf, "%s", p2);
+  }
+  if (p1 && p2) {
     wr_error err;
     wr_profile *w = NULL, *r = NULL;
     wr_profile_read(wf, WR_PROFILE_WHEEL, NULL, &w, &err);
