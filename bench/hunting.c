@@ -24,37 +24,7 @@
 #include <string.h>
 #include <time.h>
 
-static double cpu_now(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int cmp(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
-static void cpu_model(char *buf, size_t n) {
-  snprintf(buf, n, "unknown");
-  FILE *fp = fopen("/proc/cpuinfo", "r");
-  if (fp == NULL) {
-    return;
-  }
-  char line[512];
-  while (fgets(line, sizeof line, fp) != NULL) {
-    if (strncmp(line, "model name", 10) == 0) {
-      char *c = strchr(line, ':');
-      if (c != NULL) {
-        c += 2;
-        c[strcspn(c, "\n")] = '\0';
-        snprintf(buf, n, "%s", c);
-      }
-      break;
-    }
-  }
-  fclose(fp);
-}
+#include "benchutil.h"
 
 typedef struct run {
   double y1;  /* y at t = 1 s */
@@ -68,16 +38,16 @@ static run measure(wr_hunting_sim *s, double V, const double *x0, double T, int 
   double *t = malloc((size_t)reps * sizeof *t);
   for (int k = 0; k < reps; ++k) {
     double x[4];
-    double c0 = cpu_now();
+    double c0 = bench_cpu_now();
     wr_hunting_sim_init(s, V, x0);
     r.status = wr_hunting_sim_advance(s, T, x);
-    t[k] = (cpu_now() - c0) / T;
+    t[k] = (bench_cpu_now() - c0) / T;
     r.y1 = x[0];
   }
   wr_hunting_stats st;
   wr_hunting_sim_get_stats(s, &st);
   r.nrhs = (long)((double)st.nrhs / T);
-  qsort(t, (size_t)reps, sizeof *t, cmp);
+  qsort(t, (size_t)reps, sizeof *t, bench_cmp);
   r.cpu = t[reps / 2];
   free(t);
   return r;
@@ -89,7 +59,7 @@ int main(int argc, char **argv) {
     reps = 1;
   }
   char cpu[256];
-  cpu_model(cpu, sizeof cpu);
+  bench_cpu_model(cpu, sizeof cpu);
   printf("# bench/hunting: suspended wheelset, model C, flanged provider\n");
   printf("# CPU: %s; median of %d repetitions\n\n", cpu, reps);
 

@@ -611,15 +611,16 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
   int iter = 0, converged = 0;
   int best[2] = {-1, -1};
   double F = NAN;
-  /* Pass 0 tracks the candidates (fast); if it fails -- a jump of the contact
-   * not caught, the bracket collapsing on a discontinuity of the tracked F --
-   * the later passes rescan at every roll, where F is continuous. */
-  for (int pass = 0; pass < 4 && !converged; ++pass) {
-    int robust = pass > 0;
+  /* Pass 0 tracks the candidates (fast).  A jump of the contact found by the
+   * final scan adds the new candidate for another tracked pass; if the tracked
+   * F is discontinuous (the bracket collapses without a root) or the contact
+   * jumps again, the later passes rescan at every roll, where F is continuous. */
+  int robust = 0;
+  for (int pass = 0; pass < 5 && !converged; ++pass) {
     double lo = -roll_max, hi = roll_max, prev_roll = roll;
-    int lazy = 0, first = 1;
+    int lazy = 0;
     for (; iter < g->opt.max_iter; ++iter) {
-      int fresh = robust || (!first && fabs(roll - prev_roll) > 1e-3);
+      int fresh = robust;
       if (eval_roll(g, y, yaw, roll, prev_roll, lazy, fresh, robust ? INFINITY : window, pz, c,
                     nc, best) != 0) {
         /* a wheel has no rail under it at this roll: treat its gap as +inf */
@@ -628,7 +629,6 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
       } else {
         F = c[1][best[1]].g - c[0][best[0]].g;
       }
-      first = 0;
       if (fabs(F) <= g->opt.tol) {
         if (lazy != 1) {
           break;
@@ -659,7 +659,8 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
       lazy = 1;
     }
     if (!(fabs(F) <= g->opt.tol)) {
-      continue; /* next pass, robust */
+      robust = 1; /* the tracked F was discontinuous: rescan at every roll */
+      continue;
     }
     /* check for minima the candidates missed */
     converged = 1;
@@ -680,7 +681,10 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
           cand_init(&g->sd[k], idx[j], &t);
           if (refine(g, &g->sd[k], &pz[k], &t) == 0) {
             if (t.g < gmin - g->opt.tol) {
-              converged = 0; /* the contact jumped: iterate the roll again */
+              /* the contact jumped: iterate the roll again with the new
+               * candidate (tracked; a second jump goes robust) */
+              robust = robust || pass > 0;
+              converged = 0;
             }
             c[k][nc[k]++] = t;
           }
