@@ -1,0 +1,210 @@
+/* wheelrail/exact.h -- Kalker's exact theory of 3-D elastic contact on the
+ * half-space, discretised with boundary elements (what Kalker's program CONTACT
+ * does, maintained by Vollebregt): the normal problem (NORM) and the
+ * steady-state rolling tangential problem (TANG) on one uniform grid.
+ *
+ * Refs: J.J. Kalker, Three-dimensional elastic bodies in rolling contact,
+ *       Kluwer 1990, ch. 5 (discretisation, steady rolling);
+ *       A.E.H. Love, Phil. Trans. R. Soc. A 228 (1929) 377-420 (uniform pressure
+ *       on a rectangle); K.L. Johnson, Contact Mechanics (1985) sec. 3.2, 3.6;
+ *       I.A. Polonsky, L.M. Keer, Wear 231 (1999) 206-219 (FFT-accelerated
+ *       constrained conjugate gradients for the normal problem);
+ *       E.A.H. Vollebregt, J. Optim. Theory Appl. 162 (2014) (Gauss-Seidel for
+ *       the frictional problem: ConvexGS / SteadyGS).
+ *       See docs/exact.md for the theory, algorithms and convergence study.
+ *
+ * Grid.  nx x ny rectangular elements of size dx x dy in the contact-patch plane
+ * (x rolling direction, y lateral = the patch u axis of wheelrail/contact.h).
+ * Element (i, j) has its centre at
+ *     x_i = xc + (i - (nx - 1)/2) dx,   y_j = yc + (j - (ny - 1)/2) dy,
+ * (xc, yc) = 0 unless set with wr_exact_set_centre.  Every grid array has
+ * nx * ny entries, element (i, j) at index i + nx * j (x fastest).  Pressure and
+ * tractions are piecewise constant on the elements; gaps, displacements and
+ * slips are evaluated at the element centres (collocation).
+ *
+ * Materials: quasi-identity (equal elastic constants of wheel and rail), so the
+ * normal and tangential problems are uncoupled and the normal problem is
+ * solved first.
+ *
+ * Life cycle (FFTW-like): wr_exact_alloc makes the FFTW plans and the spectra
+ * of the influence coefficients once; the solves do not allocate and may be
+ * repeated any number of times; wr_exact_free releases everything.  A workspace
+ * is used by one thread at a time; distinct workspaces are independent.  The
+ * FFTW planner is not thread-safe: do not call wr_exact_alloc / wr_exact_free
+ * concurrently from several threads (or call fftw_make_planner_thread_safe()).
+ *
+ * Usage:
+ *     wr_exact *ws;
+ *     wr_exact_alloc(64, 64, 2e-4, 2e-4, &mat, 0, &ws);
+ *     wr_exact_gap_from_strips(ws, &strips, h);       // or fill h yourself
+ *     wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, 80e3, NULL, &nr);
+ *     wr_exact_tang_solve(ws, 1e-3, 0.0, 0.0, 0.3, NULL, &tr);
+ *     const double *p = wr_exact_pressure(ws), *px = wr_exact_traction_x(ws);
+ *     wr_exact_free(ws);
+ *
+ * SI units throughout. */
+#ifndef WHEELRAIL_EXACT_H
+#define WHEELRAIL_EXACT_H
+
+#include "wheelrail/contact.h"
+#include "wheelrail/status.h"
+
+typedef struct wr_exact wr_exact;
+
+/* Flags of wr_exact_alloc. */
+enum {
+  /* Plan the FFTs with FFTW_ESTIMATE instead of FFTW_MEASURE.  MEASURE (the
+   * default) times a few algorithms once at allocation (tens to hundreds of ms
+   * for the sizes of interest, less when FFTW already has wisdom for the size)
+   * and gives 10-40 % faster transforms: right for a workspace reused for many
+   * patches.  ESTIMATE plans instantly: right for one-off solves and tests. */
+  WR_EXACT_ESTIMATE = 1u
+};
+
+/* Allocate a workspace for an nx x ny grid (1 <= nx, ny <= 4096) of dx x dy
+ * elements [m] (> 0) and material mat (quasi-identity: both bodies mat).
+ * Makes the FFT plans (zero-padded linear convolution on an Lx x Ly grid,
+ * Lx >= 2 nx - 1 the next size with factors 2, 3, 5, 7 only) and the spectra of
+ * the normal and steady-rolling tangential influence coefficients.
+ * Returns WR_EDOM (bad sizes or material), WR_EINVAL (NULL), WR_ENOMEM; *out is
+ * NULL on error. */
+wr_status wr_exact_alloc(int nx, int ny, double dx, double dy, const wr_material *mat,
+                         unsigned flags, wr_exact **out);
+
+/* Free a workspace; NULL is a no-op. */
+void wr_exact_free(wr_exact *ws);
+
+/* Place the grid: (xc, yc) [m] is the centre of the grid in the patch frame
+ * (default 0, 0).  Affects the element coordinates (gap from strips, spin
+ * creepage, moments), not the influence coefficients.  WR_EDOM if not finite. */
+wr_status wr_exact_set_centre(wr_exact *ws, double xc, double yc);
+
+/* Grid description. */
+void wr_exact_grid(const wr_exact *ws, int *nx, int *ny, double *dx, double *dy);
+double wr_exact_x(const wr_exact *ws, int i); /* centre of column i [m] */
+double wr_exact_y(const wr_exact *ws, int j); /* centre of row j [m] */
+
+/* Options of the solves; wr_exact_opts_default fills the defaults given here.
+ * Passing NULL to a solve means the defaults. */
+typedef struct wr_exact_opts {
+  double tol_normal; /* stop when sum|p_k - p_{k-1}| <= tol sum p_k  (1e-8) */
+  int maxit_normal;  /* iteration limit of the CG solver (500) */
+  double tol_tang;   /* stop when max|q_k - q_{k-1}| <= tol mu max p (1e-6) */
+  int maxit_tang;    /* limit on Gauss-Seidel sweeps (500) */
+  int warm;          /* 1: start from the solution in the workspace (previous
+                        solve on the same grid), 0: cold start (0) */
+} wr_exact_opts;
+
+void wr_exact_opts_default(wr_exact_opts *o);
+
+/* ---- normal problem (Kalker's NORM) ------------------------------------- */
+
+/* What the normal solve prescribes. */
+typedef enum wr_exact_control {
+  WR_EXACT_FORCE = 0,   /* total normal force fn [N] given; approach solved */
+  WR_EXACT_APPROACH = 1 /* approach delta [m] given; force solved */
+} wr_exact_control;
+
+typedef struct wr_exact_normal {
+  double fn;         /* total normal force [N] */
+  double delta;      /* rigid approach in the deformed gap e = h + u - delta [m] */
+  double area;       /* contact area: elements with p > 0 times dx dy [m^2] */
+  double p0;         /* maximum element pressure [Pa] */
+  double x_p0, y_p0; /* centre of the element with the maximum pressure [m] */
+  int ncontact;      /* number of elements in contact */
+  int iter;          /* CG iterations used */
+  double resid;      /* last relative change sum|dp| / sum p */
+} wr_exact_normal;
+
+/* Solve the normal problem for the undeformed gap h [m] at the nx*ny element
+ * centres: find p >= 0 with the deformed gap e = h + u(p) - delta >= 0 and
+ * p e = 0 everywhere, where u(p) is the combined normal displacement of both
+ * half-spaces (Love's influence coefficients, see influence.c) and delta the
+ * rigid approach.  h < 0 is interpenetration at delta = 0; h = +INFINITY
+ * excludes an element from the potential contact area.  Several disconnected
+ * contact regions in one grid are allowed (they share the rigid approach).
+ *   ctl == WR_EXACT_FORCE:    value = fn >= 0 [N], delta is solved for;
+ *   ctl == WR_EXACT_APPROACH: value = delta [m], fn follows.
+ * Algorithm: Polonsky & Keer (1999) constrained CG, one or two FFT
+ * convolutions per iteration (see exact_norm.c).  The pressure stays in the
+ * workspace (wr_exact_pressure) for the tangential solve.
+ * Returns WR_OK; WR_NOCONTACT (zero pressure: fn == 0 or no interpenetration);
+ * WR_ENOCONV (iteration limit: res and the pressure hold the last iterate);
+ * WR_EDOM (h NaN or -inf, value out of range); WR_EINVAL (NULL).  On WR_EDOM
+ * and WR_EINVAL the result fields are NaN and the pressure is zero. */
+wr_status wr_exact_normal_solve(wr_exact *ws, const double *h, wr_exact_control ctl,
+                                double value, const wr_exact_opts *opts, wr_exact_normal *res);
+
+/* Undeformed gap at the element centres from a strip description
+ * (wheelrail/contact.h): gap(x, u_k) = h[k] + ax[k] (x - xc[k])^2 on strip k,
+ * interpolated linearly across u between the strips enclosing y_j; within half
+ * a strip width beyond the first/last strip the end strip is used; farther out
+ * the element is excluded (h = +INFINITY).  h has nx*ny entries.  The grid y
+ * axis is the strips' u axis.  WR_EDOM when the strips are malformed (n out of
+ * range, u not increasing, non-finite values). */
+wr_status wr_exact_gap_from_strips(const wr_exact *ws, const wr_strips *s, double *h);
+
+/* Summary of the last normal solution as a wr_patch (wheelrail/contact.h): the
+ * strips are the grid rows j (u = y_j, du = dy); strip j spans the contact
+ * elements of row j, x in [xl, xr], and pm is chosen so that the semi-elliptic
+ * strip pressure carries the row's force.  delta is the maximum
+ * interpenetration (approach minus the minimum gap); stiffness is the Hertzian
+ * estimate 3 fn / (2 delta).  WR_ERANGE when ny > WR_STRIPS_MAX, WR_EINVAL
+ * when no normal solution exists in the workspace. */
+wr_status wr_exact_patch(const wr_exact *ws, wr_patch *out);
+
+/* Normal displacement difference u = A p [m] of the pressure grid p [Pa] at all
+ * element centres (FFT convolution); p and u have nx*ny entries and may alias.
+ * Does not allocate and does not touch the solution in the workspace. */
+wr_status wr_exact_displacement(wr_exact *ws, const double *p, double *u);
+
+/* Use a given pressure grid [Pa] (>= 0, nx*ny entries) for the tangential
+ * problem instead of a normal solve (e.g. a Hertzian pressure). */
+wr_status wr_exact_set_pressure(wr_exact *ws, const double *p);
+
+/* ---- tangential problem, steady-state rolling (Kalker's TANG) ------------ */
+
+typedef struct wr_exact_tang {
+  double fx, fy; /* total tangential force on the wheel [N] */
+  double mz;     /* spin moment on the wheel about the patch origin, sum (x qy - y qx) dA [N m] */
+  int nadh;      /* elements in adhesion */
+  int nslip;     /* elements in slip */
+  int iter;      /* Gauss-Seidel sweeps used */
+  double resid;  /* last max|dq| / (mu max p) */
+} wr_exact_tang;
+
+/* Element states in wr_exact_state(). */
+enum { WR_EXACT_EXTERIOR = 0, WR_EXACT_ADHESION = 1, WR_EXACT_SLIP = 2 };
+
+/* Steady-state rolling with creepages xi, eta [-] and spin phi [1/m] (the
+ * rigid slip of the wheel relative to the rail divided by the rolling speed,
+ * w = (xi - phi y, eta + phi x)) and Coulomb friction coefficient mu (> 0),
+ * on the pressure in the workspace.  Unknown: the traction q = (qx, qy) [Pa]
+ * that the rail exerts on the wheel.  Discrete slip (Kalker 1990, sec. 5.2):
+ *     s_I = w_I + (u_I - u_I') / dx,
+ * u the tangential displacement difference of wheel and rail, I' the element
+ * upstream of I (at x + dx: material flows towards -x).  Conditions on every
+ * element with p > 0: |q| <= mu p;  s = 0 where |q| < mu p (adhesion);
+ * q = -mu p s / |s| where |s| > 0 (slip).  Elsewhere q = 0.  Forces oppose the
+ * creepage: for small xi, fx = -G a b C11 xi (Kalker's linear theory).
+ * Algorithm: Gauss-Seidel over elements with the exact local slip constraint
+ * (Vollebregt's ConvexGS), sweeping each grid row in the direction of material
+ * flow, the near-field influence updated element by element and the far field
+ * once per sweep with FFTs (see exact_tang.c).
+ * Returns WR_OK; WR_NOCONTACT (no pressure: zero traction); WR_ENOCONV (sweep
+ * limit; last iterate kept); WR_EDOM (non-finite creepage, mu <= 0); WR_EINVAL
+ * (NULL, or no pressure in the workspace). */
+wr_status wr_exact_tang_solve(wr_exact *ws, double xi, double eta, double phi, double mu,
+                              const wr_exact_opts *opts, wr_exact_tang *res);
+
+/* Results held by the workspace (nx*ny entries, valid until the next solve or
+ * wr_exact_free).  Slips are the dimensionless relative slip velocities s;
+ * multiply by the rolling speed for m/s. */
+const double *wr_exact_pressure(const wr_exact *ws);   /* p [Pa] */
+const double *wr_exact_traction_x(const wr_exact *ws); /* qx [Pa] on the wheel */
+const double *wr_exact_traction_y(const wr_exact *ws); /* qy [Pa] on the wheel */
+const double *wr_exact_slip_x(const wr_exact *ws);     /* sx [-] (0 outside the contact) */
+const double *wr_exact_slip_y(const wr_exact *ws);     /* sy [-] */
+const unsigned char *wr_exact_state(const wr_exact *ws); /* WR_EXACT_EXTERIOR/ADHESION/SLIP */
+
+#endif

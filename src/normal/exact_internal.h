@@ -1,0 +1,56 @@
+/* normal/exact_internal.h -- the wr_exact workspace (private; shared by
+ * exact_norm.c and tangential/exact_tang.c) and its FFT convolutions. */
+#ifndef WR_NORMAL_EXACT_INTERNAL_H
+#define WR_NORMAL_EXACT_INTERNAL_H
+
+#include <fftw3.h>
+
+#include "wheelrail/exact.h"
+
+/* Near-field half-width (in grid rows) of the tangential Gauss-Seidel: the
+ * influence of an updated element on the rows j+1 .. j+WR_EXACT_NEAR is applied
+ * at once, the rest of the grid once per sweep by FFT. */
+#define WR_EXACT_NEAR 2
+
+struct wr_exact {
+  int nx, ny;
+  double dx, dy;
+  wr_material mat;
+  double xc, yc; /* grid centre [m] */
+  int lx, ly;    /* padded FFT grid (x fastest, ly rows of lx) */
+  size_t nr, nc; /* real and complex sizes: lx*ly, ly*(lx/2+1) */
+  fftw_plan fwd, inv;
+  double *rin[2], *rout[2]; /* padded real buffers (rin padding always zero) */
+  fftw_complex *c[2];       /* spectra */
+  /* kernel spectra, scaled by 1/(lx ly): normal A_zz and steady-rolling B */
+  fftw_complex *kzz, *kbxx, *kbxy, *kbyy;
+  /* real-space tables */
+  double *azz;   /* A_zz(|k|, |l|), nx*ny, k fastest [m/Pa] */
+  int nb;        /* rows in the near-field B tables: 2*WR_EXACT_NEAR+1 */
+  double *bxx, *bxy, *byy; /* B(k, l), k in [-(nx-1), nx-1], l in [-NEAR, NEAR] [1/Pa] */
+  /* normal state */
+  double *p, *u, *g, *t, *r, *pold;
+  int *corr; /* indices of sparse corrections */
+  double *cval;
+  int have_p;
+  double delta;
+  double hmin;
+  /* tangential state */
+  double *qx, *qy, *sx, *sy, *gs; /* traction, slip, traction bound scratch */
+  unsigned char *state;
+  int have_q;
+};
+
+/* Index of B(k, l) in the near-field tables. */
+static inline size_t wr_exact_bidx(const wr_exact *ws, int k, int l) {
+  return (size_t)(k + ws->nx - 1) + (size_t)(2 * ws->nx - 1) * (size_t)(l + WR_EXACT_NEAR);
+}
+
+/* out = A_zz * in (nx*ny grids; may alias). */
+void wr_exact_conv_normal(wr_exact *ws, const double *in, double *out);
+
+/* (ox, oy) = B (ix, iy): steady-rolling slip operator (may alias). */
+void wr_exact_conv_tang(wr_exact *ws, const double *ix, const double *iy, double *ox,
+                        double *oy);
+
+#endif

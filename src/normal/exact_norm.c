@@ -1,0 +1,783 @@
+/* exact_norm.c -- the exact (boundary-element) normal contact problem of two
+ * elastic half-spaces, Kalker's NORM, and the wr_exact workspace.
+ *
+ * Discretisation (Kalker 1990, sec. 5.1): uniform pressure p_J on each
+ * rectangular element J; the combined normal displacement at the centre of
+ * element I is u_I = sum_J A(x_I - x_J) p_J with Love's coefficients
+ * (influence.c).  A depends only on the index offset, so u = A p is a 2-D
+ * linear (Toeplitz) convolution, evaluated exactly with FFTs after zero padding
+ * to an lx x ly grid, lx >= 2 nx - 1 (Polonsky & Keer 1999, sec. 3; Liu, Wang &
+ * Liu, Wear 243 (2000) 101, "DC-FFT"): one r2c transform, a pointwise product
+ * with the precomputed kernel spectrum, one c2r transform.  No aliasing occurs
+ * because all offsets -(n-1) .. n-1 have distinct residues modulo l.
+ *
+ * Solver: Polonsky & Keer, Wear 231 (1999) 206-219, sec. 2, the constrained
+ * conjugate-gradient method for min 1/2 p'Ap + (h - delta)'p, p >= 0:
+ * CG on the current contact set I_c = {p > 0}, negative pressures set to 0,
+ * elements outside I_c with negative gap (overlap) re-entered with a steepest-
+ * descent step (and the CG direction restarted), and -- when the force is
+ * prescribed -- the gap's mean over I_c removed (the approach is the Lagrange
+ * multiplier of the force constraint) and p rescaled to the force after every
+ * step.  Stop when sum|p_k - p_{k-1}| <= tol sum p_k.
+ * Cost per iteration: the product r = A t is an FFT convolution; u = A p is
+ * updated as u - tau r plus the effect of the few elements that the
+ * projection changed (direct sums over the grid when there are few, another
+ * FFT otherwise), so most iterations need one convolution instead of two.
+ * u is recomputed from p at the end.
+ *
+ * FFTW plans are made once in wr_exact_alloc with FFTW_MEASURE (or ESTIMATE on
+ * request, see exact.h) and executed on the workspace's own aligned buffers
+ * with the new-array execute functions: the solves do not allocate. */
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/internal.h"
+#include "normal/exact_internal.h"
+#include "normal/influence.h"
+
+/* Smallest l >= n whose prime factors are 2, 3, 5, 7 (fast FFTW sizes). */
+static int nice_size(int n) {
+  for (int l = n > 1 ? n : 1;; ++l) {
+    int m = l;
+    const int f[4] = {2, 3, 5, 7};
+    for (int k = 0; k < 4; ++k) {
+      while (m % f[k] == 0) {
+        m /= f[k];
+      }
+    }
+    if (m == 1) {
+      return l;
+    }
+  }
+}
+
+void wr_exact_opts_default(wr_exact_opts *o) {
+  o->tol_normal = 1e-8;
+  o->maxit_normal = 500;
+  o->tol_tang = 1e-6;
+  o->maxit_tang = 500;
+  o->warm = 0;
+}
+
+void wr_exact_free(wr_exact *ws) {
+  if (ws == NULL) {
+    return;
+  }
+  if (ws->fwd != NULL) {
+    fftw_destroy_plan(ws->fwd);
+  }
+  if (ws->inv != NULL) {
+    fftw_destroy_plan(ws->inv);
+  }
+  for (int k = 0; k < 2; ++k) {
+    fftw_free(ws->rin[k]);
+    fftw_free(ws->rout[k]);
+    fftw_free(ws->c[k]);
+  }
+  fftw_free(ws->kzz);
+  fftw_free(ws->kbxx);
+  fftw_free(ws->kbxy);
+  fftw_free(ws->kbyy);
+  free(ws->azz);
+  free(ws->bxx);
+  free(ws->bxy);
+  free(ws->byy);
+  free(ws->p);
+  free(ws->u);
+  free(ws->g);
+  free(ws->t);
+  free(ws->r);
+  free(ws->pold);
+  free(ws->corr);
+  free(ws->cval);
+  free(ws->qx);
+  free(ws->qy);
+  free(ws->sx);
+  free(ws->sy);
+  free(ws->gs);
+  free(ws->state);
+  free(ws);
+}
+
+/* Spectrum (scaled by 1/(lx ly)) of a kernel given at offsets
+ * k in [-(nx-1), nx-1], l in [-(ny-1), ny-1] by f(k, l). */
+typedef double (*kernel_fn)(const wr_exact *ws, int k, int l);
+
+static void kernel_spectrum(wr_exact *ws, kernel_fn f, fftw_complex *out) {
+  double *r = ws->rin[0];
+  memset(r, 0, ws->nr * sizeof *r);
+  for (int l = -(ws->ny - 1); l <= ws->ny - 1; ++l) {
+    int jl = l < 0 ? l + ws->ly : l;
+    for (int k = -(ws->nx - 1); k <= ws->nx - 1; ++k) {
+      int ik = k < 0 ? k + ws->lx : k;
+      r[(size_t)ik + (size_t)ws->lx * (size_t)jl] = f(ws, k, l);
+    }
+  }
+  fftw_execute_dft_r2c(ws->fwd, r, out);
+  double s = 1.0 / (double)ws->nr;
+  for (size_t i = 0; i < ws->nc; ++i) {
+    out[i][0] *= s;
+    out[i][1] *= s;
+  }
+  memset(r, 0, ws->nr * sizeof *r);
+}
+
+static double k_zz(const wr_exact *ws, int k, int l) {
+  wr_infl a;
+  wr_infl_eval(&ws->mat, k * ws->dx, l * ws->dy, ws->dx, ws->dy, &a);
+  return a.zz;
+}
+
+/* Steady rolling: s_I = w_I + (u(x_I) - u(x_I + dx)) / dx, so the slip kernel
+ * at offset k is B(k) = (A(k) - A(k + 1)) / dx. */
+static void k_tang(const wr_exact *ws, int k, int l, double *bxx, double *bxy, double *byy) {
+  wr_infl a0, a1;
+  wr_infl_eval(&ws->mat, k * ws->dx, l * ws->dy, ws->dx, ws->dy, &a0);
+  wr_infl_eval(&ws->mat, (k + 1) * ws->dx, l * ws->dy, ws->dx, ws->dy, &a1);
+  *bxx = (a0.xx - a1.xx) / ws->dx;
+  *bxy = (a0.xy - a1.xy) / ws->dx;
+  *byy = (a0.yy - a1.yy) / ws->dx;
+}
+static double k_bxx(const wr_exact *ws, int k, int l) {
+  double a, b, c;
+  k_tang(ws, k, l, &a, &b, &c);
+  return a;
+}
+static double k_bxy(const wr_exact *ws, int k, int l) {
+  double a, b, c;
+  k_tang(ws, k, l, &a, &b, &c);
+  return b;
+}
+static double k_byy(const wr_exact *ws, int k, int l) {
+  double a, b, c;
+  k_tang(ws, k, l, &a, &b, &c);
+  return c;
+}
+
+wr_status wr_exact_alloc(int nx, int ny, double dx, double dy, const wr_material *mat,
+                         unsigned flags, wr_exact **out) {
+  if (out == NULL || mat == NULL) {
+    return WR_EINVAL;
+  }
+  *out = NULL;
+  if (nx < 1 || ny < 1 || nx > 4096 || ny > 4096 || !(dx > 0.0) || !(dy > 0.0) ||
+      !isfinite(dx) || !isfinite(dy) || !(mat->G > 0.0) || !(mat->estar > 0.0) ||
+      !isfinite(mat->G) || !isfinite(mat->estar) || !(mat->nu > -1.0 && mat->nu < 0.5)) {
+    return WR_EDOM;
+  }
+  wr_exact *ws = calloc(1, sizeof *ws);
+  if (ws == NULL) {
+    return WR_ENOMEM;
+  }
+  ws->nx = nx;
+  ws->ny = ny;
+  ws->dx = dx;
+  ws->dy = dy;
+  ws->mat = *mat;
+  ws->lx = nice_size(2 * nx - 1);
+  ws->ly = nice_size(2 * ny - 1);
+  ws->nr = (size_t)ws->lx * (size_t)ws->ly;
+  ws->nc = (size_t)ws->ly * (size_t)(ws->lx / 2 + 1);
+  ws->nb = 2 * WR_EXACT_NEAR + 1;
+  size_t n = (size_t)nx * (size_t)ny, nbt = (size_t)(2 * nx - 1) * (size_t)ws->nb;
+  int ok = 1;
+  for (int k = 0; k < 2; ++k) {
+    ok &= (ws->rin[k] = fftw_alloc_real(ws->nr)) != NULL;
+    ok &= (ws->rout[k] = fftw_alloc_real(ws->nr)) != NULL;
+    ok &= (ws->c[k] = fftw_alloc_complex(ws->nc)) != NULL;
+  }
+  ok = ok && (ws->kzz = fftw_alloc_complex(ws->nc)) != NULL &&
+       (ws->kbxx = fftw_alloc_complex(ws->nc)) != NULL &&
+       (ws->kbxy = fftw_alloc_complex(ws->nc)) != NULL &&
+       (ws->kbyy = fftw_alloc_complex(ws->nc)) != NULL;
+  ok = ok && (ws->azz = malloc(n * sizeof(double))) != NULL &&
+       (ws->bxx = malloc(nbt * sizeof(double))) != NULL &&
+       (ws->bxy = malloc(nbt * sizeof(double))) != NULL &&
+       (ws->byy = malloc(nbt * sizeof(double))) != NULL;
+  double **grids[] = {&ws->p, &ws->u, &ws->g, &ws->t, &ws->r, &ws->pold, &ws->cval,
+                      &ws->qx, &ws->qy, &ws->sx, &ws->sy, &ws->gs};
+  for (size_t k = 0; ok && k < sizeof grids / sizeof grids[0]; ++k) {
+    ok = (*grids[k] = calloc(n, sizeof(double))) != NULL;
+  }
+  ok = ok && (ws->corr = calloc(n, sizeof(int))) != NULL &&
+       (ws->state = calloc(n, 1)) != NULL;
+  if (!ok) {
+    wr_exact_free(ws);
+    return WR_ENOMEM;
+  }
+  unsigned pf = (flags & WR_EXACT_ESTIMATE) ? FFTW_ESTIMATE : FFTW_MEASURE;
+  ws->fwd = fftw_plan_dft_r2c_2d(ws->ly, ws->lx, ws->rin[0], ws->c[0], pf);
+  ws->inv = fftw_plan_dft_c2r_2d(ws->ly, ws->lx, ws->c[0], ws->rout[0], pf);
+  if (ws->fwd == NULL || ws->inv == NULL) {
+    wr_exact_free(ws);
+    return WR_ENOMEM;
+  }
+  /* Planning with MEASURE scribbles on the buffers: fill them afterwards. */
+  for (int k = 0; k < 2; ++k) {
+    memset(ws->rin[k], 0, ws->nr * sizeof(double));
+  }
+  kernel_spectrum(ws, k_zz, ws->kzz);
+  kernel_spectrum(ws, k_bxx, ws->kbxx);
+  kernel_spectrum(ws, k_bxy, ws->kbxy);
+  kernel_spectrum(ws, k_byy, ws->kbyy);
+  for (int l = 0; l < ny; ++l) {
+    for (int k = 0; k < nx; ++k) {
+      ws->azz[(size_t)k + (size_t)nx * (size_t)l] = k_zz(ws, k, l);
+    }
+  }
+  for (int l = -WR_EXACT_NEAR; l <= WR_EXACT_NEAR; ++l) {
+    for (int k = -(nx - 1); k <= nx - 1; ++k) {
+      size_t q = wr_exact_bidx(ws, k, l);
+      k_tang(ws, k, l, &ws->bxx[q], &ws->bxy[q], &ws->byy[q]);
+    }
+  }
+  *out = ws;
+  return WR_OK;
+}
+
+wr_status wr_exact_set_centre(wr_exact *ws, double xc, double yc) {
+  if (ws == NULL) {
+    return WR_EINVAL;
+  }
+  if (!isfinite(xc) || !isfinite(yc)) {
+    return WR_EDOM;
+  }
+  ws->xc = xc;
+  ws->yc = yc;
+  return WR_OK;
+}
+
+void wr_exact_grid(const wr_exact *ws, int *nx, int *ny, double *dx, double *dy) {
+  if (nx != NULL) {
+    *nx = ws->nx;
+  }
+  if (ny != NULL) {
+    *ny = ws->ny;
+  }
+  if (dx != NULL) {
+    *dx = ws->dx;
+  }
+  if (dy != NULL) {
+    *dy = ws->dy;
+  }
+}
+
+double wr_exact_x(const wr_exact *ws, int i) { return ws->xc + (i - 0.5 * (ws->nx - 1)) * ws->dx; }
+double wr_exact_y(const wr_exact *ws, int j) { return ws->yc + (j - 0.5 * (ws->ny - 1)) * ws->dy; }
+
+/* ---- convolutions ---------------------------------------------------------- */
+
+static void load(const wr_exact *ws, const double *in, double *rin) {
+  for (int j = 0; j < ws->ny; ++j) {
+    memcpy(rin + (size_t)ws->lx * (size_t)j, in + (size_t)ws->nx * (size_t)j,
+           (size_t)ws->nx * sizeof(double));
+  }
+}
+
+static void unload(const wr_exact *ws, const double *rout, double *out) {
+  for (int j = 0; j < ws->ny; ++j) {
+    memcpy(out + (size_t)ws->nx * (size_t)j, rout + (size_t)ws->lx * (size_t)j,
+           (size_t)ws->nx * sizeof(double));
+  }
+}
+
+void wr_exact_conv_normal(wr_exact *ws, const double *in, double *out) {
+  load(ws, in, ws->rin[0]);
+  fftw_execute_dft_r2c(ws->fwd, ws->rin[0], ws->c[0]);
+  fftw_complex *c = ws->c[0];
+  fftw_complex *k = ws->kzz;
+  for (size_t i = 0; i < ws->nc; ++i) {
+    double re = c[i][0] * k[i][0] - c[i][1] * k[i][1];
+    double im = c[i][0] * k[i][1] + c[i][1] * k[i][0];
+    c[i][0] = re;
+    c[i][1] = im;
+  }
+  fftw_execute_dft_c2r(ws->inv, ws->c[0], ws->rout[0]);
+  unload(ws, ws->rout[0], out);
+}
+
+void wr_exact_conv_tang(wr_exact *ws, const double *ix, const double *iy, double *ox,
+                        double *oy) {
+  load(ws, ix, ws->rin[0]);
+  load(ws, iy, ws->rin[1]);
+  fftw_execute_dft_r2c(ws->fwd, ws->rin[0], ws->c[0]);
+  fftw_execute_dft_r2c(ws->fwd, ws->rin[1], ws->c[1]);
+  fftw_complex *a = ws->c[0], *b = ws->c[1];
+  fftw_complex *kxx = ws->kbxx, *kxy = ws->kbxy, *kyy = ws->kbyy;
+  for (size_t i = 0; i < ws->nc; ++i) {
+    double ar = a[i][0], ai = a[i][1], br = b[i][0], bi = b[i][1];
+    a[i][0] = kxx[i][0] * ar - kxx[i][1] * ai + kxy[i][0] * br - kxy[i][1] * bi;
+    a[i][1] = kxx[i][0] * ai + kxx[i][1] * ar + kxy[i][0] * bi + kxy[i][1] * br;
+    b[i][0] = kxy[i][0] * ar - kxy[i][1] * ai + kyy[i][0] * br - kyy[i][1] * bi;
+    b[i][1] = kxy[i][0] * ai + kxy[i][1] * ar + kyy[i][0] * bi + kyy[i][1] * br;
+  }
+  fftw_execute_dft_c2r(ws->inv, ws->c[0], ws->rout[0]);
+  fftw_execute_dft_c2r(ws->inv, ws->c[1], ws->rout[1]);
+  unload(ws, ws->rout[0], ox);
+  unload(ws, ws->rout[1], oy);
+}
+
+wr_status wr_exact_displacement(wr_exact *ws, const double *p, double *u) {
+  if (ws == NULL || p == NULL || u == NULL) {
+    return WR_EINVAL;
+  }
+  wr_exact_conv_normal(ws, p, u);
+  return WR_OK;
+}
+
+/* u += c * A(. - (ic, jc)): the displacement of one element's pressure change,
+ * summed directly. */
+static void add_point(const wr_exact *ws, int e, double c, double *u) {
+  int nx = ws->nx, ny = ws->ny, ic = e % nx, jc = e / nx;
+  for (int j = 0; j < ny; ++j) {
+    const double *row = ws->azz + (size_t)nx * (size_t)abs(j - jc);
+    double *uj = u + (size_t)nx * (size_t)j;
+    for (int i = 0; i < ic; ++i) {
+      uj[i] += c * row[ic - i];
+    }
+    for (int i = ic; i < nx; ++i) {
+      uj[i] += c * row[i - ic];
+    }
+  }
+}
+
+/* ---- normal solve ---------------------------------------------------------- */
+
+static void normal_nan(wr_exact_normal *res) {
+  res->fn = res->delta = res->area = res->p0 = res->x_p0 = res->y_p0 = NAN;
+  res->resid = NAN;
+  res->ncontact = 0;
+  res->iter = 0;
+}
+
+static void normal_finish(wr_exact *ws, const double *h, wr_exact_control ctl, double value,
+                          wr_exact_normal *res) {
+  size_t n = (size_t)ws->nx * (size_t)ws->ny;
+  double dA = ws->dx * ws->dy, sp = 0.0, sg = 0.0, pmax = 0.0;
+  size_t imax = 0;
+  int nc = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (ws->p[i] > 0.0) {
+      sp += ws->p[i];
+      sg += h[i] + ws->u[i];
+      nc++;
+      if (ws->p[i] > pmax) {
+        pmax = ws->p[i];
+        imax = i;
+      }
+    }
+  }
+  res->fn = sp * dA;
+  res->area = nc * dA;
+  res->ncontact = nc;
+  res->p0 = pmax;
+  res->x_p0 = wr_exact_x(ws, (int)(imax % (size_t)ws->nx));
+  res->y_p0 = wr_exact_y(ws, (int)(imax / (size_t)ws->nx));
+  if (ctl == WR_EXACT_APPROACH) {
+    res->delta = value;
+  } else {
+    /* The approach is the mean deformed gap over the contact set (exact at
+     * convergence, where h + u is constant there). */
+    res->delta = nc > 0 ? sg / nc : ws->hmin;
+  }
+  ws->delta = res->delta;
+  ws->have_p = 1;
+}
+
+wr_status wr_exact_normal_solve(wr_exact *ws, const double *h, wr_exact_control ctl,
+                                double value, const wr_exact_opts *opts, wr_exact_normal *res) {
+  if (res == NULL) {
+    return WR_EINVAL;
+  }
+  normal_nan(res);
+  if (ws == NULL || h == NULL || (ctl != WR_EXACT_FORCE && ctl != WR_EXACT_APPROACH)) {
+    return WR_EINVAL;
+  }
+  wr_exact_opts def;
+  if (opts == NULL) {
+    wr_exact_opts_default(&def);
+    opts = &def;
+  }
+  size_t n = (size_t)ws->nx * (size_t)ws->ny;
+  double *p = ws->p, *u = ws->u, *g = ws->g, *t = ws->t, *r = ws->r, *pold = ws->pold;
+  int warm = opts->warm && ws->have_p;
+  ws->have_p = 0;
+  ws->have_q = 0;
+  if (!isfinite(value) || (ctl == WR_EXACT_FORCE && value < 0.0) ||
+      !(opts->tol_normal > 0.0) || opts->maxit_normal < 1) {
+    memset(p, 0, n * sizeof *p);
+    return WR_EDOM;
+  }
+  /* Potential contact area: finite h.  NaN and -inf are errors. */
+  double hmin = INFINITY;
+  size_t npot = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (isnan(h[i]) || h[i] == -INFINITY) {
+      memset(p, 0, n * sizeof *p);
+      return WR_EDOM;
+    }
+    if (isfinite(h[i])) {
+      npot++;
+      if (h[i] < hmin) {
+        hmin = h[i];
+      }
+    }
+  }
+  ws->hmin = hmin;
+  const double dA = ws->dx * ws->dy, a0 = ws->azz[0];
+  const int force = ctl == WR_EXACT_FORCE;
+  const double W = value, d0 = force ? 0.0 : value; /* prescribed force or approach */
+
+  /* Start: the previous pressure, or a Winkler-like guess p = (delta - h)/A_00. */
+  double sp = 0.0;
+  if (warm) {
+    for (size_t i = 0; i < n; ++i) {
+      if (!isfinite(h[i])) {
+        p[i] = 0.0;
+      }
+      sp += p[i];
+    }
+  }
+  if (!warm || !(sp > 0.0)) {
+    /* force prescribed: approach guess such that the overlap region is about a
+     * quarter of the potential area is not known a priori; use the elements
+     * within half the gap range of the minimum instead. */
+    double hr = 0.0;
+    if (force) {
+      double hmax = hmin;
+      for (size_t i = 0; i < n; ++i) {
+        if (isfinite(h[i]) && h[i] > hmax) {
+          hmax = h[i];
+        }
+      }
+      hr = hmin + 0.25 * (hmax - hmin);
+      if (!(hr > hmin)) {
+        hr = hmin + 1.0; /* flat gap: everything in contact */
+      }
+    } else {
+      hr = d0;
+    }
+    sp = 0.0;
+    for (size_t i = 0; i < n; ++i) {
+      p[i] = (isfinite(h[i]) && h[i] < hr) ? (hr - h[i]) / a0 : 0.0;
+      sp += p[i];
+    }
+  }
+  if ((force && W == 0.0) || npot == 0 || !(sp > 0.0)) {
+    memset(p, 0, n * sizeof *p);
+    memset(u, 0, n * sizeof *u);
+    normal_finish(ws, h, ctl, value, res);
+    res->delta = force ? hmin : value;
+    res->iter = 0;
+    res->resid = 0.0;
+    return WR_NOCONTACT;
+  }
+  if (force) {
+    double s = W / (sp * dA);
+    for (size_t i = 0; i < n; ++i) {
+      p[i] *= s;
+    }
+  }
+  wr_exact_conv_normal(ws, p, u);
+
+  /* Few corrections are cheaper as direct sums than as another convolution. */
+  const int ncmax = 2 + (int)(0.5 * log2((double)ws->nr) * (double)ws->nr / (double)n);
+  double gold = 1.0, eps = INFINITY;
+  int restart = 1, it = 0;
+  wr_status st = WR_ENOCONV;
+  for (it = 1; it <= opts->maxit_normal; ++it) {
+    /* Gap on the potential area; with the force prescribed remove its mean over
+     * the contact set (P&K eq. (14)-(15)). */
+    double gsum = 0.0;
+    int nc = 0;
+    for (size_t i = 0; i < n; ++i) {
+      if (isfinite(h[i])) {
+        g[i] = h[i] + u[i] - d0;
+        if (p[i] > 0.0) {
+          gsum += g[i];
+          nc++;
+        }
+      } else {
+        g[i] = 0.0;
+      }
+    }
+    if (force && nc > 0) {
+      double gbar = gsum / nc;
+      for (size_t i = 0; i < n; ++i) {
+        if (isfinite(h[i])) {
+          g[i] -= gbar;
+        }
+      }
+    }
+    double G = 0.0;
+    for (size_t i = 0; i < n; ++i) {
+      if (p[i] > 0.0) {
+        G += g[i] * g[i];
+      }
+    }
+    double beta = restart ? 0.0 : G / gold;
+    for (size_t i = 0; i < n; ++i) {
+      t[i] = p[i] > 0.0 ? g[i] + beta * t[i] : 0.0;
+    }
+    gold = G;
+    if (!(G > 0.0)) {
+      eps = 0.0;
+      st = WR_OK;
+      break;
+    }
+    wr_exact_conv_normal(ws, t, r);
+    double rbar = 0.0;
+    if (force) {
+      for (size_t i = 0; i < n; ++i) {
+        if (p[i] > 0.0) {
+          rbar += r[i];
+        }
+      }
+      rbar /= nc;
+    }
+    double gt = 0.0, rt = 0.0;
+    for (size_t i = 0; i < n; ++i) {
+      if (p[i] > 0.0) {
+        gt += g[i] * t[i];
+        rt += (r[i] - rbar) * t[i];
+      }
+    }
+    if (!(rt > 0.0)) {
+      eps = 0.0;
+      st = WR_OK;
+      break;
+    }
+    double tau = gt / rt;
+    /* Step, projection onto p >= 0, re-entry of overlapping elements. */
+    int ncorr = 0, nol = 0;
+    double sum = 0.0;
+    for (size_t i = 0; i < n; ++i) {
+      pold[i] = p[i];
+      if (!isfinite(h[i])) {
+        continue;
+      }
+      double lin = p[i] - tau * t[i], pn = lin;
+      if (pn < 0.0) {
+        pn = 0.0;
+      }
+      if (pn == 0.0 && g[i] < 0.0) {
+        pn = -tau * g[i];
+        nol++;
+      }
+      if (pn != lin) {
+        ws->corr[ncorr] = (int)i;
+        ws->cval[ncorr] = pn - lin;
+        ncorr++;
+      }
+      p[i] = pn;
+      sum += pn;
+    }
+    restart = nol > 0;
+    double sc = 1.0;
+    if (force) {
+      sc = W / (sum * dA);
+      for (size_t i = 0; i < n; ++i) {
+        p[i] *= sc;
+      }
+    }
+    double dsum = 0.0, psum = 0.0;
+    for (size_t i = 0; i < n; ++i) {
+      dsum += fabs(p[i] - pold[i]);
+      psum += p[i];
+    }
+    eps = psum > 0.0 ? dsum / psum : 0.0;
+    if (!(psum > 0.0)) {
+      /* approach prescribed and everything left contact */
+      memset(u, 0, n * sizeof *u);
+      st = WR_OK;
+      break;
+    }
+    /* u = A p by linearity: u_new = sc (u - tau r + A c). */
+    if (ncorr <= ncmax) {
+      for (size_t i = 0; i < n; ++i) {
+        u[i] -= tau * r[i];
+      }
+      for (int k = 0; k < ncorr; ++k) {
+        add_point(ws, ws->corr[k], ws->cval[k], u);
+      }
+      if (sc != 1.0) {
+        for (size_t i = 0; i < n; ++i) {
+          u[i] *= sc;
+        }
+      }
+    } else {
+      wr_exact_conv_normal(ws, p, u);
+    }
+    if (eps <= opts->tol_normal) {
+      st = WR_OK;
+      break;
+    }
+  }
+  if (it > opts->maxit_normal) {
+    it = opts->maxit_normal;
+  }
+  wr_exact_conv_normal(ws, p, u);
+  normal_finish(ws, h, ctl, value, res);
+  res->iter = it;
+  res->resid = eps;
+  if (st == WR_OK && res->ncontact == 0) {
+    st = WR_NOCONTACT;
+  }
+  return st;
+}
+
+wr_status wr_exact_set_pressure(wr_exact *ws, const double *p) {
+  if (ws == NULL || p == NULL) {
+    return WR_EINVAL;
+  }
+  size_t n = (size_t)ws->nx * (size_t)ws->ny;
+  for (size_t i = 0; i < n; ++i) {
+    if (!isfinite(p[i]) || p[i] < 0.0) {
+      return WR_EDOM;
+    }
+  }
+  memcpy(ws->p, p, n * sizeof *p);
+  wr_exact_conv_normal(ws, ws->p, ws->u);
+  ws->have_p = 1;
+  ws->have_q = 0;
+  ws->delta = NAN;
+  ws->hmin = NAN;
+  return WR_OK;
+}
+
+const double *wr_exact_pressure(const wr_exact *ws) { return ws->p; }
+
+/* ---- geometry in, patch out ---------------------------------------------- */
+
+wr_status wr_exact_gap_from_strips(const wr_exact *ws, const wr_strips *s, double *h) {
+  if (ws == NULL || s == NULL || h == NULL) {
+    return WR_EINVAL;
+  }
+  size_t n = (size_t)ws->nx * (size_t)ws->ny;
+  int ok = s->n >= 1 && s->n <= WR_STRIPS_MAX && isfinite(s->du) && s->du > 0.0;
+  for (int k = 0; ok && k < s->n; ++k) {
+    ok = isfinite(s->u[k]) && isfinite(s->h[k]) && isfinite(s->ax[k]) && isfinite(s->xc[k]) &&
+         (k == 0 || s->u[k] > s->u[k - 1]);
+  }
+  if (!ok) {
+    for (size_t i = 0; i < n; ++i) {
+      h[i] = NAN;
+    }
+    return WR_EDOM;
+  }
+  int last = s->n - 1;
+  for (int j = 0; j < ws->ny; ++j) {
+    double y = wr_exact_y(ws, j);
+    double *hj = h + (size_t)ws->nx * (size_t)j;
+    int k0 = -1, k1 = -1;
+    double w = 0.0;
+    if (y < s->u[0]) {
+      if (y >= s->u[0] - 0.5 * s->du) {
+        k0 = k1 = 0;
+      }
+    } else if (y > s->u[last]) {
+      if (y <= s->u[last] + 0.5 * s->du) {
+        k0 = k1 = last;
+      }
+    } else {
+      /* bisection for u[k0] <= y <= u[k0 + 1] */
+      int lo = 0, hi = last;
+      while (hi - lo > 1) {
+        int mid = (lo + hi) / 2;
+        if (s->u[mid] <= y) {
+          lo = mid;
+        } else {
+          hi = mid;
+        }
+      }
+      k0 = lo;
+      k1 = last > 0 ? hi : lo;
+      w = k1 > k0 ? (y - s->u[k0]) / (s->u[k1] - s->u[k0]) : 0.0;
+    }
+    for (int i = 0; i < ws->nx; ++i) {
+      if (k0 < 0) {
+        hj[i] = INFINITY;
+        continue;
+      }
+      double x = wr_exact_x(ws, i);
+      double x0 = x - s->xc[k0], x1 = x - s->xc[k1];
+      double g0 = s->h[k0] + s->ax[k0] * x0 * x0, g1 = s->h[k1] + s->ax[k1] * x1 * x1;
+      hj[i] = (1.0 - w) * g0 + w * g1;
+    }
+  }
+  return WR_OK;
+}
+
+wr_status wr_exact_patch(const wr_exact *ws, wr_patch *out) {
+  if (ws == NULL || out == NULL) {
+    return WR_EINVAL;
+  }
+  memset(out, 0, sizeof *out);
+  if (!ws->have_p) {
+    return WR_EINVAL;
+  }
+  if (ws->ny > WR_STRIPS_MAX) {
+    return WR_ERANGE;
+  }
+  const int nx = ws->nx, ny = ws->ny;
+  const double dA = ws->dx * ws->dy;
+  double fn = 0.0, pmax = 0.0, sx = 0.0, sy = 0.0;
+  double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+  int nc = 0;
+  out->nstrip = ny;
+  out->du = ws->dy;
+  for (int j = 0; j < ny; ++j) {
+    double y = wr_exact_y(ws, j), fj = 0.0, xl = INFINITY, xr = -INFINITY;
+    for (int i = 0; i < nx; ++i) {
+      double pij = ws->p[(size_t)i + (size_t)nx * (size_t)j];
+      if (!(pij > 0.0)) {
+        continue;
+      }
+      double x = wr_exact_x(ws, i);
+      fj += pij * ws->dx;
+      nc++;
+      sx += pij * x;
+      sy += pij * y;
+      if (x - 0.5 * ws->dx < xl) {
+        xl = x - 0.5 * ws->dx;
+      }
+      if (x + 0.5 * ws->dx > xr) {
+        xr = x + 0.5 * ws->dx;
+      }
+      if (pij > pmax) {
+        pmax = pij;
+        out->x_p0 = x;
+        out->u_p0 = y;
+      }
+    }
+    out->u[j] = y;
+    if (fj > 0.0) {
+      out->xl[j] = xl;
+      out->xr[j] = xr;
+      out->pm[j] = 2.0 * fj / (WR_PI * 0.5 * (xr - xl));
+      fn += fj * ws->dy;
+      xmin = fmin(xmin, xl);
+      xmax = fmax(xmax, xr);
+      ymin = fmin(ymin, y - 0.5 * ws->dy);
+      ymax = fmax(ymax, y + 0.5 * ws->dy);
+    } else {
+      out->xl[j] = out->xr[j] = wr_exact_x(ws, 0);
+      out->pm[j] = 0.0;
+    }
+  }
+  out->fn = fn;
+  out->area = nc * dA;
+  out->p0 = pmax;
+  out->elliptic = 0;
+  if (nc > 0) {
+    out->a = 0.5 * (xmax - xmin);
+    out->b = 0.5 * (ymax - ymin);
+    out->x_c = sx * dA / fn;
+    out->u_c = sy * dA / fn;
+  }
+  out->delta = ws->delta - ws->hmin;
+  out->stiffness = out->delta > 0.0 ? 1.5 * fn / out->delta : NAN;
+  return WR_OK;
+}

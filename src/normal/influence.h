@@ -1,0 +1,26 @@
+/* normal/influence.h -- influence coefficients of uniform traction on a
+ * rectangular element of the elastic half-space (private; shared by the exact
+ * normal and tangential solvers).  See influence.c for the formulas. */
+#ifndef WR_NORMAL_INFLUENCE_H
+#define WR_NORMAL_INFLUENCE_H
+
+#include "wheelrail/contact.h"
+
+/* Integrals over the rectangle [X - dx/2, X + dx/2] x [Y - dy/2, Y + dy/2] of
+ * the point-load kernels 1/r, x^2/r^3, y^2/r^3, x y/r^3 (r = |(x, y)|), i.e.
+ * the response at offset (X, Y) from the centre of a loaded element [m]. */
+typedef struct wr_infl_int {
+  double i1, ixx, iyy, ixy;
+} wr_infl_int;
+void wr_infl_integrals(double X, double Y, double dx, double dy, wr_infl_int *out);
+
+/* Combined (wheel + rail, quasi-identity) displacement difference per unit
+ * uniform traction on an element centred at the origin, at offset (X, Y)
+ * [m/Pa]: normal zz = I1 / (pi E*); tangential
+ * xx = [(1 - nu) I1 + nu Ixx] / (pi G), yy likewise, xy = nu Ixy / (pi G). */
+typedef struct wr_infl {
+  double zz, xx, xy, yy;
+} wr_infl;
+void wr_infl_eval(const wr_material *m, double X, double Y, double dx, double dy, wr_infl *out);
+
+#endif
