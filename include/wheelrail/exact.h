@@ -89,8 +89,8 @@ double wr_exact_y(const wr_exact *ws, int j); /* centre of row j [m] */
 typedef struct wr_exact_opts {
   double tol_normal; /* stop when sum|p_k - p_{k-1}| <= tol sum p_k  (1e-8) */
   int maxit_normal;  /* iteration limit of the CG solver (500) */
-  double tol_tang;   /* stop when max|q_k - q_{k-1}| <= tol mu max p (1e-6) */
-  int maxit_tang;    /* limit on Gauss-Seidel sweeps (500) */
+  double tol_tang;   /* stop when max|q_k - q_{k-1}| <= tol mu max p (1e-5) */
+  int maxit_tang;    /* limit on the tangential iterations (500) */
   int warm;          /* 1: start from the solution in the workspace (previous
                         solve on the same grid), 0: cold start (0) */
 } wr_exact_opts;

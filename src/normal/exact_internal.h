@@ -12,6 +12,9 @@
  * at once, the rest of the grid once per sweep by FFT. */
 #define WR_EXACT_NEAR 2
 
+/* History length of the Anderson acceleration of the tangential solver. */
+#define WR_EXACT_ANDERSON 8
+
 struct wr_exact {
   int nx, ny;
   double dx, dy;
@@ -39,6 +42,11 @@ struct wr_exact {
   double *qx, *qy, *sx, *sy, *gs; /* traction, slip, traction bound scratch */
   unsigned char *state;
   int have_q;
+  /* Anderson acceleration of the tangential fixed-point iteration */
+  int am;                /* history length */
+  double *adf, *adg;     /* am columns of 2n: differences of residuals and of map values */
+  double *af, *ag, *aq;  /* residual, map value (current | previous, 4n), iterate (2n) */
+  double *sbx, *sby;     /* slip of the current iterate */
 };
 
 /* Index of B(k, l) in the near-field tables. */

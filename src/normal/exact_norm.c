@@ -56,7 +56,7 @@ static int nice_size(int n) {
 void wr_exact_opts_default(wr_exact_opts *o) {
   o->tol_normal = 1e-8;
   o->maxit_normal = 500;
-  o->tol_tang = 1e-6;
+  o->tol_tang = 1e-5;
   o->maxit_tang = 500;
   o->warm = 0;
 }
@@ -98,6 +98,13 @@ void wr_exact_free(wr_exact *ws) {
   free(ws->sy);
   free(ws->gs);
   free(ws->state);
+  free(ws->adf);
+  free(ws->adg);
+  free(ws->af);
+  free(ws->ag);
+  free(ws->aq);
+  free(ws->sbx);
+  free(ws->sby);
   free(ws);
 }
 
@@ -201,6 +208,14 @@ wr_status wr_exact_alloc(int nx, int ny, double dx, double dy, const wr_material
   for (size_t k = 0; ok && k < sizeof grids / sizeof grids[0]; ++k) {
     ok = (*grids[k] = calloc(n, sizeof(double))) != NULL;
   }
+  ws->am = WR_EXACT_ANDERSON;
+  ok = ok && (ws->adf = calloc(2 * n * (size_t)ws->am, sizeof(double))) != NULL &&
+       (ws->adg = calloc(2 * n * (size_t)ws->am, sizeof(double))) != NULL &&
+       (ws->af = calloc(4 * n, sizeof(double))) != NULL &&
+       (ws->ag = calloc(4 * n, sizeof(double))) != NULL &&
+       (ws->aq = calloc(2 * n, sizeof(double))) != NULL &&
+       (ws->sbx = calloc(n, sizeof(double))) != NULL &&
+       (ws->sby = calloc(n, sizeof(double))) != NULL;
   ok = ok && (ws->corr = calloc(n, sizeof(int))) != NULL &&
        (ws->state = calloc(n, 1)) != NULL;
   if (!ok) {
