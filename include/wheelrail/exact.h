@@ -89,7 +89,7 @@ double wr_exact_y(const wr_exact *ws, int j); /* centre of row j [m] */
 typedef struct wr_exact_opts {
   double tol_normal; /* stop when sum|p_k - p_{k-1}| <= tol sum p_k  (1e-8) */
   int maxit_normal;  /* iteration limit of the CG solver (500) */
-  double tol_tang;   /* stop when max|q_k - q_{k-1}| <= tol mu max p (1e-5) */
+  double tol_tang;   /* stop when max|q_k - q_{k-1}| <= tol min(mu max p, max|q_k|) (1e-5) */
   int maxit_tang;    /* limit on the tangential iterations (500) */
   int warm;          /* 1: start from the solution in the workspace (previous
                         solve on the same grid), 0: cold start (0) */
@@ -170,7 +170,7 @@ typedef struct wr_exact_tang {
   int nadh;      /* elements in adhesion */
   int nslip;     /* elements in slip */
   int iter;      /* Gauss-Seidel sweeps used */
-  double resid;  /* last max|dq| / (mu max p) */
+  double resid;  /* last max|dq| / min(mu max p, max|q|) */
 } wr_exact_tang;
 
 /* Element states in wr_exact_state(). */

@@ -259,12 +259,15 @@ wr_status wr_exact_tang_solve(wr_exact *ws, double xi, double eta, double phi, d
   for (it = 1; it <= opts->maxit_tang; ++it) {
     slip_of(&c, x, x + n, ws->sbx, ws->sby);
     march(&c, x, ws->sbx, ws->sby, g);
-    double dmax = 0.0;
+    double dmax = 0.0, qmax = 0.0;
     for (size_t i = 0; i < n2; ++i) {
       f[i] = g[i] - x[i];
       dmax = fmax(dmax, fabs(f[i]));
+      qmax = fmax(qmax, fabs(g[i]));
     }
-    resid = dmax / gmax;
+    /* relative to the traction scale (the bound, or the traction itself when
+     * it stays far below the bound as for small creepage) */
+    resid = dmax > 0.0 ? dmax / fmin(gmax, qmax) : 0.0;
     if (resid <= opts->tol_tang) {
       memcpy(x, g, n2 * sizeof *x);
       st = WR_OK;
