@@ -47,6 +47,7 @@ struct wr_exact {
   double *adf, *adg;     /* am columns of 2n: differences of residuals and of map values */
   double *af, *ag, *aq;  /* residual, map value (current | previous, 4n), iterate (2n) */
   double *sbx, *sby;     /* slip of the current iterate */
+  int *cmap;             /* grid index -> index in the contact list, or -1 */
 };
 
 /* Index of B(k, l) in the near-field tables. */

@@ -37,9 +37,10 @@
 #include "normal/exact_internal.h"
 #include "normal/influence.h"
 
-/* Smallest l >= n whose prime factors are 2, 3, 5, 7 (fast FFTW sizes). */
+/* Smallest even l >= n whose prime factors are 2, 3, 5, 7 (fast FFTW sizes;
+ * r2c transforms are markedly faster for an even last dimension). */
 static int nice_size(int n) {
-  for (int l = n > 1 ? n : 1;; ++l) {
+  for (int l = n > 2 ? n + (n % 2) : 2;; l += 2) {
     int m = l;
     const int f[4] = {2, 3, 5, 7};
     for (int k = 0; k < 4; ++k) {
@@ -105,6 +106,7 @@ void wr_exact_free(wr_exact *ws) {
   free(ws->aq);
   free(ws->sbx);
   free(ws->sby);
+  free(ws->cmap);
   free(ws);
 }
 
@@ -217,6 +219,7 @@ wr_status wr_exact_alloc(int nx, int ny, double dx, double dy, const wr_material
        (ws->sbx = calloc(n, sizeof(double))) != NULL &&
        (ws->sby = calloc(n, sizeof(double))) != NULL;
   ok = ok && (ws->corr = calloc(n, sizeof(int))) != NULL &&
+       (ws->cmap = calloc(n, sizeof(int))) != NULL &&
        (ws->state = calloc(n, 1)) != NULL;
   if (!ok) {
     wr_exact_free(ws);

@@ -64,7 +64,7 @@ static unsigned char local_solve(double sx, double sy, double d1, double d2, dou
     return WR_EXACT_ADHESION;
   }
   double g1 = g * d1, g2 = g * d2;
-  double lam = hypot(sx, sy) - fmax(g1, g2);
+  double lam = sqrt(sx * sx + sy * sy) - (g1 > g2 ? g1 : g2);
   if (lam < 0.0) {
     lam = 0.0;
   }
@@ -79,7 +79,7 @@ static unsigned char local_solve(double sx, double sy, double d1, double d2, dou
       break;
     }
   }
-  double c = sx / (lam + g1), s = sy / (lam + g2), m = hypot(c, s);
+  double c = sx / (lam + g1), s = sy / (lam + g2), m = sqrt(c * c + s * s);
   *qx = -g * c / m;
   *qy = -g * s / m;
   return WR_EXACT_SLIP;
@@ -115,28 +115,24 @@ static void slip_of(const tang_ctx *c, const double *qx, const double *qy, doubl
  * solve the model problem s~(g) = s + P (g - q), P = (L/dx)(I - shift), by
  * marching from the leading edge of every row (exactly as FASTSIM does), and
  * return g (2n). */
-static void march(const tang_ctx *c, const double *q, const double *sx, const double *sy,
-                  double *g) {
+static void march(const tang_ctx *c, const double *qx, const double *qy, const double *sx,
+                  const double *sy, double *g, int nc) {
   wr_exact *ws = c->ws;
   const int nx = ws->nx, ny = ws->ny;
-  const size_t n = (size_t)nx * (size_t)ny;
   const double d = c->d;
   for (int j = 0; j < ny; ++j) {
     double upx = 0.0, upy = 0.0; /* g - q of the upstream element */
     for (int i = nx - 1; i >= 0; --i) {
       size_t I = (size_t)i + (size_t)nx * (size_t)j;
-      double gb = ws->gs[I];
-      if (gb == 0.0) {
-        g[I] = g[n + I] = 0.0;
-        upx = -q[I];
-        upy = -q[n + I];
-        ws->state[I] = WR_EXACT_EXTERIOR;
+      int k = ws->cmap[I];
+      if (k < 0) {
+        upx = upy = 0.0; /* q = g = 0 outside the contact */
         continue;
       }
-      double ssx = sx[I] - d * q[I] - d * upx, ssy = sy[I] - d * q[n + I] - d * upy;
-      ws->state[I] = local_solve(ssx, ssy, d, d, gb, &g[I], &g[n + I]);
-      upx = g[I] - q[I];
-      upy = g[n + I] - q[n + I];
+      double ssx = sx[I] - d * (qx[I] + upx), ssy = sy[I] - d * (qy[I] + upy);
+      ws->state[I] = local_solve(ssx, ssy, d, d, ws->gs[I], &g[k], &g[nc + k]);
+      upx = g[k] - qx[I];
+      upy = g[nc + k] - qy[I];
     }
   }
 }
@@ -198,7 +194,7 @@ wr_status wr_exact_tang_solve(wr_exact *ws, double xi, double eta, double phi, d
     opts = &def;
   }
   const int nx = ws->nx, ny = ws->ny;
-  const size_t n = (size_t)nx * (size_t)ny, n2 = 2 * n;
+  const size_t n = (size_t)nx * (size_t)ny;
   double *qx = ws->qx, *qy = ws->qy, *sx = ws->sx, *sy = ws->sy, *gb = ws->gs;
   int warm = opts->warm && ws->have_q;
   ws->have_q = 0;
@@ -209,17 +205,17 @@ wr_status wr_exact_tang_solve(wr_exact *ws, double xi, double eta, double phi, d
   if (!ws->have_p) {
     return WR_EINVAL;
   }
-  double *x = ws->aq, *g = ws->ag, *gprev = ws->ag + n2, *f = ws->af, *fprev = ws->af + n2;
   double gmax = 0.0;
+  int nc = 0;
   for (size_t i = 0; i < n; ++i) {
     gb[i] = ws->p[i] > 0.0 ? mu * ws->p[i] : 0.0;
-    gmax = fmax(gmax, gb[i]);
-    if (!warm || gb[i] == 0.0) {
-      x[i] = x[n + i] = 0.0;
+    gmax = gb[i] > gmax ? gb[i] : gmax;
+    ws->state[i] = WR_EXACT_EXTERIOR;
+    if (gb[i] > 0.0) {
+      ws->cmap[i] = nc;
+      ws->corr[nc++] = (int)i;
     } else {
-      double m = hypot(qx[i], qy[i]), sc = m > gb[i] ? gb[i] / m : 1.0;
-      x[i] = qx[i] * sc;
-      x[n + i] = qy[i] * sc;
+      ws->cmap[i] = -1;
     }
   }
   if (!(gmax > 0.0)) {
@@ -227,12 +223,28 @@ wr_status wr_exact_tang_solve(wr_exact *ws, double xi, double eta, double phi, d
     memset(qy, 0, n * sizeof *qy);
     memset(sx, 0, n * sizeof *sx);
     memset(sy, 0, n * sizeof *sy);
-    memset(ws->state, 0, n);
     res->fx = res->fy = res->mz = 0.0;
     res->resid = 0.0;
     ws->have_q = 1;
     return WR_NOCONTACT;
   }
+  /* Anderson vectors live on the contact elements only: (qx | qy) of the list. */
+  const size_t m2 = 2 * (size_t)nc;
+  const int *clist = ws->corr;
+  double *x = ws->aq, *g = ws->ag, *gprev = ws->ag + m2, *f = ws->af, *fprev = ws->af + m2;
+  for (int k = 0; k < nc; ++k) {
+    size_t I = (size_t)clist[k];
+    double ax = 0.0, ay = 0.0;
+    if (warm) {
+      double m = sqrt(qx[I] * qx[I] + qy[I] * qy[I]), sc = m > gb[I] ? gb[I] / m : 1.0;
+      ax = qx[I] * sc;
+      ay = qy[I] * sc;
+    }
+    x[k] = ax;
+    x[nc + k] = ay;
+  }
+  memset(qx, 0, n * sizeof *qx);
+  memset(qy, 0, n * sizeof *qy);
   /* Flexibility of the model: the tangential displacement of a unit uniform
    * traction on the contact area, estimated from the normal one, u_t ~
    * (1 - nu/2)/(1 - nu) u_z (the mean of the xx kernel over directions). */
@@ -242,13 +254,14 @@ wr_status wr_exact_tang_solve(wr_exact *ws, double xi, double eta, double phi, d
   wr_exact_conv_normal(ws, ws->sbx, ws->sby);
   double umax = 0.0;
   for (size_t i = 0; i < n; ++i) {
-    umax = fmax(umax, ws->sby[i]);
+    umax = ws->sby[i] > umax ? ws->sby[i] : umax;
   }
   const double nu = ws->mat.nu;
   tang_ctx c = {ws, xi, eta, phi, WR_EXACT_FLEX * (1.0 - 0.5 * nu) / (1.0 - nu) * umax / ws->dx};
 
   /* Anderson acceleration (Walker & Ni, SIAM J. Numer. Anal. 49 (2011) 1715)
-   * of the fixed point x = G(x). */
+   * of the fixed point x = G(x), history am, Gram matrix updated by one row
+   * and column per iteration. */
   const int am = ws->am;
   int hist = 0, head = 0;
   double M[WR_EXACT_ANDERSON * WR_EXACT_ANDERSON], rhs[WR_EXACT_ANDERSON];
@@ -257,50 +270,54 @@ wr_status wr_exact_tang_solve(wr_exact *ws, double xi, double eta, double phi, d
   double resid = INFINITY;
   int it;
   for (it = 1; it <= opts->maxit_tang; ++it) {
-    slip_of(&c, x, x + n, ws->sbx, ws->sby);
-    march(&c, x, ws->sbx, ws->sby, g);
+    for (int k = 0; k < nc; ++k) {
+      qx[clist[k]] = x[k];
+      qy[clist[k]] = x[nc + k];
+    }
+    slip_of(&c, qx, qy, ws->sbx, ws->sby);
+    march(&c, qx, qy, ws->sbx, ws->sby, g, nc);
     double dmax = 0.0, qmax = 0.0;
-    for (size_t i = 0; i < n2; ++i) {
+    for (size_t i = 0; i < m2; ++i) {
       f[i] = g[i] - x[i];
-      dmax = fmax(dmax, fabs(f[i]));
-      qmax = fmax(qmax, fabs(g[i]));
+      double af = fabs(f[i]), ag = fabs(g[i]);
+      dmax = af > dmax ? af : dmax;
+      qmax = ag > qmax ? ag : qmax;
     }
     /* relative to the traction scale (the bound, or the traction itself when
      * it stays far below the bound as for small creepage) */
-    resid = dmax > 0.0 ? dmax / fmin(gmax, qmax) : 0.0;
+    resid = dmax > 0.0 ? dmax / (gmax < qmax ? gmax : qmax) : 0.0;
     if (resid <= opts->tol_tang) {
-      memcpy(x, g, n2 * sizeof *x);
+      memcpy(x, g, m2 * sizeof *x);
       st = WR_OK;
       break;
     }
     if (it > 1) {
-      double *df = ws->adf + (size_t)head * n2, *dg = ws->adg + (size_t)head * n2;
-      for (size_t i = 0; i < n2; ++i) {
+      double *df = ws->adf + (size_t)head * m2, *dg = ws->adg + (size_t)head * m2;
+      for (size_t i = 0; i < m2; ++i) {
         df[i] = f[i] - fprev[i];
         dg[i] = g[i] - gprev[i];
       }
       if (hist < am) {
         hist++;
       }
-      /* update row/column head of the Gram matrix of the differences */
       for (int a = 0; a < hist; ++a) {
-        const double *fa = ws->adf + (size_t)a * n2;
+        const double *fa = ws->adf + (size_t)a * m2;
         double sum = 0.0;
-        for (size_t i = 0; i < n2; ++i) {
+        for (size_t i = 0; i < m2; ++i) {
           sum += fa[i] * df[i];
         }
         gram[a * am + head] = gram[head * am + a] = sum;
       }
       head = (head + 1) % am;
     }
-    memcpy(fprev, f, n2 * sizeof *f);
-    memcpy(gprev, g, n2 * sizeof *g);
+    memcpy(fprev, f, m2 * sizeof *f);
+    memcpy(gprev, g, m2 * sizeof *g);
     int ok = 0;
     if (hist > 0) {
       for (int a = 0; a < hist; ++a) {
-        const double *fa = ws->adf + (size_t)a * n2;
+        const double *fa = ws->adf + (size_t)a * m2;
         double r = 0.0;
-        for (size_t i = 0; i < n2; ++i) {
+        for (size_t i = 0; i < m2; ++i) {
           r += fa[i] * f[i];
         }
         rhs[a] = r;
@@ -310,22 +327,21 @@ wr_status wr_exact_tang_solve(wr_exact *ws, double xi, double eta, double phi, d
       }
       ok = chol_solve(M, rhs, hist) == 0;
     }
-    memcpy(x, g, n2 * sizeof *x);
+    memcpy(x, g, m2 * sizeof *x);
     if (ok) {
       for (int a = 0; a < hist; ++a) {
-        const double *ga = ws->adg + (size_t)a * n2;
-        for (size_t i = 0; i < n2; ++i) {
+        const double *ga = ws->adg + (size_t)a * m2;
+        for (size_t i = 0; i < m2; ++i) {
           x[i] -= rhs[a] * ga[i];
         }
       }
-      /* keep the iterate admissible: |q| <= g, q = 0 outside the contact */
-      for (size_t i = 0; i < n; ++i) {
-        double m = hypot(x[i], x[n + i]);
-        if (gb[i] == 0.0) {
-          x[i] = x[n + i] = 0.0;
-        } else if (m > gb[i]) {
-          x[i] *= gb[i] / m;
-          x[n + i] *= gb[i] / m;
+      /* keep the iterate admissible: |q| <= g */
+      for (int k = 0; k < nc; ++k) {
+        double b = gb[clist[k]], m = x[k] * x[k] + x[nc + k] * x[nc + k];
+        if (m > b * b) {
+          double sc = b / sqrt(m);
+          x[k] *= sc;
+          x[nc + k] *= sc;
         }
       }
     }
@@ -333,8 +349,10 @@ wr_status wr_exact_tang_solve(wr_exact *ws, double xi, double eta, double phi, d
   if (it > opts->maxit_tang) {
     it = opts->maxit_tang;
   }
-  memcpy(qx, x, n * sizeof *qx);
-  memcpy(qy, x + n, n * sizeof *qy);
+  for (int k = 0; k < nc; ++k) {
+    qx[clist[k]] = x[k];
+    qy[clist[k]] = x[nc + k];
+  }
   /* final slips from the final tractions; forces */
   slip_of(&c, qx, qy, sx, sy);
   const double dA = ws->dx * ws->dy;
