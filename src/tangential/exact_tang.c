@@ -63,6 +63,13 @@ static unsigned char local_solve(double sx, double sy, double d1, double d2, dou
     *qy = ty;
     return WR_EXACT_ADHESION;
   }
+  if (d1 == d2) {
+    /* isotropic: the slip is parallel to s*, q = -g s* / abs(s*) */
+    double m = g / sqrt(sx * sx + sy * sy);
+    *qx = -m * sx;
+    *qy = -m * sy;
+    return WR_EXACT_SLIP;
+  }
   double g1 = g * d1, g2 = g * d2;
   double lam = sqrt(sx * sx + sy * sy) - (g1 > g2 ? g1 : g2);
   if (lam < 0.0) {
@@ -300,27 +307,41 @@ wr_status wr_exact_tang_solve(wr_exact *ws, double xi, double eta, double phi, d
       if (hist < am) {
         hist++;
       }
-      for (int a = 0; a < hist; ++a) {
-        const double *fa = ws->adf + (size_t)a * m2;
-        double sum = 0.0;
-        for (size_t i = 0; i < m2; ++i) {
-          sum += fa[i] * df[i];
-        }
-        gram[a * am + head] = gram[head * am + a] = sum;
-      }
       head = (head + 1) % am;
     }
     memcpy(fprev, f, m2 * sizeof *f);
     memcpy(gprev, g, m2 * sizeof *g);
     int ok = 0;
     if (hist > 0) {
+      /* one fused pass per history column: the new Gram entry and the
+       * right-hand side, four accumulators each (reductions do not vectorise
+       * otherwise) */
+      int newest = (head + am - 1) % am;
+      const double *dn = ws->adf + (size_t)newest * m2;
       for (int a = 0; a < hist; ++a) {
         const double *fa = ws->adf + (size_t)a * m2;
-        double r = 0.0;
-        for (size_t i = 0; i < m2; ++i) {
-          r += fa[i] * f[i];
+        double s0 = 0, s1 = 0, s2 = 0, s3 = 0, r0 = 0, r1 = 0, r2 = 0, r3 = 0;
+        size_t i = 0;
+        for (; i + 4 <= m2; i += 4) {
+          s0 += fa[i] * dn[i];
+          s1 += fa[i + 1] * dn[i + 1];
+          s2 += fa[i + 2] * dn[i + 2];
+          s3 += fa[i + 3] * dn[i + 3];
+          r0 += fa[i] * f[i];
+          r1 += fa[i + 1] * f[i + 1];
+          r2 += fa[i + 2] * f[i + 2];
+          r3 += fa[i + 3] * f[i + 3];
         }
-        rhs[a] = r;
+        for (; i < m2; ++i) {
+          s0 += fa[i] * dn[i];
+          r0 += fa[i] * f[i];
+        }
+        if (it > 1) {
+          gram[a * am + newest] = gram[newest * am + a] = (s0 + s1) + (s2 + s3);
+        }
+        rhs[a] = (r0 + r1) + (r2 + r3);
+      }
+      for (int a = 0; a < hist; ++a) {
         for (int b = 0; b < hist; ++b) {
           M[a * hist + b] = gram[a * am + b];
         }
