@@ -87,7 +87,7 @@ double wr_exact_y(const wr_exact *ws, int j); /* centre of row j [m] */
 /* Options of the solves; wr_exact_opts_default fills the defaults given here.
  * Passing NULL to a solve means the defaults. */
 typedef struct wr_exact_opts {
-  double tol_normal; /* stop when sum|p_k - p_{k-1}| <= tol sum p_k  (1e-8) */
+  double tol_normal; /* stop when sum|p_k - p_{k-1}| <= tol sum p_k  (1e-6) */
   int maxit_normal;  /* iteration limit of the CG solver (500) */
   double tol_tang;   /* stop when max|q_k - q_{k-1}| <= tol min(mu max p, max|q_k|) (1e-5) */
   int maxit_tang;    /* limit on the tangential iterations (500) */

@@ -105,9 +105,13 @@ typedef struct tang_ctx {
 
 /* s = w + B q for q = (qx, qy) (FFT). */
 static void slip_of(const tang_ctx *c, const double *qx, const double *qy, double *sx,
-                    double *sy) {
+                    double *sy, int single) {
   wr_exact *ws = c->ws;
-  wr_exact_conv_tang(ws, qx, qy, sx, sy);
+  if (single) {
+    wr_exact_conv_tang_f(ws, qx, qy, sx, sy);
+  } else {
+    wr_exact_conv_tang(ws, qx, qy, sx, sy);
+  }
   for (int j = 0; j < ws->ny; ++j) {
     double y = wr_exact_y(ws, j);
     for (int i = 0; i < ws->nx; ++i) {
@@ -281,7 +285,7 @@ wr_status wr_exact_tang_solve(wr_exact *ws, double xi, double eta, double phi, d
       qx[clist[k]] = x[k];
       qy[clist[k]] = x[nc + k];
     }
-    slip_of(&c, qx, qy, ws->sbx, ws->sby);
+    slip_of(&c, qx, qy, ws->sbx, ws->sby, 1);
     march(&c, qx, qy, ws->sbx, ws->sby, g, nc);
     double dmax = 0.0, qmax = 0.0;
     for (size_t i = 0; i < m2; ++i) {
@@ -375,7 +379,7 @@ wr_status wr_exact_tang_solve(wr_exact *ws, double xi, double eta, double phi, d
     qy[clist[k]] = x[nc + k];
   }
   /* final slips from the final tractions; forces */
-  slip_of(&c, qx, qy, sx, sy);
+  slip_of(&c, qx, qy, sx, sy, 0);
   const double dA = ws->dx * ws->dy;
   double fx = 0.0, fy = 0.0, mz = 0.0;
   int nadh = 0, nslip = 0;

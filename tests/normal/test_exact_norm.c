@@ -30,6 +30,9 @@
 #include "wheelrail/exact.h"
 
 static wr_material mat;
+/* Tight tolerance for the consistency checks (the default 1e-6 gives pressures
+ * to about 1e-5 of p0). */
+static wr_exact_opts tight;
 
 /* ---- 1. influence coefficients vs quadrature ---- */
 typedef struct {
@@ -260,11 +263,11 @@ static void test_hertz(void) {
   CHECK_REL("warm vs cold start at 1.1 N: same approach", r2.delta, r3.delta, 1e-7);
 
   /* 7. force <-> approach */
-  wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, N_H, NULL, &r);
+  wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, N_H, &tight, &r);
   double *pf = malloc(sizeof(double) * nx * ny);
   memcpy(pf, p, sizeof(double) * nx * ny);
   CHECK_STATUS("approach prescribed = the force solution's approach",
-               wr_exact_normal_solve(ws, h, WR_EXACT_APPROACH, r.delta, NULL, &r2), WR_OK);
+               wr_exact_normal_solve(ws, h, WR_EXACT_APPROACH, r.delta, &tight, &r2), WR_OK);
   printf("  approach prescribed: %d iterations\n", r2.iter);
   CHECK_REL("approach-prescribed force = prescribed force", r2.fn, N_H, 1e-6);
   double dmax = 0.0;
@@ -390,9 +393,9 @@ static void test_symmetry_lobes(void) {
     }
   }
   wr_exact_normal r1, r2;
-  wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, 30e3, NULL, &r1);
+  wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, 30e3, &tight, &r1);
   memcpy(p1, wr_exact_pressure(ws), n * sizeof *h);
-  wr_exact_normal_solve(ws, hm, WR_EXACT_FORCE, 30e3, NULL, &r2);
+  wr_exact_normal_solve(ws, hm, WR_EXACT_FORCE, 30e3, &tight, &r2);
   const double *p2 = wr_exact_pressure(ws);
   double dmax = 0.0;
   for (int j = 0; j < ny; ++j) {
@@ -412,7 +415,7 @@ static void test_symmetry_lobes(void) {
       h[i + nx * j] = 1.2 * x * x + 6.0 * e * e;
     }
   }
-  CHECK_STATUS("two-lobed gap", wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, 40e3, NULL, &r1),
+  CHECK_STATUS("two-lobed gap", wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, 40e3, &tight, &r1),
                WR_OK);
   const double *p = wr_exact_pressure(ws);
   /* count contact runs along the lateral line through x = 0 */
@@ -544,6 +547,8 @@ static void test_errors(void) {
 
 int main(void) {
   wr_material_init(&mat, 2.0 * 82e9 * 1.28, 0.28); /* G = 82 GPa, nu = 0.28 */
+  wr_exact_opts_default(&tight);
+  tight.tol_normal = 1e-10;
   test_influence();
   test_bruteforce();
   test_hertz();
