@@ -9,8 +9,9 @@
  *       on a rectangle); K.L. Johnson, Contact Mechanics (1985) sec. 3.2, 3.6;
  *       I.A. Polonsky, L.M. Keer, Wear 231 (1999) 206-219 (FFT-accelerated
  *       constrained conjugate gradients for the normal problem);
- *       E.A.H. Vollebregt, J. Optim. Theory Appl. 162 (2014) (Gauss-Seidel for
- *       the frictional problem: ConvexGS / SteadyGS).
+ *       E.A.H. Vollebregt, J. Optim. Theory Appl. (2014) (Gauss-Seidel for the
+ *       frictional problem, ConvexGS); H.F. Walker, P. Ni, SIAM J. Numer. Anal.
+ *       49 (2011) 1715 (Anderson acceleration).
  *       See docs/exact.md for the theory, algorithms and convergence study.
  *
  * Grid.  nx x ny rectangular elements of size dx x dy in the contact-patch plane
@@ -169,7 +170,7 @@ typedef struct wr_exact_tang {
   double mz;     /* spin moment on the wheel about the patch origin, sum (x qy - y qx) dA [N m] */
   int nadh;      /* elements in adhesion */
   int nslip;     /* elements in slip */
-  int iter;      /* Gauss-Seidel sweeps used */
+  int iter;      /* iterations (slip evaluations) used */
   double resid;  /* last max|dq| / min(mu max p, max|q|) */
 } wr_exact_tang;
 
@@ -187,11 +188,12 @@ enum { WR_EXACT_EXTERIOR = 0, WR_EXACT_ADHESION = 1, WR_EXACT_SLIP = 2 };
  * element with p > 0: |q| <= mu p;  s = 0 where |q| < mu p (adhesion);
  * q = -mu p s / |s| where |s| > 0 (slip).  Elsewhere q = 0.  Forces oppose the
  * creepage: for small xi, fx = -G a b C11 xi (Kalker's linear theory).
- * Algorithm: Gauss-Seidel over elements with the exact local slip constraint
- * (Vollebregt's ConvexGS), sweeping each grid row in the direction of material
- * flow, the near-field influence updated element by element and the far field
- * once per sweep with FFTs (see exact_tang.c).
- * Returns WR_OK; WR_NOCONTACT (no pressure: zero traction); WR_ENOCONV (sweep
+ * Algorithm: a FASTSIM-preconditioned fixed point on the tractions (the model
+ * problem solved by marching each row from the leading edge with the exact
+ * local slip constraint), Anderson-accelerated, the slip of every iterate
+ * computed exactly with FFTs (see exact_tang.c; plain Gauss-Seidel / ConvexGS
+ * does not converge for steady rolling).
+ * Returns WR_OK; WR_NOCONTACT (no pressure: zero traction); WR_ENOCONV (iteration
  * limit; last iterate kept); WR_EDOM (non-finite creepage, mu <= 0); WR_EINVAL
  * (NULL, or no pressure in the workspace). */
 wr_status wr_exact_tang_solve(wr_exact *ws, double xi, double eta, double phi, double mu,

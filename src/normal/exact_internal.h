@@ -7,11 +7,6 @@
 
 #include "wheelrail/exact.h"
 
-/* Near-field half-width (in grid rows) of the tangential Gauss-Seidel: the
- * influence of an updated element on the rows j+1 .. j+WR_EXACT_NEAR is applied
- * at once, the rest of the grid once per sweep by FFT. */
-#define WR_EXACT_NEAR 2
-
 /* History length of the Anderson acceleration of the tangential solver. */
 #define WR_EXACT_ANDERSON 8
 
@@ -34,8 +29,6 @@ struct wr_exact {
   fftwf_complex *cf[2], *kfxx, *kfxy, *kfyy;
   /* real-space tables */
   double *azz;   /* A_zz(|k|, |l|), nx*ny, k fastest [m/Pa] */
-  int nb;        /* rows in the near-field B tables: 2*WR_EXACT_NEAR+1 */
-  double *bxx, *bxy, *byy; /* B(k, l), k in [-(nx-1), nx-1], l in [-NEAR, NEAR] [1/Pa] */
   /* normal state */
   double *p, *u, *g, *t, *r, *pold;
   int *corr; /* indices of sparse corrections */
@@ -54,11 +47,6 @@ struct wr_exact {
   double *sbx, *sby;     /* slip of the current iterate */
   int *cmap;             /* grid index -> index in the contact list, or -1 */
 };
-
-/* Index of B(k, l) in the near-field tables. */
-static inline size_t wr_exact_bidx(const wr_exact *ws, int k, int l) {
-  return (size_t)(k + ws->nx - 1) + (size_t)(2 * ws->nx - 1) * (size_t)(l + WR_EXACT_NEAR);
-}
 
 /* out = A_zz * in (nx*ny grids; may alias). */
 void wr_exact_conv_normal(wr_exact *ws, const double *in, double *out);

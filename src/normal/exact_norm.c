@@ -96,9 +96,6 @@ void wr_exact_free(wr_exact *ws) {
   fftw_free(ws->kbxy);
   fftw_free(ws->kbyy);
   free(ws->azz);
-  free(ws->bxx);
-  free(ws->bxy);
-  free(ws->byy);
   free(ws->p);
   free(ws->u);
   free(ws->g);
@@ -203,8 +200,7 @@ wr_status wr_exact_alloc(int nx, int ny, double dx, double dy, const wr_material
   ws->ly = nice_size(2 * ny - 1);
   ws->nr = (size_t)ws->lx * (size_t)ws->ly;
   ws->nc = (size_t)ws->ly * (size_t)(ws->lx / 2 + 1);
-  ws->nb = 2 * WR_EXACT_NEAR + 1;
-  size_t n = (size_t)nx * (size_t)ny, nbt = (size_t)(2 * nx - 1) * (size_t)ws->nb;
+  size_t n = (size_t)nx * (size_t)ny;
   int ok = 1;
   for (int k = 0; k < 2; ++k) {
     ok &= (ws->rin[k] = fftw_alloc_real(ws->nr)) != NULL;
@@ -223,10 +219,7 @@ wr_status wr_exact_alloc(int nx, int ny, double dx, double dy, const wr_material
        (ws->kbxx = fftw_alloc_complex(ws->nc)) != NULL &&
        (ws->kbxy = fftw_alloc_complex(ws->nc)) != NULL &&
        (ws->kbyy = fftw_alloc_complex(ws->nc)) != NULL;
-  ok = ok && (ws->azz = malloc(n * sizeof(double))) != NULL &&
-       (ws->bxx = malloc(nbt * sizeof(double))) != NULL &&
-       (ws->bxy = malloc(nbt * sizeof(double))) != NULL &&
-       (ws->byy = malloc(nbt * sizeof(double))) != NULL;
+  ok = ok && (ws->azz = malloc(n * sizeof(double))) != NULL;
   double **grids[] = {&ws->p, &ws->u, &ws->g, &ws->t, &ws->r, &ws->pold, &ws->cval,
                       &ws->qx, &ws->qy, &ws->sx, &ws->sy, &ws->gs};
   for (size_t k = 0; ok && k < sizeof grids / sizeof grids[0]; ++k) {
@@ -275,12 +268,6 @@ wr_status wr_exact_alloc(int nx, int ny, double dx, double dy, const wr_material
   for (int l = 0; l < ny; ++l) {
     for (int k = 0; k < nx; ++k) {
       ws->azz[(size_t)k + (size_t)nx * (size_t)l] = k_zz(ws, k, l);
-    }
-  }
-  for (int l = -WR_EXACT_NEAR; l <= WR_EXACT_NEAR; ++l) {
-    for (int k = -(nx - 1); k <= nx - 1; ++k) {
-      size_t q = wr_exact_bidx(ws, k, l);
-      k_tang(ws, k, l, &ws->bxx[q], &ws->bxy[q], &ws->byy[q]);
     }
   }
   *out = ws;

@@ -18,28 +18,35 @@
  *     |q_I| <= g_I,  s_I = 0 if |q_I| < g_I,  q_I = -g_I s_I / |s_I| if s_I != 0,
  * and q_I = 0 where p_I = 0.
  *
- * Solver: nonlinear block Gauss-Seidel over the elements, the block being the
- * element's two traction components (Vollebregt, "A Gauss-Seidel type solver
- * for special convex programs, with application to frictional contact
- * mechanics", J. Optim. Theory Appl. 2013/2014: ConvexGS; the row-wise sweep in
- * the direction of material flow is his SteadyGS ordering).  For element I the
- * slip is s_I = s*_I + D q_I with D = diag(B_xx(0,0), B_yy(0,0)) (B_xy(0,0) = 0)
- * and s*_I the contribution of all other elements; the local problem
- *     find q: |q| <= g, s = s* + D q, q = -g s/|s| or s = 0
- * is solved exactly: the stick trial q = -D^-1 s* if |q| <= g, otherwise
- * q = -g (c, s) with s* = (lambda + g d_k) (c, s)_k, lambda >= 0 the root of
- *     (s*_x / (lambda + g d1))^2 + (s*_y / (lambda + g d2))^2 = 1
- * (convex, decreasing: Newton from a lower bound converges monotonically).
- * Each grid row is swept from the leading edge (large x) to the trailing edge,
- * so that the strong coupling of an element with its upstream neighbour,
- * B(-1, 0) ~ -B(0, 0), is always taken with the new value.
- * Near field / far field: after an element changes, its influence on the
- * not-yet-visited elements of its own row and of the next WR_EXACT_NEAR rows is
- * added at once (direct sums with tabulated B); the complete s = w + B q is
- * recomputed with FFTs once per sweep, which corrects everything else.  A sweep
- * costs two forward and two inverse FFTs plus O(N nx (1 + WR_EXACT_NEAR))
- * operations -- against O(N^2) for a plain Gauss-Seidel sweep.
- * Stop when max_I |q_I(new) - q_I(old)| <= tol mu max p over one sweep.
+ * Solver.  Plain Gauss-Seidel over the elements (Vollebregt's ConvexGS,
+ * J. Optim. Theory Appl. 2014) converges for the *transient* problem, whose
+ * matrix A/dt is symmetric positive definite, but not for steady rolling: B is
+ * antisymmetric about k = -1/2 (B(-1-k) = -B(k)), the coupling of an element
+ * with its upstream neighbour is as strong as its own diagonal, and a sweep in
+ * the flow direction integrates the errors of the downstream tail (measured:
+ * divergent already on a 24 x 22 grid, also with the full O(N^2) updates).
+ * We use instead a preconditioned fixed point, x = G(x), on the tractions of
+ * the contact elements:
+ *   1. s = w + B x with FFTs (single precision; see exact_norm.c);
+ *   2. G(x) = the solution of the *model* problem s~(q) = s + P (q - x) with
+ *      P = (L/dx)(I - shift), i.e. FASTSIM's discretisation with flexibility
+ *      L: marching every row from the leading edge, element by element, with
+ *      the exact local slip constraint (stick trial q = -s*dx/L if |q| <= g,
+ *      otherwise q = -g s* / abs(s*)).  B = D_x A and P = D_x L share the
+ *      difference operator D_x, so the linearised iteration error is
+ *      I - A/L (up to the displacement at the leading edge of each row): the
+ *      ill-conditioned derivative structure is removed exactly;
+ *   3. Anderson acceleration (Walker & Ni, SIAM J. Numer. Anal. 49 (2011)
+ *      1715-1735), history WR_EXACT_ANDERSON, of the map G, the accelerated
+ *      iterate projected onto |q| <= g.
+ * Every iterate of G satisfies the friction law exactly; at the fixed point
+ * the model term vanishes, so G(x) = x solves Kalker's discrete problem.
+ * L = WR_EXACT_FLEX times the displacement of a unit uniform traction on the
+ * contact area (estimated from the normal kernel).  Stop when
+ * max |G(x) - x| <= tol min(mu max p, max |q|).  This is our own combination
+ * (in the spirit of Vollebregt's FASTSIM-preconditioned steady-state solvers
+ * in CONTACT; we did not have their exact description).  Cost per iteration:
+ * two forward and two inverse FFTs of the padded grid plus O(N).
  *
  * Forces on the wheel: F = sum q dA, M_z = sum (x q_y - y q_x) dA.  Linear
  * theory (Kalker): F_x = -G a b C11 xi, F_y = -G a b C22 eta - G (ab)^1.5 C23 phi. */
