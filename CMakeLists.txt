@@ -29,7 +29,7 @@ endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
-pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3 fftw3f)
+pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)
 pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
 
 # The library: every C file under src/, one folder per layer (see docs/architecture.md).

@@ -22,11 +22,6 @@ struct wr_exact {
   fftw_complex *c[2];       /* spectra */
   /* kernel spectra, scaled by 1/(lx ly): normal A_zz and steady-rolling B */
   fftw_complex *kzz, *kbxx, *kbxy, *kbyy;
-  /* single-precision path of the tangential iterations: plans, buffers and
-   * the B spectra in float (see wr_exact_conv_tang_f) */
-  fftwf_plan fwdf, invf;
-  float *rinf[2], *routf[2];
-  fftwf_complex *cf[2], *kfxx, *kfxy, *kfyy;
   /* real-space tables */
   double *azz;   /* A_zz(|k|, |l|), nx*ny, k fastest [m/Pa] */
   /* normal state */
@@ -54,10 +49,5 @@ void wr_exact_conv_normal(wr_exact *ws, const double *in, double *out);
 /* (ox, oy) = B (ix, iy): steady-rolling slip operator (may alias). */
 void wr_exact_conv_tang(wr_exact *ws, const double *ix, const double *iy, double *ox,
                         double *oy);
-
-/* The same in single-precision FFTs (relative error ~1e-6 of max|B q|): used
- * inside the tangential iterations, whose tolerance is far coarser. */
-void wr_exact_conv_tang_f(wr_exact *ws, const double *ix, const double *iy, double *ox,
-                          double *oy);
 
 #endif

@@ -77,20 +77,6 @@ void wr_exact_free(wr_exact *ws) {
     fftw_free(ws->rout[k]);
     fftw_free(ws->c[k]);
   }
-  if (ws->fwdf != NULL) {
-    fftwf_destroy_plan(ws->fwdf);
-  }
-  if (ws->invf != NULL) {
-    fftwf_destroy_plan(ws->invf);
-  }
-  for (int k = 0; k < 2; ++k) {
-    fftwf_free(ws->rinf[k]);
-    fftwf_free(ws->routf[k]);
-    fftwf_free(ws->cf[k]);
-  }
-  fftwf_free(ws->kfxx);
-  fftwf_free(ws->kfxy);
-  fftwf_free(ws->kfyy);
   fftw_free(ws->kzz);
   fftw_free(ws->kbxx);
   fftw_free(ws->kbxy);
@@ -207,14 +193,6 @@ wr_status wr_exact_alloc(int nx, int ny, double dx, double dy, const wr_material
     ok &= (ws->rout[k] = fftw_alloc_real(ws->nr)) != NULL;
     ok &= (ws->c[k] = fftw_alloc_complex(ws->nc)) != NULL;
   }
-  for (int k = 0; k < 2; ++k) {
-    ok &= (ws->rinf[k] = fftwf_alloc_real(ws->nr)) != NULL;
-    ok &= (ws->routf[k] = fftwf_alloc_real(ws->nr)) != NULL;
-    ok &= (ws->cf[k] = fftwf_alloc_complex(ws->nc)) != NULL;
-  }
-  ok = ok && (ws->kfxx = fftwf_alloc_complex(ws->nc)) != NULL &&
-       (ws->kfxy = fftwf_alloc_complex(ws->nc)) != NULL &&
-       (ws->kfyy = fftwf_alloc_complex(ws->nc)) != NULL;
   ok = ok && (ws->kzz = fftw_alloc_complex(ws->nc)) != NULL &&
        (ws->kbxx = fftw_alloc_complex(ws->nc)) != NULL &&
        (ws->kbxy = fftw_alloc_complex(ws->nc)) != NULL &&
@@ -243,28 +221,18 @@ wr_status wr_exact_alloc(int nx, int ny, double dx, double dy, const wr_material
   unsigned pf = (flags & WR_EXACT_ESTIMATE) ? FFTW_ESTIMATE : FFTW_MEASURE;
   ws->fwd = fftw_plan_dft_r2c_2d(ws->ly, ws->lx, ws->rin[0], ws->c[0], pf);
   ws->inv = fftw_plan_dft_c2r_2d(ws->ly, ws->lx, ws->c[0], ws->rout[0], pf);
-  ws->fwdf = fftwf_plan_dft_r2c_2d(ws->ly, ws->lx, ws->rinf[0], ws->cf[0], pf);
-  ws->invf = fftwf_plan_dft_c2r_2d(ws->ly, ws->lx, ws->cf[0], ws->routf[0], pf);
-  if (ws->fwd == NULL || ws->inv == NULL || ws->fwdf == NULL || ws->invf == NULL) {
+  if (ws->fwd == NULL || ws->inv == NULL) {
     wr_exact_free(ws);
     return WR_ENOMEM;
   }
   /* Planning with MEASURE scribbles on the buffers: fill them afterwards. */
   for (int k = 0; k < 2; ++k) {
     memset(ws->rin[k], 0, ws->nr * sizeof(double));
-    memset(ws->rinf[k], 0, ws->nr * sizeof(float));
   }
   kernel_spectrum(ws, k_zz, ws->kzz);
   kernel_spectrum(ws, k_bxx, ws->kbxx);
   kernel_spectrum(ws, k_bxy, ws->kbxy);
   kernel_spectrum(ws, k_byy, ws->kbyy);
-  for (size_t i = 0; i < ws->nc; ++i) {
-    for (int c = 0; c < 2; ++c) {
-      ws->kfxx[i][c] = (float)ws->kbxx[i][c];
-      ws->kfxy[i][c] = (float)ws->kbxy[i][c];
-      ws->kfyy[i][c] = (float)ws->kbyy[i][c];
-    }
-  }
   for (int l = 0; l < ny; ++l) {
     for (int k = 0; k < nx; ++k) {
       ws->azz[(size_t)k + (size_t)nx * (size_t)l] = k_zz(ws, k, l);
@@ -354,41 +322,6 @@ void wr_exact_conv_tang(wr_exact *ws, const double *ix, const double *iy, double
   fftw_execute_dft_c2r(ws->inv, ws->c[1], ws->rout[1]);
   unload(ws, ws->rout[0], ox);
   unload(ws, ws->rout[1], oy);
-}
-
-void wr_exact_conv_tang_f(wr_exact *ws, const double *ix, const double *iy, double *ox,
-                          double *oy) {
-  const int nx = ws->nx, ny = ws->ny, lx = ws->lx;
-  for (int j = 0; j < ny; ++j) {
-    float *r0 = ws->rinf[0] + (size_t)lx * (size_t)j, *r1 = ws->rinf[1] + (size_t)lx * (size_t)j;
-    const double *a = ix + (size_t)nx * (size_t)j, *b = iy + (size_t)nx * (size_t)j;
-    for (int i = 0; i < nx; ++i) {
-      r0[i] = (float)a[i];
-      r1[i] = (float)b[i];
-    }
-  }
-  fftwf_execute_dft_r2c(ws->fwdf, ws->rinf[0], ws->cf[0]);
-  fftwf_execute_dft_r2c(ws->fwdf, ws->rinf[1], ws->cf[1]);
-  fftwf_complex *a = ws->cf[0], *b = ws->cf[1];
-  fftwf_complex *kxx = ws->kfxx, *kxy = ws->kfxy, *kyy = ws->kfyy;
-  for (size_t i = 0; i < ws->nc; ++i) {
-    float ar = a[i][0], ai = a[i][1], br = b[i][0], bi = b[i][1];
-    a[i][0] = kxx[i][0] * ar - kxx[i][1] * ai + kxy[i][0] * br - kxy[i][1] * bi;
-    a[i][1] = kxx[i][0] * ai + kxx[i][1] * ar + kxy[i][0] * bi + kxy[i][1] * br;
-    b[i][0] = kxy[i][0] * ar - kxy[i][1] * ai + kyy[i][0] * br - kyy[i][1] * bi;
-    b[i][1] = kxy[i][0] * ai + kxy[i][1] * ar + kyy[i][0] * bi + kyy[i][1] * br;
-  }
-  fftwf_execute_dft_c2r(ws->invf, ws->cf[0], ws->routf[0]);
-  fftwf_execute_dft_c2r(ws->invf, ws->cf[1], ws->routf[1]);
-  for (int j = 0; j < ny; ++j) {
-    const float *r0 = ws->routf[0] + (size_t)lx * (size_t)j,
-                *r1 = ws->routf[1] + (size_t)lx * (size_t)j;
-    double *a2 = ox + (size_t)nx * (size_t)j, *b2 = oy + (size_t)nx * (size_t)j;
-    for (int i = 0; i < nx; ++i) {
-      a2[i] = r0[i];
-      b2[i] = r1[i];
-    }
-  }
 }
 
 wr_status wr_exact_displacement(wr_exact *ws, const double *p, double *u) {

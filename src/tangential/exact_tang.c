@@ -27,7 +27,7 @@
  * divergent already on a 24 x 22 grid, also with the full O(N^2) updates).
  * We use instead a preconditioned fixed point, x = G(x), on the tractions of
  * the contact elements:
- *   1. s = w + B x with FFTs (single precision; see exact_norm.c);
+ *   1. s = w + B x with FFTs (see exact_norm.c);
  *   2. G(x) = the solution of the *model* problem s~(q) = s + P (q - x) with
  *      P = (L/dx)(I - shift), i.e. FASTSIM's discretisation with flexibility
  *      L: marching every row from the leading edge, element by element, with
@@ -112,13 +112,9 @@ typedef struct tang_ctx {
 
 /* s = w + B q for q = (qx, qy) (FFT). */
 static void slip_of(const tang_ctx *c, const double *qx, const double *qy, double *sx,
-                    double *sy, int single) {
+                    double *sy) {
   wr_exact *ws = c->ws;
-  if (single) {
-    wr_exact_conv_tang_f(ws, qx, qy, sx, sy);
-  } else {
-    wr_exact_conv_tang(ws, qx, qy, sx, sy);
-  }
+  wr_exact_conv_tang(ws, qx, qy, sx, sy);
   for (int j = 0; j < ws->ny; ++j) {
     double y = wr_exact_y(ws, j);
     for (int i = 0; i < ws->nx; ++i) {
@@ -292,7 +288,7 @@ wr_status wr_exact_tang_solve(wr_exact *ws, double xi, double eta, double phi, d
       qx[clist[k]] = x[k];
       qy[clist[k]] = x[nc + k];
     }
-    slip_of(&c, qx, qy, ws->sbx, ws->sby, 1);
+    slip_of(&c, qx, qy, ws->sbx, ws->sby);
     march(&c, qx, qy, ws->sbx, ws->sby, g, nc);
     double dmax = 0.0, qmax = 0.0;
     for (size_t i = 0; i < m2; ++i) {
@@ -386,7 +382,7 @@ wr_status wr_exact_tang_solve(wr_exact *ws, double xi, double eta, double phi, d
     qy[clist[k]] = x[nc + k];
   }
   /* final slips from the final tractions; forces */
-  slip_of(&c, qx, qy, sx, sy, 0);
+  slip_of(&c, qx, qy, sx, sy);
   const double dA = ws->dx * ws->dy;
   double fx = 0.0, fy = 0.0, mz = 0.0;
   int nadh = 0, nslip = 0;

@@ -64,10 +64,8 @@ static void test_bruteforce(void) {
     qx[i] = 1e8 * (rand() / (double)RAND_MAX - 0.5);
     qy[i] = 1e8 * (rand() / (double)RAND_MAX - 0.5);
   }
-  double fx[88], fy[88];
-  wr_exact_conv_tang_f(ws, qx, qy, fx, fy);
   wr_exact_conv_tang(ws, qx, qy, sx, sy);
-  double emax = 0.0, smax = 0.0, efl = 0.0;
+  double emax = 0.0, smax = 0.0;
   for (int i = 0; i < nx; ++i) {
     for (int j = 0; j < ny; ++j) {
       double bx = 0.0, by = 0.0;
@@ -82,14 +80,11 @@ static void test_bruteforce(void) {
         }
       }
       emax = fmax(emax, fmax(fabs(bx - sx[i + nx * j]), fabs(by - sy[i + nx * j])));
-      efl = fmax(efl, fmax(fabs(bx - fx[i + nx * j]), fabs(by - fy[i + nx * j])));
       smax = fmax(smax, fmax(fabs(bx), fabs(by)));
     }
   }
   CHECK_NEAR("steady-rolling slip operator: FFT vs O(N^2) direct sum, max|diff|/max|s|",
              emax / smax, 0.0, 1e-12);
-  CHECK_NEAR("single-precision FFT slip operator (iterations) vs direct sum, max|diff|/max|s|",
-             efl / smax, 0.0, 2e-6);
   wr_exact_free(ws);
 }
 
