@@ -9,6 +9,7 @@
 #include "wheelrail/contact.h"
 #include "wheelrail/geometry.h"
 #include "wheelrail/tables.h"
+#include "wheelrail/exact.h"
 #include "wheelrail/hunting.h"
 
 #endif

@@ -1,0 +1,53 @@
+/* normal/exact_internal.h -- the wr_exact workspace (private; shared by
+ * exact_norm.c and tangential/exact_tang.c) and its FFT convolutions. */
+#ifndef WR_NORMAL_EXACT_INTERNAL_H
+#define WR_NORMAL_EXACT_INTERNAL_H
+
+#include <fftw3.h>
+
+#include "wheelrail/exact.h"
+
+/* History length of the Anderson acceleration of the tangential solver. */
+#define WR_EXACT_ANDERSON 8
+
+struct wr_exact {
+  int nx, ny;
+  double dx, dy;
+  wr_material mat;
+  double xc, yc; /* grid centre [m] */
+  int lx, ly;    /* padded FFT grid (x fastest, ly rows of lx) */
+  size_t nr, nc; /* real and complex sizes: lx*ly, ly*(lx/2+1) */
+  fftw_plan fwd, inv;
+  double *rin[2], *rout[2]; /* padded real buffers (rin padding always zero) */
+  fftw_complex *c[2];       /* spectra */
+  /* kernel spectra, scaled by 1/(lx ly): normal A_zz and steady-rolling B */
+  fftw_complex *kzz, *kbxx, *kbxy, *kbyy;
+  /* real-space tables */
+  double *azz;   /* A_zz(|k|, |l|), nx*ny, k fastest [m/Pa] */
+  /* normal state */
+  double *p, *u, *g, *t, *r, *pold;
+  int *corr; /* indices of sparse corrections */
+  double *cval;
+  int have_p;
+  double delta;
+  double hmin;
+  /* tangential state */
+  double *qx, *qy, *sx, *sy, *gs; /* traction, slip, traction bound scratch */
+  unsigned char *state;
+  int have_q;
+  /* Anderson acceleration of the tangential fixed-point iteration */
+  int am;                /* history length */
+  double *adf, *adg;     /* am columns of 2n: differences of residuals and of map values */
+  double *af, *ag, *aq;  /* residual, map value (current | previous, 4n), iterate (2n) */
+  double *sbx, *sby;     /* slip of the current iterate */
+  int *cmap;             /* grid index -> index in the contact list, or -1 */
+};
+
+/* out = A_zz * in (nx*ny grids; may alias). */
+void wr_exact_conv_normal(wr_exact *ws, const double *in, double *out);
+
+/* (ox, oy) = B (ix, iy): steady-rolling slip operator (may alias). */
+void wr_exact_conv_tang(wr_exact *ws, const double *ix, const double *iy, double *ox,
+                        double *oy);
+
+#endif
