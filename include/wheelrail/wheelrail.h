@@ -7,5 +7,6 @@
 #include "wheelrail/io.h"
 #include "wheelrail/profile.h"
 #include "wheelrail/contact.h"
+#include "wheelrail/hertz.h"
 
 #endif

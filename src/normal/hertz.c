@@ -1,0 +1,240 @@
+/* hertz.c -- Hertz theory of the elliptic contact (wheelrail/hertz.h).
+ *
+ * Ref: K.L. Johnson, Contact Mechanics (1985): the displacement of the
+ * ellipsoidal pressure p0 sqrt(1 - x^2/a^2 - u^2/b^2), eq. (3.64), equated to
+ * delta - A x^2 - B u^2 gives (4.39)-(4.41).  In Carlson's symmetric integrals
+ * (DLMF 19.25.1: K - E = (e^2/3) R_D(0, 1-e^2, 1), K = R_F(0, 1-e^2, 1)) and
+ * with the homogeneity R_D(0, s^2 y, s^2 z) = s^-3 R_D(0, y, z) this is, for
+ * either orientation of the ellipse,
+ *     A     = fn R_D(0, b^2, a^2) / (2 pi E*)
+ *     B     = fn R_D(0, a^2, b^2) / (2 pi E*)
+ *     delta = 3 fn R_F(0, a^2, b^2) / (2 pi E*)
+ * so with g = b/a the shape equation is B/A = R_D(0, 1, g^2)/R_D(0, g^2, 1),
+ * with no cancellation anywhere (Johnson's K - E over e^2 is 0/0 at the circle).
+ *
+ * Algorithm: the shape equation is solved for s = ln g with GSL's Brent method
+ * (allocation-free driver, normal_internal.h) in a bracket around the classical
+ * approximation b/a ~ (A/B)^(2/3); by the symmetry rho(1/g) = 1/rho(g) only
+ * B >= A is solved (g <= 1) and the other case is swapped.  A == B is the
+ * circle g = 1 exactly.  Integrals from GSL (gsl_sf_ellint_RD/RF).
+ *
+ * Invariants: a, b, p0, delta scale as fn^(1/3), fn^(1/3), fn^(1/3), fn^(2/3);
+ * swapping A and B swaps a and b. */
+#include "wheelrail/hertz.h"
+
+#include <gsl/gsl_sf_ellint.h>
+#include <math.h>
+
+#include "core/internal.h"
+#include "normal/normal_internal.h"
+
+static void shape_nan(wr_hertz_shape *s) {
+  s->ratio = s->g = s->rd_x = s->rd_u = s->rf = NAN;
+  s->lambda_x = s->lambda_u = s->phi = NAN;
+}
+
+static void hertz_nan(wr_hertz *h) {
+  h->A = h->B = h->fn = h->a = h->b = h->p0 = h->delta = NAN;
+  h->area = h->k = h->stiffness = h->g = h->e = NAN;
+}
+
+/* ln(R_D(0,1,g^2)/R_D(0,g^2,1)) - ln(ratio) as a function of s = ln g. */
+static double shape_residual(double s, void *par, wr_status *stop) {
+  (void)stop;
+  double lnratio = *(const double *)par;
+  double g2 = exp(2.0 * s);
+  double rdu = gsl_sf_ellint_RD(0.0, 1.0, g2, GSL_PREC_DOUBLE);
+  double rdx = gsl_sf_ellint_RD(0.0, g2, 1.0, GSL_PREC_DOUBLE);
+  return log(rdu / rdx) - lnratio;
+}
+
+static void shape_fill(wr_hertz_shape *s, double ratio, double g) {
+  double g2 = g * g;
+  s->ratio = ratio;
+  s->g = g;
+  s->rd_x = gsl_sf_ellint_RD(0.0, g2, 1.0, GSL_PREC_DOUBLE);
+  s->rd_u = gsl_sf_ellint_RD(0.0, 1.0, g2, GSL_PREC_DOUBLE);
+  s->rf = gsl_sf_ellint_RF(0.0, 1.0, g2, GSL_PREC_DOUBLE);
+  /* lambda_x = A a^2/delta = R_D(0,g^2,1) / (3 R_F); lambda_u = g^2 R_D(0,1,g^2) / (3 R_F) */
+  s->lambda_x = s->rd_x / (3.0 * s->rf);
+  s->lambda_u = g2 * s->rd_u / (3.0 * s->rf);
+  s->phi = 3.0 / (g * s->rd_x);
+}
+
+wr_status wr_hertz_shape_solve(double A, double B, wr_hertz_shape *s) {
+  shape_nan(s);
+  if (!isfinite(A) || !isfinite(B)) {
+    return WR_EDOM;
+  }
+  if (!(A > 0.0) || !(B > 0.0)) {
+    return WR_ENOTHERTZ;
+  }
+  double ratio = B / A;
+  if (!(ratio > 0.0) || !isfinite(ratio)) {
+    return WR_ERANGE;
+  }
+  if (ratio == 1.0) {
+    shape_fill(s, ratio, 1.0);
+    return WR_OK;
+  }
+  /* solve for r = max(ratio, 1/ratio) >= 1, i.e. g <= 1, s = ln g <= 0 */
+  int swap = ratio < 1.0;
+  double lnr = fabs(log(ratio));
+  double smin = -WR_HERTZ_MAX_LOG_RATIO;
+  double f_smin = shape_residual(smin, &lnr, NULL);
+  if (f_smin < 0.0) {
+    return WR_ERANGE; /* rho(g) at the largest elongation is still below the ratio */
+  }
+  /* bracket around b/a ~ (A/B)^(2/3): s0 = -(2/3) ln r; rho decreases with g */
+  double s0 = -(2.0 / 3.0) * lnr;
+  double w = 0.05 * (1.0 + fabs(s0));
+  double lo = s0 - w, hi = s0 + w;
+  if (hi > 0.0) {
+    hi = 0.0;
+  }
+  if (lo < smin) {
+    lo = smin;
+  }
+  double flo = shape_residual(lo, &lnr, NULL), fhi = shape_residual(hi, &lnr, NULL);
+  while (flo < 0.0 && lo > smin) { /* g too large at lo: move left */
+    hi = lo;
+    fhi = flo;
+    lo = fmax(smin, lo - 2.0 * w);
+    w *= 2.0;
+    flo = lo == smin ? f_smin : shape_residual(lo, &lnr, NULL);
+  }
+  while (fhi > 0.0 && hi < 0.0) { /* g too small at hi: move right */
+    lo = hi;
+    flo = fhi;
+    hi = fmin(0.0, hi + 2.0 * w);
+    w *= 2.0;
+    fhi = shape_residual(hi, &lnr, NULL);
+  }
+  double sr;
+  wr_status st = wr_root_brent(shape_residual, &lnr, lo, hi, flo, fhi, 1e-14, 0.0, 100, &sr);
+  if (st != WR_OK) {
+    return st;
+  }
+  double g = exp(sr);
+  shape_fill(s, ratio, swap ? 1.0 / g : g);
+  return WR_OK;
+}
+
+wr_status wr_hertz_solve_shape(const wr_hertz_shape *s, double A, double fn, double estar,
+                               wr_hertz *out) {
+  hertz_nan(out);
+  if (!isfinite(A) || !isfinite(fn) || !isfinite(estar) || !(fn >= 0.0) || !(estar > 0.0) ||
+      !isfinite(s->g)) {
+    return WR_EDOM;
+  }
+  if (!(A > 0.0)) {
+    return WR_ENOTHERTZ;
+  }
+  double g = s->g;
+  out->A = A;
+  out->B = A * s->ratio;
+  out->fn = fn;
+  out->g = g;
+  double q = g < 1.0 ? g : 1.0 / g;
+  out->e = sqrt((1.0 - q) * (1.0 + q));
+  /* unit-force semi-axis and approach: a1^3 = R_D(0,g^2,1) / (2 pi E* A) */
+  double a1 = cbrt(s->rd_x / (2.0 * WR_PI * estar * A));
+  double d1 = 3.0 * s->rf / (2.0 * WR_PI * estar * a1);
+  out->k = 1.0 / (d1 * sqrt(d1));
+  if (fn == 0.0) {
+    out->a = out->b = out->p0 = out->delta = out->area = out->stiffness = 0.0;
+    return WR_OK;
+  }
+  double c = cbrt(fn);
+  out->a = a1 * c;
+  out->b = g * out->a;
+  out->delta = d1 * c * c;
+  out->p0 = 3.0 * fn / (2.0 * WR_PI * out->a * out->b);
+  out->area = WR_PI * out->a * out->b;
+  out->stiffness = 1.5 * fn / out->delta;
+  return WR_OK;
+}
+
+wr_status wr_hertz_solve(double A, double B, double fn, double estar, wr_hertz *out) {
+  wr_hertz_shape s;
+  wr_status st = wr_hertz_shape_solve(A, B, &s);
+  if (st != WR_OK) {
+    hertz_nan(out);
+    return st;
+  }
+  return wr_hertz_solve_shape(&s, A, fn, estar, out);
+}
+
+wr_status wr_hertz_solve_approach(double A, double B, double delta, double estar, wr_hertz *out) {
+  if (!isfinite(delta) || !(delta >= 0.0)) {
+    hertz_nan(out);
+    return WR_EDOM;
+  }
+  wr_hertz_shape s;
+  wr_status st = wr_hertz_shape_solve(A, B, &s);
+  if (st == WR_OK) {
+    st = wr_hertz_solve_shape(&s, A, 0.0, estar, out); /* k only */
+  }
+  if (st != WR_OK) {
+    hertz_nan(out);
+    return st;
+  }
+  return wr_hertz_solve_shape(&s, A, out->k * delta * sqrt(delta), estar, out);
+}
+
+wr_status wr_hertz_mn(double theta, double *m, double *n) {
+  *m = *n = NAN;
+  if (!isfinite(theta) || !(theta > 0.0) || !(theta <= 0.5 * WR_PI)) {
+    return WR_EDOM;
+  }
+  /* A + B = 1, B - A = cos(theta), fn = 1, E* = 1: c = (3/4)^(1/3) */
+  double ct = cos(theta);
+  if (theta == 0.5 * WR_PI) {
+    ct = 0.0;
+  }
+  wr_hertz h;
+  wr_status st = wr_hertz_solve(0.5 * (1.0 - ct), 0.5 * (1.0 + ct), 1.0, 1.0, &h);
+  if (st != WR_OK) {
+    return st;
+  }
+  double c = cbrt(0.75);
+  *m = fmax(h.a, h.b) / c;
+  *n = fmin(h.a, h.b) / c;
+  return WR_OK;
+}
+
+wr_status wr_hertz_fill_patch(const wr_hertz *h, int nstrip, double u0, double x0, wr_patch *p) {
+  if (nstrip < 1 || nstrip > WR_STRIPS_MAX || !isfinite(u0) || !isfinite(x0) ||
+      !isfinite(h->fn) || !isfinite(h->a) || !isfinite(h->b) || !isfinite(h->p0)) {
+    wr_patch_set_nan(p);
+    return WR_EDOM;
+  }
+  if (h->fn == 0.0) {
+    wr_patch_set_empty(p, 0, NULL, 0.0);
+    p->elliptic = 1;
+    p->u_p0 = p->u_c = u0;
+    p->x_p0 = p->x_c = x0;
+    return WR_OK;
+  }
+  p->fn = h->fn;
+  p->area = h->area;
+  p->p0 = h->p0;
+  p->a = h->a;
+  p->b = h->b;
+  p->elliptic = 1;
+  p->delta = h->delta;
+  p->stiffness = h->stiffness;
+  p->u_p0 = p->u_c = u0;
+  p->x_p0 = p->x_c = x0;
+  p->nstrip = nstrip;
+  p->du = 2.0 * h->b / nstrip;
+  for (int j = 0; j < nstrip; ++j) {
+    double t = -1.0 + (j + 0.5) * (2.0 / nstrip);
+    double f = sqrt((1.0 - t) * (1.0 + t));
+    p->u[j] = u0 + t * h->b;
+    p->xl[j] = x0 - h->a * f;
+    p->xr[j] = x0 + h->a * f;
+    p->pm[j] = h->p0 * f;
+  }
+  return WR_OK;
+}
