@@ -8,5 +8,6 @@
 #include "wheelrail/profile.h"
 #include "wheelrail/contact.h"
 #include "wheelrail/hertz.h"
+#include "wheelrail/normal.h"
 
 #endif

@@ -33,3 +33,29 @@ void wr_patch_set_empty(wr_patch *p, int nstrip, const double *u, double du);
 void wr_patch_set_nan(wr_patch *p);
 
 #endif
+
+/* ---- strip gap helpers (strips.c) ---- */
+
+/* Validate a gap description: 1 <= n <= WR_STRIPS_MAX, du > 0 finite, 0 <= iref
+ * < n, u, h, ax, xc finite, u uniformly spaced by du (to 1e-6 du).  WR_EDOM. */
+wr_status wr_strips_check(const wr_strips *s);
+
+/* Minimum of the gap h[j] - shift: strip index *j, and the vertex of the
+ * parabola through the strip and its neighbours (value *hmin <= h[j] - shift,
+ * position *u0 within du/2 of u[j]); the strip values themselves at the ends
+ * or where the neighbours do not bracket a minimum. */
+void wr_gap_min(const wr_strips *s, double shift, int *j, double *hmin, double *u0);
+
+/* Measure of {u : h(u) - shift < level} [m], h interpolated by parabolas
+ * through three strips at each crossing (exact for a quadratic gap) and the
+ * set cut at the outer strip edges u[0] - du/2, u[n-1] + du/2; *edge is set to
+ * 1 when the set reaches an outer edge (left unchanged otherwise). */
+double wr_gap_width(const wr_strips *s, double shift, double level, int *edge);
+
+/* Fill the patch from strip half lengths l[j] >= 0 (0 outside) and maxima
+ * pm[j] about xc[j]: strips, fn = sum (pi/2) pm l du, area = sum 2 l du,
+ * p0 and u_p0 (vertex of the parabola through pm^2 of the largest strip and
+ * its neighbours: exact for Hertz), x_p0, centroid, a (half length of the
+ * bounding box, the largest l refined like p0).  b, delta, stiffness and
+ * elliptic are left to the caller (set 0 here). */
+void wr_patch_from_strips(const wr_strips *s, const double *l, const double *pm, wr_patch *p);

@@ -1,0 +1,228 @@
+/* kik_piotrowski.c -- the Kik-Piotrowski non-Hertzian normal contact on a
+ * strip gap (wheelrail/normal.h: wr_normal_kik_piotrowski).
+ *
+ * Refs: W. Kik, J. Piotrowski, "A fast, approximate method to calculate normal
+ * load at contact between wheel and rail and creep forces during rolling",
+ * 2nd Mini-Conference on Contact Mechanics and Wear of Rail/Wheel Systems,
+ * Budapest (1996); J. Piotrowski, W. Kik, "A simplified model of wheel/rail
+ * contact mechanics for non-Hertzian problems and its application in rail
+ * vehicle dynamic simulations", VSD 46(1-2) (2008) 27-48.
+ *
+ * Equations (gap g_j = h_j - shift, A_j = ax_j):
+ *  (1) approach delta = -min g at (x0, u0) = (xc_{j0}, parabola vertex);
+ *  (2) virtual penetration: the area is the overlap of the surfaces brought
+ *      together by eps delta only, eps = 0.55 (2008 paper):
+ *      d_j = eps delta - (g_j + delta),  l_j = sqrt(d_j / A_j)   (d_j > 0);
+ *  (3) pressure p(x, u) = C sqrt(l_j^2 - (x - xc_j)^2) on strip j (semi-elliptic
+ *      along x, pm_j = C l_j), p0 = C l(u0);
+ *  (4) C from the elastic condition at the point of maximum penetration: the
+ *      Boussinesq displacement there equals the approach,
+ *      (1/(pi E*)) int int p / r dA = delta  ->  C = pi E* delta / I,
+ *      I = int int sqrt(l(u)^2 - (x - xc)^2) / sqrt((x - x0)^2 + (u - u0)^2) dA;
+ *  (5) fn = (pi/2) C sum_j l_j^2 du.
+ * On a circular quadratic gap with eps = 1/2 this is Hertz exactly (area a^2 =
+ * R delta, p = (p0/a) sqrt(a^2 - r^2), w(0) = pi p0 a /(2 E*) = delta); for
+ * eps = 0.55 and elliptic gaps it approximates Hertz (tests: area within a few
+ * per cent for a/b in 0.3 .. 3).
+ *
+ * The integral I (the costly part) is summed strip by strip, W_j over
+ * u in [u_j - du/2, u_j + du/2], t = x - xc_j in [-l_j, l_j], X_j = xc_j - x0:
+ *  - far strips (|u_j - u0| >= 2.5 du and 3 l_j < 125 |u_j - u0|): midpoint
+ *    in u with its second-order correction (du^2/24) d^2/du^2 (1/r),
+ *    Gauss-Chebyshev of the second kind in t with N = 3 + 3 l/|u_j - u0| nodes
+ *    (4 .. 128): the kernel's complex singularity lies |u_j - u0| from the
+ *    real axis, the error falls like exp(-2 N |u_j - u0| / l);
+ *  - near strips (including the one at u0, where 1/r is singular): the density
+ *    value c = sqrt(l^2 - X^2) at the closest x is integrated exactly over the
+ *    strip's rectangle (int int dx du / r = x asinh(u/|x|) + u asinh(x/|u|) at
+ *    the corners), and the bounded rest (sqrt(l^2 - t^2) - c)/r by Gauss-Legendre
+ *    (24 in t = l sin(theta), 4 in u on each side of u0).
+ * The tests compare I with a brute-force adaptive integration (1e-4).
+ *
+ * Stiffness: fn = pi E* delta S / I with S = (pi/2) sum l_j^2 du, so
+ * d fn/d shift = fn (1/delta + S'/S - I'/I) with dl_j/d shift = eps/(2 A_j l_j)
+ * and dW_j/dl_j by differentiating the same quadratures: the derivative of
+ * the discrete model at a fixed set of strips in contact. */
+#include <math.h>
+
+#include "core/internal.h"
+#include "normal/gauss_tables.h"
+#include "normal/normal_internal.h"
+#include "wheelrail/normal.h"
+
+/* strips closer than this many du to u0 take the near-field quadrature, and
+ * so do those whose far-field rule would need more than KP_FAR_MAXNODES
+ * nodes (3 l / |u - u0| > KP_FAR_MAXNODES: long strips close to u0) */
+#define KP_NEAR 2.5
+#define KP_FAR_MAXNODES 128
+
+/* int_0^x int_0^y dx dy / sqrt(x^2 + y^2) = x asinh(y/|x|) + y asinh(x/|y|)
+ * (odd in x and in y; 0 on the axes) */
+static double rect_corner(double x, double y) {
+  double f = 0.0;
+  if (x != 0.0) {
+    f += x * asinh(y / fabs(x));
+  }
+  if (y != 0.0) {
+    f += y * asinh(x / fabs(y));
+  }
+  return f;
+}
+
+/* int_{x1}^{x2} int_{y1}^{y2} dx dy / sqrt(x^2 + y^2) */
+static double rect_integral(double x1, double x2, double y1, double y2) {
+  return rect_corner(x2, y2) - rect_corner(x1, y2) - rect_corner(x2, y1) + rect_corner(x1, y1);
+}
+
+/* Near-field W for a strip of half length l at offset X over v in [v1, v2],
+ * and dW/dl by differentiating the same quadrature. */
+static double w_near(double l, double X, double v1, double v2, double *dwdl) {
+  double c = 0.0, dc = 0.0;
+  if (fabs(X) < l) {
+    c = sqrt((l - X) * (l + X));
+    dc = l / c;
+  }
+  double x1 = X - l, x2 = X + l;
+  double w = c * rect_integral(x1, x2, v1, v2);
+  /* d/dl of the rectangle = int dv / r at x2 and at x1 */
+  double drect = 0.0;
+  if (x2 != 0.0) {
+    drect += asinh(v2 / fabs(x2)) - asinh(v1 / fabs(x2));
+  }
+  if (x1 != 0.0) {
+    drect += asinh(v2 / fabs(x1)) - asinh(v1 / fabs(x1));
+  }
+  double dw = dc * rect_integral(x1, x2, v1, v2) + c * drect;
+  /* the rest over v: split at 0 (the kernel's kink) when the strip straddles it */
+  double cuts[3] = {v1, v2, v2};
+  int nseg = 1;
+  if (v1 < 0.0 && v2 > 0.0) {
+    cuts[1] = 0.0;
+    nseg = 2;
+  }
+  for (int sgm = 0; sgm < nseg; ++sgm) {
+    double a = cuts[sgm], b = cuts[sgm + 1];
+    double hm = 0.5 * (b - a), vm = 0.5 * (a + b);
+    for (int iv = 0; iv < 4; ++iv) {
+      double v = vm + hm * wr_gl4_x[iv];
+      double acc = 0.0, dacc = 0.0;
+      for (int it = 0; it < 24; ++it) {
+        /* theta = (pi/2) x_it, t = l sin(theta) */
+        double ct = wr_gl24_cos[it], st = wr_gl24_sin[it];
+        double xi = l * st + X;
+        double ir = 1.0 / sqrt(xi * xi + v * v);
+        double num = l * l * ct * ct - c * l * ct;
+        double dnum = 2.0 * l * ct * ct - (dc * l + c) * ct;
+        acc += wr_gl24_w[it] * num * ir;
+        dacc += wr_gl24_w[it] * (dnum * ir - num * xi * st * ir * ir * ir);
+      }
+      w += hm * wr_gl4_w[iv] * acc * 0.5 * WR_PI;
+      dw += hm * wr_gl4_w[iv] * dacc * 0.5 * WR_PI;
+    }
+  }
+  *dwdl = dw;
+  return w;
+}
+
+/* Far-field W (midpoint in v at vc with its second-order correction) and dW/dl. */
+static double w_far(double l, double X, double vc, double du, double *dwdl) {
+  double av = fabs(vc);
+  int nq = 3 + (int)ceil(3.0 * l / av);
+  if (nq < 4) {
+    nq = 4;
+  }
+  if (nq > KP_FAR_MAXNODES) {
+    nq = KP_FAR_MAXNODES;
+  }
+  const double h = WR_PI / (nq + 1);
+  /* nodes tau_k = cos(k h) by the Chebyshev recurrence, weights h sin^2(k h);
+   * then a loop without loop-carried dependences (vectorisable) */
+  double tau[KP_FAR_MAXNODES];
+  const double c1 = cos(h);
+  double tkm = 1.0, tk = c1;
+  for (int k = 0; k < nq; ++k) {
+    tau[k] = tk;
+    double tn = 2.0 * c1 * tk - tkm;
+    tkm = tk;
+    tk = tn;
+  }
+  const double v2 = vc * vc, corr = du * du / 24.0;
+  double sum = 0.0, dsum = 0.0;
+  for (int k = 0; k < nq; ++k) {
+    double t = tau[k];
+    double wk = 1.0 - t * t;
+    double xi = l * t + X;
+    double ir = 1.0 / sqrt(xi * xi + v2), ir2 = ir * ir, ir3 = ir * ir2;
+    sum += wk * (ir + corr * (3.0 * v2 * ir3 * ir2 - ir3));
+    dsum -= wk * t * xi * ir3;
+  }
+  double w = h * du * l * l * sum;
+  *dwdl = 2.0 * w / l + h * du * l * l * dsum;
+  return w;
+}
+
+wr_status wr_normal_kik_piotrowski(const wr_strips *s, double shift, double estar, double eps,
+                                   wr_patch *out) {
+  wr_status st = wr_strips_check(s);
+  if (st != WR_OK || !isfinite(shift) || !(estar > 0.0) || !isfinite(estar) || !(eps > 0.0) ||
+      !(eps <= 1.0)) {
+    wr_patch_set_nan(out);
+    return st != WR_OK ? st : WR_EDOM;
+  }
+  const int n = s->n;
+  const double du = s->du;
+  int j0;
+  double gmin, u0;
+  wr_gap_min(s, shift, &j0, &gmin, &u0);
+  if (!(gmin < 0.0)) {
+    wr_patch_set_empty(out, n, s->u, du);
+    out->u_p0 = out->u_c = u0;
+    out->x_p0 = out->x_c = s->xc[j0];
+    return WR_NOCONTACT;
+  }
+  const double delta = -gmin, x0 = s->xc[j0];
+  double l[WR_STRIPS_MAX], pm[WR_STRIPS_MAX];
+  double I = 0.0, dI = 0.0, S = 0.0, dS = 0.0;
+  for (int j = 0; j < n; ++j) {
+    double d = eps * delta - (s->h[j] - shift + delta);
+    l[j] = 0.0;
+    if (!(d > 0.0)) {
+      continue;
+    }
+    if (!(s->ax[j] > 0.0)) {
+      wr_patch_set_nan(out);
+      return WR_ENOTHERTZ;
+    }
+    double lj = sqrt(d / s->ax[j]);
+    l[j] = lj;
+    double vc = s->u[j] - u0, X = s->xc[j] - x0, wj, dwdl;
+    if (fabs(vc) < KP_NEAR * du || 3.0 * lj > (KP_FAR_MAXNODES - 3) * fabs(vc)) {
+      wj = w_near(lj, X, vc - 0.5 * du, vc + 0.5 * du, &dwdl);
+    } else {
+      wj = w_far(lj, X, vc, du, &dwdl);
+    }
+    I += wj;
+    dI += dwdl * eps / (2.0 * s->ax[j] * lj);
+    S += lj * lj;
+    dS += eps / s->ax[j];
+  }
+  if (!(S > 0.0)) {
+    /* reduced penetration between strips: fn = 0, continuous with first touch */
+    wr_patch_set_empty(out, n, s->u, du);
+    out->delta = delta;
+    out->u_p0 = out->u_c = u0;
+    out->x_p0 = out->x_c = x0;
+    return WR_OK;
+  }
+  const double C = WR_PI * estar * delta / I;
+  for (int j = 0; j < n; ++j) {
+    pm[j] = C * l[j];
+  }
+  wr_patch_from_strips(s, l, pm, out);
+  int edge = 0;
+  out->b = 0.5 * wr_gap_width(s, shift, -(1.0 - eps) * delta, &edge);
+  out->delta = delta;
+  out->elliptic = 0;
+  out->stiffness = out->fn * (1.0 / delta + dS / S - dI / I);
+  return edge ? WR_EDGE : WR_OK;
+}
