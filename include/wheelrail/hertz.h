@@ -67,6 +67,10 @@ typedef struct wr_hertz {
  * ratio is beyond WR_HERTZ_MAX_LOG_RATIO; fields NaN on error. */
 wr_status wr_hertz_shape_solve(double A, double B, wr_hertz_shape *s);
 
+/* The shape of a given ratio g = b/a > 0 directly (no root solve; ratio is
+ * then the B/A that g belongs to).  WR_EDOM unless exp(-MAX) <= g <= exp(MAX). */
+wr_status wr_hertz_shape_g(double g, wr_hertz_shape *s);
+
 /* Hertz patch for curvatures A, B [1/m], force fn >= 0 [N] and contact modulus
  * estar > 0 [Pa] (wr_material.estar).  fn == 0 gives a = b = p0 = delta = 0
  * with k and g valid.  Errors as wr_hertz_shape_solve, plus WR_EDOM for fn < 0

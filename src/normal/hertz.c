@@ -120,6 +120,16 @@ wr_status wr_hertz_shape_solve(double A, double B, wr_hertz_shape *s) {
   return WR_OK;
 }
 
+wr_status wr_hertz_shape_g(double g, wr_hertz_shape *s) {
+  if (!isfinite(g) || !(g > 0.0) || !(fabs(log(g)) <= WR_HERTZ_MAX_LOG_RATIO)) {
+    shape_nan(s);
+    return WR_EDOM;
+  }
+  shape_fill(s, 1.0, g);
+  s->ratio = s->rd_u / s->rd_x;
+  return WR_OK;
+}
+
 wr_status wr_hertz_solve_shape(const wr_hertz_shape *s, double A, double fn, double estar,
                                wr_hertz *out) {
   hertz_nan(out);

@@ -220,7 +220,7 @@ wr_status wr_normal_kik_piotrowski(const wr_strips *s, double shift, double esta
   }
   wr_patch_from_strips(s, l, pm, out);
   int edge = 0;
-  out->b = 0.5 * wr_gap_width(s, shift, -(1.0 - eps) * delta, &edge);
+  out->b = 0.5 * wr_gap_width(s, shift, -(1.0 - eps) * delta, &edge, NULL);
   out->delta = delta;
   out->elliptic = 0;
   out->stiffness = out->fn * (1.0 / delta + dS / S - dI / I);

@@ -49,8 +49,9 @@ void wr_gap_min(const wr_strips *s, double shift, int *j, double *hmin, double *
 /* Measure of {u : h(u) - shift < level} [m], h interpolated by parabolas
  * through three strips at each crossing (exact for a quadratic gap) and the
  * set cut at the outer strip edges u[0] - du/2, u[n-1] + du/2; *edge is set to
- * 1 when the set reaches an outer edge (left unchanged otherwise). */
-double wr_gap_width(const wr_strips *s, double shift, double level, int *edge);
+ * 1 when the set reaches an outer edge (left unchanged otherwise).  *dwidth
+ * (may be NULL) gets d width / d level = sum over the crossings of 1/|h'|. */
+double wr_gap_width(const wr_strips *s, double shift, double level, int *edge, double *dwidth);
 
 /* Fill the patch from strip half lengths l[j] >= 0 (0 outside) and maxima
  * pm[j] about xc[j]: strips, fn = sum (pi/2) pm l du, area = sum 2 l du,

@@ -30,12 +30,12 @@
  *  (7) fn = sum_j (pi/2) pm_j l_j du = (pi/2) E* phi (lambda_x/lambda_u) du sum d_j.
  * On g = -delta + B u^2 with A_j = A: d = lambda_u delta (1 - u^2/b^2),
  * l = a sqrt(1 - u^2/b^2), pm = p0 sqrt(1 - u^2/b^2): Hertz.
- * Stiffness: d fn/d shift with the shape (lambda, phi) frozen: every strip in
- * contact gains lambda_u per unit shift, so dfn = (pi/2) E* phi lambda_x du N_c;
- * the strip count N_c du is replaced by the interpolated width 2b of
- * {d > 0} (smooth in the shift): k = (pi/2) E* phi lambda_x 2b, which is
- * 1.5 fn/delta of Hertz exactly on a quadratic gap (where the shape does not
- * change with the approach). */
+ * Stiffness: d fn/d shift of (7), including the change of the shape factors
+ * through B0(shift) (derivative of the width at the overlap's ends; the shape
+ * factors differentiated in g), with the strip count of sum d_j' replaced by
+ * the interpolated contact width 2b so that it is smooth in the shift.  On a
+ * quadratic gap the shape is constant and k = (pi/2) E* phi lambda_x 2b =
+ * 1.5 fn/delta of Hertz exactly. */
 #include <math.h>
 
 #include "core/internal.h"
@@ -61,11 +61,13 @@ wr_status wr_normal_semi_hertz(const wr_strips *s, double shift, double estar, w
   }
   double delta = -gmin;
   int edge = 0;
-  double w = 0.5 * wr_gap_width(s, shift, 0.0, &edge);
-  if (!(w > 0.0)) { /* overlap narrower than the strips resolve: one strip */
-    w = 0.5 * s->du;
+  double dW;
+  double W = wr_gap_width(s, shift, 0.0, &edge, &dW);
+  if (!(W > 0.0)) { /* overlap narrower than the strips resolve: one strip */
+    W = s->du;
+    dW = 0.0;
   }
-  double A0 = s->ax[j0], B0 = delta / (w * w);
+  double A0 = s->ax[j0], B0 = 4.0 * delta / (W * W);
   wr_hertz_shape sh;
   if (!(A0 > 0.0)) {
     wr_patch_set_nan(out);
@@ -78,11 +80,13 @@ wr_status wr_normal_semi_hertz(const wr_strips *s, double shift, double estar, w
   }
   const double lu = sh.lambda_u, rlam = sh.lambda_x / sh.lambda_u;
   double l[WR_STRIPS_MAX], pm[WR_STRIPS_MAX];
+  double dsum = 0.0;
   for (int j = 0; j < n; ++j) {
     double d = lu * delta - (s->h[j] - shift + delta);
     l[j] = 0.0;
     pm[j] = 0.0;
     if (d > 0.0) {
+      dsum += d;
       if (!(s->ax[j] > 0.0)) {
         wr_patch_set_nan(out);
         return WR_ENOTHERTZ;
@@ -95,9 +99,23 @@ wr_status wr_normal_semi_hertz(const wr_strips *s, double shift, double estar, w
    * narrower than one strip): fn = 0, continuous with the onset of contact */
   wr_patch_from_strips(s, l, pm, out);
   int edge_b = 0;
-  out->b = 0.5 * wr_gap_width(s, shift, -(1.0 - lu) * delta, &edge_b);
+  out->b = 0.5 * wr_gap_width(s, shift, -(1.0 - lu) * delta, &edge_b, NULL);
   out->delta = delta;
   out->elliptic = 0;
-  out->stiffness = 0.5 * WR_PI * estar * sh.phi * sh.lambda_x * 2.0 * out->b;
-  return edge_b ? WR_EDGE : WR_OK;
+  /* stiffness: fn = (pi/2) E* F du sum d_j with F = phi lambda_x/lambda_u;
+   * d/dshift: delta' = 1, d_j' = lambda_u + delta lambda_u' rho', the shape
+   * factors' rho-derivatives by a difference in g (no root solve), rho' from
+   * B0 = 4 delta/W^2, W' = sum 1/|h'| at the overlap's ends; the strip count
+   * of sum d_j' is replaced by the interpolated contact width 2b (smooth) */
+  wr_hertz_shape sh2;
+  double rp = (4.0 / (W * W) - 8.0 * delta * dW / (W * W * W)) / A0;
+  double F = sh.phi * rlam, dF = 0.0, dlu = 0.0;
+  if (wr_hertz_shape_g(sh.g * (1.0 + 1e-6), &sh2) == WR_OK && sh2.ratio != sh.ratio) {
+    double dr = sh2.ratio - sh.ratio;
+    dF = (sh2.phi * sh2.lambda_x / sh2.lambda_u - F) / dr;
+    dlu = (sh2.lambda_u - lu) / dr;
+  }
+  out->stiffness = 0.5 * WR_PI * estar *
+                   (dF * rp * s->du * dsum + F * (lu + delta * dlu * rp) * 2.0 * out->b);
+  return (edge || edge_b) ? WR_EDGE : WR_OK;
 }

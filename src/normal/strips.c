@@ -78,10 +78,13 @@ static double cross_t(double fm, double f0, double fp, double t0, double qa, dou
   return tl;
 }
 
-double wr_gap_width(const wr_strips *s, double shift, double level, int *edge) {
+double wr_gap_width(const wr_strips *s, double shift, double level, int *edge, double *dwidth) {
   const int n = s->n;
   const double c = shift + level; /* set: h[j] < c */
-  double w = 0.0;
+  double w = 0.0, dw = 0.0;
+  if (dwidth != NULL) {
+    *dwidth = 0.0;
+  }
   if (n == 1) {
     if (s->h[0] < c) {
       *edge = 1;
@@ -101,17 +104,22 @@ double wr_gap_width(const wr_strips *s, double shift, double level, int *edge) {
     if (in1 == inside) {
       continue;
     }
-    /* triple centred at j (or j+1 at the left end) */
-    int m = j >= 1 ? j : j + 1;
-    if (m + 1 > n - 1) {
-      m = n - 2;
-    }
-    double fm = m >= 1 ? s->h[m - 1] - c : 0.0, f0 = s->h[m] - c, fp = s->h[m + 1] - c;
-    double t;
-    if (m >= 1) {
-      t = cross_t(fm, f0, fp, (double)(j - m), s->h[j] - c, s->h[j + 1] - c) + m;
+    /* the parabola through the inside strip and its neighbours (the same
+     * choice for a left and a right crossing: mirror symmetric) */
+    int m = in1 ? j + 1 : j;
+    m = m < 1 ? 1 : (m > n - 2 ? n - 2 : m);
+    double t, slope;
+    if (n >= 3) {
+      double fm = s->h[m - 1] - c, f0 = s->h[m] - c, fp = s->h[m + 1] - c;
+      double tl = cross_t(fm, f0, fp, (double)(j - m), s->h[j] - c, s->h[j + 1] - c);
+      slope = 0.5 * (fp - fm) + (fp - 2.0 * f0 + fm) * tl; /* dh/dt at the crossing */
+      t = tl + m;
     } else { /* n == 2: linear */
       t = j + (s->h[j] - c) / ((s->h[j] - c) - (s->h[j + 1] - c));
+      slope = s->h[j + 1] - s->h[j];
+    }
+    if (slope != 0.0) {
+      dw += 1.0 / fabs(slope);
     }
     if (in1) {
       start = t;
@@ -122,6 +130,9 @@ double wr_gap_width(const wr_strips *s, double shift, double level, int *edge) {
   }
   if (inside) {
     w += (n - 0.5) - start;
+  }
+  if (dwidth != NULL) {
+    *dwidth = dw * s->du; /* d(t du)/dc = du / |dh/dt| per crossing */
   }
   return w * s->du;
 }

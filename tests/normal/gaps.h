@@ -31,3 +31,28 @@ static inline double gap_du(int n, double delta, double B, double cover) {
 }
 
 #endif
+
+#include <gsl/gsl_sf_ellint.h>
+
+/* B that gives the Hertz ellipse ratio a/b = ab for curvature A (hertz.h:
+ * B/A = R_D(0, 1, g^2) / R_D(0, g^2, 1), g = b/a). */
+static inline double gap_B_for_ratio(double A, double ab) {
+  double g = 1.0 / ab;
+  return A * gsl_sf_ellint_RD(0.0, 1.0, g * g, GSL_PREC_DOUBLE) /
+         gsl_sf_ellint_RD(0.0, g * g, 1.0, GSL_PREC_DOUBLE);
+}
+
+/* Mirror a gap u -> -u (strip order reversed, u negated, xc kept). */
+static inline void gap_mirror(const wr_strips *s, wr_strips *m) {
+  *m = *s;
+  for (int j = 0; j < s->n; ++j) {
+    int k = s->n - 1 - j;
+    m->u[j] = -s->u[k];
+    m->h[j] = s->h[k];
+    m->ax[j] = s->ax[k];
+    m->xc[j] = s->xc[k];
+    m->r[j] = s->r[k];
+    m->ang[j] = -s->ang[k];
+  }
+  m->iref = s->n - 1 - s->iref;
+}
