@@ -67,6 +67,15 @@ typedef struct wr_hertz {
  * ratio is beyond WR_HERTZ_MAX_LOG_RATIO; fields NaN on error. */
 wr_status wr_hertz_shape_solve(double A, double B, wr_hertz_shape *s);
 
+/* Warm start: *s holds a previous shape (or NaN fields after
+ * wr_hertz_shape_invalidate); it is replaced by the shape of B/A.  The same
+ * ratio returns at once (a cache hit, ~1 ns); a nearby ratio starts the solve
+ * from the previous b/a with a narrow bracket.  Errors as wr_hertz_shape_solve. */
+wr_status wr_hertz_shape_update(double A, double B, wr_hertz_shape *s);
+
+/* Mark a shape as empty (all NaN) so that wr_hertz_shape_update solves afresh. */
+void wr_hertz_shape_invalidate(wr_hertz_shape *s);
+
 /* The shape of a given ratio g = b/a > 0 directly (no root solve; ratio is
  * then the B/A that g belongs to).  WR_EDOM unless exp(-MAX) <= g <= exp(MAX). */
 wr_status wr_hertz_shape_g(double g, wr_hertz_shape *s);

@@ -29,6 +29,7 @@
 #define WHEELRAIL_NORMAL_H
 
 #include "wheelrail/contact.h"
+#include "wheelrail/hertz.h"
 #include "wheelrail/status.h"
 
 typedef struct wr_normal_options {
@@ -38,6 +39,10 @@ typedef struct wr_normal_options {
   int hertz_nstrip;      /* strips across a Hertz ellipse in the patch; default 64 */
   double force_rtol;     /* prescribed force: |fn - target| <= force_rtol target; default 1e-10 */
   int max_iter;          /* prescribed force: Brent iterations; default 100 */
+  wr_hertz_shape *cache; /* optional, caller-owned warm start of the Hertz shape solve (Hertz and
+                            semi-Hertz models; ~3 us when solved afresh, ~0 on a hit); NULL
+                            (default): none.  Initialise with wr_hertz_shape_invalidate; one per
+                            thread.  The prescribed-force solve uses its own when NULL. */
 } wr_normal_options;
 
 void wr_normal_options_default(wr_normal_options *opt);
@@ -69,9 +74,11 @@ wr_status wr_normal_solve_force(const wr_strips *s, const wr_material *m,
 
 /* The models one by one (what wr_normal_solve dispatches to); `shift` [m] is
  * subtracted from every h[j] (0 for the gap as given). */
+/* cache: as wr_normal_options.cache (may be NULL). */
 wr_status wr_normal_hertz(const wr_strips *s, double shift, double estar, int nstrip,
-                          wr_patch *out);
-wr_status wr_normal_semi_hertz(const wr_strips *s, double shift, double estar, wr_patch *out);
+                          wr_hertz_shape *cache, wr_patch *out);
+wr_status wr_normal_semi_hertz(const wr_strips *s, double shift, double estar,
+                               wr_hertz_shape *cache, wr_patch *out);
 wr_status wr_normal_kik_piotrowski(const wr_strips *s, double shift, double estar, double eps,
                                    wr_patch *out);
 

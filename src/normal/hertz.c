@@ -61,64 +61,94 @@ static void shape_fill(wr_hertz_shape *s, double ratio, double g) {
   s->phi = 3.0 / (g * s->rd_x);
 }
 
-wr_status wr_hertz_shape_solve(double A, double B, wr_hertz_shape *s) {
-  shape_nan(s);
-  if (!isfinite(A) || !isfinite(B)) {
-    return WR_EDOM;
-  }
-  if (!(A > 0.0) || !(B > 0.0)) {
-    return WR_ENOTHERTZ;
-  }
-  double ratio = B / A;
-  if (!(ratio > 0.0) || !isfinite(ratio)) {
-    return WR_ERANGE;
-  }
-  if (ratio == 1.0) {
-    shape_fill(s, ratio, 1.0);
-    return WR_OK;
-  }
-  /* solve for r = max(ratio, 1/ratio) >= 1, i.e. g <= 1, s = ln g <= 0 */
-  int swap = ratio < 1.0;
-  double lnr = fabs(log(ratio));
-  double smin = -WR_HERTZ_MAX_LOG_RATIO;
-  double f_smin = shape_residual(smin, &lnr, NULL);
-  if (f_smin < 0.0) {
-    return WR_ERANGE; /* rho(g) at the largest elongation is still below the ratio */
-  }
-  /* bracket around b/a ~ (A/B)^(2/3): s0 = -(2/3) ln r; rho decreases with g */
-  double s0 = -(2.0 / 3.0) * lnr;
-  double w = 0.05 * (1.0 + fabs(s0));
-  double lo = s0 - w, hi = s0 + w;
-  if (hi > 0.0) {
+/* Solve the shape equation for lnr = |ln(B/A)| > 0 (g <= 1, s = ln g <= 0)
+ * from the guess s0 with the bracket half-width w, expanded as needed. */
+static wr_status solve_s(double lnr, double s0, double w, double *sr) {
+  const double smin = -WR_HERTZ_MAX_LOG_RATIO;
+  s0 = fmin(0.0, fmax(smin, s0)); /* keep the GSL arguments in range */
+  double lo = fmax(smin, s0 - w), hi = fmin(0.0, s0 + w);
+  if (!(lo < hi)) {
+    lo = smin;
     hi = 0.0;
   }
-  if (lo < smin) {
-    lo = smin;
-  }
   double flo = shape_residual(lo, &lnr, NULL), fhi = shape_residual(hi, &lnr, NULL);
-  while (flo < 0.0 && lo > smin) { /* g too large at lo: move left */
+  /* the residual decreases with s: f(lo) >= 0 >= f(hi) brackets the root */
+  while (flo < 0.0) {
+    if (lo == smin) {
+      return WR_ERANGE; /* rho(g) at the largest elongation is still below the ratio */
+    }
     hi = lo;
     fhi = flo;
     lo = fmax(smin, lo - 2.0 * w);
     w *= 2.0;
-    flo = lo == smin ? f_smin : shape_residual(lo, &lnr, NULL);
+    flo = shape_residual(lo, &lnr, NULL);
   }
-  while (fhi > 0.0 && hi < 0.0) { /* g too small at hi: move right */
+  while (fhi > 0.0 && hi < 0.0) { /* f(0) = -lnr < 0 ends this */
     lo = hi;
     flo = fhi;
     hi = fmin(0.0, hi + 2.0 * w);
     w *= 2.0;
     fhi = shape_residual(hi, &lnr, NULL);
   }
+  return wr_root_brent(shape_residual, &lnr, lo, hi, flo, fhi, 1e-14, 0.0, 100, sr);
+}
+
+static wr_status shape_solve(double A, double B, const wr_hertz_shape *prev, wr_hertz_shape *s) {
+  if (!isfinite(A) || !isfinite(B)) {
+    shape_nan(s);
+    return WR_EDOM;
+  }
+  if (!(A > 0.0) || !(B > 0.0)) {
+    shape_nan(s);
+    return WR_ENOTHERTZ;
+  }
+  double ratio = B / A;
+  if (!(ratio > 0.0) || !isfinite(ratio)) {
+    shape_nan(s);
+    return WR_ERANGE;
+  }
+  if (prev != NULL && prev->ratio == ratio && isfinite(prev->g)) {
+    if (s != prev) {
+      *s = *prev;
+    }
+    return WR_OK;
+  }
+  if (ratio == 1.0) {
+    shape_fill(s, ratio, 1.0);
+    return WR_OK;
+  }
+  /* solve for r = max(ratio, 1/ratio) >= 1, i.e. g <= 1 */
+  int swap = ratio < 1.0;
+  double lnr = fabs(log(ratio));
+  /* guess: b/a ~ (A/B)^(2/3), or the previous solution moved along that law;
+   * bracket half-width: the guess's error (a few % of ln g; the change) */
+  double s0 = -(2.0 / 3.0) * lnr, w = 0.05 * (1.0 + fabs(s0));
+  if (prev != NULL && isfinite(prev->g) && isfinite(prev->ratio) && prev->ratio > 0.0 &&
+      prev->ratio != 1.0 && (prev->ratio < 1.0) == swap) {
+    double sp = swap ? -log(prev->g) : log(prev->g), lnp = fabs(log(prev->ratio));
+    s0 = sp - (2.0 / 3.0) * (lnr - lnp);
+    w = 0.05 * fabs(lnr - lnp) + 1e-12;
+  }
   double sr;
-  wr_status st = wr_root_brent(shape_residual, &lnr, lo, hi, flo, fhi, 1e-14, 0.0, 100, &sr);
+  wr_status st = solve_s(lnr, s0, w, &sr);
   if (st != WR_OK) {
+    shape_nan(s);
     return st;
   }
   double g = exp(sr);
   shape_fill(s, ratio, swap ? 1.0 / g : g);
   return WR_OK;
 }
+
+wr_status wr_hertz_shape_solve(double A, double B, wr_hertz_shape *s) {
+  return shape_solve(A, B, NULL, s);
+}
+
+wr_status wr_hertz_shape_update(double A, double B, wr_hertz_shape *s) {
+  return shape_solve(A, B, s, s);
+}
+
+void wr_hertz_shape_invalidate(wr_hertz_shape *s) { shape_nan(s); }
 
 wr_status wr_hertz_shape_g(double g, wr_hertz_shape *s) {
   if (!isfinite(g) || !(g > 0.0) || !(fabs(log(g)) <= WR_HERTZ_MAX_LOG_RATIO)) {

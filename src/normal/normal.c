@@ -6,8 +6,10 @@
  * approach shift (each strip's virtual penetration grows with it); it is 0 up
  * to the first touch s0 = min h and grows like (shift - s0)^1.5 for smooth
  * gaps, so Brent's method (GSL, allocation-free driver) is run on
- * fn^(2/3) - target^(2/3), which is close to linear, between s0 and an upper
- * bound found by extrapolating that linear law (doubling if needed). */
+ * fn^(2/3) - target^(2/3), which is close to linear, in a narrow bracket
+ * around the prediction of that linear law from one trial approach (exact for
+ * a quadratic gap), widened until it holds.  The residual is set to exactly 0
+ * once |fn - target| <= force_rtol target, which ends the iteration there. */
 #include <math.h>
 
 #include "core/internal.h"
@@ -21,6 +23,7 @@ void wr_normal_options_default(wr_normal_options *opt) {
   opt->hertz_nstrip = 64;
   opt->force_rtol = 1e-10;
   opt->max_iter = 100;
+  opt->cache = NULL;
 }
 
 static wr_status check_options(const wr_normal_options *o) {
@@ -49,7 +52,7 @@ static wr_status hertz_curvatures(const wr_strips *s, double *A, double *B) {
 }
 
 wr_status wr_normal_hertz(const wr_strips *s, double shift, double estar, int nstrip,
-                          wr_patch *out) {
+                          wr_hertz_shape *cache, wr_patch *out) {
   wr_status st = wr_strips_check(s);
   if (st != WR_OK || !isfinite(shift) || !(estar > 0.0) || !isfinite(estar) || nstrip < 1 ||
       nstrip > WR_STRIPS_MAX) {
@@ -71,7 +74,19 @@ wr_status wr_normal_hertz(const wr_strips *s, double shift, double estar, int ns
     return WR_NOCONTACT;
   }
   wr_hertz h;
-  if ((st = wr_hertz_solve_approach(A, B, delta, estar, &h)) != WR_OK) {
+  wr_hertz_shape local, *sh = cache != NULL ? cache : &local;
+  if (cache == NULL) {
+    st = wr_hertz_shape_solve(A, B, sh);
+  } else {
+    st = wr_hertz_shape_update(A, B, sh);
+  }
+  if (st == WR_OK) {
+    st = wr_hertz_solve_shape(sh, A, 0.0, estar, &h); /* k */
+  }
+  if (st == WR_OK) {
+    st = wr_hertz_solve_shape(sh, A, h.k * delta * sqrt(delta), estar, &h);
+  }
+  if (st != WR_OK) {
     wr_patch_set_nan(out);
     return st;
   }
@@ -81,8 +96,9 @@ wr_status wr_normal_hertz(const wr_strips *s, double shift, double estar, int ns
 static wr_status dispatch(const wr_strips *s, double shift, const wr_material *m,
                           const wr_normal_options *o, wr_patch *out) {
   switch (o->model) {
-    case WR_NORMAL_HERTZ: return wr_normal_hertz(s, shift, m->estar, o->hertz_nstrip, out);
-    case WR_NORMAL_SEMI_HERTZ: return wr_normal_semi_hertz(s, shift, m->estar, out);
+    case WR_NORMAL_HERTZ:
+      return wr_normal_hertz(s, shift, m->estar, o->hertz_nstrip, o->cache, out);
+    case WR_NORMAL_SEMI_HERTZ: return wr_normal_semi_hertz(s, shift, m->estar, o->cache, out);
     case WR_NORMAL_KIK_PIOTROWSKI:
       return wr_normal_kik_piotrowski(s, shift, m->estar, o->kp_epsilon, out);
     case WR_NORMAL_MULTI_HERTZ:
@@ -118,18 +134,25 @@ typedef struct {
   const wr_material *m;
   const wr_normal_options *o;
   wr_patch *out;
-  double target23; /* target^(2/3) */
-  wr_status last;  /* status of the last evaluation (WR_OK, WR_EDGE, WR_NOCONTACT) */
+  double target, target23; /* target force and its 2/3 power */
+  double last_shift;       /* shift of the evaluation held in *out */
+  wr_status last;          /* its status (WR_OK, WR_EDGE, WR_NOCONTACT) */
 } force_ctx;
 
+/* fn^(2/3) - target^(2/3); exactly 0 once |fn - target| <= rtol target, which
+ * ends GSL's Brent iteration at that point. */
 static double force_residual(double shift, void *par, wr_status *stop) {
   force_ctx *c = par;
   wr_status st = dispatch(c->s, shift, c->m, c->o, c->out);
+  c->last_shift = shift;
   if (wr_is_error(st)) {
     *stop = st;
     return 0.0;
   }
   c->last = st;
+  if (fabs(c->out->fn - c->target) <= c->o->force_rtol * c->target) {
+    return 0.0;
+  }
   return cbrt(c->out->fn * c->out->fn) - c->target23;
 }
 
@@ -182,43 +205,86 @@ wr_status wr_normal_solve_force(const wr_strips *s, const wr_material *m,
     *shift = s->h[s->iref] + h.delta;
     return wr_hertz_fill_patch(&h, opt->hertz_nstrip, s->u[s->iref], s->xc[s->iref], out);
   }
-  force_ctx ctx = {s, m, opt, out, cbrt(fn * fn), WR_OK};
+  /* a warm-started shape across the iterations (the caller's, or our own) */
+  wr_normal_options o2 = *opt;
+  wr_hertz_shape local;
+  if (o2.cache == NULL) {
+    wr_hertz_shape_invalidate(&local);
+    o2.cache = &local;
+  }
+  opt = &o2;
+  force_ctx ctx = {s, m, opt, out, fn, cbrt(fn * fn), NAN, WR_OK};
   wr_status stop = WR_OK;
-  /* upper bracket: a typical wheel-rail approach, then the fn^(2/3)-linear
-   * extrapolation with 20 % margin, doubling while nothing is in contact */
-  double lo = s0, flo = -ctx.target23;
-  double d = 5e-5, hi = s0 + d;
-  double fhi = force_residual(hi, &ctx, &stop);
-  for (int it = 0; it < 200 && stop == WR_OK && fhi < 0.0; ++it) {
-    double f23 = fhi + ctx.target23;
-    lo = hi;
-    flo = fhi;
-    d = f23 > 0.0 ? fmax(1.2 * d * ctx.target23 / f23, 1.1 * d) : 2.0 * d;
-    hi = s0 + d;
-    fhi = force_residual(hi, &ctx, &stop);
+  /* 1. a trial approach d (a typical wheel-rail value, doubled while nothing is
+   *    in contact), then the prediction of the fn^(2/3)-linear law through the
+   *    first touch, exact for a quadratic gap;
+   * 2. a bracket of +-0.1 % around the prediction, widened until it holds;
+   * 3. Brent (GSL) in it. */
+  double d = 5e-5, f = force_residual(s0 + d, &ctx, &stop);
+  for (int it = 0; it < 200 && stop == WR_OK && f < 0.0 && out->fn == 0.0; ++it) {
+    d *= 2.0;
+    f = force_residual(s0 + d, &ctx, &stop);
+  }
+  if (stop == WR_OK && f != 0.0 && out->fn > 0.0) {
+    d *= ctx.target23 / cbrt(out->fn * out->fn);
+    f = force_residual(s0 + d, &ctx, &stop);
+  }
+  double lo = s0, hi = s0, flo = -ctx.target23, fhi = 1.0, root = s0 + d;
+  if (stop == WR_OK && f != 0.0) {
+    double eta = 1e-3;
+    if (f < 0.0) {
+      lo = s0 + d;
+      flo = f;
+    } else {
+      hi = s0 + d;
+      fhi = f;
+    }
+    for (int it = 0; it < 60 && stop == WR_OK && (lo == s0 || hi == s0); ++it) {
+      double x = f < 0.0 ? s0 + d * (1.0 + eta) : s0 + d * (1.0 - eta);
+      if (x <= s0) {
+        x = s0 + 0.5 * (lo - s0 > 0.0 ? lo - s0 : d);
+      }
+      double fx = force_residual(x, &ctx, &stop);
+      if (fx == 0.0) {
+        lo = hi = root = x;
+        break;
+      }
+      if (fx < 0.0) {
+        lo = x;
+        flo = fx;
+      } else {
+        hi = x;
+        fhi = fx;
+      }
+      eta *= 4.0;
+    }
+    if (stop == WR_OK && lo != hi) {
+      if (lo == s0 || hi == s0) {
+        wr_patch_set_nan(out);
+        return WR_ENOCONV;
+      }
+      /* |d fn / fn| ~ 1.5 |d shift| / approach: the shift tolerance for force_rtol */
+      wr_status bst = wr_root_brent(force_residual, &ctx, lo, hi, flo, fhi,
+                                    opt->force_rtol * (hi - s0) / 3.0, 0.0, opt->max_iter, &root);
+      if (wr_is_error(bst) && bst != WR_ENOCONV) {
+        wr_patch_set_nan(out);
+        return bst;
+      }
+    }
   }
   if (stop != WR_OK) {
     wr_patch_set_nan(out);
     return stop;
   }
-  if (fhi < 0.0) {
-    wr_patch_set_nan(out);
-    return WR_ENOCONV;
-  }
-  double root;
-  /* |d fn / fn| ~ 1.5 |d shift| / approach: the shift tolerance for force_rtol */
-  st = wr_root_brent(force_residual, &ctx, lo, hi, flo, fhi, opt->force_rtol * (hi - s0) / 3.0,
-                     0.0, opt->max_iter, &root);
-  if (wr_is_error(st) && st != WR_ENOCONV) {
-    wr_patch_set_nan(out);
-    return st;
-  }
   *shift = root;
-  wr_status st2 = dispatch(s, root, m, opt, out);
-  if (wr_is_error(st2)) {
-    return st2;
+  wr_status st2 = ctx.last;
+  if (ctx.last_shift != root) { /* the patch must be the root's */
+    st2 = dispatch(s, root, m, opt, out);
+    if (wr_is_error(st2)) {
+      return st2;
+    }
   }
-  if (st == WR_ENOCONV || !(fabs(out->fn - fn) <= opt->force_rtol * fn * 10.0)) {
+  if (!(fabs(out->fn - fn) <= opt->force_rtol * fn)) {
     return WR_ENOCONV;
   }
   return st2;

@@ -11,14 +11,22 @@ typedef struct {
   wr_root_fn f;
   void *par;
   wr_status stop;
+  double xlo, flo, xhi, fhi; /* the ends, already evaluated by the caller */
 } root_ctx;
 
 /* GSL calls this; once the user callback has stopped, return 0 so that GSL
- * sees a finite value and the loop below ends on ctx->stop. */
+ * sees a finite value and the loop below ends on ctx->stop.  The bracket ends
+ * (which gsl_root_fsolver_set evaluates again) come from the caller's values. */
 static double root_thunk(double x, void *p) {
   root_ctx *c = p;
   if (c->stop != WR_OK) {
     return 0.0;
+  }
+  if (x == c->xlo) {
+    return c->flo;
+  }
+  if (x == c->xhi) {
+    return c->fhi;
   }
   double v = c->f(x, c->par, &c->stop);
   if (c->stop != WR_OK || !isfinite(v)) {
@@ -46,7 +54,7 @@ wr_status wr_root_brent(wr_root_fn f, void *par, double lo, double hi, double fl
     *root = hi;
     return WR_OK;
   }
-  root_ctx ctx = {f, par, WR_OK};
+  root_ctx ctx = {f, par, WR_OK, lo, flo, hi, fhi};
   gsl_function gf = {root_thunk, &ctx};
   /* the state on the stack: 64 bytes in GSL 2.x; 32 doubles leave room */
   double state[32];

@@ -43,7 +43,8 @@
 #include "wheelrail/hertz.h"
 #include "wheelrail/normal.h"
 
-wr_status wr_normal_semi_hertz(const wr_strips *s, double shift, double estar, wr_patch *out) {
+wr_status wr_normal_semi_hertz(const wr_strips *s, double shift, double estar,
+                               wr_hertz_shape *cache, wr_patch *out) {
   wr_status st = wr_strips_check(s);
   if (st != WR_OK || !isfinite(shift) || !(estar > 0.0) || !isfinite(estar)) {
     wr_patch_set_nan(out);
@@ -73,7 +74,12 @@ wr_status wr_normal_semi_hertz(const wr_strips *s, double shift, double estar, w
     wr_patch_set_nan(out);
     return WR_ENOTHERTZ;
   }
-  st = wr_hertz_shape_solve(A0, B0, &sh);
+  if (cache != NULL) {
+    st = wr_hertz_shape_update(A0, B0, cache);
+    sh = *cache;
+  } else {
+    st = wr_hertz_shape_solve(A0, B0, &sh);
+  }
   if (st != WR_OK) {
     wr_patch_set_nan(out);
     return st;

@@ -210,6 +210,28 @@ int main(void) {
           h2.a == 0.0 && h2.delta == 0.0 && h2.stiffness == 0.0 && h2.k == h.k);
   }
 
+  /* --- warm start / cache of the shape solve --- */
+  {
+    wr_hertz_shape c, cold;
+    wr_hertz_shape_invalidate(&c);
+    CHECK("invalidated shape is NaN", isnan(c.g) && isnan(c.ratio));
+    const double seq[6] = {0.35, 0.35, 0.36, 0.5, 3.0, 0.9};
+    for (int i = 0; i < 6; ++i) {
+      char what[128];
+      snprintf(what, sizeof what, "shape_update B/A = %.2f (warm from the previous)", seq[i]);
+      CHECK_STATUS(what, wr_hertz_shape_update(1.0, seq[i], &c), WR_OK);
+      wr_hertz_shape_solve(1.0, seq[i], &cold);
+      snprintf(what, sizeof what, "shape_update B/A = %.2f: b/a = cold solve (1e-13)", seq[i]);
+      CHECK_REL(what, c.g, cold.g, 1e-13);
+    }
+    CHECK_STATUS("shape_update with A = 0 -> WR_ENOTHERTZ", wr_hertz_shape_update(0.0, 1.0, &c),
+                 WR_ENOTHERTZ);
+    CHECK_STATUS("shape_g(0) -> WR_EDOM", wr_hertz_shape_g(0.0, &c), WR_EDOM);
+    CHECK_STATUS("shape_g(0.25)", wr_hertz_shape_g(0.25, &c), WR_OK);
+    wr_hertz_shape_solve(1.0, c.ratio, &cold);
+    CHECK_REL("shape_g(0.25): its ratio solves back to g = 0.25", cold.g, 0.25, 1e-13);
+  }
+
   /* --- very elongated ellipses: the shape equation is still met --- */
   {
     const double ratios[4] = {1e-6, 1e-3, 1e3, 1e8};

@@ -79,11 +79,11 @@ int main(void) {
       char what[160];
       wr_normal_solve(&s, &mat, &opt, &p);
       if (models[k] == WR_NORMAL_SEMI_HERTZ) {
-        wr_normal_semi_hertz(&s, 0.0, mat.estar, &q);
+        wr_normal_semi_hertz(&s, 0.0, mat.estar, NULL, &q);
       } else if (models[k] == WR_NORMAL_KIK_PIOTROWSKI) {
         wr_normal_kik_piotrowski(&s, 0.0, mat.estar, 0.55, &q);
       } else {
-        wr_normal_hertz(&s, 0.0, mat.estar, 64, &q);
+        wr_normal_hertz(&s, 0.0, mat.estar, 64, NULL, &q);
       }
       snprintf(what, sizeof what, "%s: dispatch = direct call", name);
       CHECK(what, p.fn == q.fn && p.area == q.area && memcmp(p.pm, q.pm, sizeof(double) * 64) == 0);
@@ -101,8 +101,20 @@ int main(void) {
         }
       }
     }
+    /* a caller-owned shape cache changes nothing but the time */
     opt.model = WR_NORMAL_SEMI_HERTZ;
+    wr_hertz_shape cache;
+    wr_hertz_shape_invalidate(&cache);
+    wr_normal_solve(&s, &mat, &opt, &q);
+    opt.cache = &cache;
+    wr_normal_solve(&s, &mat, &opt, &p);
+    CHECK_REL("semi-hertz with a shape cache: same fn (1e-13)", p.fn, q.fn, 1e-13);
+    wr_normal_solve(&s, &mat, &opt, &p);
+    CHECK("semi-hertz, cache hit: identical fn", p.fn == q.fn || fabs(p.fn / q.fn - 1.0) < 1e-13);
     double shift;
+    CHECK_STATUS("semi-hertz force with the cache", wr_normal_solve_force(&s, &mat, &opt, 3e4, &p, &shift), WR_OK);
+    CHECK_REL("... fn", p.fn, 3e4, 1.01e-10);
+    opt.cache = NULL;
     CHECK_STATUS("fn = 0 -> WR_NOCONTACT", wr_normal_solve_force(&s, &mat, &opt, 0.0, &p, &shift),
                  WR_NOCONTACT);
     CHECK("... empty patch at the first touch", p.fn == 0.0 && fabs(shift + delta) < 1e-18);

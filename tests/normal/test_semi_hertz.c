@@ -36,7 +36,7 @@ int main(void) {
       double du = gap_du(n, delta, B, 1.2);
       gap_poly(&s, n, du, off ? 0.37 * du : 0.0, delta, A, B, 0.0);
       char what[200];
-      CHECK_STATUS("semi-hertz on a quadratic gap", wr_normal_semi_hertz(&s, 0.0, mat.estar, &p),
+      CHECK_STATUS("semi-hertz on a quadratic gap", wr_normal_semi_hertz(&s, 0.0, mat.estar, NULL, &p),
                    WR_OK);
       snprintf(what, sizeof what, "a/b=%.1f%s: a = Hertz a (exact by construction)", ratios[r],
                off ? " (strips off-centre)" : "");
@@ -68,7 +68,7 @@ int main(void) {
     int ns[4] = {51, 101, 201, 401};
     for (int k = 0; k < 4; ++k) {
       gap_poly(&s, ns[k], gap_du(ns[k], delta, B, 1.2), 0.0, delta, A, B, 0.0);
-      wr_normal_semi_hertz(&s, 0.0, mat.estar, &p);
+      wr_normal_semi_hertz(&s, 0.0, mat.estar, NULL, &p);
       ef[k] = fabs(p.fn / h.fn - 1.0);
       ea[k] = fabs(p.area / h.area - 1.0);
       printf("   n = %d: |fn/fn_H - 1| = %.2e, |area/area_H - 1| = %.2e\n", ns[k], ef[k], ea[k]);
@@ -85,15 +85,15 @@ int main(void) {
     int n = 151;
     double C4 = 2e4, du = 2.0 * 1.2 * pow(delta / C4, 0.25) / n;
     gap_poly(&s, n, du, 0.0, delta, A, 0.0, C4);
-    CHECK_STATUS("quartic gap", wr_normal_semi_hertz(&s, 0.0, mat.estar, &p), WR_OK);
+    CHECK_STATUS("quartic gap", wr_normal_semi_hertz(&s, 0.0, mat.estar, NULL, &p), WR_OK);
     CHECK("quartic gap: finite positive fn, area, p0",
           p.fn > 0.0 && p.area > 0.0 && p.p0 > 0.0 && isfinite(p.stiffness));
     /* stiffness vs central difference (the shape changes with the approach: the
      * frozen-shape derivative is an approximation; measured ~2 %) */
     double ds = 1e-3 * delta;
-    wr_normal_semi_hertz(&s, ds, mat.estar, &q);
+    wr_normal_semi_hertz(&s, ds, mat.estar, NULL, &q);
     double fp = q.fn;
-    wr_normal_semi_hertz(&s, -ds, mat.estar, &q);
+    wr_normal_semi_hertz(&s, -ds, mat.estar, NULL, &q);
     double fd = (fp - q.fn) / (2.0 * ds);
     printf("   quartic gap: stiffness %.6g, central difference %.6g\n", p.stiffness, fd);
     CHECK_REL("quartic gap: stiffness vs central difference (strip-count vs width: 1 %)", p.stiffness, fd, 0.01);
@@ -102,7 +102,7 @@ int main(void) {
     int mono = 1;
     for (int k = 0; k <= 200; ++k) {
       double sh = -0.9 * delta + k * 0.01 * delta;
-      wr_normal_semi_hertz(&s, sh, mat.estar, &q);
+      wr_normal_semi_hertz(&s, sh, mat.estar, NULL, &q);
       if (q.fn < prev) {
         mono = 0;
       }
@@ -122,7 +122,7 @@ int main(void) {
       s.h[j] = -delta + 3e5 * (u * u - u1 * u1) * (u * u - u1 * u1);
     }
     s.du = 4.0 * u1 / n;
-    CHECK_STATUS("two-lobed gap", wr_normal_semi_hertz(&s, 0.0, mat.estar, &p), WR_OK);
+    CHECK_STATUS("two-lobed gap", wr_normal_semi_hertz(&s, 0.0, mat.estar, NULL, &p), WR_OK);
     CHECK("two-lobed gap: two separate loaded regions, none at u = 0",
           p.pm[n / 2] == 0.0 && p.pm[n / 4] > 0.0 && p.pm[3 * n / 4] > 0.0);
     CHECK_NEAR("two-lobed gap: symmetric, centroid at u = 0 (/du)", p.u_c / s.du, 0.0, 1e-9);
@@ -136,7 +136,7 @@ int main(void) {
       s.h[j] = 1e-5 - 0.05 * u * u + 3e3 * u * u * u * u + 1e-3 * u;
     }
     s.du = du2;
-    CHECK_STATUS("conformal gap", wr_normal_semi_hertz(&s, 6e-5, mat.estar, &p), WR_OK);
+    CHECK_STATUS("conformal gap", wr_normal_semi_hertz(&s, 6e-5, mat.estar, NULL, &p), WR_OK);
     printf("   conformal gap: fn %.4g N, a %.3f mm, b %.3f mm, p0 %.1f MPa\n", p.fn, p.a * 1e3, p.b * 1e3, p.p0 * 1e-6);
     CHECK("conformal gap: wide patch (b > 2 a; Hertz would need B > 0)", p.b > 2.0 * p.a && p.fn > 0.0);
   }
@@ -151,8 +151,8 @@ int main(void) {
       s.ax[j] = A * (1.0 + 20.0 * s.u[j]);
     }
     gap_mirror(&s, &s2);
-    wr_normal_semi_hertz(&s, 0.0, mat.estar, &p);
-    wr_normal_semi_hertz(&s2, 0.0, mat.estar, &q);
+    wr_normal_semi_hertz(&s, 0.0, mat.estar, NULL, &p);
+    wr_normal_semi_hertz(&s2, 0.0, mat.estar, NULL, &q);
     CHECK_REL("mirror: same fn", q.fn, p.fn, 1e-13);
     CHECK_REL("mirror: same area", q.area, p.area, 1e-13);
     CHECK_REL("mirror: same p0", q.p0, p.p0, 1e-13);
@@ -165,26 +165,26 @@ int main(void) {
     double B = gap_B_for_ratio(A, 1.0);
     gap_poly(&s, 51, gap_du(51, delta, B, 1.2), 0.0, delta, A, B, 0.0);
     CHECK_STATUS("gap nowhere negative -> WR_NOCONTACT",
-                 wr_normal_semi_hertz(&s, -2.0 * delta, mat.estar, &p), WR_NOCONTACT);
+                 wr_normal_semi_hertz(&s, -2.0 * delta, mat.estar, NULL, &p), WR_NOCONTACT);
     CHECK("... fn = 0, empty strips", p.fn == 0.0 && p.nstrip == 51 && p.pm[25] == 0.0);
     gap_poly(&s, 51, gap_du(51, delta, B, 0.8), 0.0, delta, A, B, 0.0);
     CHECK_STATUS("strips narrower than the patch -> WR_EDGE",
-                 wr_normal_semi_hertz(&s, 0.0, mat.estar, &p), WR_EDGE);
+                 wr_normal_semi_hertz(&s, 0.0, mat.estar, NULL, &p), WR_EDGE);
     CHECK("... result still valid", p.fn > 0.0);
     gap_poly(&s, 51, gap_du(51, delta, B, 1.2), 0.0, delta, A, B, 0.0);
     s.ax[20] = 0.0;
-    CHECK_STATUS("ax = 0 in contact -> WR_ENOTHERTZ", wr_normal_semi_hertz(&s, 0.0, mat.estar, &p),
+    CHECK_STATUS("ax = 0 in contact -> WR_ENOTHERTZ", wr_normal_semi_hertz(&s, 0.0, mat.estar, NULL, &p),
                  WR_ENOTHERTZ);
     CHECK("... patch NaN", isnan(p.fn) && isnan(p.p0));
     s.ax[20] = A;
     s.h[3] = NAN;
-    CHECK_STATUS("NaN gap -> WR_EDOM", wr_normal_semi_hertz(&s, 0.0, mat.estar, &p), WR_EDOM);
+    CHECK_STATUS("NaN gap -> WR_EDOM", wr_normal_semi_hertz(&s, 0.0, mat.estar, NULL, &p), WR_EDOM);
     s.h[3] = 0.0;
     s.n = 0;
-    CHECK_STATUS("n = 0 -> WR_EDOM", wr_normal_semi_hertz(&s, 0.0, mat.estar, &p), WR_EDOM);
+    CHECK_STATUS("n = 0 -> WR_EDOM", wr_normal_semi_hertz(&s, 0.0, mat.estar, NULL, &p), WR_EDOM);
     s.n = 51;
     s.u[10] += 0.3 * s.du;
-    CHECK_STATUS("non-uniform u -> WR_EDOM", wr_normal_semi_hertz(&s, 0.0, mat.estar, &p), WR_EDOM);
+    CHECK_STATUS("non-uniform u -> WR_EDOM", wr_normal_semi_hertz(&s, 0.0, mat.estar, NULL, &p), WR_EDOM);
   }
   return wr_test_done();
 }
