@@ -42,6 +42,12 @@ target_compile_definitions(wheelrail PRIVATE _POSIX_C_SOURCE=200809L
   WR_COMPILER_ID="${CMAKE_C_COMPILER_ID} ${CMAKE_C_COMPILER_VERSION}"
   WR_COMPILE_FLAGS="${CMAKE_C_FLAGS} ${CMAKE_C_FLAGS_${CMAKE_BUILD_TYPE}}")
 target_link_libraries(wheelrail PUBLIC PkgConfig::GSL PkgConfig::FFTW PkgConfig::FYAML m)
+# The Kik-Piotrowski elastic integral's inner loops take square roots of sums of
+# squares (never negative): without errno they vectorise (docs/normal.md).
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/src/normal/kik_piotrowski.c
+                              PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
+endif()
 
 # The command-line tool: uses the public API only.
 file(GLOB WR_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cli/*.c)

@@ -24,7 +24,7 @@
 
 static double now(void) {
   struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t); /* CPU time: robust on a shared machine */
   return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
@@ -133,7 +133,7 @@ int main(int argc, char **argv) {
   char cpu[256];
   cpu_model(cpu, sizeof cpu);
   printf("# wheelrail normal-contact benchmark\n# CPU: %s\n", cpu);
-  printf("# median over 41 batches of the time per call\n");
+  printf("# median over 41 batches of the thread CPU time per call\n");
   printf("%-52s %12s\n", "case", "median_us");
   wr_material_init(&g_m, 2.1e11, 0.28);
   wr_hertz_shape_solve(1.087, 0.3, &g_sh);

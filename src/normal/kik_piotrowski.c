@@ -83,7 +83,8 @@ static double w_near(double l, double X, double v1, double v2, double *dwdl) {
     dc = l / c;
   }
   double x1 = X - l, x2 = X + l;
-  double w = c * rect_integral(x1, x2, v1, v2);
+  double rect = rect_integral(x1, x2, v1, v2);
+  double w = c * rect;
   /* d/dl of the rectangle = int dv / r at x2 and at x1 */
   double drect = 0.0;
   if (x2 != 0.0) {
@@ -92,7 +93,7 @@ static double w_near(double l, double X, double v1, double v2, double *dwdl) {
   if (x1 != 0.0) {
     drect += asinh(v2 / fabs(x1)) - asinh(v1 / fabs(x1));
   }
-  double dw = dc * rect_integral(x1, x2, v1, v2) + c * drect;
+  double dw = dc * rect + c * drect;
   /* the rest over v: split at 0 (the kernel's kink) when the strip straddles it */
   double cuts[3] = {v1, v2, v2};
   int nseg = 1;
@@ -135,16 +136,34 @@ static double w_far(double l, double X, double vc, double du, double *dwdl) {
     nq = KP_FAR_MAXNODES;
   }
   const double h = WR_PI / (nq + 1);
-  /* nodes tau_k = cos(k h) by the Chebyshev recurrence, weights h sin^2(k h);
-   * then a loop without loop-carried dependences (vectorisable) */
-  double tau[KP_FAR_MAXNODES];
-  const double c1 = cos(h);
-  double tkm = 1.0, tk = c1;
-  for (int k = 0; k < nq; ++k) {
-    tau[k] = tk;
-    double tn = 2.0 * c1 * tk - tkm;
-    tkm = tk;
-    tk = tn;
+  /* nodes tau_k = cos(k h), k = 1..nq, symmetric (tau_{nq+1-k} = -tau_k):
+   * the first half by the recurrence cos((k+4)h) = 2 cos(4h) cos(kh) -
+   * cos((k-4)h) in four independent chains (the one-step recurrence is a
+   * latency chain), mirrored; weights h sin^2(k h).  Then a loop without
+   * loop-carried dependences (vectorised). */
+  double tau[KP_FAR_MAXNODES + 4];
+  const double c1 = wr_cos_pi_over[nq + 1], c2 = 2.0 * c1 * c1 - 1.0, c3 = 2.0 * c1 * c2 - c1;
+  const double c4 = 2.0 * c2 * c2 - 1.0, two4 = 2.0 * c4;
+  const int half = (nq + 1) / 2;
+  double p0 = c3, p1 = c2, p2 = c1, p3 = 1.0; /* cos((k-4)h) for k = 1..4 */
+  double q0 = c1, q1 = c2, q2 = c3, q3 = c4;  /* cos(kh) for k = 1..4 */
+  for (int k = 0; k < half; k += 4) {
+    tau[k] = q0;
+    tau[k + 1] = q1;
+    tau[k + 2] = q2;
+    tau[k + 3] = q3;
+    double n0 = two4 * q0 - p0, n1 = two4 * q1 - p1, n2 = two4 * q2 - p2, n3 = two4 * q3 - p3;
+    p0 = q0;
+    p1 = q1;
+    p2 = q2;
+    p3 = q3;
+    q0 = n0;
+    q1 = n1;
+    q2 = n2;
+    q3 = n3;
+  }
+  for (int k = half; k < nq; ++k) {
+    tau[k] = -tau[nq - 1 - k];
   }
   const double v2 = vc * vc, corr = du * du / 24.0;
   double sum = 0.0, dsum = 0.0;
