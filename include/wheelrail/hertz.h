@@ -69,7 +69,7 @@ wr_status wr_hertz_shape_solve(double A, double B, wr_hertz_shape *s);
 
 /* Warm start: *s holds a previous shape (or NaN fields after
  * wr_hertz_shape_invalidate); it is replaced by the shape of B/A.  The same
- * ratio returns at once (a cache hit, ~1 ns); a nearby ratio starts the solve
+ * ratio (to 1e-13 relative) returns at once (a hit); a nearby ratio starts the solve
  * from the previous b/a with a narrow bracket.  Errors as wr_hertz_shape_solve. */
 wr_status wr_hertz_shape_update(double A, double B, wr_hertz_shape *s);
 

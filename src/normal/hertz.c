@@ -107,7 +107,10 @@ static wr_status shape_solve(double A, double B, const wr_hertz_shape *prev, wr_
     shape_nan(s);
     return WR_ERANGE;
   }
-  if (prev != NULL && prev->ratio == ratio && isfinite(prev->g)) {
+  /* a hit: the same ratio to 1e-13 (the shape then differs from the exact one
+   * by ~1e-13 relative, far below any use; a quadratic gap's B/A recomputed
+   * from widths varies in the last bits) */
+  if (prev != NULL && isfinite(prev->g) && fabs(prev->ratio - ratio) <= 1e-13 * ratio) {
     if (s != prev) {
       *s = *prev;
     }
