@@ -12,6 +12,8 @@
  * well under 5 us per STRIPES/KP evaluation and under 0.5 us per Hertz solve.
  *
  * Usage: build/bench/normal [repetition factor, default 1] */
+#include "wheelrail/normal.h"
+
 #include <gsl/gsl_sf_ellint.h>
 #include <math.h>
 #include <stdio.h>
@@ -20,7 +22,6 @@
 #include <time.h>
 
 #include "wheelrail/hertz.h"
-#include "wheelrail/normal.h"
 
 static double now(void) {
   struct timespec t;
@@ -137,11 +138,14 @@ int main(int argc, char **argv) {
   printf("%-52s %12s\n", "case", "median_us");
   wr_material_init(&g_m, 2.1e11, 0.28);
   wr_hertz_shape_solve(1.087, 0.3, &g_sh);
-  printf("%-52s %12.4f\n", "hertz: wr_hertz_solve (eccentricity solve)", 1e6 * bench(b_hertz, 2000 * rep));
-  printf("%-52s %12.4f\n", "hertz: wr_hertz_solve_shape (cached shape)", 1e6 * bench(b_hertz_cached, 20000 * rep));
+  printf("%-52s %12.4f\n", "hertz: wr_hertz_solve (eccentricity solve)",
+         1e6 * bench(b_hertz, 2000 * rep));
+  printf("%-52s %12.4f\n", "hertz: wr_hertz_solve_shape (cached shape)",
+         1e6 * bench(b_hertz_cached, 20000 * rep));
   wr_normal_options_default(&g_o);
   const int ns[2] = {100, 200};
-  const wr_normal_model models[3] = {WR_NORMAL_HERTZ, WR_NORMAL_SEMI_HERTZ, WR_NORMAL_KIK_PIOTROWSKI};
+  const wr_normal_model models[3] = {WR_NORMAL_HERTZ, WR_NORMAL_SEMI_HERTZ,
+                                     WR_NORMAL_KIK_PIOTROWSKI};
   const double ratios[2] = {0.6, 2.0};
   for (int r = 0; r < 2; ++r) {
     for (int i = 0; i < 2; ++i) {
@@ -149,14 +153,17 @@ int main(int argc, char **argv) {
       for (int k = 0; k < 3; ++k) {
         g_o.model = models[k];
         char name[96];
-        snprintf(name, sizeof name, "%s, %d strips, a/b %.1f: solve", wr_normal_model_name(models[k]), ns[i], ratios[r]);
+        snprintf(name, sizeof name, "%s, %d strips, a/b %.1f: solve",
+                 wr_normal_model_name(models[k]), ns[i], ratios[r]);
         printf("%-52s %12.4f\n", name, 1e6 * bench(b_model, 200 * rep));
         if (models[k] != WR_NORMAL_KIK_PIOTROWSKI) {
           wr_hertz_shape_invalidate(&g_cache);
-          snprintf(name, sizeof name, "%s, %d strips, a/b %.1f: solve, cached", wr_normal_model_name(models[k]), ns[i], ratios[r]);
+          snprintf(name, sizeof name, "%s, %d strips, a/b %.1f: solve, cached",
+                   wr_normal_model_name(models[k]), ns[i], ratios[r]);
           printf("%-52s %12.4f\n", name, 1e6 * bench(b_model_cached, 200 * rep));
         }
-        snprintf(name, sizeof name, "%s, %d strips, a/b %.1f: force", wr_normal_model_name(models[k]), ns[i], ratios[r]);
+        snprintf(name, sizeof name, "%s, %d strips, a/b %.1f: force",
+                 wr_normal_model_name(models[k]), ns[i], ratios[r]);
         printf("%-52s %12.4f\n", name, 1e6 * bench(b_force, 20 * rep));
       }
     }

@@ -33,14 +33,14 @@
 /* The part of a Hertz solution that depends only on the ratio B/A: the
  * eccentricity solve.  Cache it when the curvatures stay and the load changes. */
 typedef struct wr_hertz_shape {
-  double ratio;   /* B / A [-] */
-  double g;       /* b / a [-] */
-  double rd_x;    /* R_D(0, g^2, 1) */
-  double rd_u;    /* R_D(0, 1, g^2) */
-  double rf;      /* R_F(0, 1, g^2) */
+  double ratio;    /* B / A [-] */
+  double g;        /* b / a [-] */
+  double rd_x;     /* R_D(0, g^2, 1) */
+  double rd_u;     /* R_D(0, 1, g^2) */
+  double rf;       /* R_F(0, 1, g^2) */
   double lambda_x; /* A a^2 / delta [-]: longitudinal semi-axis against the rigid overlap */
   double lambda_u; /* B b^2 / delta [-]: lateral counterpart (both 1/2 for a circle) */
-  double phi;     /* (p0 / a) / (E* A) = 3 / (g R_D(0, g^2, 1)) [-] (4/pi for a circle) */
+  double phi;      /* (p0 / a) / (E* A) = 3 / (g R_D(0, g^2, 1)) [-] (4/pi for a circle) */
 } wr_hertz_shape;
 
 /* A Hertz solution. */

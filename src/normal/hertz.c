@@ -151,7 +151,9 @@ wr_status wr_hertz_shape_update(double A, double B, wr_hertz_shape *s) {
   return shape_solve(A, B, s, s);
 }
 
-void wr_hertz_shape_invalidate(wr_hertz_shape *s) { shape_nan(s); }
+void wr_hertz_shape_invalidate(wr_hertz_shape *s) {
+  shape_nan(s);
+}
 
 wr_status wr_hertz_shape_g(double g, wr_hertz_shape *s) {
   if (!isfinite(g) || !(g > 0.0) || !(fabs(log(g)) <= WR_HERTZ_MAX_LOG_RATIO)) {
@@ -247,8 +249,8 @@ wr_status wr_hertz_mn(double theta, double *m, double *n) {
 }
 
 wr_status wr_hertz_fill_patch(const wr_hertz *h, int nstrip, double u0, double x0, wr_patch *p) {
-  if (nstrip < 1 || nstrip > WR_STRIPS_MAX || !isfinite(u0) || !isfinite(x0) ||
-      !isfinite(h->fn) || !isfinite(h->a) || !isfinite(h->b) || !isfinite(h->p0)) {
+  if (nstrip < 1 || nstrip > WR_STRIPS_MAX || !isfinite(u0) || !isfinite(x0) || !isfinite(h->fn) ||
+      !isfinite(h->a) || !isfinite(h->b) || !isfinite(h->p0)) {
     wr_patch_set_nan(p);
     return WR_EDOM;
   }

@@ -10,12 +10,13 @@
  * around the prediction of that linear law from one trial approach (exact for
  * a quadratic gap), widened until it holds.  The residual is set to exactly 0
  * once |fn - target| <= force_rtol target, which ends the iteration there. */
+#include "wheelrail/normal.h"
+
 #include <math.h>
 
 #include "core/internal.h"
 #include "normal/normal_internal.h"
 #include "wheelrail/hertz.h"
-#include "wheelrail/normal.h"
 
 void wr_normal_options_default(wr_normal_options *opt) {
   opt->model = WR_NORMAL_SEMI_HERTZ;
@@ -98,11 +99,14 @@ static wr_status dispatch(const wr_strips *s, double shift, const wr_material *m
   switch (o->model) {
     case WR_NORMAL_HERTZ:
       return wr_normal_hertz(s, shift, m->estar, o->hertz_nstrip, o->cache, out);
-    case WR_NORMAL_SEMI_HERTZ: return wr_normal_semi_hertz(s, shift, m->estar, o->cache, out);
+    case WR_NORMAL_SEMI_HERTZ:
+      return wr_normal_semi_hertz(s, shift, m->estar, o->cache, out);
     case WR_NORMAL_KIK_PIOTROWSKI:
       return wr_normal_kik_piotrowski(s, shift, m->estar, o->kp_epsilon, out);
     case WR_NORMAL_MULTI_HERTZ:
-    case WR_NORMAL_EXACT: wr_patch_set_nan(out); return WR_EUNSUP;
+    case WR_NORMAL_EXACT:
+      wr_patch_set_nan(out);
+      return WR_EUNSUP;
   }
   wr_patch_set_nan(out);
   return WR_EINVAL;

@@ -24,8 +24,7 @@ typedef double (*wr_root_fn)(double x, void *par, wr_status *stop);
  * max_iter iterations (root = best estimate), WR_EDOM for a bad bracket, or
  * the callback's stop status. */
 wr_status wr_root_brent(wr_root_fn f, void *par, double lo, double hi, double flo, double fhi,
-                        double xtol_abs, double xtol_rel, int max_iter,
-                        double *root);
+                        double xtol_abs, double xtol_rel, int max_iter, double *root);
 
 /* Set every field of a patch to an empty (fn = 0) or all-NaN state.  Only the
  * first `nstrip` strips are written. */

@@ -39,8 +39,7 @@ static double root_thunk(double x, void *p) {
 }
 
 wr_status wr_root_brent(wr_root_fn f, void *par, double lo, double hi, double flo, double fhi,
-                        double xtol_abs, double xtol_rel, int max_iter,
-                        double *root) {
+                        double xtol_abs, double xtol_rel, int max_iter, double *root) {
   *root = NAN;
   if (!(lo < hi) || !isfinite(flo) || !isfinite(fhi) || (flo > 0.0 && fhi > 0.0) ||
       (flo < 0.0 && fhi < 0.0)) {

@@ -121,7 +121,7 @@ wr_status wr_normal_semi_hertz(const wr_strips *s, double shift, double estar,
     dF = (sh2.phi * sh2.lambda_x / sh2.lambda_u - F) / dr;
     dlu = (sh2.lambda_u - lu) / dr;
   }
-  out->stiffness = 0.5 * WR_PI * estar *
-                   (dF * rp * s->du * dsum + F * (lu + delta * dlu * rp) * 2.0 * out->b);
+  out->stiffness =
+      0.5 * WR_PI * estar * (dF * rp * s->du * dsum + F * (lu + delta * dlu * rp) * 2.0 * out->b);
   return (edge || edge_b) ? WR_EDGE : WR_OK;
 }

@@ -125,7 +125,8 @@ int main(void) {
       char what[160];
       CHECK_STATUS("wr_hertz_mn", wr_hertz_mn(th[i] * PI / 180.0, &m, &n), WR_OK);
       legendre_mn(th[i] * PI / 180.0, &ml, &nl);
-      snprintf(what, sizeof what, "m(%g deg) vs Johnson's K,E form (bisection, GSL Kcomp/Ecomp)", th[i]);
+      snprintf(what, sizeof what, "m(%g deg) vs Johnson's K,E form (bisection, GSL Kcomp/Ecomp)",
+               th[i]);
       CHECK_REL(what, m, ml, 1e-10);
       snprintf(what, sizeof what, "n(%g deg) vs Johnson's K,E form", th[i]);
       CHECK_REL(what, n, nl, 1e-9);
@@ -172,8 +173,8 @@ int main(void) {
         double w = boussinesq(&h, mat.estar, x, u);
         char what[160];
         snprintf(what, sizeof what,
-                 "Boussinesq w(%.1fa, %.2fb) = delta - A x^2 - B u^2 (A=%.3g, B=%.3g), /delta", pts[k][0],
-                 pts[k][1], AB[c][0], AB[c][1]);
+                 "Boussinesq w(%.1fa, %.2fb) = delta - A x^2 - B u^2 (A=%.3g, B=%.3g), /delta",
+                 pts[k][0], pts[k][1], AB[c][0], AB[c][1]);
         CHECK_NEAR(what, w / h.delta, 1.0 - (AB[c][0] * x * x + AB[c][1] * u * u) / h.delta, 1e-8);
       }
     }
@@ -294,7 +295,8 @@ int main(void) {
     double tk = (p.u[k] - 1e-3) / h.b;
     CHECK_REL("wr_patch_pressure inside = p0 sqrt(1 - t_k^2 - 0.3^2) (strip-centre value)", pc,
               h.p0 * sqrt(1.0 - tk * tk - 0.09), 1e-12);
-    CHECK_NEAR("wr_patch_pressure outside = 0", wr_patch_pressure(&p, 0.0, 1e-3 + 1.01 * h.b), 0.0, 0.0);
+    CHECK_NEAR("wr_patch_pressure outside = 0", wr_patch_pressure(&p, 0.0, 1e-3 + 1.01 * h.b), 0.0,
+               0.0);
     wr_hertz_solve(0.8, 0.2814, 0.0, mat.estar, &h);
     CHECK_STATUS("fill_patch fn = 0", wr_hertz_fill_patch(&h, 20, 0, 0, &p), WR_OK);
     CHECK("fn = 0: empty patch", p.nstrip == 0 && p.fn == 0.0);

@@ -120,8 +120,8 @@ int main(void) {
         double w = brute_w(&s, &p, mat.estar, x0, u0);
         char what[160];
         snprintf(what, sizeof what,
-                 "a/b=%.1f%s: Boussinesq w at the max penetration (GSL QAGS) / delta = 1", ratios[r],
-                 yaw ? ", yawed strips xc = 0.05 u" : ", quartic term");
+                 "a/b=%.1f%s: Boussinesq w at the max penetration (GSL QAGS) / delta = 1",
+                 ratios[r], yaw ? ", yawed strips xc = 0.05 u" : ", quartic term");
         CHECK_NEAR(what, w / p.delta, 1.0, 2e-4);
       }
     }
@@ -159,8 +159,9 @@ int main(void) {
       double ea = p.area / h.area - 1.0, ep = p.p0 / h.p0 - 1.0, ed = p.delta / h.delta - 1.0;
       double ae, be;
       wr_patch_equivalent_ellipse(&p, &ae, &be);
-      printf("   a/b = %.1f: KP/Hertz - 1: area %+.4f, p0 %+.4f, approach %+.4f, a %+.4f, b %+.4f\n",
-             ratios[r], ea, ep, ed, p.a / h.a - 1.0, p.b / h.b - 1.0);
+      printf(
+          "   a/b = %.1f: KP/Hertz - 1: area %+.4f, p0 %+.4f, approach %+.4f, a %+.4f, b %+.4f\n",
+          ratios[r], ea, ep, ed, p.a / h.a - 1.0, p.b / h.b - 1.0);
       char what[160];
       snprintf(what, sizeof what, "a/b=%.1f: KP area over Hertz in (0, +14 %%)", ratios[r]);
       CHECK(what, ea > 0.0 && ea < 0.14);
@@ -202,7 +203,8 @@ int main(void) {
     wr_normal_kik_piotrowski(&s, -ds, mat.estar, 0.55, &q);
     double fd = (fp - q.fn) / (2.0 * ds);
     printf("   stiffness %.6g, central difference %.6g\n", p.stiffness, fd);
-    CHECK_REL("stiffness vs central difference of fn(shift) (strip entry: 1 %)", p.stiffness, fd, 0.01);
+    CHECK_REL("stiffness vs central difference of fn(shift) (strip entry: 1 %)", p.stiffness, fd,
+              0.01);
     /* flat-bottomed quartic gap, B = 0 */
     double C4 = 2e4, du = 2.0 * 1.2 * pow(delta / C4, 0.25) / n;
     gap_poly(&s, n, du, 0.0, delta, A, 0.0, C4);
@@ -247,9 +249,11 @@ int main(void) {
   {
     double B = A;
     gap_poly(&s, 51, gap_du(51, delta, B, 1.2), 0.0, delta, A, B, 0.0);
-    CHECK_STATUS("eps = 0 -> WR_EDOM", wr_normal_kik_piotrowski(&s, 0.0, mat.estar, 0.0, &p), WR_EDOM);
+    CHECK_STATUS("eps = 0 -> WR_EDOM", wr_normal_kik_piotrowski(&s, 0.0, mat.estar, 0.0, &p),
+                 WR_EDOM);
     CHECK("... patch NaN", isnan(p.fn));
-    CHECK_STATUS("eps > 1 -> WR_EDOM", wr_normal_kik_piotrowski(&s, 0.0, mat.estar, 1.5, &p), WR_EDOM);
+    CHECK_STATUS("eps > 1 -> WR_EDOM", wr_normal_kik_piotrowski(&s, 0.0, mat.estar, 1.5, &p),
+                 WR_EDOM);
     CHECK_STATUS("E* < 0 -> WR_EDOM", wr_normal_kik_piotrowski(&s, 0.0, -1.0, 0.55, &p), WR_EDOM);
     CHECK_STATUS("no interpenetration -> WR_NOCONTACT",
                  wr_normal_kik_piotrowski(&s, -1.5 * delta, mat.estar, 0.55, &p), WR_NOCONTACT);

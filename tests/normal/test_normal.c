@@ -25,7 +25,8 @@ static wr_patch p, q;
 /* lateral gap between a rail arc of radius Rr and a wheel arc of radius Rw > Rr
  * (conformal, flange-root-like), exact circles: h = Rw - sqrt(Rw^2 - u^2) -
  * (Rr - sqrt(Rr^2 - u^2)) < 0 curvature difference, minimum at u = 0. */
-static void gap_conformal(wr_strips *g, int n, double du, double delta, double Rr, double Rw, double A) {
+static void gap_conformal(wr_strips *g, int n, double du, double delta, double Rr, double Rw,
+                          double A) {
   g->n = n;
   g->du = du;
   g->iref = n / 2;
@@ -57,12 +58,14 @@ int main(void) {
     CHECK_STATUS("hertz via wr_normal_solve", wr_normal_solve(&s, &mat, &opt, &p), WR_OK);
     wr_hertz h;
     wr_hertz_solve_approach(A, B, delta, mat.estar, &h);
-    CHECK_REL("hertz via strips: fn = wr_hertz_solve_approach (B by second difference)", p.fn, h.fn, 1e-9);
+    CHECK_REL("hertz via strips: fn = wr_hertz_solve_approach (B by second difference)", p.fn, h.fn,
+              1e-9);
     CHECK_REL("hertz via strips: a", p.a, h.a, 1e-9);
     CHECK_REL("hertz via strips: b", p.b, h.b, 1e-9);
     CHECK("hertz via strips: elliptic, 64 strips", p.elliptic == 1 && p.nstrip == 64);
     double shift;
-    CHECK_STATUS("hertz, prescribed force", wr_normal_solve_force(&s, &mat, &opt, 2.0 * h.fn, &p, &shift), WR_OK);
+    CHECK_STATUS("hertz, prescribed force",
+                 wr_normal_solve_force(&s, &mat, &opt, 2.0 * h.fn, &p, &shift), WR_OK);
     CHECK_REL("hertz force: fn", p.fn, 2.0 * h.fn, 1e-13);
     CHECK_REL("hertz force: shift = approach(2 fn) - delta = (2^(2/3) - 1) delta", shift,
               (pow(2.0, 2.0 / 3.0) - 1.0) * delta, 1e-10);
@@ -72,7 +75,8 @@ int main(void) {
   {
     double B = gap_B_for_ratio(A, 1.7);
     gap_poly(&s, 151, gap_du(151, delta, B, 1.6), 0.0, delta, A, B, 1e4);
-    const wr_normal_model models[3] = {WR_NORMAL_HERTZ, WR_NORMAL_SEMI_HERTZ, WR_NORMAL_KIK_PIOTROWSKI};
+    const wr_normal_model models[3] = {WR_NORMAL_HERTZ, WR_NORMAL_SEMI_HERTZ,
+                                       WR_NORMAL_KIK_PIOTROWSKI};
     for (int k = 0; k < 3; ++k) {
       opt.model = models[k];
       const char *name = wr_normal_model_name(models[k]);
@@ -112,7 +116,8 @@ int main(void) {
     wr_normal_solve(&s, &mat, &opt, &p);
     CHECK("semi-hertz, cache hit: identical fn", p.fn == q.fn || fabs(p.fn / q.fn - 1.0) < 1e-13);
     double shift;
-    CHECK_STATUS("semi-hertz force with the cache", wr_normal_solve_force(&s, &mat, &opt, 3e4, &p, &shift), WR_OK);
+    CHECK_STATUS("semi-hertz force with the cache",
+                 wr_normal_solve_force(&s, &mat, &opt, 3e4, &p, &shift), WR_OK);
     CHECK_REL("... fn", p.fn, 3e4, 1.01e-10);
     opt.cache = NULL;
     CHECK_STATUS("fn = 0 -> WR_NOCONTACT", wr_normal_solve_force(&s, &mat, &opt, 0.0, &p, &shift),
@@ -141,14 +146,19 @@ int main(void) {
       wr_hertz h;
       /* Hertz with the local curvature difference (1/Rr - 1/Rw)/2 at 50 kN */
       wr_hertz_solve(A, 0.5 * (1.0 / Rr - 1.0 / Rw), 50e3, mat.estar, &h);
-      printf("   %s, conformal R13/R14 at 50 kN: area %.2f mm^2 (Hertz %.2f), a %.2f b %.2f mm (Hertz %.2f %.2f), p0 %.0f MPa (Hertz %.0f)\n",
-             wr_normal_model_name(models[k]), p.area * 1e6, h.area * 1e6, p.a * 1e3, p.b * 1e3,
-             h.a * 1e3, h.b * 1e3, p.p0 * 1e-6, h.p0 * 1e-6);
+      printf(
+          "   %s, conformal R13/R14 at 50 kN: area %.2f mm^2 (Hertz %.2f), a %.2f b %.2f mm (Hertz "
+          "%.2f %.2f), p0 %.0f MPa (Hertz %.0f)\n",
+          wr_normal_model_name(models[k]), p.area * 1e6, h.area * 1e6, p.a * 1e3, p.b * 1e3,
+          h.a * 1e3, h.b * 1e3, p.p0 * 1e-6, h.p0 * 1e-6);
       char what[160];
-      snprintf(what, sizeof what, "%s conformal: 5..50 kN solved, width and area grow", wr_normal_model_name(models[k]));
-      CHECK(what, ok);
-      snprintf(what, sizeof what, "%s conformal: within 15 %% of Hertz's area (the gap is nearly quadratic over the patch)",
+      snprintf(what, sizeof what, "%s conformal: 5..50 kN solved, width and area grow",
                wr_normal_model_name(models[k]));
+      CHECK(what, ok);
+      snprintf(
+          what, sizeof what,
+          "%s conformal: within 15 %% of Hertz's area (the gap is nearly quadratic over the patch)",
+          wr_normal_model_name(models[k]));
       CHECK_REL(what, p.area, h.area, 0.15);
     }
   }
@@ -160,16 +170,19 @@ int main(void) {
     gap_poly(&s, 101, gap_du(101, delta, B, 1.2), 0.0, delta, A, B, 0.0);
     opt.model = WR_NORMAL_HERTZ;
     wr_normal_solve(&s, &mat, &opt, &p);
-    CHECK_STATUS("equivalent ellipse of a Hertz patch", wr_patch_equivalent_ellipse(&p, &ae, &be), WR_OK);
+    CHECK_STATUS("equivalent ellipse of a Hertz patch", wr_patch_equivalent_ellipse(&p, &ae, &be),
+                 WR_OK);
     CHECK("... is the patch's a, b", ae == p.a && be == p.b);
     opt.model = WR_NORMAL_KIK_PIOTROWSKI;
     wr_normal_solve(&s, &mat, &opt, &p);
     wr_patch_equivalent_ellipse(&p, &ae, &be);
-    CHECK_REL("KP equivalent ellipse: pi a_e b_e = area", 3.14159265358979323846 * ae * be, p.area, 1e-12);
+    CHECK_REL("KP equivalent ellipse: pi a_e b_e = area", 3.14159265358979323846 * ae * be, p.area,
+              1e-12);
     CHECK_REL("KP equivalent ellipse: a_e/b_e = a/b", ae / be, p.a / p.b, 1e-12);
     q.area = 0.0;
     q.a = q.b = 0.0;
-    CHECK_STATUS("equivalent ellipse of an empty patch -> WR_EDOM", wr_patch_equivalent_ellipse(&q, &ae, &be), WR_EDOM);
+    CHECK_STATUS("equivalent ellipse of an empty patch -> WR_EDOM",
+                 wr_patch_equivalent_ellipse(&q, &ae, &be), WR_EDOM);
   }
 
   /* --- status codes of the entry points --- */
@@ -178,7 +191,8 @@ int main(void) {
     gap_poly(&s, 51, gap_du(51, delta, B, 1.2), 0.0, delta, A, B, 0.0);
     wr_normal_options_default(&opt);
     CHECK_STATUS("NULL strips -> WR_EINVAL", wr_normal_solve(NULL, &mat, &opt, &p), WR_EINVAL);
-    CHECK_STATUS("NULL material (force) -> WR_EINVAL", wr_normal_solve_force(&s, NULL, &opt, 1.0, &p, NULL), WR_EINVAL);
+    CHECK_STATUS("NULL material (force) -> WR_EINVAL",
+                 wr_normal_solve_force(&s, NULL, &opt, 1.0, &p, NULL), WR_EINVAL);
     opt.kp_epsilon = 0.0;
     CHECK_STATUS("eps = 0 option -> WR_EINVAL", wr_normal_solve(&s, &mat, &opt, &p), WR_EINVAL);
     CHECK("... patch NaN", isnan(p.fn));
@@ -191,11 +205,14 @@ int main(void) {
     CHECK_STATUS("multi-hertz here -> WR_EUNSUP", wr_normal_solve(&s, &mat, &opt, &p), WR_EUNSUP);
     wr_normal_options_default(&opt);
     CHECK_STATUS("opt NULL takes the defaults", wr_normal_solve(&s, &mat, NULL, &p), WR_OK);
-    CHECK_STATUS("fn < 0 -> WR_EDOM", wr_normal_solve_force(&s, &mat, &opt, -1.0, &p, &shift), WR_EDOM);
+    CHECK_STATUS("fn < 0 -> WR_EDOM", wr_normal_solve_force(&s, &mat, &opt, -1.0, &p, &shift),
+                 WR_EDOM);
     CHECK("... shift NaN", isnan(shift));
-    CHECK_STATUS("fn = inf -> WR_EDOM", wr_normal_solve_force(&s, &mat, &opt, INFINITY, &p, &shift), WR_EDOM);
+    CHECK_STATUS("fn = inf -> WR_EDOM", wr_normal_solve_force(&s, &mat, &opt, INFINITY, &p, &shift),
+                 WR_EDOM);
     opt.max_iter = 1;
-    CHECK_STATUS("max_iter = 1 -> WR_ENOCONV", wr_normal_solve_force(&s, &mat, &opt, 3e4, &p, &shift), WR_ENOCONV);
+    CHECK_STATUS("max_iter = 1 -> WR_ENOCONV",
+                 wr_normal_solve_force(&s, &mat, &opt, 3e4, &p, &shift), WR_ENOCONV);
     wr_normal_options_default(&opt);
     s.du = -1.0;
     CHECK_STATUS("du < 0 -> WR_EDOM", wr_normal_solve(&s, &mat, &opt, &p), WR_EDOM);
@@ -204,20 +221,25 @@ int main(void) {
     s.iref = 1;
     opt.model = WR_NORMAL_HERTZ;
     CHECK_STATUS("hertz with 2 strips -> WR_EDOM", wr_normal_solve(&s, &mat, &opt, &p), WR_EDOM);
-    gap_conformal(&s, 51, 10e-3 / 51, 1e-5, 14e-3, 13e-3, A); /* rail flatter than the wheel hollow */
+    gap_conformal(&s, 51, 10e-3 / 51, 1e-5, 14e-3, 13e-3,
+                  A); /* rail flatter than the wheel hollow */
     CHECK_STATUS("hertz on a conformal gap (B < 0 at iref) -> WR_ENOTHERTZ",
                  wr_normal_solve(&s, &mat, &opt, &p), WR_ENOTHERTZ);
     gap_poly(&s, 51, 1e-4, 0.0, delta, 1e-150, 1e150 * 0 + 1.0, 0.0);
-    CHECK_STATUS("hertz with B/A = 1e150 -> WR_ERANGE", wr_normal_solve(&s, &mat, &opt, &p), WR_ERANGE);
+    CHECK_STATUS("hertz with B/A = 1e150 -> WR_ERANGE", wr_normal_solve(&s, &mat, &opt, &p),
+                 WR_ERANGE);
     gap_poly(&s, 51, 1e-4, 0.0, -delta, A, B, 0.0);
-    CHECK_STATUS("hertz, gap positive at iref -> WR_NOCONTACT", wr_normal_solve(&s, &mat, &opt, &p), WR_NOCONTACT);
+    CHECK_STATUS("hertz, gap positive at iref -> WR_NOCONTACT", wr_normal_solve(&s, &mat, &opt, &p),
+                 WR_NOCONTACT);
     opt.model = WR_NORMAL_KIK_PIOTROWSKI;
-    CHECK_STATUS("KP, gap positive -> WR_NOCONTACT", wr_normal_solve(&s, &mat, &opt, &p), WR_NOCONTACT);
+    CHECK_STATUS("KP, gap positive -> WR_NOCONTACT", wr_normal_solve(&s, &mat, &opt, &p),
+                 WR_NOCONTACT);
     gap_poly(&s, 51, gap_du(51, delta, B, 0.5), 0.0, delta, A, B, 0.0);
     CHECK_STATUS("KP, strips too narrow -> WR_EDGE", wr_normal_solve(&s, &mat, &opt, &p), WR_EDGE);
     gap_poly(&s, 51, gap_du(51, delta, B, 1.2), 0.0, delta, A, B, 0.0);
     s.ax[25] = 0.0;
-    CHECK_STATUS("KP, ax = 0 in contact -> WR_ENOTHERTZ", wr_normal_solve(&s, &mat, &opt, &p), WR_ENOTHERTZ);
+    CHECK_STATUS("KP, ax = 0 in contact -> WR_ENOTHERTZ", wr_normal_solve(&s, &mat, &opt, &p),
+                 WR_ENOTHERTZ);
     CHECK_STATUS("KP force, ax = 0 in contact -> WR_ENOTHERTZ",
                  wr_normal_solve_force(&s, &mat, &opt, 1e4, &p, &shift), WR_ENOTHERTZ);
   }

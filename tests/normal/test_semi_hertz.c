@@ -36,19 +36,21 @@ int main(void) {
       double du = gap_du(n, delta, B, 1.2);
       gap_poly(&s, n, du, off ? 0.37 * du : 0.0, delta, A, B, 0.0);
       char what[200];
-      CHECK_STATUS("semi-hertz on a quadratic gap", wr_normal_semi_hertz(&s, 0.0, mat.estar, NULL, &p),
-                   WR_OK);
+      CHECK_STATUS("semi-hertz on a quadratic gap",
+                   wr_normal_semi_hertz(&s, 0.0, mat.estar, NULL, &p), WR_OK);
       snprintf(what, sizeof what, "a/b=%.1f%s: a = Hertz a (exact by construction)", ratios[r],
                off ? " (strips off-centre)" : "");
       CHECK_REL(what, p.a, h.a, 1e-9);
       snprintf(what, sizeof what, "a/b=%.1f%s: b = Hertz b", ratios[r], off ? " (off-centre)" : "");
       CHECK_REL(what, p.b, h.b, 1e-9);
-      snprintf(what, sizeof what, "a/b=%.1f%s: p0 = Hertz p0", ratios[r], off ? " (off-centre)" : "");
-      CHECK_REL(what, p.p0, h.p0, 1e-9);
-      snprintf(what, sizeof what, "a/b=%.1f%s: delta = Hertz delta", ratios[r], off ? " (off-centre)" : "");
-      CHECK_REL(what, p.delta, h.delta, 1e-12);
-      snprintf(what, sizeof what, "a/b=%.1f%s: fn = Hertz fn (midpoint rule, 101 strips: 1e-3)", ratios[r],
+      snprintf(what, sizeof what, "a/b=%.1f%s: p0 = Hertz p0", ratios[r],
                off ? " (off-centre)" : "");
+      CHECK_REL(what, p.p0, h.p0, 1e-9);
+      snprintf(what, sizeof what, "a/b=%.1f%s: delta = Hertz delta", ratios[r],
+               off ? " (off-centre)" : "");
+      CHECK_REL(what, p.delta, h.delta, 1e-12);
+      snprintf(what, sizeof what, "a/b=%.1f%s: fn = Hertz fn (midpoint rule, 101 strips: 1e-3)",
+               ratios[r], off ? " (off-centre)" : "");
       CHECK_REL(what, p.fn, h.fn, 1e-3);
       snprintf(what, sizeof what, "a/b=%.1f%s: area = pi a b (midpoint rule on sqrt edges: 4e-3)",
                ratios[r], off ? " (off-centre)" : "");
@@ -96,7 +98,8 @@ int main(void) {
     wr_normal_semi_hertz(&s, -ds, mat.estar, NULL, &q);
     double fd = (fp - q.fn) / (2.0 * ds);
     printf("   quartic gap: stiffness %.6g, central difference %.6g\n", p.stiffness, fd);
-    CHECK_REL("quartic gap: stiffness vs central difference (strip-count vs width: 1 %)", p.stiffness, fd, 0.01);
+    CHECK_REL("quartic gap: stiffness vs central difference (strip-count vs width: 1 %)",
+              p.stiffness, fd, 0.01);
     /* monotone, continuous fn(shift) over a sweep */
     double prev = 0.0, maxjump = 0.0;
     int mono = 1;
@@ -137,8 +140,10 @@ int main(void) {
     }
     s.du = du2;
     CHECK_STATUS("conformal gap", wr_normal_semi_hertz(&s, 6e-5, mat.estar, NULL, &p), WR_OK);
-    printf("   conformal gap: fn %.4g N, a %.3f mm, b %.3f mm, p0 %.1f MPa\n", p.fn, p.a * 1e3, p.b * 1e3, p.p0 * 1e-6);
-    CHECK("conformal gap: wide patch (b > 2 a; Hertz would need B > 0)", p.b > 2.0 * p.a && p.fn > 0.0);
+    printf("   conformal gap: fn %.4g N, a %.3f mm, b %.3f mm, p0 %.1f MPa\n", p.fn, p.a * 1e3,
+           p.b * 1e3, p.p0 * 1e-6);
+    CHECK("conformal gap: wide patch (b > 2 a; Hertz would need B > 0)",
+          p.b > 2.0 * p.a && p.fn > 0.0);
   }
 
   /* --- mirror symmetry u -> -u --- */
@@ -173,8 +178,8 @@ int main(void) {
     CHECK("... result still valid", p.fn > 0.0);
     gap_poly(&s, 51, gap_du(51, delta, B, 1.2), 0.0, delta, A, B, 0.0);
     s.ax[20] = 0.0;
-    CHECK_STATUS("ax = 0 in contact -> WR_ENOTHERTZ", wr_normal_semi_hertz(&s, 0.0, mat.estar, NULL, &p),
-                 WR_ENOTHERTZ);
+    CHECK_STATUS("ax = 0 in contact -> WR_ENOTHERTZ",
+                 wr_normal_semi_hertz(&s, 0.0, mat.estar, NULL, &p), WR_ENOTHERTZ);
     CHECK("... patch NaN", isnan(p.fn) && isnan(p.p0));
     s.ax[20] = A;
     s.h[3] = NAN;
@@ -184,7 +189,8 @@ int main(void) {
     CHECK_STATUS("n = 0 -> WR_EDOM", wr_normal_semi_hertz(&s, 0.0, mat.estar, NULL, &p), WR_EDOM);
     s.n = 51;
     s.u[10] += 0.3 * s.du;
-    CHECK_STATUS("non-uniform u -> WR_EDOM", wr_normal_semi_hertz(&s, 0.0, mat.estar, NULL, &p), WR_EDOM);
+    CHECK_STATUS("non-uniform u -> WR_EDOM", wr_normal_semi_hertz(&s, 0.0, mat.estar, NULL, &p),
+                 WR_EDOM);
   }
   return wr_test_done();
 }
