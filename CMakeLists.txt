@@ -42,6 +42,9 @@ target_compile_definitions(wheelrail PRIVATE _POSIX_C_SOURCE=200809L
   WR_COMPILER_ID="${CMAKE_C_COMPILER_ID} ${CMAKE_C_COMPILER_VERSION}"
   WR_COMPILE_FLAGS="${CMAKE_C_FLAGS} ${CMAKE_C_FLAGS_${CMAKE_BUILD_TYPE}}")
 target_link_libraries(wheelrail PUBLIC PkgConfig::GSL PkgConfig::FFTW PkgConfig::FYAML m)
+# -fno-math-errno (above): the library never reads errno after a libm call, and
+# without it the square roots in the hot loops (geometry scan, Kik-Piotrowski's
+# elastic integral) vectorise (docs/normal.md).
 
 # The command-line tool: uses the public API only.
 file(GLOB WR_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cli/*.c)

@@ -7,6 +7,8 @@
 #include "wheelrail/io.h"
 #include "wheelrail/profile.h"
 #include "wheelrail/contact.h"
+#include "wheelrail/hertz.h"
+#include "wheelrail/normal.h"
 #include "wheelrail/geometry.h"
 #include "wheelrail/tables.h"
 #include "wheelrail/exact.h"
