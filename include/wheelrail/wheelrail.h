@@ -7,5 +7,8 @@
 #include "wheelrail/io.h"
 #include "wheelrail/profile.h"
 #include "wheelrail/contact.h"
+#include "wheelrail/creep.h"
+#include "wheelrail/fastsim.h"
+#include "wheelrail/creeptable.h"
 
 #endif
