@@ -115,13 +115,19 @@ static inline void march(const slope *sl, double mu, int squared, int half, int 
   double px[NLANE], py[NLANE], sx[NLANE], spx[NLANE], spy[NLANE], sxpy[NLANE];
   int nslip[NLANE];
   double mu2 = mu * mu;
+  /* The increment of element k integrates the rigid slip (linear in x) over
+   * [x_k - dx/2, x_k + dx/2] with x_k = xc - 0.5 dx in the original scheme
+   * (the element) and x_k = xc + 0.5 dx in the midpoint scheme (from the
+   * previous centre to this one); the midpoint scheme's first increment
+   * covers only [xc, xf].  sh is that shift of x_k from the centre xc. */
+  double sh = half ? 0.5 : 0.0;
   for (int l = 0; l < nl; ++l) {
+    double dx = ln[l].dx, h = half ? 0.5 * dx : dx, xs = ln[l].xf - 0.5 * h;
     sx[l] = sl->kx0 - sl->kxu * ln[l].u;
-    double h = half ? 0.5 * ln[l].dx : ln[l].dx, xs = ln[l].xf - 0.5 * h;
-    /* the first increment is applied at k = 0 below; pre-load minus one
-     * regular increment so that the loop body is uniform */
-    px[l] = -sx[l] * (h - ln[l].dx);
-    py[l] = -(sl->sy0 + sl->ky * xs) * h + (sl->sy0 + sl->ky * (ln[l].xf - 0.5 * ln[l].dx)) * ln[l].dx;
+    /* pre-load the difference between the true first increment and the
+     * regular one of the loop body, so that the body is uniform */
+    px[l] = -sx[l] * (h - dx);
+    py[l] = -(sl->sy0 + sl->ky * xs) * h + (sl->sy0 + sl->ky * (ln[l].xf + (sh - 0.5) * dx)) * dx;
     spx[l] = spy[l] = sxpy[l] = 0.0;
     nslip[l] = 0;
   }
@@ -129,7 +135,7 @@ static inline void march(const slope *sl, double mu, int squared, int half, int 
     for (int l = 0; l < nl; ++l) {
       double xc = ln[l].xf - (k + 0.5) * ln[l].dx;
       double pxl = px[l] - sx[l] * ln[l].dx;
-      double pyl = py[l] - (sl->sy0 + sl->ky * xc) * ln[l].dx;
+      double pyl = py[l] - (sl->sy0 + sl->ky * (xc + sh * ln[l].dx)) * ln[l].dx;
       double t = xc - ln[l].xq, q = ln[l].q0 + ln[l].q2 * t * t;
       q = q > 0.0 ? q : 0.0;
       double g2 = squared ? mu2 * q : mu2 * q * q;
