@@ -8,8 +8,12 @@
  * What is tabulated.  For an ellipse a x b, normal force N, friction mu, the
  * creepages are normalised with Kalker's coefficients C11, C22, C23(a/b, nu):
  *     xn = G a b C11 xi/(3 mu N),  en = G a b C22 eta/(3 mu N),
- *     sn = G (ab)^1.5 C23 phi/(3 mu N),
- * so that the linear law reads (fx, fy)/(mu N) = -3 (xn, en + sn).  For
+ *     sn = kappa G (ab)^1.5 C23 phi/(3 mu N),  kappa = sqrt(1 + (b/a)^2),
+ * so that the linear law reads (fx, fy)/(mu N) = -3 (xn, en + sn/kappa).
+ * kappa weighs in the longitudinal slip -phi u of spin, which grows like b/a
+ * relative to the lateral part phi x (in FASTSIM's normalised equations);
+ * without it the forces of narrow patches (a/b ~ 0.1) change over a small
+ * fraction of the spin axis and interpolate badly.  For
  * FASTSIM (three flexibilities) the normalised forces
  *     (fx/(mu N), fy/(mu N), mz/(mu N sqrt(ab)))
  * depend only on a/b and (xn, en, sn) -- not on nu, N, mu, size -- and nearly
@@ -17,8 +21,9 @@
  *     t = ln(a/b)                      uniform in [ln rmin, ln rmax]
  *     r = rho/(1 + rho), rho = |(xn, en, sn)|    uniform in [0, 1]
  *     alpha = atan2(en, xn) in [0, pi/2], beta = asin(sn/rho) in [-pi/2, pi/2]
- * and the tabulated value is T = F_normalised/(3 r) (finite at r = 0, where
- * it is the linear law's direction, and at r = 1, full sliding).  Creepages
+ * and the tabulated value is T = F_normalised/w(r), w = 1 - (1 - r)^3 (~ 3 rho
+ * at small creepage: T(r = 0) is the linear law's direction; flat at r = 1,
+ * w' = w'' = 0: saturated forces, constant in r, interpolate almost exactly).  Creepages
  * with xn < 0 or en < 0 follow from the symmetries of a symmetric ellipse
  * (xi -> -xi flips fx; (eta, phi) -> -(eta, phi) flips fy, mz).
  * Interpolation: multilinear in (t, r, alpha, beta) (16 nodes).
@@ -35,6 +40,7 @@
  *     beta <n>
  *     data <count>             count = n_ratio n_r n_alpha n_beta
  *     <Tx> <Ty> <Tm>           count lines, beta fastest, then alpha, r, ratio
+ *                              (T of fx, fy and mz)
  *     end
  * Lines starting with '#' and blank lines are ignored anywhere; numbers are
  * written with 17 significant digits, so save + load is exact.  The reader
@@ -82,8 +88,10 @@ typedef struct wr_creeptable_spec {
   char source[64];  /* name stored in the file (no newline) */
 } wr_creeptable_spec;
 
-/* Defaults: a/b in [0.1, 10] with 21 nodes, n_r 17, n_alpha 9, n_beta 17,
- * rho_inf 1e4, nu_tol 1e-6, source "unnamed". */
+/* Defaults: a/b in [0.1, 10] with 21 nodes, n_r 17, n_alpha 13, n_beta 33
+ * (153153 nodes, ~0.4 s of FASTSIM 20 x 20, a 9 MB file; interpolation error
+ * of FASTSIM's forces rms 0.003 mu N, max 0.04 mu N), rho_inf 1e4,
+ * nu_tol 1e-6, source "unnamed". */
 void wr_creeptable_spec_init(wr_creeptable_spec *s, double nu);
 
 /* Sample src on the grid of spec (n_ratio n_r n_alpha n_beta calls).

@@ -6,7 +6,10 @@
  * 1990 and "Book of tables for the Hertzian creep-force law", 2000).  The
  * normalisation, axes, symmetries and file format are described in
  * wheelrail/creeptable.h; docs/tangential.md explains the choice of
- * T = F/(3 r) with r = rho/(1 + rho) (smooth at both ends of the r axis).
+ * T = F/w(r), w = 1 - (1 - r)^3, r = rho/(1 + rho): w ~ 3 r = 3 rho at small
+ * creepage (T = the linear law's direction) and w is flat at r = 1 (w' = w'' =
+ * 0), so that saturated forces, constant in r, are interpolated almost
+ * exactly.
  *
  * Invariant: at grid nodes the table reproduces the source exactly (up to the
  * r = 0 node, which holds the linear limit, and r = 1, which holds rho_inf). */
@@ -48,8 +51,8 @@ void wr_creeptable_spec_init(wr_creeptable_spec *s, double nu) {
   s->ratio_min = 0.1;
   s->ratio_max = 10.0;
   s->n_r = 17;
-  s->n_alpha = 9;
-  s->n_beta = 17;
+  s->n_alpha = 13;
+  s->n_beta = 33;
   s->rho_inf = 1e4;
   s->nu = nu;
   s->nu_tol = 1e-6;
@@ -144,12 +147,19 @@ static wr_status make_norm(double a, double b, double fn, const wr_material *m, 
     return st;
   }
   double gab = m->G * a * b, f3 = 3.0 * mu * fn;
+  double kappa = sqrt(1.0 + (b / a) * (b / a)); /* weight of spin's longitudinal slip */
   nr->kx = f3 / (gab * k.c11);
   nr->ke = f3 / (gab * k.c22);
-  nr->ks = f3 / (gab * sqrt(a * b) * k.c23);
+  nr->ks = f3 / (gab * sqrt(a * b) * k.c23 * kappa);
   nr->fm = mu * fn;
   nr->mm = mu * fn * sqrt(a * b);
   return WR_OK;
+}
+
+/* The factor between normalised force and tabulated value: w(r) = 1 - (1-r)^3. */
+static double weight(double r) {
+  double s = 1.0 - r;
+  return 1.0 - s * s * s;
 }
 
 /* Normalised creepages of table coordinates (r, alpha, beta), with the rho
@@ -242,7 +252,7 @@ wr_status wr_creeptable_build(const wr_creeptable_spec *spec, wr_creep_source sr
                                 wr_strerror(st), ratio, r, al, be);
           }
           for (int k = 0; k < 3; ++k) {
-            t->val[3 * id + k] = f[k] / (3.0 * rr);
+            t->val[3 * id + k] = f[k] / weight(rr);
           }
         }
       }
@@ -351,9 +361,10 @@ wr_status wr_creeptable_eval(const wr_creeptable *t, double a, double b, double 
   }
   double r = rho / (1.0 + rho), al = atan2(en, xn), be = asin(fmin(1.0, sn / rho)), T[3];
   interp(t, log(ratio), r, al, be, T);
-  out->fx = sgx * 3.0 * r * T[0] * nr.fm;
-  out->fy = sgy * 3.0 * r * T[1] * nr.fm;
-  out->mz = sgy * 3.0 * r * T[2] * nr.mm;
+  double w = weight(r);
+  out->fx = sgx * w * T[0] * nr.fm;
+  out->fy = sgy * w * T[1] * nr.fm;
+  out->mz = sgy * w * T[2] * nr.mm;
   return WR_OK;
 }
 
@@ -452,7 +463,7 @@ wr_status wr_creeptable_save(const wr_creeptable *t, const char *path, wr_error 
   }
   const wr_creeptable_spec *s = &t->spec;
   fprintf(fp, "%s %d\n", FORMAT_MAGIC, FORMAT_VERSION);
-  fprintf(fp, "# normalised creep forces T = F/(3 r); see wheelrail/creeptable.h\n");
+  fprintf(fp, "# normalised creep forces T = F/(1 - (1 - r)^3); see wheelrail/creeptable.h\n");
   fprintf(fp, "source %s\n", s->source);
   fprintf(fp, "nu %.17g\nnu_tol %.17g\nrho_inf %.17g\n", s->nu, s->nu_tol, s->rho_inf);
   fprintf(fp, "ratio %d %.17g %.17g\n", s->n_ratio, s->ratio_min, s->ratio_max);
