@@ -6,6 +6,8 @@
  * calls cycling through 16 creepage states (adhesion-dominated to full
  * slip, with and without spin), divided by the batch size.  Single thread.
  * Prints the CPU model from /proc/cpuinfo.  Usage: fastsim [nrep] */
+#include "wheelrail/fastsim.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -14,7 +16,6 @@
 
 #include "wheelrail/creep.h"
 #include "wheelrail/creeptable.h"
-#include "wheelrail/fastsim.h"
 
 #define NSTATE 16
 #define MAXREP 1001
@@ -169,13 +170,16 @@ int main(int argc, char **argv) {
   double t = bench(run_fastsim, &c, 2000, nrep);
   printf("%-52s %10.3f   (target <= 3 us)\n", "FASTSIM 20x20 strips, parabolic, FLEX3", 1e6 * t);
   c.fo.bound = WR_FASTSIM_ELLIPTIC;
-  printf("%-52s %10.3f\n", "FASTSIM 20x20 strips, elliptic", 1e6 * bench(run_fastsim, &c, 2000, nrep));
+  printf("%-52s %10.3f\n", "FASTSIM 20x20 strips, elliptic",
+         1e6 * bench(run_fastsim, &c, 2000, nrep));
   c.fo.bound = WR_FASTSIM_PARABOLIC;
   c.fo.flex = WR_FASTSIM_FLEX1;
-  printf("%-52s %10.3f\n", "FASTSIM 20x20 strips, one flexibility", 1e6 * bench(run_fastsim, &c, 2000, nrep));
+  printf("%-52s %10.3f\n", "FASTSIM 20x20 strips, one flexibility",
+         1e6 * bench(run_fastsim, &c, 2000, nrep));
   c.fo.flex = WR_FASTSIM_FLEX3;
   wr_fastsim_map_alloc(20, 20, &c.map);
-  printf("%-52s %10.3f\n", "FASTSIM 20x20 strips, with traction map", 1e6 * bench(run_fastsim, &c, 2000, nrep));
+  printf("%-52s %10.3f\n", "FASTSIM 20x20 strips, with traction map",
+         1e6 * bench(run_fastsim, &c, 2000, nrep));
   wr_fastsim_map_free(c.map);
   c.map = NULL;
   c.fo.nx = c.fo.ny = 40;
@@ -183,7 +187,8 @@ int main(int argc, char **argv) {
   c.fo.layout = WR_FASTSIM_RECT;
   c.fo.nx = 48;
   c.fo.ny = 44;
-  printf("%-52s %10.3f\n", "FASTSIM 48x44 rectangular grid (CONTACT's setup)", 1e6 * bench(run_fastsim, &c, 500, nrep));
+  printf("%-52s %10.3f\n", "FASTSIM 48x44 rectangular grid (CONTACT's setup)",
+         1e6 * bench(run_fastsim, &c, 500, nrep));
   wr_fastsim_opts_init(&c.fo);
 
   /* a 40-strip Hertzian patch for the strip-wise solve and the dispatch */
@@ -206,23 +211,27 @@ int main(int argc, char **argv) {
       p->pm[j] = p->p0 * sqrt(q);
     }
   }
-  printf("%-52s %10.3f\n", "FASTSIM strip-wise, 40 strips x 20 elements", 1e6 * bench(run_strips, &c, 1000, nrep));
+  printf("%-52s %10.3f\n", "FASTSIM strip-wise, 40 strips x 20 elements",
+         1e6 * bench(run_strips, &c, 1000, nrep));
 
-  printf("%-52s %10.3f\n", "Kalker coefficients (table + nu parabola)", 1e6 * bench(run_kalker, &c, 20000, nrep));
+  printf("%-52s %10.3f\n", "Kalker coefficients (table + nu parabola)",
+         1e6 * bench(run_kalker, &c, 20000, nrep));
   printf("%-52s %10.3f\n", "linear (Kalker)", 1e6 * bench(run_linear, &c, 20000, nrep));
   printf("%-52s %10.3f\n", "Johnson-Vermeulen", 1e6 * bench(run_jv, &c, 20000, nrep));
   printf("%-52s %10.3f\n", "Shen-Hedrick-Elkins", 1e6 * bench(run_she, &c, 20000, nrep));
   c.pp = wr_polach_params_1999();
   printf("%-52s %10.3f\n", "Polach 1999 (with spin)", 1e6 * bench(run_polach, &c, 20000, nrep));
   c.pp = wr_polach_params_2005_dry();
-  printf("%-52s %10.3f\n", "Polach 2005 dry (falling friction)", 1e6 * bench(run_polach, &c, 20000, nrep));
+  printf("%-52s %10.3f\n", "Polach 2005 dry (falling friction)",
+         1e6 * bench(run_polach, &c, 20000, nrep));
 
   wr_creeptable_spec sp;
   wr_creeptable_spec_init(&sp, c.m.nu);
   double tb0 = now();
   if (wr_creeptable_build(&sp, wr_creeptable_fastsim_source, NULL, &c.tab, NULL) == WR_OK) {
     printf("%-52s %10.3f s\n", "  (build the default FASTSIM table, once)", now() - tb0);
-    printf("%-52s %10.3f\n", "table lookup (4-D multilinear)", 1e6 * bench(run_table, &c, 20000, nrep));
+    printf("%-52s %10.3f\n", "table lookup (4-D multilinear)",
+           1e6 * bench(run_table, &c, 20000, nrep));
   }
   wr_creep_opts_init(&c.co, WR_CREEP_SHEN_HEDRICK_ELKINS);
   printf("%-52s %10.3f\n", "dispatch -> SHE", 1e6 * bench(run_dispatch, &c, 20000, nrep));

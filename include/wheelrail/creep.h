@@ -141,13 +141,13 @@ wr_status wr_creep_polach(double a, double b, double fn, const wr_material *m,
 
 /* The tangential models. */
 typedef enum wr_creep_model {
-  WR_CREEP_LINEAR = 0,           /* Kalker's linear theory */
-  WR_CREEP_JOHNSON_VERMEULEN,    /* JV cubic, no spin */
-  WR_CREEP_SHEN_HEDRICK_ELKINS,  /* SHE cubic on Kalker's forces incl. spin */
-  WR_CREEP_POLACH,               /* Polach 1999/2005 */
-  WR_CREEP_FASTSIM,              /* Kalker's FASTSIM (strip-wise for non-elliptic patches) */
-  WR_CREEP_TABLE,                /* precomputed table (wheelrail/creeptable.h) */
-  WR_CREEP_EXACT                 /* Kalker's exact theory (CONTACT): not yet, WR_EUNSUP */
+  WR_CREEP_LINEAR = 0,          /* Kalker's linear theory */
+  WR_CREEP_JOHNSON_VERMEULEN,   /* JV cubic, no spin */
+  WR_CREEP_SHEN_HEDRICK_ELKINS, /* SHE cubic on Kalker's forces incl. spin */
+  WR_CREEP_POLACH,              /* Polach 1999/2005 */
+  WR_CREEP_FASTSIM,             /* Kalker's FASTSIM (strip-wise for non-elliptic patches) */
+  WR_CREEP_TABLE,               /* precomputed table (wheelrail/creeptable.h) */
+  WR_CREEP_EXACT                /* Kalker's exact theory (CONTACT): not yet, WR_EUNSUP */
 } wr_creep_model;
 
 #define WR_CREEP_NMODELS 7
@@ -164,10 +164,10 @@ struct wr_creeptable;
 /* Options of the dispatch.  Pointers may be NULL where unused (defaults). */
 typedef struct wr_creep_opts {
   wr_creep_model model;
-  wr_polach_params polach;                /* WR_CREEP_POLACH */
-  const struct wr_fastsim_opts *fastsim;  /* WR_CREEP_FASTSIM; NULL: defaults */
-  struct wr_fastsim_map *map;             /* WR_CREEP_FASTSIM: traction map out, or NULL */
-  const struct wr_creeptable *table;      /* WR_CREEP_TABLE: required */
+  wr_polach_params polach;               /* WR_CREEP_POLACH */
+  const struct wr_fastsim_opts *fastsim; /* WR_CREEP_FASTSIM; NULL: defaults */
+  struct wr_fastsim_map *map;            /* WR_CREEP_FASTSIM: traction map out, or NULL */
+  const struct wr_creeptable *table;     /* WR_CREEP_TABLE: required */
 } wr_creep_opts;
 
 /* Defaults: the given model, Polach 1999, FASTSIM defaults, no map, no table. */

@@ -126,9 +126,9 @@ wr_status wr_creeptable_eval(const wr_creeptable *t, double a, double b, double 
  * |dmz|/(mu N sqrt(ab)). */
 typedef struct wr_creeptable_errstat {
   int npts;
-  double max_f, rms_f;   /* tangential force */
-  double max_m, rms_m;   /* spin moment */
-  double worst[4];       /* (a/b, r, alpha, beta) of max_f */
+  double max_f, rms_f; /* tangential force */
+  double max_m, rms_m; /* spin moment */
+  double worst[4];     /* (a/b, r, alpha, beta) of max_f */
 } wr_creeptable_errstat;
 
 wr_status wr_creeptable_check(const wr_creeptable *t, wr_creep_source src, void *user, int npts,

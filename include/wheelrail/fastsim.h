@@ -62,12 +62,12 @@ typedef enum wr_fastsim_scheme {
 } wr_fastsim_scheme;
 
 typedef struct wr_fastsim_opts {
-  int nx, ny;               /* elements along x per strip, strips across u (>= 1) */
+  int nx, ny; /* elements along x per strip, strips across u (>= 1) */
   wr_fastsim_flex flex;
   wr_fastsim_bound bound;   /* elliptic patches; strips use the patch's pressure */
   wr_fastsim_layout layout; /* elliptic patches; wr_fastsim_strips uses the patch's strips */
   wr_fastsim_scheme scheme;
-  double pot;               /* WR_FASTSIM_RECT: potential area factor, >= 1 */
+  double pot; /* WR_FASTSIM_RECT: potential area factor, >= 1 */
 } wr_fastsim_opts;
 
 /* Defaults: nx = ny = 20, FLEX3, PARABOLIC, STRIPS, ORIGINAL, pot = 1.1. */
@@ -120,8 +120,8 @@ wr_status wr_fastsim_solve(const wr_fastsim_opts *o, double a, double b, double 
  * patch->nstrip.  Errors as wr_fastsim_solve, and WR_EDOM for a malformed
  * patch (nstrip outside 1..WR_STRIPS_MAX, du <= 0, xl > xr, pm < 0,
  * non-finite numbers, empty area). */
-wr_status wr_fastsim_strips(const wr_fastsim_opts *o, const wr_patch *patch,
-                            const wr_material *m, double mu, const wr_creepage *c,
-                            wr_fastsim_map *map, wr_creep_force *out);
+wr_status wr_fastsim_strips(const wr_fastsim_opts *o, const wr_patch *patch, const wr_material *m,
+                            double mu, const wr_creepage *c, wr_fastsim_map *map,
+                            wr_creep_force *out);
 
 #endif

@@ -13,6 +13,8 @@
  *
  * Invariant: at grid nodes the table reproduces the source exactly (up to the
  * r = 0 node, which holds the linear limit, and r = 1, which holds rho_inf). */
+#include "wheelrail/creeptable.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdint.h>
@@ -22,7 +24,6 @@
 
 #include "core/internal.h"
 #include "tangential/tangential_internal.h"
-#include "wheelrail/creeptable.h"
 #include "wheelrail/fastsim.h"
 #include "wheelrail/io.h"
 
@@ -34,9 +35,9 @@
 
 struct wr_creeptable {
   wr_creeptable_spec spec;
-  double t0, dt;  /* ln(a/b) axis */
-  size_t n;       /* nodes */
-  double *val;    /* 3 n values T = (Tx, Ty, Tm) */
+  double t0, dt; /* ln(a/b) axis */
+  size_t n;      /* nodes */
+  double *val;   /* 3 n values T = (Tx, Ty, Tm) */
 };
 
 /* Reference state of the samples: the normalised forces do not depend on
@@ -280,8 +281,7 @@ static int cell(double v, int n, double lo, double hi, double *w) {
 }
 
 /* Multilinear interpolation of T at table coordinates. */
-static void interp(const wr_creeptable *t, double tt, double r, double al, double be,
-                   double T[3]) {
+static void interp(const wr_creeptable *t, double tt, double r, double al, double be, double T[3]) {
   const wr_creeptable_spec *s = &t->spec;
   double w[4];
   int i[4];
@@ -323,8 +323,8 @@ wr_status wr_creeptable_eval(const wr_creeptable *t, double a, double b, double 
   if (t == NULL || m == NULL || c == NULL) {
     return WR_EINVAL;
   }
-  if (!(a > 0.0) || !(b > 0.0) || !isfinite(a) || !isfinite(b) || !(fn >= 0.0) ||
-      !isfinite(fn) || !(mu >= 0.0) || !isfinite(mu) || !wr_tang_creepage_ok(c) ||
+  if (!(a > 0.0) || !(b > 0.0) || !isfinite(a) || !isfinite(b) || !(fn >= 0.0) || !isfinite(fn) ||
+      !(mu >= 0.0) || !isfinite(mu) || !wr_tang_creepage_ok(c) ||
       wr_tang_check_material(m) != WR_OK) {
     return WR_EDOM;
   }
@@ -445,8 +445,8 @@ wr_status wr_creeptable_fastsim_source(const wr_patch *patch, const wr_material 
   if (patch == NULL) {
     return WR_EINVAL;
   }
-  return wr_fastsim_solve((const wr_fastsim_opts *)user, patch->a, patch->b, patch->fn, m, mu,
-                          c, NULL, out);
+  return wr_fastsim_solve((const wr_fastsim_opts *)user, patch->a, patch->b, patch->fn, m, mu, c,
+                          NULL, out);
 }
 
 /* -------------------------------------------------------------- files -- */
@@ -532,10 +532,10 @@ wr_status wr_creeptable_load(const char *path, wr_creeptable **out, wr_error *er
   double v[3];
   int ver = 0;
 
-#define FAIL(code, ...)                                              \
-  do {                                                               \
-    st = wr_error_set(err, (code), path, lr.lineno, __VA_ARGS__);   \
-    goto done;                                                       \
+#define FAIL(code, ...)                                           \
+  do {                                                            \
+    st = wr_error_set(err, (code), path, lr.lineno, __VA_ARGS__); \
+    goto done;                                                    \
   } while (0)
 
   ln = next_line(&lr);
@@ -546,8 +546,7 @@ wr_status wr_creeptable_load(const char *path, wr_creeptable **out, wr_error *er
     FAIL(WR_EPARSE, "not a creep table: expected '%s <version>'", FORMAT_MAGIC);
   }
   if (ver != FORMAT_VERSION) {
-    FAIL(WR_EUNSUP, "creep table version %d, this library reads version %d", ver,
-         FORMAT_VERSION);
+    FAIL(WR_EUNSUP, "creep table version %d, this library reads version %d", ver, FORMAT_VERSION);
   }
   ln = next_line(&lr);
   {

@@ -87,12 +87,19 @@ wr_status wr_creep_forces(const wr_creep_opts *o, const wr_patch *patch, const w
     }
   }
   switch (o->model) {
-    case WR_CREEP_LINEAR: return wr_creep_linear(a, b, m, c, out);
-    case WR_CREEP_JOHNSON_VERMEULEN: return wr_creep_jv(a, b, fn, m, mu, c, out);
-    case WR_CREEP_SHEN_HEDRICK_ELKINS: return wr_creep_she(a, b, fn, m, mu, c, out);
-    case WR_CREEP_POLACH: return wr_creep_polach(a, b, fn, m, &o->polach, mu, c, out);
-    case WR_CREEP_FASTSIM: return wr_fastsim_solve(o->fastsim, a, b, fn, m, mu, c, o->map, out);
-    case WR_CREEP_TABLE: return wr_creeptable_eval(o->table, a, b, fn, m, mu, c, out);
-    default: return WR_EINVAL;
+    case WR_CREEP_LINEAR:
+      return wr_creep_linear(a, b, m, c, out);
+    case WR_CREEP_JOHNSON_VERMEULEN:
+      return wr_creep_jv(a, b, fn, m, mu, c, out);
+    case WR_CREEP_SHEN_HEDRICK_ELKINS:
+      return wr_creep_she(a, b, fn, m, mu, c, out);
+    case WR_CREEP_POLACH:
+      return wr_creep_polach(a, b, fn, m, &o->polach, mu, c, out);
+    case WR_CREEP_FASTSIM:
+      return wr_fastsim_solve(o->fastsim, a, b, fn, m, mu, c, o->map, out);
+    case WR_CREEP_TABLE:
+      return wr_creeptable_eval(o->table, a, b, fn, m, mu, c, out);
+    default:
+      return WR_EINVAL;
   }
 }

@@ -19,12 +19,13 @@
  * Invariants: |p| <= mu pn in every element; an element is in adhesion iff the
  * unbounded update stayed within the bound; with zero creepage all tractions
  * vanish.  Odd in the creepages: p(-c) = -p(c) exactly. */
+#include "wheelrail/fastsim.h"
+
 #include <math.h>
 #include <stdlib.h>
 
 #include "core/internal.h"
 #include "tangential/tangential_internal.h"
-#include "wheelrail/fastsim.h"
 
 #define NMAX 1000000 /* largest nx or ny: a sanity bound, not a memory one */
 
@@ -110,8 +111,8 @@ typedef struct lane {
  * 20 x 20 grid runs in about a microsecond.  The adhesion/slip choice is a
  * select, not a branch.  half: the first increment covers half an element
  * (midpoint scheme).  Called with nl = NLANE or 1 (constant after inlining). */
-static inline void march(const slope *sl, double mu, int squared, int half, int n,
-                         const lane *ln, int nl, sums *s, wr_fastsim_map *map) {
+static inline void march(const slope *sl, double mu, int squared, int half, int n, const lane *ln,
+                         int nl, sums *s, wr_fastsim_map *map) {
   double px[NLANE], py[NLANE], sx[NLANE], spx[NLANE], spy[NLANE], sxpy[NLANE];
   int nslip[NLANE];
   double mu2 = mu * mu;
@@ -282,8 +283,7 @@ wr_status wr_fastsim_solve(const wr_fastsim_opts *o, double a, double b, double 
   if (!opts_ok(o, 1) || (map != NULL && (map->nx != o->nx || map->ny != o->ny))) {
     return WR_EINVAL;
   }
-  if (!(a > 0.0) || !(b > 0.0) || !isfinite(a) || !isfinite(b) || !(fn >= 0.0) ||
-      !isfinite(fn)) {
+  if (!(a > 0.0) || !(b > 0.0) || !isfinite(a) || !isfinite(b) || !(fn >= 0.0) || !isfinite(fn)) {
     return WR_EDOM;
   }
   slope sl;
@@ -363,17 +363,17 @@ static int patch_ok(const wr_patch *p) {
     return 0;
   }
   for (int j = 0; j < p->nstrip; ++j) {
-    if (!isfinite(p->u[j]) || !isfinite(p->xl[j]) || !isfinite(p->xr[j]) ||
-        !isfinite(p->pm[j]) || p->xl[j] > p->xr[j] || p->pm[j] < 0.0) {
+    if (!isfinite(p->u[j]) || !isfinite(p->xl[j]) || !isfinite(p->xr[j]) || !isfinite(p->pm[j]) ||
+        p->xl[j] > p->xr[j] || p->pm[j] < 0.0) {
       return 0;
     }
   }
   return 1;
 }
 
-wr_status wr_fastsim_strips(const wr_fastsim_opts *o, const wr_patch *patch,
-                            const wr_material *m, double mu, const wr_creepage *c,
-                            wr_fastsim_map *map, wr_creep_force *out) {
+wr_status wr_fastsim_strips(const wr_fastsim_opts *o, const wr_patch *patch, const wr_material *m,
+                            double mu, const wr_creepage *c, wr_fastsim_map *map,
+                            wr_creep_force *out) {
   wr_fastsim_opts def;
   if (o == NULL) {
     wr_fastsim_opts_init(&def);

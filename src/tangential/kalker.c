@@ -38,6 +38,7 @@
 
 /* tab[side][k][ig][inu]: side 0 a <= b (g = a/b), side 1 a > b (g = b/a);
  * k = C11, C22, C23, C33; ig: g = 0.1 (ig = 0) .. 1.0 (ig = 9). */
+/* clang-format off */
 static const double tab[2][4][NG][3] = {
     {/* a <= b */
      {{2.51, 3.31, 4.85}, {2.59, 3.37, 4.81}, {2.68, 3.44, 4.80}, {2.78, 3.53, 4.82},
@@ -65,6 +66,7 @@ static const double tab[2][4][NG][3] = {
      {{.795, .526, .228}, {.828, .601, .341}, {.868, .674, .446}, {.912, .747, .549},
       {.958, .819, .650}, {1.01, .892, .751}, {1.05, .965, .852}, {1.10, 1.04, .954},
       {1.16, 1.11, 1.06}, {1.21, 1.19, 1.16}}}};
+/* clang-format on */
 
 /* Parabola in nu through the values 1/C at nu = 0, 0.25, 0.5 (Lagrange). */
 static double nu_parabola(const double c[3], double nu) {
@@ -98,10 +100,14 @@ static double asymptote(int side, int k, double g, double nu) {
   const double pi = WR_PI, ln4 = log(4.0), lam = log(16.0 / (g * g));
   if (side == 0) {
     switch (k) {
-      case 0: return pi * pi / (4.0 * (1.0 - nu));
-      case 1: return pi * pi / 4.0;
-      case 2: return pi * sqrt(g) / (3.0 * (1.0 - nu)) * (1.0 + nu * (0.5 * lam + ln4 - 5.0));
-      default: return pi * pi / (16.0 * (1.0 - nu) * g);
+      case 0:
+        return pi * pi / (4.0 * (1.0 - nu));
+      case 1:
+        return pi * pi / 4.0;
+      case 2:
+        return pi * sqrt(g) / (3.0 * (1.0 - nu)) * (1.0 + nu * (0.5 * lam + ln4 - 5.0));
+      default:
+        return pi * pi / (16.0 * (1.0 - nu) * g);
     }
   }
   switch (k) {
@@ -113,8 +119,10 @@ static double asymptote(int side, int k, double g, double nu) {
       double d = (1.0 - nu) * lam + 2.0 * nu;
       return 2.0 * pi / (d * g) * (1.0 + (1.0 - nu) * (3.0 - ln4) / d);
     }
-    case 2: return 2.0 * pi / (3.0 * g * sqrt(g) * ((1.0 - nu) * lam - 2.0 + 4.0 * nu));
-    default: return NAN;
+    case 2:
+      return 2.0 * pi / (3.0 * g * sqrt(g) * ((1.0 - nu) * lam - 2.0 + 4.0 * nu));
+    default:
+      return NAN;
   }
 }
 

@@ -33,8 +33,8 @@ wr_status wr_tang_law_setup(double a, double b, double fn, const wr_material *m,
   if (m == NULL || c == NULL) {
     return WR_EINVAL;
   }
-  if (!(fn >= 0.0) || !isfinite(fn) || !(mu >= 0.0) || !isfinite(mu) ||
-      !wr_tang_creepage_ok(c) || wr_tang_check_material(m) != WR_OK) {
+  if (!(fn >= 0.0) || !isfinite(fn) || !(mu >= 0.0) || !isfinite(mu) || !wr_tang_creepage_ok(c) ||
+      wr_tang_check_material(m) != WR_OK) {
     return WR_EDOM;
   }
   return wr_kalker_coef_eval(a, b, m->nu, k);

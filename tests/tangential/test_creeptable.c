@@ -137,10 +137,11 @@ int main(void) {
   wr_creeptable_errstat es;
   CHECK_STATUS("check 3000 points",
                wr_creeptable_check(t, wr_creeptable_fastsim_source, &fo, 3000, 1, &es), WR_OK);
-  printf("info: FASTSIM table %dx%dx%dx%d: force error max %.4f rms %.4f (of mu N); "
-         "moment max %.4f rms %.4f; worst at a/b %.3f r %.3f alpha %.3f beta %.3f\n",
-         sp.n_ratio, sp.n_r, sp.n_alpha, sp.n_beta, es.max_f, es.rms_f, es.max_m, es.rms_m,
-         es.worst[0], es.worst[1], es.worst[2], es.worst[3]);
+  printf(
+      "info: FASTSIM table %dx%dx%dx%d: force error max %.4f rms %.4f (of mu N); "
+      "moment max %.4f rms %.4f; worst at a/b %.3f r %.3f alpha %.3f beta %.3f\n",
+      sp.n_ratio, sp.n_r, sp.n_alpha, sp.n_beta, es.max_f, es.rms_f, es.max_m, es.rms_m,
+      es.worst[0], es.worst[1], es.worst[2], es.worst[3]);
   CHECK("FASTSIM table: rms force error <= 0.005 mu N", es.rms_f <= 0.005);
   CHECK("FASTSIM table: max force error <= 0.05 mu N", es.max_f <= 0.05);
   CHECK("FASTSIM table: rms moment error <= 0.005 mu N sqrt(ab)", es.rms_m <= 0.005);
@@ -149,8 +150,8 @@ int main(void) {
     wr_creep_force f1, f2;
     wr_creeptable_eval(t, 6e-3, 5e-3, 5e4, &m, 0.3, &c, &f1);
     wr_creeptable_eval(t, 6e-3, 5e-3, 5e4, &m, 0.3, &cm, &f2);
-    CHECK("table: odd in the creepages, exactly", f1.fx == -f2.fx && f1.fy == -f2.fy &&
-                                                       f1.mz == -f2.mz);
+    CHECK("table: odd in the creepages, exactly",
+          f1.fx == -f2.fx && f1.fy == -f2.fy && f1.mz == -f2.mz);
     wr_creepage cs = {1e-9, 0, 0, 0};
     wr_creeptable_eval(t, 6e-3, 5e-3, 5e4, &m, 0.3, &cs, &f1);
     wr_fastsim_solve(&fo, 6e-3, 5e-3, 5e4, &m, 0.3, &cs, NULL, &f2);
@@ -180,8 +181,8 @@ int main(void) {
     wr_creeptable_errstat e1, e2;
     wr_creeptable_check(t1, smooth_source, NULL, 3000, 7, &e1);
     wr_creeptable_check(t2, smooth_source, NULL, 3000, 7, &e2);
-    printf("info: smooth-source tables: rms %.3e -> %.3e (ratio %.2f), max %.3e -> %.3e\n", e1.rms_f,
-           e2.rms_f, e1.rms_f / e2.rms_f, e1.max_f, e2.max_f);
+    printf("info: smooth-source tables: rms %.3e -> %.3e (ratio %.2f), max %.3e -> %.3e\n",
+           e1.rms_f, e2.rms_f, e1.rms_f / e2.rms_f, e1.max_f, e2.max_f);
     CHECK("smooth source: halving every step divides the rms error by 3 .. 5.5 (O(h^2))",
           e1.rms_f / e2.rms_f > 3 && e1.rms_f / e2.rms_f < 5.5);
     wr_creeptable_free(t1);

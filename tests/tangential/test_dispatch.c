@@ -54,8 +54,8 @@ int main(void) {
   int rt = 1;
   for (int i = 0; i < WR_CREEP_NMODELS; ++i) {
     wr_creep_model mm;
-    rt &= wr_creep_model_parse(wr_creep_model_name((wr_creep_model)i), &mm) == WR_OK &&
-          (int)mm == i;
+    rt &=
+        wr_creep_model_parse(wr_creep_model_name((wr_creep_model)i), &mm) == WR_OK && (int)mm == i;
   }
   CHECK("model names: print/parse round trip for all 7 models", rt);
   wr_creep_model mm;
@@ -63,8 +63,8 @@ int main(void) {
   CHECK_STATUS("parse NULL -> WR_EINVAL", wr_creep_model_parse(NULL, &mm), WR_EINVAL);
   CHECK("name of an unknown model is 'unknown'",
         strcmp(wr_creep_model_name((wr_creep_model)42), "unknown") == 0);
-  CHECK("name of JV", strcmp(wr_creep_model_name(WR_CREEP_JOHNSON_VERMEULEN),
-                             "johnson-vermeulen") == 0);
+  CHECK("name of JV",
+        strcmp(wr_creep_model_name(WR_CREEP_JOHNSON_VERMEULEN), "johnson-vermeulen") == 0);
 
   /* ---- a table for the table model ---- */
   wr_fastsim_opts fo_fine;
@@ -81,8 +81,7 @@ int main(void) {
   sp.n_beta = 9;
   wr_creeptable *tab = NULL;
   CHECK_STATUS("build a small table (a/b 1 .. 1.6, FASTSIM 100 x 100 midpoint)",
-               wr_creeptable_build(&sp, wr_creeptable_fastsim_source, &fo_fine, &tab, NULL),
-               WR_OK);
+               wr_creeptable_build(&sp, wr_creeptable_fastsim_source, &fo_fine, &tab, NULL), WR_OK);
 
   /* ---- dispatch = direct call ---- */
   wr_creepage c = {4e-4, -2e-4, 0.6, 2.0};
@@ -94,12 +93,24 @@ int main(void) {
     o.table = tab;
     wr_creep_forces(&o, &p, &m, mu, &c, &f);
     switch (i) {
-      case WR_CREEP_LINEAR: wr_creep_linear(a, b, &m, &c, &g); break;
-      case WR_CREEP_JOHNSON_VERMEULEN: wr_creep_jv(a, b, fn, &m, mu, &c, &g); break;
-      case WR_CREEP_SHEN_HEDRICK_ELKINS: wr_creep_she(a, b, fn, &m, mu, &c, &g); break;
-      case WR_CREEP_POLACH: wr_creep_polach(a, b, fn, &m, &o.polach, mu, &c, &g); break;
-      case WR_CREEP_FASTSIM: wr_fastsim_solve(NULL, a, b, fn, &m, mu, &c, NULL, &g); break;
-      default: wr_creeptable_eval(tab, a, b, fn, &m, mu, &c, &g); break;
+      case WR_CREEP_LINEAR:
+        wr_creep_linear(a, b, &m, &c, &g);
+        break;
+      case WR_CREEP_JOHNSON_VERMEULEN:
+        wr_creep_jv(a, b, fn, &m, mu, &c, &g);
+        break;
+      case WR_CREEP_SHEN_HEDRICK_ELKINS:
+        wr_creep_she(a, b, fn, &m, mu, &c, &g);
+        break;
+      case WR_CREEP_POLACH:
+        wr_creep_polach(a, b, fn, &m, &o.polach, mu, &c, &g);
+        break;
+      case WR_CREEP_FASTSIM:
+        wr_fastsim_solve(NULL, a, b, fn, &m, mu, &c, NULL, &g);
+        break;
+      default:
+        wr_creeptable_eval(tab, a, b, fn, &m, mu, &c, &g);
+        break;
     }
     same &= f.fx == g.fx && f.fy == g.fy && f.mz == g.mz;
   }
@@ -177,8 +188,8 @@ int main(void) {
   CHECK_STATUS("exact: WR_EUNSUP for now", wr_creep_forces(&o, &p, &m, mu, &c, &f), WR_EUNSUP);
   CHECK("exact: NaN outputs", isnan(f.fx) && isnan(f.fy) && isnan(f.mz));
   wr_creep_opts_init(&o, WR_CREEP_TABLE);
-  CHECK_STATUS("table model without a table -> WR_EINVAL",
-               wr_creep_forces(&o, &p, &m, mu, &c, &f), WR_EINVAL);
+  CHECK_STATUS("table model without a table -> WR_EINVAL", wr_creep_forces(&o, &p, &m, mu, &c, &f),
+               WR_EINVAL);
   o.table = tab;
   wr_patch pw;
   hertz_patch(a, 2 * a, fn, 40, &pw); /* a/b = 0.5, outside this table */

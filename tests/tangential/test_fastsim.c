@@ -10,8 +10,8 @@
  *    exact -0.6074 and the convergence to 640 x 640 printed.
  *  - Linear limit = Kalker's linear theory (C11, C22, C23 by construction of
  *    the flexibilities): midpoint scheme, 400 x 400 strips: 5e-5 (exact
- *    along x; the strip quadrature across the rim is O(n^-1.5), 3e-6 seen); the error of the original scheme
- *    falls at least like 1/n (ratio <= 0.6 per halving; spin: 1/n^2).
+ *    along x; the strip quadrature across the rim is O(n^-1.5), 3e-6 seen); the error of the
+ * original scheme falls at least like 1/n (ratio <= 0.6 per halving; spin: 1/n^2).
  *  - Full slip: |F| = sum of mu pn da over the map (1e-12) and -> mu N.
  *  - A brute-force FASTSIM written here independently (per element, with
  *    branches) against the library, all options: 1e-12 of mu N.
@@ -252,8 +252,8 @@ int main(void) {
     }
     CHECK_NEAR("full slip (xi = 0.5): |F| = sum mu pn da over the map", hypot(f.fx, f.fy) / sg, 1,
                1e-12);
-    CHECK_NEAR("full slip: |F| -> mu N (100x100 parabolic quadrature)", hypot(f.fx, f.fy) / (mu * N),
-               1, 2e-3);
+    CHECK_NEAR("full slip: |F| -> mu N (100x100 parabolic quadrature)",
+               hypot(f.fx, f.fy) / (mu * N), 1, 2e-3);
     CHECK("full slip: every element slips", map->nslip == 10000 && map->nadh == 0);
 
     wr_creepage cc = {1e-4, -2e-4, 0.3, 0};
@@ -430,8 +430,8 @@ int main(void) {
           map->state[3 * o.nx] == WR_FASTSIM_EXTERIOR && map->da[3 * o.nx] == 0);
 
     /* statuses of wr_fastsim_strips */
-    CHECK_STATUS("strips: NULL patch -> WR_EINVAL", wr_fastsim_strips(&o, NULL, m, mu, &c1, NULL, &f),
-                 WR_EINVAL);
+    CHECK_STATUS("strips: NULL patch -> WR_EINVAL",
+                 wr_fastsim_strips(&o, NULL, m, mu, &c1, NULL, &f), WR_EINVAL);
     CHECK_STATUS("strips: map ny != nstrip -> WR_EINVAL",
                  wr_fastsim_strips(&o, &p, m, mu, &c1, map, &f), WR_EINVAL);
     q.pm[5] = -1;
@@ -456,8 +456,8 @@ int main(void) {
     q.area = area;
     wr_material bad = *m;
     bad.nu = 0.6;
-    CHECK_STATUS("strips: nu = 0.6 -> WR_ERANGE", wr_fastsim_strips(&o, &q, &bad, mu, &c1, NULL, &f),
-                 WR_ERANGE);
+    CHECK_STATUS("strips: nu = 0.6 -> WR_ERANGE",
+                 wr_fastsim_strips(&o, &q, &bad, mu, &c1, NULL, &f), WR_ERANGE);
     CHECK_STATUS("strips: defaults (NULL opts)", wr_fastsim_strips(NULL, &q, m, mu, &c1, NULL, &f),
                  WR_OK);
     wr_fastsim_map_free(map);
@@ -496,8 +496,8 @@ int main(void) {
     CHECK_STATUS("solve: RECT with pot < 1 -> WR_EINVAL",
                  wr_fastsim_solve(&o, 6e-3, 4e-3, 1e4, m, 0.3, &c, NULL, &f), WR_EINVAL);
     wr_fastsim_opts_init(&o);
-    CHECK_STATUS("solve: a = 0 -> WR_EDOM", wr_fastsim_solve(&o, 0, 4e-3, 1e4, m, 0.3, &c, NULL, &f),
-                 WR_EDOM);
+    CHECK_STATUS("solve: a = 0 -> WR_EDOM",
+                 wr_fastsim_solve(&o, 0, 4e-3, 1e4, m, 0.3, &c, NULL, &f), WR_EDOM);
     CHECK("solve: NaN outputs on error", isnan(f.fx) && isnan(f.fy) && isnan(f.mz));
     CHECK_STATUS("solve: fn < 0 -> WR_EDOM",
                  wr_fastsim_solve(&o, 6e-3, 4e-3, -1, m, 0.3, &c, NULL, &f), WR_EDOM);

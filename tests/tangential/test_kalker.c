@@ -21,6 +21,7 @@
 
 static const double gtab[10] = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0};
 /* C11 / C22 / C23 / C33 at nu = 0, .25, .5 (REFERENCES.md sec. 1), a <= b */
+/* clang-format off */
 static const double ta[10][4][3] = {
     {{2.51, 3.31, 4.85}, {2.51, 2.52, 2.53}, {.334, .473, .731}, {6.42, 8.28, 11.7}},
     {{2.59, 3.37, 4.81}, {2.59, 2.63, 2.66}, {.483, .603, .809}, {3.46, 4.27, 5.66}},
@@ -43,6 +44,7 @@ static const double tb[9][4][3] = {
     {{3.82, 4.54, 5.58}, {3.82, 4.21, 4.67}, {1.76, 1.95, 2.18}, {1.05, .965, .852}},
     {{3.65, 4.36, 5.42}, {3.65, 3.99, 4.39}, {1.58, 1.75, 1.94}, {1.10, 1.04, .954}},
     {{3.51, 4.22, 5.30}, {3.51, 3.81, 4.16}, {1.44, 1.59, 1.77}, {1.16, 1.11, 1.06}}};
+/* clang-format on */
 static const double nus[3] = {0.0, 0.25, 0.5};
 
 static double get(const wr_kalker_coef *k, int i) {
@@ -76,8 +78,8 @@ int main(void) {
       }
     }
   }
-  CHECK_NEAR("Table E.3, all 228 table points (both sides, nu = 0/.25/.5): max rel error",
-             worst, 0.0, 1e-12);
+  CHECK_NEAR("Table E.3, all 228 table points (both sides, nu = 0/.25/.5): max rel error", worst,
+             0.0, 1e-12);
 
   /* --- linear in g between table points (nu = 0.25 is a node) --- */
   for (int i = 0; i < 4; ++i) {
@@ -142,11 +144,10 @@ int main(void) {
   /* gap between the asymptotic expressions and the table at g = 0.1, nu = 0.25 */
   {
     double nu = 0.25, g = 0.1, lam = log(16.0 / (g * g));
-    double as[2][3] = {
-        {pi * pi / (4 * (1 - nu)), pi * pi / 4,
-         pi * sqrt(g) / (3 * (1 - nu)) * (1 + nu * (0.5 * lam + log(4.0) - 5))},
-        {2 * pi / ((lam - 2 * nu) * g) * (1 + (3 - log(4.0)) / (lam - 2 * nu)), 0.0,
-         2 * pi / (3 * pow(g, 1.5) * ((1 - nu) * lam - 2 + 4 * nu))}};
+    double as[2][3] = {{pi * pi / (4 * (1 - nu)), pi * pi / 4,
+                        pi * sqrt(g) / (3 * (1 - nu)) * (1 + nu * (0.5 * lam + log(4.0) - 5))},
+                       {2 * pi / ((lam - 2 * nu) * g) * (1 + (3 - log(4.0)) / (lam - 2 * nu)), 0.0,
+                        2 * pi / (3 * pow(g, 1.5) * ((1 - nu) * lam - 2 + 4 * nu))}};
     double d = (1 - nu) * lam + 2 * nu;
     as[1][1] = 2 * pi / (d * g) * (1 + (1 - nu) * (3 - log(4.0)) / d);
     for (int side = 0; side < 2; ++side) {

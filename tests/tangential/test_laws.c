@@ -90,8 +90,8 @@ int main(void) {
     wr_kalker_coef_eval(a, b, m.nu, &k);
     wr_creepage cx = {1.5 * muN / (m.G * a * b * k.c11), 0, 0, 2};
     wr_creep_she(a, b, fn, &m, mu, &cx, &f);
-    CHECK_NEAR("SHE at F_lin = 1.5 mu N: F' = 0.875 mu N (x - x^2/3 + x^3/27)", -f.fx / muN,
-               0.875, 1e-12);
+    CHECK_NEAR("SHE at F_lin = 1.5 mu N: F' = 0.875 mu N (x - x^2/3 + x^3/27)", -f.fx / muN, 0.875,
+               1e-12);
     cx.xi *= 2.0; /* x = 3: the cubic reaches 1 with zero slope */
     wr_creep_she(a, b, fn, &m, mu, &cx, &f);
     CHECK_NEAR("SHE at F_lin = 3 mu N: F' = mu N", -f.fx / muN, 1.0, 1e-12);
