@@ -10,7 +10,8 @@
  *  - Reader errors with file and line: missing file (WR_EIO), bad magic,
  *    truncated data, non-number, bad header, text after end (WR_EPARSE),
  *    other version (WR_EUNSUP); comments and blank lines are accepted.
- *  - Statuses of build, eval and check. */
+ *  - Statuses of build, eval and check (WR_ENOMEM with an impossible table,
+ *    skipped under AddressSanitizer). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -283,6 +284,18 @@ int main(void) {
                  wr_creeptable_build(&sp, failing_source, NULL, &tb, &err), WR_ENOCONV);
     printf("info: %s\n", err.msg);
     CHECK("build: failure leaves NULL", tb == NULL);
+#ifndef __SANITIZE_ADDRESS__ /* ASan aborts on impossible allocations */
+    s = sp;
+    s.n_ratio = s.n_r = s.n_alpha = s.n_beta = 4096; /* 6.7e15 bytes */
+    CHECK_STATUS("build: impossible table (4096^4 nodes) -> WR_ENOMEM",
+                 wr_creeptable_build(&s, failing_source, NULL, &tb, &err), WR_ENOMEM);
+    snprintf(bad, sizeof bad, "%s/bad.tab", wr_test_tmpdir());
+    edit_file(path, bad, 7, "ratio 4096 0.1 10\n", 0);
+    edit_file(bad, path, 8, "r 4096\n", 0);
+    edit_file(path, bad, 9, "alpha 4096\n", 0);
+    edit_file(bad, path, 10, "beta 4096\n", 0);
+    check_load_error("load: header of an impossible table -> WR_ENOMEM", path, WR_ENOMEM, 10);
+#endif
     CHECK_STATUS("build: NULL source -> WR_EINVAL", wr_creeptable_build(&sp, NULL, NULL, &tb, &err),
                  WR_EINVAL);
     CHECK_STATUS("check: npts = 0 -> WR_EDOM",
