@@ -359,7 +359,8 @@ wr_status wr_creeptable_eval(const wr_creeptable *t, double a, double b, double 
     out->fx = out->fy = out->mz = 0.0;
     return WR_OK;
   }
-  double r = rho / (1.0 + rho), al = atan2(en, xn), be = asin(fmin(1.0, sn / rho)), T[3];
+  double r = rho / (1.0 + rho), al = atan2(en, xn), be = asin(fmax(-1.0, fmin(1.0, sn / rho))),
+         T[3];
   interp(t, log(ratio), r, al, be, T);
   double w = weight(r);
   out->fx = sgx * w * T[0] * nr.fm;
