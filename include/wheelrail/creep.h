@@ -176,17 +176,14 @@ void wr_creep_opts_init(wr_creep_opts *o, wr_creep_model model);
 /* Creep forces of a patch from a normal model (wheelrail/contact.h) for the
  * creepages c at the patch origin.  Elliptic patches (patch->elliptic) use
  * patch->a, patch->b; for non-elliptic ones the closed-form laws and the table
- * use the equivalent ellipse of wr_patch_equiv_ellipse(), FASTSIM solves strip
+ * use the equivalent ellipse of wr_patch_equivalent_ellipse(), FASTSIM solves strip
  * by strip (wr_fastsim_strips).  The normal force is patch->fn.
  * Returns the model's status; WR_EUNSUP for WR_CREEP_EXACT; WR_EINVAL for an
  * unknown model, a table model without table, or NULL pointers. */
 wr_status wr_creep_forces(const wr_creep_opts *o, const wr_patch *patch, const wr_material *m,
                           double mu, const wr_creepage *c, wr_creep_force *out);
 
-/* Equivalent ellipse of a (non-elliptic) patch: same area, and ratio a/b of
- * the patch's bounding box (patch->a / patch->b), as in Kik & Piotrowski
- * (2008):  a_e = sqrt(area g / pi), b_e = sqrt(area / (pi g)), g = a/b.
- * For an elliptic patch a_e = a, b_e = b.  WR_EDOM if area, a or b <= 0. */
-wr_status wr_patch_equiv_ellipse(const wr_patch *patch, double *ae, double *be);
+/* The equivalent ellipse of a non-elliptic patch: wr_patch_equivalent_ellipse (wheelrail/normal.h). */
+
 
 #endif

@@ -112,7 +112,7 @@ wr_status wr_fastsim_solve(const wr_fastsim_opts *o, double a, double b, double 
  * traction bound mu pm[j] sqrt(1 - ((x - xm)/l)^2) of the strip's
  * semi-elliptic pressure.  Flexibilities: Kalker's, for the equivalent
  * ellipse of the patch (same area, a/b of the bounding box: Kik &
- * Piotrowski 2008; wr_patch_equiv_ellipse), constant over the patch; for a
+ * Piotrowski 2008; wr_patch_equivalent_ellipse), constant over the patch; for a
  * Hertzian patch this is FASTSIM with the elliptic bound.  The rigid slip
  * uses the creepages at the patch origin and the absolute (x, u); mz is about
  * the origin.  Friction bound and area come from the strips (patch->fn is not

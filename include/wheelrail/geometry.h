@@ -137,6 +137,14 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out);
 wr_status wr_geom_at_pose(wr_geom *g, double y, double yaw, double zc, double roll,
                           double max_gap, wr_geom_state *out);
 
+/* The contacts of ref followed to the pose (zc, roll) at ref's y and yaw: each
+ * is refined from its position in ref (no scan), so the numbering is kept; a
+ * contact without a minimum near its old position gets gap = +inf.  Cheap
+ * (about 1 us per contact): for load iterations.  Returns WR_OK, WR_EDGE or
+ * WR_EDOM. */
+wr_status wr_geom_follow(wr_geom *g, const wr_geom_state *ref, double zc, double roll,
+                         wr_geom_state *out);
+
 /* Undeformed normal gap around contact k on `side` at the pose in st, in the
  * contact-patch frame of that contact (wheelrail/contact.h): strips of width
  * du [m] across the rail, extending until the gap exceeds h_stop [m], the gap

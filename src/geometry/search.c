@@ -720,3 +720,47 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
   }
   return st;
 }
+
+wr_status wr_geom_follow(wr_geom *g, const wr_geom_state *ref, double zc, double roll,
+                         wr_geom_state *out) {
+  if (!isfinite(zc) || !isfinite(roll) || !(fabs(roll) < 0.3)) {
+    state_nan(out, ref->y, ref->yaw);
+    return WR_EDOM;
+  }
+  wr_status st = WR_OK;
+  wr_geom_state tmp = *ref; /* ref and out may be the same */
+  out->y = tmp.y;
+  out->yaw = tmp.yaw;
+  out->roll = roll;
+  out->zc = zc;
+  out->dz = zc - g->zc0;
+  out->iterations = 0;
+  for (int k = 0; k < 2; ++k) {
+    side_data *sd = &g->sd[k];
+    pose p;
+    wr_geom_pose_init(&p, sd->sign, tmp.y, tmp.yaw, zc, roll);
+    out->n[k] = tmp.n[k];
+    for (int j = 0; j < tmp.n[k]; ++j) {
+      cand c;
+      c.s = tmp.c[k][j].s_wheel;
+      c.seg = wr_profile_segment(sd->wheel, c.s);
+      c.sr = tmp.c[k][j].s_rail;
+      c.g = INFINITY;
+      c.edge = 0;
+      c.warm = 1;
+      if (refine(g, sd, &p, &c) != 0) {
+        out->c[k][j] = tmp.c[k][j];
+        out->c[k][j].gap = out->c[k][j].gap_n = INFINITY;
+        continue;
+      }
+      fill_contact(g, sd, &p, &c, &out->c[k][j]);
+      if (is_edge(sd, &c) && st == WR_OK) {
+        st = WR_EDGE;
+      }
+    }
+  }
+  out->delta_r = out->n[0] > 0 && out->n[1] > 0
+                     ? out->c[0][0].rolling_radius - out->c[1][0].rolling_radius
+                     : NAN;
+  return st;
+}

@@ -295,6 +295,9 @@ wr_status wr_normal_solve_force(const wr_strips *s, const wr_material *m,
 }
 
 wr_status wr_patch_equivalent_ellipse(const wr_patch *p, double *ae, double *be) {
+  if (p == NULL || ae == NULL || be == NULL) {
+    return WR_EINVAL;
+  }
   *ae = *be = NAN;
   if (!(p->area > 0.0) || !(p->a > 0.0) || !(p->b > 0.0)) {
     return WR_EDOM;

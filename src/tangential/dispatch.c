@@ -11,6 +11,7 @@
 #include "tangential/tangential_internal.h"
 #include "wheelrail/creeptable.h"
 #include "wheelrail/fastsim.h"
+#include "wheelrail/normal.h"
 
 static const char *const model_names[WR_CREEP_NMODELS] = {
     "linear", "johnson-vermeulen", "shen-hedrick-elkins", "polach", "fastsim", "table", "exact"};
@@ -43,21 +44,6 @@ void wr_creep_opts_init(wr_creep_opts *o, wr_creep_model model) {
   o->table = NULL;
 }
 
-wr_status wr_patch_equiv_ellipse(const wr_patch *patch, double *ae, double *be) {
-  if (patch == NULL || ae == NULL || be == NULL) {
-    return WR_EINVAL;
-  }
-  *ae = *be = NAN;
-  double A = patch->area, a = patch->a, b = patch->b;
-  if (!(A > 0.0) || !(a > 0.0) || !(b > 0.0) || !isfinite(A) || !isfinite(a) || !isfinite(b)) {
-    return WR_EDOM;
-  }
-  double g = a / b;
-  *ae = sqrt(A * g / WR_PI);
-  *be = sqrt(A / (WR_PI * g));
-  return WR_OK;
-}
-
 wr_status wr_creep_forces(const wr_creep_opts *o, const wr_patch *patch, const wr_material *m,
                           double mu, const wr_creepage *c, wr_creep_force *out) {
   if (out == NULL) {
@@ -81,7 +67,7 @@ wr_status wr_creep_forces(const wr_creep_opts *o, const wr_patch *patch, const w
   }
   double a = patch->a, b = patch->b, fn = patch->fn;
   if (!patch->elliptic) {
-    wr_status st = wr_patch_equiv_ellipse(patch, &a, &b);
+    wr_status st = wr_patch_equivalent_ellipse(patch, &a, &b);
     if (st != WR_OK) {
       return st;
     }

@@ -20,6 +20,7 @@
  * unbounded update stayed within the bound; with zero creepage all tractions
  * vanish.  Odd in the creepages: p(-c) = -p(c) exactly. */
 #include "wheelrail/fastsim.h"
+#include "wheelrail/normal.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -396,7 +397,7 @@ wr_status wr_fastsim_strips(const wr_fastsim_opts *o, const wr_patch *patch, con
     return WR_EINVAL;
   }
   double ae, be;
-  st = wr_patch_equiv_ellipse(patch, &ae, &be);
+  st = wr_patch_equivalent_ellipse(patch, &ae, &be);
   if (st != WR_OK) {
     return st;
   }

@@ -165,21 +165,21 @@ int main(void) {
           f.fx == g.fx && f.fy == g.fy && f.mz == g.mz);
     q.area = 0.8 * p.area;
     double ae, be;
-    CHECK_STATUS("equivalent ellipse", wr_patch_equiv_ellipse(&q, &ae, &be), WR_OK);
+    CHECK_STATUS("equivalent ellipse", wr_patch_equivalent_ellipse(&q, &ae, &be), WR_OK);
     CHECK_NEAR("equivalent ellipse: same area", PI * ae * be, q.area, 1e-12 * q.area);
     CHECK_NEAR("equivalent ellipse: ratio of the bounding box", ae / be, q.a / q.b, 1e-12);
     wr_creep_opts_init(&o, WR_CREEP_SHEN_HEDRICK_ELKINS);
     wr_creep_forces(&o, &q, &m, mu, &c, &f);
     wr_creep_she(ae, be, q.fn, &m, mu, &c, &g);
     CHECK("non-elliptic patch: SHE on the equivalent ellipse", f.fx == g.fx && f.fy == g.fy);
-    wr_patch_equiv_ellipse(&p, &ae, &be);
+    wr_patch_equivalent_ellipse(&p, &ae, &be);
     CHECK_NEAR("equivalent ellipse of an ellipse is itself", ae, a, 1e-15);
     q.area = -1;
-    CHECK_STATUS("equivalent ellipse: area < 0 -> WR_EDOM", wr_patch_equiv_ellipse(&q, &ae, &be),
+    CHECK_STATUS("equivalent ellipse: area < 0 -> WR_EDOM", wr_patch_equivalent_ellipse(&q, &ae, &be),
                  WR_EDOM);
     CHECK_STATUS("dispatch passes the equivalent ellipse's WR_EDOM on",
                  wr_creep_forces(&o, &q, &m, mu, &c, &f), WR_EDOM);
-    CHECK_STATUS("equivalent ellipse: NULL -> WR_EINVAL", wr_patch_equiv_ellipse(NULL, &ae, &be),
+    CHECK_STATUS("equivalent ellipse: NULL -> WR_EINVAL", wr_patch_equivalent_ellipse(NULL, &ae, &be),
                  WR_EINVAL);
   }
 

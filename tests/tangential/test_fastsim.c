@@ -380,7 +380,7 @@ int main(void) {
     q.fn = fn;
     q.elliptic = 0;
     double ae, be;
-    wr_patch_equiv_ellipse(&q, &ae, &be);
+    wr_patch_equivalent_ellipse(&q, &ae, &be);
     wr_kalker_coef k;
     wr_kalker_coef_eval(ae, be, m->nu, &k);
     double L1 = 8 * ae / (3 * k.c11 * m->G);
