@@ -40,6 +40,7 @@
 #define WHEELRAIL_CREEP_H
 
 #include "wheelrail/contact.h"
+#include "wheelrail/normal.h"
 #include "wheelrail/status.h"
 
 /* Creepages at the patch origin. */

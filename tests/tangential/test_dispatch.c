@@ -18,6 +18,7 @@
 
 #include "testutil.h"
 #include "wheelrail/creep.h"
+#include "wheelrail/normal.h"
 #include "wheelrail/creeptable.h"
 #include "wheelrail/fastsim.h"
 
