@@ -14,6 +14,7 @@
 #include "wheelrail/creeptable.h"
 #include "wheelrail/geometry.h"
 #include "wheelrail/tables.h"
+#include "wheelrail/load.h"
 #include "wheelrail/exact.h"
 #include "wheelrail/hunting.h"
 
