@@ -188,6 +188,15 @@ int main(void) {
       printf("   n = %d: fn/fn(501) - 1 = %+.2e\n", ns[k], f[k] / f[4] - 1.0);
     }
     CHECK_REL("fn(101 strips) vs fn(501) (5e-4)", f[1], f[4], 5e-4);
+    /* the strip description carries the force: sum (pi/2) pm l du = fn, and the
+     * pressure lookup at the maximum gives p0 (quadratic gap: exact vertex) */
+    double fs = 0.0;
+    for (int j = 0; j < p.nstrip; ++j) {
+      fs += 0.5 * 3.14159265358979323846 * p.pm[j] * 0.5 * (p.xr[j] - p.xl[j]) * p.du;
+    }
+    CHECK_REL("strip description: sum of strip forces = fn", fs, p.fn, 1e-13);
+    CHECK_REL("wr_patch_pressure at (x_p0, u_p0) = p0 (midpoint strip, 501 strips: 1e-5)",
+              wr_patch_pressure(&p, p.x_p0, p.u_p0), p.p0, 1e-5);
     CHECK_REL("fn(401 strips) vs fn(501) (5e-5)", f[3], f[4], 5e-5);
   }
 
@@ -223,6 +232,27 @@ int main(void) {
     }
     CHECK("quartic gap: fn(shift) non-decreasing over a sweep", mono);
     CHECK("quartic gap: steps below 8 % of fn per 2 % of delta", maxjump < 0.08);
+  }
+
+  /* --- two-lobed gap: one strip set, two loaded regions --- */
+  {
+    int n = 161;
+    double u1 = 4e-3;
+    s.n = n;
+    s.du = 4.0 * u1 / n;
+    s.iref = n / 2;
+    for (int j = 0; j < n; ++j) {
+      double u = (j - 0.5 * (n - 1)) * s.du;
+      s.u[j] = u;
+      s.h[j] = -delta + 3e5 * (u * u - u1 * u1) * (u * u - u1 * u1) + 1e-3 * u;
+      s.ax[j] = A;
+      s.xc[j] = 0.0;
+    }
+    CHECK_STATUS("two-lobed gap (tilted)", wr_normal_kik_piotrowski(&s, 0.0, mat.estar, 0.55, &p),
+                 WR_OK);
+    CHECK("two-lobed gap: two loaded regions, none at u = 0, positive fn",
+          p.pm[n / 2] == 0.0 && p.pm[n / 4] > 0.0 && p.pm[3 * n / 4] > 0.0 && p.fn > 0.0);
+    CHECK("two-lobed gap: the maximum on the deeper (u < 0) lobe", p.u_p0 < 0.0);
   }
 
   /* --- mirror symmetry --- */
