@@ -32,6 +32,10 @@
  *    Gauss-Chebyshev of the second kind in t with N = 3 + 3 l/|u_j - u0| nodes
  *    (4 .. 128): the kernel's complex singularity lies |u_j - u0| from the
  *    real axis, the error falls like exp(-2 N |u_j - u0| / l);
+ *  - middle strips (far, but 3 l_j > 36 |u_j - u0|: long strips close to u0,
+ *    where Gauss-Chebyshev would need many nodes): midpoint in u with its
+ *    correction as above, and in x the splitting of the near strips below with
+ *    int dt / r = asinh((X + l)/|v|) - asinh((X - l)/|v|) exactly;
  *  - near strips (including the one at u0, where 1/r is singular): the density
  *    value c = sqrt(l^2 - X^2) at the closest x is integrated exactly over the
  *    strip's rectangle (int int dx du / r = x asinh(u/|x|) + u asinh(x/|u|) at
@@ -50,11 +54,11 @@
 #include "normal/normal_internal.h"
 #include "wheelrail/normal.h"
 
-/* strips closer than this many du to u0 take the near-field quadrature, and
- * so do those whose far-field rule would need more than KP_FAR_MAXNODES
- * nodes (3 l / |u - u0| > KP_FAR_MAXNODES: long strips close to u0) */
+/* strips closer than this many du to u0 take the near-field quadrature */
 #define KP_NEAR 2.5
 #define KP_FAR_MAXNODES 128
+/* beyond ~this many Gauss-Chebyshev nodes the middle-field rule is cheaper */
+#define KP_MID_NODES 36
 
 /* int_0^x int_0^y dx dy / sqrt(x^2 + y^2) = x asinh(y/|x|) + y asinh(x/|y|)
  * (odd in x and in y; 0 on the axes) */
@@ -123,6 +127,42 @@ static double w_near(double l, double X, double v1, double v2, double *dwdl) {
   }
   *dwdl = dw;
   return w;
+}
+
+/* d^2/dv^2 asinh(a/v) for v > 0 (odd in a) */
+static double asinh_d2(double a, double v) {
+  double q = v * v + a * a;
+  return a * (2.0 * v * v + a * a) / (v * v * q * sqrt(q));
+}
+
+/* Middle field W: midpoint in v at vc (|vc| > du/2) with its second-order
+ * correction, and in x the near-field splitting: the density's value c at the
+ * closest x times int dt / r exactly (asinh), the rest by 24-point
+ * Gauss-Legendre in t = l sin(theta).  For long strips close to u0, where the
+ * Gauss-Chebyshev rule of w_far would need many nodes. */
+static double w_mid(double l, double X, double vc, double du, double *dwdl) {
+  double c = 0.0, dc = 0.0;
+  if (fabs(X) < l) {
+    c = sqrt((l - X) * (l + X));
+    dc = l / c;
+  }
+  const double av = fabs(vc), v2 = vc * vc, corr = du * du / 24.0;
+  const double ap = X + l, am = X - l;
+  double J0 = asinh(ap / av) - asinh(am / av);
+  double J2 = asinh_d2(ap, av) - asinh_d2(am, av);
+  double dJ0 = 1.0 / sqrt(ap * ap + v2) + 1.0 / sqrt(am * am + v2);
+  double acc = 0.0, dacc = 0.0;
+  for (int it = 0; it < 24; ++it) {
+    double ct = wr_gl24_cos[it], st = wr_gl24_sin[it];
+    double xi = l * st + X;
+    double ir = 1.0 / sqrt(xi * xi + v2), ir2 = ir * ir, ir3 = ir * ir2;
+    double num = l * l * ct * ct - c * l * ct;
+    double dnum = 2.0 * l * ct * ct - (dc * l + c) * ct;
+    acc += wr_gl24_w[it] * num * (ir + corr * (3.0 * v2 * ir3 * ir2 - ir3));
+    dacc += wr_gl24_w[it] * (dnum * ir - num * xi * st * ir3);
+  }
+  *dwdl = du * (dc * J0 + c * dJ0 + 0.5 * WR_PI * dacc);
+  return du * (c * (J0 + corr * J2) + 0.5 * WR_PI * acc);
 }
 
 /* Far-field W (midpoint in v at vc with its second-order correction) and dW/dl. */
@@ -215,8 +255,10 @@ wr_status wr_normal_kik_piotrowski(const wr_strips *s, double shift, double esta
     double lj = sqrt(d / s->ax[j]);
     l[j] = lj;
     double vc = s->u[j] - u0, X = s->xc[j] - x0, wj, dwdl;
-    if (fabs(vc) < KP_NEAR * du || 3.0 * lj > (KP_FAR_MAXNODES - 3) * fabs(vc)) {
+    if (fabs(vc) < KP_NEAR * du) {
       wj = w_near(lj, X, vc - 0.5 * du, vc + 0.5 * du, &dwdl);
+    } else if (3.0 * lj > KP_MID_NODES * fabs(vc)) {
+      wj = w_mid(lj, X, vc, du, &dwdl);
     } else {
       wj = w_far(lj, X, vc, du, &dwdl);
     }
