@@ -41,6 +41,8 @@ typedef struct wr_hertz_shape {
   double lambda_x; /* A a^2 / delta [-]: longitudinal semi-axis against the rigid overlap */
   double lambda_u; /* B b^2 / delta [-]: lateral counterpart (both 1/2 for a circle) */
   double phi;      /* (p0 / a) / (E* A) = 3 / (g R_D(0, g^2, 1)) [-] (4/pi for a circle) */
+  double dlambda_x, dlambda_u, dphi; /* their derivatives with respect to ratio (by a relative
+                                        difference 1e-6 in g: ~1e-6 accurate) */
 } wr_hertz_shape;
 
 /* A Hertz solution. */

@@ -31,6 +31,7 @@
 static void shape_nan(wr_hertz_shape *s) {
   s->ratio = s->g = s->rd_x = s->rd_u = s->rf = NAN;
   s->lambda_x = s->lambda_u = s->phi = NAN;
+  s->dlambda_x = s->dlambda_u = s->dphi = NAN;
 }
 
 static void hertz_nan(wr_hertz *h) {
@@ -48,7 +49,7 @@ static double shape_residual(double s, void *par, wr_status *stop) {
   return log(rdu / rdx) - lnratio;
 }
 
-static void shape_fill(wr_hertz_shape *s, double ratio, double g) {
+static void shape_core(wr_hertz_shape *s, double ratio, double g) {
   double g2 = g * g;
   s->ratio = ratio;
   s->g = g;
@@ -59,6 +60,17 @@ static void shape_fill(wr_hertz_shape *s, double ratio, double g) {
   s->lambda_x = s->rd_x / (3.0 * s->rf);
   s->lambda_u = g2 * s->rd_u / (3.0 * s->rf);
   s->phi = 3.0 / (g * s->rd_x);
+}
+
+/* The shape at g, with the ratio derivatives by a relative difference in g. */
+static void shape_fill(wr_hertz_shape *s, double ratio, double g) {
+  wr_hertz_shape t;
+  shape_core(s, ratio, g);
+  shape_core(&t, ratio, g * (1.0 + 1e-6));
+  double dr = t.rd_u / t.rd_x - s->rd_u / s->rd_x;
+  s->dlambda_x = (t.lambda_x - s->lambda_x) / dr;
+  s->dlambda_u = (t.lambda_u - s->lambda_u) / dr;
+  s->dphi = (t.phi - s->phi) / dr;
 }
 
 /* Solve the shape equation for lnr = |ln(B/A)| > 0 (g <= 1, s = ln g <= 0)

@@ -201,8 +201,14 @@ wr_status wr_normal_solve_force(const wr_strips *s, const wr_material *m,
   if (opt->model == WR_NORMAL_HERTZ) { /* direct */
     double A, B;
     wr_hertz h;
-    if ((st = hertz_curvatures(s, &A, &B)) != WR_OK ||
-        (st = wr_hertz_solve(A, B, fn, m->estar, &h)) != WR_OK) {
+    wr_hertz_shape local, *sh = opt->cache != NULL ? opt->cache : &local;
+    if ((st = hertz_curvatures(s, &A, &B)) == WR_OK) {
+      st = opt->cache != NULL ? wr_hertz_shape_update(A, B, sh) : wr_hertz_shape_solve(A, B, sh);
+    }
+    if (st == WR_OK) {
+      st = wr_hertz_solve_shape(sh, A, fn, m->estar, &h);
+    }
+    if (st != WR_OK) {
       wr_patch_set_nan(out);
       return st;
     }

@@ -32,7 +32,7 @@
  * l = a sqrt(1 - u^2/b^2), pm = p0 sqrt(1 - u^2/b^2): Hertz.
  * Stiffness: d fn/d shift of (7), including the change of the shape factors
  * through B0(shift) (derivative of the width at the overlap's ends; the shape
- * factors differentiated in g), with the strip count of sum d_j' replaced by
+ * factors' ratio derivatives kept in the shape), with the strip count of sum d_j' replaced by
  * the interpolated contact width 2b so that it is smooth in the shift.  On a
  * quadratic gap the shape is constant and k = (pi/2) E* phi lambda_x 2b =
  * 1.5 fn/delta of Hertz exactly. */
@@ -110,17 +110,13 @@ wr_status wr_normal_semi_hertz(const wr_strips *s, double shift, double estar,
   out->elliptic = 0;
   /* stiffness: fn = (pi/2) E* F du sum d_j with F = phi lambda_x/lambda_u;
    * d/dshift: delta' = 1, d_j' = lambda_u + delta lambda_u' rho', the shape
-   * factors' rho-derivatives by a difference in g (no root solve), rho' from
+   * factors' rho-derivatives kept in the shape (wr_hertz_shape.d*), rho' from
    * B0 = 4 delta/W^2, W' = sum 1/|h'| at the overlap's ends; the strip count
    * of sum d_j' is replaced by the interpolated contact width 2b (smooth) */
-  wr_hertz_shape sh2;
   double rp = (4.0 / (W * W) - 8.0 * delta * dW / (W * W * W)) / A0;
-  double F = sh.phi * rlam, dF = 0.0, dlu = 0.0;
-  if (wr_hertz_shape_g(sh.g * (1.0 + 1e-6), &sh2) == WR_OK && sh2.ratio != sh.ratio) {
-    double dr = sh2.ratio - sh.ratio;
-    dF = (sh2.phi * sh2.lambda_x / sh2.lambda_u - F) / dr;
-    dlu = (sh2.lambda_u - lu) / dr;
-  }
+  double F = sh.phi * rlam;
+  double dF = sh.dphi * rlam + sh.phi * (sh.dlambda_x - rlam * sh.dlambda_u) / lu,
+         dlu = sh.dlambda_u;
   out->stiffness =
       0.5 * WR_PI * estar * (dF * rp * s->du * dsum + F * (lu + delta * dlu * rp) * 2.0 * out->b);
   return (edge || edge_b) ? WR_EDGE : WR_OK;
