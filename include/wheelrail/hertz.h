@@ -41,8 +41,8 @@ typedef struct wr_hertz_shape {
   double lambda_x; /* A a^2 / delta [-]: longitudinal semi-axis against the rigid overlap */
   double lambda_u; /* B b^2 / delta [-]: lateral counterpart (both 1/2 for a circle) */
   double phi;      /* (p0 / a) / (E* A) = 3 / (g R_D(0, g^2, 1)) [-] (4/pi for a circle) */
-  double dlambda_x, dlambda_u, dphi; /* their derivatives with respect to ratio (by a relative
-                                        difference 1e-6 in g: ~1e-6 accurate) */
+  double dlambda_x, dlambda_u, dphi; /* their derivatives with respect to ratio; NaN until
+                                        wr_hertz_shape_derivatives fills them */
 } wr_hertz_shape;
 
 /* A Hertz solution. */
@@ -77,6 +77,11 @@ wr_status wr_hertz_shape_update(double A, double B, wr_hertz_shape *s);
 
 /* Mark a shape as empty (all NaN) so that wr_hertz_shape_update solves afresh. */
 void wr_hertz_shape_invalidate(wr_hertz_shape *s);
+
+/* Fill the derivatives of lambda_x, lambda_u, phi with respect to B/A (by a
+ * relative difference 1e-6 in g: ~1e-6 accurate; kept once filled, so a cached
+ * shape pays once).  WR_EDOM for an empty shape. */
+wr_status wr_hertz_shape_derivatives(wr_hertz_shape *s);
 
 /* The shape of a given ratio g = b/a > 0 directly (no root solve; ratio is
  * then the B/A that g belongs to).  WR_EDOM unless exp(-MAX) <= g <= exp(MAX). */

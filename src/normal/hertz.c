@@ -62,15 +62,27 @@ static void shape_core(wr_hertz_shape *s, double ratio, double g) {
   s->phi = 3.0 / (g * s->rd_x);
 }
 
-/* The shape at g, with the ratio derivatives by a relative difference in g. */
+/* The shape at g; the ratio derivatives are filled on request
+ * (wr_hertz_shape_derivatives): they cost three more integrals. */
 static void shape_fill(wr_hertz_shape *s, double ratio, double g) {
-  wr_hertz_shape t;
   shape_core(s, ratio, g);
-  shape_core(&t, ratio, g * (1.0 + 1e-6));
+  s->dlambda_x = s->dlambda_u = s->dphi = NAN;
+}
+
+wr_status wr_hertz_shape_derivatives(wr_hertz_shape *s) {
+  if (!isfinite(s->g) || !(s->g > 0.0) || !(fabs(log(s->g)) < WR_HERTZ_MAX_LOG_RATIO)) {
+    return WR_EDOM;
+  }
+  if (isfinite(s->dphi)) {
+    return WR_OK;
+  }
+  wr_hertz_shape t;
+  shape_core(&t, s->ratio, s->g * (1.0 + 1e-6));
   double dr = t.rd_u / t.rd_x - s->rd_u / s->rd_x;
   s->dlambda_x = (t.lambda_x - s->lambda_x) / dr;
   s->dlambda_u = (t.lambda_u - s->lambda_u) / dr;
   s->dphi = (t.phi - s->phi) / dr;
+  return WR_OK;
 }
 
 /* Solve the shape equation for lnr = |ln(B/A)| > 0 (g <= 1, s = ln g <= 0)

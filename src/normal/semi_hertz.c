@@ -76,9 +76,15 @@ wr_status wr_normal_semi_hertz(const wr_strips *s, double shift, double estar,
   }
   if (cache != NULL) {
     st = wr_hertz_shape_update(A0, B0, cache);
+    if (st == WR_OK) {
+      st = wr_hertz_shape_derivatives(cache); /* for the stiffness; kept in the cache */
+    }
     sh = *cache;
   } else {
     st = wr_hertz_shape_solve(A0, B0, &sh);
+    if (st == WR_OK) {
+      st = wr_hertz_shape_derivatives(&sh);
+    }
   }
   if (st != WR_OK) {
     wr_patch_set_nan(out);

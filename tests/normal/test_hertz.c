@@ -225,6 +225,22 @@ int main(void) {
       snprintf(what, sizeof what, "shape_update B/A = %.2f: b/a = cold solve (1e-13)", seq[i]);
       CHECK_REL(what, c.g, cold.g, 1e-13);
     }
+    /* ratio derivatives against a central difference of two full shape solves */
+    wr_hertz_shape sp, sm;
+    wr_hertz_shape_solve(1.0, 0.4, &c);
+    CHECK("derivatives NaN until requested", isnan(c.dphi));
+    CHECK_STATUS("shape_derivatives", wr_hertz_shape_derivatives(&c), WR_OK);
+    wr_hertz_shape_solve(1.0, 0.4 * (1.0 + 1e-4), &sp);
+    wr_hertz_shape_solve(1.0, 0.4 * (1.0 - 1e-4), &sm);
+    CHECK_REL("d phi / d ratio vs central difference (1e-6 step error)", c.dphi,
+              (sp.phi - sm.phi) / (0.8e-4), 1e-5);
+    CHECK_REL("d lambda_u / d ratio vs central difference", c.dlambda_u,
+              (sp.lambda_u - sm.lambda_u) / (0.8e-4), 1e-5);
+    CHECK_REL("d lambda_x / d ratio vs central difference", c.dlambda_x,
+              (sp.lambda_x - sm.lambda_x) / (0.8e-4), 1e-5);
+    wr_hertz_shape_invalidate(&c);
+    CHECK_STATUS("shape_derivatives of an empty shape -> WR_EDOM", wr_hertz_shape_derivatives(&c),
+                 WR_EDOM);
     CHECK_STATUS("shape_update with A = 0 -> WR_ENOTHERTZ", wr_hertz_shape_update(0.0, 1.0, &c),
                  WR_ENOTHERTZ);
     CHECK_STATUS("shape_g(0) -> WR_EDOM", wr_hertz_shape_g(0.0, &c), WR_EDOM);
