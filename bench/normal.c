@@ -168,5 +168,13 @@ int main(int argc, char **argv) {
       }
     }
   }
+  /* yawed strips (lead/lag xc = 0.01 u): no left/right symmetry in x to exploit */
+  make_gap(200, 0.6);
+  for (int j = 0; j < g_s.n; ++j) {
+    g_s.xc[j] = 0.01 * g_s.u[j];
+  }
+  g_o.model = WR_NORMAL_KIK_PIOTROWSKI;
+  printf("%-52s %12.4f\n", "kik-piotrowski, 200 strips, a/b 0.6, yawed: solve",
+         1e6 * bench(b_model, 200 * rep));
   return g_sink == 12345.0;
 }

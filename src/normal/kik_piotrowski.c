@@ -98,7 +98,10 @@ static double w_near(double l, double X, double v1, double v2, double *dwdl) {
     drect += asinh(v2 / fabs(x1)) - asinh(v1 / fabs(x1));
   }
   double dw = dc * rect + c * drect;
-  /* the rest over v: split at 0 (the kernel's kink) when the strip straddles it */
+  /* the rest over v: split at 0 (the kernel's kink) when the strip straddles it;
+   * for X == 0 the t-integrand is even: half the (symmetric) nodes, twice */
+  const int nit = X == 0.0 ? 12 : 24;
+  const double fac = X == 0.0 ? 2.0 : 1.0;
   double cuts[3] = {v1, v2, v2};
   int nseg = 1;
   if (v1 < 0.0 && v2 > 0.0) {
@@ -111,7 +114,7 @@ static double w_near(double l, double X, double v1, double v2, double *dwdl) {
     for (int iv = 0; iv < 4; ++iv) {
       double v = vm + hm * wr_gl4_x[iv];
       double acc = 0.0, dacc = 0.0;
-      for (int it = 0; it < 24; ++it) {
+      for (int it = 0; it < nit; ++it) {
         /* theta = (pi/2) x_it, t = l sin(theta) */
         double ct = wr_gl24_cos[it], st = wr_gl24_sin[it];
         double xi = l * st + X;
@@ -121,8 +124,8 @@ static double w_near(double l, double X, double v1, double v2, double *dwdl) {
         acc += wr_gl24_w[it] * num * ir;
         dacc += wr_gl24_w[it] * (dnum * ir - num * xi * st * ir * ir * ir);
       }
-      w += hm * wr_gl4_w[iv] * acc * 0.5 * WR_PI;
-      dw += hm * wr_gl4_w[iv] * dacc * 0.5 * WR_PI;
+      w += hm * wr_gl4_w[iv] * acc * fac * 0.5 * WR_PI;
+      dw += hm * wr_gl4_w[iv] * dacc * fac * 0.5 * WR_PI;
     }
   }
   *dwdl = dw;
@@ -152,7 +155,8 @@ static double w_mid(double l, double X, double vc, double du, double *dwdl) {
   double J2 = asinh_d2(ap, av) - asinh_d2(am, av);
   double dJ0 = 1.0 / sqrt(ap * ap + v2) + 1.0 / sqrt(am * am + v2);
   double acc = 0.0, dacc = 0.0;
-  for (int it = 0; it < 24; ++it) {
+  const int nit = X == 0.0 ? 12 : 24; /* X == 0: even integrand, half the nodes twice */
+  for (int it = 0; it < nit; ++it) {
     double ct = wr_gl24_cos[it], st = wr_gl24_sin[it];
     double xi = l * st + X;
     double ir = 1.0 / sqrt(xi * xi + v2), ir2 = ir * ir, ir3 = ir * ir2;
@@ -161,8 +165,9 @@ static double w_mid(double l, double X, double vc, double du, double *dwdl) {
     acc += wr_gl24_w[it] * num * (ir + corr * (3.0 * v2 * ir3 * ir2 - ir3));
     dacc += wr_gl24_w[it] * (dnum * ir - num * xi * st * ir3);
   }
-  *dwdl = du * (dc * J0 + c * dJ0 + 0.5 * WR_PI * dacc);
-  return du * (c * (J0 + corr * J2) + 0.5 * WR_PI * acc);
+  const double fac = X == 0.0 ? 2.0 : 1.0;
+  *dwdl = du * (dc * J0 + c * dJ0 + fac * 0.5 * WR_PI * dacc);
+  return du * (c * (J0 + corr * J2) + fac * 0.5 * WR_PI * acc);
 }
 
 /* Far-field W (midpoint in v at vc with its second-order correction) and dW/dl. */
@@ -202,18 +207,32 @@ static double w_far(double l, double X, double vc, double du, double *dwdl) {
     q2 = n2;
     q3 = n3;
   }
-  for (int k = half; k < nq; ++k) {
-    tau[k] = -tau[nq - 1 - k];
+  /* X == 0 (no lead/lag relative to the maximum): the integrand is even in t,
+   * so the first half of the nodes counts twice (and the middle one once) */
+  const int sym = X == 0.0;
+  const int kend = sym ? nq / 2 : nq;
+  if (!sym) {
+    for (int k = half; k < nq; ++k) {
+      tau[k] = -tau[nq - 1 - k];
+    }
   }
   const double v2 = vc * vc, corr = du * du / 24.0;
   double sum = 0.0, dsum = 0.0;
-  for (int k = 0; k < nq; ++k) {
+  for (int k = 0; k < kend; ++k) {
     double t = tau[k];
     double wk = 1.0 - t * t;
     double xi = l * t + X;
     double ir = 1.0 / sqrt(xi * xi + v2), ir2 = ir * ir, ir3 = ir * ir2;
     sum += wk * (ir + corr * (3.0 * v2 * ir3 * ir2 - ir3));
     dsum -= wk * t * xi * ir3;
+  }
+  if (sym) {
+    sum *= 2.0;
+    dsum *= 2.0;
+    if (nq & 1) { /* the middle node, tau = 0 */
+      double ir = 1.0 / fabs(vc);
+      sum += ir + corr * (3.0 * v2 * ir * ir * ir * ir * ir - ir * ir * ir);
+    }
   }
   double w = h * du * l * l * sum;
   *dwdl = 2.0 * w / l + h * du * l * l * dsum;
