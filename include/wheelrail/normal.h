@@ -67,7 +67,10 @@ wr_status wr_normal_solve(const wr_strips *s, const wr_material *m, const wr_nor
  * upper bracket.  *shift may be NULL.  fn == 0 returns WR_NOCONTACT with an
  * empty patch and *shift = min h (first touch).  Hertz is solved directly.
  * Errors as wr_normal_solve, plus WR_EDOM (fn < 0 or not finite) and
- * WR_ENOCONV (max_iter reached; the patch holds the last iterate). */
+ * WR_ENOCONV (max_iter reached, or fn not reachable: with Kik-Piotrowski fn
+ * rises like 1/ln(du/l) when the first strip enters, so forces below that
+ * step -- E* delta du / ln, millinewtons for wheel-rail strips -- are not;
+ * the patch is then the closest iterate). */
 wr_status wr_normal_solve_force(const wr_strips *s, const wr_material *m,
                                 const wr_normal_options *opt, double fn, wr_patch *out,
                                 double *shift);

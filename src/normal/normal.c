@@ -228,7 +228,8 @@ wr_status wr_normal_solve_force(const wr_strips *s, const wr_material *m,
   /* 1. a trial approach d (a typical wheel-rail value, doubled while nothing is
    *    in contact), then the prediction of the fn^(2/3)-linear law through the
    *    first touch, exact for a quadratic gap;
-   * 2. a bracket of +-0.1 % around the prediction, widened until it holds;
+   * 2. a bracket of 0.1 % around the prediction on the side the residual
+   *    shows, widened geometrically (x4) until it holds;
    * 3. Brent (GSL) in it. */
   double d = 5e-5, f = force_residual(s0 + d, &ctx, &stop);
   for (int it = 0; it < 200 && stop == WR_OK && f < 0.0 && out->fn == 0.0; ++it) {
@@ -250,10 +251,8 @@ wr_status wr_normal_solve_force(const wr_strips *s, const wr_material *m,
       fhi = f;
     }
     for (int it = 0; it < 60 && stop == WR_OK && (lo == s0 || hi == s0); ++it) {
-      double x = f < 0.0 ? s0 + d * (1.0 + eta) : s0 + d * (1.0 - eta);
-      if (x <= s0) {
-        x = s0 + 0.5 * (lo - s0 > 0.0 ? lo - s0 : d);
-      }
+      /* up by the factor 1 + eta, or down by it (stays above the first touch) */
+      double x = f < 0.0 ? s0 + d * (1.0 + eta) : s0 + d / (1.0 + eta);
       double fx = force_residual(x, &ctx, &stop);
       if (fx == 0.0) {
         lo = hi = root = x;

@@ -125,6 +125,40 @@ int main(void) {
     CHECK("... empty patch at the first touch", p.fn == 0.0 && fabs(shift + delta) < 1e-18);
   }
 
+  /* --- prescribed force over ten decades, strips not centred on the minimum --- */
+  {
+    double B = gap_B_for_ratio(A, 0.6);
+    gap_poly(&s, 150, gap_du(150, delta, B, 1.3), 0.31 * gap_du(150, delta, B, 1.3), delta, A, B,
+             3e3);
+    const wr_normal_model models[2] = {WR_NORMAL_SEMI_HERTZ, WR_NORMAL_KIK_PIOTROWSKI};
+    for (int k = 0; k < 2; ++k) {
+      opt.model = models[k];
+      int ok = 1;
+      /* KP: at the entry of the first strip fn rises like 1/ln(du/l) (the elastic
+       * integral of a sliver of half length l vanishes like l^2 ln(du/l)), so
+       * forces below that step (~5 mN here) are not reachable: WR_ENOCONV */
+      double F0 = models[k] == WR_NORMAL_KIK_PIOTROWSKI ? 0.1 : 1e-3;
+      for (double F = F0; F < 2e7; F *= 10.0) {
+        double shift;
+        wr_status st = wr_normal_solve_force(&s, &mat, &opt, F, &p, &shift);
+        int good = (st == WR_OK || (st == WR_EDGE && F >= 1e6)) && fabs(p.fn - F) <= 1.01e-10 * F;
+        if (!good) {
+          printf("   %s: F = %g N: status %d, fn %.10g\n", wr_normal_model_name(models[k]), F, st,
+                 p.fn);
+        }
+        ok = ok && good;
+      }
+      char what[160];
+      snprintf(what, sizeof what,
+               "%s: prescribed force %g N .. 10 MN solved to 1e-10 (WR_EDGE only above 1 MN)",
+               wr_normal_model_name(models[k]), F0);
+      CHECK(what, ok);
+    }
+    double shift;
+    CHECK_STATUS("kik-piotrowski: 1 mN below the first strip's entry step -> WR_ENOCONV",
+                 wr_normal_solve_force(&s, &mat, &opt, 1e-3, &p, &shift), WR_ENOCONV);
+  }
+
   /* --- conformal, flange-root-like gap --- */
   {
     /* rail gauge corner R 13 mm against a worn wheel flange root R 14 mm */
