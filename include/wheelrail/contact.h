@@ -44,6 +44,9 @@ typedef struct wr_strips {
   double xc[WR_STRIPS_MAX]; /* longitudinal position of the strip's minimum gap [m] */
   double r[WR_STRIPS_MAX];  /* wheel rolling radius at the strip [m] */
   double ang[WR_STRIPS_MAX]; /* contact angle of the strip's surface [rad] (for resolving forces) */
+  double wslope[WR_STRIPS_MAX]; /* slope d zeta / du of the wheel surface against the patch plane
+                                   (a rigid shift of the wheel by d_u along u changes h by
+                                   -wslope d_u) [-]; 0 where unknown */
 } wr_strips;
 
 /* The normal-contact models (src/normal/). */

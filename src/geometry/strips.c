@@ -21,10 +21,14 @@ static int rail_cross(const side_data *sd, double Qy, double Qz, double ty, doub
   const wr_profile *r = sd->rail;
   double L = r->s[r->n - 1], ss = *s;
   double y, z, y1, z1, y2, z2;
+  size_t i = wr_profile_segment(r, ss);
   for (int it = 0; it < 40; ++it) {
-    size_t i = wr_profile_segment(r, ss);
+    i = wr_profile_segment_near(r, ss, i);
     wr_profile_eval_seg(r, i, ss, &y, &z, &y1, &z1, &y2, &z2);
     double f = (y + sd->yr0 - Qy) * ty + (z - Qz) * tz;
+    if (fabs(f) < 1e-13) {
+      break; /* on the line to 1e-13 m */
+    }
     double fp = y1 * ty + z1 * tz;
     if (!(fabs(fp) > 1e-6)) {
       return -1;
@@ -33,14 +37,8 @@ static int rail_cross(const side_data *sd, double Qy, double Qz, double ty, doub
     if (sn < 0.0 || sn > L) {
       return -1;
     }
-    double d = fabs(sn - ss);
     ss = sn;
-    if (d < 1e-14) {
-      break;
-    }
   }
-  size_t i = wr_profile_segment(r, ss);
-  wr_profile_eval_seg(r, i, ss, &y, &z, &y1, &z1, &y2, &z2);
   *s = ss;
   *zeta = (y + sd->yr0 - Qy) * tz - (z - Qz) * ty;
   *ang = -atan2(z1, y1);
@@ -59,6 +57,9 @@ static int wheel_cross(const wr_geom *g, const side_data *sd, const pose *p, dou
       return -1;
     }
     double f = (sp->Y - Qy) * ty + (sp->Z - Qz) * tz;
+    if (fabs(f) < 1e-13) {
+      break;
+    }
     double fp = sp->dY * ty + sp->dZ * tz;
     if (!(fabs(fp) > 1e-6)) {
       return -1;
@@ -67,15 +68,7 @@ static int wheel_cross(const wr_geom *g, const side_data *sd, const pose *p, dou
     if (sn < 0.0 || sn > L) {
       return -1;
     }
-    double d = fabs(sn - ss);
     ss = sn;
-    if (d < 1e-14) {
-      break;
-    }
-  }
-  wr_geom_sil_eval(g, sd, p, ss, &hint, sp);
-  if (!sp->ok) {
-    return -1;
   }
   *s = ss;
   *zeta = (sp->Y - Qy) * tz - (sp->Z - Qz) * ty;
@@ -102,7 +95,7 @@ wr_status wr_geom_strips(const wr_geom *g, const wr_geom_state *st, int side, in
   /* march from the reference point to each side; store in a temporary order */
   static const int dirs[2] = {-1, 1};
   double tu[2][WR_STRIPS_MAX], th[2][WR_STRIPS_MAX], tax[2][WR_STRIPS_MAX], txc[2][WR_STRIPS_MAX],
-      tr[2][WR_STRIPS_MAX], ta[2][WR_STRIPS_MAX];
+      tr[2][WR_STRIPS_MAX], ta[2][WR_STRIPS_MAX], tw[2][WR_STRIPS_MAX];
   int cnt[2] = {0, 0};
   int kmax = (int)floor(half_width / du);
   if (2 * kmax + 1 > WR_STRIPS_MAX) {
@@ -140,6 +133,9 @@ wr_status wr_geom_strips(const wr_geom *g, const wr_geom_state *st, int side, in
       txc[d][m] = sp.lead - sp0.lead;
       tr[d][m] = sp.r;
       ta[d][m] = ang;
+      /* the wheel's slope in the patch frame: (W' . n) / (W' . t), n = (tz, -ty) */
+      double wt = sp.dY * ty + sp.dZ * tz, wn = sp.dY * tz - sp.dZ * ty;
+      tw[d][m] = fabs(wt) > 0.0 ? wn / wt : 0.0;
       hprev = h;
       if (j == kmax) {
         truncated = 1;
@@ -154,6 +150,7 @@ wr_status wr_geom_strips(const wr_geom *g, const wr_geom_state *st, int side, in
     out->xc[n] = txc[0][m];
     out->r[n] = tr[0][m];
     out->ang[n] = ta[0][m];
+    out->wslope[n] = tw[0][m];
   }
   out->iref = n;
   for (int m = 0; m < cnt[1]; ++m, ++n) {
@@ -163,6 +160,7 @@ wr_status wr_geom_strips(const wr_geom *g, const wr_geom_state *st, int side, in
     out->xc[n] = txc[1][m];
     out->r[n] = tr[1][m];
     out->ang[n] = ta[1][m];
+    out->wslope[n] = tw[1][m];
   }
   out->n = n;
   out->du = du;

@@ -45,6 +45,19 @@ struct wr_load {
   wr_strips strips[2][MC];
   wr_status pst[2][MC];
   wr_hertz_shape cache[2][MC];
+  /* the linear model about the reference pose qref (exact geometry there) */
+  double qref[2];
+  int active[2][MC];            /* contact carries a patch (not merged, valid) */
+  wr_strips strips0[2][MC];     /* strips at the pose qs (strip models) */
+  double qs[2];                 /* pose of strips0 */
+  int have_strips;              /* strips0 valid for this position */
+  double resample_dz, resample_dr; /* resample the strips beyond this pose change */
+  double stop_factor;           /* strips reach where the gap is this many Hertz approaches */
+  /* strip models' surrogate for the Newton iterations, per patch: the force
+   * N0, stiffness k0 at the pose qref, the centroid point (track) */
+  double N0[2][MC], k0[2][MC], cY[2][MC], cZ[2][MC], patch_uc[2][MC];
+  int have_prev;   /* the last solve's elastic offsets from the rigid pose: warm start */
+  double prev_dz, prev_droll;
   wr_load_info info;
 };
 
@@ -90,6 +103,8 @@ wr_status wr_load_alloc(wr_geom *g, const wr_material *m, const wr_load_options 
   L->nopt.model = o->model;
   L->nopt.kp_epsilon = o->kp_epsilon;
   L->nopt.hertz_nstrip = o->hertz_nstrip;
+  L->resample_dz = L->resample_dr = 30e-6;
+  L->stop_factor = 2.5;
   for (int k = 0; k < 2; ++k) {
     for (int j = 0; j < MC; ++j) {
       wr_hertz_shape_invalidate(&L->cache[k][j]);
@@ -113,17 +128,10 @@ static void hertz_AB(const wr_contact_point *c, double *A, double *B) {
   *B = 0.5 * (c->k_wheel_lat + c->k_rail_lat);
 }
 
-/* Hertz patch for approach delta > 0 at contact c, with the shape cache. */
-static wr_status hertz_patch(wr_load *L, int k, int j, const wr_contact_point *c, double delta,
-                             int fill) {
-  double A, B;
-  hertz_AB(c, &A, &B);
-  wr_status st = wr_hertz_shape_update(A, B, &L->cache[k][j]);
-  if (st != WR_OK) {
-    return st;
-  }
+/* Hertz force for approach delta > 0 with the contact's (current) shape. */
+static wr_status hertz_force(wr_load *L, int k, int j, double A, double delta, int fill) {
   wr_hertz h1, h;
-  st = wr_hertz_solve_shape(&L->cache[k][j], A, 1.0, L->mat.estar, &h1);
+  wr_status st = wr_hertz_solve_shape(&L->cache[k][j], A, 1.0, L->mat.estar, &h1);
   if (st != WR_OK) {
     return st;
   }
@@ -131,10 +139,9 @@ static wr_status hertz_patch(wr_load *L, int k, int j, const wr_contact_point *c
   wr_patch *p = &L->patch[k][j];
   if (fill) {
     st = wr_hertz_solve_shape(&L->cache[k][j], A, fn, L->mat.estar, &h);
-    if (st != WR_OK) {
-      return st;
+    if (st == WR_OK) {
+      st = wr_hertz_fill_patch(&h, L->opt.hertz_nstrip, 0.0, 0.0, p);
     }
-    st = wr_hertz_fill_patch(&h, L->opt.hertz_nstrip, 0.0, 0.0, p);
     if (st != WR_OK) {
       return st;
     }
@@ -154,69 +161,196 @@ typedef struct eval_out {
   int loaded[2];  /* loaded patches per side */
 } eval_out;
 
-/* Contact forces at the pose (zc, roll): fills L->trial, the patches and the
- * residuals.  fill: complete patches (pressure strips), for the final state. */
-static wr_status evaluate(wr_load *L, double zc, double roll, int fill, eval_out *e) {
-  wr_status gst = wr_geom_follow(L->g, &L->rigid, zc, roll, &L->trial);
+/* Exact geometry at the pose q (the reference of the linear model below):
+ * every contact followed to q; for the strip models its strips; for Hertz the
+ * shape of its curvatures.  Also marks contacts merged into another patch. */
+static wr_status reference(wr_load *L, const double q[2]) {
+  wr_status gst = wr_geom_follow(L->g, &L->rigid, q[0], q[1], &L->trial);
   if (wr_is_error(gst)) {
     return gst;
   }
+  L->qref[0] = q[0];
+  L->qref[1] = q[1];
   const wr_geom_state *s = &L->trial;
-  memset(e, 0, sizeof *e);
-  e->R[0] = L->opt.load;
   int strips_model = L->opt.model == WR_NORMAL_SEMI_HERTZ || L->opt.model == WR_NORMAL_KIK_PIOTROWSKI;
+  /* The strips are sampled once per position and then moved with the wheel:
+   * their gaps change by the rigid motion of the wheel point on each strip,
+   * n . d - wslope (t . d), first-order exact; resampled when the pose has
+   * moved far (30 um, 30 urad), and at the solution when that is more than
+   * 5 um, 5 urad from the sampling pose (moved strips are then exact to
+   * 0.5 kappa d_t^2 < 1e-9 m). */
+  int resample = strips_model && (!L->have_strips || fabs(q[0] - L->qs[0]) > L->resample_dz ||
+                                  fabs(q[1] - L->qs[1]) > L->resample_dr);
+  if (resample) {
+    L->qs[0] = q[0];
+    L->qs[1] = q[1];
+    L->have_strips = 1;
+  }
   for (int k = 0; k < 2; ++k) {
+    double sgn = k == WR_RIGHT ? 1.0 : -1.0;
     for (int j = 0; j < s->n[k]; ++j) {
       const wr_contact_point *c = &s->c[k][j];
-      wr_patch *p = &L->patch[k][j];
-      L->pst[k][j] = WR_NOCONTACT;
-      empty_patch(p);
+      if (!resample && strips_model) {
+        continue; /* keep the strips and the merging decisions */
+      }
+      L->active[k][j] = 0;
       if (!isfinite(c->gap)) {
         continue;
       }
+      if (!strips_model) {
+        double A, B;
+        hertz_AB(c, &A, &B);
+        wr_status st = wr_hertz_shape_update(A, B, &L->cache[k][j]);
+        if (st != WR_OK) {
+          L->pst[k][j] = st;
+          if (-c->gap > 0.0) {
+            return st; /* a loaded point where Hertz does not apply */
+          }
+          continue;
+        }
+        L->active[k][j] = 1;
+        continue;
+      }
+      /* a point inside an earlier patch's strips belongs to that patch */
+      int merged = 0;
+      for (int i = 0; i < j && !merged; ++i) {
+        if (!L->active[k][i]) {
+          continue;
+        }
+        const wr_contact_point *ci = &s->c[k][i];
+        const wr_strips *si = &L->strips0[k][i];
+        double ty = cos(ci->angle), tz = -sin(ci->angle); /* side-local tangent */
+        double u = sgn * (c->y_track - ci->y_track) * ty + (c->z_track - ci->z_track) * tz;
+        merged = u >= si->u[0] - si->du && u <= si->u[si->n - 1] + si->du;
+      }
+      if (merged) {
+        continue;
+      }
+      wr_strips *sp = &L->strips0[k][j];
+      /* strip width about a tenth of the Hertz half-width b of the point
+       * (narrow flange patches), within the option; strips as far as the
+       * gap stays below a few times the expected approach */
+      double du = L->opt.strip_width, stop = L->opt.strip_stop;
+      {
+        double A, B;
+        hertz_AB(c, &A, &B);
+        wr_hertz h;
+        double cz = fmax(cos(c->angle), 0.2);
+        if (wr_hertz_solve(A, B, L->opt.load * 0.5 / cz, L->mat.estar, &h) == WR_OK && h.b > 0.0) {
+          du = fmin(du, fmax(h.b / 15.0, 0.01e-3));
+          stop = fmin(stop, fmax(L->stop_factor * h.delta, 0.02e-3));
+        }
+      }
+      wr_status st = wr_geom_strips(L->g, s, k, j, du, stop, L->opt.strip_half_width, sp);
+      if (wr_is_error(st) && st != WR_ERANGE) {
+        return st;
+      }
+      if (sp->n < 3) {
+        continue;
+      }
+      L->active[k][j] = 1;
+    }
+  }
+  return gst;
+}
+
+/* The gaps of a contact's strips at the pose q, moved from the pose qs. */
+static void move_strips(const wr_load *L, int k, int j, const double q[2], wr_strips *sp) {
+  const wr_contact_point *c = &L->trial.c[k][j];
+  const wr_strips *s0 = &L->strips0[k][j];
+  /* copy the used part only (the arrays are WR_STRIPS_MAX long) */
+  size_t nb = (size_t)s0->n * sizeof(double);
+  sp->n = s0->n;
+  sp->du = s0->du;
+  sp->iref = s0->iref;
+  memcpy(sp->u, s0->u, nb);
+  memcpy(sp->h, s0->h, nb);
+  memcpy(sp->ax, s0->ax, nb);
+  memcpy(sp->xc, s0->xc, nb);
+  memcpy(sp->r, s0->r, nb);
+  memcpy(sp->ang, s0->ang, nb);
+  memcpy(sp->wslope, s0->wslope, nb);
+  double sgn = k == WR_RIGHT ? 1.0 : -1.0;
+  double ty = cos(c->angle), tz = -sin(c->angle); /* side-local tangent */
+  double Ty = sgn * ty, Tz = tz, ny = c->ny, nz = c->nz; /* track frame */
+  double dz = q[0] - L->qs[0], dr = q[1] - L->qs[1];
+  for (int m = 0; m < sp->n; ++m) {
+    double Y = c->y_track + sgn * sp->u[m] * ty, Z = c->z_track + sp->u[m] * tz;
+    double dY = -(Z - L->qs[0]) * dr, dZ = dz + (Y - L->trial.y) * dr;
+    sp->h[m] += ny * dY + nz * dZ - sp->wslope[m] * (Ty * dY + Tz * dZ);
+  }
+}
+
+/* Contact forces at the pose q from the linear model about the reference:
+ * Hertz points' gaps gap + (d gap/dzc) dzc + (d gap/droll) droll, strips'
+ * gaps h + rates . dq; curvatures and shapes kept.  fill: complete patches. */
+static wr_status forces(wr_load *L, const double q[2], int fill, int surrogate, eval_out *e) {
+  const wr_geom_state *s = &L->trial;
+  memset(e, 0, sizeof *e);
+  e->R[0] = L->opt.load;
+  double dz = q[0] - L->qref[0], dr = q[1] - L->qref[1];
+  (void)dz;
+  int strips_model = L->opt.model == WR_NORMAL_SEMI_HERTZ || L->opt.model == WR_NORMAL_KIK_PIOTROWSKI;
+  for (int k = 0; k < 2; ++k) {
+    double sgn = k == WR_RIGHT ? 1.0 : -1.0;
+    for (int j = 0; j < s->n[k]; ++j) {
+      const wr_contact_point *c = &s->c[k][j];
+      wr_patch *p = &L->patch[k][j];
+      empty_patch(p);
+      if (!L->active[k][j]) {
+        if (!(L->pst[k][j] < 0)) {
+          L->pst[k][j] = WR_NOCONTACT;
+        }
+        continue;
+      }
+      L->pst[k][j] = WR_NOCONTACT;
       wr_status st;
       if (!strips_model) {
-        double delta = -c->gap * cos(c->angle);
+        double gap = c->gap - dz + c->dgap_droll * dr;
+        double delta = -gap * cos(c->angle);
         if (!(delta > 0.0)) {
           continue;
         }
-        st = hertz_patch(L, k, j, c, delta, fill);
-      } else {
-        /* a point inside an earlier patch's strips belongs to that patch */
-        int merged = 0;
-        for (int i = 0; i < j && !merged; ++i) {
-          if (L->pst[k][i] != WR_OK && L->pst[k][i] != WR_EDGE) {
-            continue;
-          }
-          const wr_contact_point *ci = &s->c[k][i];
-          const wr_strips *si = &L->strips[k][i];
-          double ty = cos(ci->angle), tz = -sin(ci->angle); /* side-local tangent */
-          double sgn = k == WR_RIGHT ? 1.0 : -1.0;
-          double u = sgn * (c->y_track - ci->y_track) * ty + (c->z_track - ci->z_track) * tz;
-          merged = si->n > 0 && u >= si->u[0] - si->du && u <= si->u[si->n - 1] + si->du;
-        }
-        if (merged) {
-          continue;
-        }
+        double A, B;
+        hertz_AB(c, &A, &B);
+        st = hertz_force(L, k, j, A, delta, fill);
+      } else if (!surrogate) {
         wr_strips *sp = &L->strips[k][j];
-        st = wr_geom_strips(L->g, s, k, j, L->opt.strip_width, L->opt.strip_stop,
-                            L->opt.strip_half_width, sp);
-        if (wr_is_error(st) && st != WR_ERANGE) {
-          return st;
-        }
-        if (sp->n < 3) {
+        move_strips(L, k, j, q, sp);
+        st = wr_normal_solve(sp, &L->mat, &L->nopt, p);
+        double ty = cos(c->angle), tz = -sin(c->angle);
+        L->N0[k][j] = st == WR_OK || st == WR_EDGE ? p->fn : 0.0;
+        L->k0[k][j] = st == WR_OK || st == WR_EDGE ? p->stiffness : 0.0;
+        L->cY[k][j] = c->y_track + sgn * p->u_c * ty;
+        L->cZ[k][j] = c->z_track + p->u_c * tz;
+        L->patch_uc[k][j] = p->u_c;
+      } else {
+        /* the surrogate: N = N0 (1 + da / d)^1.5, d = 1.5 N0 / k0 (a power
+         * law with the patch's force and stiffness at qref), da the change of
+         * approach of the centroid point from qref */
+        st = WR_OK;
+        double N0 = L->N0[k][j], kk = L->k0[k][j];
+        if (!(N0 > 0.0) || !(kk > 0.0)) {
           continue;
         }
-        st = wr_normal_solve(sp, &L->mat, &L->nopt, p);
+        double Y = L->cY[k][j], Z = L->cZ[k][j];
+        double ddr = q[1] - L->qref[1], ddz = q[0] - L->qref[0];
+        double da = -(c->ny * (-(Z - L->qref[0]) * ddr) + c->nz * (ddz + (Y - s->y) * ddr));
+        double d = 1.5 * N0 / kk, x = 1.0 + da / d;
+        if (!(x > 0.0)) {
+          continue;
+        }
+        p->fn = N0 * pow(x, 1.5);
+        p->stiffness = kk * sqrt(x);
+        p->u_c = L->patch_uc[k][j];
       }
       if (st == WR_NOCONTACT) {
         continue;
       }
+      L->pst[k][j] = st;
       if (wr_is_error(st)) {
-        L->pst[k][j] = st;
         return st;
       }
-      L->pst[k][j] = st;
       double N = p->fn;
       if (!(N > 0.0)) {
         continue;
@@ -224,17 +358,16 @@ static wr_status evaluate(wr_load *L, double zc, double roll, int fill, eval_out
       e->loaded[k]++;
       /* force along the normal at the pressure centroid (the patch's u axis
        * is the rail tangent, pointing to the field side) */
-      double sgn = k == WR_RIGHT ? 1.0 : -1.0;
       double ty = cos(c->angle), tz = -sin(c->angle);
       double Y = c->y_track + sgn * p->u_c * ty, Z = c->z_track + p->u_c * tz;
       double ny = c->ny, nz = c->nz;
-      double arm = (Y - s->y) * nz - (Z - zc) * ny;
+      double arm = (Y - s->y) * nz - (Z - q[0]) * ny;
       e->R[0] += N * nz;
       e->R[1] += N * arm;
       e->fy += N * ny;
       /* Jacobian: d N = stiffness * d approach */
       double da_dz = -nz;
-      double da_dr = -(ny * (-(Z - zc)) + nz * (Y - s->y));
+      double da_dr = -(ny * (-(Z - q[0])) + nz * (Y - s->y));
       double kN = p->stiffness;
       e->J[0][0] += kN * da_dz * nz;
       e->J[0][1] += kN * da_dr * nz;
@@ -242,7 +375,7 @@ static wr_status evaluate(wr_load *L, double zc, double roll, int fill, eval_out
       e->J[1][1] += kN * da_dr * arm;
     }
   }
-  return gst;
+  return WR_OK;
 }
 
 static double rnorm(const wr_load *L, const eval_out *e) {
@@ -303,77 +436,153 @@ static wr_status solve_hertz(wr_load *L) {
   return worst;
 }
 
-/* Newton's method on (zc, roll) -- or zc alone for WR_LOAD_VERTICAL -- from
- * the rigid pose lowered by dz0; the final state with complete patches. */
-static wr_status newton(wr_load *L, double dz0, wr_load_balance bal) {
-  double q[2] = {L->rigid.zc + dz0, L->rigid.roll};
-  eval_out e;
-  wr_status st = evaluate(L, q[0], q[1], 0, &e);
-  if (wr_is_error(st)) {
-    return st;
-  }
+static double resid(const wr_load *L, const eval_out *e, int full) {
+  return full ? rnorm(L, e) : fabs(e->R[0]) / L->opt.load;
+}
+
+/* Newton's method on q = (zc, roll) -- or zc alone for WR_LOAD_VERTICAL -- on
+ * the linear model about the reference pose qref; returns 0 when converged to
+ * tol, -1 when a wheel stays unloaded, -2 when the line search fails. */
+static int inner(wr_load *L, double q[2], wr_load_balance bal, double dz0, eval_out *e, int *iters) {
   int full = bal == WR_LOAD_FULL;
-  double r = full ? rnorm(L, &e) : fabs(e.R[0]) / L->opt.load;
-  int it = 0;
-  for (; it < L->opt.max_iter && r > L->opt.tol; ++it) {
+  int sur = L->opt.model == WR_NORMAL_SEMI_HERTZ || L->opt.model == WR_NORMAL_KIK_PIOTROWSKI;
+  if (wr_is_error(forces(L, q, 0, sur, e))) {
+    return -2;
+  }
+  double r = resid(L, e, full);
+  int unloaded = 0;
+  for (int it = 0; it < L->opt.max_iter; ++it, ++*iters) {
+    if (!(r > L->opt.tol)) {
+      return 0;
+    }
+    unloaded = (e->loaded[0] == 0 || e->loaded[1] == 0) ? unloaded + 1 : 0;
+    if (full && unloaded > 4) {
+      return -1;
+    }
     double dq[2] = {0.0, 0.0};
-    double det = e.J[0][0] * e.J[1][1] - e.J[0][1] * e.J[1][0];
-    if (e.loaded[0] == 0 && e.loaded[1] == 0) {
+    double det = e->J[0][0] * e->J[1][1] - e->J[0][1] * e->J[1][0];
+    if (e->loaded[0] == 0 && e->loaded[1] == 0) {
       dq[0] = dz0; /* nothing touches: lower the wheelset */
     } else if (!full) {
-      dq[0] = e.J[0][0] > 0.0 || e.J[0][0] < 0.0 ? -e.R[0] / e.J[0][0] : dz0;
-    } else if (e.loaded[0] == 0 || e.loaded[1] == 0 || !(fabs(det) > 0.0)) {
-      /* one wheel carries nothing: roll toward it */
-      dq[1] = e.loaded[0] == 0 ? -dz0 / 0.75 : dz0 / 0.75;
+      dq[0] = fabs(e->J[0][0]) > 0.0 ? -e->R[0] / e->J[0][0] : dz0;
+    } else if (e->loaded[0] == 0 || e->loaded[1] == 0 || !(fabs(det) > 0.0)) {
+      dq[1] = e->loaded[0] == 0 ? -dz0 / 0.75 : dz0 / 0.75; /* roll toward the unloaded wheel */
     } else {
-      dq[0] = -(e.J[1][1] * e.R[0] - e.J[0][1] * e.R[1]) / det;
-      dq[1] = -(-e.J[1][0] * e.R[0] + e.J[0][0] * e.R[1]) / det;
+      dq[0] = -(e->J[1][1] * e->R[0] - e->J[0][1] * e->R[1]) / det;
+      dq[1] = -(-e->J[1][0] * e->R[0] + e->J[0][0] * e->R[1]) / det;
     }
-    double t = 1.0, rn = INFINITY;
+    double t = 1.0, rn = INFINITY, qn[2];
     eval_out en;
-    wr_status sn = WR_OK;
     int ok = 0;
     for (int ls = 0; ls < 30; ++ls, t *= 0.5) {
-      sn = evaluate(L, q[0] + t * dq[0], q[1] + t * dq[1], 0, &en);
-      if (wr_is_error(sn)) {
+      qn[0] = q[0] + t * dq[0];
+      qn[1] = q[1] + t * dq[1];
+      if (wr_is_error(forces(L, qn, 0, sur, &en))) {
         continue;
       }
-      rn = full ? rnorm(L, &en) : fabs(en.R[0]) / L->opt.load;
-      if (rn < r || e.loaded[0] == 0 || e.loaded[1] == 0) {
+      rn = resid(L, &en, full);
+      if (rn < r || e->loaded[0] == 0 || e->loaded[1] == 0) {
         ok = 1;
         break;
       }
     }
     if (!ok) {
-      return wr_is_error(sn) ? sn : WR_ENOCONV;
+      return -2;
     }
-    q[0] += t * dq[0];
-    q[1] += t * dq[1];
-    e = en;
+    q[0] = qn[0];
+    q[1] = qn[1];
+    *e = en;
     r = rn;
   }
-  st = evaluate(L, q[0], q[1], 1, &e);
-  if (wr_is_error(st)) {
-    return st;
+  return r > L->opt.tol ? -2 : 0;
+}
+
+/* The equilibrium: Newton on the linear model about an exact reference,
+ * re-linearised at the result until the exact geometry there is in
+ * equilibrium (the linear model is first-order exact, so each outer step
+ * squares the error).  Leaves the final state with complete patches. */
+static wr_status newton(wr_load *L, double dz0, wr_load_balance bal) {
+  double q[2] = {L->rigid.zc + dz0, L->rigid.roll};
+  if (L->have_prev && bal == WR_LOAD_FULL) {
+    q[0] = L->rigid.zc + L->prev_dz;
+    q[1] = L->rigid.roll + L->prev_droll;
+  }
+  int full = bal == WR_LOAD_FULL, iters = 0, outer = 0;
+  eval_out e;
+  wr_status st = WR_OK;
+  for (; outer < 12; ++outer) {
+    st = reference(L, q);
+    if (wr_is_error(st)) {
+      return st;
+    }
+    if (wr_is_error(forces(L, q, 0, 0, &e))) {
+      return WR_ENOCONV;
+    }
+    if (!(resid(L, &e, full) > L->opt.tol) && e.loaded[0] > 0 && e.loaded[1] > 0) {
+      break; /* the exact reference itself is in equilibrium */
+    }
+    int r = inner(L, q, bal, dz0, &e, &iters);
+    if (r == -1) {
+      return WR_NOCONTACT;
+    }
+    if (r != 0) {
+      return WR_ENOCONV;
+    }
+  }
+  if (outer >= 12) {
+    return WR_ENOCONV;
+  }
+  if (L->opt.model == WR_NORMAL_SEMI_HERTZ || L->opt.model == WR_NORMAL_KIK_PIOTROWSKI) {
+    /* the strips sampled at (or within 5 um, 5 urad of) the solution itself,
+     * where moved strips are exact to 0.5 kappa d^2 < 1e-9 m; iterate on if
+     * that moves the solution */
+    int ok = 0;
+    for (int extra = 0; extra < 6 && !ok; ++extra) {
+      int far = fabs(q[0] - L->qs[0]) > 5e-6 || fabs(q[1] - L->qs[1]) > 5e-6;
+      L->resample_dz = L->resample_dr = far ? 0.0 : INFINITY;
+      st = reference(L, q);
+      L->resample_dz = L->resample_dr = 30e-6;
+      if (wr_is_error(st)) {
+        return st;
+      }
+      if (wr_is_error(forces(L, q, 0, 0, &e))) {
+        return WR_ENOCONV;
+      }
+      if (!(resid(L, &e, full) > L->opt.tol)) {
+        ok = 1;
+        break;
+      }
+      if (inner(L, q, bal, dz0, &e, &iters) != 0) {
+        return WR_ENOCONV;
+      }
+    }
+    if (!ok) {
+      return WR_ENOCONV;
+    }
+  }
+  forces(L, q, 1, 0, &e);
+  if (resid(L, &e, full) > L->opt.tol) {
+    return WR_ENOCONV;
   }
   L->state = L->trial;
   L->info.fz_residual = e.R[0];
   L->info.mx_residual = e.R[1];
   L->info.fy_total = e.fy;
-  L->info.iterations = it;
+  L->info.iterations = iters;
+  L->info.outer = outer + 1;
   L->info.balance = bal;
+  L->have_prev = 1;
+  L->prev_dz = q[0] - L->rigid.zc;
+  L->prev_droll = q[1] - L->rigid.roll;
   if (e.loaded[0] == 0 || e.loaded[1] == 0) {
     return WR_NOCONTACT;
-  }
-  r = full ? rnorm(L, &e) : fabs(e.R[0]) / L->opt.load;
-  if (!(r <= L->opt.tol)) {
-    return WR_ENOCONV;
   }
   return st;
 }
 
 wr_status wr_load_solve(wr_load *L, double y, double yaw) {
   memset(&L->info, 0, sizeof L->info);
+  L->have_strips = 0;
   L->info.fz_residual = L->info.mx_residual = NAN;
   wr_status gst = wr_geom_solve(L->g, y, yaw, &L->rigid);
   if (wr_is_error(gst) || gst == WR_NOCONTACT) {
@@ -399,10 +608,27 @@ wr_status wr_load_solve(wr_load *L, double y, double yaw) {
     }
   }
   dz0 = nd ? dz0 / nd : 5e-5;
-  wr_status st = newton(L, dz0, WR_LOAD_FULL);
-  if (st == WR_ENOCONV || st == WR_NOCONTACT) {
-    /* no roll-moment equilibrium (steep flange contact): vertical only */
-    st = newton(L, dz0, WR_LOAD_VERTICAL);
+  wr_status st = WR_OK;
+  L->stop_factor = 2.5;
+  for (int widen = 0; widen < 3; ++widen) {
+    L->have_strips = 0;
+    st = newton(L, dz0, WR_LOAD_FULL);
+    if (st == WR_ENOCONV || st == WR_NOCONTACT) {
+      /* no roll-moment equilibrium (steep flange contact): vertical only */
+      L->have_strips = 0;
+      st = newton(L, dz0, WR_LOAD_VERTICAL);
+    }
+    /* a strip patch that reaches the end of its strips: sample wider */
+    int edge = 0;
+    for (int k = 0; k < 2; ++k) {
+      for (int j = 0; j < L->state.n[k]; ++j) {
+        edge |= L->pst[k][j] == WR_EDGE;
+      }
+    }
+    if (!edge || wr_is_error(st)) {
+      break;
+    }
+    L->stop_factor *= 2.5;
   }
   if (wr_is_error(st)) {
     return st;
