@@ -38,9 +38,11 @@ add_library(wheelrail ${WR_SOURCES})
 target_include_directories(wheelrail PUBLIC ${CMAKE_SOURCE_DIR}/include
                                      PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(wheelrail PRIVATE ${WR_WARNINGS} -fno-math-errno)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" WR_BUILD_TYPE_UC)
+string(STRIP "${CMAKE_C_FLAGS} ${CMAKE_C_FLAGS_${WR_BUILD_TYPE_UC}} -fno-math-errno" WR_FLAGS_STR)
 target_compile_definitions(wheelrail PRIVATE _POSIX_C_SOURCE=200809L
   WR_COMPILER_ID="${CMAKE_C_COMPILER_ID} ${CMAKE_C_COMPILER_VERSION}"
-  WR_COMPILE_FLAGS="${CMAKE_C_FLAGS} ${CMAKE_C_FLAGS_${CMAKE_BUILD_TYPE}}")
+  "WR_COMPILE_FLAGS=\"${WR_FLAGS_STR}, ${CMAKE_BUILD_TYPE} build\"")
 target_link_libraries(wheelrail PUBLIC PkgConfig::GSL PkgConfig::FFTW PkgConfig::FYAML m)
 # -fno-math-errno (above): the library never reads errno after a libm call, and
 # without it the square roots in the hot loops (geometry scan, Kik-Piotrowski's

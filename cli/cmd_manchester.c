@@ -1,12 +1,134 @@
-/* cmd_manchester.c -- wheelrail manchester (the benchmark driver lands with
- * the normal-contact models). */
+/* cmd_manchester.c -- wheelrail manchester: the Manchester contact benchmark,
+ * case A (seed 001 sec. 6) on the built-in defaults or given profiles. */
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include "cli.h"
 
+static const char usage[] =
+    "usage: wheelrail manchester [--case A1.1|A1.2|A1|all] [--normal MODEL[,MODEL...]|all]\n"
+    "                            [--wheel FILE|NAME --rail FILE|NAME] [--runs N] [--no-plot] [-o DIR]\n"
+    "\n"
+    "The Manchester contact benchmark, case A-1: lateral displacement 0 ... 10 mm in\n"
+    "0.5 mm steps (A1.1), with yaw 0 ... -24 mrad (A1.2); axle load 20 kN at the axle\n"
+    "centre, E = 2.1e11 Pa, nu = 0.28, the benchmark wheelset and track.  Without\n"
+    "options: every sub-case with every model on generated S1002 / benchmark UIC60.\n"
+    "  --case NAME        A1.1, A1.2, A1 (both) or all (default all)\n"
+    "  --normal LIST      hertz, multi-hertz, semi-hertz, kik-piotrowski or all (default)\n"
+    "  --wheel, --rail    profiles (file or standard name; default S1002 and UIC60-MB);\n"
+    "                     --inclination 1:N applies to generated rails\n"
+    "  --runs N           repetitions for the timing of each sub-case (default 1000; 0: none)\n"
+    "  --no-plot          no PNG plots\n"
+    "  -o DIR             output directory (default ./manchester): <case>_<model>.csv,\n"
+    "                     <case>_<model>_patches.csv, report.md and the plots\n";
+
+static int parse_models(const char *v, unsigned *mask) {
+  if (strcmp(v, "all") == 0) {
+    *mask = (1u << WR_NORMAL_HERTZ) | (1u << WR_NORMAL_MULTI_HERTZ) |
+            (1u << WR_NORMAL_SEMI_HERTZ) | (1u << WR_NORMAL_KIK_PIOTROWSKI);
+    return 0;
+  }
+  char buf[256];
+  snprintf(buf, sizeof buf, "%s", v);
+  *mask = 0;
+  for (char *t = strtok(buf, ","); t; t = strtok(NULL, ",")) {
+    wr_normal_model m;
+    if (wr_normal_model_parse(t, &m) != WR_OK || m == WR_NORMAL_EXACT) {
+      cli_usage_error("manchester", "--normal: unknown model \"%s\" (hertz, multi-hertz, "
+                                    "semi-hertz, kik-piotrowski, all)", t);
+      return -1;
+    }
+    *mask |= 1u << m;
+  }
+  return 0;
+}
+
 int cmd_manchester(int argc, char **argv) {
-  (void)argc;
-  (void)argv;
-  fprintf(stderr, "wheelrail manchester: not yet available in this build\n");
-  return EXIT_FAIL;
+  cli_geom_args ga;
+  cli_geom_args_default(&ga);
+  wr_mb_options mo;
+  wr_mb_options_default(&mo);
+  const char *dir = "manchester";
+  int no_plot = 0;
+  for (int i = 1; i < argc; ++i) {
+    const char *v;
+    int r;
+    if (cli_flag(argv, i, "--help") || cli_flag(argv, i, "-h")) {
+      fputs(usage, stdout);
+      return EXIT_OK;
+    }
+    if ((r = cli_geom_option("manchester", argc, argv, &i, &ga))) {
+      if (r < 0) {
+        return EXIT_USAGE;
+      }
+    } else if ((r = cli_opt(argc, argv, &i, "--case", &v))) {
+      if (r < 0) {
+        return EXIT_USAGE;
+      }
+      wr_mb_case c;
+      if (strcmp(v, "all") == 0 || strcmp(v, "A1") == 0) {
+        mo.cases = (1u << WR_MB_A11) | (1u << WR_MB_A12);
+      } else if (wr_mb_case_parse(v, &c) == WR_OK && (c == WR_MB_A11 || c == WR_MB_A12)) {
+        mo.cases = 1u << c;
+      } else {
+        return cli_usage_error("manchester", "--case: A1.1, A1.2, A1 or all, not \"%s\"", v);
+      }
+    } else if ((r = cli_opt(argc, argv, &i, "--normal", &v))) {
+      if (r < 0 || parse_models(v, &mo.normal)) {
+        return EXIT_USAGE;
+      }
+    } else if ((r = cli_opt(argc, argv, &i, "--runs", &v))) {
+      double x;
+      if (r < 0 || cli_number("manchester", "--runs", v, &x)) {
+        return EXIT_USAGE;
+      }
+      if (!(x >= 0.0 && x <= 1e7) || x != (double)(int)x) {
+        return cli_usage_error("manchester", "--runs: a whole number >= 0");
+      }
+      mo.timing_runs = (int)x;
+    } else if (cli_flag(argv, i, "--no-plot")) {
+      no_plot = 1;
+    } else if ((r = cli_opt(argc, argv, &i, "-o", &v)) || (r = cli_opt(argc, argv, &i, "--output", &v))) {
+      if (r < 0) {
+        return EXIT_USAGE;
+      }
+      dir = v;
+    } else {
+      return cli_usage_error("manchester", "unknown option or argument \"%s\"", argv[i]);
+    }
+  }
+  wr_error err;
+  wr_error_clear(&err);
+  wr_profile *w = NULL, *r = NULL;
+  if (cli_load_profile(ga.wheel, WR_PROFILE_WHEEL, ga.inclination, &w, &err) != WR_OK) {
+    return cli_fail("wheel", &err);
+  }
+  if (cli_load_profile(ga.rail, WR_PROFILE_RAIL, ga.inclination, &r, &err) != WR_OK) {
+    wr_profile_free(w);
+    return cli_fail("rail", &err);
+  }
+  mo.ws = ga.ws;
+  mo.tr = ga.tr;
+  mo.wheel_name = ga.wheel;
+  mo.rail_name = ga.rail;
+  wr_status st = wr_mb_run(w, r, &mo, dir, cli_progress, (void *)"manchester", &err);
+  cli_progress_end();
+  wr_profile_free(w);
+  wr_profile_free(r);
+  if (st != WR_OK) {
+    if (st == WR_EINTR) {
+      fprintf(stderr, "wheelrail: interrupted; the unfinished outputs were not written\n");
+      return EXIT_INTERRUPTED;
+    }
+    return cli_fail("manchester", &err);
+  }
+  if (!no_plot) {
+    const char *args[] = {dir, NULL};
+    if (cli_run_python("plot_manchester.py", args) != 0) {
+      return cli_failf("manchester: the plots were not made (the tables and report in %s are complete)", dir);
+    }
+  }
+  printf("wheelrail: Manchester benchmark written to %s/ (report.md)\n", dir);
+  return EXIT_OK;
 }

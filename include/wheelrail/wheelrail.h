@@ -15,6 +15,7 @@
 #include "wheelrail/geometry.h"
 #include "wheelrail/tables.h"
 #include "wheelrail/load.h"
+#include "wheelrail/manchester.h"
 #include "wheelrail/exact.h"
 #include "wheelrail/hunting.h"
 

@@ -409,8 +409,33 @@ static wr_status solve_hertz(wr_load *L) {
   }
   double W = L->opt.load;
   double N[2] = {-W * m[1] / det, W * m[0] / det};
+  L->info.balance = WR_LOAD_FULL;
   if (!(N[0] > 0.0) || !(N[1] > 0.0)) {
-    return WR_NOCONTACT; /* a wheel would have to pull: it lifts */
+    /* A wheel would have to pull: no roll-moment equilibrium on these two
+     * points (steep flange contact, see load.h).  Vertical balance only, the
+     * load split by the elastic approach d of both points at the kinematic
+     * roll: N_k = K_k (d cos g_k)^1.5, sum N_k cos g_k = W, so
+     * d = (W / sum K_k cos^2.5 g_k)^(2/3). */
+    double sumK = 0.0, K[2], cg[2];
+    for (int k = 0; k < 2; ++k) {
+      const wr_contact_point *c = &r->c[k][0];
+      double A, B;
+      hertz_AB(c, &A, &B);
+      wr_hertz h1;
+      wr_status st = wr_hertz_solve(A, B, 1.0, L->mat.estar, &h1);
+      if (st != WR_OK) {
+        L->pst[k][0] = st;
+        return st;
+      }
+      cg[k] = -c->nz; /* cos of the contact angle */
+      K[k] = 1.0 / pow(h1.delta, 1.5);
+      sumK += K[k] * pow(cg[k], 2.5);
+    }
+    double d = pow(W / sumK, 2.0 / 3.0);
+    for (int k = 0; k < 2; ++k) {
+      N[k] = K[k] * pow(d * cg[k], 1.5);
+    }
+    L->info.balance = WR_LOAD_VERTICAL;
   }
   wr_status worst = WR_OK;
   for (int k = 0; k < 2; ++k) {

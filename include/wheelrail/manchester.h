@@ -1,0 +1,61 @@
+/* wheelrail/manchester.h -- the Manchester contact benchmark, case A
+ * (seed 001 sec. 6; Shackleton & Iwnicki, VSD 46 (2008) 129-149).
+ *
+ * Case A-1 (normal contact, static wheelset): A1.1 lateral displacement
+ * y = 0 ... 10 mm in 0.5 mm steps; A1.2 the same with yaw 0 ... -24 mrad in
+ * -1.2 mrad steps (table 6.2: all negative).  Case A-2 (tangential contact)
+ * rolls the same wheelset at 2 m/s.  Benchmark wheelset and track: tape
+ * circle radius 460 mm at 70 mm from the flange back, flange-back spacing
+ * 1360 mm, gauge 1435 mm at 14 mm, axle load 20 kN at the axle centre,
+ * E = 2.1e11 Pa, nu = 0.28, mu = 0.3; rigid wheelset and track, elastic
+ * contact.
+ *
+ * The driver writes, into a directory:
+ *   <case>_<model>.csv          one row per contact patch (columns below)
+ *   <case>_<model>_patches.csv  the patches strip by strip (for the plots)
+ *   wheel.txt, rail.txt         the placed profiles (local coordinates)
+ *   report.md                   every item of table 6.3 per sub-case and model,
+ *                               the time of repeated runs, the computer
+ * Plots are made from these by tools/plot_manchester.py (the CLI runs it). */
+#ifndef WHEELRAIL_MANCHESTER_H
+#define WHEELRAIL_MANCHESTER_H
+
+#include "wheelrail/contact.h"
+#include "wheelrail/geometry.h"
+#include "wheelrail/load.h"
+#include "wheelrail/profile.h"
+#include "wheelrail/status.h"
+#include "wheelrail/tables.h"
+
+typedef enum wr_mb_case { WR_MB_A11 = 0, WR_MB_A12, WR_MB_A21, WR_MB_A22, WR_MB_NCASES } wr_mb_case;
+
+/* "A1.1", "A1.2", "A2.1", "A2.2" */
+const char *wr_mb_case_name(wr_mb_case c);
+wr_status wr_mb_case_parse(const char *name, wr_mb_case *c);
+
+/* Position k (0 ... 20) of a sub-case: y [m], yaw [rad]. */
+void wr_mb_position(wr_mb_case c, int k, double *y, double *yaw);
+#define WR_MB_NPOS 21
+
+typedef struct wr_mb_options {
+  unsigned cases;        /* bit (1 << wr_mb_case) per sub-case; default A1.1 | A1.2 */
+  unsigned normal;       /* bit (1 << wr_normal_model) per model; default hertz, multi-hertz,
+                            semi-hertz, kik-piotrowski */
+  double E, nu;          /* wheel and rail [Pa], [-]; default 2.1e11, 0.28 */
+  double load;           /* axle load [N]; default 20e3 */
+  int timing_runs;       /* repetitions of each sub-case for the timing; default 1000 (0: none) */
+  wr_wheelset_params ws; /* default: the benchmark's */
+  wr_track_params tr;    /* default: the benchmark's */
+  const char *wheel_name, *rail_name; /* for the report */
+} wr_mb_options;
+
+void wr_mb_options_default(wr_mb_options *o);
+
+/* Run the selected sub-cases and models for the wheel and rail profiles (the
+ * same on both sides) and write the outputs into dir (created).  progress may
+ * be NULL; a non-zero return from it stops the run (WR_EINTR, nothing of the
+ * unfinished output is left behind).  Every file is written atomically. */
+wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb_options *o,
+                    const char *dir, wr_progress_fn progress, void *user, wr_error *err);
+
+#endif
