@@ -7,15 +7,21 @@
 #include "cli.h"
 
 static const char usage[] =
-    "usage: wheelrail manchester [--case A1.1|A1.2|A1|all] [--normal MODEL[,MODEL...]|all]\n"
-    "                            [--wheel FILE|NAME --rail FILE|NAME] [--runs N] [--no-plot] [-o DIR]\n"
+    "usage: wheelrail manchester [--case A1.1|A1.2|A1|A2.1|A2.2|A2|all] [--normal LIST|all]\n"
+    "                            [--tangential LIST|all] [--wheel FILE|NAME --rail FILE|NAME]\n"
+    "                            [--runs N] [--no-plot] [-o DIR]\n"
     "\n"
-    "The Manchester contact benchmark, case A-1: lateral displacement 0 ... 10 mm in\n"
-    "0.5 mm steps (A1.1), with yaw 0 ... -24 mrad (A1.2); axle load 20 kN at the axle\n"
-    "centre, E = 2.1e11 Pa, nu = 0.28, the benchmark wheelset and track.  Without\n"
-    "options: every sub-case with every model on generated S1002 / benchmark UIC60.\n"
-    "  --case NAME        A1.1, A1.2, A1 (both) or all (default all)\n"
+    "The Manchester contact benchmark, case A.  A-1 (normal contact): lateral\n"
+    "displacement 0 ... 10 mm in 0.5 mm steps (A1.1), with yaw 0 ... -24 mrad (A1.2);\n"
+    "axle load 20 kN at the axle centre, E = 2.1e11 Pa, nu = 0.28, the benchmark\n"
+    "wheelset and track.  A-2 (tangential contact): the same positions rolling at\n"
+    "2 m/s, free rolling, mu = 0.3 (A2.1, A2.2).  Without options: every sub-case\n"
+    "with every model on generated S1002 / benchmark UIC60.\n"
+    "  --case NAME        A1.1, A1.2, A2.1, A2.2, A1 (both A-1), A2 (both A-2) or all\n"
     "  --normal LIST      hertz, multi-hertz, semi-hertz, kik-piotrowski or all (default)\n"
+    "  --tangential LIST  case A-2: linear, johnson-vermeulen, shen-hedrick-elkins, polach,\n"
+    "                     fastsim, table or all (default)\n"
+    "  --speed M/S, --mu  case A-2: forward speed (default 2) and friction (default 0.3)\n"
     "  --wheel, --rail    profiles (file or standard name; default S1002 and UIC60-MB);\n"
     "                     --inclination 1:N applies to generated rails\n"
     "  --runs N           repetitions for the timing of each sub-case (default 1000; 0: none)\n"
@@ -37,6 +43,29 @@ static int parse_models(const char *v, unsigned *mask) {
     if (wr_normal_model_parse(t, &m) != WR_OK || m == WR_NORMAL_EXACT) {
       cli_usage_error("manchester", "--normal: unknown model \"%s\" (hertz, multi-hertz, "
                                     "semi-hertz, kik-piotrowski, all)", t);
+      return -1;
+    }
+    *mask |= 1u << m;
+  }
+  return 0;
+}
+
+static int parse_tangential(const char *v, unsigned *mask) {
+  if (strcmp(v, "all") == 0) {
+    *mask = 0;
+    for (int t = 0; t < WR_CREEP_EXACT; ++t) {
+      *mask |= 1u << t;
+    }
+    return 0;
+  }
+  char buf[256];
+  snprintf(buf, sizeof buf, "%s", v);
+  *mask = 0;
+  for (char *t = strtok(buf, ","); t; t = strtok(NULL, ",")) {
+    wr_creep_model m;
+    if (wr_creep_model_parse(t, &m) != WR_OK || m == WR_CREEP_EXACT) {
+      cli_usage_error("manchester", "--tangential: unknown model \"%s\" (linear, johnson-vermeulen, "
+                                    "shen-hedrick-elkins, polach, fastsim, table, all)", t);
       return -1;
     }
     *mask |= 1u << m;
@@ -67,12 +96,34 @@ int cmd_manchester(int argc, char **argv) {
         return EXIT_USAGE;
       }
       wr_mb_case c;
-      if (strcmp(v, "all") == 0 || strcmp(v, "A1") == 0) {
+      if (strcmp(v, "all") == 0) {
+        mo.cases = (1u << WR_MB_A11) | (1u << WR_MB_A12) | (1u << WR_MB_A21) | (1u << WR_MB_A22);
+      } else if (strcmp(v, "A1") == 0) {
         mo.cases = (1u << WR_MB_A11) | (1u << WR_MB_A12);
-      } else if (wr_mb_case_parse(v, &c) == WR_OK && (c == WR_MB_A11 || c == WR_MB_A12)) {
+      } else if (strcmp(v, "A2") == 0) {
+        mo.cases = (1u << WR_MB_A21) | (1u << WR_MB_A22);
+      } else if (wr_mb_case_parse(v, &c) == WR_OK) {
         mo.cases = 1u << c;
       } else {
-        return cli_usage_error("manchester", "--case: A1.1, A1.2, A1 or all, not \"%s\"", v);
+        return cli_usage_error("manchester", "--case: A1.1, A1.2, A2.1, A2.2, A1, A2 or all, not \"%s\"", v);
+      }
+    } else if ((r = cli_opt(argc, argv, &i, "--tangential", &v))) {
+      if (r < 0 || parse_tangential(v, &mo.tangential)) {
+        return EXIT_USAGE;
+      }
+    } else if ((r = cli_opt(argc, argv, &i, "--speed", &v))) {
+      if (r < 0 || cli_number("manchester", "--speed", v, &mo.speed)) {
+        return EXIT_USAGE;
+      }
+      if (!(mo.speed > 0.0)) {
+        return cli_usage_error("manchester", "--speed must be > 0");
+      }
+    } else if ((r = cli_opt(argc, argv, &i, "--mu", &v))) {
+      if (r < 0 || cli_number("manchester", "--mu", v, &mo.mu)) {
+        return EXIT_USAGE;
+      }
+      if (!(mo.mu >= 0.0)) {
+        return cli_usage_error("manchester", "--mu must be >= 0");
       }
     } else if ((r = cli_opt(argc, argv, &i, "--normal", &v))) {
       if (r < 0 || parse_models(v, &mo.normal)) {

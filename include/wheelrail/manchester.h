@@ -11,8 +11,13 @@
  * contact.
  *
  * The driver writes, into a directory:
- *   <case>_<model>.csv          one row per contact patch (columns below)
+ *   <case>_<model>.csv          case A-1: one row per contact patch
  *   <case>_<model>_patches.csv  the patches strip by strip (for the plots)
+ *   <case>_<normal>_<tangential>.csv          case A-2: the A-1 columns plus omega_rad_s,
+ *                               xi, eta, phi_1pm, fx_N, fy_N, mz_Nm, fx_track_N,
+ *                               fy_track_N, fz_track_N (creep forces on the wheel)
+ *   <case>_<normal>_fastsim_traction.csv  FASTSIM's tangential stress and
+ *                               adhesion/slip map of every patch
  *   wheel.txt, rail.txt         the placed profiles (local coordinates)
  *   report.md                   every item of table 6.3 per sub-case and model,
  *                               the time of repeated runs, the computer
@@ -24,6 +29,7 @@
 #include "wheelrail/geometry.h"
 #include "wheelrail/load.h"
 #include "wheelrail/profile.h"
+#include "wheelrail/rolling.h"
 #include "wheelrail/status.h"
 #include "wheelrail/tables.h"
 
@@ -38,9 +44,12 @@ void wr_mb_position(wr_mb_case c, int k, double *y, double *yaw);
 #define WR_MB_NPOS 21
 
 typedef struct wr_mb_options {
-  unsigned cases;        /* bit (1 << wr_mb_case) per sub-case; default A1.1 | A1.2 */
+  unsigned cases;        /* bit (1 << wr_mb_case) per sub-case; default all four */
   unsigned normal;       /* bit (1 << wr_normal_model) per model; default hertz, multi-hertz,
                             semi-hertz, kik-piotrowski */
+  unsigned tangential;   /* case A-2: bit (1 << wr_creep_model) per model; default linear,
+                            johnson-vermeulen, shen-hedrick-elkins, polach, fastsim, table */
+  double speed, mu;      /* case A-2: forward speed [m/s] and friction; default 2, 0.3 */
   double E, nu;          /* wheel and rail [Pa], [-]; default 2.1e11, 0.28 */
   double load;           /* axle load [N]; default 20e3 */
   int timing_runs;       /* repetitions of each sub-case for the timing; default 1000 (0: none) */

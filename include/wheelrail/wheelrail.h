@@ -16,6 +16,7 @@
 #include "wheelrail/tables.h"
 #include "wheelrail/load.h"
 #include "wheelrail/manchester.h"
+#include "wheelrail/rolling.h"
 #include "wheelrail/exact.h"
 #include "wheelrail/hunting.h"
 

@@ -1,5 +1,6 @@
-/* manchester.c -- the Manchester contact benchmark, case A-1 (normal contact)
- * (seed 001 sec. 6.1, tables 6.2 and 6.3; wheelrail/manchester.h).
+/* manchester.c -- the Manchester contact benchmark, case A: A-1 normal
+ * contact, A-2 tangential contact at 2 m/s (seed 001 sec. 6.1-6.2, tables
+ * 6.2-6.4; wheelrail/manchester.h).
  *
  * For each selected sub-case and normal model the 21 positions are solved in
  * order (each from the last, as the benchmark's sweep), written one row per
@@ -15,6 +16,8 @@
 
 #include "core/internal.h"
 #include "wheelrail/io.h"
+#include "wheelrail/creeptable.h"
+#include "wheelrail/fastsim.h"
 #include "wheelrail/manchester.h"
 
 static const char *const case_names[WR_MB_NCASES] = {"A1.1", "A1.2", "A2.1", "A2.2"};
@@ -39,7 +42,12 @@ void wr_mb_position(wr_mb_case c, int k, double *y, double *yaw) {
 }
 
 void wr_mb_options_default(wr_mb_options *o) {
-  o->cases = (1u << WR_MB_A11) | (1u << WR_MB_A12);
+  o->cases = (1u << WR_MB_A11) | (1u << WR_MB_A12) | (1u << WR_MB_A21) | (1u << WR_MB_A22);
+  o->tangential = (1u << WR_CREEP_LINEAR) | (1u << WR_CREEP_JOHNSON_VERMEULEN) |
+                  (1u << WR_CREEP_SHEN_HEDRICK_ELKINS) | (1u << WR_CREEP_POLACH) |
+                  (1u << WR_CREEP_FASTSIM) | (1u << WR_CREEP_TABLE);
+  o->speed = 2.0;
+  o->mu = 0.3;
   o->normal = (1u << WR_NORMAL_HERTZ) | (1u << WR_NORMAL_MULTI_HERTZ) |
               (1u << WR_NORMAL_SEMI_HERTZ) | (1u << WR_NORMAL_KIK_PIOTROWSKI);
   o->E = 2.1e11;
@@ -67,11 +75,17 @@ static void num(FILE *fp, double v) {
   }
 }
 
-static void csv_header(FILE *fp) {
+static void csv_header(FILE *fp, int a2) {
   fputs("case,model,step,y_mm,yaw_mrad,side,contact,roll_mrad,dz_mm,x_mm,y_wheel_mm,z_wheel_mm,"
         "y_rail_mm,z_rail_mm,angle_mrad,rolling_radius_mm,delta_r_mm,fn_N,area_mm2,a_mm,b_mm,"
-        "a_over_b,p0_MPa,elliptic,approach_mm,x_p0_mm,u_p0_mm,balance,status\n",
+        "a_over_b,p0_MPa,elliptic,approach_mm,x_p0_mm,u_p0_mm,balance,status",
         fp);
+  if (a2) {
+    fputs(",tangential,omega_rad_s,xi,eta,phi_1pm,fx_N,fy_N,mz_Nm,fx_track_N,fy_track_N,"
+          "fz_track_N,creep_status",
+          fp);
+  }
+  fputc('\n', fp);
 }
 
 typedef struct run_ctx {
@@ -87,7 +101,7 @@ static int tick(run_ctx *r, size_t n) {
 
 /* One row per loaded patch of the current solution. */
 static void csv_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, const wr_load *L,
-                     wr_status st) {
+                     wr_status st, int tang, const wr_rolling_result *rr, wr_status rst) {
   static const char *const side_name[2] = {"left", "right"};
   const wr_geom_state *s = wr_load_state(L);
   wr_load_info info;
@@ -124,9 +138,26 @@ static void csv_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, const 
       num(fp, p->delta * 1e3);
       num(fp, p->x_p0 * 1e3 + 0.0);
       num(fp, p->u_p0 * 1e3 + 0.0);
-      fprintf(fp, ",%s,%d\n", info.balance == WR_LOAD_FULL ? (m == WR_NORMAL_HERTZ ? "statics" : "full")
-                                                             : "vertical",
+      fprintf(fp, ",%s,%d", info.balance == WR_LOAD_FULL ? (m == WR_NORMAL_HERTZ ? "statics" : "full")
+                                                           : "vertical",
               (int)(wr_is_error(st) ? st : wr_load_patch_status(L, k, j)));
+      if (tang >= 0) {
+        const wr_rolling_contact *rc = &rr->c[k][j];
+        int ok = !wr_is_error(rst) && !wr_is_error(rc->status) && rc->status != WR_NOCONTACT;
+        fprintf(fp, ",%s", wr_creep_model_name((wr_creep_model)tang));
+        num(fp, ok ? rr->omega : NAN);
+        num(fp, ok ? rc->creep.xi : NAN);
+        num(fp, ok ? rc->creep.eta : NAN);
+        num(fp, ok ? rc->creep.phi : NAN);
+        num(fp, ok ? rc->f.fx : NAN);
+        num(fp, ok ? rc->f.fy : NAN);
+        num(fp, ok ? rc->f.mz : NAN);
+        num(fp, ok ? rc->f_track[0] : NAN);
+        num(fp, ok ? rc->f_track[1] : NAN);
+        num(fp, ok ? rc->f_track[2] : NAN);
+        fprintf(fp, ",%d", (int)(wr_is_error(rst) ? rst : rc->status));
+      }
+      fputc('\n', fp);
       rows++;
     }
   }
@@ -134,7 +165,51 @@ static void csv_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, const 
     fprintf(fp, "%s,%s,%d", wr_mb_case_name(c), wr_normal_model_name(m), step);
     num(fp, s->y * 1e3);
     num(fp, s->yaw * 1e3);
-    fprintf(fp, ",,0,,,,,,,,,,,,,,,,,,,,,,,%d\n", (int)st);
+    fprintf(fp, ",,0,,,,,,,,,,,,,,,,,,,,,,,%d", (int)st);
+    if (tang >= 0) {
+      fprintf(fp, ",%s,,,,,,,,,,,%d", wr_creep_model_name((wr_creep_model)tang), (int)rst);
+    }
+    fputc('\n', fp);
+  }
+}
+
+/* FASTSIM's traction map of every loaded patch (case A-2, fastsim). */
+static void traction_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, const wr_load *L,
+                          const wr_material *mat, const wr_rolling_options *ro,
+                          const wr_rolling_result *rr) {
+  static const char *const side_name[2] = {"left", "right"};
+  for (int k = 0; k < 2; ++k) {
+    for (int j = 0; j < wr_load_count(L, k); ++j) {
+      const wr_patch *p = wr_load_patch(L, k, j);
+      if (!(p->fn > 0.0)) {
+        continue;
+      }
+      wr_fastsim_opts fo;
+      wr_fastsim_opts_init(&fo);
+      if (ro->creep.fastsim) {
+        fo = *ro->creep.fastsim;
+      }
+      int ny = p->elliptic ? fo.ny : p->nstrip;
+      wr_fastsim_map *map = NULL;
+      if (wr_fastsim_map_alloc(fo.nx, ny, &map) != WR_OK) {
+        continue;
+      }
+      wr_rolling_options o = *ro;
+      o.creep.map = map;
+      wr_rolling_contact rc;
+      if (wr_rolling_patch_forces(L, mat, &o, k, j, rr->omega, &rc) == WR_OK) {
+        for (int e = 0; e < map->nx * map->ny; ++e) {
+          if (map->state[e] == WR_FASTSIM_EXTERIOR || !(map->da[e] > 0.0)) {
+            continue;
+          }
+          fprintf(fp, "%s,%s,fastsim,%d,%s,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%s\n", wr_mb_case_name(c),
+                  wr_normal_model_name(m), step, side_name[k], j + 1, map->x[e] * 1e3,
+                  map->u[e] * 1e3, map->pn[e] * 1e-6, map->px[e] * 1e-6, map->py[e] * 1e-6,
+                  map->state[e] == WR_FASTSIM_ADHESION ? "adhesion" : "slip");
+        }
+      }
+      wr_fastsim_map_free(map);
+    }
   }
 }
 
@@ -193,6 +268,30 @@ static void report_rows(FILE *rp, const wr_load *L, int step, wr_status st, wr_n
     fprintf(rp, " %s |\n", info.balance == WR_LOAD_FULL ? (m == WR_NORMAL_HERTZ ? "statics" : "full")
                                                          : "vertical only");
   }
+}
+
+static void report_rows_a2(FILE *rp, const wr_load *L, int step, wr_status ls,
+                           const wr_rolling_result *rr, wr_status rs) {
+  const wr_geom_state *s = wr_load_state(L);
+  fprintf(rp, "| %d | %.1f | %.1f | %.6f |", step, s->y * 1e3, s->yaw * 1e3, rr->omega);
+  for (int k = 0; k < 2; ++k) {
+    int any = 0;
+    for (int j = 0; j < wr_load_count(L, k) && !wr_is_error(ls) && !wr_is_error(rs); ++j) {
+      const wr_rolling_contact *c = &rr->c[k][j];
+      if (c->status == WR_NOCONTACT || wr_is_error(c->status)) {
+        continue;
+      }
+      fprintf(rp, "%s%d: xi %.3e, eta %.3e, phi %.4f; Fx %.0f, Fy %.0f N, Mz %.3f N m; track (%.0f, %.0f, %.0f) N",
+              any ? "<br>" : " ", j + 1, c->creep.xi, c->creep.eta, c->creep.phi, c->f.fx, c->f.fy,
+              c->f.mz, c->f_track[0], c->f_track[1], c->f_track[2]);
+      any = 1;
+    }
+    if (!any) {
+      fprintf(rp, " %s", wr_is_error(ls) ? wr_strerror(ls) : wr_is_error(rs) ? wr_strerror(rs) : "—");
+    }
+    fprintf(rp, " |");
+  }
+  fputc('\n', rp);
 }
 
 static void computer(FILE *rp) {
@@ -288,14 +387,21 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
     wr_geom_free(g);
     return st;
   }
-  int ncase = 0, nmodel = 0;
-  for (int c = 0; c < WR_MB_NCASES; ++c) {
-    ncase += (o->cases >> c) & 1u && (c == WR_MB_A11 || c == WR_MB_A12);
-  }
+  /* the combinations: A-1 cases x normal models, A-2 cases x normal x tangential */
+  int nnormal = 0, ntang = 0;
   for (int m = 0; m <= WR_NORMAL_KIK_PIOTROWSKI; ++m) {
-    nmodel += (o->normal >> m) & 1u;
+    nnormal += (o->normal >> m) & 1u;
   }
-  run_ctx rc = {progress, user, 0, (size_t)ncase * (size_t)nmodel * WR_MB_NPOS * (size_t)(1 + o->timing_runs)};
+  for (int t = 0; t < WR_CREEP_EXACT; ++t) {
+    ntang += (o->tangential >> t) & 1u;
+  }
+  size_t ncombo = 0;
+  for (int c = 0; c < WR_MB_NCASES; ++c) {
+    if ((o->cases >> c) & 1u) {
+      ncombo += (size_t)nnormal * (c == WR_MB_A11 || c == WR_MB_A12 ? 1 : (size_t)ntang);
+    }
+  }
+  run_ctx rc = {progress, user, 0, ncombo * WR_MB_NPOS * (size_t)(1 + o->timing_runs)};
   wr_afile *raf = NULL;
   FILE *rp = NULL;
   st = open_in(dir, "report.md", &raf, &rp, err);
@@ -303,15 +409,40 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
     wr_geom_free(g);
     return st;
   }
-  fprintf(rp, "# Manchester contact benchmark, case A-1 (normal contact)\n\n");
+  /* the creep table (USETAB / DUVOROL idea): built once from FASTSIM over the
+   * ellipse ratios the benchmark's patches need, and checked against it */
+  wr_creeptable *table = NULL;
+  wr_creeptable_errstat terr;
+  memset(&terr, 0, sizeof terr);
+  int want_a2 = ((o->cases >> WR_MB_A21) & 1u) || ((o->cases >> WR_MB_A22) & 1u);
+  if (want_a2 && ((o->tangential >> WR_CREEP_TABLE) & 1u)) {
+    wr_creeptable_spec spec;
+    wr_creeptable_spec_init(&spec, o->nu);
+    spec.n_ratio = 31;
+    spec.ratio_min = 0.04;
+    spec.ratio_max = 25.0;
+    snprintf(spec.source, sizeof spec.source, "fastsim 20x20");
+    st = wr_creeptable_build(&spec, wr_creeptable_fastsim_source, NULL, &table, err);
+    if (st == WR_OK) {
+      st = wr_creeptable_check(table, wr_creeptable_fastsim_source, NULL, 2000, 12345ul, &terr);
+    }
+    if (st != WR_OK) {
+      wr_afile_abort(raf);
+      wr_geom_free(g);
+      wr_creeptable_free(table);
+      return wr_error_set(err, st, NULL, 0, "cannot build the creep table: %s", wr_strerror(st));
+    }
+  }
+  fprintf(rp, "# Manchester contact benchmark, case A\n\n");
   fprintf(rp, "Wheel **%s**, rail **%s** (both sides); tape circle radius %.1f mm at %.1f mm from the "
               "flange back; flange-back spacing %.1f mm; gauge %.2f mm at %.1f mm below the top; "
               "axle load %.0f N at the axle centre; E = %.3g Pa, nu = %.3g; rigid wheelset and track, "
-              "elastic contact.\n\n",
+              "elastic contact. Case A-2: forward speed %.3g m/s, lateral and yaw velocities zero, "
+              "free rolling, mu = %.3g.\n\n",
           o->wheel_name ? o->wheel_name : wr_profile_name(wheel),
           o->rail_name ? o->rail_name : wr_profile_name(rail), o->ws.tape_radius * 1e3,
           o->ws.tape_offset * 1e3, o->ws.flange_back_spacing * 1e3, o->tr.gauge * 1e3,
-          o->tr.gauge_depth * 1e3, o->load, o->E, o->nu);
+          o->tr.gauge_depth * 1e3, o->load, o->E, o->nu, o->speed, o->mu);
   fprintf(rp, "Coordinate systems and signs: docs/conventions.md. Positions w(y, z) on the wheel and "
               "r(y, z) on the rail are the contact points in the benchmark's local systems (mm); the "
               "contact angle is positive when the normal leans toward the track centre; "
@@ -323,95 +454,170 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
               "from the rigid contact; *statics* = the rigid points' forces from the statics of the "
               "rigid wheelset. Hertz and multi-Hertz pressures are ellipsoidal (elliptic patches); "
               "the semi-Hertzian and Kik–Piotrowski pressures are semi-elliptic strip by strip "
-              "(non-elliptic patches; plots `<case>_<model>_patches.png`).\n\n");
-  double timings[WR_MB_NCASES][8];
+              "(non-elliptic patches; plots `<case>_<model>_<side>_patches.png`). Case A-2: "
+              "creepages xi, eta, phi [1/m] at the contact point in the patch system; creep forces "
+              "Fx, Fy [N] and spin moment Mz [N m] on the wheel in the patch system, and Fx, Fy "
+              "resolved in the track system; the tangential stress distribution with adhesion and "
+              "slip areas is computed by FASTSIM (`<case>_<normal>_fastsim_traction.csv`, plots); "
+              "the closed-form laws give forces only.\n\n");
+  if (table) {
+    fprintf(rp, "Creep table (USETAB/DUVOROL idea): built from FASTSIM 20×20 over a/b = %.2g ... "
+                "%.3g; interpolation error against FASTSIM on %d off-grid points: max %.4f, rms "
+                "%.4f of mu N (force), max %.4f of mu N sqrt(ab) (spin moment).\n\n",
+            0.04, 25.0, terr.npts, terr.max_f, terr.rms_f, terr.max_m);
+  }
+  double timings[WR_MB_NCASES][8][WR_CREEP_NMODELS + 1];
   for (int c = 0; c < WR_MB_NCASES; ++c) {
     for (int m = 0; m < 8; ++m) {
-      timings[c][m] = NAN;
+      for (int t = 0; t <= WR_CREEP_NMODELS; ++t) {
+        timings[c][m][t] = NAN;
+      }
     }
   }
   for (int c = 0; c < WR_MB_NCASES && st == WR_OK; ++c) {
-    if (!((o->cases >> c) & 1u) || (c != WR_MB_A11 && c != WR_MB_A12)) {
+    if (!((o->cases >> c) & 1u)) {
       continue;
     }
+    int a2 = c == WR_MB_A21 || c == WR_MB_A22;
     for (int m = 0; m <= WR_NORMAL_KIK_PIOTROWSKI && st == WR_OK; ++m) {
       if (!((o->normal >> m) & 1u)) {
         continue;
       }
-      wr_load_options lo;
-      wr_load_options_default(&lo);
-      lo.model = (wr_normal_model)m;
-      lo.load = o->load;
-      wr_load *L = NULL;
-      st = wr_load_alloc(g, &mat, &lo, &L);
-      if (st != WR_OK) {
-        wr_error_set(err, st, NULL, 0, "cannot set up the %s model", wr_normal_model_name(lo.model));
-        break;
-      }
-      char name[128];
-      snprintf(name, sizeof name, "%s_%s.csv", case_names[c], wr_normal_model_name(lo.model));
-      wr_afile *caf = NULL, *paf = NULL;
-      FILE *cp = NULL, *pp = NULL;
-      st = open_in(dir, name, &caf, &cp, err);
-      if (st == WR_OK) {
-        snprintf(name, sizeof name, "%s_%s_patches.csv", case_names[c], wr_normal_model_name(lo.model));
-        st = open_in(dir, name, &paf, &pp, err);
-      }
-      if (st != WR_OK) {
-        wr_afile_abort(caf);
-        wr_load_free(L);
-        break;
-      }
-      csv_header(cp);
-      fputs("case,model,step,side,contact,u_mm,du_mm,xl_mm,xr_mm,pmax_MPa\n", pp);
-      fprintf(rp, "## %s, %s\n\n", case_names[c], wr_normal_model_name(lo.model));
-      fprintf(rp, "| step | y [mm] | yaw [mrad] | roll [mrad] | dz [mm] | Δr [mm] | left wheel | right wheel | balance |\n");
-      fprintf(rp, "|---|---|---|---|---|---|---|---|---|\n");
-      int failures = 0;
-      for (int k = 0; k < WR_MB_NPOS; ++k) {
-        double y, yaw;
-        wr_mb_position((wr_mb_case)c, k, &y, &yaw);
-        wr_status ls = wr_load_solve(L, y, yaw);
-        failures += wr_is_error(ls);
-        csv_rows(cp, (wr_mb_case)c, lo.model, k, L, ls);
-        patch_rows(pp, (wr_mb_case)c, lo.model, k, L);
-        report_rows(rp, L, k, ls, lo.model);
-        if (tick(&rc, 1)) {
-          st = WR_EINTR;
+      for (int t = a2 ? 0 : -1; t < (a2 ? WR_CREEP_EXACT : 0) && st == WR_OK; ++t) {
+        if (t >= 0 && !((o->tangential >> t) & 1u)) {
+          continue;
+        }
+        wr_load_options lo;
+        wr_load_options_default(&lo);
+        lo.model = (wr_normal_model)m;
+        lo.load = o->load;
+        wr_load *L = NULL;
+        st = wr_load_alloc(g, &mat, &lo, &L);
+        if (st != WR_OK) {
+          wr_error_set(err, st, NULL, 0, "cannot set up the %s model", wr_normal_model_name(lo.model));
           break;
         }
-      }
-      fputc('\n', rp);
-      if (failures) {
-        fprintf(rp, "%d position(s) failed (status column of the CSV).\n\n", failures);
-      }
-      /* timing: the whole sub-case, repeated */
-      if (st == WR_OK && o->timing_runs > 0) {
-        double t0 = cpu_seconds();
-        for (int r = 0; r < o->timing_runs && st == WR_OK; ++r) {
-          for (int k = 0; k < WR_MB_NPOS; ++k) {
-            double y, yaw;
-            wr_mb_position((wr_mb_case)c, k, &y, &yaw);
-            wr_load_solve(L, y, yaw);
+        wr_rolling_options ro;
+        wr_rolling_options_default(&ro);
+        ro.speed = o->speed;
+        ro.mu = o->mu;
+        if (t >= 0) {
+          wr_creep_opts_init(&ro.creep, (wr_creep_model)t);
+          ro.creep.table = table;
+        }
+        char base[160], name[200];
+        if (t >= 0) {
+          snprintf(base, sizeof base, "%s_%s_%s", case_names[c], wr_normal_model_name(lo.model),
+                   wr_creep_model_name((wr_creep_model)t));
+        } else {
+          snprintf(base, sizeof base, "%s_%s", case_names[c], wr_normal_model_name(lo.model));
+        }
+        wr_afile *caf = NULL, *paf = NULL, *taf = NULL;
+        FILE *cp = NULL, *pp = NULL, *tp = NULL;
+        snprintf(name, sizeof name, "%s.csv", base);
+        st = open_in(dir, name, &caf, &cp, err);
+        if (st == WR_OK && t < 0) {
+          snprintf(name, sizeof name, "%s_patches.csv", base);
+          st = open_in(dir, name, &paf, &pp, err);
+        }
+        if (st == WR_OK && t == WR_CREEP_FASTSIM) {
+          snprintf(name, sizeof name, "%s_%s_fastsim_traction.csv", case_names[c],
+                   wr_normal_model_name(lo.model));
+          st = open_in(dir, name, &taf, &tp, err);
+        }
+        if (st != WR_OK) {
+          wr_afile_abort(caf);
+          wr_afile_abort(paf);
+          wr_load_free(L);
+          break;
+        }
+        csv_header(cp, t >= 0);
+        if (pp) {
+          fputs("case,model,step,side,contact,u_mm,du_mm,xl_mm,xr_mm,pmax_MPa\n", pp);
+        }
+        if (tp) {
+          fputs("case,model,tangential,step,side,contact,x_mm,u_mm,p_MPa,px_MPa,py_MPa,state\n", tp);
+        }
+        if (t < 0) {
+          fprintf(rp, "## %s, %s\n\n", case_names[c], wr_normal_model_name(lo.model));
+          fprintf(rp, "| step | y [mm] | yaw [mrad] | roll [mrad] | dz [mm] | Δr [mm] | left wheel | right wheel | balance |\n");
+          fprintf(rp, "|---|---|---|---|---|---|---|---|---|\n");
+        } else {
+          fprintf(rp, "## %s, %s + %s\n\n", case_names[c], wr_normal_model_name(lo.model),
+                  wr_creep_model_name((wr_creep_model)t));
+          fprintf(rp, "| step | y [mm] | yaw [mrad] | Omega [rad/s] | left wheel | right wheel |\n");
+          fprintf(rp, "|---|---|---|---|---|---|\n");
+        }
+        int failures = 0;
+        for (int k = 0; k < WR_MB_NPOS; ++k) {
+          double y, yaw;
+          wr_mb_position((wr_mb_case)c, k, &y, &yaw);
+          wr_status ls = wr_load_solve(L, y, yaw);
+          wr_rolling_result rr;
+          wr_status rs = WR_OK;
+          memset(&rr, 0, sizeof rr);
+          if (t >= 0 && !wr_is_error(ls)) {
+            rs = wr_rolling_solve(L, &mat, &ro, &rr);
           }
-          if (tick(&rc, WR_MB_NPOS)) {
+          failures += wr_is_error(ls) || wr_is_error(rs);
+          csv_rows(cp, (wr_mb_case)c, lo.model, k, L, ls, t, &rr, rs);
+          if (pp) {
+            patch_rows(pp, (wr_mb_case)c, lo.model, k, L);
+          }
+          if (tp && !wr_is_error(rs)) {
+            traction_rows(tp, (wr_mb_case)c, lo.model, k, L, &mat, &ro, &rr);
+          }
+          if (t < 0) {
+            report_rows(rp, L, k, ls, lo.model);
+          } else {
+            report_rows_a2(rp, L, k, ls, &rr, rs);
+          }
+          if (tick(&rc, 1)) {
             st = WR_EINTR;
+            break;
           }
         }
-        double t = cpu_seconds() - t0;
-        timings[c][m] = st == WR_OK ? t * 1000.0 / o->timing_runs : NAN;
+        fputc('\n', rp);
+        if (failures) {
+          fprintf(rp, "%d position(s) failed (status columns of the CSV).\n\n", failures);
+        }
+        /* timing: the whole sub-case, repeated */
+        if (st == WR_OK && o->timing_runs > 0) {
+          double t0 = cpu_seconds();
+          for (int r = 0; r < o->timing_runs && st == WR_OK; ++r) {
+            for (int k = 0; k < WR_MB_NPOS; ++k) {
+              double y, yaw;
+              wr_mb_position((wr_mb_case)c, k, &y, &yaw);
+              wr_status ls = wr_load_solve(L, y, yaw);
+              if (t >= 0 && !wr_is_error(ls)) {
+                wr_rolling_result rr;
+                wr_rolling_solve(L, &mat, &ro, &rr);
+              }
+            }
+            if (tick(&rc, WR_MB_NPOS)) {
+              st = WR_EINTR;
+            }
+          }
+          double dt = cpu_seconds() - t0;
+          timings[c][m][t + 1] = st == WR_OK ? dt * 1000.0 / o->timing_runs : NAN;
+        }
+        wr_load_free(L);
+        if (st == WR_OK) {
+          st = wr_afile_commit(caf, err);
+          caf = NULL;
+        }
+        if (st == WR_OK && paf) {
+          st = wr_afile_commit(paf, err);
+          paf = NULL;
+        }
+        if (st == WR_OK && taf) {
+          st = wr_afile_commit(taf, err);
+          taf = NULL;
+        }
+        wr_afile_abort(caf);
+        wr_afile_abort(paf);
+        wr_afile_abort(taf);
       }
-      wr_load_free(L);
-      if (st == WR_OK) {
-        st = wr_afile_commit(caf, err);
-        caf = NULL;
-      }
-      if (st == WR_OK) {
-        st = wr_afile_commit(paf, err);
-        paf = NULL;
-      }
-      wr_afile_abort(caf);
-      wr_afile_abort(paf);
     }
   }
   if (st == WR_OK) {
@@ -419,13 +625,16 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
     fprintf(rp, "Each run solves the sub-case's 21 positions in order (rigid contact search, then the "
                 "loaded wheelset with the model); measured over %d runs and scaled to 1000.\n\n",
             o->timing_runs);
-    fprintf(rp, "| sub-case | model | time for 1000 runs [s] | per position [us] |\n|---|---|---|---|\n");
+    fprintf(rp, "| sub-case | normal model | tangential model | time for 1000 runs [s] | per position [us] |\n|---|---|---|---|---|\n");
     for (int c = 0; c < WR_MB_NCASES; ++c) {
       for (int m = 0; m <= WR_NORMAL_KIK_PIOTROWSKI; ++m) {
-        if (isfinite(timings[c][m])) {
-          fprintf(rp, "| %s | %s | %.3f | %.1f |\n", case_names[c],
-                  wr_normal_model_name((wr_normal_model)m), timings[c][m],
-                  timings[c][m] / (1000.0 * WR_MB_NPOS) * 1e6);
+        for (int t = 0; t <= WR_CREEP_NMODELS; ++t) {
+          if (isfinite(timings[c][m][t])) {
+            fprintf(rp, "| %s | %s | %s | %.3f | %.1f |\n", case_names[c],
+                    wr_normal_model_name((wr_normal_model)m),
+                    t == 0 ? "—" : wr_creep_model_name((wr_creep_model)(t - 1)), timings[c][m][t],
+                    timings[c][m][t] / (1000.0 * WR_MB_NPOS) * 1e6);
+          }
         }
       }
     }
@@ -436,6 +645,7 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
     wr_afile_abort(raf);
   }
   wr_geom_free(g);
+  wr_creeptable_free(table);
   if (st == WR_EINTR) {
     wr_error_set(err, WR_EINTR, NULL, 0, "interrupted");
   }

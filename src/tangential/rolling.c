@@ -1,0 +1,265 @@
+/* rolling.c -- creepages from the rigid-body kinematics of the rolling
+ * wheelset, creep forces and free rolling (wheelrail/rolling.h).
+ *
+ * Kinematics: in a side's mirrored frame (the left side is computed as a
+ * right side at (-y, -yaw, -roll), see geometry.h) the wheelset centre is
+ * C = (0, y, zc), its outward axle u_a = R_x(roll) R_z(yaw) e_y, its angular
+ * velocity omega = -Omega u_a (forward rolling: the wheel's bottom moves
+ * backward relative to the centre), its translation V e_x.  The material
+ * velocity of the wheel at the contact point P is v = V e_x + omega x (P - C)
+ * (the rail is at rest).  In the patch frame (e_x along the rail; u the rail
+ * tangent (0, cos d, -sin d) toward the field side, d the contact angle;
+ * n = e_x x u = (0, sin d, cos d)):
+ *     xi = v . e_x / V,  eta = v . u / V,  phi = omega . n / V.
+ * (Kalker's creepages: Kalker 1990 sec. 1.3; the linearised forms are
+ * Wickens' and seed 002 eqs (9)-(11).)
+ *
+ * Free rolling: T(Omega) = sum over patches of u_a . ((P - C) x F) + mz n . u_a
+ * with F = fx e_x + fy u the creep force on the wheel.  In every side's
+ * mirrored frame this is the real moment about the real axle (the reflections
+ * of the pseudovector and of the axle cancel), and it increases with Omega.
+ * The root is bracketed around V / r0 and refined by the Illinois method (a
+ * safeguarded secant, allocation-free), to |T| <= tol mu W r0. */
+#include <math.h>
+#include <string.h>
+
+#include "core/internal.h"
+#include "wheelrail/fastsim.h"
+#include "wheelrail/rolling.h"
+
+void wr_rolling_options_default(wr_rolling_options *o) {
+  o->speed = 2.0;
+  o->mu = 0.3;
+  wr_creep_opts_init(&o->creep, WR_CREEP_FASTSIM);
+  o->free_rolling = 1;
+  o->omega = NAN;
+  o->tol = 1e-10;
+  o->max_iter = 60;
+}
+
+/* the mirrored-frame geometry of a contact: P - C, u_a, e_u, n */
+typedef struct kin {
+  double r[3];  /* P - C */
+  double ua[3]; /* outward axle */
+  double eu[3]; /* patch lateral axis */
+  double en[3]; /* patch normal */
+} kin;
+
+static void kinematics(const wr_geom_state *s, int side, int k, kin *q) {
+  double sg = side == WR_RIGHT ? 1.0 : -1.0;
+  const wr_contact_point *c = &s->c[side][k];
+  double yaw = sg * s->yaw, roll = sg * s->roll;
+  q->r[0] = c->x_track;
+  q->r[1] = sg * c->y_track - sg * s->y;
+  q->r[2] = c->z_track - s->zc;
+  /* R_x(roll) R_z(yaw) e_y = R_x(roll) (-sin yaw, cos yaw, 0) */
+  q->ua[0] = -sin(yaw);
+  q->ua[1] = cos(yaw) * cos(roll);
+  q->ua[2] = cos(yaw) * sin(roll);
+  double cd = cos(c->angle), sd = sin(c->angle);
+  q->eu[0] = 0.0;
+  q->eu[1] = cd;
+  q->eu[2] = -sd;
+  q->en[0] = 0.0;
+  q->en[1] = sd;
+  q->en[2] = cd;
+}
+
+static void cross(const double a[3], const double b[3], double out[3]) {
+  out[0] = a[1] * b[2] - a[2] * b[1];
+  out[1] = a[2] * b[0] - a[0] * b[2];
+  out[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+static double dot(const double a[3], const double b[3]) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static void creepage_of(const kin *q, double V, double Omega, wr_creepage *out) {
+  double w[3] = {-Omega * q->ua[0], -Omega * q->ua[1], -Omega * q->ua[2]};
+  double wr[3];
+  cross(w, q->r, wr);
+  double v[3] = {V + wr[0], wr[1], wr[2]};
+  out->xi = v[0] / V;
+  out->eta = dot(v, q->eu) / V;
+  out->phi = dot(w, q->en) / V;
+  out->v = V;
+}
+
+wr_status wr_rolling_creepage(const wr_geom_state *s, int side, int k, double V, double Omega,
+                              wr_creepage *out) {
+  out->xi = out->eta = out->phi = out->v = NAN;
+  if ((side != WR_LEFT && side != WR_RIGHT) || k < 0 || k >= s->n[side] || !(V > 0.0) ||
+      !isfinite(V) || !isfinite(Omega)) {
+    return WR_EDOM;
+  }
+  kin q;
+  kinematics(s, side, k, &q);
+  creepage_of(&q, V, Omega, out);
+  return WR_OK;
+}
+
+static wr_status patch_forces(const wr_load *L, const wr_material *m, const wr_rolling_options *o,
+                              int side, int k, double Omega, wr_rolling_contact *rc, double *torque) {
+  const wr_geom_state *s = wr_load_state(L);
+  const wr_patch *p = wr_load_patch(L, side, k);
+  memset(rc, 0, sizeof *rc);
+  rc->status = WR_NOCONTACT;
+  if (p == NULL || !(p->fn > 0.0)) {
+    return WR_NOCONTACT;
+  }
+  kin q;
+  kinematics(s, side, k, &q);
+  creepage_of(&q, o->speed, Omega, &rc->creep);
+  wr_status st = wr_creep_forces(&o->creep, p, m, o->mu, &rc->creep, &rc->f);
+  rc->status = st;
+  if (wr_is_error(st)) {
+    return st;
+  }
+  /* the creep force in the mirrored frame, then in the track system */
+  double F[3];
+  for (int i = 0; i < 3; ++i) {
+    F[i] = (i == 0 ? rc->f.fx : 0.0) + rc->f.fy * q.eu[i];
+  }
+  double sg = side == WR_RIGHT ? 1.0 : -1.0;
+  rc->f_track[0] = F[0];
+  rc->f_track[1] = sg * F[1];
+  rc->f_track[2] = F[2];
+  if (torque) {
+    double rxF[3];
+    cross(q.r, F, rxF);
+    *torque += dot(q.ua, rxF) + rc->f.mz * dot(q.en, q.ua);
+  }
+  return st;
+}
+
+wr_status wr_rolling_patch_forces(const wr_load *L, const wr_material *m,
+                                  const wr_rolling_options *o, int side, int k, double Omega,
+                                  wr_rolling_contact *out) {
+  if (L == NULL || m == NULL || o == NULL || out == NULL || !isfinite(Omega)) {
+    return WR_EDOM;
+  }
+  return patch_forces(L, m, o, side, k, Omega, out, NULL);
+}
+
+typedef struct tctx {
+  const wr_load *L;
+  const wr_material *m;
+  const wr_rolling_options *o;
+  wr_rolling_result *res;
+  wr_status worst;
+  int evals;
+} tctx;
+
+static double torque_at(double Omega, void *vp) {
+  tctx *t = vp;
+  double T = 0.0;
+  t->evals++;
+  for (int side = 0; side < 2; ++side) {
+    int n = wr_load_count(t->L, side);
+    t->res->n[side] = n;
+    for (int k = 0; k < n; ++k) {
+      wr_status st = patch_forces(t->L, t->m, t->o, side, k, Omega, &t->res->c[side][k], &T);
+      if (wr_is_error(st)) {
+        t->worst = st;
+      }
+    }
+  }
+  return T;
+}
+
+wr_status wr_rolling_solve(const wr_load *L, const wr_material *m, const wr_rolling_options *o,
+                           wr_rolling_result *out) {
+  memset(out, 0, sizeof *out);
+  out->omega = out->torque = NAN;
+  if (L == NULL || m == NULL || o == NULL || !(o->speed > 0.0) || !isfinite(o->speed) ||
+      !(o->mu >= 0.0) || !(o->tol > 0.0)) {
+    return WR_EDOM;
+  }
+  const wr_geom_state *s = wr_load_state(L);
+  /* reference: the mean rolling radius of the primary contacts */
+  double r0 = 0.0;
+  int nr = 0;
+  double W = 0.0;
+  for (int side = 0; side < 2; ++side) {
+    for (int k = 0; k < wr_load_count(L, side); ++k) {
+      const wr_patch *p = wr_load_patch(L, side, k);
+      if (p && p->fn > 0.0) {
+        r0 += s->c[side][k].rolling_radius;
+        W += p->fn;
+        nr++;
+      }
+    }
+  }
+  if (nr == 0) {
+    return WR_NOCONTACT;
+  }
+  r0 /= nr;
+  out->ref_omega = o->speed / r0;
+  tctx t = {L, m, o, out, WR_OK, 0};
+  if (!o->free_rolling) {
+    if (!isfinite(o->omega)) {
+      return WR_EDOM;
+    }
+    out->omega = o->omega;
+    out->torque = torque_at(o->omega, &t);
+    out->iterations = 0;
+    return t.worst;
+  }
+  /* bracket: T increases with Omega; creepages of a few per mille saturate
+   * any law, so +-1 % of V/r0 brackets the root unless the radii differ more */
+  double Om = out->ref_omega, h = 0.002 * Om;
+  double a = Om - h, b = Om + h;
+  double fa = torque_at(a, &t), fb = torque_at(b, &t);
+  for (int k = 0; k < 30 && !(fa <= 0.0 && fb >= 0.0); ++k) {
+    if (fa > 0.0) {
+      b = a;
+      fb = fa;
+      a -= h;
+      fa = torque_at(a, &t);
+    } else {
+      a = b;
+      fa = fb;
+      b += h;
+      fb = torque_at(b, &t);
+    }
+    h *= 2.0;
+  }
+  if (!(fa <= 0.0 && fb >= 0.0)) {
+    return wr_is_error(t.worst) ? t.worst : WR_ENOCONV;
+  }
+  double Ttol = o->tol * fmax(o->mu, 1e-3) * W * r0;
+  /* Illinois (modified regula falsi) on the bracket: superlinear, keeps the
+   * bracket, allocation-free (one evaluation per step) */
+  double root = fa == 0.0 ? a : b, froot = fa == 0.0 ? fa : fb;
+  int side_kept = 0;
+  for (int it = 0; it < o->max_iter && fabs(froot) > Ttol && b - a > 1e-15 * Om; ++it) {
+    root = (a * fb - b * fa) / (fb - fa);
+    froot = torque_at(root, &t);
+    if ((froot > 0.0) == (fb > 0.0)) {
+      b = root;
+      fb = froot;
+      if (side_kept == 1) {
+        fa *= 0.5;
+      }
+      side_kept = 1;
+    } else {
+      a = root;
+      fa = froot;
+      if (side_kept == -1) {
+        fb *= 0.5;
+      }
+      side_kept = -1;
+    }
+  }
+  out->omega = root;
+  out->torque = torque_at(root, &t); /* leaves the contacts at the root */
+  out->iterations = t.evals;
+  if (wr_is_error(t.worst)) {
+    return t.worst;
+  }
+  if (!(fabs(out->torque) <= Ttol * 10.0)) {
+    return WR_ENOCONV;
+  }
+  return WR_OK;
+}
