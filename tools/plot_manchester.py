@@ -163,6 +163,40 @@ def creep(case, name, t, out):
     save(fig, out)
 
 
+def traction_sheet(case, name, side, tr, table, out):
+    q = tr[tr["side"] == side] if len(tr) else tr
+    fig, axes = plt.subplots(3, 7, figsize=(18, 8.5), constrained_layout=True)
+    mag = np.hypot(q["px_MPa"], q["py_MPa"]) if len(q) else np.array([1.0])
+    norm = plt.Normalize(0.0, np.nanmax(mag) if len(mag) else 1.0)
+    cmap = plt.get_cmap("viridis")
+    for step in range(21):
+        ax = axes.flat[step]
+        s = q[q["step"] == step] if len(q) else q
+        t = table[(table["step"] == step) & (table["side"] == side)]
+        y = t["y_mm"][0] if len(t) else np.nan
+        ax.set_title(f"y {y:.1f} mm", fontsize=8)
+        ax.tick_params(labelsize=6)
+        if len(s) == 0:
+            continue
+        off = np.zeros(len(s))
+        for c in sorted(set(s["contact"])):
+            sel = t["contact"] == c
+            if np.any(sel):
+                off[s["contact"] == c] = float(t["y_rail_mm"][sel][0])
+        m = np.hypot(s["px_MPa"], s["py_MPa"])
+        adh = s["state"] == "adhesion"
+        ax.scatter(s["u_mm"][~adh] + off[~adh], s["x_mm"][~adh], c=m[~adh], cmap=cmap, norm=norm,
+                   s=5, marker="s", linewidths=0)
+        ax.scatter(s["u_mm"][adh] + off[adh], s["x_mm"][adh], color="0.75", s=5, marker="s",
+                   linewidths=0)
+        ax.set_aspect("equal", adjustable="datalim")
+    sm = plt.cm.ScalarMappable(norm=norm, cmap=cmap)
+    fig.colorbar(sm, ax=axes, label="|tangential stress| [MPa]", shrink=0.6)
+    fig.suptitle(f"{case}, {name}, {side} wheel: tangential stress in the slip area (colour), "
+                 f"adhesion area grey; horizontal: lateral at y_rail [mm], vertical: x [mm]")
+    save(fig, out)
+
+
 def main(argv):
     if len(argv) != 2:
         sys.stderr.write(__doc__)
@@ -189,12 +223,18 @@ def main(argv):
                                 os.path.join(d, f"{case}_{model}_{side}_patches.png"))
         for f in sorted(glob.glob(os.path.join(d, f"{case}_*_*.csv"))):
             m = re.match(rf"{re.escape(case)}_(.+)_(.+)\.csv$", os.path.basename(f))
-            if not m or m.group(2) == "patches" or m.group(2) == "traction":
+            if not m or m.group(2) in ("patches", "traction") or m.group(1).endswith("_fastsim"):
                 continue
             t = read_csv(f)
             if "xi" in t.dtype.names:
                 creep(case, f"{m.group(1)} + {m.group(2)}", t,
                       os.path.join(d, f"{case}_{m.group(1)}_{m.group(2)}_creep.png"))
+                tf = os.path.join(d, f"{case}_{m.group(1)}_{m.group(2)}_traction.csv")
+                if os.path.exists(tf):
+                    tr = read_csv(tf)
+                    for side in ("left", "right"):
+                        traction_sheet(case, f"{m.group(1)} + {m.group(2)}", side, tr, t,
+                                       os.path.join(d, f"{case}_{m.group(1)}_{m.group(2)}_{side}_traction.png"))
     return 0
 
 
