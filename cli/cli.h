@@ -76,5 +76,6 @@ int cmd_profile(int argc, char **argv);
 int cmd_geometry(int argc, char **argv);
 int cmd_conicity(int argc, char **argv);
 int cmd_manchester(int argc, char **argv);
+int cmd_hunting(int argc, char **argv);
 
 #endif

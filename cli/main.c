@@ -17,6 +17,7 @@ static const char usage[] =
     "               options runs everything on the built-in defaults\n"
     "  geometry     contact geometry table of a wheelset over a range of y\n"
     "  conicity     equivalent conicity (EN 15302)\n"
+    "  hunting      hunting stability of a suspended wheelset: linear and nonlinear\n"
     "  profile      generate or check wheel and rail profiles\n"
     "\n"
     "Run 'wheelrail <command> --help' for the options of a command.\n"
@@ -46,6 +47,9 @@ int main(int argc, char **argv) {
   }
   if (strcmp(cmd, "manchester") == 0) {
     return cmd_manchester(argc - 1, argv + 1);
+  }
+  if (strcmp(cmd, "hunting") == 0) {
+    return cmd_hunting(argc - 1, argv + 1);
   }
   fprintf(stderr, "wheelrail: unknown command \"%s\"\n\n%s", cmd, usage);
   return EXIT_USAGE;

@@ -50,6 +50,8 @@
 
 #include <stddef.h>
 
+#include "wheelrail/creep.h"
+#include "wheelrail/geometry.h"
 #include "wheelrail/status.h"
 
 /* ------------------------------------------------------------------------- */
@@ -220,6 +222,33 @@ int wr_hunting_contact_linear(const wr_hunting_model *model, const wr_hunting_ki
  * beyond the play flange_gap.  user_data is ignored. */
 int wr_hunting_contact_flange(const wr_hunting_model *model, const wr_hunting_kin *kin,
                               wr_hunting_forces *out, void *user_data);
+
+/* Built-in provider (c): the library's full wheel-rail contact of real
+ * profiles -- the rigid contact search with every contact point (tread,
+ * flange, two-point contact), the loaded wheelset under the axle load with a
+ * normal model (load sharing by elasticity; wheelrail/load.h), creepages from
+ * the wheelset's velocities with Omega = kin->omega (wheelrail/rolling.h) and
+ * a tangential model.  The model's wheelset and suspension data are used by
+ * the solver; its contact data (lambda, a, b, c_ij, flange) are not: they come
+ * from the profiles.  user_data: a wr_hunting_profile_contact. */
+typedef struct wr_hunting_profile_contact wr_hunting_profile_contact;
+
+/* Wheel and rail profiles (the same on both sides), wheelset and track
+ * parameters (NULL: the benchmark's), normal and tangential models (FASTSIM
+ * and the closed-form laws), axle load W [N], E [Pa], nu, mu.  Errors:
+ * WR_EDOM, WR_EUNSUP (table or exact tangential), the geometry's errors. */
+wr_status wr_hunting_profile_contact_alloc(const wr_profile *wheel, const wr_profile *rail,
+                                           const wr_wheelset_params *ws,
+                                           const wr_track_params *tr, wr_normal_model normal,
+                                           wr_creep_model tangential, double load, double E,
+                                           double nu, double mu,
+                                           wr_hunting_profile_contact **out, wr_error *err);
+void wr_hunting_profile_contact_free(wr_hunting_profile_contact *c); /* NULL: no-op */
+/* Calls of the provider, and how many were refused (recoverable failures). */
+void wr_hunting_profile_contact_stats(const wr_hunting_profile_contact *c, long *calls,
+                                      long *failures);
+int wr_hunting_contact_profile(const wr_hunting_model *model, const wr_hunting_kin *kin,
+                               wr_hunting_forces *out, void *user_data);
 
 /* ------------------------------------------------------------------------- */
 /* Time-domain solver                                                         */

@@ -49,6 +49,12 @@ void wr_rolling_options_default(wr_rolling_options *o);
 wr_status wr_rolling_creepage(const wr_geom_state *s, int side, int k, double V, double Omega,
                               wr_creepage *out);
 
+/* The same for a wheelset that also moves laterally at yd [m/s] and yaws at
+ * psid [rad/s] (time-domain dynamics): centre velocity (V, yd, 0), angular
+ * velocity -Omega u_a + psid e_z. */
+wr_status wr_rolling_creepage_vel(const wr_geom_state *s, int side, int k, double V, double Omega,
+                                  double yd, double psid, wr_creepage *out);
+
 typedef struct wr_rolling_contact {
   wr_creepage creep;   /* creepages at the patch origin */
   wr_creep_force f;    /* creep forces on the wheel, patch frame [N], [N m] */

@@ -75,11 +75,13 @@ static double dot(const double a[3], const double b[3]) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-static void creepage_of(const kin *q, double V, double Omega, wr_creepage *out) {
-  double w[3] = {-Omega * q->ua[0], -Omega * q->ua[1], -Omega * q->ua[2]};
+/* yd, psid: lateral and yaw velocity in the side's mirrored frame */
+static void creepage_of(const kin *q, double V, double Omega, double yd, double psid,
+                        wr_creepage *out) {
+  double w[3] = {-Omega * q->ua[0], -Omega * q->ua[1], -Omega * q->ua[2] + psid};
   double wr[3];
   cross(w, q->r, wr);
-  double v[3] = {V + wr[0], wr[1], wr[2]};
+  double v[3] = {V + wr[0], yd + wr[1], wr[2]};
   out->xi = v[0] / V;
   out->eta = dot(v, q->eu) / V;
   out->phi = dot(w, q->en) / V;
@@ -95,7 +97,22 @@ wr_status wr_rolling_creepage(const wr_geom_state *s, int side, int k, double V,
   }
   kin q;
   kinematics(s, side, k, &q);
-  creepage_of(&q, V, Omega, out);
+  creepage_of(&q, V, Omega, 0.0, 0.0, out);
+  return WR_OK;
+}
+
+wr_status wr_rolling_creepage_vel(const wr_geom_state *s, int side, int k, double V, double Omega,
+                                  double yd, double psid, wr_creepage *out) {
+  out->xi = out->eta = out->phi = out->v = NAN;
+  if ((side != WR_LEFT && side != WR_RIGHT) || k < 0 || k >= s->n[side] || !(V > 0.0) ||
+      !isfinite(V) || !isfinite(Omega) || !isfinite(yd) || !isfinite(psid)) {
+    return WR_EDOM;
+  }
+  kin q;
+  kinematics(s, side, k, &q);
+  double sg = side == WR_RIGHT ? 1.0 : -1.0;
+  /* mirrored frame: the lateral velocity and the yaw rate change sign */
+  creepage_of(&q, V, Omega, sg * yd, sg * psid, out);
   return WR_OK;
 }
 
@@ -110,7 +127,7 @@ static wr_status patch_forces(const wr_load *L, const wr_material *m, const wr_r
   }
   kin q;
   kinematics(s, side, k, &q);
-  creepage_of(&q, o->speed, Omega, &rc->creep);
+  creepage_of(&q, o->speed, Omega, 0.0, 0.0, &rc->creep);
   wr_status st = wr_creep_forces(&o->creep, p, m, o->mu, &rc->creep, &rc->f);
   rc->status = st;
   if (wr_is_error(st)) {

@@ -1,0 +1,169 @@
+/* hunting_profile.c -- contact provider for the time-domain wheelset with the
+ * library's full wheel-rail contact (wheelrail/hunting.h, provider (c)).
+ *
+ * At each call: the rigid contact of the real profiles at (y, psi) with its
+ * secondary points (flange, throat), the loaded wheelset under the axle load
+ * (quasi-static vertical and roll equilibrium, any normal model: load sharing
+ * between tread and flange by elasticity, wheelrail/load.h), the creepages of
+ * every patch from the wheelset's velocities (forward V, lateral yd, yaw rate
+ * psid, spin Omega = V / r0: the 2-DOF model has no pitch degree of freedom;
+ * wheelrail/rolling.h) and the creep forces of any tangential model.  The
+ * resultant on the wheelset: lateral force sum (N n_y + F_y) -- the normal
+ * forces' lateral components are the gravitational stiffness and, in flange
+ * contact, the flange force -- and the yaw moment about the centre
+ * sum ((P - C) x F)_z + M_z n_z. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/internal.h"
+#include "wheelrail/hunting.h"
+#include "wheelrail/load.h"
+#include "wheelrail/rolling.h"
+
+struct wr_hunting_profile_contact {
+  wr_geom *g;
+  wr_load *L;
+  wr_material mat;
+  wr_creep_opts creep;
+  double mu;
+  double r0;
+  long calls, failures;
+};
+
+wr_status wr_hunting_profile_contact_alloc(const wr_profile *wheel, const wr_profile *rail,
+                                           const wr_wheelset_params *ws,
+                                           const wr_track_params *tr, wr_normal_model normal,
+                                           wr_creep_model tangential, double load, double E,
+                                           double nu, double mu,
+                                           wr_hunting_profile_contact **out, wr_error *err) {
+  *out = NULL;
+  wr_hunting_profile_contact *c = calloc(1, sizeof *c);
+  if (c == NULL) {
+    return wr_error_set(err, WR_ENOMEM, NULL, 0, "out of memory");
+  }
+  wr_status st = wr_material_init(&c->mat, E, nu);
+  if (st != WR_OK || !(mu >= 0.0) || !(load > 0.0)) {
+    free(c);
+    return wr_error_set(err, WR_EDOM, NULL, 0, "material, friction or load out of range");
+  }
+  wr_geom_options go;
+  wr_geom_options_default(&go);
+  go.max_gap = 1e-3;
+  st = wr_geom_alloc(wheel, wheel, rail, rail, ws, tr, &go, &c->g, err);
+  if (st != WR_OK) {
+    free(c);
+    return st;
+  }
+  wr_load_options lo;
+  wr_load_options_default(&lo);
+  lo.model = normal;
+  lo.load = load;
+  lo.tol = 1e-8;
+  st = wr_load_alloc(c->g, &c->mat, &lo, &c->L);
+  if (st != WR_OK) {
+    wr_geom_free(c->g);
+    free(c);
+    return wr_error_set(err, st, NULL, 0, "cannot set up the normal model");
+  }
+  wr_creep_opts_init(&c->creep, tangential);
+  if (tangential == WR_CREEP_TABLE || tangential == WR_CREEP_EXACT) {
+    wr_hunting_profile_contact_free(c);
+    return wr_error_set(err, WR_EUNSUP, NULL, 0, "the time-domain provider takes the closed-form "
+                                                 "laws and FASTSIM");
+  }
+  c->mu = mu;
+  c->r0 = ws ? ws->tape_radius : 0.46;
+  *out = c;
+  return WR_OK;
+}
+
+void wr_hunting_profile_contact_free(wr_hunting_profile_contact *c) {
+  if (c == NULL) {
+    return;
+  }
+  wr_load_free(c->L);
+  wr_geom_free(c->g);
+  free(c);
+}
+
+void wr_hunting_profile_contact_stats(const wr_hunting_profile_contact *c, long *calls,
+                                      long *failures) {
+  *calls = c->calls;
+  *failures = c->failures;
+}
+
+int wr_hunting_contact_profile(const wr_hunting_model *model, const wr_hunting_kin *kin,
+                               wr_hunting_forces *out, void *user_data) {
+  wr_hunting_profile_contact *c = user_data;
+  (void)model;
+  c->calls++;
+  wr_status st = wr_load_solve(c->L, kin->y, kin->psi);
+  if (wr_is_error(st) || st == WR_NOCONTACT) {
+    c->failures++;
+    /* a wheel lifting off or no contact at a trial state: let the integrator
+     * retry with a smaller step; errors of the arguments are fatal */
+    return st == WR_EDOM || st == WR_EINVAL ? (int)st : 1;
+  }
+  const wr_geom_state *s = wr_load_state(c->L);
+  double fy = 0.0, mz = 0.0;
+  if (kin->detail) {
+    memset(out->wheel, 0, sizeof out->wheel);
+  }
+  for (int side = 0; side < 2; ++side) {
+    double sg = side == WR_RIGHT ? 1.0 : -1.0;
+    wr_hunting_wheel *wh = &out->wheel[side];
+    double best_fn = -1.0;
+    for (int k = 0; k < wr_load_count(c->L, side); ++k) {
+      const wr_patch *p = wr_load_patch(c->L, side, k);
+      if (!(p->fn > 0.0)) {
+        continue;
+      }
+      const wr_contact_point *cp = &s->c[side][k];
+      wr_creepage cr;
+      wr_rolling_creepage_vel(s, side, k, kin->V, kin->omega, kin->yd, kin->psid, &cr);
+      wr_creep_force f;
+      wr_status cs = wr_creep_forces(&c->creep, p, &c->mat, c->mu, &cr, &f);
+      if (wr_is_error(cs)) {
+        c->failures++;
+        return 1;
+      }
+      /* track frame: normal N n + creep fx e_x + fy u (u = (sg cos d, -sin d)) */
+      double cd = cos(cp->angle), sd = sin(cp->angle);
+      double Fx = f.fx, Fy = p->fn * cp->ny + f.fy * sg * cd;
+      double Fz_creep = -f.fy * sd;
+      (void)Fz_creep;
+      double rx = cp->x_track, ry = cp->y_track - s->y;
+      fy += Fy;
+      /* yaw moment (about +z, down): (r x F)_z = rx Fy - ry Fx, plus the spin
+       * moment's vertical component (the normal's z component is -cos d) */
+      mz += rx * Fy - ry * Fx + f.mz * (-cd);
+      if (kin->detail) {
+        int flange = cp->angle > 0.5; /* beyond ~30 deg: the flange or its root */
+        if (flange) {
+          wh->fy_flange += Fy;
+          wh->fn_flange += p->fn;
+          wh->flange = 1;
+        }
+        if (!flange && p->fn > best_fn) {
+          best_fn = p->fn;
+          wh->fn = p->fn;
+          wh->fx = f.fx;
+          wh->fy = f.fy;
+          wh->mz = f.mz;
+          wh->xi = cr.xi;
+          wh->eta = cr.eta;
+          wh->phi = cr.phi;
+          wh->r = cp->rolling_radius;
+        }
+        wh->fy_total += Fy;
+      }
+    }
+    if (kin->detail && best_fn < 0.0) {
+      wh->fn = wh->fx = wh->fy = wh->mz = wh->xi = wh->eta = wh->phi = wh->r = NAN;
+    }
+  }
+  out->fy = fy;
+  out->mz = mz;
+  return 0;
+}
