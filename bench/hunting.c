@@ -25,6 +25,7 @@
 #include <time.h>
 
 #include "benchutil.h"
+#include "wheelrail/wheelrail.h"
 
 typedef struct run {
   double y1;  /* y at t = 1 s */
@@ -122,8 +123,41 @@ int main(int argc, char **argv) {
   wr_hunting_sim_set_step(s, 5e-3);
   run r = measure(s, 80.0, x0, 10.0, reps);
   printf("| C, flanged provider, 80 m/s, rk4-fixed h = 5 ms | %ld | %.1f |\n", r.nrhs, r.cpu * 1e6);
+  wr_hunting_sim_free(s);
+
+  /* Part 3: the full online contact of real profiles (issue target <= 20 ms
+   * CPU per simulated second with multi-Hertz + FASTSIM) */
+  wr_error err;
+  wr_profile *wp, *rp;
+  wr_profile_generate("S1002", NULL, &wp, &err);
+  wr_profile_generate("UIC60-MB", NULL, &rp, &err);
+  printf("\n## Full online contact: S1002 / UIC60-MB, rigid search + load sharing + creep law, "
+         "model C's wheelset and suspension, rkf45 rtol 1e-4\n\n");
+  printf("| normal + tangential | V [m/s] | y0 [mm] | RHS per s | CPU per simulated s [ms] | CPU per RHS [us] |\n");
+  printf("|---|---|---|---|---|---|\n");
+  const wr_normal_model nms[2] = {WR_NORMAL_MULTI_HERTZ, WR_NORMAL_HERTZ};
+  const double vv[2] = {15.0, 30.0}, yy[2] = {0.5e-3, 3e-3};
+  for (int a = 0; a < 2; ++a) {
+    wr_hunting_profile_contact *pc;
+    if (wr_hunting_profile_contact_alloc(wp, rp, NULL, NULL, nms[a], WR_CREEP_FASTSIM, m.W, m.E, m.nu,
+                                         m.mu, &pc, &err) != WR_OK) {
+      printf("| %s + fastsim | set-up failed | | | | |\n", wr_normal_model_name(nms[a]));
+      continue;
+    }
+    wr_hunting_sim_create(&m, wr_hunting_contact_profile, pc, &s);
+    for (int k = 0; k < 2; ++k) {
+      double x1[4] = {yy[k], 0.0, 0.0, 0.0};
+      int rr = reps < 5 ? reps : 5;
+      run q = measure(s, vv[k], x1, 1.0, rr);
+      printf("| %s + fastsim | %g | %g | %ld | %.1f | %.1f |\n", wr_normal_model_name(nms[a]), vv[k],
+             yy[k] * 1e3, q.nrhs, q.cpu * 1e3, q.nrhs > 0 ? q.cpu / (double)q.nrhs * 1e6 : NAN);
+    }
+    wr_hunting_sim_free(s);
+    wr_hunting_profile_contact_free(pc);
+  }
+  wr_profile_free(wp);
+  wr_profile_free(rp);
   printf("\nBudget for the full online contact at <= 20 ms CPU per simulated second:\n");
   printf("  20 ms / RHS-per-second = per-call budget of the contact provider (both wheels).\n");
-  wr_hunting_sim_free(s);
   return 0;
 }
