@@ -43,6 +43,7 @@ typedef struct wr_hertz_shape {
   double phi;      /* (p0 / a) / (E* A) = 3 / (g R_D(0, g^2, 1)) [-] (4/pi for a circle) */
   double dlambda_x, dlambda_u, dphi; /* their derivatives with respect to ratio; NaN until
                                         wr_hertz_shape_derivatives fills them */
+  double dlnr_dlng; /* d ln(B/A) / d ln(g) at this shape (warm starts); NaN when unknown */
 } wr_hertz_shape;
 
 /* A Hertz solution. */

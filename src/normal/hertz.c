@@ -32,6 +32,7 @@ static void shape_nan(wr_hertz_shape *s) {
   s->ratio = s->g = s->rd_x = s->rd_u = s->rf = NAN;
   s->lambda_x = s->lambda_u = s->phi = NAN;
   s->dlambda_x = s->dlambda_u = s->dphi = NAN;
+  s->dlnr_dlng = NAN;
 }
 
 static void hertz_nan(wr_hertz *h) {
@@ -67,6 +68,45 @@ static void shape_core(wr_hertz_shape *s, double ratio, double g) {
 static void shape_fill(wr_hertz_shape *s, double ratio, double g) {
   shape_core(s, ratio, g);
   s->dlambda_x = s->dlambda_u = s->dphi = NAN;
+  s->dlnr_dlng = NAN;
+}
+
+/* Warm update by the chord method: from the previous solution s_p = ln g_p
+ * with the stored slope d ln(rho)/d ln g, Newton-like steps
+ * s <- s - (ln rho(s) - ln ratio) / slope, the slope refreshed by the secant
+ * of the iterates; converges in 2-3 steps for the small ratio changes of
+ * load iterations (each step: two integrals, against ~20 for the bracketed
+ * solve).  Returns 0 with *s_out, or -1 to fall back to the bracketed solve. */
+static int chord_update(const wr_hertz_shape *prev, double ratio, double *s_out, double *slope_out) {
+  if (!isfinite(prev->dlnr_dlng) || !(fabs(prev->dlnr_dlng) > 0.0) || !isfinite(prev->g)) {
+    return -1;
+  }
+  double lnr = log(ratio);
+  double s = log(prev->g), f = log(prev->ratio) - lnr, slope = prev->dlnr_dlng;
+  if (!(fabs(f) < 0.05)) {
+    return -1; /* far: the bracketed solve is safer */
+  }
+  for (int it = 0; it < 8; ++it) {
+    double sn = s - f / slope;
+    if (!(fabs(sn) < WR_HERTZ_MAX_LOG_RATIO)) {
+      return -1;
+    }
+    double g2 = exp(2.0 * sn);
+    double fn = log(gsl_sf_ellint_RD(0.0, 1.0, g2, GSL_PREC_DOUBLE) /
+                    gsl_sf_ellint_RD(0.0, g2, 1.0, GSL_PREC_DOUBLE)) - lnr;
+    if (sn != s && fn != f) {
+      slope = (fn - f) / (sn - s);
+    }
+    double ds = fabs(sn - s);
+    s = sn;
+    f = fn;
+    if (fabs(f) < 1e-14 || ds < 1e-14) {
+      *s_out = s;
+      *slope_out = slope;
+      return 0;
+    }
+  }
+  return -1;
 }
 
 wr_status wr_hertz_shape_derivatives(wr_hertz_shape *s) {
@@ -144,6 +184,14 @@ static wr_status shape_solve(double A, double B, const wr_hertz_shape *prev, wr_
     shape_fill(s, ratio, 1.0);
     return WR_OK;
   }
+  if (prev != NULL) {
+    double sc, slope;
+    if (chord_update(prev, ratio, &sc, &slope) == 0) {
+      shape_fill(s, ratio, exp(sc));
+      s->dlnr_dlng = slope;
+      return WR_OK;
+    }
+  }
   /* solve for r = max(ratio, 1/ratio) >= 1, i.e. g <= 1 */
   int swap = ratio < 1.0;
   double lnr = fabs(log(ratio));
@@ -164,6 +212,13 @@ static wr_status shape_solve(double A, double B, const wr_hertz_shape *prev, wr_
   }
   double g = exp(sr);
   shape_fill(s, ratio, swap ? 1.0 / g : g);
+  /* the slope d ln(rho) / d ln g for later warm updates (one more integral pair) */
+  {
+    double h = 1e-6, gg = s->g * exp(h), g2 = gg * gg;
+    double lr = log(gsl_sf_ellint_RD(0.0, 1.0, g2, GSL_PREC_DOUBLE) /
+                    gsl_sf_ellint_RD(0.0, g2, 1.0, GSL_PREC_DOUBLE));
+    s->dlnr_dlng = (lr - log(s->rd_u / s->rd_x)) / h;
+  }
   return WR_OK;
 }
 

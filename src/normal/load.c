@@ -200,7 +200,13 @@ static wr_status reference(wr_load *L, const double q[2]) {
       if (!strips_model) {
         double A, B;
         hertz_AB(c, &A, &B);
-        wr_status st = wr_hertz_shape_update(A, B, &L->cache[k][j]);
+        /* a B/A within 1e-10 of the cached shape's: the shape is exact to
+         * ~1e-11 (its sensitivity to the ratio is below 1) */
+        wr_hertz_shape *sh = &L->cache[k][j];
+        wr_status st = WR_OK;
+        if (!(fabs(B / (A * sh->ratio) - 1.0) < 1e-10)) {
+          st = wr_hertz_shape_update(A, B, sh);
+        }
         if (st != WR_OK) {
           L->pst[k][j] = st;
           if (-c->gap > 0.0) {
@@ -627,7 +633,9 @@ wr_status wr_load_solve(wr_load *L, double y, double yaw) {
     hertz_AB(c, &A, &B);
     wr_hertz h;
     double cz = fmax(cos(c->angle), 0.2);
-    if (wr_hertz_solve(A, B, 0.5 * L->opt.load / cz, L->mat.estar, &h) == WR_OK) {
+    /* through the contact's shape cache (warm from the last position) */
+    if (wr_hertz_shape_update(A, B, &L->cache[k][0]) == WR_OK &&
+        wr_hertz_solve_shape(&L->cache[k][0], A, 0.5 * L->opt.load / cz, L->mat.estar, &h) == WR_OK) {
       dz0 += h.delta / cz;
       nd++;
     }
