@@ -618,8 +618,12 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
   int robust = 0;
   for (int pass = 0; pass < 5 && !converged; ++pass) {
     double lo = -roll_max, hi = roll_max, prev_roll = roll;
-    int lazy = 0;
-    for (; iter < g->opt.max_iter; ++iter) {
+    int lazy = 0, pass_ok = 0;
+    /* each pass has its own budget; a tracked pass that has not converged
+     * after `tracked_max` iterations is chasing a discontinuity of the tracked
+     * F (a candidate jumping between minima): go robust */
+    const int tracked_max = 16;
+    for (int it = 0; it < g->opt.max_iter && (robust || it < tracked_max); ++it, ++iter) {
       int fresh = robust;
       if (eval_roll(g, y, yaw, roll, prev_roll, lazy, fresh, robust ? INFINITY : window, pz, c,
                     nc, best) != 0) {
@@ -631,6 +635,7 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
       }
       if (fabs(F) <= g->opt.tol) {
         if (lazy != 1) {
+          pass_ok = 1;
           break;
         }
         /* converged on partly predicted gaps: confirm with all refined */
@@ -651,14 +656,17 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
       if (!(next > lo && next < hi)) {
         next = 0.5 * (lo + hi);
       }
-      if (hi - lo < 1e-15) {
-        break;
+      if (hi - lo < 1e-13) {
+        break; /* the bracket collapsed without a root: F is discontinuous */
       }
       prev_roll = roll;
       roll = next;
       lazy = 1;
     }
-    if (!(fabs(F) <= g->opt.tol)) {
+    if (!pass_ok) {
+      if (robust) {
+        break; /* no root even with F continuous */
+      }
       robust = 1; /* the tracked F was discontinuous: rescan at every roll */
       continue;
     }
@@ -695,7 +703,7 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
   if (!converged) {
     state_nan(out, y, yaw);
     g->have_last = 0;
-    return iter >= g->opt.max_iter ? WR_ENOCONV : WR_NOCONTACT;
+    return isfinite(F) ? WR_ENOCONV : WR_NOCONTACT;
   }
   /* height: both minima to zero gap (gap = z_rail - Z decreases as zc grows) */
   double m = 0.5 * (c[0][best[0]].g + c[1][best[1]].g);

@@ -85,7 +85,8 @@ wr_status wr_load_alloc(wr_geom *g, const wr_material *m, const wr_load_options 
   }
   if (!(o->load > 0.0) || !isfinite(o->load) || !(o->tol > 0.0) || o->max_iter < 1 ||
       !(o->strip_width > 0.0) || !(o->strip_stop > 0.0) || !(o->strip_half_width > 0.0) ||
-      o->hertz_nstrip < 1 || o->hertz_nstrip > WR_STRIPS_MAX || !(m->estar > 0.0)) {
+      o->hertz_nstrip < 1 || o->hertz_nstrip > WR_STRIPS_MAX || !(m->estar > 0.0) ||
+      !(o->kp_epsilon > 0.0 && o->kp_epsilon <= 1.0)) {
     return WR_EDOM;
   }
   if (o->model != WR_NORMAL_HERTZ && o->model != WR_NORMAL_MULTI_HERTZ &&
