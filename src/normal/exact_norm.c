@@ -107,59 +107,63 @@ void wr_exact_free(wr_exact *ws) {
   free(ws);
 }
 
-/* Spectrum (scaled by 1/(lx ly)) of a kernel given at offsets
- * k in [-(nx-1), nx-1], l in [-(ny-1), ny-1] by f(k, l). */
-typedef double (*kernel_fn)(const wr_exact *ws, int k, int l);
+/* Influence tables of one quadrant, offsets 0 <= k <= nx, 0 <= l < ny (the
+ * steady-rolling kernel needs A at k + 1), and the kernels over all offsets by
+ * symmetry (wr_infl_table): zz, xx, yy even in k and l, xy odd in both. */
+typedef struct ktab {
+  int nk;
+  const double *zz, *xx, *yy, *xy;
+} ktab;
 
-static void kernel_spectrum(wr_exact *ws, kernel_fn f, fftw_complex *out) {
+typedef double (*kernel_fn)(const ktab *t, int k, int l);
+
+static double k_zz(const ktab *t, int k, int l) {
+  return t->zz[(size_t)abs(k) + (size_t)t->nk * (size_t)abs(l)];
+}
+static double a_xx(const ktab *t, int k, int l) {
+  return t->xx[(size_t)abs(k) + (size_t)t->nk * (size_t)abs(l)];
+}
+static double a_yy(const ktab *t, int k, int l) {
+  return t->yy[(size_t)abs(k) + (size_t)t->nk * (size_t)abs(l)];
+}
+static double a_xy(const ktab *t, int k, int l) {
+  double v = t->xy[(size_t)abs(k) + (size_t)t->nk * (size_t)abs(l)];
+  return ((k < 0) != (l < 0)) ? -v : v;
+}
+
+/* Steady rolling: s_I = w_I + (u(x_I) - u(x_I + dx)) / dx, so the slip kernel
+ * at offset k is B(k) = (A(k) - A(k + 1)) / dx; the 1/dx is applied with the
+ * spectrum scaling. */
+static double k_bxx(const ktab *t, int k, int l) {
+  return a_xx(t, k, l) - a_xx(t, k + 1, l);
+}
+static double k_bxy(const ktab *t, int k, int l) {
+  return a_xy(t, k, l) - a_xy(t, k + 1, l);
+}
+static double k_byy(const ktab *t, int k, int l) {
+  return a_yy(t, k, l) - a_yy(t, k + 1, l);
+}
+
+/* Spectrum, scaled by s/(lx ly), of a kernel given at offsets
+ * k in [-(nx-1), nx-1], l in [-(ny-1), ny-1] by f(k, l). */
+static void kernel_spectrum(wr_exact *ws, const ktab *t, kernel_fn f, double scale,
+                            fftw_complex *out) {
   double *r = ws->rin[0];
   memset(r, 0, ws->nr * sizeof *r);
   for (int l = -(ws->ny - 1); l <= ws->ny - 1; ++l) {
     int jl = l < 0 ? l + ws->ly : l;
     for (int k = -(ws->nx - 1); k <= ws->nx - 1; ++k) {
       int ik = k < 0 ? k + ws->lx : k;
-      r[(size_t)ik + (size_t)ws->lx * (size_t)jl] = f(ws, k, l);
+      r[(size_t)ik + (size_t)ws->lx * (size_t)jl] = f(t, k, l);
     }
   }
   fftw_execute_dft_r2c(ws->fwd, r, out);
-  double s = 1.0 / (double)ws->nr;
+  double s = scale / (double)ws->nr;
   for (size_t i = 0; i < ws->nc; ++i) {
     out[i][0] *= s;
     out[i][1] *= s;
   }
   memset(r, 0, ws->nr * sizeof *r);
-}
-
-static double k_zz(const wr_exact *ws, int k, int l) {
-  wr_infl a;
-  wr_infl_eval(&ws->mat, k * ws->dx, l * ws->dy, ws->dx, ws->dy, &a);
-  return a.zz;
-}
-
-/* Steady rolling: s_I = w_I + (u(x_I) - u(x_I + dx)) / dx, so the slip kernel
- * at offset k is B(k) = (A(k) - A(k + 1)) / dx. */
-static void k_tang(const wr_exact *ws, int k, int l, double *bxx, double *bxy, double *byy) {
-  wr_infl a0, a1;
-  wr_infl_eval(&ws->mat, k * ws->dx, l * ws->dy, ws->dx, ws->dy, &a0);
-  wr_infl_eval(&ws->mat, (k + 1) * ws->dx, l * ws->dy, ws->dx, ws->dy, &a1);
-  *bxx = (a0.xx - a1.xx) / ws->dx;
-  *bxy = (a0.xy - a1.xy) / ws->dx;
-  *byy = (a0.yy - a1.yy) / ws->dx;
-}
-static double k_bxx(const wr_exact *ws, int k, int l) {
-  double a, b, c;
-  k_tang(ws, k, l, &a, &b, &c);
-  return a;
-}
-static double k_bxy(const wr_exact *ws, int k, int l) {
-  double a, b, c;
-  k_tang(ws, k, l, &a, &b, &c);
-  return b;
-}
-static double k_byy(const wr_exact *ws, int k, int l) {
-  double a, b, c;
-  k_tang(ws, k, l, &a, &b, &c);
-  return c;
 }
 
 wr_status wr_exact_alloc(int nx, int ny, double dx, double dy, const wr_material *mat,
@@ -168,9 +172,9 @@ wr_status wr_exact_alloc(int nx, int ny, double dx, double dy, const wr_material
     return WR_EINVAL;
   }
   *out = NULL;
-  if (nx < 1 || ny < 1 || nx > 4096 || ny > 4096 || !(dx > 0.0) || !(dy > 0.0) ||
-      !isfinite(dx) || !isfinite(dy) || !(mat->G > 0.0) || !(mat->estar > 0.0) ||
-      !isfinite(mat->G) || !isfinite(mat->estar) || !(mat->nu > -1.0 && mat->nu < 0.5)) {
+  if (nx < 1 || ny < 1 || nx > 4096 || ny > 4096 || !(dx > 0.0) || !(dy > 0.0) || !isfinite(dx) ||
+      !isfinite(dy) || !(mat->G > 0.0) || !(mat->estar > 0.0) || !isfinite(mat->G) ||
+      !isfinite(mat->estar) || !(mat->nu > -1.0 && mat->nu < 0.5)) {
     return WR_EDOM;
   }
   wr_exact *ws = calloc(1, sizeof *ws);
@@ -198,8 +202,8 @@ wr_status wr_exact_alloc(int nx, int ny, double dx, double dy, const wr_material
        (ws->kbxy = fftw_alloc_complex(ws->nc)) != NULL &&
        (ws->kbyy = fftw_alloc_complex(ws->nc)) != NULL;
   ok = ok && (ws->azz = malloc(n * sizeof(double))) != NULL;
-  double **grids[] = {&ws->p, &ws->u, &ws->g, &ws->t, &ws->r, &ws->pold, &ws->cval,
-                      &ws->qx, &ws->qy, &ws->sx, &ws->sy, &ws->gs};
+  double **grids[] = {&ws->p,    &ws->u,  &ws->g,  &ws->t,  &ws->r,  &ws->pold,
+                      &ws->cval, &ws->qx, &ws->qy, &ws->sx, &ws->sy, &ws->gs};
   for (size_t k = 0; ok && k < sizeof grids / sizeof grids[0]; ++k) {
     ok = (*grids[k] = calloc(n, sizeof(double))) != NULL;
   }
@@ -212,8 +216,7 @@ wr_status wr_exact_alloc(int nx, int ny, double dx, double dy, const wr_material
        (ws->sbx = calloc(n, sizeof(double))) != NULL &&
        (ws->sby = calloc(n, sizeof(double))) != NULL;
   ok = ok && (ws->corr = calloc(n, sizeof(int))) != NULL &&
-       (ws->cmap = calloc(n, sizeof(int))) != NULL &&
-       (ws->state = calloc(n, 1)) != NULL;
+       (ws->cmap = calloc(n, sizeof(int))) != NULL && (ws->state = calloc(n, 1)) != NULL;
   if (!ok) {
     wr_exact_free(ws);
     return WR_ENOMEM;
@@ -229,15 +232,27 @@ wr_status wr_exact_alloc(int nx, int ny, double dx, double dy, const wr_material
   for (int k = 0; k < 2; ++k) {
     memset(ws->rin[k], 0, ws->nr * sizeof(double));
   }
-  kernel_spectrum(ws, k_zz, ws->kzz);
-  kernel_spectrum(ws, k_bxx, ws->kbxx);
-  kernel_spectrum(ws, k_bxy, ws->kbxy);
-  kernel_spectrum(ws, k_byy, ws->kbyy);
+  /* Influence tables of one quadrant (k <= nx for the steady-rolling
+   * difference), then the four kernel spectra. */
+  const int nk = nx + 1;
+  const size_t nt = (size_t)nk * (size_t)ny, ncor = (size_t)(nk + 1) * (size_t)(ny + 1);
+  double *tab = malloc((4 * nt + 4 * ncor) * sizeof *tab);
+  if (tab == NULL) {
+    wr_exact_free(ws);
+    return WR_ENOMEM;
+  }
+  wr_infl_table(mat, nk, ny, dx, dy, tab, tab + nt, tab + 2 * nt, tab + 3 * nt, tab + 4 * nt);
+  const ktab t = {nk, tab, tab + nt, tab + 2 * nt, tab + 3 * nt};
+  kernel_spectrum(ws, &t, k_zz, 1.0, ws->kzz);
+  kernel_spectrum(ws, &t, k_bxx, 1.0 / dx, ws->kbxx);
+  kernel_spectrum(ws, &t, k_bxy, 1.0 / dx, ws->kbxy);
+  kernel_spectrum(ws, &t, k_byy, 1.0 / dx, ws->kbyy);
   for (int l = 0; l < ny; ++l) {
     for (int k = 0; k < nx; ++k) {
-      ws->azz[(size_t)k + (size_t)nx * (size_t)l] = k_zz(ws, k, l);
+      ws->azz[(size_t)k + (size_t)nx * (size_t)l] = k_zz(&t, k, l);
     }
   }
+  free(tab);
   *out = ws;
   return WR_OK;
 }
@@ -269,8 +284,12 @@ void wr_exact_grid(const wr_exact *ws, int *nx, int *ny, double *dx, double *dy)
   }
 }
 
-double wr_exact_x(const wr_exact *ws, int i) { return ws->xc + (i - 0.5 * (ws->nx - 1)) * ws->dx; }
-double wr_exact_y(const wr_exact *ws, int j) { return ws->yc + (j - 0.5 * (ws->ny - 1)) * ws->dy; }
+double wr_exact_x(const wr_exact *ws, int i) {
+  return ws->xc + (i - 0.5 * (ws->nx - 1)) * ws->dx;
+}
+double wr_exact_y(const wr_exact *ws, int j) {
+  return ws->yc + (j - 0.5 * (ws->ny - 1)) * ws->dy;
+}
 
 /* ---- convolutions ---------------------------------------------------------- */
 
@@ -303,8 +322,7 @@ void wr_exact_conv_normal(wr_exact *ws, const double *in, double *out) {
   unload(ws, ws->rout[0], out);
 }
 
-void wr_exact_conv_tang(wr_exact *ws, const double *ix, const double *iy, double *ox,
-                        double *oy) {
+void wr_exact_conv_tang(wr_exact *ws, const double *ix, const double *iy, double *ox, double *oy) {
   load(ws, ix, ws->rin[0]);
   load(ws, iy, ws->rin[1]);
   fftw_execute_dft_r2c(ws->fwd, ws->rin[0], ws->c[0]);
@@ -391,8 +409,8 @@ static void normal_finish(wr_exact *ws, const double *h, wr_exact_control ctl, d
   ws->have_p = 1;
 }
 
-wr_status wr_exact_normal_solve(wr_exact *ws, const double *h, wr_exact_control ctl,
-                                double value, const wr_exact_opts *opts, wr_exact_normal *res) {
+wr_status wr_exact_normal_solve(wr_exact *ws, const double *h, wr_exact_control ctl, double value,
+                                const wr_exact_opts *opts, wr_exact_normal *res) {
   if (res == NULL) {
     return WR_EINVAL;
   }
@@ -410,8 +428,8 @@ wr_status wr_exact_normal_solve(wr_exact *ws, const double *h, wr_exact_control 
   int warm = opts->warm && ws->have_p;
   ws->have_p = 0;
   ws->have_q = 0;
-  if (!isfinite(value) || (ctl == WR_EXACT_FORCE && value < 0.0) ||
-      !(opts->tol_normal > 0.0) || opts->maxit_normal < 1) {
+  if (!isfinite(value) || (ctl == WR_EXACT_FORCE && value < 0.0) || !(opts->tol_normal > 0.0) ||
+      opts->maxit_normal < 1) {
     memset(p, 0, n * sizeof *p);
     return WR_EDOM;
   }
@@ -652,7 +670,9 @@ wr_status wr_exact_set_pressure(wr_exact *ws, const double *p) {
   return WR_OK;
 }
 
-const double *wr_exact_pressure(const wr_exact *ws) { return ws->p; }
+const double *wr_exact_pressure(const wr_exact *ws) {
+  return ws->p;
+}
 
 /* ---- geometry in, patch out ---------------------------------------------- */
 

@@ -32,7 +32,9 @@
 #include "core/internal.h"
 
 /* Odd extension of a primitive defined for s, t > 0. */
-static double odd2(double s, double t, double v) { return ((s < 0.0) != (t < 0.0)) ? -v : v; }
+static double odd2(double s, double t, double v) {
+  return ((s < 0.0) != (t < 0.0)) ? -v : v;
+}
 
 static void corner(double s, double t, double *f1, double *fxx, double *fyy, double *fxy) {
   double as = fabs(s), at = fabs(t);
@@ -74,4 +76,50 @@ void wr_infl_eval(const wr_material *m, double X, double Y, double dx, double dy
   out->xx = ct * ((1.0 - m->nu) * I.i1 + m->nu * I.ixx);
   out->yy = ct * ((1.0 - m->nu) * I.i1 + m->nu * I.iyy);
   out->xy = ct * m->nu * I.ixy;
+}
+
+void wr_infl_table(const wr_material *m, int nk, int nl, double dx, double dy, double *zz,
+                   double *xx, double *yy, double *xy, double *scratch) {
+  /* corner c, d at s = (c - 1/2) dx, t = (d - 1/2) dy; the element at offset
+   * (k, l) has the corners c = k, k + 1 and d = l, l + 1. */
+  const size_t w = (size_t)nk + 1, nc = w * ((size_t)nl + 1);
+  double *f1 = scratch, *fxx = scratch + nc, *fyy = scratch + 2 * nc, *fxy = scratch + 3 * nc;
+  for (int d = 0; d <= nl; ++d) {
+    double t = (d - 0.5) * dy;
+    for (int c = 0; c <= nk; ++c) {
+      size_t i = (size_t)c + w * (size_t)d;
+      corner((c - 0.5) * dx, t, &f1[i], &fxx[i], &fyy[i], &fxy[i]);
+    }
+  }
+  const double cz = 1.0 / (WR_PI * m->estar), ct = 1.0 / (WR_PI * m->G);
+  for (int l = 0; l < nl; ++l) {
+    for (int k = 0; k < nk; ++k) {
+      /* same order of the corner sum as wr_infl_integrals: (s+, t+), (s+, t-),
+       * (s-, t+), (s-, t-) with signs +, -, -, + */
+      size_t pp = (size_t)(k + 1) + w * (size_t)(l + 1), pm = (size_t)(k + 1) + w * (size_t)l;
+      size_t mp = (size_t)k + w * (size_t)(l + 1), mm = (size_t)k + w * (size_t)l;
+      double i1 = 0.0, ixx = 0.0, iyy = 0.0, ixy = 0.0;
+      i1 += f1[pp];
+      i1 -= f1[pm];
+      i1 -= f1[mp];
+      i1 += f1[mm];
+      ixx += fxx[pp];
+      ixx -= fxx[pm];
+      ixx -= fxx[mp];
+      ixx += fxx[mm];
+      iyy += fyy[pp];
+      iyy -= fyy[pm];
+      iyy -= fyy[mp];
+      iyy += fyy[mm];
+      ixy += fxy[pp];
+      ixy -= fxy[pm];
+      ixy -= fxy[mp];
+      ixy += fxy[mm];
+      size_t o = (size_t)k + (size_t)nk * (size_t)l;
+      zz[o] = cz * i1;
+      xx[o] = ct * ((1.0 - m->nu) * i1 + m->nu * ixx);
+      yy[o] = ct * ((1.0 - m->nu) * i1 + m->nu * iyy);
+      xy[o] = ct * m->nu * ixy;
+    }
+  }
 }

@@ -23,4 +23,14 @@ typedef struct wr_infl {
 } wr_infl;
 void wr_infl_eval(const wr_material *m, double X, double Y, double dx, double dy, wr_infl *out);
 
+/* The same coefficients for all offsets (k dx, l dy), 0 <= k < nk, 0 <= l < nl,
+ * into the nk*nl tables zz, xx, yy, xy (k fastest).  Neighbouring elements share corners, so the
+ * primitives are evaluated once on the (nk + 1) x (nl + 1) corner grid: a quarter of the asinh
+ * calls of nk*nl calls of wr_infl_eval.  The other quadrants follow by symmetry: zz, xx, yy are
+ * even in k and in l, xy is odd in each.  Equal to wr_infl_eval up to rounding (the corner
+ * abscissae are formed as (c - 1/2) dx instead of k dx + dx/2).  scratch holds 4 (nk + 1) (nl + 1)
+ * doubles. */
+void wr_infl_table(const wr_material *m, int nk, int nl, double dx, double dy, double *zz,
+                   double *xx, double *yy, double *xy, double *scratch);
+
 #endif

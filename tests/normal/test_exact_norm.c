@@ -1,6 +1,7 @@
 /* test_exact_norm.c -- the exact (boundary-element) normal problem.
  *  1. Influence coefficients (influence.c) against adaptive 2-D quadrature of
- *     the point-load kernels (GSL qags), to 1e-9 relative.
+ *     the point-load kernels (GSL qags), to 1e-9 relative; the corner-grid
+ *     table against element-wise evaluation (rounding, 1e-14).
  *  2. FFT convolution (wr_exact_displacement) against the brute-force O(N^2)
  *     direct sum of the influence matrix, to 1e-12 relative.
  *  3. Hertz: the REFERENCES sec. 2 worked example (a = 6.304 mm, b = 12.61 mm,
@@ -42,10 +43,14 @@ typedef struct {
 static double kern(double s, double t, int k) {
   double r = hypot(s, t);
   switch (k) {
-    case 0: return 1.0 / r;
-    case 1: return s * s / (r * r * r);
-    case 2: return t * t / (r * r * r);
-    default: return s * t / (r * r * r);
+    case 0:
+      return 1.0 / r;
+    case 1:
+      return s * s / (r * r * r);
+    case 2:
+      return t * t / (r * r * r);
+    default:
+      return s * t / (r * r * r);
   }
 }
 static gsl_integration_workspace *qw1, *qw2;
@@ -91,8 +96,8 @@ static void test_influence(void) {
   qw1 = gsl_integration_workspace_alloc(1000);
   qw2 = gsl_integration_workspace_alloc(1000);
   gsl_set_error_handler_off();
-  const double off[][2] = {{0.0, 0.0}, {1.0, 0.0}, {0.0, 1.0}, {1.0, 1.0}, {-2.0, 1.0},
-                           {3.0, -2.0}, {0.3, 0.2}};
+  const double off[][2] = {{0.0, 0.0},  {1.0, 0.0},  {0.0, 1.0}, {1.0, 1.0},
+                           {-2.0, 1.0}, {3.0, -2.0}, {0.3, 0.2}};
   for (size_t c = 0; c < sizeof off / sizeof off[0]; ++c) {
     wr_infl_int I;
     /* unit square elements: the integrals scale with the element size */
@@ -120,6 +125,27 @@ static void test_influence(void) {
   CHECK_REL("int 1/r far from element = dA / r", I.i1, 2e-6 / hypot(100e-3, 37e-3), 1e-3);
   gsl_integration_workspace_free(qw1);
   gsl_integration_workspace_free(qw2);
+  /* The corner-grid table (used to build the kernels) against element-wise
+   * evaluation, all four kernels, a non-square element: rounding only. */
+  enum { NK = 23, NL = 17 };
+  static double zz[NK * NL], xx[NK * NL], yy[NK * NL], xy[NK * NL], scr[4 * (NK + 1) * (NL + 1)];
+  const double tdx = 0.2e-3, tdy = 0.35e-3;
+  wr_infl_table(&mat, NK, NL, tdx, tdy, zz, xx, yy, xy, scr);
+  double emax = 0.0, amax = 0.0;
+  for (int l = 0; l < NL; ++l) {
+    for (int k = 0; k < NK; ++k) {
+      wr_infl e;
+      wr_infl_eval(&mat, k * tdx, l * tdy, tdx, tdy, &e);
+      int o = k + NK * l;
+      double d[4] = {zz[o] - e.zz, xx[o] - e.xx, yy[o] - e.yy, xy[o] - e.xy};
+      for (int c = 0; c < 4; ++c) {
+        emax = fmax(emax, fabs(d[c]));
+      }
+      amax = fmax(amax, fmax(fabs(e.zz), fabs(e.xx)));
+    }
+  }
+  CHECK_NEAR("influence table (corner grid) vs wr_infl_eval, max|diff| / max|A|", emax / amax, 0.0,
+             1e-14);
 }
 
 /* ---- 2. FFT product vs brute force ---- */
@@ -150,8 +176,7 @@ static void test_bruteforce(void) {
       umax = fmax(umax, fabs(s));
     }
   }
-  CHECK_NEAR("FFT convolution vs O(N^2) direct sum, max |diff| / max|u|", emax / umax, 0.0,
-             1e-12);
+  CHECK_NEAR("FFT convolution vs O(N^2) direct sum, max |diff| / max|u|", emax / umax, 0.0, 1e-12);
   /* aliasing in place */
   memcpy(u, p, sizeof p);
   wr_exact_displacement(ws, u, u);
@@ -207,14 +232,13 @@ static void test_hertz(void) {
   double *h = malloc(sizeof(double) * nx * ny);
   hertz_gap(ws, A_H, B_H, h);
   wr_exact_normal r;
-  CHECK_STATUS("Hertz gap, force prescribed", wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, N_H,
-                                                                     NULL, &r), WR_OK);
+  CHECK_STATUS("Hertz gap, force prescribed",
+               wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, N_H, NULL, &r), WR_OK);
   printf("  65x65: %d iterations, resid %.2e, ncontact %d\n", r.iter, r.resid, r.ncontact);
   CHECK_REL("exact normal: total force = prescribed", r.fn, N_H, 1e-12);
   CHECK_REL("exact normal: p0 vs Hertz (1 %)", r.p0, hz.p0, 0.01);
   CHECK_REL("exact normal: approach vs Hertz (1 %)", r.delta, hz.delta, 0.01);
-  CHECK_REL("exact normal: area vs pi a b (2 %: edge elements)", r.area, HR_PI * hz.a * hz.b,
-            0.02);
+  CHECK_REL("exact normal: area vs pi a b (2 %: edge elements)", r.area, HR_PI * hz.a * hz.b, 0.02);
   CHECK_NEAR("exact normal: p0 at the centre element", hypot(r.x_p0, r.y_p0), 0.0, 1e-12);
   const double *p = wr_exact_pressure(ws);
   double px[65], xx[65], py[65], yy[65];
@@ -243,8 +267,8 @@ static void test_hertz(void) {
       }
     }
   }
-  CHECK_NEAR("exact normal: rms(p - p_Hertz) / p0 over the patch (2 %)", sqrt(se / ne) / hz.p0,
-             0.0, 0.02);
+  CHECK_NEAR("exact normal: rms(p - p_Hertz) / p0 over the patch (2 %)", sqrt(se / ne) / hz.p0, 0.0,
+             0.02);
   /* 8. warm start from the converged solution: immediate convergence */
   wr_exact_opts o;
   wr_exact_opts_default(&o);
@@ -255,8 +279,8 @@ static void test_hertz(void) {
   CHECK("warm start needs fewer iterations", r2.iter < r.iter);
   CHECK_REL("warm start: same p0", r2.p0, r.p0, 1e-6);
   /* warm start for a 10 % larger force */
-  CHECK_STATUS("warm start, 1.1 N", wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, 1.1 * N_H, &o,
-                                                          &r2), WR_OK);
+  CHECK_STATUS("warm start, 1.1 N",
+               wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, 1.1 * N_H, &o, &r2), WR_OK);
   wr_exact_normal r3;
   wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, 1.1 * N_H, NULL, &r3);
   printf("  1.1 N: warm %d iterations, cold %d\n", r2.iter, r3.iter);
@@ -314,8 +338,8 @@ static void test_hertz(void) {
       dmax = fmax(dmax, fabs(h2[i] - h[i]));
     }
   }
-  CHECK_NEAR("gap from coarser strips, inside the strips: interpolation error <= B du^2/4", dmax, 0.0,
-             B_H * s->du * s->du / 4 * 1.0001);
+  CHECK_NEAR("gap from coarser strips, inside the strips: interpolation error <= B du^2/4", dmax,
+             0.0, B_H * s->du * s->du / 4 * 1.0001);
   CHECK("rows beyond the strips are excluded (+inf)", ninf == 0 || ninf % nx == 0);
   wr_patch *pa = calloc(1, sizeof *pa);
   CHECK_STATUS("patch summary", wr_exact_patch(ws, pa), WR_OK);
@@ -324,8 +348,8 @@ static void test_hertz(void) {
   CHECK_REL("patch delta = approach (min gap 0)", pa->delta, r.delta, 1e-12);
   CHECK_REL("patch half width b ~ Hertz b (one element)", pa->b, hz.b, dy / hz.b);
   CHECK_REL("patch half length a ~ Hertz a (one element)", pa->a, hz.a, dx / hz.a);
-  CHECK_REL("patch pressure at the centre ~ p0 (strip ellipse)", wr_patch_pressure(pa, 0, 0),
-            r.p0, 0.02);
+  CHECK_REL("patch pressure at the centre ~ p0 (strip ellipse)", wr_patch_pressure(pa, 0, 0), r.p0,
+            0.02);
   double fs = 0.0;
   for (int j = 0; j < pa->nstrip; ++j) {
     fs += pa->pm[j] * HR_PI * 0.5 * (pa->xr[j] - pa->xl[j]) * 0.5 * pa->du;
@@ -369,8 +393,10 @@ static void test_convergence(void) {
     sxy += X * Y;
   }
   double order = (4 * sxy - sx * sy) / (4 * sxx - sx * sx);
-  printf("  observed order of the force error (least squares 17..129): %.2f; pairwise %.2f %.2f "
-         "%.2f\n", order, log2(fabs(F[0] - N_H) / e1), log2(e1 / e2), log2(e2 / e3));
+  printf(
+      "  observed order of the force error (least squares 17..129): %.2f; pairwise %.2f %.2f "
+      "%.2f\n",
+      order, log2(fabs(F[0] - N_H) / e1), log2(e1 / e2), log2(e2 / e3));
   CHECK_REL("force at the Hertz approach, 129x129, vs Hertz N (0.5 %)", F[3], N_H, 0.005);
   CHECK("force error decreases monotonically under refinement", e1 > e2 && e2 > e3);
   CHECK("observed order of convergence of the force >= 1.5", order >= 1.5);
@@ -502,8 +528,8 @@ static void test_errors(void) {
   CHECK_STATUS("solve fn < 0: EDOM", wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, -1.0, NULL, &r),
                WR_EDOM);
   CHECK("EDOM leaves NaN results", isnan(r.fn) && isnan(r.delta));
-  CHECK_STATUS("solve NULL h: EINVAL", wr_exact_normal_solve(ws, NULL, WR_EXACT_FORCE, 1.0, NULL,
-                                                             &r), WR_EINVAL);
+  CHECK_STATUS("solve NULL h: EINVAL",
+               wr_exact_normal_solve(ws, NULL, WR_EXACT_FORCE, 1.0, NULL, &r), WR_EINVAL);
   CHECK_STATUS("solve bad control: EINVAL",
                wr_exact_normal_solve(ws, h, (wr_exact_control)7, 1.0, NULL, &r), WR_EINVAL);
   CHECK_STATUS("set_centre NaN: EDOM", wr_exact_set_centre(ws, NAN, 0.0), WR_EDOM);
@@ -519,8 +545,8 @@ static void test_errors(void) {
   wr_exact_opts o;
   wr_exact_opts_default(&o);
   o.maxit_normal = 1;
-  CHECK_STATUS("iteration limit: ENOCONV", wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, 1e4, &o,
-                                                                 &r), WR_ENOCONV);
+  CHECK_STATUS("iteration limit: ENOCONV",
+               wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, 1e4, &o, &r), WR_ENOCONV);
   CHECK("ENOCONV keeps the last iterate", r.fn > 0.0 && r.iter == 1);
   double pbad[64] = {0};
   pbad[3] = -1.0;
@@ -532,8 +558,7 @@ static void test_errors(void) {
   s->du = 1e-3;
   s->u[0] = 1e-3;
   s->u[1] = 0.0;
-  CHECK_STATUS("gap from non-increasing strips: EDOM", wr_exact_gap_from_strips(ws, s, h),
-               WR_EDOM);
+  CHECK_STATUS("gap from non-increasing strips: EDOM", wr_exact_gap_from_strips(ws, s, h), WR_EDOM);
   free(s);
   wr_exact_free(ws);
   wr_exact_alloc(2, WR_STRIPS_MAX + 1, 1e-3, 1e-4, &mat, WR_EXACT_ESTIMATE, &ws);
