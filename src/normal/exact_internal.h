@@ -17,13 +17,17 @@ struct wr_exact {
   double xc, yc; /* grid centre [m] */
   int lx, ly;    /* padded FFT grid (x fastest, ly rows of lx) */
   size_t nr, nc; /* real and complex sizes: lx*ly, ly*(lx/2+1) */
-  fftw_plan fwd, inv;
+  /* Pruned 2-D transforms (the data occupy rows 0..ny-1 of the padded grid):
+   * forward = r2c along x on the ny data rows (fx) or on all ly rows (fxall,
+   * kernels), then c2c along y on the lx/2+1 columns (fy, in place); inverse =
+   * c2c along y (iy, in place), then c2r along x on the ny rows wanted (ix). */
+  fftw_plan fx, fxall, fy, iy, ix;
   double *rin[2], *rout[2]; /* padded real buffers (rin padding always zero) */
   fftw_complex *c[2];       /* spectra */
   /* kernel spectra, scaled by 1/(lx ly): normal A_zz and steady-rolling B */
   fftw_complex *kzz, *kbxx, *kbxy, *kbyy;
   /* real-space tables */
-  double *azz;   /* A_zz(|k|, |l|), nx*ny, k fastest [m/Pa] */
+  double *azz; /* A_zz(|k|, |l|), nx*ny, k fastest [m/Pa] */
   /* normal state */
   double *p, *u, *g, *t, *r, *pold;
   int *corr; /* indices of sparse corrections */
@@ -36,18 +40,17 @@ struct wr_exact {
   unsigned char *state;
   int have_q;
   /* Anderson acceleration of the tangential fixed-point iteration */
-  int am;                /* history length */
-  double *adf, *adg;     /* am columns of 2n: differences of residuals and of map values */
-  double *af, *ag, *aq;  /* residual, map value (current | previous, 4n), iterate (2n) */
-  double *sbx, *sby;     /* slip of the current iterate */
-  int *cmap;             /* grid index -> index in the contact list, or -1 */
+  int am;               /* history length */
+  double *adf, *adg;    /* am columns of 2n: differences of residuals and of map values */
+  double *af, *ag, *aq; /* residual, map value (current | previous, 4n), iterate (2n) */
+  double *sbx, *sby;    /* slip of the current iterate */
+  int *cmap;            /* grid index -> index in the contact list, or -1 */
 };
 
 /* out = A_zz * in (nx*ny grids; may alias). */
 void wr_exact_conv_normal(wr_exact *ws, const double *in, double *out);
 
 /* (ox, oy) = B (ix, iy): steady-rolling slip operator (may alias). */
-void wr_exact_conv_tang(wr_exact *ws, const double *ix, const double *iy, double *ox,
-                        double *oy);
+void wr_exact_conv_tang(wr_exact *ws, const double *ix, const double *iy, double *ox, double *oy);
 
 #endif

@@ -66,11 +66,11 @@ void wr_exact_free(wr_exact *ws) {
   if (ws == NULL) {
     return;
   }
-  if (ws->fwd != NULL) {
-    fftw_destroy_plan(ws->fwd);
-  }
-  if (ws->inv != NULL) {
-    fftw_destroy_plan(ws->inv);
+  fftw_plan *plans[5] = {&ws->fx, &ws->fxall, &ws->fy, &ws->iy, &ws->ix};
+  for (int k = 0; k < 5; ++k) {
+    if (*plans[k] != NULL) {
+      fftw_destroy_plan(*plans[k]);
+    }
   }
   for (int k = 0; k < 2; ++k) {
     fftw_free(ws->rin[k]);
@@ -157,7 +157,8 @@ static void kernel_spectrum(wr_exact *ws, const ktab *t, kernel_fn f, double sca
       r[(size_t)ik + (size_t)ws->lx * (size_t)jl] = f(t, k, l);
     }
   }
-  fftw_execute_dft_r2c(ws->fwd, r, out);
+  fftw_execute_dft_r2c(ws->fxall, r, out);
+  fftw_execute_dft(ws->fy, out, out);
   double s = scale / (double)ws->nr;
   for (size_t i = 0; i < ws->nc; ++i) {
     out[i][0] *= s;
@@ -222,9 +223,20 @@ wr_status wr_exact_alloc(int nx, int ny, double dx, double dy, const wr_material
     return WR_ENOMEM;
   }
   unsigned pf = (flags & WR_EXACT_ESTIMATE) ? FFTW_ESTIMATE : FFTW_MEASURE;
-  ws->fwd = fftw_plan_dft_r2c_2d(ws->ly, ws->lx, ws->rin[0], ws->c[0], pf);
-  ws->inv = fftw_plan_dft_c2r_2d(ws->ly, ws->lx, ws->c[0], ws->rout[0], pf);
-  if (ws->fwd == NULL || ws->inv == NULL) {
+  /* Pruned transforms (exact_internal.h): the x passes run over the ny data
+   * rows only, which saves about a quarter of a 2-D transform. */
+  const int hx = ws->lx / 2 + 1, nlx[1] = {ws->lx}, nly[1] = {ws->ly};
+  ws->fx =
+      fftw_plan_many_dft_r2c(1, nlx, ny, ws->rin[0], NULL, 1, ws->lx, ws->c[0], NULL, 1, hx, pf);
+  ws->fxall = fftw_plan_many_dft_r2c(1, nlx, ws->ly, ws->rin[0], NULL, 1, ws->lx, ws->c[0], NULL, 1,
+                                     hx, pf);
+  ws->fy = fftw_plan_many_dft(1, nly, hx, ws->c[0], NULL, hx, 1, ws->c[0], NULL, hx, 1,
+                              FFTW_FORWARD, pf);
+  ws->iy = fftw_plan_many_dft(1, nly, hx, ws->c[0], NULL, hx, 1, ws->c[0], NULL, hx, 1,
+                              FFTW_BACKWARD, pf);
+  ws->ix =
+      fftw_plan_many_dft_c2r(1, nlx, ny, ws->c[0], NULL, 1, hx, ws->rout[0], NULL, 1, ws->lx, pf);
+  if (ws->fx == NULL || ws->fxall == NULL || ws->fy == NULL || ws->iy == NULL || ws->ix == NULL) {
     wr_exact_free(ws);
     return WR_ENOMEM;
   }
@@ -307,9 +319,24 @@ static void unload(const wr_exact *ws, const double *rout, double *out) {
   }
 }
 
+/* Forward transform of an nx*ny grid into the spectrum c (rin is scratch). */
+static void forward(wr_exact *ws, const double *in, double *rin, fftw_complex *c) {
+  load(ws, in, rin);
+  const size_t hx = (size_t)(ws->lx / 2 + 1), done = hx * (size_t)ws->ny;
+  fftw_execute_dft_r2c(ws->fx, rin, c);
+  memset(c + done, 0, (ws->nc - done) * sizeof *c); /* the zero rows of the padding */
+  fftw_execute_dft(ws->fy, c, c);
+}
+
+/* Inverse transform of the spectrum c (destroyed) onto the nx*ny grid out. */
+static void inverse(wr_exact *ws, fftw_complex *c, double *rout, double *out) {
+  fftw_execute_dft(ws->iy, c, c);
+  fftw_execute_dft_c2r(ws->ix, c, rout);
+  unload(ws, rout, out);
+}
+
 void wr_exact_conv_normal(wr_exact *ws, const double *in, double *out) {
-  load(ws, in, ws->rin[0]);
-  fftw_execute_dft_r2c(ws->fwd, ws->rin[0], ws->c[0]);
+  forward(ws, in, ws->rin[0], ws->c[0]);
   fftw_complex *c = ws->c[0];
   fftw_complex *k = ws->kzz;
   for (size_t i = 0; i < ws->nc; ++i) {
@@ -318,15 +345,12 @@ void wr_exact_conv_normal(wr_exact *ws, const double *in, double *out) {
     c[i][0] = re;
     c[i][1] = im;
   }
-  fftw_execute_dft_c2r(ws->inv, ws->c[0], ws->rout[0]);
-  unload(ws, ws->rout[0], out);
+  inverse(ws, ws->c[0], ws->rout[0], out);
 }
 
 void wr_exact_conv_tang(wr_exact *ws, const double *ix, const double *iy, double *ox, double *oy) {
-  load(ws, ix, ws->rin[0]);
-  load(ws, iy, ws->rin[1]);
-  fftw_execute_dft_r2c(ws->fwd, ws->rin[0], ws->c[0]);
-  fftw_execute_dft_r2c(ws->fwd, ws->rin[1], ws->c[1]);
+  forward(ws, ix, ws->rin[0], ws->c[0]);
+  forward(ws, iy, ws->rin[1], ws->c[1]);
   fftw_complex *a = ws->c[0], *b = ws->c[1];
   fftw_complex *kxx = ws->kbxx, *kxy = ws->kbxy, *kyy = ws->kbyy;
   for (size_t i = 0; i < ws->nc; ++i) {
@@ -336,10 +360,8 @@ void wr_exact_conv_tang(wr_exact *ws, const double *ix, const double *iy, double
     b[i][0] = kxy[i][0] * ar - kxy[i][1] * ai + kyy[i][0] * br - kyy[i][1] * bi;
     b[i][1] = kxy[i][0] * ai + kxy[i][1] * ar + kyy[i][0] * bi + kyy[i][1] * br;
   }
-  fftw_execute_dft_c2r(ws->inv, ws->c[0], ws->rout[0]);
-  fftw_execute_dft_c2r(ws->inv, ws->c[1], ws->rout[1]);
-  unload(ws, ws->rout[0], ox);
-  unload(ws, ws->rout[1], oy);
+  inverse(ws, ws->c[0], ws->rout[0], ox);
+  inverse(ws, ws->c[1], ws->rout[1], oy);
 }
 
 wr_status wr_exact_displacement(wr_exact *ws, const double *p, double *u) {
