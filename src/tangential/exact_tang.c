@@ -61,44 +61,6 @@
  * within 30 %; 1.0 is 3-8 times slower.  See docs/exact.md. */
 #define WR_EXACT_FLEX 0.1
 
-/* Exact solution of the element problem; returns the element state. */
-static unsigned char local_solve(double sx, double sy, double d1, double d2, double g,
-                                 double *qx, double *qy) {
-  double tx = -sx / d1, ty = -sy / d2;
-  if (tx * tx + ty * ty <= g * g) {
-    *qx = tx;
-    *qy = ty;
-    return WR_EXACT_ADHESION;
-  }
-  if (d1 == d2) {
-    /* isotropic: the slip is parallel to s*, q = -g s* / abs(s*) */
-    double m = g / sqrt(sx * sx + sy * sy);
-    *qx = -m * sx;
-    *qy = -m * sy;
-    return WR_EXACT_SLIP;
-  }
-  double g1 = g * d1, g2 = g * d2;
-  double lam = sqrt(sx * sx + sy * sy) - (g1 > g2 ? g1 : g2);
-  if (lam < 0.0) {
-    lam = 0.0;
-  }
-  for (int it = 0; it < 60; ++it) {
-    double e1 = 1.0 / (lam + g1), e2 = 1.0 / (lam + g2);
-    double a = sx * e1, b = sy * e2;
-    double f = a * a + b * b - 1.0;
-    double fp = -2.0 * (a * a * e1 + b * b * e2);
-    double step = -f / fp;
-    lam += step;
-    if (!(fabs(step) > 1e-15 * (lam + g1))) {
-      break;
-    }
-  }
-  double c = sx / (lam + g1), s = sy / (lam + g2), m = sqrt(c * c + s * s);
-  *qx = -g * c / m;
-  *qy = -g * s / m;
-  return WR_EXACT_SLIP;
-}
-
 static void tang_nan(wr_exact_tang *res) {
   res->fx = res->fy = res->mz = res->resid = NAN;
   res->nadh = res->nslip = res->iter = 0;
@@ -111,16 +73,16 @@ typedef struct tang_ctx {
 } tang_ctx;
 
 /* s = w + B q for q = (qx, qy) (FFT). */
-static void slip_of(const tang_ctx *c, const double *qx, const double *qy, double *sx,
-                    double *sy) {
+static void slip_of(const tang_ctx *c, const double *qx, const double *qy, double *sx, double *sy) {
   wr_exact *ws = c->ws;
   wr_exact_conv_tang(ws, qx, qy, sx, sy);
+  const double x0 = wr_exact_x(ws, 0);
   for (int j = 0; j < ws->ny; ++j) {
-    double y = wr_exact_y(ws, j);
+    const double wx = c->xi - c->phi * wr_exact_y(ws, j);
+    double *rx = sx + (size_t)ws->nx * (size_t)j, *ry = sy + (size_t)ws->nx * (size_t)j;
     for (int i = 0; i < ws->nx; ++i) {
-      size_t I = (size_t)i + (size_t)ws->nx * (size_t)j;
-      sx[I] += c->xi - c->phi * y;
-      sy[I] += c->eta + c->phi * wr_exact_x(ws, i);
+      rx[i] += wx;
+      ry[i] += c->eta + c->phi * (x0 + i * ws->dx);
     }
   }
 }
@@ -128,25 +90,40 @@ static void slip_of(const tang_ctx *c, const double *qx, const double *qy, doubl
 /* The preconditioned map G: given q (2n: qx | qy) with slip s = w + B q,
  * solve the model problem s~(g) = s + P (g - q), P = (L/dx)(I - shift), by
  * marching from the leading edge of every row (exactly as FASTSIM does), and
- * return g (2n). */
+ * return g (2n).  Element problem: s~ = ss + d g with ss known; stick when
+ * |ss| <= d bound, else g = -bound ss/|ss| (local_solve, isotropic case,
+ * inlined: the march is a serial recurrence and dominates the O(N) work). */
 static void march(const tang_ctx *c, const double *qx, const double *qy, const double *sx,
                   const double *sy, double *g, int nc) {
   wr_exact *ws = c->ws;
   const int nx = ws->nx, ny = ws->ny;
-  const double d = c->d;
+  const double d = c->d, id = 1.0 / c->d;
   for (int j = 0; j < ny; ++j) {
     double upx = 0.0, upy = 0.0; /* g - q of the upstream element */
+    const size_t r = (size_t)nx * (size_t)j;
     for (int i = nx - 1; i >= 0; --i) {
-      size_t I = (size_t)i + (size_t)nx * (size_t)j;
+      size_t I = (size_t)i + r;
       int k = ws->cmap[I];
       if (k < 0) {
         upx = upy = 0.0; /* q = g = 0 outside the contact */
         continue;
       }
       double ssx = sx[I] - d * (qx[I] + upx), ssy = sy[I] - d * (qy[I] + upy);
-      ws->state[I] = local_solve(ssx, ssy, d, d, ws->gs[I], &g[k], &g[nc + k]);
-      upx = g[k] - qx[I];
-      upy = g[nc + k] - qy[I];
+      double b = ws->gs[I], s2 = ssx * ssx + ssy * ssy, gx, gy;
+      if (s2 * id * id <= b * b) {
+        gx = -ssx * id;
+        gy = -ssy * id;
+        ws->state[I] = WR_EXACT_ADHESION;
+      } else {
+        double m = b / sqrt(s2);
+        gx = -m * ssx;
+        gy = -m * ssy;
+        ws->state[I] = WR_EXACT_SLIP;
+      }
+      g[k] = gx;
+      g[nc + k] = gy;
+      upx = gx - qx[I];
+      upy = gy - qy[I];
     }
   }
 }
@@ -418,8 +395,18 @@ wr_status wr_exact_tang_solve(wr_exact *ws, double xi, double eta, double phi, d
   return st;
 }
 
-const double *wr_exact_traction_x(const wr_exact *ws) { return ws->qx; }
-const double *wr_exact_traction_y(const wr_exact *ws) { return ws->qy; }
-const double *wr_exact_slip_x(const wr_exact *ws) { return ws->sx; }
-const double *wr_exact_slip_y(const wr_exact *ws) { return ws->sy; }
-const unsigned char *wr_exact_state(const wr_exact *ws) { return ws->state; }
+const double *wr_exact_traction_x(const wr_exact *ws) {
+  return ws->qx;
+}
+const double *wr_exact_traction_y(const wr_exact *ws) {
+  return ws->qy;
+}
+const double *wr_exact_slip_x(const wr_exact *ws) {
+  return ws->sx;
+}
+const double *wr_exact_slip_y(const wr_exact *ws) {
+  return ws->sy;
+}
+const unsigned char *wr_exact_state(const wr_exact *ws) {
+  return ws->state;
+}
