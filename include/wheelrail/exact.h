@@ -75,6 +75,23 @@ wr_status wr_exact_alloc(int nx, int ny, double dx, double dy, const wr_material
 /* Free a workspace; NULL is a no-op. */
 void wr_exact_free(wr_exact *ws);
 
+/* Grid for an exact solve of a patch known approximately: p is a wr_patch of
+ * the Hertz, semi-Hertzian or Kik-Piotrowski models (wheelrail/normal.h) or of
+ * wr_exact_patch.  The bounding box of its strips in contact (x from xl to xr,
+ * u +- du/2) is enlarged about its centre by the factor 1 + margin and by pad
+ * elements on every side and divided into dx x dy elements [m]; nx is then
+ * rounded up to fill the padded FFT length (the FFT work depends only on that
+ * length, so the larger potential area is free and a sweep needs few distinct
+ * workspaces), likewise ny.  Typical: margin 0.1, pad 2 (the exact patch of a
+ * non-Hertzian gap differs from the approximate one by a few elements).
+ * Outputs nx, ny and the grid centre (xc, yc) [m] for wr_exact_set_centre, so
+ * that wr_exact_gap_from_strips of the same strips fills the grid.
+ * Returns WR_OK; WR_NOCONTACT when no strip of p is in contact (outputs 0);
+ * WR_EDOM (dx, dy not > 0, margin < 0, pad < 0, non-finite patch data);
+ * WR_ERANGE (more than 4096 elements in a direction); WR_EINVAL (NULL). */
+wr_status wr_exact_grid_for_patch(const wr_patch *p, double dx, double dy, double margin, int pad,
+                                  int *nx, int *ny, double *xc, double *yc);
+
 /* Place the grid: (xc, yc) [m] is the centre of the grid in the patch frame
  * (default 0, 0).  Affects the element coordinates (gap from strips, spin
  * creepage, moments), not the influence coefficients.  WR_EDOM if not finite. */
@@ -113,6 +130,8 @@ typedef struct wr_exact_normal {
   double p0;         /* maximum element pressure [Pa] */
   double x_p0, y_p0; /* centre of the element with the maximum pressure [m] */
   int ncontact;      /* number of elements in contact */
+  int nedge;         /* contact elements on the grid boundary (first or last row or
+                        column): > 0 means the potential area may cut the patch */
   int iter;          /* CG iterations used */
   double resid;      /* last relative change sum|dp| / sum p */
 } wr_exact_normal;
@@ -133,8 +152,8 @@ typedef struct wr_exact_normal {
  * WR_ENOCONV (iteration limit: res and the pressure hold the last iterate);
  * WR_EDOM (h NaN or -inf, value out of range); WR_EINVAL (NULL).  On WR_EDOM
  * and WR_EINVAL the result fields are NaN and the pressure is zero. */
-wr_status wr_exact_normal_solve(wr_exact *ws, const double *h, wr_exact_control ctl,
-                                double value, const wr_exact_opts *opts, wr_exact_normal *res);
+wr_status wr_exact_normal_solve(wr_exact *ws, const double *h, wr_exact_control ctl, double value,
+                                const wr_exact_opts *opts, wr_exact_normal *res);
 
 /* Undeformed gap at the element centres from a strip description
  * (wheelrail/contact.h): gap(x, u_k) = h[k] + ax[k] (x - xc[k])^2 on strip k,
@@ -202,11 +221,11 @@ wr_status wr_exact_tang_solve(wr_exact *ws, double xi, double eta, double phi, d
 /* Results held by the workspace (nx*ny entries, valid until the next solve or
  * wr_exact_free).  Slips are the dimensionless relative slip velocities s;
  * multiply by the rolling speed for m/s. */
-const double *wr_exact_pressure(const wr_exact *ws);   /* p [Pa] */
-const double *wr_exact_traction_x(const wr_exact *ws); /* qx [Pa] on the wheel */
-const double *wr_exact_traction_y(const wr_exact *ws); /* qy [Pa] on the wheel */
-const double *wr_exact_slip_x(const wr_exact *ws);     /* sx [-] (0 outside the contact) */
-const double *wr_exact_slip_y(const wr_exact *ws);     /* sy [-] */
+const double *wr_exact_pressure(const wr_exact *ws);     /* p [Pa] */
+const double *wr_exact_traction_x(const wr_exact *ws);   /* qx [Pa] on the wheel */
+const double *wr_exact_traction_y(const wr_exact *ws);   /* qy [Pa] on the wheel */
+const double *wr_exact_slip_x(const wr_exact *ws);       /* sx [-] (0 outside the contact) */
+const double *wr_exact_slip_y(const wr_exact *ws);       /* sy [-] */
 const unsigned char *wr_exact_state(const wr_exact *ws); /* WR_EXACT_EXTERIOR/ADHESION/SLIP */
 
 #endif

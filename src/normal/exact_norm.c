@@ -269,6 +269,52 @@ wr_status wr_exact_alloc(int nx, int ny, double dx, double dy, const wr_material
   return WR_OK;
 }
 
+wr_status wr_exact_grid_for_patch(const wr_patch *p, double dx, double dy, double margin, int pad,
+                                  int *nx, int *ny, double *xc, double *yc) {
+  if (p == NULL || nx == NULL || ny == NULL || xc == NULL || yc == NULL) {
+    return WR_EINVAL;
+  }
+  *nx = *ny = 0;
+  *xc = *yc = 0.0;
+  if (!(dx > 0.0) || !(dy > 0.0) || !isfinite(dx) || !isfinite(dy) || !(margin >= 0.0) ||
+      !isfinite(margin) || pad < 0 || p->nstrip < 0 || p->nstrip > WR_STRIPS_MAX ||
+      !(p->du >= 0.0)) {
+    return WR_EDOM;
+  }
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  for (int j = 0; j < p->nstrip; ++j) {
+    if (!(p->xr[j] > p->xl[j])) {
+      continue; /* not in contact */
+    }
+    if (!isfinite(p->xl[j]) || !isfinite(p->xr[j]) || !isfinite(p->u[j])) {
+      return WR_EDOM;
+    }
+    x0 = fmin(x0, p->xl[j]);
+    x1 = fmax(x1, p->xr[j]);
+    y0 = fmin(y0, p->u[j] - 0.5 * p->du);
+    y1 = fmax(y1, p->u[j] + 0.5 * p->du);
+  }
+  if (!(x1 > x0)) {
+    return WR_NOCONTACT;
+  }
+  double wx = (1.0 + margin) * (x1 - x0) / dx + 2.0 * pad;
+  double wy = (1.0 + margin) * (y1 - y0) / dy + 2.0 * pad;
+  if (!(wx < 4096.0) || !(wy < 4096.0)) {
+    return WR_ERANGE;
+  }
+  int mx = (int)ceil(wx), my = (int)ceil(wy);
+  mx = nice_size(2 * (mx < 1 ? 1 : mx) - 1) / 2;
+  my = nice_size(2 * (my < 1 ? 1 : my) - 1) / 2;
+  if (mx > 4096 || my > 4096) {
+    return WR_ERANGE;
+  }
+  *nx = mx;
+  *ny = my;
+  *xc = 0.5 * (x0 + x1);
+  *yc = 0.5 * (y0 + y1);
+  return WR_OK;
+}
+
 wr_status wr_exact_set_centre(wr_exact *ws, double xc, double yc) {
   if (ws == NULL) {
     return WR_EINVAL;
@@ -394,6 +440,7 @@ static void normal_nan(wr_exact_normal *res) {
   res->fn = res->delta = res->area = res->p0 = res->x_p0 = res->y_p0 = NAN;
   res->resid = NAN;
   res->ncontact = 0;
+  res->nedge = 0;
   res->iter = 0;
 }
 
@@ -402,9 +449,11 @@ static void normal_finish(wr_exact *ws, const double *h, wr_exact_control ctl, d
   size_t n = (size_t)ws->nx * (size_t)ws->ny;
   double dA = ws->dx * ws->dy, sp = 0.0, sg = 0.0, pmax = 0.0;
   size_t imax = 0;
-  int nc = 0;
+  int nc = 0, ne = 0;
   for (size_t i = 0; i < n; ++i) {
     if (ws->p[i] > 0.0) {
+      int ix = (int)(i % (size_t)ws->nx), jy = (int)(i / (size_t)ws->nx);
+      ne += ix == 0 || jy == 0 || ix == ws->nx - 1 || jy == ws->ny - 1;
       sp += ws->p[i];
       sg += h[i] + ws->u[i];
       nc++;
@@ -417,6 +466,7 @@ static void normal_finish(wr_exact *ws, const double *h, wr_exact_control ctl, d
   res->fn = sp * dA;
   res->area = nc * dA;
   res->ncontact = nc;
+  res->nedge = ne;
   res->p0 = pmax;
   res->x_p0 = wr_exact_x(ws, (int)(imax % (size_t)ws->nx));
   res->y_p0 = wr_exact_y(ws, (int)(imax / (size_t)ws->nx));

@@ -18,7 +18,9 @@
  *  7. Force-prescribed vs approach-prescribed: the same solution (1e-6).
  *  8. Warm start: same solution, fewer iterations.
  *  9. Gap from strips and the wr_patch summary.
- * 10. Every error code of the module. */
+ * 10. Every error code of the module.
+ * 11. Grid from an approximate patch (wr_exact_grid_for_patch): covers the
+ *     patch, fills the FFT length; contact on the grid boundary (nedge). */
 #include <gsl/gsl_integration.h>
 #include <math.h>
 #include <stdio.h>
@@ -26,9 +28,11 @@
 #include <string.h>
 
 #include "hertz_ref.h"
+#include "normal/exact_internal.h"
 #include "normal/influence.h"
 #include "testutil.h"
 #include "wheelrail/exact.h"
+#include "wheelrail/hertz.h"
 
 static wr_material mat;
 /* Tight tolerance for the consistency checks (the default 1e-6 gives pressures
@@ -570,6 +574,76 @@ static void test_errors(void) {
   wr_exact_free(ws);
 }
 
+/* ---- 11. grid from an approximate patch; contact on the grid boundary ---- */
+static void test_grid_for_patch(void) {
+  /* Hertz patch of REFERENCES sec. 2 (library Hertz), placed off the origin */
+  wr_hertz hz;
+  CHECK_STATUS("Hertz patch", wr_hertz_solve(A_H, B_H, N_H, mat.estar, &hz), WR_OK);
+  const double x0 = 0.7e-3, u0 = -1.3e-3, dx = 0.4e-3, dy = 0.5e-3;
+  wr_patch *pa = calloc(1, sizeof *pa);
+  CHECK_STATUS("Hertz patch strips", wr_hertz_fill_patch(&hz, 64, u0, x0, pa), WR_OK);
+  int nx, ny;
+  double xc, yc;
+  CHECK_STATUS("grid for the Hertz patch",
+               wr_exact_grid_for_patch(pa, dx, dy, 0.1, 2, &nx, &ny, &xc, &yc), WR_OK);
+  printf("  grid for a %.2f x %.2f mm patch: %d x %d, centre (%.3f, %.3f) mm\n", hz.a * 1e3,
+         hz.b * 1e3, nx, ny, xc * 1e3, yc * 1e3);
+  CHECK_NEAR("grid centre x = patch centre [m] (strip ends, half an element)", xc, x0, 0.5 * dx);
+  CHECK_NEAR("grid centre y = patch centre [m] (strip width)", yc, u0, pa->du);
+  CHECK("grid covers 1.1 x the patch plus 2 elements per side",
+        nx * dx >= 1.1 * 2.0 * hz.a + 4 * dx - 1e-12 && ny * dy >= 1.1 * 2.0 * hz.b);
+  wr_exact *ws;
+  wr_exact_alloc(nx, ny, dx, dy, &mat, WR_EXACT_ESTIMATE, &ws);
+  CHECK("the grid fills the padded FFT length (lx = 2 nx, ly = 2 ny)",
+        ws->lx == 2 * nx && ws->ly == 2 * ny);
+  CHECK(
+      "... and is not larger than needed (the next smaller even smooth length is too short)",
+      nx * dx < 1.25 * (1.1 * 2.0 * hz.a + 4 * dx) && ny * dy < 1.25 * (1.1 * 2.0 * hz.b + 4 * dy));
+  wr_exact_set_centre(ws, xc, yc);
+  double *h = malloc(sizeof(double) * (size_t)(nx * ny));
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      double x = wr_exact_x(ws, i) - x0, y = wr_exact_y(ws, j) - u0;
+      h[i + nx * j] = A_H * x * x + B_H * y * y;
+    }
+  }
+  wr_exact_normal r;
+  CHECK_STATUS("exact normal on the fitted grid",
+               wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, N_H, NULL, &r), WR_OK);
+  CHECK("fitted grid: no contact on the grid boundary (nedge = 0)", r.nedge == 0);
+  CHECK_REL("fitted grid: area vs pi a b (3 %: coarse edge elements)", r.area, hz.area, 0.03);
+  wr_exact_free(ws);
+  /* a grid of half the size cuts the patch: reported by nedge */
+  wr_exact_alloc(nx / 2, ny / 2, dx, dy, &mat, WR_EXACT_ESTIMATE, &ws);
+  wr_exact_set_centre(ws, xc, yc);
+  for (int j = 0; j < ny / 2; ++j) {
+    for (int i = 0; i < nx / 2; ++i) {
+      double x = wr_exact_x(ws, i) - x0, y = wr_exact_y(ws, j) - u0;
+      h[i + (nx / 2) * j] = A_H * x * x + B_H * y * y;
+    }
+  }
+  wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, N_H, NULL, &r);
+  CHECK("half-size grid: contact on the grid boundary (nedge > 0)", r.nedge > 0);
+  wr_exact_free(ws);
+  free(h);
+  /* errors and signals */
+  CHECK_STATUS("grid for patch: NULL output EINVAL",
+               wr_exact_grid_for_patch(pa, dx, dy, 0.1, 2, NULL, &ny, &xc, &yc), WR_EINVAL);
+  CHECK_STATUS("grid for patch: dx = 0 EDOM",
+               wr_exact_grid_for_patch(pa, 0.0, dy, 0.1, 2, &nx, &ny, &xc, &yc), WR_EDOM);
+  CHECK("EDOM: zero outputs", nx == 0 && ny == 0);
+  CHECK_STATUS("grid for patch: margin < 0 EDOM",
+               wr_exact_grid_for_patch(pa, dx, dy, -0.1, 2, &nx, &ny, &xc, &yc), WR_EDOM);
+  CHECK_STATUS("grid for patch: 1 nm elements ERANGE",
+               wr_exact_grid_for_patch(pa, 1e-9, dy, 0.1, 2, &nx, &ny, &xc, &yc), WR_ERANGE);
+  for (int j = 0; j < pa->nstrip; ++j) {
+    pa->xl[j] = pa->xr[j] = 0.0;
+  }
+  CHECK_STATUS("grid for an empty patch: NOCONTACT",
+               wr_exact_grid_for_patch(pa, dx, dy, 0.1, 2, &nx, &ny, &xc, &yc), WR_NOCONTACT);
+  free(pa);
+}
+
 int main(void) {
   wr_material_init(&mat, 2.0 * 82e9 * 1.28, 0.28); /* G = 82 GPa, nu = 0.28 */
   wr_exact_opts_default(&tight);
@@ -577,6 +651,7 @@ int main(void) {
   test_influence();
   test_bruteforce();
   test_hertz();
+  test_grid_for_patch();
   test_convergence();
   test_symmetry_lobes();
   test_errors();
