@@ -75,6 +75,18 @@ wr_status wr_exact_alloc(int nx, int ny, double dx, double dy, const wr_material
 /* Free a workspace; NULL is a no-op. */
 void wr_exact_free(wr_exact *ws);
 
+/* Make ws an nx x ny grid (1 <= nx, ny <= 4096) of the same element size,
+ * material and flags, as wr_exact_alloc would, but reusing the workspace's
+ * memory when it is large enough and its FFT plans when the padded lengths and
+ * ny are unchanged; the kernel spectra are recomputed (a few FFTs).  Meant for
+ * sweeps where every patch gets its own grid (wr_exact_grid_for_patch): a
+ * fresh allocation costs mostly page faults.  The solution in the workspace is
+ * discarded (a warm start needs the same grid), the centre is kept; the same
+ * nx, ny is a no-op that keeps the solution.  Returns WR_OK; WR_EDOM (sizes);
+ * WR_EINVAL (NULL); WR_ENOMEM, after which the workspace has no grid (the
+ * solves return WR_EINVAL) until a successful resize. */
+wr_status wr_exact_resize(wr_exact *ws, int nx, int ny);
+
 /* Grid for an exact solve of a patch known approximately: p is a wr_patch of
  * the Hertz, semi-Hertzian or Kik-Piotrowski models (wheelrail/normal.h) or of
  * wr_exact_patch.  The bounding box of its strips in contact (x from xl to xr,

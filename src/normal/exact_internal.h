@@ -14,6 +14,10 @@ struct wr_exact {
   int nx, ny;
   double dx, dy;
   wr_material mat;
+  unsigned flags; /* of wr_exact_alloc */
+  /* capacities of the buffers (wr_exact_resize reuses them when large enough) */
+  size_t ncap, nrcap, nccap, tabcap;
+  double *tab;   /* influence tables and their corner scratch (setup only) */
   double xc, yc; /* grid centre [m] */
   int lx, ly;    /* padded FFT grid (x fastest, ly rows of lx) */
   size_t nr, nc; /* real and complex sizes: lx*ly, ly*(lx/2+1) */

@@ -62,48 +62,51 @@ void wr_exact_opts_default(wr_exact_opts *o) {
   o->warm = 0;
 }
 
-void wr_exact_free(wr_exact *ws) {
-  if (ws == NULL) {
-    return;
-  }
+static void free_plans(wr_exact *ws) {
   fftw_plan *plans[5] = {&ws->fx, &ws->fxall, &ws->fy, &ws->iy, &ws->ix};
   for (int k = 0; k < 5; ++k) {
     if (*plans[k] != NULL) {
       fftw_destroy_plan(*plans[k]);
+      *plans[k] = NULL;
     }
   }
+}
+
+/* The grid-sized arrays (n elements) and the FFT buffers (nr real, nc complex). */
+static void free_buffers(wr_exact *ws) {
   for (int k = 0; k < 2; ++k) {
     fftw_free(ws->rin[k]);
     fftw_free(ws->rout[k]);
     fftw_free(ws->c[k]);
+    ws->rin[k] = ws->rout[k] = NULL;
+    ws->c[k] = NULL;
   }
-  fftw_free(ws->kzz);
-  fftw_free(ws->kbxx);
-  fftw_free(ws->kbxy);
-  fftw_free(ws->kbyy);
-  free(ws->azz);
-  free(ws->p);
-  free(ws->u);
-  free(ws->g);
-  free(ws->t);
-  free(ws->r);
-  free(ws->pold);
+  fftw_complex **cx[] = {&ws->kzz, &ws->kbxx, &ws->kbxy, &ws->kbyy};
+  for (size_t k = 0; k < sizeof cx / sizeof cx[0]; ++k) {
+    fftw_free(*cx[k]);
+    *cx[k] = NULL;
+  }
+  double **d[] = {&ws->azz,  &ws->p,  &ws->u,  &ws->g,  &ws->t,   &ws->r,   &ws->pold,
+                  &ws->cval, &ws->qx, &ws->qy, &ws->sx, &ws->sy,  &ws->gs,  &ws->adf,
+                  &ws->adg,  &ws->af, &ws->ag, &ws->aq, &ws->sbx, &ws->sby, &ws->tab};
+  for (size_t k = 0; k < sizeof d / sizeof d[0]; ++k) {
+    free(*d[k]);
+    *d[k] = NULL;
+  }
   free(ws->corr);
-  free(ws->cval);
-  free(ws->qx);
-  free(ws->qy);
-  free(ws->sx);
-  free(ws->sy);
-  free(ws->gs);
-  free(ws->state);
-  free(ws->adf);
-  free(ws->adg);
-  free(ws->af);
-  free(ws->ag);
-  free(ws->aq);
-  free(ws->sbx);
-  free(ws->sby);
   free(ws->cmap);
+  free(ws->state);
+  ws->corr = ws->cmap = NULL;
+  ws->state = NULL;
+  ws->ncap = ws->nrcap = ws->nccap = ws->tabcap = 0;
+}
+
+void wr_exact_free(wr_exact *ws) {
+  if (ws == NULL) {
+    return;
+  }
+  free_plans(ws);
+  free_buffers(ws);
   free(ws);
 }
 
@@ -167,6 +170,121 @@ static void kernel_spectrum(wr_exact *ws, const ktab *t, kernel_fn f, double sca
   memset(r, 0, ws->nr * sizeof *r);
 }
 
+/* Make the workspace an nx x ny grid: buffers grown when too small (kept
+ * otherwise: no page faults in a sweep), FFT plans remade when the padded
+ * lengths or ny change, kernels recomputed.  On failure the workspace holds no
+ * grid (nx = ny = 0; solves return WR_EINVAL). */
+static wr_status setup(wr_exact *ws, int nx, int ny) {
+  const int lx = nice_size(2 * nx - 1), ly = nice_size(2 * ny - 1);
+  const size_t n = (size_t)nx * (size_t)ny, nr = (size_t)lx * (size_t)ly,
+               nc = (size_t)ly * (size_t)(lx / 2 + 1);
+  const int nk = nx + 1;
+  const size_t nt = (size_t)nk * (size_t)ny, ncor = (size_t)(nk + 1) * (size_t)(ny + 1);
+  const size_t ntab = 4 * nt + 4 * ncor;
+  ws->have_p = ws->have_q = 0;
+  int replan = ws->fx == NULL || lx != ws->lx || ly != ws->ly || ny != ws->ny;
+  ws->nx = ws->ny = 0;
+  if (n > ws->ncap || nr > ws->nrcap || nc > ws->nccap || ntab > ws->tabcap) {
+    free_plans(ws);
+    free_buffers(ws);
+    replan = 1;
+    int ok = 1;
+    for (int k = 0; k < 2; ++k) {
+      ok &= (ws->rin[k] = fftw_alloc_real(nr)) != NULL;
+      ok &= (ws->rout[k] = fftw_alloc_real(nr)) != NULL;
+      ok &= (ws->c[k] = fftw_alloc_complex(nc)) != NULL;
+    }
+    ok = ok && (ws->kzz = fftw_alloc_complex(nc)) != NULL &&
+         (ws->kbxx = fftw_alloc_complex(nc)) != NULL &&
+         (ws->kbxy = fftw_alloc_complex(nc)) != NULL && (ws->kbyy = fftw_alloc_complex(nc)) != NULL;
+    struct {
+      double **a;
+      size_t len;
+    } d[] = {{&ws->azz, n},
+             {&ws->p, n},
+             {&ws->u, n},
+             {&ws->g, n},
+             {&ws->t, n},
+             {&ws->r, n},
+             {&ws->pold, n},
+             {&ws->cval, n},
+             {&ws->qx, n},
+             {&ws->qy, n},
+             {&ws->sx, n},
+             {&ws->sy, n},
+             {&ws->gs, n},
+             {&ws->sbx, n},
+             {&ws->sby, n},
+             {&ws->adf, 2 * n * (size_t)WR_EXACT_ANDERSON},
+             {&ws->adg, 2 * n * (size_t)WR_EXACT_ANDERSON},
+             {&ws->af, 4 * n},
+             {&ws->ag, 4 * n},
+             {&ws->aq, 2 * n},
+             {&ws->tab, ntab}};
+    for (size_t k = 0; ok && k < sizeof d / sizeof d[0]; ++k) {
+      ok = (*d[k].a = calloc(d[k].len, sizeof(double))) != NULL;
+    }
+    ok = ok && (ws->corr = calloc(n, sizeof(int))) != NULL &&
+         (ws->cmap = calloc(n, sizeof(int))) != NULL && (ws->state = calloc(n, 1)) != NULL;
+    if (!ok) {
+      free_buffers(ws);
+      return WR_ENOMEM;
+    }
+    ws->ncap = n;
+    ws->nrcap = nr;
+    ws->nccap = nc;
+    ws->tabcap = ntab;
+  }
+  ws->lx = lx;
+  ws->ly = ly;
+  ws->nr = nr;
+  ws->nc = nc;
+  ws->am = WR_EXACT_ANDERSON;
+  if (replan) {
+    free_plans(ws);
+    unsigned pf = (ws->flags & WR_EXACT_ESTIMATE) ? FFTW_ESTIMATE : FFTW_MEASURE;
+    /* Pruned transforms (exact_internal.h): the x passes run over the ny data
+     * rows only, which saves about a quarter of a 2-D transform. */
+    const int hx = lx / 2 + 1, nlx[1] = {lx}, nly[1] = {ly};
+    ws->fx = fftw_plan_many_dft_r2c(1, nlx, ny, ws->rin[0], NULL, 1, lx, ws->c[0], NULL, 1, hx, pf);
+    ws->fxall =
+        fftw_plan_many_dft_r2c(1, nlx, ly, ws->rin[0], NULL, 1, lx, ws->c[0], NULL, 1, hx, pf);
+    ws->fy = fftw_plan_many_dft(1, nly, hx, ws->c[0], NULL, hx, 1, ws->c[0], NULL, hx, 1,
+                                FFTW_FORWARD, pf);
+    ws->iy = fftw_plan_many_dft(1, nly, hx, ws->c[0], NULL, hx, 1, ws->c[0], NULL, hx, 1,
+                                FFTW_BACKWARD, pf);
+    ws->ix =
+        fftw_plan_many_dft_c2r(1, nlx, ny, ws->c[0], NULL, 1, hx, ws->rout[0], NULL, 1, lx, pf);
+    if (ws->fx == NULL || ws->fxall == NULL || ws->fy == NULL || ws->iy == NULL || ws->ix == NULL) {
+      free_plans(ws);
+      return WR_ENOMEM;
+    }
+  }
+  ws->nx = nx;
+  ws->ny = ny;
+  /* The padding of the real input buffers must be zero (planning with MEASURE
+   * scribbles on them, and a larger grid used them before). */
+  for (int k = 0; k < 2; ++k) {
+    memset(ws->rin[k], 0, nr * sizeof(double));
+  }
+  /* Influence tables of one quadrant (k <= nx for the steady-rolling
+   * difference), then the four kernel spectra. */
+  double *tab = ws->tab;
+  wr_infl_table(&ws->mat, nk, ny, ws->dx, ws->dy, tab, tab + nt, tab + 2 * nt, tab + 3 * nt,
+                tab + 4 * nt);
+  const ktab t = {nk, tab, tab + nt, tab + 2 * nt, tab + 3 * nt};
+  kernel_spectrum(ws, &t, k_zz, 1.0, ws->kzz);
+  kernel_spectrum(ws, &t, k_bxx, 1.0 / ws->dx, ws->kbxx);
+  kernel_spectrum(ws, &t, k_bxy, 1.0 / ws->dx, ws->kbxy);
+  kernel_spectrum(ws, &t, k_byy, 1.0 / ws->dx, ws->kbyy);
+  for (int l = 0; l < ny; ++l) {
+    for (int k = 0; k < nx; ++k) {
+      ws->azz[(size_t)k + (size_t)nx * (size_t)l] = k_zz(&t, k, l);
+    }
+  }
+  return WR_OK;
+}
+
 wr_status wr_exact_alloc(int nx, int ny, double dx, double dy, const wr_material *mat,
                          unsigned flags, wr_exact **out) {
   if (out == NULL || mat == NULL) {
@@ -182,91 +300,30 @@ wr_status wr_exact_alloc(int nx, int ny, double dx, double dy, const wr_material
   if (ws == NULL) {
     return WR_ENOMEM;
   }
-  ws->nx = nx;
-  ws->ny = ny;
   ws->dx = dx;
   ws->dy = dy;
   ws->mat = *mat;
-  ws->lx = nice_size(2 * nx - 1);
-  ws->ly = nice_size(2 * ny - 1);
-  ws->nr = (size_t)ws->lx * (size_t)ws->ly;
-  ws->nc = (size_t)ws->ly * (size_t)(ws->lx / 2 + 1);
-  size_t n = (size_t)nx * (size_t)ny;
-  int ok = 1;
-  for (int k = 0; k < 2; ++k) {
-    ok &= (ws->rin[k] = fftw_alloc_real(ws->nr)) != NULL;
-    ok &= (ws->rout[k] = fftw_alloc_real(ws->nr)) != NULL;
-    ok &= (ws->c[k] = fftw_alloc_complex(ws->nc)) != NULL;
-  }
-  ok = ok && (ws->kzz = fftw_alloc_complex(ws->nc)) != NULL &&
-       (ws->kbxx = fftw_alloc_complex(ws->nc)) != NULL &&
-       (ws->kbxy = fftw_alloc_complex(ws->nc)) != NULL &&
-       (ws->kbyy = fftw_alloc_complex(ws->nc)) != NULL;
-  ok = ok && (ws->azz = malloc(n * sizeof(double))) != NULL;
-  double **grids[] = {&ws->p,    &ws->u,  &ws->g,  &ws->t,  &ws->r,  &ws->pold,
-                      &ws->cval, &ws->qx, &ws->qy, &ws->sx, &ws->sy, &ws->gs};
-  for (size_t k = 0; ok && k < sizeof grids / sizeof grids[0]; ++k) {
-    ok = (*grids[k] = calloc(n, sizeof(double))) != NULL;
-  }
-  ws->am = WR_EXACT_ANDERSON;
-  ok = ok && (ws->adf = calloc(2 * n * (size_t)ws->am, sizeof(double))) != NULL &&
-       (ws->adg = calloc(2 * n * (size_t)ws->am, sizeof(double))) != NULL &&
-       (ws->af = calloc(4 * n, sizeof(double))) != NULL &&
-       (ws->ag = calloc(4 * n, sizeof(double))) != NULL &&
-       (ws->aq = calloc(2 * n, sizeof(double))) != NULL &&
-       (ws->sbx = calloc(n, sizeof(double))) != NULL &&
-       (ws->sby = calloc(n, sizeof(double))) != NULL;
-  ok = ok && (ws->corr = calloc(n, sizeof(int))) != NULL &&
-       (ws->cmap = calloc(n, sizeof(int))) != NULL && (ws->state = calloc(n, 1)) != NULL;
-  if (!ok) {
+  ws->flags = flags;
+  wr_status st = setup(ws, nx, ny);
+  if (st != WR_OK) {
     wr_exact_free(ws);
-    return WR_ENOMEM;
+    return st;
   }
-  unsigned pf = (flags & WR_EXACT_ESTIMATE) ? FFTW_ESTIMATE : FFTW_MEASURE;
-  /* Pruned transforms (exact_internal.h): the x passes run over the ny data
-   * rows only, which saves about a quarter of a 2-D transform. */
-  const int hx = ws->lx / 2 + 1, nlx[1] = {ws->lx}, nly[1] = {ws->ly};
-  ws->fx =
-      fftw_plan_many_dft_r2c(1, nlx, ny, ws->rin[0], NULL, 1, ws->lx, ws->c[0], NULL, 1, hx, pf);
-  ws->fxall = fftw_plan_many_dft_r2c(1, nlx, ws->ly, ws->rin[0], NULL, 1, ws->lx, ws->c[0], NULL, 1,
-                                     hx, pf);
-  ws->fy = fftw_plan_many_dft(1, nly, hx, ws->c[0], NULL, hx, 1, ws->c[0], NULL, hx, 1,
-                              FFTW_FORWARD, pf);
-  ws->iy = fftw_plan_many_dft(1, nly, hx, ws->c[0], NULL, hx, 1, ws->c[0], NULL, hx, 1,
-                              FFTW_BACKWARD, pf);
-  ws->ix =
-      fftw_plan_many_dft_c2r(1, nlx, ny, ws->c[0], NULL, 1, hx, ws->rout[0], NULL, 1, ws->lx, pf);
-  if (ws->fx == NULL || ws->fxall == NULL || ws->fy == NULL || ws->iy == NULL || ws->ix == NULL) {
-    wr_exact_free(ws);
-    return WR_ENOMEM;
-  }
-  /* Planning with MEASURE scribbles on the buffers: fill them afterwards. */
-  for (int k = 0; k < 2; ++k) {
-    memset(ws->rin[k], 0, ws->nr * sizeof(double));
-  }
-  /* Influence tables of one quadrant (k <= nx for the steady-rolling
-   * difference), then the four kernel spectra. */
-  const int nk = nx + 1;
-  const size_t nt = (size_t)nk * (size_t)ny, ncor = (size_t)(nk + 1) * (size_t)(ny + 1);
-  double *tab = malloc((4 * nt + 4 * ncor) * sizeof *tab);
-  if (tab == NULL) {
-    wr_exact_free(ws);
-    return WR_ENOMEM;
-  }
-  wr_infl_table(mat, nk, ny, dx, dy, tab, tab + nt, tab + 2 * nt, tab + 3 * nt, tab + 4 * nt);
-  const ktab t = {nk, tab, tab + nt, tab + 2 * nt, tab + 3 * nt};
-  kernel_spectrum(ws, &t, k_zz, 1.0, ws->kzz);
-  kernel_spectrum(ws, &t, k_bxx, 1.0 / dx, ws->kbxx);
-  kernel_spectrum(ws, &t, k_bxy, 1.0 / dx, ws->kbxy);
-  kernel_spectrum(ws, &t, k_byy, 1.0 / dx, ws->kbyy);
-  for (int l = 0; l < ny; ++l) {
-    for (int k = 0; k < nx; ++k) {
-      ws->azz[(size_t)k + (size_t)nx * (size_t)l] = k_zz(&t, k, l);
-    }
-  }
-  free(tab);
   *out = ws;
   return WR_OK;
+}
+
+wr_status wr_exact_resize(wr_exact *ws, int nx, int ny) {
+  if (ws == NULL) {
+    return WR_EINVAL;
+  }
+  if (nx < 1 || ny < 1 || nx > 4096 || ny > 4096) {
+    return WR_EDOM;
+  }
+  if (nx == ws->nx && ny == ws->ny) {
+    return WR_OK; /* same grid: keep the solution */
+  }
+  return setup(ws, nx, ny);
 }
 
 wr_status wr_exact_grid_for_patch(const wr_patch *p, double dx, double dy, double margin, int pad,
@@ -411,7 +468,7 @@ void wr_exact_conv_tang(wr_exact *ws, const double *ix, const double *iy, double
 }
 
 wr_status wr_exact_displacement(wr_exact *ws, const double *p, double *u) {
-  if (ws == NULL || p == NULL || u == NULL) {
+  if (ws == NULL || p == NULL || u == NULL || ws->nx == 0) {
     return WR_EINVAL;
   }
   wr_exact_conv_normal(ws, p, u);
@@ -487,7 +544,8 @@ wr_status wr_exact_normal_solve(wr_exact *ws, const double *h, wr_exact_control 
     return WR_EINVAL;
   }
   normal_nan(res);
-  if (ws == NULL || h == NULL || (ctl != WR_EXACT_FORCE && ctl != WR_EXACT_APPROACH)) {
+  if (ws == NULL || h == NULL || ws->nx == 0 ||
+      (ctl != WR_EXACT_FORCE && ctl != WR_EXACT_APPROACH)) {
     return WR_EINVAL;
   }
   wr_exact_opts def;
@@ -724,7 +782,7 @@ wr_status wr_exact_normal_solve(wr_exact *ws, const double *h, wr_exact_control 
 }
 
 wr_status wr_exact_set_pressure(wr_exact *ws, const double *p) {
-  if (ws == NULL || p == NULL) {
+  if (ws == NULL || p == NULL || ws->nx == 0) {
     return WR_EINVAL;
   }
   size_t n = (size_t)ws->nx * (size_t)ws->ny;

@@ -20,7 +20,9 @@
  *  9. Gap from strips and the wr_patch summary.
  * 10. Every error code of the module.
  * 11. Grid from an approximate patch (wr_exact_grid_for_patch): covers the
- *     patch, fills the FFT length; contact on the grid boundary (nedge). */
+ *     patch, fills the FFT length; contact on the grid boundary (nedge).
+ * 12. Re-gridding (wr_exact_resize): the same solution as a fresh workspace,
+ *     buffers reused when shrinking, the solution discarded, errors. */
 #include <gsl/gsl_integration.h>
 #include <math.h>
 #include <stdio.h>
@@ -644,6 +646,72 @@ static void test_grid_for_patch(void) {
   free(pa);
 }
 
+/* ---- 12. re-gridding a workspace (wr_exact_resize) ---- */
+static double resize_case(wr_exact *ws, double *pmax) {
+  int nx, ny;
+  double dx, dy;
+  wr_exact_grid(ws, &nx, &ny, &dx, &dy);
+  double *h = malloc(sizeof(double) * (size_t)(nx * ny));
+  /* a patch of about 2.5 x 2 mm semi-axes whatever the grid */
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      double x = wr_exact_x(ws, i), y = wr_exact_y(ws, j);
+      h[i + nx * j] = 4.0 * x * x + 6.0 * y * y + 200.0 * x * x * x;
+    }
+  }
+  wr_exact_normal r;
+  wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, 5e3, &tight, &r);
+  free(h);
+  *pmax = r.p0;
+  wr_exact_tang t;
+  wr_exact_tang_solve(ws, 1e-3, 2e-4, 0.5, 0.3, NULL, &t);
+  return t.fy;
+}
+
+static void test_resize(void) {
+  const double dx = 0.25e-3, dy = 0.2e-3;
+  const int sz[3][2] = {{40, 32}, {24, 30}, {52, 44}};
+  wr_exact *ws;
+  wr_exact_alloc(sz[0][0], sz[0][1], dx, dy, &mat, WR_EXACT_ESTIMATE, &ws);
+  wr_exact_set_centre(ws, 0.1e-3, -0.05e-3);
+  double p0a, fa = resize_case(ws, &p0a);
+  const double *pbuf = wr_exact_pressure(ws);
+  for (int c = 1; c < 3; ++c) {
+    CHECK_STATUS("resize", wr_exact_resize(ws, sz[c][0], sz[c][1]), WR_OK);
+    int nx, ny;
+    wr_exact_grid(ws, &nx, &ny, NULL, NULL);
+    CHECK("resize: new grid size", nx == sz[c][0] && ny == sz[c][1]);
+    CHECK("resize: centre kept", wr_exact_x(ws, 0) == 0.1e-3 - 0.5 * (nx - 1) * dx);
+    wr_exact_tang t;
+    CHECK_STATUS("resize discards the solution: tangential solve EINVAL",
+                 wr_exact_tang_solve(ws, 1e-3, 0, 0, 0.3, NULL, &t), WR_EINVAL);
+    if (c == 1) {
+      CHECK("resize to fewer elements reuses the buffers", wr_exact_pressure(ws) == pbuf);
+    }
+    wr_exact *fresh;
+    wr_exact_alloc(sz[c][0], sz[c][1], dx, dy, &mat, WR_EXACT_ESTIMATE, &fresh);
+    wr_exact_set_centre(fresh, 0.1e-3, -0.05e-3);
+    double p0r, p0f, fr = resize_case(ws, &p0r), ff = resize_case(fresh, &p0f);
+    char what[128];
+    snprintf(what, sizeof what, "resized %dx%d vs freshly allocated: same p0 (rounding)", nx, ny);
+    CHECK_REL(what, p0r, p0f, 1e-12);
+    snprintf(what, sizeof what, "resized %dx%d vs freshly allocated: same Fy (rounding)", nx, ny);
+    CHECK_REL(what, fr, ff, 1e-10);
+    wr_exact_free(fresh);
+  }
+  (void)fa;
+  wr_patch *pa = calloc(1, sizeof *pa);
+  CHECK_STATUS("resize to the same size is a no-op", wr_exact_resize(ws, sz[2][0], sz[2][1]),
+               WR_OK);
+  CHECK_STATUS("... and keeps the solution (patch summary available)", wr_exact_patch(ws, pa),
+               WR_OK);
+  free(pa);
+  CHECK_STATUS("resize to 0 elements: EDOM", wr_exact_resize(ws, 0, 10), WR_EDOM);
+  CHECK_STATUS("resize to 5000 elements: EDOM", wr_exact_resize(ws, 10, 5000), WR_EDOM);
+  CHECK_STATUS("resize NULL: EINVAL", wr_exact_resize(NULL, 10, 10), WR_EINVAL);
+  wr_exact_free(ws);
+}
+
 int main(void) {
   wr_material_init(&mat, 2.0 * 82e9 * 1.28, 0.28); /* G = 82 GPa, nu = 0.28 */
   wr_exact_opts_default(&tight);
@@ -652,6 +720,7 @@ int main(void) {
   test_bruteforce();
   test_hertz();
   test_grid_for_patch();
+  test_resize();
   test_convergence();
   test_symmetry_lobes();
   test_errors();
