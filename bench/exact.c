@@ -180,7 +180,8 @@ static void share_load(const wr_strips *s, const double *cg, int n, double Q,
   }
 }
 
-static void sweep(wr_geom *g, const wr_material *mat, slot sl[2][SLOTS], sweep_stats *out) {
+static void sweep(wr_geom *g, const wr_material *mat, slot sl[2][SLOTS], double keep,
+                  sweep_stats *out) {
   const double Q = 54.5e3, r0 = 0.46, mu = 0.3, dx = 0.2e-3;
   static wr_strips s[SLOTS];
   static wr_patch pa[SLOTS];
@@ -215,10 +216,19 @@ static void sweep(wr_geom *g, const wr_material *mat, slot sl[2][SLOTS], sweep_s
               (size_t)nx * (size_t)ny > sizeof h / sizeof h[0]) {
             break;
           }
-          warm.warm = q->ws != NULL && q->nx == nx && q->ny == ny;
-          if (!warm.warm) {
-            wr_exact_free(q->ws);
-            wr_exact_alloc(nx, ny, dx, dx, mat, 0, &q->ws);
+          /* keep the slot's grid when it covers the patch and is at most `keep`
+           * larger per direction (warm start, no set-up); else re-grid it */
+          warm.warm = q->ws != NULL && q->nx >= nx && q->ny >= ny &&
+                      q->nx <= (int)(keep * nx) + 1 && q->ny <= (int)(keep * ny) + 1;
+          if (warm.warm) {
+            nx = q->nx;
+            ny = q->ny;
+          } else {
+            if (q->ws == NULL) {
+              wr_exact_alloc(nx, ny, dx, dx, mat, 0, &q->ws);
+            } else {
+              wr_exact_resize(q->ws, nx, ny);
+            }
             q->nx = nx;
             q->ny = ny;
             out->nrealloc++;
@@ -232,6 +242,10 @@ static void sweep(wr_geom *g, const wr_material *mat, slot sl[2][SLOTS], sweep_s
           wr_exact_normal rn;
           wr_exact_normal_solve(q->ws, h, WR_EXACT_FORCE, pa[k].fn, &warm, &rn);
           if (rn.nedge > 0) {
+            if (getenv("WR_BENCH_VERBOSE") != NULL) {
+              printf("  y %4.1f side %d: grid %dx%d cut the patch (%d edge elements), SH a %.2f b %.2f\n",
+                     pos * 0.5, side, nx, ny, rn.nedge, pa[k].a * 1e3, pa[k].b * 1e3);
+            }
             margin = 2.0 * margin + 0.2; /* the exact patch is larger: widen the grid */
             out->nedge++;
             continue;
@@ -259,10 +273,13 @@ static void sweep(wr_geom *g, const wr_material *mat, slot sl[2][SLOTS], sweep_s
       }
     }
     out->t_pos[pos] = bench_cpu_now() - t0;
+    if (getenv("WR_BENCH_VERBOSE") != NULL) {
+      printf("  y %4.1f mm: %.2f ms\n", pos * 0.5, out->t_pos[pos] * 1e3);
+    }
   }
 }
 
-static void manchester(int reps, const wr_material *mat) {
+static void manchester(int reps, const wr_material *mat, double keep) {
   wr_error err;
   wr_profile *w, *r;
   if (wr_profile_generate("S1002", NULL, &w, &err) ||
@@ -284,7 +301,7 @@ static void manchester(int reps, const wr_material *mat) {
       "# 2. Manchester A-2.2-like sweep (S1002/UIC60, y 0..10 mm, 54.5 kN per wheel, both "
       "wheels, all contacts, 0.2 mm elements)\n");
   for (int k = 0; k <= sw; ++k) {
-    sweep(g, mat, sl, &s);
+    sweep(g, mat, sl, keep, &s);
     double tot = 0.0;
     for (int p = 0; p < 21; ++p) {
       tot += s.t_pos[p];
@@ -334,6 +351,7 @@ int main(int argc, char **argv) {
   wr_material mat;
   wr_material_init(&mat, 2.0 * 82e9 * 1.28, 0.28);
   per_patch(reps, &mat);
-  manchester(reps, &mat);
+  double keep = getenv("KEEP") ? atof(getenv("KEEP")) : 1.15;
+  manchester(reps, &mat, keep);
   return 0;
 }

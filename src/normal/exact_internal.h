@@ -19,6 +19,11 @@ struct wr_exact {
   size_t ncap, nrcap, nccap, tabcap;
   double *tab;   /* influence tables and their corner scratch (setup only) */
   double xc, yc; /* grid centre [m] */
+  /* The rigid slip of element I is evaluated at x_I + w_offset dx: 0 (the
+   * element centre) is Kalker's and CONTACT's discretisation; 0.5 puts it at
+   * the midpoint of the displacement difference (u_I - u_I')/dx.  Private, for
+   * the discretisation study in tests/tangential (docs/exact.md). */
+  double w_offset;
   int lx, ly;    /* padded FFT grid (x fastest, ly rows of lx) */
   size_t nr, nc; /* real and complex sizes: lx*ly, ly*(lx/2+1) */
   /* Pruned 2-D transforms (the data occupy rows 0..ny-1 of the padded grid):

@@ -76,7 +76,7 @@ typedef struct tang_ctx {
 static void slip_of(const tang_ctx *c, const double *qx, const double *qy, double *sx, double *sy) {
   wr_exact *ws = c->ws;
   wr_exact_conv_tang(ws, qx, qy, sx, sy);
-  const double x0 = wr_exact_x(ws, 0);
+  const double x0 = wr_exact_x(ws, 0) + ws->w_offset * ws->dx;
   for (int j = 0; j < ws->ny; ++j) {
     const double wx = c->xi - c->phi * wr_exact_y(ws, j);
     double *rx = sx + (size_t)ws->nx * (size_t)j, *ry = sy + (size_t)ws->nx * (size_t)j;

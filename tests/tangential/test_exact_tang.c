@@ -8,11 +8,13 @@
  *  3. REFERENCES sec. 3: combined eta + phi (a = 8 mm, b = 4 mm, N = 82 kN,
  *     mu = 0.3, eta = -6.25e-4, phi = 0.625 1/m, 40 x 40): Fy/(mu N) = -0.6074.
  *     We obtain -0.593 (2.4 % smaller in magnitude); see the note at the check.
- *     Grid refinement 40 -> 80 -> 160 converges monotonically.
+ *     Grid refinement 40 -> 80 -> 160 of Kalker's scheme and of the variant
+ *     with the rigid slip at the midpoint of the displacement difference: both
+ *     first order, from opposite sides, to the same limit -0.625.
  *  4. Small creepage: Kalker's C11, C22, C23 (REFERENCES sec. 1, Table E.3,
  *     nu = 0.28 by CONTACT's parabola in nu through 1/C) within 2 % for
- *     a/b = 1 and a/b = 0.5 on 80 x 80 grids; C23 from Fy(phi) equals C23 from
- *     Mz(eta) (reciprocity) to 1e-3.
+ *     a/b = 1, a/b = 0.5 and a/b = 2 on 80 x 80 grids; C23 from Fy(phi) equals
+ *     C23 from Mz(eta) (reciprocity) to 1e-3.
  *  5. Full slip: |F| = mu N (1e-3).
  *  6. Odd symmetry F(-w) = -F(w); Fx = 0 for eta + phi on a symmetric patch.
  *  7. Convergence of Fx under refinement (24x22 -> 48x44 -> 96x88).
@@ -133,8 +135,8 @@ static void test_creep_curve(void) {
           dirv = fmax(dirv, hypot(qx[i] / g + sx[i] / sm, qy[i] / g + sy[i] / sm));
         }
       }
-      CHECK_NEAR("traction bound |q| <= mu p everywhere [Pa]", fmax(over, 0.0), 0.0, 1e-6 * mu *
-                 hz.p0);
+      CHECK_NEAR("traction bound |q| <= mu p everywhere [Pa]", fmax(over, 0.0), 0.0,
+                 1e-6 * mu * hz.p0);
       CHECK_NEAR("slip area: q = -mu p s/|s| (max direction error)", dirv, 0.0, 2e-3);
       /* 9. warm start from this solution at a nearby creepage */
       wr_exact_opts o;
@@ -166,44 +168,70 @@ static void test_creep_curve(void) {
 }
 
 /* ---- 3, 6 ---- */
-static void test_spin(void) {
+static double spin_case(int n, double w_offset, wr_exact_tang *t) {
   const double a = 8e-3, b = 4e-3, N = 82e3, mu = 0.3, eta = -6.25e-4, phi = 0.625;
-  const int ns[3] = {40, 80, 160};
-  double F[3];
-  for (int k = 0; k < 3; ++k) {
-    wr_exact *ws = hertz_ws(a, b, N, ns[k], ns[k], 1.0);
-    wr_exact_tang t;
-    wr_status st = wr_exact_tang_solve(ws, 0.0, eta, phi, mu, NULL, &t);
-    F[k] = t.fy / (mu * N);
-    printf("  eta + phi, %3dx%-3d: Fy/(mu N) = %.5f  Mz = %.3f N m  (%d it)\n", ns[k], ns[k],
-           F[k], t.mz, t.iter);
-    if (k == 0) {
-      CHECK_STATUS("eta + phi 40x40 solve", st, WR_OK);
-      /* REFERENCES sec. 3 gives -0.6074 for 40x40 (CONTACT).  This case is
-       * dominated by spin (phi a = 5e-3 vs eta = 6.25e-4) and very sensitive
-       * to the discretisation: evaluating the rigid slip half an element
-       * upstream instead of at the element centre changes our 40x40 value from
-       * -0.593 to -0.636, and the grid study below converges to about -0.625.
-       * The reference's grid layout is not known (1.0 x or 1.1 x the ellipse,
-       * Hertzian or discrete pressure: -0.591 .. -0.596 for those variants), and
-       * it reports -0.6359 at 200x200 where we get -0.619.  We keep the check
-       * at 3 % and report the difference. */
-      CHECK_REL("eta + phi, 40x40: Fy/(mu N) vs CONTACT -0.6074 (3 %, see note)", F[0], -0.6074,
-                0.03);
-      CHECK_NEAR("eta + phi on a symmetric patch: Fx = 0 (/ mu N)", t.fx / (mu * N), 0.0, 1e-6);
-      wr_exact_tang tm;
-      wr_exact_tang_solve(ws, 0.0, -eta, -phi, mu, NULL, &tm);
-      CHECK_REL("odd symmetry: Fy(-eta, -phi) = -Fy(eta, phi)", -tm.fy, t.fy, 1e-6);
-      CHECK_REL("odd symmetry: Mz(-eta, -phi) = -Mz(eta, phi)", -tm.mz, t.mz, 1e-5);
-    }
-    wr_exact_free(ws);
+  wr_exact *ws = hertz_ws(a, b, N, n, n, 1.0);
+  ws->w_offset = w_offset;
+  wr_status st = wr_exact_tang_solve(ws, 0.0, eta, phi, mu, NULL, t);
+  double F = st == WR_OK ? t->fy / (mu * N) : NAN;
+  if (n == 40 && w_offset == 0.0) {
+    CHECK_STATUS("eta + phi 40x40 solve", st, WR_OK);
+    CHECK_NEAR("eta + phi on a symmetric patch: Fx = 0 (/ mu N)", t->fx / (mu * N), 0.0, 1e-6);
+    wr_exact_tang tm;
+    wr_exact_tang_solve(ws, 0.0, -eta, -phi, mu, NULL, &tm);
+    CHECK_REL("odd symmetry: Fy(-eta, -phi) = -Fy(eta, phi)", -tm.fy, t->fy, 1e-6);
+    CHECK_REL("odd symmetry: Mz(-eta, -phi) = -Mz(eta, phi)", -tm.mz, t->mz, 1e-5);
   }
-  double r = (F[1] - F[0]) / (F[2] - F[1]);
-  printf("  ratio of successive differences %.2f (order %.2f); extrapolated %.4f\n", r, log2(r),
-         F[2] + (F[2] - F[1]) / (r - 1.0));
-  CHECK("eta + phi: |Fy| grows monotonically under refinement 40 -> 80 -> 160",
-        F[0] > F[1] && F[1] > F[2]);
-  CHECK("eta + phi: differences shrink under refinement", fabs(F[2] - F[1]) < fabs(F[1] - F[0]));
+  wr_exact_free(ws);
+  return F;
+}
+
+static void test_spin(void) {
+  /* Kalker's discretisation (rigid slip at the element centre, w_offset 0) and
+   * the variant with the rigid slip at the midpoint of the displacement
+   * difference (w_offset 0.5), on 40^2, 80^2, 160^2 over the ellipse's
+   * bounding box. */
+  const int ns[3] = {40, 80, 160};
+  const double off[2] = {0.0, 0.5};
+  double F[2][3], R[2];
+  for (int v = 0; v < 2; ++v) {
+    for (int k = 0; k < 3; ++k) {
+      wr_exact_tang t;
+      F[v][k] = spin_case(ns[k], off[v], &t);
+      printf("  eta + phi, w at x + %.1f dx, %3dx%-3d: Fy/(mu N) = %.5f  Mz = %.3f N m  (%d it)\n",
+             off[v], ns[k], ns[k], F[v][k], t.mz, t.iter);
+    }
+    R[v] = 2.0 * F[v][2] - F[v][1]; /* first-order Richardson from 80^2 and 160^2 */
+    printf(
+        "  w at x + %.1f dx: successive differences %.5f, %.5f; first-order extrapolation %.5f\n",
+        off[v], F[v][1] - F[v][0], F[v][2] - F[v][1], R[v]);
+  }
+  /* REFERENCES sec. 3 gives -0.6074 for 40x40 (CONTACT).  Kalker's scheme
+   * gives -0.593 here; it converges at first order (differences halve) to
+   * -0.625, which both variants reach (320^2: -0.6214 and -0.6263, docs).  No
+   * grid layout, pressure or evaluation point that we could justify gives
+   * -0.6074 at 40^2 (docs/exact.md, "The eta + phi case"), so the check stays
+   * at 3 % and the convergence is checked instead. */
+  CHECK_REL("eta + phi, 40x40: Fy/(mu N) vs CONTACT -0.6074 (3 %, see note)", F[0][0], -0.6074,
+            0.03);
+  for (int v = 0; v < 2; ++v) {
+    char what[160];
+    snprintf(what, sizeof what,
+             "eta + phi, w at x + %.1f dx: Fy changes monotonically under refinement", off[v]);
+    CHECK(what, (F[v][1] - F[v][0]) * (F[v][2] - F[v][1]) > 0.0);
+    snprintf(what, sizeof what,
+             "eta + phi, w at x + %.1f dx: first order, differences 80->160 / 40->80 in 0.3 .. 0.7",
+             off[v]);
+    double q = (F[v][2] - F[v][1]) / (F[v][1] - F[v][0]);
+    CHECK(what, q > 0.3 && q < 0.7);
+  }
+  CHECK(
+      "eta + phi: Kalker's scheme converges from below (|Fy| grows), the midpoint variant from "
+      "above",
+      F[0][0] > F[0][1] && F[0][1] > F[0][2] && F[1][0] < F[1][1] && F[1][1] < F[1][2]);
+  CHECK_REL("eta + phi: both variants extrapolate to the same limit (0.3 %)", R[0], R[1], 0.003);
+  CHECK_REL("eta + phi: extrapolated limit -0.625 (320^2 study, 0.3 %)", 0.5 * (R[0] + R[1]),
+            -0.6252, 0.003);
 }
 
 /* Kalker's Table E.3 at nu = 0.28: CONTACT's parabola in nu through 1/C. */
@@ -224,14 +252,15 @@ static double kalker_nu(const double c[3], double nu) {
 
 /* ---- 4 ---- */
 static void test_linear(void) {
-  /* Table E.3 rows: g = 1 and g = a/b = 0.5 (a <= b) */
-  const double c11[2][3] = {{3.40, 4.12, 5.20}, {2.88, 3.62, 4.83}};
-  const double c22[2][3] = {{3.40, 3.67, 3.98}, {2.88, 3.01, 3.14}};
-  const double c23[2][3] = {{1.33, 1.47, 1.63}, {.827, .929, 1.07}};
-  const double bs[2] = {6e-3, 12e-3};
-  const double a = 6e-3, N = 50e3;
-  for (int k = 0; k < 2; ++k) {
-    double b = bs[k], ab = a * b, G = mat.G;
+  /* Table E.3 rows: g = 1, g = a/b = 0.5 (a <= b), and g = b/a = 0.5 (a > b,
+   * the aspect ratio of the eta + phi case) */
+  const double c11[3][3] = {{3.40, 4.12, 5.20}, {2.88, 3.62, 4.83}, {4.37, 5.10, 6.11}};
+  const double c22[3][3] = {{3.40, 3.67, 3.98}, {2.88, 3.01, 3.14}, {4.37, 4.90, 5.56}};
+  const double c23[3][3] = {{1.33, 1.47, 1.63}, {.827, .929, 1.07}, {2.35, 2.62, 2.96}};
+  const double as[3] = {6e-3, 6e-3, 8e-3}, bs[3] = {6e-3, 12e-3, 4e-3};
+  const double N = 50e3;
+  for (int k = 0; k < 3; ++k) {
+    double a = as[k], b = bs[k], ab = a * b, G = mat.G;
     wr_exact *ws = hertz_ws(a, b, N, 80, 80, 1.05);
     wr_exact_tang t;
     /* mu large: no slip anywhere (Kalker's linear theory) */
@@ -300,8 +329,7 @@ static void test_errors(void) {
   CHECK_STATUS("xi NaN: EDOM", wr_exact_tang_solve(ws, NAN, 0, 0, 0.3, NULL, &t), WR_EDOM);
   CHECK_STATUS("NULL workspace: EINVAL", wr_exact_tang_solve(NULL, 0, 0, 0, 0.3, NULL, &t),
                WR_EINVAL);
-  CHECK_STATUS("NULL result: EINVAL", wr_exact_tang_solve(ws, 0, 0, 0, 0.3, NULL, NULL),
-               WR_EINVAL);
+  CHECK_STATUS("NULL result: EINVAL", wr_exact_tang_solve(ws, 0, 0, 0, 0.3, NULL, NULL), WR_EINVAL);
   wr_exact_opts o;
   wr_exact_opts_default(&o);
   o.maxit_tang = 1;
