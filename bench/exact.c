@@ -1,7 +1,8 @@
 /* exact.c -- benchmark of the exact half-space contact solver (wr_exact) on one
  * core, CPU time (benchutil.h), medians of repetitions.
  *
- *   build/bench/exact [reps]        (default 21)
+ *   build/bench/exact [reps] [-v]   (default 21 repetitions; -v: every patch of the
+ *                                   first sweep)
  *
  * 1. Per patch: Hertzian patches of the sizes met in a wheelset sweep at
  *    0.2 mm elements -- tread patches (semi-axes 6 x 5 mm and 3 x 2.5 mm) and
@@ -21,9 +22,13 @@
  *    (force prescribed) and steady-rolling tangential solves, creepages from
  *    the rolling-radius difference and the contact angle (xi = (r0 - r)/r0,
  *    eta = 0, phi = -+sin(gamma)/r0), mu = 0.3.  A workspace per contact slot
- *    (side, index) is kept while its grid size is unchanged (warm start) and
- *    re-allocated otherwise.  The first sweep includes FFTW's planning of the
- *    new sizes (FFTW_MEASURE); the later sweeps reuse its wisdom. */
+ *    (side, index) keeps its grid while that covers the patch and is at most
+ *    15 % larger per direction (warm start), else is re-gridded with
+ *    wr_exact_resize; the grid is widened once when the exact patch reaches its
+ *    boundary.  The first sweep includes FFTW's planning of each new size
+ *    (FFTW_MEASURE); the later sweeps reuse the wisdom.  Per position: the
+ *    median over the sweeps of the CPU time from the contact search to the
+ *    tangential solution of every patch. */
 #include <gsl/gsl_sf_ellint.h>
 #include <math.h>
 #include <stdio.h>
@@ -136,37 +141,38 @@ static void per_patch(int reps, const wr_material *mat) {
 
 /* ---- 2. Manchester A-2.2-like sweep ---------------------------------------- */
 
-enum { SLOTS = WR_GEOM_MAX_CONTACTS };
+enum { SLOTS = WR_GEOM_MAX_CONTACTS, NPOS = 21 };
 
+/* One workspace per contact slot (side, index) of the sweep. */
 typedef struct slot {
   wr_exact *ws;
-  int nx, ny, used;
+  int nx, ny;
 } slot;
 
 typedef struct sweep_stats {
-  double t_pos[21];
-  int npatch, nrealloc, nedge, itn, itt;
-  double fy_max; /* largest |Fy|/(mu N) seen (sanity) */
+  double t_pos[NPOS]; /* CPU time per position [s] */
+  int np[NPOS];       /* patches per position */
+  int npatch, nregrid, ncut, nkept, itn, itt;
+  double area_max; /* largest patch [elements in contact] */
 } sweep_stats;
 
-/* Semi-Hertzian vertical load sharing on one wheel: find the vertical approach
- * dz with sum fn_k |cos gamma_k| = Q; fills the patches and normal shifts. */
+/* Semi-Hertzian vertical load sharing on one wheel: the vertical approach dz
+ * with sum fn_k |cos gamma_k| = Q (bisection); fills the patches and the
+ * normal shifts dz |cos gamma_k| of the contacts. */
 static void share_load(const wr_strips *s, const double *cg, int n, double Q,
                        const wr_material *mat, wr_patch *pa, double *shift) {
   double lo = 0.0, hi = 2e-3;
-  for (int it = 0; it < 60; ++it) {
+  for (int it = 0; it < 60 && hi - lo > 1e-10; ++it) {
     double dz = 0.5 * (lo + hi), fz = 0.0;
     for (int k = 0; k < n; ++k) {
       shift[k] = dz * cg[k];
-      if (cg[k] == 0.0) {
-        pa[k].fn = 0.0;
-        continue;
-      }
-      wr_status st = wr_normal_semi_hertz(&s[k], shift[k], mat->estar, NULL, &pa[k]);
-      if (st == WR_OK || st == WR_EDGE) { /* EDGE: valid, the patch reaches an end strip */
+      pa[k].fn = 0.0;
+      if (cg[k] > 0.0) {
+        wr_status st = wr_normal_semi_hertz(&s[k], shift[k], mat->estar, NULL, &pa[k]);
+        if (st != WR_OK && st != WR_EDGE) { /* EDGE: valid, the patch reaches an end strip */
+          pa[k].fn = 0.0;
+        }
         fz += pa[k].fn * cg[k];
-      } else {
-        pa[k].fn = 0.0;
       }
     }
     if (fz > Q) {
@@ -174,112 +180,133 @@ static void share_load(const wr_strips *s, const double *cg, int n, double Q,
     } else {
       lo = dz;
     }
-    if (hi - lo < 1e-10) {
-      break;
-    }
   }
 }
 
-static void sweep(wr_geom *g, const wr_material *mat, slot sl[2][SLOTS], double keep,
+/* Exact normal and tangential solve of one patch in slot q.  The grid comes
+ * from the semi-Hertzian patch (margin 10 %, 2 elements); the slot's grid is
+ * kept when it covers that and is at most 15 % larger per direction (no
+ * set-up, warm start), else re-gridded (wr_exact_resize).  If the exact patch
+ * reaches the grid boundary, the grid is extended once by a quarter on each
+ * side that has contact. */
+static void solve_patch(slot *q, const wr_strips *s, double shift, const wr_patch *pa,
+                        const wr_contact_point *cp, int side, const wr_material *mat, int verbose,
+                        double y, sweep_stats *out) {
+  const double r0 = 0.46, mu = 0.3, dx = 0.2e-3, keep = 1.15;
+  static double h[1 << 20];
+  wr_exact_opts opt;
+  wr_exact_opts_default(&opt);
+  int nx, ny;
+  double xc, yc;
+  if (wr_exact_grid_for_patch(pa, dx, dx, 0.1, 2, &nx, &ny, &xc, &yc) != WR_OK) {
+    return;
+  }
+  wr_exact_normal rn;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    if ((size_t)nx * (size_t)ny > sizeof h / sizeof h[0]) {
+      return;
+    }
+    opt.warm = q->ws != NULL && q->nx >= nx && q->ny >= ny && q->nx <= (int)(keep * nx) + 1 &&
+               q->ny <= (int)(keep * ny) + 1;
+    if (opt.warm) {
+      out->nkept++;
+      nx = q->nx;
+      ny = q->ny;
+    } else {
+      if (q->ws == NULL) {
+        wr_exact_alloc(nx, ny, dx, dx, mat, 0, &q->ws);
+      } else {
+        wr_exact_resize(q->ws, nx, ny);
+      }
+      q->nx = nx;
+      q->ny = ny;
+      out->nregrid++;
+    }
+    wr_exact_set_centre(q->ws, xc, yc);
+    wr_strips sk = *s;
+    for (int j = 0; j < sk.n; ++j) {
+      sk.h[j] -= shift;
+    }
+    wr_exact_gap_from_strips(q->ws, &sk, h);
+    wr_exact_normal_solve(q->ws, h, WR_EXACT_FORCE, pa->fn, &opt, &rn);
+    if (rn.nedge == 0 || attempt == 1) {
+      break;
+    }
+    /* the exact patch reaches the grid boundary: extend the grid by a quarter
+     * on each side that has contact */
+    const double *p = wr_exact_pressure(q->ws);
+    int cut[4] = {0, 0, 0, 0}; /* -x, +x, -y, +y */
+    for (int j = 0; j < ny; ++j) {
+      cut[0] |= p[(size_t)nx * (size_t)j] > 0.0;
+      cut[1] |= p[(size_t)(nx - 1) + (size_t)nx * (size_t)j] > 0.0;
+    }
+    for (int i = 0; i < nx; ++i) {
+      cut[2] |= p[i] > 0.0;
+      cut[3] |= p[(size_t)i + (size_t)nx * (size_t)(ny - 1)] > 0.0;
+    }
+    int ex = (nx + 3) / 4, ey = (ny + 3) / 4;
+    xc += 0.5 * dx * ex * (cut[1] - cut[0]);
+    yc += 0.5 * dx * ey * (cut[3] - cut[2]);
+    nx += ex * (cut[0] + cut[1]);
+    ny += ey * (cut[2] + cut[3]);
+    out->ncut++;
+  }
+  {
+    double xi = (r0 - cp->rolling_radius) / r0;
+    double phi = (side == WR_LEFT ? -1.0 : 1.0) * sin(cp->angle) / r0;
+    wr_exact_tang rt;
+    wr_exact_tang_solve(q->ws, xi, 0.0, phi, mu, &opt, &rt);
+    out->npatch++;
+    out->itn += rn.iter;
+    out->itt += rt.iter;
+    out->area_max = fmax(out->area_max, rn.ncontact);
+    if (verbose) {
+      printf(
+          "  y %4.1f mm, wheel %d: grid %3dx%-3d %s, %4d in contact (%d on the boundary), "
+          "semi-Hertz a %.2f b %.2f mm, it %d/%d, xi %.2e phi %.3f 1/m, Fx/muN %.3f Fy/muN "
+          "%.3f\n",
+          y * 1e3, side, q->nx, q->ny, opt.warm ? "kept" : "new ", rn.ncontact, rn.nedge,
+          pa->a * 1e3, pa->b * 1e3, rn.iter, rt.iter, xi, phi, rt.fx / (mu * rn.fn),
+          rt.fy / (mu * rn.fn));
+    }
+    return;
+  }
+}
+
+static void sweep(wr_geom *g, const wr_material *mat, slot sl[2][SLOTS], int verbose,
                   sweep_stats *out) {
-  const double Q = 54.5e3, r0 = 0.46, mu = 0.3, dx = 0.2e-3;
+  const double Q = 54.5e3, dx = 0.2e-3;
   static wr_strips s[SLOTS];
   static wr_patch pa[SLOTS];
-  static double h[4096 * 64];
   memset(out, 0, sizeof *out);
-  wr_exact_opts warm;
-  wr_exact_opts_default(&warm);
-  for (int pos = 0; pos <= 20; ++pos) {
-    double t0 = bench_cpu_now();
+  for (int pos = 0; pos < NPOS; ++pos) {
+    double y = pos * 0.5e-3, t0 = bench_cpu_now();
+    int np0 = out->npatch;
     wr_geom_state st;
-    wr_geom_solve(g, pos * 0.5e-3, 0.0, &st);
+    wr_geom_solve(g, y, 0.0, &st);
     for (int side = 0; side < 2; ++side) {
       int n = st.n[side] < SLOTS ? st.n[side] : SLOTS;
       double cg[SLOTS], shift[SLOTS];
       for (int k = 0; k < n; ++k) {
-        /* ERANGE: the strips stop at half_width (a conformal tread), still valid */
+        /* ERANGE: the strips stop at half_width (conformal tread), still valid */
         wr_status rs = wr_geom_strips(g, &st, side, k, dx, 0.3e-3, 25e-3, &s[k]);
         cg[k] =
             (rs == WR_OK || (rs == WR_ERANGE && s[k].n > 0)) ? fabs(cos(st.c[side][k].angle)) : 0.0;
       }
       share_load(s, cg, n, Q, mat, pa, shift);
       for (int k = 0; k < n; ++k) {
-        if (!(pa[k].fn > 0.0)) {
-          continue;
-        }
-        slot *q = &sl[side][k];
-        double margin = 0.1;
-        for (int attempt = 0; attempt < 3; ++attempt) {
-          int nx, ny;
-          double xc, yc;
-          if (wr_exact_grid_for_patch(&pa[k], dx, dx, margin, 2, &nx, &ny, &xc, &yc) != WR_OK ||
-              (size_t)nx * (size_t)ny > sizeof h / sizeof h[0]) {
-            break;
-          }
-          /* keep the slot's grid when it covers the patch and is at most `keep`
-           * larger per direction (warm start, no set-up); else re-grid it */
-          warm.warm = q->ws != NULL && q->nx >= nx && q->ny >= ny &&
-                      q->nx <= (int)(keep * nx) + 1 && q->ny <= (int)(keep * ny) + 1;
-          if (warm.warm) {
-            nx = q->nx;
-            ny = q->ny;
-          } else {
-            if (q->ws == NULL) {
-              wr_exact_alloc(nx, ny, dx, dx, mat, 0, &q->ws);
-            } else {
-              wr_exact_resize(q->ws, nx, ny);
-            }
-            q->nx = nx;
-            q->ny = ny;
-            out->nrealloc++;
-          }
-          wr_exact_set_centre(q->ws, xc, yc);
-          wr_strips sk = s[k];
-          for (int j = 0; j < sk.n; ++j) {
-            sk.h[j] -= shift[k];
-          }
-          wr_exact_gap_from_strips(q->ws, &sk, h);
-          wr_exact_normal rn;
-          wr_exact_normal_solve(q->ws, h, WR_EXACT_FORCE, pa[k].fn, &warm, &rn);
-          if (rn.nedge > 0) {
-            if (getenv("WR_BENCH_VERBOSE") != NULL) {
-              printf("  y %4.1f side %d: grid %dx%d cut the patch (%d edge elements), SH a %.2f b %.2f\n",
-                     pos * 0.5, side, nx, ny, rn.nedge, pa[k].a * 1e3, pa[k].b * 1e3);
-            }
-            margin = 2.0 * margin + 0.2; /* the exact patch is larger: widen the grid */
-            out->nedge++;
-            continue;
-          }
-          const wr_contact_point *cp = &st.c[side][k];
-          double xi = (r0 - cp->rolling_radius) / r0;
-          double phi = (side == WR_LEFT ? -1.0 : 1.0) * sin(cp->angle) / r0;
-          wr_exact_tang rt;
-          wr_exact_tang_solve(q->ws, xi, 0.0, phi, mu, &warm, &rt);
-          out->npatch++;
-          out->itn += rn.iter;
-          out->itt += rt.iter;
-          out->fy_max = fmax(out->fy_max, fabs(rt.fy) / (mu * rn.fn));
-          if (getenv("WR_BENCH_VERBOSE") != NULL) {
-            printf(
-                "  y %4.1f mm side %d k %d: grid %dx%d (%s) contact %d, a %.2f b %.2f mm, it "
-                "%d/%d, "
-                "xi %.2e phi %.3f, Fx %.3f Fy %.3f\n",
-                pos * 0.5, side, k, nx, ny, warm.warm ? "warm" : "new", rn.ncontact, pa[k].a * 1e3,
-                pa[k].b * 1e3, rn.iter, rt.iter, xi, phi, rt.fx / (mu * rn.fn),
-                rt.fy / (mu * rn.fn));
-          }
-          break;
+        if (pa[k].fn > 0.0) {
+          solve_patch(&sl[side][k], &s[k], shift[k], &pa[k], &st.c[side][k], side, mat, verbose, y,
+                      out);
         }
       }
     }
     out->t_pos[pos] = bench_cpu_now() - t0;
-    if (getenv("WR_BENCH_VERBOSE") != NULL) {
-      printf("  y %4.1f mm: %.2f ms\n", pos * 0.5, out->t_pos[pos] * 1e3);
-    }
+    out->np[pos] = out->npatch - np0;
   }
 }
 
-static void manchester(int reps, const wr_material *mat, double keep) {
+static void manchester(int reps, const wr_material *mat, int verbose) {
   wr_error err;
   wr_profile *w, *r;
   if (wr_profile_generate("S1002", NULL, &w, &err) ||
@@ -295,55 +322,69 @@ static void manchester(int reps, const wr_material *mat, double keep) {
   static slot sl[2][SLOTS];
   memset(sl, 0, sizeof sl);
   sweep_stats s;
-  int sw = reps < 5 ? 5 : reps;
-  double *tp = malloc(sizeof(double) * 21 * (size_t)sw), first = 0.0, fmax_pos = 0.0;
   printf(
-      "# 2. Manchester A-2.2-like sweep (S1002/UIC60, y 0..10 mm, 54.5 kN per wheel, both "
-      "wheels, all contacts, 0.2 mm elements)\n");
-  for (int k = 0; k <= sw; ++k) {
-    sweep(g, mat, sl, keep, &s);
-    double tot = 0.0;
-    for (int p = 0; p < 21; ++p) {
-      tot += s.t_pos[p];
-      if (k > 0) {
-        tp[(k - 1) * 21 + p] = s.t_pos[p];
-        fmax_pos = fmax(fmax_pos, s.t_pos[p]);
-      }
-    }
-    if (k == 0) {
-      first = tot / 21.0;
-      printf(
-          "first sweep (FFTW planning of %d grid sizes): %.1f ms per position; %d patches, %d "
-          "regrids for a patch cut by the grid\n",
-          s.nrealloc, first * 1e3, s.npatch, s.nedge);
+      "# 2. Manchester A-2.2-like sweep: S1002/UIC60, y 0..10 mm (0.5 mm), 54.5 kN per wheel, "
+      "both wheels, all contacts, 0.2 mm elements, mu 0.3\n");
+  sweep(g, mat, sl, verbose, &s);
+  double first = 0.0;
+  for (int p = 0; p < NPOS; ++p) {
+    first += s.t_pos[p];
+  }
+  printf(
+      "first sweep (includes FFTW_MEASURE planning of each new grid size): %.1f ms per "
+      "position\n",
+      first / NPOS * 1e3);
+  double *tp = malloc(sizeof(double) * NPOS * (size_t)reps),
+         *col = malloc(sizeof(double) * (size_t)reps);
+  for (int k = 0; k < reps; ++k) {
+    sweep(g, mat, sl, 0, &s);
+    for (int p = 0; p < NPOS; ++p) {
+      tp[k * NPOS + p] = s.t_pos[p];
     }
   }
-  double mean = 0.0;
-  for (int i = 0; i < 21 * sw; ++i) {
-    mean += tp[i];
+  printf("%6s %8s %10s\n", "y_mm", "patches", "median_ms");
+  double tot = 0.0, tmax = 0.0;
+  for (int p = 0; p < NPOS; ++p) {
+    for (int k = 0; k < reps; ++k) {
+      col[k] = tp[k * NPOS + p];
+    }
+    double m = bench_median(col, (size_t)reps);
+    tot += m;
+    tmax = fmax(tmax, m);
+    printf("%6.1f %8d %10.2f\n", p * 0.5, s.np[p], m * 1e3);
   }
-  mean /= 21.0 * sw;
   printf(
-      "later sweeps (%d): per position median %.2f ms, mean %.2f ms, max %.2f ms; %.1f patches "
-      "per position; mean iterations normal %.1f, tangential %.1f; workspaces re-allocated "
-      "%d per sweep; max |Fy|/(mu N) %.3f\n",
-      sw, bench_median(tp, (size_t)(21 * sw)) * 1e3, mean * 1e3, fmax_pos * 1e3, s.npatch / 21.0,
-      (double)s.itn / s.npatch, (double)s.itt / s.npatch, s.nrealloc, s.fy_max);
+      "whole sweep: %.1f ms = %.2f ms per position (median over %d sweeps per position, "
+      "summed); slowest position %.2f ms\n",
+      tot * 1e3, tot / NPOS * 1e3, reps, tmax * 1e3);
+  printf(
+      "per sweep: %d patches (largest %.0f elements in contact), mean iterations normal %.1f, "
+      "tangential %.1f; grid kept %d, re-gridded %d, widened after a cut %d\n",
+      s.npatch, s.area_max, (double)s.itn / s.npatch, (double)s.itt / s.npatch, s.nkept, s.nregrid,
+      s.ncut);
   for (int side = 0; side < 2; ++side) {
     for (int k = 0; k < SLOTS; ++k) {
       wr_exact_free(sl[side][k].ws);
     }
   }
   free(tp);
+  free(col);
   wr_geom_free(g);
   wr_profile_free(w);
   wr_profile_free(r);
 }
 
 int main(int argc, char **argv) {
-  int reps = argc > 1 ? atoi(argv[1]) : 21;
+  int reps = 21, verbose = 0;
+  for (int k = 1; k < argc; ++k) {
+    if (strcmp(argv[k], "-v") == 0) {
+      verbose = 1;
+    } else {
+      reps = atoi(argv[k]);
+    }
+  }
   if (reps < 1 || reps > 1000) {
-    fprintf(stderr, "usage: exact [reps 1..1000]\n");
+    fprintf(stderr, "usage: exact [reps 1..1000] [-v]\n");
     return 2;
   }
   bench_print_machine(stdout);
@@ -351,7 +392,6 @@ int main(int argc, char **argv) {
   wr_material mat;
   wr_material_init(&mat, 2.0 * 82e9 * 1.28, 0.28);
   per_patch(reps, &mat);
-  double keep = getenv("KEEP") ? atof(getenv("KEEP")) : 1.15;
-  manchester(reps, &mat, keep);
+  manchester(reps, &mat, verbose);
   return 0;
 }
