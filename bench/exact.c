@@ -1,97 +1,106 @@
-/* exact.c -- benchmark of the exact half-space contact solver (wr_exact):
- * time per patch (normal + steady-rolling tangential) against the number of
- * elements, median of repetitions, on one core.
+/* exact.c -- benchmark of the exact half-space contact solver (wr_exact) on one
+ * core, CPU time (benchutil.h), medians of repetitions.
  *
- * Case: a circular Hertzian patch (semi-axes a = b) on an n x n grid of
- * 0.2 mm elements covering 1.1 x the patch, maximum pressure 1000 MPa,
- * G = 82 GPa, nu = 0.28; creepages xi = 1e-3, eta = 5e-4, phi = 0.2 1/m,
- * mu = 0.3 (partial slip).  "cold" starts from zero; "warm" re-solves from the
- * previous solution after perturbing the force by 1 % and the creepages by 5 %
- * (as between neighbouring wheelset positions of a sweep).
- * Usage: exact [reps]   (default 21 repetitions per size) */
+ *   build/bench/exact [reps] [-v]   (default 21 repetitions; -v: every patch of the
+ *                                   first sweep)
+ *
+ * 1. Per patch: Hertzian patches of the sizes met in a wheelset sweep at
+ *    0.2 mm elements -- tread patches (semi-axes 6 x 5 mm and 3 x 2.5 mm) and
+ *    narrow, long flange patches (10 x 1.5 mm, 6 x 1 mm) -- and the 12 mm
+ *    circle of earlier versions; grid from wr_exact_grid_for_patch (1.1 x the
+ *    patch + 2 elements, filling the FFT length).  G = 82 GPa, nu = 0.28,
+ *    xi = 1e-3, eta = 5e-4, phi = 0.2 1/m, mu = 0.3 (partial slip).  Columns:
+ *    setup (wr_exact_alloc with FFTW wisdom present), normal and tangential
+ *    solve (cold), and "warm": both solves again from the previous solution
+ *    after perturbing the force by 1 % and the creepages by 5 %.
+ * 2. A Manchester A-2.2-like sweep: S1002 wheels on UIC60 rails (the default
+ *    profiles of bench/geometry), y = 0 ... 10 mm in 0.5 mm steps, no yaw,
+ *    54.5 kN per wheel (REFERENCES sec. 6 vehicle: 44.5 t on 8 wheels), both
+ *    wheels, every contact: rigid contact search, strips (0.2 mm), vertical
+ *    load shared between the contacts of a wheel with the semi-Hertzian model,
+ *    then per patch the grid from the semi-Hertzian patch and the exact normal
+ *    (force prescribed) and steady-rolling tangential solves, creepages from
+ *    the rolling-radius difference and the contact angle (xi = (r0 - r)/r0,
+ *    eta = 0, phi = -+sin(gamma)/r0), mu = 0.3.  A workspace per contact slot
+ *    (side, index) keeps its grid while that covers the patch and is at most
+ *    15 % larger per direction (warm start), else is re-gridded with
+ *    wr_exact_resize; the grid is widened once when the exact patch reaches its
+ *    boundary.  The first sweep includes FFTW's planning of each new size
+ *    (FFTW_MEASURE); the later sweeps reuse the wisdom.  Per position: the
+ *    median over the sweeps of the CPU time from the contact search to the
+ *    tangential solution of every patch. */
+#include <gsl/gsl_sf_ellint.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
-#include "wheelrail/exact.h"
+#include "benchutil.h"
+#include "wheelrail/wheelrail.h"
 
-static double now(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+#define PI 3.14159265358979323846
+
+/* Gap coefficients A, B of the Hertz contact with semi-axes a, b [m] under
+ * force fn (Johnson 1985 sec. 3.6 in Carlson's form, as tests/hertz_ref.h). */
+static void hertz_curv(double a, double b, double fn, double estar, double *A, double *B) {
+  *A = 3.0 * fn * (2.0 / 3.0) * gsl_sf_ellint_RD(0.0, b * b, a * a, GSL_PREC_DOUBLE) /
+       (4.0 * PI * estar);
+  *B = 3.0 * fn * (2.0 / 3.0) * gsl_sf_ellint_RD(0.0, a * a, b * b, GSL_PREC_DOUBLE) /
+       (4.0 * PI * estar);
 }
 
-static int cmp(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
+static double med(double *v, int n) {
+  return bench_median(v, (size_t)n) * 1e3;
 }
 
-static double median(double *v, int n) {
-  qsort(v, (size_t)n, sizeof *v, cmp);
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+/* ---- 1. per patch ---------------------------------------------------------- */
 
-static void cpu_model(char *buf, size_t n) {
-  snprintf(buf, n, "unknown");
-  FILE *f = fopen("/proc/cpuinfo", "r");
-  if (f == NULL) {
-    return;
-  }
-  char line[512];
-  while (fgets(line, sizeof line, f) != NULL) {
-    if (strncmp(line, "model name", 10) == 0) {
-      char *c = strchr(line, ':');
-      if (c != NULL) {
-        c += 2;
-        c[strcspn(c, "\n")] = '\0';
-        snprintf(buf, n, "%s", c);
+static void per_patch(int reps, const wr_material *mat) {
+  const struct {
+    const char *name;
+    double a, b, fn;
+  } cs[] = {{"tread 6 x 5 mm", 6e-3, 5e-3, 55e3},
+            {"tread 3 x 2.5 mm", 3e-3, 2.5e-3, 10e3},
+            {"flange 10 x 1.5 mm", 10e-3, 1.5e-3, 25e3},
+            {"flange 6 x 1 mm", 6e-3, 1e-3, 10e3},
+            {"circle 6 mm (p0 1 GPa)", 6e-3, 6e-3, 2.0 / 3.0 * PI * 36e-6 * 1e9}};
+  const double dx = 0.2e-3, mu = 0.3;
+  printf(
+      "# 1. per patch: 0.2 mm elements, grid 1.1 x patch + 2 elements (FFT-filling), times "
+      "in ms (median of %d), it = iterations\n",
+      reps);
+  printf("%-24s %9s %6s %6s %8s %8s %4s %8s %4s %8s %8s\n", "case", "grid", "elems", "patch",
+         "setup", "normal", "it", "tang", "it", "total", "warm");
+  double *ts = malloc(sizeof(double) * (size_t)reps), *tn = malloc(sizeof(double) * (size_t)reps);
+  double *tt = malloc(sizeof(double) * (size_t)reps), *tw = malloc(sizeof(double) * (size_t)reps);
+  for (size_t c = 0; c < sizeof cs / sizeof cs[0]; ++c) {
+    wr_hertz hz;
+    double A, B;
+    hertz_curv(cs[c].a, cs[c].b, cs[c].fn, mat->estar, &A, &B);
+    wr_hertz_solve(A, B, cs[c].fn, mat->estar, &hz);
+    static wr_patch pa;
+    wr_hertz_fill_patch(&hz, 64, 0.0, 0.0, &pa);
+    int nx, ny;
+    double xc, yc;
+    wr_exact_grid_for_patch(&pa, dx, dx, 0.1, 2, &nx, &ny, &xc, &yc);
+    wr_exact *ws = NULL;
+    /* planning once (FFTW wisdom), then the set-up time as in a sweep */
+    wr_exact_alloc(nx, ny, dx, dx, mat, 0, &ws);
+    wr_exact_free(ws);
+    for (int r = 0; r < reps; ++r) {
+      double t0 = bench_cpu_now();
+      wr_exact_alloc(nx, ny, dx, dx, mat, 0, &ws);
+      ts[r] = bench_cpu_now() - t0;
+      if (r + 1 < reps) {
+        wr_exact_free(ws);
       }
-      break;
     }
-  }
-  fclose(f);
-}
-
-int main(int argc, char **argv) {
-  int reps = argc > 1 ? atoi(argv[1]) : 21;
-  if (reps < 1 || reps > 1000) {
-    fprintf(stderr, "usage: exact [reps 1..1000]\n");
-    return 2;
-  }
-  char cpu[256];
-  cpu_model(cpu, sizeof cpu);
-  printf("# wr_exact benchmark: CPU %s, one thread, FFTW_MEASURE plans, %d repetitions\n", cpu,
-         reps);
-  printf("# circular Hertz patch, 0.2 mm elements, grid 1.1 x patch, p0 1000 MPa, mu 0.3,\n");
-  printf("# xi 1e-3, eta 5e-4, phi 0.2 1/m; times are medians in ms\n");
-  printf("%5s %7s %7s %8s %8s %8s %6s %6s %8s %8s %7s\n", "n", "elems", "patch", "alloc_ms",
-         "norm_ms", "tang_ms", "it_n", "it_t", "total_ms", "warm_ms", "Fx/muN");
-  wr_material mat;
-  wr_material_init(&mat, 2.0 * 82e9 * 1.28, 0.28);
-  const int sizes[] = {20, 32, 48, 66, 80, 96, 128};
-  const double dx = 0.2e-3, p0 = 1000e6, mu = 0.3;
-  double *tn = malloc(sizeof(double) * (size_t)reps), *tt = malloc(sizeof(double) * (size_t)reps);
-  double *tw = malloc(sizeof(double) * (size_t)reps);
-  for (size_t s = 0; s < sizeof sizes / sizeof sizes[0]; ++s) {
-    int n = sizes[s];
-    double a = n * dx / 2.2;
-    double fn = 2.0 / 3.0 * 3.14159265358979323846 * a * a * p0;
-    /* Hertz (circle): p0 = 2 E* a / (pi R), gap r^2 / (2R) */
-    double R = 2.0 * mat.estar * a / (3.14159265358979323846 * p0);
-    double t0 = now();
-    wr_exact *ws;
-    if (wr_exact_alloc(n, n, dx, dx, &mat, 0, &ws) != WR_OK) {
-      fprintf(stderr, "alloc failed\n");
-      return 1;
-    }
-    double talloc = now() - t0;
-    double *h = malloc(sizeof(double) * (size_t)(n * n));
-    for (int j = 0; j < n; ++j) {
-      for (int i = 0; i < n; ++i) {
+    wr_exact_set_centre(ws, xc, yc);
+    double *h = malloc(sizeof(double) * (size_t)(nx * ny));
+    for (int j = 0; j < ny; ++j) {
+      for (int i = 0; i < nx; ++i) {
         double x = wr_exact_x(ws, i), y = wr_exact_y(ws, j);
-        h[i + n * j] = (x * x + y * y) / (2.0 * R);
+        h[i + nx * j] = A * x * x + B * y * y;
       }
     }
     wr_exact_normal rn;
@@ -99,32 +108,290 @@ int main(int argc, char **argv) {
     wr_exact_opts warm;
     wr_exact_opts_default(&warm);
     warm.warm = 1;
+    int itn = 0, itt = 0;
     for (int r = 0; r < reps; ++r) {
-      t0 = now();
-      wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, fn, NULL, &rn);
-      double t1 = now();
+      double t0 = bench_cpu_now();
+      wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, cs[c].fn, NULL, &rn);
+      double t1 = bench_cpu_now();
       wr_exact_tang_solve(ws, 1e-3, 5e-4, 0.2, mu, NULL, &rt);
-      double t2 = now();
+      double t2 = bench_cpu_now();
       tn[r] = t1 - t0;
       tt[r] = t2 - t1;
-      /* warm: perturbed neighbour state from the converged one */
+      itn = rn.iter;
+      itt = rt.iter;
       double f = 1.0 + 0.01 * ((r % 2) ? 1 : -1);
-      t0 = now();
-      wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, fn * f, &warm, &rn);
-      wr_exact_tang_solve(ws, 1e-3 * (2.0 - f * f * f * f * f), 5e-4 * f, 0.2, mu, &warm, &rt);
-      tw[r] = now() - t0;
+      t0 = bench_cpu_now();
+      wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, cs[c].fn * f, &warm, &rn);
+      wr_exact_tang_solve(ws, 1e-3 * (2.0 - pow(f, 5.0)), 5e-4 * f, 0.2, mu, &warm, &rt);
+      tw[r] = bench_cpu_now() - t0;
     }
-    wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, fn, NULL, &rn);
-    wr_exact_tang_solve(ws, 1e-3, 5e-4, 0.2, mu, NULL, &rt);
-    double mn = median(tn, reps) * 1e3, mt = median(tt, reps) * 1e3;
-    printf("%5d %7d %7d %8.1f %8.3f %8.3f %6d %6d %8.3f %8.3f %7.4f\n", n, n * n, rn.ncontact,
-           talloc * 1e3, mn, mt, rn.iter, rt.iter, mn + mt, median(tw, reps) * 1e3,
-           rt.fx / (mu * rn.fn));
+    double mn = med(tn, reps), mt = med(tt, reps);
+    char grid[32];
+    snprintf(grid, sizeof grid, "%dx%d", nx, ny);
+    printf("%-24s %9s %6d %6d %8.2f %8.2f %4d %8.2f %4d %8.2f %8.2f\n", cs[c].name, grid, nx * ny,
+           rn.ncontact, med(ts, reps), mn, itn, mt, itt, mn + mt, med(tw, reps));
     free(h);
     wr_exact_free(ws);
   }
+  free(ts);
   free(tn);
   free(tt);
   free(tw);
+}
+
+/* ---- 2. Manchester A-2.2-like sweep ---------------------------------------- */
+
+enum { SLOTS = WR_GEOM_MAX_CONTACTS, NPOS = 21 };
+
+/* One workspace per contact slot (side, index) of the sweep. */
+typedef struct slot {
+  wr_exact *ws;
+  int nx, ny;
+} slot;
+
+typedef struct sweep_stats {
+  double t_pos[NPOS]; /* CPU time per position [s] */
+  int np[NPOS];       /* patches per position */
+  int npatch, nregrid, ncut, nkept, itn, itt;
+  double area_max; /* largest patch [elements in contact] */
+} sweep_stats;
+
+/* Semi-Hertzian vertical load sharing on one wheel: the vertical approach dz
+ * with sum fn_k |cos gamma_k| = Q (bisection); fills the patches and the
+ * normal shifts dz |cos gamma_k| of the contacts. */
+static void share_load(const wr_strips *s, const double *cg, int n, double Q,
+                       const wr_material *mat, wr_patch *pa, double *shift) {
+  double lo = 0.0, hi = 2e-3;
+  for (int it = 0; it < 60 && hi - lo > 1e-10; ++it) {
+    double dz = 0.5 * (lo + hi), fz = 0.0;
+    for (int k = 0; k < n; ++k) {
+      shift[k] = dz * cg[k];
+      pa[k].fn = 0.0;
+      if (cg[k] > 0.0) {
+        wr_status st = wr_normal_semi_hertz(&s[k], shift[k], mat->estar, NULL, &pa[k]);
+        if (st != WR_OK && st != WR_EDGE) { /* EDGE: valid, the patch reaches an end strip */
+          pa[k].fn = 0.0;
+        }
+        fz += pa[k].fn * cg[k];
+      }
+    }
+    if (fz > Q) {
+      hi = dz;
+    } else {
+      lo = dz;
+    }
+  }
+}
+
+/* Exact normal and tangential solve of one patch in slot q.  The grid comes
+ * from the semi-Hertzian patch (margin 10 %, 2 elements); the slot's grid is
+ * kept when it covers that and is at most 15 % larger per direction (no
+ * set-up, warm start), else re-gridded (wr_exact_resize).  If the exact patch
+ * reaches the grid boundary, the grid is extended once by a quarter on each
+ * side that has contact. */
+static void solve_patch(slot *q, const wr_strips *s, double shift, const wr_patch *pa,
+                        const wr_contact_point *cp, int side, const wr_material *mat, int verbose,
+                        double y, sweep_stats *out) {
+  const double r0 = 0.46, mu = 0.3, dx = 0.2e-3, keep = 1.15;
+  static double h[1 << 20];
+  wr_exact_opts opt;
+  wr_exact_opts_default(&opt);
+  int nx, ny;
+  double xc, yc;
+  if (wr_exact_grid_for_patch(pa, dx, dx, 0.1, 2, &nx, &ny, &xc, &yc) != WR_OK) {
+    return;
+  }
+  wr_exact_normal rn;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    if ((size_t)nx * (size_t)ny > sizeof h / sizeof h[0]) {
+      return;
+    }
+    opt.warm = q->ws != NULL && q->nx >= nx && q->ny >= ny && q->nx <= (int)(keep * nx) + 1 &&
+               q->ny <= (int)(keep * ny) + 1;
+    if (opt.warm) {
+      out->nkept++;
+      nx = q->nx;
+      ny = q->ny;
+    } else {
+      if (q->ws == NULL) {
+        wr_exact_alloc(nx, ny, dx, dx, mat, 0, &q->ws);
+      } else {
+        wr_exact_resize(q->ws, nx, ny);
+      }
+      q->nx = nx;
+      q->ny = ny;
+      out->nregrid++;
+    }
+    wr_exact_set_centre(q->ws, xc, yc);
+    wr_strips sk = *s;
+    for (int j = 0; j < sk.n; ++j) {
+      sk.h[j] -= shift;
+    }
+    wr_exact_gap_from_strips(q->ws, &sk, h);
+    wr_exact_normal_solve(q->ws, h, WR_EXACT_FORCE, pa->fn, &opt, &rn);
+    if (rn.nedge == 0 || attempt == 1) {
+      break;
+    }
+    /* the exact patch reaches the grid boundary: extend the grid by a quarter
+     * on each side that has contact */
+    const double *p = wr_exact_pressure(q->ws);
+    int cut[4] = {0, 0, 0, 0}; /* -x, +x, -y, +y */
+    for (int j = 0; j < ny; ++j) {
+      cut[0] |= p[(size_t)nx * (size_t)j] > 0.0;
+      cut[1] |= p[(size_t)(nx - 1) + (size_t)nx * (size_t)j] > 0.0;
+    }
+    for (int i = 0; i < nx; ++i) {
+      cut[2] |= p[i] > 0.0;
+      cut[3] |= p[(size_t)i + (size_t)nx * (size_t)(ny - 1)] > 0.0;
+    }
+    int ex = (nx + 3) / 4, ey = (ny + 3) / 4;
+    xc += 0.5 * dx * ex * (cut[1] - cut[0]);
+    yc += 0.5 * dx * ey * (cut[3] - cut[2]);
+    nx += ex * (cut[0] + cut[1]);
+    ny += ey * (cut[2] + cut[3]);
+    out->ncut++;
+  }
+  {
+    double xi = (r0 - cp->rolling_radius) / r0;
+    double phi = (side == WR_LEFT ? -1.0 : 1.0) * sin(cp->angle) / r0;
+    wr_exact_tang rt;
+    wr_exact_tang_solve(q->ws, xi, 0.0, phi, mu, &opt, &rt);
+    out->npatch++;
+    out->itn += rn.iter;
+    out->itt += rt.iter;
+    out->area_max = fmax(out->area_max, rn.ncontact);
+    if (verbose) {
+      printf(
+          "  y %4.1f mm, wheel %d: grid %3dx%-3d %s, %4d in contact (%d on the boundary), "
+          "semi-Hertz a %.2f b %.2f mm, it %d/%d, xi %.2e phi %.3f 1/m, Fx/muN %.3f Fy/muN "
+          "%.3f\n",
+          y * 1e3, side, q->nx, q->ny, opt.warm ? "kept" : "new ", rn.ncontact, rn.nedge,
+          pa->a * 1e3, pa->b * 1e3, rn.iter, rt.iter, xi, phi, rt.fx / (mu * rn.fn),
+          rt.fy / (mu * rn.fn));
+    }
+    return;
+  }
+}
+
+static void sweep(wr_geom *g, const wr_material *mat, slot sl[2][SLOTS], int verbose,
+                  sweep_stats *out) {
+  const double Q = 54.5e3, dx = 0.2e-3;
+  static wr_strips s[SLOTS];
+  static wr_patch pa[SLOTS];
+  memset(out, 0, sizeof *out);
+  for (int pos = 0; pos < NPOS; ++pos) {
+    double y = pos * 0.5e-3, t0 = bench_cpu_now();
+    int np0 = out->npatch;
+    wr_geom_state st;
+    wr_geom_solve(g, y, 0.0, &st);
+    for (int side = 0; side < 2; ++side) {
+      int n = st.n[side] < SLOTS ? st.n[side] : SLOTS;
+      double cg[SLOTS], shift[SLOTS];
+      for (int k = 0; k < n; ++k) {
+        /* ERANGE: the strips stop at half_width (conformal tread), still valid */
+        wr_status rs = wr_geom_strips(g, &st, side, k, dx, 0.3e-3, 25e-3, &s[k]);
+        cg[k] =
+            (rs == WR_OK || (rs == WR_ERANGE && s[k].n > 0)) ? fabs(cos(st.c[side][k].angle)) : 0.0;
+      }
+      share_load(s, cg, n, Q, mat, pa, shift);
+      for (int k = 0; k < n; ++k) {
+        if (pa[k].fn > 0.0) {
+          solve_patch(&sl[side][k], &s[k], shift[k], &pa[k], &st.c[side][k], side, mat, verbose, y,
+                      out);
+        }
+      }
+    }
+    out->t_pos[pos] = bench_cpu_now() - t0;
+    out->np[pos] = out->npatch - np0;
+  }
+}
+
+static void manchester(int reps, const wr_material *mat, int verbose) {
+  wr_error err;
+  wr_profile *w, *r;
+  if (wr_profile_generate("S1002", NULL, &w, &err) ||
+      wr_profile_generate("UIC60-MB", NULL, &r, &err)) {
+    fprintf(stderr, "exact: cannot generate the profiles\n");
+    return;
+  }
+  wr_geom *g;
+  if (wr_geom_alloc(w, w, r, r, NULL, NULL, NULL, &g, &err) != WR_OK) {
+    fprintf(stderr, "exact: cannot set up the wheelset\n");
+    return;
+  }
+  static slot sl[2][SLOTS];
+  memset(sl, 0, sizeof sl);
+  sweep_stats s;
+  printf(
+      "# 2. Manchester A-2.2-like sweep: S1002/UIC60, y 0..10 mm (0.5 mm), 54.5 kN per wheel, "
+      "both wheels, all contacts, 0.2 mm elements, mu 0.3\n");
+  sweep(g, mat, sl, verbose, &s);
+  double first = 0.0;
+  for (int p = 0; p < NPOS; ++p) {
+    first += s.t_pos[p];
+  }
+  printf(
+      "first sweep (includes FFTW_MEASURE planning of each new grid size): %.1f ms per "
+      "position\n",
+      first / NPOS * 1e3);
+  double *tp = malloc(sizeof(double) * NPOS * (size_t)reps),
+         *col = malloc(sizeof(double) * (size_t)reps);
+  for (int k = 0; k < reps; ++k) {
+    sweep(g, mat, sl, 0, &s);
+    for (int p = 0; p < NPOS; ++p) {
+      tp[k * NPOS + p] = s.t_pos[p];
+    }
+  }
+  printf("%6s %8s %10s\n", "y_mm", "patches", "median_ms");
+  double tot = 0.0, tmax = 0.0;
+  for (int p = 0; p < NPOS; ++p) {
+    for (int k = 0; k < reps; ++k) {
+      col[k] = tp[k * NPOS + p];
+    }
+    double m = bench_median(col, (size_t)reps);
+    tot += m;
+    tmax = fmax(tmax, m);
+    printf("%6.1f %8d %10.2f\n", p * 0.5, s.np[p], m * 1e3);
+  }
+  printf(
+      "whole sweep: %.1f ms = %.2f ms per position (median over %d sweeps per position, "
+      "summed); slowest position %.2f ms\n",
+      tot * 1e3, tot / NPOS * 1e3, reps, tmax * 1e3);
+  printf(
+      "per sweep: %d patches (largest %.0f elements in contact), mean iterations normal %.1f, "
+      "tangential %.1f; grid kept %d, re-gridded %d, widened after a cut %d\n",
+      s.npatch, s.area_max, (double)s.itn / s.npatch, (double)s.itt / s.npatch, s.nkept, s.nregrid,
+      s.ncut);
+  for (int side = 0; side < 2; ++side) {
+    for (int k = 0; k < SLOTS; ++k) {
+      wr_exact_free(sl[side][k].ws);
+    }
+  }
+  free(tp);
+  free(col);
+  wr_geom_free(g);
+  wr_profile_free(w);
+  wr_profile_free(r);
+}
+
+int main(int argc, char **argv) {
+  int reps = 21, verbose = 0;
+  for (int k = 1; k < argc; ++k) {
+    if (strcmp(argv[k], "-v") == 0) {
+      verbose = 1;
+    } else {
+      reps = atoi(argv[k]);
+    }
+  }
+  if (reps < 1 || reps > 1000) {
+    fprintf(stderr, "usage: exact [reps 1..1000] [-v]\n");
+    return 2;
+  }
+  bench_print_machine(stdout);
+  printf("# wr_exact: one thread, CPU time, FFTW_MEASURE plans\n");
+  wr_material mat;
+  wr_material_init(&mat, 2.0 * 82e9 * 1.28, 0.28);
+  per_patch(reps, &mat);
+  manchester(reps, &mat, verbose);
   return 0;
 }

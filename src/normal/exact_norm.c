@@ -62,67 +62,107 @@ void wr_exact_opts_default(wr_exact_opts *o) {
   o->warm = 0;
 }
 
-void wr_exact_free(wr_exact *ws) {
-  if (ws == NULL) {
-    return;
+static void free_plans(wr_exact *ws) {
+  fftw_plan *plans[5] = {&ws->fx, &ws->fxall, &ws->fy, &ws->iy, &ws->ix};
+  for (int k = 0; k < 5; ++k) {
+    if (*plans[k] != NULL) {
+      fftw_destroy_plan(*plans[k]);
+      *plans[k] = NULL;
+    }
   }
-  if (ws->fwd != NULL) {
-    fftw_destroy_plan(ws->fwd);
-  }
-  if (ws->inv != NULL) {
-    fftw_destroy_plan(ws->inv);
-  }
+}
+
+/* The grid-sized arrays (n elements) and the FFT buffers (nr real, nc complex). */
+static void free_buffers(wr_exact *ws) {
   for (int k = 0; k < 2; ++k) {
     fftw_free(ws->rin[k]);
     fftw_free(ws->rout[k]);
     fftw_free(ws->c[k]);
+    ws->rin[k] = ws->rout[k] = NULL;
+    ws->c[k] = NULL;
   }
-  fftw_free(ws->kzz);
-  fftw_free(ws->kbxx);
-  fftw_free(ws->kbxy);
-  fftw_free(ws->kbyy);
-  free(ws->azz);
-  free(ws->p);
-  free(ws->u);
-  free(ws->g);
-  free(ws->t);
-  free(ws->r);
-  free(ws->pold);
+  fftw_complex **cx[] = {&ws->kzz, &ws->kbxx, &ws->kbxy, &ws->kbyy};
+  for (size_t k = 0; k < sizeof cx / sizeof cx[0]; ++k) {
+    fftw_free(*cx[k]);
+    *cx[k] = NULL;
+  }
+  double **d[] = {&ws->azz,  &ws->p,  &ws->u,  &ws->g,  &ws->t,   &ws->r,   &ws->pold,
+                  &ws->cval, &ws->qx, &ws->qy, &ws->sx, &ws->sy,  &ws->gs,  &ws->adf,
+                  &ws->adg,  &ws->af, &ws->ag, &ws->aq, &ws->sbx, &ws->sby, &ws->tab};
+  for (size_t k = 0; k < sizeof d / sizeof d[0]; ++k) {
+    free(*d[k]);
+    *d[k] = NULL;
+  }
   free(ws->corr);
-  free(ws->cval);
-  free(ws->qx);
-  free(ws->qy);
-  free(ws->sx);
-  free(ws->sy);
-  free(ws->gs);
-  free(ws->state);
-  free(ws->adf);
-  free(ws->adg);
-  free(ws->af);
-  free(ws->ag);
-  free(ws->aq);
-  free(ws->sbx);
-  free(ws->sby);
   free(ws->cmap);
+  free(ws->state);
+  ws->corr = ws->cmap = NULL;
+  ws->state = NULL;
+  ws->ncap = ws->nrcap = ws->nccap = ws->tabcap = 0;
+}
+
+void wr_exact_free(wr_exact *ws) {
+  if (ws == NULL) {
+    return;
+  }
+  free_plans(ws);
+  free_buffers(ws);
   free(ws);
 }
 
-/* Spectrum (scaled by 1/(lx ly)) of a kernel given at offsets
- * k in [-(nx-1), nx-1], l in [-(ny-1), ny-1] by f(k, l). */
-typedef double (*kernel_fn)(const wr_exact *ws, int k, int l);
+/* Influence tables of one quadrant, offsets 0 <= k <= nx, 0 <= l < ny (the
+ * steady-rolling kernel needs A at k + 1), and the kernels over all offsets by
+ * symmetry (wr_infl_table): zz, xx, yy even in k and l, xy odd in both. */
+typedef struct ktab {
+  int nk;
+  const double *zz, *xx, *yy, *xy;
+} ktab;
 
-static void kernel_spectrum(wr_exact *ws, kernel_fn f, fftw_complex *out) {
+typedef double (*kernel_fn)(const ktab *t, int k, int l);
+
+static double k_zz(const ktab *t, int k, int l) {
+  return t->zz[(size_t)abs(k) + (size_t)t->nk * (size_t)abs(l)];
+}
+static double a_xx(const ktab *t, int k, int l) {
+  return t->xx[(size_t)abs(k) + (size_t)t->nk * (size_t)abs(l)];
+}
+static double a_yy(const ktab *t, int k, int l) {
+  return t->yy[(size_t)abs(k) + (size_t)t->nk * (size_t)abs(l)];
+}
+static double a_xy(const ktab *t, int k, int l) {
+  double v = t->xy[(size_t)abs(k) + (size_t)t->nk * (size_t)abs(l)];
+  return ((k < 0) != (l < 0)) ? -v : v;
+}
+
+/* Steady rolling: s_I = w_I + (u(x_I) - u(x_I + dx)) / dx, so the slip kernel
+ * at offset k is B(k) = (A(k) - A(k + 1)) / dx; the 1/dx is applied with the
+ * spectrum scaling. */
+static double k_bxx(const ktab *t, int k, int l) {
+  return a_xx(t, k, l) - a_xx(t, k + 1, l);
+}
+static double k_bxy(const ktab *t, int k, int l) {
+  return a_xy(t, k, l) - a_xy(t, k + 1, l);
+}
+static double k_byy(const ktab *t, int k, int l) {
+  return a_yy(t, k, l) - a_yy(t, k + 1, l);
+}
+
+/* Spectrum, scaled by s/(lx ly), of a kernel given at offsets
+ * k in [-(nx-1), nx-1], l in [-(ny-1), ny-1] by f(k, l). */
+static void kernel_spectrum(wr_exact *ws, const ktab *t, kernel_fn f, double scale,
+                            fftw_complex *out) {
   double *r = ws->rin[0];
   memset(r, 0, ws->nr * sizeof *r);
   for (int l = -(ws->ny - 1); l <= ws->ny - 1; ++l) {
     int jl = l < 0 ? l + ws->ly : l;
     for (int k = -(ws->nx - 1); k <= ws->nx - 1; ++k) {
       int ik = k < 0 ? k + ws->lx : k;
-      r[(size_t)ik + (size_t)ws->lx * (size_t)jl] = f(ws, k, l);
+      r[(size_t)ik + (size_t)ws->lx * (size_t)jl] = f(t, k, l);
     }
   }
-  fftw_execute_dft_r2c(ws->fwd, r, out);
-  double s = 1.0 / (double)ws->nr;
+  fftw_execute_dft_r2c(ws->fxall, r, out);
+  fftw_execute_dft(ws->fy, out, out);
+  double s = scale / (double)ws->nr;
   for (size_t i = 0; i < ws->nc; ++i) {
     out[i][0] *= s;
     out[i][1] *= s;
@@ -130,36 +170,119 @@ static void kernel_spectrum(wr_exact *ws, kernel_fn f, fftw_complex *out) {
   memset(r, 0, ws->nr * sizeof *r);
 }
 
-static double k_zz(const wr_exact *ws, int k, int l) {
-  wr_infl a;
-  wr_infl_eval(&ws->mat, k * ws->dx, l * ws->dy, ws->dx, ws->dy, &a);
-  return a.zz;
-}
-
-/* Steady rolling: s_I = w_I + (u(x_I) - u(x_I + dx)) / dx, so the slip kernel
- * at offset k is B(k) = (A(k) - A(k + 1)) / dx. */
-static void k_tang(const wr_exact *ws, int k, int l, double *bxx, double *bxy, double *byy) {
-  wr_infl a0, a1;
-  wr_infl_eval(&ws->mat, k * ws->dx, l * ws->dy, ws->dx, ws->dy, &a0);
-  wr_infl_eval(&ws->mat, (k + 1) * ws->dx, l * ws->dy, ws->dx, ws->dy, &a1);
-  *bxx = (a0.xx - a1.xx) / ws->dx;
-  *bxy = (a0.xy - a1.xy) / ws->dx;
-  *byy = (a0.yy - a1.yy) / ws->dx;
-}
-static double k_bxx(const wr_exact *ws, int k, int l) {
-  double a, b, c;
-  k_tang(ws, k, l, &a, &b, &c);
-  return a;
-}
-static double k_bxy(const wr_exact *ws, int k, int l) {
-  double a, b, c;
-  k_tang(ws, k, l, &a, &b, &c);
-  return b;
-}
-static double k_byy(const wr_exact *ws, int k, int l) {
-  double a, b, c;
-  k_tang(ws, k, l, &a, &b, &c);
-  return c;
+/* Make the workspace an nx x ny grid: buffers grown when too small (kept
+ * otherwise: no page faults in a sweep), FFT plans remade when the padded
+ * lengths or ny change, kernels recomputed.  On failure the workspace holds no
+ * grid (nx = ny = 0; solves return WR_EINVAL). */
+static wr_status setup(wr_exact *ws, int nx, int ny) {
+  const int lx = nice_size(2 * nx - 1), ly = nice_size(2 * ny - 1);
+  const size_t n = (size_t)nx * (size_t)ny, nr = (size_t)lx * (size_t)ly,
+               nc = (size_t)ly * (size_t)(lx / 2 + 1);
+  const int nk = nx + 1;
+  const size_t nt = (size_t)nk * (size_t)ny, ncor = (size_t)(nk + 1) * (size_t)(ny + 1);
+  const size_t ntab = 4 * nt + 4 * ncor;
+  ws->have_p = ws->have_q = 0;
+  int replan = ws->fx == NULL || lx != ws->lx || ly != ws->ly || ny != ws->ny;
+  ws->nx = ws->ny = 0;
+  if (n > ws->ncap || nr > ws->nrcap || nc > ws->nccap || ntab > ws->tabcap) {
+    free_plans(ws);
+    free_buffers(ws);
+    replan = 1;
+    int ok = 1;
+    for (int k = 0; k < 2; ++k) {
+      ok &= (ws->rin[k] = fftw_alloc_real(nr)) != NULL;
+      ok &= (ws->rout[k] = fftw_alloc_real(nr)) != NULL;
+      ok &= (ws->c[k] = fftw_alloc_complex(nc)) != NULL;
+    }
+    ok = ok && (ws->kzz = fftw_alloc_complex(nc)) != NULL &&
+         (ws->kbxx = fftw_alloc_complex(nc)) != NULL &&
+         (ws->kbxy = fftw_alloc_complex(nc)) != NULL && (ws->kbyy = fftw_alloc_complex(nc)) != NULL;
+    struct {
+      double **a;
+      size_t len;
+    } d[] = {{&ws->azz, n},
+             {&ws->p, n},
+             {&ws->u, n},
+             {&ws->g, n},
+             {&ws->t, n},
+             {&ws->r, n},
+             {&ws->pold, n},
+             {&ws->cval, n},
+             {&ws->qx, n},
+             {&ws->qy, n},
+             {&ws->sx, n},
+             {&ws->sy, n},
+             {&ws->gs, n},
+             {&ws->sbx, n},
+             {&ws->sby, n},
+             {&ws->adf, 2 * n * (size_t)WR_EXACT_ANDERSON},
+             {&ws->adg, 2 * n * (size_t)WR_EXACT_ANDERSON},
+             {&ws->af, 4 * n},
+             {&ws->ag, 4 * n},
+             {&ws->aq, 2 * n},
+             {&ws->tab, ntab}};
+    for (size_t k = 0; ok && k < sizeof d / sizeof d[0]; ++k) {
+      ok = (*d[k].a = calloc(d[k].len, sizeof(double))) != NULL;
+    }
+    ok = ok && (ws->corr = calloc(n, sizeof(int))) != NULL &&
+         (ws->cmap = calloc(n, sizeof(int))) != NULL && (ws->state = calloc(n, 1)) != NULL;
+    if (!ok) {
+      free_buffers(ws);
+      return WR_ENOMEM;
+    }
+    ws->ncap = n;
+    ws->nrcap = nr;
+    ws->nccap = nc;
+    ws->tabcap = ntab;
+  }
+  ws->lx = lx;
+  ws->ly = ly;
+  ws->nr = nr;
+  ws->nc = nc;
+  ws->am = WR_EXACT_ANDERSON;
+  if (replan) {
+    free_plans(ws);
+    unsigned pf = (ws->flags & WR_EXACT_ESTIMATE) ? FFTW_ESTIMATE : FFTW_MEASURE;
+    /* Pruned transforms (exact_internal.h): the x passes run over the ny data
+     * rows only, which saves about a quarter of a 2-D transform. */
+    const int hx = lx / 2 + 1, nlx[1] = {lx}, nly[1] = {ly};
+    ws->fx = fftw_plan_many_dft_r2c(1, nlx, ny, ws->rin[0], NULL, 1, lx, ws->c[0], NULL, 1, hx, pf);
+    ws->fxall =
+        fftw_plan_many_dft_r2c(1, nlx, ly, ws->rin[0], NULL, 1, lx, ws->c[0], NULL, 1, hx, pf);
+    ws->fy = fftw_plan_many_dft(1, nly, hx, ws->c[0], NULL, hx, 1, ws->c[0], NULL, hx, 1,
+                                FFTW_FORWARD, pf);
+    ws->iy = fftw_plan_many_dft(1, nly, hx, ws->c[0], NULL, hx, 1, ws->c[0], NULL, hx, 1,
+                                FFTW_BACKWARD, pf);
+    ws->ix =
+        fftw_plan_many_dft_c2r(1, nlx, ny, ws->c[0], NULL, 1, hx, ws->rout[0], NULL, 1, lx, pf);
+    if (ws->fx == NULL || ws->fxall == NULL || ws->fy == NULL || ws->iy == NULL || ws->ix == NULL) {
+      free_plans(ws);
+      return WR_ENOMEM;
+    }
+  }
+  ws->nx = nx;
+  ws->ny = ny;
+  /* The padding of the real input buffers must be zero (planning with MEASURE
+   * scribbles on them, and a larger grid used them before). */
+  for (int k = 0; k < 2; ++k) {
+    memset(ws->rin[k], 0, nr * sizeof(double));
+  }
+  /* Influence tables of one quadrant (k <= nx for the steady-rolling
+   * difference), then the four kernel spectra. */
+  double *tab = ws->tab;
+  wr_infl_table(&ws->mat, nk, ny, ws->dx, ws->dy, tab, tab + nt, tab + 2 * nt, tab + 3 * nt,
+                tab + 4 * nt);
+  const ktab t = {nk, tab, tab + nt, tab + 2 * nt, tab + 3 * nt};
+  kernel_spectrum(ws, &t, k_zz, 1.0, ws->kzz);
+  kernel_spectrum(ws, &t, k_bxx, 1.0 / ws->dx, ws->kbxx);
+  kernel_spectrum(ws, &t, k_bxy, 1.0 / ws->dx, ws->kbxy);
+  kernel_spectrum(ws, &t, k_byy, 1.0 / ws->dx, ws->kbyy);
+  for (int l = 0; l < ny; ++l) {
+    for (int k = 0; k < nx; ++k) {
+      ws->azz[(size_t)k + (size_t)nx * (size_t)l] = k_zz(&t, k, l);
+    }
+  }
+  return WR_OK;
 }
 
 wr_status wr_exact_alloc(int nx, int ny, double dx, double dy, const wr_material *mat,
@@ -168,77 +291,84 @@ wr_status wr_exact_alloc(int nx, int ny, double dx, double dy, const wr_material
     return WR_EINVAL;
   }
   *out = NULL;
-  if (nx < 1 || ny < 1 || nx > 4096 || ny > 4096 || !(dx > 0.0) || !(dy > 0.0) ||
-      !isfinite(dx) || !isfinite(dy) || !(mat->G > 0.0) || !(mat->estar > 0.0) ||
-      !isfinite(mat->G) || !isfinite(mat->estar) || !(mat->nu > -1.0 && mat->nu < 0.5)) {
+  if (nx < 1 || ny < 1 || nx > 4096 || ny > 4096 || !(dx > 0.0) || !(dy > 0.0) || !isfinite(dx) ||
+      !isfinite(dy) || !(mat->G > 0.0) || !(mat->estar > 0.0) || !isfinite(mat->G) ||
+      !isfinite(mat->estar) || !(mat->nu > -1.0 && mat->nu < 0.5)) {
     return WR_EDOM;
   }
   wr_exact *ws = calloc(1, sizeof *ws);
   if (ws == NULL) {
     return WR_ENOMEM;
   }
-  ws->nx = nx;
-  ws->ny = ny;
   ws->dx = dx;
   ws->dy = dy;
   ws->mat = *mat;
-  ws->lx = nice_size(2 * nx - 1);
-  ws->ly = nice_size(2 * ny - 1);
-  ws->nr = (size_t)ws->lx * (size_t)ws->ly;
-  ws->nc = (size_t)ws->ly * (size_t)(ws->lx / 2 + 1);
-  size_t n = (size_t)nx * (size_t)ny;
-  int ok = 1;
-  for (int k = 0; k < 2; ++k) {
-    ok &= (ws->rin[k] = fftw_alloc_real(ws->nr)) != NULL;
-    ok &= (ws->rout[k] = fftw_alloc_real(ws->nr)) != NULL;
-    ok &= (ws->c[k] = fftw_alloc_complex(ws->nc)) != NULL;
-  }
-  ok = ok && (ws->kzz = fftw_alloc_complex(ws->nc)) != NULL &&
-       (ws->kbxx = fftw_alloc_complex(ws->nc)) != NULL &&
-       (ws->kbxy = fftw_alloc_complex(ws->nc)) != NULL &&
-       (ws->kbyy = fftw_alloc_complex(ws->nc)) != NULL;
-  ok = ok && (ws->azz = malloc(n * sizeof(double))) != NULL;
-  double **grids[] = {&ws->p, &ws->u, &ws->g, &ws->t, &ws->r, &ws->pold, &ws->cval,
-                      &ws->qx, &ws->qy, &ws->sx, &ws->sy, &ws->gs};
-  for (size_t k = 0; ok && k < sizeof grids / sizeof grids[0]; ++k) {
-    ok = (*grids[k] = calloc(n, sizeof(double))) != NULL;
-  }
-  ws->am = WR_EXACT_ANDERSON;
-  ok = ok && (ws->adf = calloc(2 * n * (size_t)ws->am, sizeof(double))) != NULL &&
-       (ws->adg = calloc(2 * n * (size_t)ws->am, sizeof(double))) != NULL &&
-       (ws->af = calloc(4 * n, sizeof(double))) != NULL &&
-       (ws->ag = calloc(4 * n, sizeof(double))) != NULL &&
-       (ws->aq = calloc(2 * n, sizeof(double))) != NULL &&
-       (ws->sbx = calloc(n, sizeof(double))) != NULL &&
-       (ws->sby = calloc(n, sizeof(double))) != NULL;
-  ok = ok && (ws->corr = calloc(n, sizeof(int))) != NULL &&
-       (ws->cmap = calloc(n, sizeof(int))) != NULL &&
-       (ws->state = calloc(n, 1)) != NULL;
-  if (!ok) {
+  ws->flags = flags;
+  wr_status st = setup(ws, nx, ny);
+  if (st != WR_OK) {
     wr_exact_free(ws);
-    return WR_ENOMEM;
-  }
-  unsigned pf = (flags & WR_EXACT_ESTIMATE) ? FFTW_ESTIMATE : FFTW_MEASURE;
-  ws->fwd = fftw_plan_dft_r2c_2d(ws->ly, ws->lx, ws->rin[0], ws->c[0], pf);
-  ws->inv = fftw_plan_dft_c2r_2d(ws->ly, ws->lx, ws->c[0], ws->rout[0], pf);
-  if (ws->fwd == NULL || ws->inv == NULL) {
-    wr_exact_free(ws);
-    return WR_ENOMEM;
-  }
-  /* Planning with MEASURE scribbles on the buffers: fill them afterwards. */
-  for (int k = 0; k < 2; ++k) {
-    memset(ws->rin[k], 0, ws->nr * sizeof(double));
-  }
-  kernel_spectrum(ws, k_zz, ws->kzz);
-  kernel_spectrum(ws, k_bxx, ws->kbxx);
-  kernel_spectrum(ws, k_bxy, ws->kbxy);
-  kernel_spectrum(ws, k_byy, ws->kbyy);
-  for (int l = 0; l < ny; ++l) {
-    for (int k = 0; k < nx; ++k) {
-      ws->azz[(size_t)k + (size_t)nx * (size_t)l] = k_zz(ws, k, l);
-    }
+    return st;
   }
   *out = ws;
+  return WR_OK;
+}
+
+wr_status wr_exact_resize(wr_exact *ws, int nx, int ny) {
+  if (ws == NULL) {
+    return WR_EINVAL;
+  }
+  if (nx < 1 || ny < 1 || nx > 4096 || ny > 4096) {
+    return WR_EDOM;
+  }
+  if (nx == ws->nx && ny == ws->ny) {
+    return WR_OK; /* same grid: keep the solution */
+  }
+  return setup(ws, nx, ny);
+}
+
+wr_status wr_exact_grid_for_patch(const wr_patch *p, double dx, double dy, double margin, int pad,
+                                  int *nx, int *ny, double *xc, double *yc) {
+  if (p == NULL || nx == NULL || ny == NULL || xc == NULL || yc == NULL) {
+    return WR_EINVAL;
+  }
+  *nx = *ny = 0;
+  *xc = *yc = 0.0;
+  if (!(dx > 0.0) || !(dy > 0.0) || !isfinite(dx) || !isfinite(dy) || !(margin >= 0.0) ||
+      !isfinite(margin) || pad < 0 || p->nstrip < 0 || p->nstrip > WR_STRIPS_MAX ||
+      !(p->du >= 0.0)) {
+    return WR_EDOM;
+  }
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  for (int j = 0; j < p->nstrip; ++j) {
+    if (!(p->xr[j] > p->xl[j])) {
+      continue; /* not in contact */
+    }
+    if (!isfinite(p->xl[j]) || !isfinite(p->xr[j]) || !isfinite(p->u[j])) {
+      return WR_EDOM;
+    }
+    x0 = fmin(x0, p->xl[j]);
+    x1 = fmax(x1, p->xr[j]);
+    y0 = fmin(y0, p->u[j] - 0.5 * p->du);
+    y1 = fmax(y1, p->u[j] + 0.5 * p->du);
+  }
+  if (!(x1 > x0)) {
+    return WR_NOCONTACT;
+  }
+  double wx = (1.0 + margin) * (x1 - x0) / dx + 2.0 * pad;
+  double wy = (1.0 + margin) * (y1 - y0) / dy + 2.0 * pad;
+  if (!(wx < 4096.0) || !(wy < 4096.0)) {
+    return WR_ERANGE;
+  }
+  int mx = (int)ceil(wx), my = (int)ceil(wy);
+  mx = nice_size(2 * (mx < 1 ? 1 : mx) - 1) / 2;
+  my = nice_size(2 * (my < 1 ? 1 : my) - 1) / 2;
+  if (mx > 4096 || my > 4096) {
+    return WR_ERANGE;
+  }
+  *nx = mx;
+  *ny = my;
+  *xc = 0.5 * (x0 + x1);
+  *yc = 0.5 * (y0 + y1);
   return WR_OK;
 }
 
@@ -269,8 +399,12 @@ void wr_exact_grid(const wr_exact *ws, int *nx, int *ny, double *dx, double *dy)
   }
 }
 
-double wr_exact_x(const wr_exact *ws, int i) { return ws->xc + (i - 0.5 * (ws->nx - 1)) * ws->dx; }
-double wr_exact_y(const wr_exact *ws, int j) { return ws->yc + (j - 0.5 * (ws->ny - 1)) * ws->dy; }
+double wr_exact_x(const wr_exact *ws, int i) {
+  return ws->xc + (i - 0.5 * (ws->nx - 1)) * ws->dx;
+}
+double wr_exact_y(const wr_exact *ws, int j) {
+  return ws->yc + (j - 0.5 * (ws->ny - 1)) * ws->dy;
+}
 
 /* ---- convolutions ---------------------------------------------------------- */
 
@@ -288,9 +422,24 @@ static void unload(const wr_exact *ws, const double *rout, double *out) {
   }
 }
 
+/* Forward transform of an nx*ny grid into the spectrum c (rin is scratch). */
+static void forward(wr_exact *ws, const double *in, double *rin, fftw_complex *c) {
+  load(ws, in, rin);
+  const size_t hx = (size_t)(ws->lx / 2 + 1), done = hx * (size_t)ws->ny;
+  fftw_execute_dft_r2c(ws->fx, rin, c);
+  memset(c + done, 0, (ws->nc - done) * sizeof *c); /* the zero rows of the padding */
+  fftw_execute_dft(ws->fy, c, c);
+}
+
+/* Inverse transform of the spectrum c (destroyed) onto the nx*ny grid out. */
+static void inverse(wr_exact *ws, fftw_complex *c, double *rout, double *out) {
+  fftw_execute_dft(ws->iy, c, c);
+  fftw_execute_dft_c2r(ws->ix, c, rout);
+  unload(ws, rout, out);
+}
+
 void wr_exact_conv_normal(wr_exact *ws, const double *in, double *out) {
-  load(ws, in, ws->rin[0]);
-  fftw_execute_dft_r2c(ws->fwd, ws->rin[0], ws->c[0]);
+  forward(ws, in, ws->rin[0], ws->c[0]);
   fftw_complex *c = ws->c[0];
   fftw_complex *k = ws->kzz;
   for (size_t i = 0; i < ws->nc; ++i) {
@@ -299,16 +448,12 @@ void wr_exact_conv_normal(wr_exact *ws, const double *in, double *out) {
     c[i][0] = re;
     c[i][1] = im;
   }
-  fftw_execute_dft_c2r(ws->inv, ws->c[0], ws->rout[0]);
-  unload(ws, ws->rout[0], out);
+  inverse(ws, ws->c[0], ws->rout[0], out);
 }
 
-void wr_exact_conv_tang(wr_exact *ws, const double *ix, const double *iy, double *ox,
-                        double *oy) {
-  load(ws, ix, ws->rin[0]);
-  load(ws, iy, ws->rin[1]);
-  fftw_execute_dft_r2c(ws->fwd, ws->rin[0], ws->c[0]);
-  fftw_execute_dft_r2c(ws->fwd, ws->rin[1], ws->c[1]);
+void wr_exact_conv_tang(wr_exact *ws, const double *ix, const double *iy, double *ox, double *oy) {
+  forward(ws, ix, ws->rin[0], ws->c[0]);
+  forward(ws, iy, ws->rin[1], ws->c[1]);
   fftw_complex *a = ws->c[0], *b = ws->c[1];
   fftw_complex *kxx = ws->kbxx, *kxy = ws->kbxy, *kyy = ws->kbyy;
   for (size_t i = 0; i < ws->nc; ++i) {
@@ -318,14 +463,12 @@ void wr_exact_conv_tang(wr_exact *ws, const double *ix, const double *iy, double
     b[i][0] = kxy[i][0] * ar - kxy[i][1] * ai + kyy[i][0] * br - kyy[i][1] * bi;
     b[i][1] = kxy[i][0] * ai + kxy[i][1] * ar + kyy[i][0] * bi + kyy[i][1] * br;
   }
-  fftw_execute_dft_c2r(ws->inv, ws->c[0], ws->rout[0]);
-  fftw_execute_dft_c2r(ws->inv, ws->c[1], ws->rout[1]);
-  unload(ws, ws->rout[0], ox);
-  unload(ws, ws->rout[1], oy);
+  inverse(ws, ws->c[0], ws->rout[0], ox);
+  inverse(ws, ws->c[1], ws->rout[1], oy);
 }
 
 wr_status wr_exact_displacement(wr_exact *ws, const double *p, double *u) {
-  if (ws == NULL || p == NULL || u == NULL) {
+  if (ws == NULL || p == NULL || u == NULL || ws->nx == 0) {
     return WR_EINVAL;
   }
   wr_exact_conv_normal(ws, p, u);
@@ -354,6 +497,7 @@ static void normal_nan(wr_exact_normal *res) {
   res->fn = res->delta = res->area = res->p0 = res->x_p0 = res->y_p0 = NAN;
   res->resid = NAN;
   res->ncontact = 0;
+  res->nedge = 0;
   res->iter = 0;
 }
 
@@ -362,9 +506,11 @@ static void normal_finish(wr_exact *ws, const double *h, wr_exact_control ctl, d
   size_t n = (size_t)ws->nx * (size_t)ws->ny;
   double dA = ws->dx * ws->dy, sp = 0.0, sg = 0.0, pmax = 0.0;
   size_t imax = 0;
-  int nc = 0;
+  int nc = 0, ne = 0;
   for (size_t i = 0; i < n; ++i) {
     if (ws->p[i] > 0.0) {
+      int ix = (int)(i % (size_t)ws->nx), jy = (int)(i / (size_t)ws->nx);
+      ne += ix == 0 || jy == 0 || ix == ws->nx - 1 || jy == ws->ny - 1;
       sp += ws->p[i];
       sg += h[i] + ws->u[i];
       nc++;
@@ -377,6 +523,7 @@ static void normal_finish(wr_exact *ws, const double *h, wr_exact_control ctl, d
   res->fn = sp * dA;
   res->area = nc * dA;
   res->ncontact = nc;
+  res->nedge = ne;
   res->p0 = pmax;
   res->x_p0 = wr_exact_x(ws, (int)(imax % (size_t)ws->nx));
   res->y_p0 = wr_exact_y(ws, (int)(imax / (size_t)ws->nx));
@@ -391,13 +538,14 @@ static void normal_finish(wr_exact *ws, const double *h, wr_exact_control ctl, d
   ws->have_p = 1;
 }
 
-wr_status wr_exact_normal_solve(wr_exact *ws, const double *h, wr_exact_control ctl,
-                                double value, const wr_exact_opts *opts, wr_exact_normal *res) {
+wr_status wr_exact_normal_solve(wr_exact *ws, const double *h, wr_exact_control ctl, double value,
+                                const wr_exact_opts *opts, wr_exact_normal *res) {
   if (res == NULL) {
     return WR_EINVAL;
   }
   normal_nan(res);
-  if (ws == NULL || h == NULL || (ctl != WR_EXACT_FORCE && ctl != WR_EXACT_APPROACH)) {
+  if (ws == NULL || h == NULL || ws->nx == 0 ||
+      (ctl != WR_EXACT_FORCE && ctl != WR_EXACT_APPROACH)) {
     return WR_EINVAL;
   }
   wr_exact_opts def;
@@ -410,8 +558,8 @@ wr_status wr_exact_normal_solve(wr_exact *ws, const double *h, wr_exact_control 
   int warm = opts->warm && ws->have_p;
   ws->have_p = 0;
   ws->have_q = 0;
-  if (!isfinite(value) || (ctl == WR_EXACT_FORCE && value < 0.0) ||
-      !(opts->tol_normal > 0.0) || opts->maxit_normal < 1) {
+  if (!isfinite(value) || (ctl == WR_EXACT_FORCE && value < 0.0) || !(opts->tol_normal > 0.0) ||
+      opts->maxit_normal < 1) {
     memset(p, 0, n * sizeof *p);
     return WR_EDOM;
   }
@@ -634,7 +782,7 @@ wr_status wr_exact_normal_solve(wr_exact *ws, const double *h, wr_exact_control 
 }
 
 wr_status wr_exact_set_pressure(wr_exact *ws, const double *p) {
-  if (ws == NULL || p == NULL) {
+  if (ws == NULL || p == NULL || ws->nx == 0) {
     return WR_EINVAL;
   }
   size_t n = (size_t)ws->nx * (size_t)ws->ny;
@@ -652,7 +800,9 @@ wr_status wr_exact_set_pressure(wr_exact *ws, const double *p) {
   return WR_OK;
 }
 
-const double *wr_exact_pressure(const wr_exact *ws) { return ws->p; }
+const double *wr_exact_pressure(const wr_exact *ws) {
+  return ws->p;
+}
 
 /* ---- geometry in, patch out ---------------------------------------------- */
 
