@@ -1,0 +1,96 @@
+/* test_load_regressions.c -- defects of the loaded wheelset (wheelrail/load.h)
+ * found while testing it; these checks FAIL until they are fixed.
+ * S1002 / UIC60-MB generated, benchmark wheelset, 20 kN.
+ *
+ *  (a) kp_epsilon is not validated: wr_load_alloc checks every numeric
+ *      option except kp_epsilon (normal.h: in (0, 1]), accepts 0, -1, 2 and
+ *      NaN, and every later Kik-Piotrowski solve then fails with WR_ENOCONV,
+ *      which tells the user the iteration failed instead of that the option
+ *      is wrong (STYLE.md rule 5: validate at the boundary, WR_EDOM).  The
+ *      check accepts either fix: WR_EDOM from wr_load_alloc, or WR_EDOM /
+ *      WR_EINVAL from wr_load_solve -- not WR_ENOCONV.
+ *  (b) one wr_load (hence one wr_geom) solving a position and then its mirror
+ *      image: A1.2 step 19 (9.5 mm, -22.8 mrad) then (-9.5 mm, +22.8 mrad)
+ *      fails with WR_ENOCONV for the three load-sharing models, and gives a
+ *      wrong Hertz result, although each solves on a fresh wr_load.  The cause
+ *      is the rigid search's warm start (tests/geometry/test_search_regressions.c). */
+#include <math.h>
+#include <stdio.h>
+
+#include "testutil.h"
+#include "wheelrail/load.h"
+
+int main(void) {
+  wr_error err;
+  wr_profile *w = NULL, *r = NULL;
+  if (!CHECK_STATUS("generate S1002", wr_profile_generate("S1002", NULL, &w, &err), WR_OK) ||
+      !CHECK_STATUS("generate UIC60-MB", wr_profile_generate("UIC60-MB", NULL, &r, &err), WR_OK)) {
+    return wr_test_done();
+  }
+  wr_geom_options go;
+  wr_geom_options_default(&go);
+  go.max_gap = 1e-3;
+  wr_geom *g = NULL, *g2 = NULL;
+  wr_geom_alloc(w, w, r, r, NULL, NULL, &go, &g, &err);
+  wr_geom_alloc(w, w, r, r, NULL, NULL, &go, &g2, &err);
+  wr_material mat;
+  wr_material_init(&mat, 2.1e11, 0.28);
+
+  /* (a) */
+  const double eps[4] = {0.0, -1.0, 2.0, NAN};
+  for (int i = 0; i < 4; ++i) {
+    wr_load_options o;
+    wr_load_options_default(&o);
+    o.model = WR_NORMAL_KIK_PIOTROWSKI;
+    o.kp_epsilon = eps[i];
+    wr_load *L = NULL;
+    wr_status sa = wr_load_alloc(g2, &mat, &o, &L), ss = WR_OK;
+    if (sa == WR_OK) {
+      ss = wr_load_solve(L, 1e-3, 0.0);
+      wr_load_free(L);
+    }
+    char what[200];
+    snprintf(what, sizeof what, "kp_epsilon = %g (outside (0, 1]): alloc %d, solve %d -- want "
+             "WR_EDOM from alloc, or WR_EDOM/WR_EINVAL from solve", eps[i], sa, ss);
+    CHECK(what, sa == WR_EDOM || (sa == WR_OK && (ss == WR_EDOM || ss == WR_EINVAL)));
+  }
+
+  /* (b) */
+  for (int m = WR_NORMAL_HERTZ; m <= WR_NORMAL_KIK_PIOTROWSKI; ++m) {
+    wr_load_options o;
+    wr_load_options_default(&o);
+    o.model = (wr_normal_model)m;
+    wr_load *L = NULL, *F = NULL;
+    wr_geom *gf = NULL;
+    wr_geom_alloc(w, w, r, r, NULL, NULL, &go, &gf, &err);
+    wr_load_alloc(g, &mat, &o, &L);
+    wr_load_alloc(gf, &mat, &o, &F);
+    wr_load_solve(L, 9.5e-3, -22.8e-3);
+    wr_status st = wr_load_solve(L, -9.5e-3, 22.8e-3);
+    wr_status sf = wr_load_solve(F, -9.5e-3, 22.8e-3);
+    char what[200];
+    const char *mn = wr_normal_model_name((wr_normal_model)m);
+    snprintf(what, sizeof what, "%s: (-9.5 mm, +22.8 mrad) on a fresh wr_load", mn);
+    CHECK_STATUS(what, sf, WR_OK);
+    snprintf(what, sizeof what, "%s: the same right after its mirror image, one wr_load", mn);
+    CHECK_STATUS(what, st, WR_OK);
+    if (st == WR_OK && sf == WR_OK) {
+      double d = 0.0;
+      for (int k = 0; k < 2; ++k) {
+        const wr_patch *p = wr_load_patch(L, k, 0), *q = wr_load_patch(F, k, 0);
+        d = fmax(d, p && q ? fabs(p->fn - q->fn) / 20e3 : INFINITY);
+      }
+      snprintf(what, sizeof what, "%s:   primary forces = the fresh solve's (/ W)", mn);
+      CHECK_NEAR(what, d, 0.0, 1e-6);
+    }
+    wr_load_free(L);
+    wr_load_free(F);
+    wr_geom_free(gf);
+  }
+
+  wr_geom_free(g);
+  wr_geom_free(g2);
+  wr_profile_free(w);
+  wr_profile_free(r);
+  return wr_test_done();
+}
