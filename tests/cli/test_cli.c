@@ -118,7 +118,7 @@ static void check_usage_error(const char *args, const char *token) {
 
 static void check_help(const char *args, const char *const *opts) {
   int rc = run("%s", args);
-  char what[400], missing[512] = "";
+  char what[1200], missing[512] = "";
   for (int i = 0; opts[i]; ++i) {
     char pat[64];
     snprintf(pat, sizeof pat, "%s", opts[i]);
