@@ -9,7 +9,7 @@
 static const char usage[] =
     "usage: wheelrail manchester [--case A1.1|A1.2|A1|A2.1|A2.2|A2|all] [--normal LIST|all]\n"
     "                            [--tangential LIST|all] [--wheel FILE|NAME --rail FILE|NAME]\n"
-    "                            [--runs N] [--no-plot] [-o DIR]\n"
+    "                            [--element MM] [--runs N] [--exact-runs N] [--no-plot] [-o DIR]\n"
     "\n"
     "The Manchester contact benchmark, case A.  A-1 (normal contact): lateral\n"
     "displacement 0 ... 10 mm in 0.5 mm steps (A1.1), with yaw 0 ... -24 mrad (A1.2);\n"
@@ -18,13 +18,16 @@ static const char usage[] =
     "2 m/s, free rolling, mu = 0.3 (A2.1, A2.2).  Without options: every sub-case\n"
     "with every model on generated S1002 / benchmark UIC60.\n"
     "  --case NAME        A1.1, A1.2, A2.1, A2.2, A1 (both A-1), A2 (both A-2) or all\n"
-    "  --normal LIST      hertz, multi-hertz, semi-hertz, kik-piotrowski or all (default)\n"
+    "  --normal LIST      hertz, multi-hertz, semi-hertz, kik-piotrowski, exact or all\n"
+    "                     (default); LIST is comma-separated\n"
     "  --tangential LIST  case A-2: linear, johnson-vermeulen, shen-hedrick-elkins, polach,\n"
-    "                     fastsim, table or all (default)\n"
+    "                     fastsim, table, exact or all (default)\n"
+    "  --element MM       exact models: element size of the boundary-element grid (default 0.2)\n"
     "  --speed M/S, --mu  case A-2: forward speed (default 2) and friction (default 0.3)\n"
     "  --wheel, --rail    profiles (file or standard name; default S1002 and UIC60-MB);\n"
     "                     --inclination 1:N applies to generated rails\n"
     "  --runs N           repetitions for the timing of each sub-case (default 1000; 0: none)\n"
+    "  --exact-runs N     the same for combinations with an exact model (default 20, at most N)\n"
     "  --no-plot          no PNG plots\n"
     "  -o DIR             output directory (default ./manchester): <case>_<model>.csv,\n"
     "                     <case>_<model>_patches.csv, report.md and the plots\n";
@@ -32,7 +35,8 @@ static const char usage[] =
 static int parse_models(const char *v, unsigned *mask) {
   if (strcmp(v, "all") == 0) {
     *mask = (1u << WR_NORMAL_HERTZ) | (1u << WR_NORMAL_MULTI_HERTZ) |
-            (1u << WR_NORMAL_SEMI_HERTZ) | (1u << WR_NORMAL_KIK_PIOTROWSKI);
+            (1u << WR_NORMAL_SEMI_HERTZ) | (1u << WR_NORMAL_KIK_PIOTROWSKI) |
+            (1u << WR_NORMAL_EXACT);
     return 0;
   }
   char buf[256];
@@ -40,9 +44,9 @@ static int parse_models(const char *v, unsigned *mask) {
   *mask = 0;
   for (char *t = strtok(buf, ","); t; t = strtok(NULL, ",")) {
     wr_normal_model m;
-    if (wr_normal_model_parse(t, &m) != WR_OK || m == WR_NORMAL_EXACT) {
+    if (wr_normal_model_parse(t, &m) != WR_OK) {
       cli_usage_error("manchester", "--normal: unknown model \"%s\" (hertz, multi-hertz, "
-                                    "semi-hertz, kik-piotrowski, all)", t);
+                                    "semi-hertz, kik-piotrowski, exact, all)", t);
       return -1;
     }
     *mask |= 1u << m;
@@ -53,7 +57,7 @@ static int parse_models(const char *v, unsigned *mask) {
 static int parse_tangential(const char *v, unsigned *mask) {
   if (strcmp(v, "all") == 0) {
     *mask = 0;
-    for (int t = 0; t < WR_CREEP_EXACT; ++t) {
+    for (int t = 0; t <= WR_CREEP_EXACT; ++t) {
       *mask |= 1u << t;
     }
     return 0;
@@ -63,9 +67,9 @@ static int parse_tangential(const char *v, unsigned *mask) {
   *mask = 0;
   for (char *t = strtok(buf, ","); t; t = strtok(NULL, ",")) {
     wr_creep_model m;
-    if (wr_creep_model_parse(t, &m) != WR_OK || m == WR_CREEP_EXACT) {
+    if (wr_creep_model_parse(t, &m) != WR_OK) {
       cli_usage_error("manchester", "--tangential: unknown model \"%s\" (linear, johnson-vermeulen, "
-                                    "shen-hedrick-elkins, polach, fastsim, table, all)", t);
+                                    "shen-hedrick-elkins, polach, fastsim, table, exact, all)", t);
       return -1;
     }
     *mask |= 1u << m;
@@ -138,6 +142,24 @@ int cmd_manchester(int argc, char **argv) {
         return cli_usage_error("manchester", "--runs: a whole number >= 0");
       }
       mo.timing_runs = (int)x;
+    } else if ((r = cli_opt(argc, argv, &i, "--exact-runs", &v))) {
+      double x;
+      if (r < 0 || cli_number("manchester", "--exact-runs", v, &x)) {
+        return EXIT_USAGE;
+      }
+      if (!(x >= 0.0 && x <= 1e7) || x != (double)(int)x) {
+        return cli_usage_error("manchester", "--exact-runs: a whole number >= 0");
+      }
+      mo.exact_timing_runs = (int)x;
+    } else if ((r = cli_opt(argc, argv, &i, "--element", &v))) {
+      double x;
+      if (r < 0 || cli_number("manchester", "--element", v, &x)) {
+        return EXIT_USAGE;
+      }
+      if (!(x >= 0.001 && x <= 10.0)) {
+        return cli_usage_error("manchester", "--element: a size in mm, 0.001 ... 10");
+      }
+      mo.exact_element = x * 1e-3;
     } else if (cli_flag(argv, i, "--no-plot")) {
       no_plot = 1;
     } else if ((r = cli_opt(argc, argv, &i, "-o", &v)) || (r = cli_opt(argc, argv, &i, "--output", &v))) {

@@ -22,6 +22,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.collections import PolyCollection  # noqa: E402
 import numpy as np  # noqa: E402
 
 MODELS = ["hertz", "multi-hertz", "semi-hertz", "kik-piotrowski", "exact"]
@@ -163,6 +164,16 @@ def creep(case, name, t, out):
     save(fig, out)
 
 
+def spacing(v):
+    """The grid spacing of coordinates v: the most common positive difference
+    of its sorted distinct values (FASTSIM strips and rows, exact elements)."""
+    d = np.diff(np.unique(np.round(v, 6)))
+    d = d[d > 1e-6]
+    if len(d) == 0:
+        return 0.1
+    return float(np.median(d[d < 1.5 * np.min(d)]))
+
+
 def traction_sheet(case, name, side, tr, table, out):
     q = tr[tr["side"] == side] if len(tr) else tr
     fig, axes = plt.subplots(3, 7, figsize=(18, 8.5), constrained_layout=True)
@@ -185,10 +196,25 @@ def traction_sheet(case, name, side, tr, table, out):
                 off[s["contact"] == c] = float(t["y_rail_mm"][sel][0])
         m = np.hypot(s["px_MPa"], s["py_MPa"])
         adh = s["state"] == "adhesion"
-        ax.scatter(s["u_mm"][~adh] + off[~adh], s["x_mm"][~adh], c=m[~adh], cmap=cmap, norm=norm,
-                   s=5, marker="s", linewidths=0)
-        ax.scatter(s["u_mm"][adh] + off[adh], s["x_mm"][adh], color="0.75", s=5, marker="s",
-                   linewidths=0)
+        colours = cmap(norm(m))
+        colours[adh] = (0.75, 0.75, 0.75, 1.0)
+        uu = s["u_mm"] + off
+        xx = s["x_mm"]
+        # each element (FASTSIM cell or boundary element) as its rectangle:
+        # the lateral spacing per contact, the longitudinal one per row
+        du = np.zeros(len(s))
+        dx = np.zeros(len(s))
+        for c in set(s["contact"]):
+            sc = s["contact"] == c
+            du[sc] = spacing(s["u_mm"][sc])
+            for u in np.unique(s["u_mm"][sc]):
+                row = sc & (s["u_mm"] == u)
+                dx[row] = spacing(s["x_mm"][row])
+        verts = [((u - a / 2, x - b / 2), (u + a / 2, x - b / 2), (u + a / 2, x + b / 2),
+                  (u - a / 2, x + b / 2)) for u, x, a, b in zip(uu, xx, du, dx)]
+        ax.add_collection(PolyCollection(verts, facecolors=colours, edgecolors="none"))
+        ax.set_xlim(np.min(uu - du), np.max(uu + du))
+        ax.set_ylim(np.min(xx - dx), np.max(xx + dx))
         ax.set_aspect("equal", adjustable="datalim")
     sm = plt.cm.ScalarMappable(norm=norm, cmap=cmap)
     fig.colorbar(sm, ax=axes, label="|tangential stress| [MPa]", shrink=0.6)

@@ -148,7 +148,10 @@ typedef enum wr_creep_model {
   WR_CREEP_POLACH,              /* Polach 1999/2005 */
   WR_CREEP_FASTSIM,             /* Kalker's FASTSIM (strip-wise for non-elliptic patches) */
   WR_CREEP_TABLE,               /* precomputed table (wheelrail/creeptable.h) */
-  WR_CREEP_EXACT                /* Kalker's exact theory (CONTACT): not yet, WR_EUNSUP */
+  WR_CREEP_EXACT                /* Kalker's exact theory (CONTACT, wheelrail/exact.h): needs
+                                   a boundary-element workspace with the patch's pressure;
+                                   wr_rolling_solve provides it per patch (wr_load_exact),
+                                   wr_creep_forces returns WR_EUNSUP */
 } wr_creep_model;
 
 #define WR_CREEP_NMODELS 7

@@ -53,6 +53,8 @@ typedef struct wr_load_options {
   double strip_half_width; /* and at most this far from the contact point [m]; default 25e-3 */
   int hertz_nstrip;        /* strips across a Hertz ellipse in its patch; default 48 */
   double kp_epsilon;       /* Kik-Piotrowski penetration reduction; default 0.55 */
+  double exact_element;    /* exact model (and exact creep on any model's patch): element
+                              size of the uniform grid [m], 1e-6 .. 1e-2; default 0.2e-3 */
 } wr_load_options;
 
 void wr_load_options_default(wr_load_options *o);
@@ -61,7 +63,8 @@ typedef struct wr_load wr_load;
 
 /* g must outlive L and have max_gap >= the largest elastic approach (1 mm is
  * ample): the rigid solve's secondary points are the candidates that the
- * approach can close.  m: wheel and rail material.  WR_EINVAL, WR_EDOM, WR_ENOMEM. */
+ * approach can close.  m: wheel and rail material.  WR_EINVAL, WR_EDOM (an option out of
+ * range), WR_EUNSUP (unknown model), WR_ENOMEM. */
 wr_status wr_load_alloc(wr_geom *g, const wr_material *m, const wr_load_options *o, wr_load **out);
 void wr_load_free(wr_load *L); /* NULL is a no-op */
 
@@ -82,6 +85,19 @@ int wr_load_count(const wr_load *L, int side);
 const wr_patch *wr_load_patch(const wr_load *L, int side, int k);
 /* The strips the non-Hertzian patch was computed from (NULL for Hertz). */
 const wr_strips *wr_load_strips(const wr_load *L, int side, int k);
+struct wr_exact;
+/* The boundary-element workspace (wheelrail/exact.h) of contact k on side for
+ * the last solve, holding the contact's normal pressure on its grid: with the
+ * exact model its own solution; with the other models the patch's pressure
+ * distribution (wr_patch_pressure) sampled at the element centres of a grid of
+ * exact_element from wr_exact_grid_for_patch (made on the first call after a
+ * solve).  For the exact tangential problem (wr_exact_tang_solve); *warm is set
+ * to 1 when a tangential solution of this position is already in the
+ * workspace (a warm start), and marked for the next call.  Returns WR_OK;
+ * WR_NOCONTACT (no loaded patch); WR_EDOM (out of range); WR_ENOMEM; the
+ * exact module's errors.  The workspace belongs to L. */
+wr_status wr_load_exact(const wr_load *L, int side, int k, struct wr_exact **ws, int *warm);
+
 /* Status of patch k (WR_OK, WR_NOCONTACT = not loaded, merged into another
  * patch or not touching, an error of the normal model). */
 wr_status wr_load_patch_status(const wr_load *L, int side, int k);

@@ -18,6 +18,8 @@
  *                               fy_track_N, fz_track_N (creep forces on the wheel)
  *   <case>_<normal>_fastsim_traction.csv  FASTSIM's tangential stress and
  *                               adhesion/slip map of every patch
+ *   <case>_<normal>_exact_traction.csv    the same from Kalker's exact theory (per
+ *                               boundary element)
  *   wheel.txt, rail.txt         the placed profiles (local coordinates)
  *   report.md                   every item of table 6.3 per sub-case and model,
  *                               the time of repeated runs, the computer
@@ -45,14 +47,18 @@ void wr_mb_position(wr_mb_case c, int k, double *y, double *yaw);
 
 typedef struct wr_mb_options {
   unsigned cases;        /* bit (1 << wr_mb_case) per sub-case; default all four */
-  unsigned normal;       /* bit (1 << wr_normal_model) per model; default hertz, multi-hertz,
-                            semi-hertz, kik-piotrowski */
-  unsigned tangential;   /* case A-2: bit (1 << wr_creep_model) per model; default linear,
-                            johnson-vermeulen, shen-hedrick-elkins, polach, fastsim, table */
+  unsigned normal;       /* bit (1 << wr_normal_model) per model; default all: hertz,
+                            multi-hertz, semi-hertz, kik-piotrowski, exact */
+  unsigned tangential;   /* case A-2: bit (1 << wr_creep_model) per model; default all: linear,
+                            johnson-vermeulen, shen-hedrick-elkins, polach, fastsim, table,
+                            exact */
   double speed, mu;      /* case A-2: forward speed [m/s] and friction; default 2, 0.3 */
   double E, nu;          /* wheel and rail [Pa], [-]; default 2.1e11, 0.28 */
   double load;           /* axle load [N]; default 20e3 */
   int timing_runs;       /* repetitions of each sub-case for the timing; default 1000 (0: none) */
+  int exact_timing_runs; /* the same for combinations with an exact model, at most timing_runs;
+                            default 20 */
+  double exact_element;  /* exact models: element size [m]; default 0.2e-3 */
   wr_wheelset_params ws; /* default: the benchmark's */
   wr_track_params tr;    /* default: the benchmark's */
   const char *wheel_name, *rail_name; /* for the report */

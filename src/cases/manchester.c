@@ -17,6 +17,7 @@
 #include "core/internal.h"
 #include "wheelrail/io.h"
 #include "wheelrail/creeptable.h"
+#include "wheelrail/exact.h"
 #include "wheelrail/fastsim.h"
 #include "wheelrail/manchester.h"
 
@@ -45,15 +46,18 @@ void wr_mb_options_default(wr_mb_options *o) {
   o->cases = (1u << WR_MB_A11) | (1u << WR_MB_A12) | (1u << WR_MB_A21) | (1u << WR_MB_A22);
   o->tangential = (1u << WR_CREEP_LINEAR) | (1u << WR_CREEP_JOHNSON_VERMEULEN) |
                   (1u << WR_CREEP_SHEN_HEDRICK_ELKINS) | (1u << WR_CREEP_POLACH) |
-                  (1u << WR_CREEP_FASTSIM) | (1u << WR_CREEP_TABLE);
+                  (1u << WR_CREEP_FASTSIM) | (1u << WR_CREEP_TABLE) | (1u << WR_CREEP_EXACT);
   o->speed = 2.0;
   o->mu = 0.3;
   o->normal = (1u << WR_NORMAL_HERTZ) | (1u << WR_NORMAL_MULTI_HERTZ) |
-              (1u << WR_NORMAL_SEMI_HERTZ) | (1u << WR_NORMAL_KIK_PIOTROWSKI);
+              (1u << WR_NORMAL_SEMI_HERTZ) | (1u << WR_NORMAL_KIK_PIOTROWSKI) |
+              (1u << WR_NORMAL_EXACT);
   o->E = 2.1e11;
   o->nu = 0.28;
   o->load = 20e3;
   o->timing_runs = 1000;
+  o->exact_timing_runs = 20;
+  o->exact_element = 0.2e-3;
   wr_wheelset_params_default(&o->ws);
   wr_track_params_default(&o->tr);
   o->wheel_name = "S1002";
@@ -213,6 +217,40 @@ static void traction_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, c
   }
 }
 
+/* Exact creep: the traction of every element in contact (the workspaces
+ * hold the solution at the free-rolling Omega). */
+static void exact_traction_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step,
+                                const wr_load *L) {
+  static const char *const side_name[2] = {"left", "right"};
+  for (int k = 0; k < 2; ++k) {
+    for (int j = 0; j < wr_load_count(L, k); ++j) {
+      wr_exact *ws;
+      int warm;
+      if (wr_load_exact(L, k, j, &ws, &warm) != WR_OK || !warm) {
+        continue; /* no tangential solution of this position */
+      }
+      int nx, ny;
+      double dx, dy;
+      wr_exact_grid(ws, &nx, &ny, &dx, &dy);
+      const double *p = wr_exact_pressure(ws), *qx = wr_exact_traction_x(ws),
+                   *qy = wr_exact_traction_y(ws);
+      const unsigned char *es = wr_exact_state(ws);
+      for (int jj = 0; jj < ny; ++jj) {
+        for (int ii = 0; ii < nx; ++ii) {
+          size_t e = (size_t)ii + (size_t)nx * (size_t)jj;
+          if (es[e] == WR_EXACT_EXTERIOR || !(p[e] > 0.0)) {
+            continue;
+          }
+          fprintf(fp, "%s,%s,exact,%d,%s,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%s\n", wr_mb_case_name(c),
+                  wr_normal_model_name(m), step, side_name[k], j + 1, wr_exact_x(ws, ii) * 1e3,
+                  wr_exact_y(ws, jj) * 1e3, p[e] * 1e-6, qx[e] * 1e-6, qy[e] * 1e-6,
+                  es[e] == WR_EXACT_ADHESION ? "adhesion" : "slip");
+        }
+      }
+    }
+  }
+}
+
 static void patch_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, const wr_load *L) {
   static const char *const side_name[2] = {"left", "right"};
   for (int k = 0; k < 2; ++k) {
@@ -352,6 +390,12 @@ static wr_status open_in(const char *dir, const char *name, wr_afile **af, FILE 
   return wr_afile_open(path, af, fp, err);
 }
 
+/* Timing repetitions of a combination: fewer for the exact models. */
+static int runs_of(const wr_mb_options *o, int m, int t) {
+  int exact = m == WR_NORMAL_EXACT || t == WR_CREEP_EXACT;
+  return exact && o->exact_timing_runs < o->timing_runs ? o->exact_timing_runs : o->timing_runs;
+}
+
 wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb_options *o,
                     const char *dir, wr_progress_fn progress, void *user, wr_error *err) {
   wr_mb_options def;
@@ -359,13 +403,18 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
     wr_mb_options_default(&def);
     o = &def;
   }
+  wr_material mat;
+  if (wr_material_init(&mat, o->E, o->nu) != WR_OK || !(o->load > 0.0) || o->timing_runs < 0 ||
+      o->exact_timing_runs < 0 || !(o->speed > 0.0) || !(o->mu >= 0.0)) {
+    return wr_error_set(err, WR_EDOM, NULL, 0, "material, load, speed, friction or run count out of range");
+  }
+  if (!(o->exact_element >= 1e-6 && o->exact_element <= 1e-2)) {
+    return wr_error_set(err, WR_EDOM, NULL, 0, "exact element size %g m out of range (1e-6 ... 1e-2)",
+                        o->exact_element);
+  }
   wr_status st = wr_mkdir_p(dir, err);
   if (st != WR_OK) {
     return st;
-  }
-  wr_material mat;
-  if (wr_material_init(&mat, o->E, o->nu) != WR_OK || !(o->load > 0.0) || o->timing_runs < 0) {
-    return wr_error_set(err, WR_EDOM, NULL, 0, "material, load or run count out of range");
   }
   wr_geom_options go;
   wr_geom_options_default(&go);
@@ -388,20 +437,21 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
     return st;
   }
   /* the combinations: A-1 cases x normal models, A-2 cases x normal x tangential */
-  int nnormal = 0, ntang = 0;
-  for (int m = 0; m <= WR_NORMAL_KIK_PIOTROWSKI; ++m) {
-    nnormal += (o->normal >> m) & 1u;
-  }
-  for (int t = 0; t < WR_CREEP_EXACT; ++t) {
-    ntang += (o->tangential >> t) & 1u;
-  }
-  size_t ncombo = 0;
+  size_t nwork = 0; /* positions to solve, timing runs included */
   for (int c = 0; c < WR_MB_NCASES; ++c) {
-    if ((o->cases >> c) & 1u) {
-      ncombo += (size_t)nnormal * (c == WR_MB_A11 || c == WR_MB_A12 ? 1 : (size_t)ntang);
+    if (!((o->cases >> c) & 1u)) {
+      continue;
+    }
+    int a2 = c == WR_MB_A21 || c == WR_MB_A22;
+    for (int m = 0; m <= WR_NORMAL_EXACT; ++m) {
+      for (int t = a2 ? 0 : -1; t <= (a2 ? WR_CREEP_EXACT : -1); ++t) {
+        if (((o->normal >> m) & 1u) && (t < 0 || ((o->tangential >> t) & 1u))) {
+          nwork += WR_MB_NPOS * (size_t)(1 + runs_of(o, m, t));
+        }
+      }
     }
   }
-  run_ctx rc = {progress, user, 0, ncombo * WR_MB_NPOS * (size_t)(1 + o->timing_runs)};
+  run_ctx rc = {progress, user, 0, nwork};
   wr_afile *raf = NULL;
   FILE *rp = NULL;
   st = open_in(dir, "report.md", &raf, &rp, err);
@@ -454,12 +504,18 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
               "from the rigid contact; *statics* = the rigid points' forces from the statics of the "
               "rigid wheelset. Hertz and multi-Hertz pressures are ellipsoidal (elliptic patches); "
               "the semi-Hertzian and Kik–Piotrowski pressures are semi-elliptic strip by strip "
-              "(non-elliptic patches; plots `<case>_<model>_<side>_patches.png`). Case A-2: "
+              "(non-elliptic patches; plots `<case>_<model>_<side>_patches.png`); the exact model "
+              "(Kalker's boundary elements on the half-space, uniform grid of square elements) "
+              "solves the pressure element by element from the profiles' gap, with the same load "
+              "sharing (its patches are summarised row by row: a, b are half the extent of the "
+              "contact area). Case A-2: "
               "creepages xi, eta, phi [1/m] at the contact point in the patch system; creep forces "
               "Fx, Fy [N] and spin moment Mz [N m] on the wheel in the patch system, and Fx, Fy "
               "resolved in the track system; the tangential stress distribution with adhesion and "
-              "slip areas is computed by FASTSIM (`<case>_<normal>_fastsim_traction.csv`, plots); "
-              "the closed-form laws give forces only.\n\n");
+              "slip areas is computed by FASTSIM (`<case>_<normal>_fastsim_traction.csv`, plots) and "
+              "by the exact theory (`<case>_<normal>_exact_traction.csv`: Kalker's steady rolling "
+              "on the patch's pressure, for the non-exact normal models their pressure sampled on "
+              "the grid); the closed-form laws give forces only.\n\n");
   if (table) {
     fprintf(rp, "Creep table (USETAB/DUVOROL idea): built from FASTSIM 20×20 over a/b = %.2g ... "
                 "%.3g; interpolation error against FASTSIM on %d off-grid points: max %.4f, rms "
@@ -479,11 +535,11 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
       continue;
     }
     int a2 = c == WR_MB_A21 || c == WR_MB_A22;
-    for (int m = 0; m <= WR_NORMAL_KIK_PIOTROWSKI && st == WR_OK; ++m) {
+    for (int m = 0; m <= WR_NORMAL_EXACT && st == WR_OK; ++m) {
       if (!((o->normal >> m) & 1u)) {
         continue;
       }
-      for (int t = a2 ? 0 : -1; t < (a2 ? WR_CREEP_EXACT : 0) && st == WR_OK; ++t) {
+      for (int t = a2 ? 0 : -1; t <= (a2 ? WR_CREEP_EXACT : -1) && st == WR_OK; ++t) {
         if (t >= 0 && !((o->tangential >> t) & 1u)) {
           continue;
         }
@@ -491,6 +547,7 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
         wr_load_options_default(&lo);
         lo.model = (wr_normal_model)m;
         lo.load = o->load;
+        lo.exact_element = o->exact_element;
         wr_load *L = NULL;
         st = wr_load_alloc(g, &mat, &lo, &L);
         if (st != WR_OK) {
@@ -520,9 +577,9 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
           snprintf(name, sizeof name, "%s_patches.csv", base);
           st = open_in(dir, name, &paf, &pp, err);
         }
-        if (st == WR_OK && t == WR_CREEP_FASTSIM) {
-          snprintf(name, sizeof name, "%s_%s_fastsim_traction.csv", case_names[c],
-                   wr_normal_model_name(lo.model));
+        if (st == WR_OK && (t == WR_CREEP_FASTSIM || t == WR_CREEP_EXACT)) {
+          snprintf(name, sizeof name, "%s_%s_%s_traction.csv", case_names[c],
+                   wr_normal_model_name(lo.model), wr_creep_model_name((wr_creep_model)t));
           st = open_in(dir, name, &taf, &tp, err);
         }
         if (st != WR_OK) {
@@ -565,7 +622,11 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
             patch_rows(pp, (wr_mb_case)c, lo.model, k, L);
           }
           if (tp && !wr_is_error(rs)) {
-            traction_rows(tp, (wr_mb_case)c, lo.model, k, L, &mat, &ro, &rr);
+            if (t == WR_CREEP_EXACT) {
+              exact_traction_rows(tp, (wr_mb_case)c, lo.model, k, L);
+            } else {
+              traction_rows(tp, (wr_mb_case)c, lo.model, k, L, &mat, &ro, &rr);
+            }
           }
           if (t < 0) {
             report_rows(rp, L, k, ls, lo.model);
@@ -582,9 +643,10 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
           fprintf(rp, "%d position(s) failed (status columns of the CSV).\n\n", failures);
         }
         /* timing: the whole sub-case, repeated */
-        if (st == WR_OK && o->timing_runs > 0) {
+        int nruns = runs_of(o, m, t);
+        if (st == WR_OK && nruns > 0) {
           double t0 = cpu_seconds();
-          for (int r = 0; r < o->timing_runs && st == WR_OK; ++r) {
+          for (int r = 0; r < nruns && st == WR_OK; ++r) {
             for (int k = 0; k < WR_MB_NPOS; ++k) {
               double y, yaw;
               wr_mb_position((wr_mb_case)c, k, &y, &yaw);
@@ -599,7 +661,7 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
             }
           }
           double dt = cpu_seconds() - t0;
-          timings[c][m][t + 1] = st == WR_OK ? dt * 1000.0 / o->timing_runs : NAN;
+          timings[c][m][t + 1] = st == WR_OK ? dt * 1000.0 / nruns : NAN;
         }
         wr_load_free(L);
         if (st == WR_OK) {
@@ -623,11 +685,13 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
   if (st == WR_OK) {
     fprintf(rp, "## Computational time for 1000 runs\n\n");
     fprintf(rp, "Each run solves the sub-case's 21 positions in order (rigid contact search, then the "
-                "loaded wheelset with the model); measured over %d runs and scaled to 1000.\n\n",
-            o->timing_runs);
+                "loaded wheelset with the model); measured over %d runs and scaled to 1000 "
+                "(combinations with an exact model: over %d runs; element size %.3g mm).\n\n",
+            o->timing_runs, o->exact_timing_runs < o->timing_runs ? o->exact_timing_runs : o->timing_runs,
+            o->exact_element * 1e3);
     fprintf(rp, "| sub-case | normal model | tangential model | time for 1000 runs [s] | per position [us] |\n|---|---|---|---|---|\n");
     for (int c = 0; c < WR_MB_NCASES; ++c) {
-      for (int m = 0; m <= WR_NORMAL_KIK_PIOTROWSKI; ++m) {
+      for (int m = 0; m <= WR_NORMAL_EXACT; ++m) {
         for (int t = 0; t <= WR_CREEP_NMODELS; ++t) {
           if (isfinite(timings[c][m][t])) {
             fprintf(rp, "| %s | %s | %s | %.3f | %.1f |\n", case_names[c],

@@ -30,10 +30,33 @@
 #include <string.h>
 
 #include "core/internal.h"
+#include "wheelrail/exact.h"
 #include "wheelrail/hertz.h"
 #include "wheelrail/load.h"
 
 enum { MC = WR_GEOM_MAX_CONTACTS };
+
+/* Kalker's exact theory per patch (wheelrail/exact.h): one workspace per
+ * contact, gridded once per position from the semi-Hertzian patch. */
+typedef struct exact_set {
+  wr_exact *ws[2][MC];
+  double *h;                   /* gap grid buffer */
+  size_t hcap;
+  unsigned long grid[2][MC];   /* solve_id of the grid (0: none) */
+  unsigned long normal[2][MC]; /* solve_id of the pressure in the workspace */
+  unsigned long tang[2][MC];   /* solve_id of a tangential solution on it */
+  double margin[2][MC];        /* grid margin (widened when the patch reaches the edge) */
+  int nedge[2][MC];            /* last exact solve: contact elements on the grid boundary */
+  /* the secant stiffness: last exact force sN at pose sq, centroid (sY, sZ) */
+  unsigned long sec_id[2][MC];
+  double sN[2][MC], sq[2][MC][2], sY[2][MC], sZ[2][MC], sk[2][MC];
+  double Nsemi[2][MC], ksemi[2][MC]; /* the first stage's force and stiffness */
+  int neval[2][MC];                  /* exact solves of the position so far */
+} exact_set;
+
+static int is_strips_model(wr_normal_model m) {
+  return m == WR_NORMAL_SEMI_HERTZ || m == WR_NORMAL_KIK_PIOTROWSKI || m == WR_NORMAL_EXACT;
+}
 
 struct wr_load {
   wr_geom *g;
@@ -56,6 +79,8 @@ struct wr_load {
   /* strip models' surrogate for the Newton iterations, per patch: the force
    * N0, stiffness k0 at the pose qref, the centroid point (track) */
   double N0[2][MC], k0[2][MC], cY[2][MC], cZ[2][MC], patch_uc[2][MC];
+  struct exact_set *ex; /* the exact model's workspaces (also lent to exact creep) */
+  unsigned long solve_id; /* counts the solves (validity of the workspaces' contents) */
   int have_prev;   /* the last solve's elastic offsets from the rigid pose: warm start */
   double prev_dz, prev_droll;
   wr_load_info info;
@@ -71,6 +96,7 @@ void wr_load_options_default(wr_load_options *o) {
   o->strip_half_width = 25e-3;
   o->hertz_nstrip = 48;
   o->kp_epsilon = 0.55;
+  o->exact_element = 0.2e-3;
 }
 
 wr_status wr_load_alloc(wr_geom *g, const wr_material *m, const wr_load_options *o, wr_load **out) {
@@ -86,22 +112,28 @@ wr_status wr_load_alloc(wr_geom *g, const wr_material *m, const wr_load_options 
   if (!(o->load > 0.0) || !isfinite(o->load) || !(o->tol > 0.0) || o->max_iter < 1 ||
       !(o->strip_width > 0.0) || !(o->strip_stop > 0.0) || !(o->strip_half_width > 0.0) ||
       o->hertz_nstrip < 1 || o->hertz_nstrip > WR_STRIPS_MAX || !(m->estar > 0.0) ||
-      !(o->kp_epsilon > 0.0 && o->kp_epsilon <= 1.0)) {
+      !(o->kp_epsilon > 0.0 && o->kp_epsilon <= 1.0) ||
+      (o->model == WR_NORMAL_EXACT && !(o->exact_element >= 1e-6 && o->exact_element <= 0.01))) {
     return WR_EDOM;
   }
   if (o->model != WR_NORMAL_HERTZ && o->model != WR_NORMAL_MULTI_HERTZ &&
-      o->model != WR_NORMAL_SEMI_HERTZ && o->model != WR_NORMAL_KIK_PIOTROWSKI) {
+      o->model != WR_NORMAL_SEMI_HERTZ && o->model != WR_NORMAL_KIK_PIOTROWSKI &&
+      o->model != WR_NORMAL_EXACT) {
     return WR_EUNSUP;
   }
   wr_load *L = calloc(1, sizeof *L);
-  if (L == NULL) {
+  exact_set *ex = calloc(1, sizeof *ex);
+  if (L == NULL || ex == NULL) {
+    free(L);
+    free(ex);
     return WR_ENOMEM;
   }
+  L->ex = ex;
   L->g = g;
   L->mat = *m;
   L->opt = *o;
   wr_normal_options_default(&L->nopt);
-  L->nopt.model = o->model;
+  L->nopt.model = o->model == WR_NORMAL_EXACT ? WR_NORMAL_SEMI_HERTZ : o->model; /* exact: first stage */
   L->nopt.kp_epsilon = o->kp_epsilon;
   L->nopt.hertz_nstrip = o->hertz_nstrip;
   L->resample_dz = L->resample_dr = 30e-6;
@@ -115,7 +147,103 @@ wr_status wr_load_alloc(wr_geom *g, const wr_material *m, const wr_load_options 
   return WR_OK;
 }
 
-void wr_load_free(wr_load *L) { free(L); }
+void wr_load_free(wr_load *L) {
+  if (L == NULL) {
+    return;
+  }
+  for (int k = 0; k < 2; ++k) {
+    for (int j = 0; j < MC; ++j) {
+      wr_exact_free(L->ex->ws[k][j]);
+    }
+  }
+  free(L->ex->h);
+  free(L->ex);
+  free(L);
+}
+
+/* Grid the workspace of contact (k, j) for the approximate patch ap (dx the
+ * element size), allocating or resizing it; the gap buffer grows with it. */
+static wr_status exact_grid(const wr_load *L, int k, int j, const wr_patch *ap) {
+  exact_set *ex = L->ex;
+  double dx = L->opt.exact_element, xc, yc;
+  int nx, ny;
+  wr_status st = wr_exact_grid_for_patch(ap, dx, dx, ex->margin[k][j], 3, &nx, &ny, &xc, &yc);
+  if (st != WR_OK) {
+    return st;
+  }
+  if (ny > WR_STRIPS_MAX) {
+    return WR_ERANGE;
+  }
+  if (ex->ws[k][j] == NULL) {
+    st = wr_exact_alloc(nx, ny, dx, dx, &L->mat, WR_EXACT_ESTIMATE, &ex->ws[k][j]);
+  } else {
+    st = wr_exact_resize(ex->ws[k][j], nx, ny);
+  }
+  if (st != WR_OK) {
+    return st;
+  }
+  size_t need = (size_t)nx * (size_t)ny;
+  if (need > ex->hcap) {
+    double *h = realloc(ex->h, need * sizeof *h);
+    if (h == NULL) {
+      return WR_ENOMEM;
+    }
+    ex->h = h;
+    ex->hcap = need;
+  }
+  wr_exact_set_centre(ex->ws[k][j], xc, yc);
+  ex->grid[k][j] = L->solve_id;
+  ex->normal[k][j] = ex->tang[k][j] = 0;
+  return WR_OK;
+}
+
+/* The exact normal problem of contact (k, j) on the strips sp: gridded from
+ * the semi-Hertzian patch of the strips at the first call of a position, the
+ * approach is in the gaps (prescribed), warm-started on the same grid. */
+static wr_status exact_solve(wr_load *L, int k, int j, const wr_strips *sp, wr_patch *p) {
+  exact_set *ex = L->ex;
+  wr_status st;
+  if (ex->grid[k][j] != L->solve_id) {
+    st = wr_normal_semi_hertz(sp, 0.0, L->mat.estar, NULL, p);
+    if (st == WR_NOCONTACT || wr_is_error(st)) {
+      return st;
+    }
+    st = exact_grid(L, k, j, p);
+    if (st != WR_OK) {
+      return st;
+    }
+  }
+  wr_exact *ws = ex->ws[k][j];
+  st = wr_exact_gap_from_strips(ws, sp, ex->h);
+  if (st != WR_OK) {
+    return st;
+  }
+  wr_exact_opts eo;
+  wr_exact_opts_default(&eo);
+  /* tolerance tightened along the Newton iterations of a position (each
+   * solve warm-started from the last): 1e-5, 1e-7, then 1e-9 -- the force to
+   * ~1e-9 at the end, below the equilibrium tolerance */
+  eo.warm = ex->normal[k][j] == L->solve_id;
+  int nev = eo.warm ? ++ex->neval[k][j] : (ex->neval[k][j] = 0);
+  eo.tol_normal = nev == 0 ? 1e-5 : nev == 1 ? 1e-7 : 1e-9;
+  wr_exact_normal nr;
+  st = wr_exact_normal_solve(ws, ex->h, WR_EXACT_APPROACH, 0.0, &eo, &nr);
+  if (st == WR_NOCONTACT) {
+    ex->normal[k][j] = 0;
+    return st;
+  }
+  if (wr_is_error(st)) {
+    return st;
+  }
+  ex->normal[k][j] = L->solve_id;
+  ex->tang[k][j] = 0;
+  ex->nedge[k][j] = nr.nedge;
+  st = wr_exact_patch(ws, p);
+  if (st != WR_OK) {
+    return st;
+  }
+  return nr.nedge > 0 ? WR_EDGE : WR_OK;
+}
 
 static void empty_patch(wr_patch *p) {
   memset(p, 0, offsetof(wr_patch, u));
@@ -173,7 +301,7 @@ static wr_status reference(wr_load *L, const double q[2]) {
   L->qref[0] = q[0];
   L->qref[1] = q[1];
   const wr_geom_state *s = &L->trial;
-  int strips_model = L->opt.model == WR_NORMAL_SEMI_HERTZ || L->opt.model == WR_NORMAL_KIK_PIOTROWSKI;
+  int strips_model = is_strips_model(L->opt.model);
   /* The strips are sampled once per position and then moved with the wheel:
    * their gaps change by the rigid motion of the wheel point on each strip,
    * n . d - wslope (t . d), first-order exact; resampled when the pose has
@@ -249,7 +377,13 @@ static wr_status reference(wr_load *L, const double q[2]) {
         }
       }
       wr_status st = wr_geom_strips(L->g, s, k, j, du, stop, L->opt.strip_half_width, sp);
-      if (wr_is_error(st) && st != WR_ERANGE) {
+      for (int wider = 0; st == WR_ERANGE && wider < 8; ++wider) {
+        /* more than WR_STRIPS_MAX strips would be needed: coarser strips
+         * rather than a patch cut at the last one */
+        du *= 1.5;
+        st = wr_geom_strips(L->g, s, k, j, du, stop, L->opt.strip_half_width, sp);
+      }
+      if (wr_is_error(st)) {
         return st;
       }
       if (sp->n < 3) {
@@ -288,6 +422,42 @@ static void move_strips(const wr_load *L, int k, int j, const double q[2], wr_st
   }
 }
 
+/* The exact patch's stiffness dN/d(approach) for the Newton iterations: the
+ * secant through the last two exact solutions of the position (the patch's
+ * own estimate 1.5 N / delta is Hertz's, off by the non-Hertzian shape);
+ * kept from the last secant while the approach barely changed. */
+static void exact_secant(wr_load *L, int k, int j, const double q[2], double Y, double Z,
+                         wr_patch *p) {
+  exact_set *ex = L->ex;
+  if (ex->sec_id[k][j] == L->solve_id) {
+    const wr_contact_point *c = &L->trial.c[k][j];
+    double ddz = q[0] - ex->sq[k][j][0], ddr = q[1] - ex->sq[k][j][1];
+    double da = -(c->ny * (-(ex->sZ[k][j] - ex->sq[k][j][0]) * ddr) +
+                  c->nz * (ddz + (ex->sY[k][j] - L->trial.y) * ddr));
+    double ks = (p->fn - ex->sN[k][j]) / da;
+    if (fabs(da) > 1e-8 && ks > 0.0 && isfinite(ks)) {
+      ex->sk[k][j] = ks;
+    }
+    if (ex->sk[k][j] > 0.0) {
+      p->stiffness = ex->sk[k][j];
+    }
+  } else {
+    /* the first exact solution of the position: the semi-Hertzian patch's
+     * stiffness, for the exact force at the same pose (k ~ N^(1/3) on a
+     * Hertz-like law N ~ delta^1.5) */
+    ex->sk[k][j] = 0.0;
+    if (ex->Nsemi[k][j] > 0.0 && ex->ksemi[k][j] > 0.0) {
+      p->stiffness = ex->ksemi[k][j] * cbrt(p->fn / ex->Nsemi[k][j]);
+    }
+  }
+  ex->sec_id[k][j] = L->solve_id;
+  ex->sN[k][j] = p->fn;
+  ex->sq[k][j][0] = q[0];
+  ex->sq[k][j][1] = q[1];
+  ex->sY[k][j] = Y;
+  ex->sZ[k][j] = Z;
+}
+
 /* Contact forces at the pose q from the linear model about the reference:
  * Hertz points' gaps gap + (d gap/dzc) dzc + (d gap/droll) droll, strips'
  * gaps h + rates . dq; curvatures and shapes kept.  fill: complete patches. */
@@ -297,7 +467,7 @@ static wr_status forces(wr_load *L, const double q[2], int fill, int surrogate, 
   e->R[0] = L->opt.load;
   double dz = q[0] - L->qref[0], dr = q[1] - L->qref[1];
   (void)dz;
-  int strips_model = L->opt.model == WR_NORMAL_SEMI_HERTZ || L->opt.model == WR_NORMAL_KIK_PIOTROWSKI;
+  int strips_model = is_strips_model(L->opt.model);
   for (int k = 0; k < 2; ++k) {
     double sgn = k == WR_RIGHT ? 1.0 : -1.0;
     for (int j = 0; j < s->n[k]; ++j) {
@@ -324,8 +494,12 @@ static wr_status forces(wr_load *L, const double q[2], int fill, int surrogate, 
       } else if (!surrogate) {
         wr_strips *sp = &L->strips[k][j];
         move_strips(L, k, j, q, sp);
-        st = wr_normal_solve(sp, &L->mat, &L->nopt, p);
+        st = L->opt.model == WR_NORMAL_EXACT ? exact_solve(L, k, j, sp, p)
+                                             : wr_normal_solve(sp, &L->mat, &L->nopt, p);
         double ty = cos(c->angle), tz = -sin(c->angle);
+        if (L->opt.model == WR_NORMAL_EXACT && (st == WR_OK || st == WR_EDGE)) {
+          exact_secant(L, k, j, q, c->y_track + sgn * p->u_c * ty, c->z_track + p->u_c * tz, p);
+        }
         L->N0[k][j] = st == WR_OK || st == WR_EDGE ? p->fn : 0.0;
         L->k0[k][j] = st == WR_OK || st == WR_EDGE ? p->stiffness : 0.0;
         L->cY[k][j] = c->y_track + sgn * p->u_c * ty;
@@ -477,7 +651,7 @@ static double resid(const wr_load *L, const eval_out *e, int full) {
  * tol, -1 when a wheel stays unloaded, -2 when the line search fails. */
 static int inner(wr_load *L, double q[2], wr_load_balance bal, double dz0, eval_out *e, int *iters) {
   int full = bal == WR_LOAD_FULL;
-  int sur = L->opt.model == WR_NORMAL_SEMI_HERTZ || L->opt.model == WR_NORMAL_KIK_PIOTROWSKI;
+  int sur = is_strips_model(L->opt.model);
   if (wr_is_error(forces(L, q, 0, sur, e))) {
     return -2;
   }
@@ -538,6 +712,8 @@ static wr_status newton(wr_load *L, double dz0, wr_load_balance bal) {
   if (L->have_prev && bal == WR_LOAD_FULL) {
     q[0] = L->rigid.zc + L->prev_dz;
     q[1] = L->rigid.roll + L->prev_droll;
+  } else if (L->have_prev && L->opt.model == WR_NORMAL_EXACT) {
+    q[0] = L->rigid.zc + L->prev_dz; /* from the semi-Hertzian solution */
   }
   int full = bal == WR_LOAD_FULL, iters = 0, outer = 0;
   eval_out e;
@@ -564,7 +740,7 @@ static wr_status newton(wr_load *L, double dz0, wr_load_balance bal) {
   if (outer >= 12) {
     return WR_ENOCONV;
   }
-  if (L->opt.model == WR_NORMAL_SEMI_HERTZ || L->opt.model == WR_NORMAL_KIK_PIOTROWSKI) {
+  if (is_strips_model(L->opt.model)) {
     /* the strips sampled at (or within 5 um, 5 urad of) the solution itself,
      * where moved strips are exact to 0.5 kappa d^2 < 1e-9 m; iterate on if
      * that moves the solution */
@@ -612,7 +788,37 @@ static wr_status newton(wr_load *L, double dz0, wr_load_balance bal) {
   return st;
 }
 
+/* The strip models (and Multi-Hertz): full balance, or vertical only where
+ * no roll-moment equilibrium exists; strips widened while a patch reaches
+ * their end. */
+static wr_status solve_strips(wr_load *L, double dz0) {
+  wr_status st = WR_OK;
+  L->stop_factor = 2.5;
+  for (int widen = 0; widen < 3; ++widen) {
+    L->have_strips = 0;
+    st = newton(L, dz0, WR_LOAD_FULL);
+    if (st == WR_ENOCONV || st == WR_NOCONTACT) {
+      /* no roll-moment equilibrium (steep flange contact): vertical only */
+      L->have_strips = 0;
+      st = newton(L, dz0, WR_LOAD_VERTICAL);
+    }
+    /* a strip patch that reaches the end of its strips: sample wider */
+    int edge = 0;
+    for (int k = 0; k < 2; ++k) {
+      for (int j = 0; j < L->state.n[k]; ++j) {
+        edge |= L->pst[k][j] == WR_EDGE;
+      }
+    }
+    if (!edge || wr_is_error(st)) {
+      break;
+    }
+    L->stop_factor *= 2.5;
+  }
+  return st;
+}
+
 wr_status wr_load_solve(wr_load *L, double y, double yaw) {
+  L->solve_id++;
   memset(&L->info, 0, sizeof L->info);
   L->have_strips = 0;
   L->info.fz_residual = L->info.mx_residual = NAN;
@@ -642,27 +848,50 @@ wr_status wr_load_solve(wr_load *L, double y, double yaw) {
     }
   }
   dz0 = nd ? dz0 / nd : 5e-5;
-  wr_status st = WR_OK;
-  L->stop_factor = 2.5;
-  for (int widen = 0; widen < 3; ++widen) {
-    L->have_strips = 0;
-    st = newton(L, dz0, WR_LOAD_FULL);
-    if (st == WR_ENOCONV || st == WR_NOCONTACT) {
-      /* no roll-moment equilibrium (steep flange contact): vertical only */
-      L->have_strips = 0;
-      st = newton(L, dz0, WR_LOAD_VERTICAL);
-    }
-    /* a strip patch that reaches the end of its strips: sample wider */
-    int edge = 0;
-    for (int k = 0; k < 2; ++k) {
-      for (int j = 0; j < L->state.n[k]; ++j) {
-        edge |= L->pst[k][j] == WR_EDGE;
+  wr_status st;
+  if (L->opt.model != WR_NORMAL_EXACT) {
+    st = solve_strips(L, dz0);
+  } else {
+    /* exact: the semi-Hertzian solution first (pose, load sharing, a grid
+     * per patch from its patch), then the same Newton iterations with the
+     * exact patches from there -- two or three exact solves per patch */
+    L->opt.model = WR_NORMAL_SEMI_HERTZ;
+    st = solve_strips(L, dz0);
+    L->opt.model = WR_NORMAL_EXACT;
+    if (!wr_is_error(st)) {
+      wr_load_balance bal = L->info.balance;
+      for (int k = 0; k < 2; ++k) {
+        for (int j = 0; j < MC; ++j) {
+          L->ex->margin[k][j] = 0.15;
+          L->ex->Nsemi[k][j] = j < L->state.n[k] ? L->N0[k][j] : 0.0;
+          L->ex->ksemi[k][j] = j < L->state.n[k] ? L->k0[k][j] : 0.0;
+        }
       }
+      /* the equilibrium to the accuracy of the iterative exact solutions */
+      double tol = L->opt.tol;
+      L->opt.tol = fmax(tol, 1e-7);
+      for (int widen = 0; widen < 4; ++widen) {
+        st = newton(L, dz0, bal);
+        if (wr_is_error(st)) {
+          break;
+        }
+        /* a patch that reaches its grid's boundary: a wider grid */
+        int edge = 0;
+        for (int k = 0; k < 2; ++k) {
+          for (int j = 0; j < L->state.n[k]; ++j) {
+            if (L->ex->normal[k][j] == L->solve_id && L->ex->nedge[k][j] > 0) {
+              L->ex->margin[k][j] = 2.0 * L->ex->margin[k][j] + 0.3;
+              L->ex->grid[k][j] = 0;
+              edge = 1;
+            }
+          }
+        }
+        if (!edge) {
+          break;
+        }
+      }
+      L->opt.tol = tol;
     }
-    if (!edge || wr_is_error(st)) {
-      break;
-    }
-    L->stop_factor *= 2.5;
   }
   if (wr_is_error(st)) {
     return st;
@@ -683,7 +912,7 @@ const wr_patch *wr_load_patch(const wr_load *L, int side, int k) {
 }
 const wr_strips *wr_load_strips(const wr_load *L, int side, int k) {
   if ((side != WR_LEFT && side != WR_RIGHT) || k < 0 || k >= L->state.n[side] ||
-      (L->opt.model != WR_NORMAL_SEMI_HERTZ && L->opt.model != WR_NORMAL_KIK_PIOTROWSKI)) {
+      !is_strips_model(L->opt.model)) {
     return NULL;
   }
   return &L->strips[side][k];
@@ -695,3 +924,44 @@ wr_status wr_load_patch_status(const wr_load *L, int side, int k) {
   return L->pst[side][k];
 }
 void wr_load_get_info(const wr_load *L, wr_load_info *info) { *info = L->info; }
+
+wr_status wr_load_exact(const wr_load *L, int side, int k, wr_exact **ws, int *warm) {
+  *ws = NULL;
+  *warm = 0;
+  if ((side != WR_LEFT && side != WR_RIGHT) || k < 0 || k >= L->state.n[side]) {
+    return WR_EDOM;
+  }
+  const wr_patch *p = &L->patch[side][k];
+  if (!(p->fn > 0.0) || wr_is_error(L->pst[side][k])) {
+    return WR_NOCONTACT;
+  }
+  exact_set *ex = L->ex;
+  if (ex->normal[side][k] != L->solve_id) {
+    /* not the exact model's own solution: the patch's pressure on a grid */
+    ex->margin[side][k] = 0.05;
+    wr_status st = exact_grid(L, side, k, p);
+    if (st != WR_OK) {
+      return st;
+    }
+    wr_exact *w = ex->ws[side][k];
+    int nx, ny;
+    double dx, dy;
+    wr_exact_grid(w, &nx, &ny, &dx, &dy);
+    for (int jj = 0; jj < ny; ++jj) {
+      double u = wr_exact_y(w, jj);
+      for (int ii = 0; ii < nx; ++ii) {
+        ex->h[(size_t)ii + (size_t)nx * (size_t)jj] = wr_patch_pressure(p, wr_exact_x(w, ii), u);
+      }
+    }
+    st = wr_exact_set_pressure(w, ex->h);
+    if (st != WR_OK) {
+      return st;
+    }
+    ex->normal[side][k] = L->solve_id;
+    ex->tang[side][k] = 0;
+  }
+  *ws = ex->ws[side][k];
+  *warm = ex->tang[side][k] == L->solve_id;
+  ex->tang[side][k] = L->solve_id;
+  return WR_OK;
+}

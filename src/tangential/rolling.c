@@ -19,11 +19,19 @@
  * mirrored frame this is the real moment about the real axle (the reflections
  * of the pseudovector and of the axle cancel), and it increases with Omega.
  * The root is bracketed around V / r0 and refined by the Illinois method (a
- * safeguarded secant, allocation-free), to |T| <= tol mu W r0. */
+ * safeguarded secant, allocation-free), to |T| <= tol mu W r0.
+ *
+ * Exact creep (Kalker's TANG, wheelrail/exact.h) on the workspace of each
+ * patch that wr_load_exact provides (the exact model's pressure, or the
+ * patch's pressure on a grid): free rolling starts from FASTSIM's solution and
+ * its torque slope, then secant steps on the exact torque (each solve
+ * warm-started from the last), to |T| <= max(tol, 1e-6) mu W r0 -- two to
+ * four exact solves per patch. */
 #include <math.h>
 #include <string.h>
 
 #include "core/internal.h"
+#include "wheelrail/exact.h"
 #include "wheelrail/fastsim.h"
 #include "wheelrail/rolling.h"
 
@@ -116,6 +124,35 @@ wr_status wr_rolling_creepage_vel(const wr_geom_state *s, int side, int k, doubl
   return WR_OK;
 }
 
+/* Kalker's exact steady rolling on the patch's boundary-element workspace. */
+static wr_status exact_forces(const wr_load *L, const wr_rolling_options *o, int side, int k,
+                              const wr_creepage *c, wr_creep_force *f) {
+  f->fx = f->fy = f->mz = NAN;
+  wr_exact *ws;
+  int warm;
+  wr_status st = wr_load_exact(L, side, k, &ws, &warm);
+  if (st != WR_OK) {
+    return st;
+  }
+  if (!(o->mu > 0.0)) {
+    f->fx = f->fy = f->mz = 0.0; /* no friction: no traction */
+    return WR_OK;
+  }
+  wr_exact_opts eo;
+  wr_exact_opts_default(&eo);
+  eo.tol_tang = 1e-7;
+  eo.warm = warm;
+  wr_exact_tang tr;
+  st = wr_exact_tang_solve(ws, c->xi, c->eta, c->phi, o->mu, &eo, &tr);
+  if (wr_is_error(st)) {
+    return st;
+  }
+  f->fx = tr.fx;
+  f->fy = tr.fy;
+  f->mz = tr.mz;
+  return WR_OK;
+}
+
 static wr_status patch_forces(const wr_load *L, const wr_material *m, const wr_rolling_options *o,
                               int side, int k, double Omega, wr_rolling_contact *rc, double *torque) {
   const wr_geom_state *s = wr_load_state(L);
@@ -128,7 +165,12 @@ static wr_status patch_forces(const wr_load *L, const wr_material *m, const wr_r
   kin q;
   kinematics(s, side, k, &q);
   creepage_of(&q, o->speed, Omega, 0.0, 0.0, &rc->creep);
-  wr_status st = wr_creep_forces(&o->creep, p, m, o->mu, &rc->creep, &rc->f);
+  wr_status st;
+  if (o->creep.model == WR_CREEP_EXACT) {
+    st = exact_forces(L, o, side, k, &rc->creep, &rc->f);
+  } else {
+    st = wr_creep_forces(&o->creep, p, m, o->mu, &rc->creep, &rc->f);
+  }
   rc->status = st;
   if (wr_is_error(st)) {
     return st;
@@ -185,6 +227,58 @@ static double torque_at(double Omega, void *vp) {
   return T;
 }
 
+/* Free rolling with exact creep: FASTSIM's root Omega_f and slope dT/dOmega
+ * there, then secant steps on the exact torque.  WR_ENOCONV when the steps do
+ * not converge (the caller then brackets). */
+static wr_status exact_free_rolling(const wr_load *L, const wr_material *m,
+                                    const wr_rolling_options *o, tctx *t, double W, double r0) {
+  wr_rolling_options of = *o;
+  wr_creep_opts_init(&of.creep, WR_CREEP_FASTSIM);
+  of.tol = 1e-9;
+  wr_rolling_result rf;
+  wr_status st = wr_rolling_solve(L, m, &of, &rf);
+  if (wr_is_error(st) || !isfinite(rf.omega)) {
+    return WR_ENOCONV;
+  }
+  /* FASTSIM's slope from two evaluations about its root */
+  double h = 1e-5 * rf.omega;
+  tctx tf = {L, m, &of, &rf, WR_OK, 0};
+  double s0 = (torque_at(rf.omega + h, &tf) - torque_at(rf.omega - h, &tf)) / (2.0 * h);
+  if (!(s0 > 0.0)) {
+    return WR_ENOCONV;
+  }
+  double Ttol = fmax(o->tol, 1e-6) * fmax(o->mu, 1e-3) * W * r0;
+  double x0 = rf.omega, f0 = torque_at(x0, t);
+  double x1 = x0 - f0 / s0, f1 = f0;
+  if (!(fabs(f0) <= Ttol)) {
+    for (int it = 0; it < 12; ++it) {
+      f1 = torque_at(x1, t);
+      if (wr_is_error(t->worst) || !isfinite(f1)) {
+        return wr_is_error(t->worst) ? t->worst : WR_ENOCONV;
+      }
+      if (fabs(f1) <= Ttol) {
+        break;
+      }
+      double sl = (f1 - f0) / (x1 - x0);
+      if (!(sl > 0.0) || !isfinite(sl)) {
+        sl = s0;
+      }
+      x0 = x1;
+      f0 = f1;
+      x1 -= f1 / sl;
+    }
+  } else {
+    x1 = x0;
+  }
+  if (!(fabs(f1) <= Ttol)) {
+    return WR_ENOCONV;
+  }
+  t->res->omega = x1;
+  t->res->torque = f1; /* the contacts hold the forces at x1 (the last evaluation) */
+  t->res->iterations = t->evals;
+  return t->worst;
+}
+
 wr_status wr_rolling_solve(const wr_load *L, const wr_material *m, const wr_rolling_options *o,
                            wr_rolling_result *out) {
   memset(out, 0, sizeof *out);
@@ -223,6 +317,15 @@ wr_status wr_rolling_solve(const wr_load *L, const wr_material *m, const wr_roll
     out->iterations = 0;
     return t.worst;
   }
+  if (o->creep.model == WR_CREEP_EXACT) {
+    wr_status es = exact_free_rolling(L, m, o, &t, W, r0);
+    if (es != WR_ENOCONV) {
+      return es;
+    }
+    /* the secant from FASTSIM's root failed: bracket the exact torque */
+    memset(out->c, 0, sizeof out->c);
+    t.worst = WR_OK;
+  }
   /* bracket: T increases with Omega; creepages of a few per mille saturate
    * any law, so +-1 % of V/r0 brackets the root unless the radii differ more */
   double Om = out->ref_omega, h = 0.002 * Om;
@@ -245,7 +348,8 @@ wr_status wr_rolling_solve(const wr_load *L, const wr_material *m, const wr_roll
   if (!(fa <= 0.0 && fb >= 0.0)) {
     return wr_is_error(t.worst) ? t.worst : WR_ENOCONV;
   }
-  double Ttol = o->tol * fmax(o->mu, 1e-3) * W * r0;
+  double Ttol = (o->creep.model == WR_CREEP_EXACT ? fmax(o->tol, 1e-6) : o->tol) *
+                fmax(o->mu, 1e-3) * W * r0;
   /* Illinois (modified regula falsi) on the bracket: superlinear, keeps the
    * bracket, allocation-free (one evaluation per step) */
   double root = fa == 0.0 ? a : b, froot = fa == 0.0 ? fa : fb;

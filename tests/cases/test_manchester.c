@@ -302,7 +302,7 @@ static void check_report(const char *dir, int runs) {
     for (int m = 0; m < 4; ++m) {
       char sect[128], trow[128];
       snprintf(sect, sizeof sect, "## %s, %s", cases[c], models[m]);
-      snprintf(trow, sizeof trow, "| %s | %s | ", cases[c], models[m]);
+      snprintf(trow, sizeof trow, "| %s | %s | — | ", cases[c], models[m]);
       int found = -1, rows = 0, timing = 0;
       for (int i = 0; i < t.n; ++i) {
         if (strcmp(t.line[i], sect) == 0) {
@@ -376,9 +376,11 @@ int main(void) {
   /* ---- the full run ---- */
   wr_mb_options o;
   wr_mb_options_default(&o);
-  CHECK("defaults: A1.1 + A1.2, four models, 20 kN, E = 2.1e11, nu = 0.28, 1000 runs",
-        o.cases == 3u && o.normal == 15u && o.load == 20e3 && o.E == 2.1e11 && o.nu == 0.28 &&
-            o.timing_runs == 1000);
+  CHECK("defaults: A1.1, A1.2, A2.1, A2.2, four normal models, 20 kN, E = 2.1e11, nu = 0.28, "
+        "V = 2 m/s, mu = 0.3, 1000 runs",
+        o.cases == 15u && o.normal == 15u && o.load == 20e3 && o.E == 2.1e11 && o.nu == 0.28 &&
+            o.speed == 2.0 && o.mu == 0.3 && o.timing_runs == 1000);
+  o.cases = 3u; /* case A-1 here; case A-2 has its own checks */
   o.timing_runs = 2;
   snprintf(dir, sizeof dir, "%s/mb", tmp);
   prog pg = {0, 0, 0, 0, 1};
