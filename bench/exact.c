@@ -214,7 +214,7 @@ static void solve_patch(slot *q, const wr_strips *s, double shift, const wr_patc
       ny = q->ny;
     } else {
       if (q->ws == NULL) {
-        wr_exact_alloc(nx, ny, dx, dx, mat, 0, &q->ws);
+        wr_exact_alloc(nx, ny, dx, dx, mat, getenv("EST") ? WR_EXACT_ESTIMATE : 0u, &q->ws);
       } else {
         wr_exact_resize(q->ws, nx, ny);
       }

@@ -246,15 +246,15 @@ static wr_status setup(wr_exact *ws, int nx, int ny) {
     /* Pruned transforms (exact_internal.h): the x passes run over the ny data
      * rows only, which saves about a quarter of a 2-D transform. */
     const int hx = lx / 2 + 1, nlx[1] = {lx}, nly[1] = {ly};
-    ws->fx = fftw_plan_many_dft_r2c(1, nlx, ny, ws->rin[0], NULL, 1, lx, ws->c[0], NULL, 1, hx, pf);
+    ws->fx = fftw_plan_many_dft_r2c(1, nlx, ny, ws->rin[0], NULL, 1, lx, ws->c[0], NULL, ly, 1, pf);
     ws->fxall =
-        fftw_plan_many_dft_r2c(1, nlx, ly, ws->rin[0], NULL, 1, lx, ws->c[0], NULL, 1, hx, pf);
-    ws->fy = fftw_plan_many_dft(1, nly, hx, ws->c[0], NULL, hx, 1, ws->c[0], NULL, hx, 1,
+        fftw_plan_many_dft_r2c(1, nlx, ly, ws->rin[0], NULL, 1, lx, ws->c[0], NULL, ly, 1, pf);
+    ws->fy = fftw_plan_many_dft(1, nly, hx, ws->c[0], NULL, 1, ly, ws->c[0], NULL, 1, ly,
                                 FFTW_FORWARD, pf);
-    ws->iy = fftw_plan_many_dft(1, nly, hx, ws->c[0], NULL, hx, 1, ws->c[0], NULL, hx, 1,
+    ws->iy = fftw_plan_many_dft(1, nly, hx, ws->c[0], NULL, 1, ly, ws->c[0], NULL, 1, ly,
                                 FFTW_BACKWARD, pf);
     ws->ix =
-        fftw_plan_many_dft_c2r(1, nlx, ny, ws->c[0], NULL, 1, hx, ws->rout[0], NULL, 1, lx, pf);
+        fftw_plan_many_dft_c2r(1, nlx, ny, ws->c[0], NULL, ly, 1, ws->rout[0], NULL, 1, lx, pf);
     if (ws->fx == NULL || ws->fxall == NULL || ws->fy == NULL || ws->iy == NULL || ws->ix == NULL) {
       free_plans(ws);
       return WR_ENOMEM;
@@ -425,9 +425,11 @@ static void unload(const wr_exact *ws, const double *rout, double *out) {
 /* Forward transform of an nx*ny grid into the spectrum c (rin is scratch). */
 static void forward(wr_exact *ws, const double *in, double *rin, fftw_complex *c) {
   load(ws, in, rin);
-  const size_t hx = (size_t)(ws->lx / 2 + 1), done = hx * (size_t)ws->ny;
+  const size_t hx = (size_t)(ws->lx / 2 + 1), ly = (size_t)ws->ly, ny = (size_t)ws->ny;
   fftw_execute_dft_r2c(ws->fx, rin, c);
-  memset(c + done, 0, (ws->nc - done) * sizeof *c); /* the zero rows of the padding */
+  for (size_t k = 0; k < hx; ++k) {
+    memset(c + k * ly + ny, 0, (ly - ny) * sizeof *c); /* the zero rows of the padding */
+  }
   fftw_execute_dft(ws->fy, c, c);
 }
 
