@@ -25,14 +25,14 @@ struct wr_exact {
    * the discretisation study in tests/tangential (docs/exact.md). */
   double w_offset;
   int lx, ly;    /* padded FFT grid (x fastest, ly rows of lx) */
-  size_t nr, nc; /* real and complex sizes: lx*ly, ly*(lx/2+1) */
+  size_t nr, nc; /* real and complex sizes: lx*ly, (ly+2)*(lx/2+1) */
   /* Pruned 2-D transforms (the data occupy rows 0..ny-1 of the padded grid),
-   * spectra stored transposed, c[kx ly + ky], so that both passes are batched
-   * transforms of contiguous or unit-stride data (markedly faster than FFTW's
-   * strided column transforms, with FFTW_ESTIMATE plans in particular):
-   * forward = r2c along x on the ny data rows (fx) or on all ly rows (fxall,
-   * kernels), written transposed, then c2c along y (fy, in place); inverse =
-   * c2c along y (iy, in place), then c2r along x on the ny rows wanted (ix). */
+   * spectra stored transposed, c[kx (ly + 2) + ky] (two unused entries per
+   * column against cache-set conflicts of large power-of-two strides), so that both passes are
+   * batched transforms of contiguous or unit-stride data (markedly faster than FFTW's strided
+   * column transforms, with FFTW_ESTIMATE plans in particular): forward = r2c along x on the ny
+   * data rows (fx) or on all ly rows (fxall, kernels), written transposed, then c2c along y (fy, in
+   * place); inverse = c2c along y (iy, in place), then c2r along x on the ny rows wanted (ix). */
   fftw_plan fx, fxall, fy, iy, ix;
   double *rin[2], *rout[2]; /* padded real buffers (rin padding always zero) */
   fftw_complex *c[2];       /* spectra */

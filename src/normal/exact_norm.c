@@ -54,6 +54,17 @@ static int nice_size(int n) {
   }
 }
 
+/* The same for the y length, without powers of two from 128 on: the batched
+ * length-2^k column transforms of the transposed layout run at half speed
+ * there (measured with FFTW 3.3.10: 112 x 256 twice the time of 112 x 240). */
+static int nice_size_y(int n) {
+  int l = nice_size(n);
+  while (l >= 128 && (l & (l - 1)) == 0) {
+    l = nice_size(l + 1);
+  }
+  return l;
+}
+
 void wr_exact_opts_default(wr_exact_opts *o) {
   o->tol_normal = 1e-6;
   o->maxit_normal = 500;
@@ -161,6 +172,11 @@ static void kernel_spectrum(wr_exact *ws, const ktab *t, kernel_fn f, double sca
     }
   }
   fftw_execute_dft_r2c(ws->fxall, r, out);
+  const size_t hx = (size_t)(ws->lx / 2 + 1), ly = (size_t)ws->ly;
+  for (size_t k = 0; k < hx; ++k) {
+    out[k * (ly + 2) + ly][0] = out[k * (ly + 2) + ly][1] = 0.0; /* unused */
+    out[k * (ly + 2) + ly + 1][0] = out[k * (ly + 2) + ly + 1][1] = 0.0;
+  }
   fftw_execute_dft(ws->fy, out, out);
   double s = scale / (double)ws->nr;
   for (size_t i = 0; i < ws->nc; ++i) {
@@ -175,9 +191,9 @@ static void kernel_spectrum(wr_exact *ws, const ktab *t, kernel_fn f, double sca
  * lengths or ny change, kernels recomputed.  On failure the workspace holds no
  * grid (nx = ny = 0; solves return WR_EINVAL). */
 static wr_status setup(wr_exact *ws, int nx, int ny) {
-  const int lx = nice_size(2 * nx - 1), ly = nice_size(2 * ny - 1);
+  const int lx = nice_size(2 * nx - 1), ly = nice_size_y(2 * ny - 1), ldy = ly + 2;
   const size_t n = (size_t)nx * (size_t)ny, nr = (size_t)lx * (size_t)ly,
-               nc = (size_t)ly * (size_t)(lx / 2 + 1);
+               nc = (size_t)ldy * (size_t)(lx / 2 + 1);
   const int nk = nx + 1;
   const size_t nt = (size_t)nk * (size_t)ny, ncor = (size_t)(nk + 1) * (size_t)(ny + 1);
   const size_t ntab = 4 * nt + 4 * ncor;
@@ -246,15 +262,16 @@ static wr_status setup(wr_exact *ws, int nx, int ny) {
     /* Pruned transforms (exact_internal.h): the x passes run over the ny data
      * rows only, which saves about a quarter of a 2-D transform. */
     const int hx = lx / 2 + 1, nlx[1] = {lx}, nly[1] = {ly};
-    ws->fx = fftw_plan_many_dft_r2c(1, nlx, ny, ws->rin[0], NULL, 1, lx, ws->c[0], NULL, ly, 1, pf);
+    ws->fx =
+        fftw_plan_many_dft_r2c(1, nlx, ny, ws->rin[0], NULL, 1, lx, ws->c[0], NULL, ldy, 1, pf);
     ws->fxall =
-        fftw_plan_many_dft_r2c(1, nlx, ly, ws->rin[0], NULL, 1, lx, ws->c[0], NULL, ly, 1, pf);
-    ws->fy = fftw_plan_many_dft(1, nly, hx, ws->c[0], NULL, 1, ly, ws->c[0], NULL, 1, ly,
+        fftw_plan_many_dft_r2c(1, nlx, ly, ws->rin[0], NULL, 1, lx, ws->c[0], NULL, ldy, 1, pf);
+    ws->fy = fftw_plan_many_dft(1, nly, hx, ws->c[0], NULL, 1, ldy, ws->c[0], NULL, 1, ldy,
                                 FFTW_FORWARD, pf);
-    ws->iy = fftw_plan_many_dft(1, nly, hx, ws->c[0], NULL, 1, ly, ws->c[0], NULL, 1, ly,
+    ws->iy = fftw_plan_many_dft(1, nly, hx, ws->c[0], NULL, 1, ldy, ws->c[0], NULL, 1, ldy,
                                 FFTW_BACKWARD, pf);
     ws->ix =
-        fftw_plan_many_dft_c2r(1, nlx, ny, ws->c[0], NULL, ly, 1, ws->rout[0], NULL, 1, lx, pf);
+        fftw_plan_many_dft_c2r(1, nlx, ny, ws->c[0], NULL, ldy, 1, ws->rout[0], NULL, 1, lx, pf);
     if (ws->fx == NULL || ws->fxall == NULL || ws->fy == NULL || ws->iy == NULL || ws->ix == NULL) {
       free_plans(ws);
       return WR_ENOMEM;
@@ -361,7 +378,7 @@ wr_status wr_exact_grid_for_patch(const wr_patch *p, double dx, double dy, doubl
   }
   int mx = (int)ceil(wx), my = (int)ceil(wy);
   mx = nice_size(2 * (mx < 1 ? 1 : mx) - 1) / 2;
-  my = nice_size(2 * (my < 1 ? 1 : my) - 1) / 2;
+  my = nice_size_y(2 * (my < 1 ? 1 : my) - 1) / 2;
   if (mx > 4096 || my > 4096) {
     return WR_ERANGE;
   }
@@ -425,10 +442,11 @@ static void unload(const wr_exact *ws, const double *rout, double *out) {
 /* Forward transform of an nx*ny grid into the spectrum c (rin is scratch). */
 static void forward(wr_exact *ws, const double *in, double *rin, fftw_complex *c) {
   load(ws, in, rin);
-  const size_t hx = (size_t)(ws->lx / 2 + 1), ly = (size_t)ws->ly, ny = (size_t)ws->ny;
+  const size_t hx = (size_t)(ws->lx / 2 + 1), ld = (size_t)ws->ly + 2, ny = (size_t)ws->ny;
   fftw_execute_dft_r2c(ws->fx, rin, c);
   for (size_t k = 0; k < hx; ++k) {
-    memset(c + k * ly + ny, 0, (ly - ny) * sizeof *c); /* the zero rows of the padding */
+    /* the zero rows of the padding, and the two unused entries per column */
+    memset(c + k * ld + ny, 0, (ld - ny) * sizeof *c);
   }
   fftw_execute_dft(ws->fy, c, c);
 }
