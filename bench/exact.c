@@ -25,10 +25,11 @@
  *    (side, index) keeps its grid while that covers the patch and is at most
  *    15 % larger per direction (warm start), else is re-gridded with
  *    wr_exact_resize; the grid is widened once when the exact patch reaches its
- *    boundary.  The first sweep includes FFTW's planning of each new size
- *    (FFTW_MEASURE); the later sweeps reuse the wisdom.  Per position: the
- *    median over the sweeps of the CPU time from the contact search to the
- *    tangential solution of every patch. */
+ *    boundary.  Twice: with FFTW_ESTIMATE plans (instant planning: the cost
+ *    of a single run of the case) and with FFTW_MEASURE plans (the first sweep
+ *    pays the planning of each new size, the later ones reuse the wisdom).
+ *    Per position: the median over the sweeps of the CPU time from the
+ *    contact search to the tangential solution of every patch. */
 #include <gsl/gsl_sf_ellint.h>
 #include <math.h>
 #include <stdio.h>
@@ -190,8 +191,8 @@ static void share_load(const wr_strips *s, const double *cg, int n, double Q,
  * reaches the grid boundary, the grid is extended once by a quarter on each
  * side that has contact. */
 static void solve_patch(slot *q, const wr_strips *s, double shift, const wr_patch *pa,
-                        const wr_contact_point *cp, int side, const wr_material *mat, int verbose,
-                        double y, sweep_stats *out) {
+                        const wr_contact_point *cp, int side, const wr_material *mat,
+                        unsigned flags, int verbose, double y, sweep_stats *out) {
   const double r0 = 0.46, mu = 0.3, dx = 0.2e-3, keep = 1.15;
   static double h[1 << 20];
   wr_exact_opts opt;
@@ -214,7 +215,7 @@ static void solve_patch(slot *q, const wr_strips *s, double shift, const wr_patc
       ny = q->ny;
     } else {
       if (q->ws == NULL) {
-        wr_exact_alloc(nx, ny, dx, dx, mat, getenv("EST") ? WR_EXACT_ESTIMATE : 0u, &q->ws);
+        wr_exact_alloc(nx, ny, dx, dx, mat, flags, &q->ws);
       } else {
         wr_exact_resize(q->ws, nx, ny);
       }
@@ -273,8 +274,8 @@ static void solve_patch(slot *q, const wr_strips *s, double shift, const wr_patc
   }
 }
 
-static void sweep(wr_geom *g, const wr_material *mat, slot sl[2][SLOTS], int verbose,
-                  sweep_stats *out) {
+static void sweep(wr_geom *g, const wr_material *mat, unsigned flags, slot sl[2][SLOTS],
+                  int verbose, sweep_stats *out) {
   const double Q = 54.5e3, dx = 0.2e-3;
   static wr_strips s[SLOTS];
   static wr_patch pa[SLOTS];
@@ -296,14 +297,70 @@ static void sweep(wr_geom *g, const wr_material *mat, slot sl[2][SLOTS], int ver
       share_load(s, cg, n, Q, mat, pa, shift);
       for (int k = 0; k < n; ++k) {
         if (pa[k].fn > 0.0) {
-          solve_patch(&sl[side][k], &s[k], shift[k], &pa[k], &st.c[side][k], side, mat, verbose, y,
-                      out);
+          solve_patch(&sl[side][k], &s[k], shift[k], &pa[k], &st.c[side][k], side, mat, flags,
+                      verbose, y, out);
         }
       }
     }
     out->t_pos[pos] = bench_cpu_now() - t0;
     out->np[pos] = out->npatch - np0;
   }
+}
+
+/* Sweeps with workspaces made with the given FFTW flags: the first one from
+ * nothing (planning included), then reps more; prints per-position medians. */
+static void sweeps(wr_geom *g, const wr_material *mat, unsigned flags, int reps, int verbose,
+                   int table) {
+  static slot sl[2][SLOTS];
+  memset(sl, 0, sizeof sl);
+  sweep_stats s;
+  const char *name = (flags & WR_EXACT_ESTIMATE) ? "FFTW_ESTIMATE" : "FFTW_MEASURE";
+  sweep(g, mat, flags, sl, verbose, &s);
+  double first = 0.0;
+  for (int p = 0; p < NPOS; ++p) {
+    first += s.t_pos[p];
+  }
+  printf("%s, first sweep (from nothing, planning included): %.1f ms = %.2f ms per position\n",
+         name, first * 1e3, first / NPOS * 1e3);
+  double *tp = malloc(sizeof(double) * NPOS * (size_t)reps);
+  double *col = malloc(sizeof(double) * (size_t)reps), med_pos[NPOS];
+  for (int k = 0; k < reps; ++k) {
+    sweep(g, mat, flags, sl, 0, &s);
+    for (int p = 0; p < NPOS; ++p) {
+      tp[k * NPOS + p] = s.t_pos[p];
+    }
+  }
+  double tot = 0.0, tmax = 0.0;
+  for (int p = 0; p < NPOS; ++p) {
+    for (int k = 0; k < reps; ++k) {
+      col[k] = tp[k * NPOS + p];
+    }
+    med_pos[p] = bench_median(col, (size_t)reps);
+    tot += med_pos[p];
+    tmax = fmax(tmax, med_pos[p]);
+  }
+  if (table) {
+    printf("%6s %8s %10s\n", "y_mm", "patches", "median_ms");
+    for (int p = 0; p < NPOS; ++p) {
+      printf("%6.1f %8d %10.2f\n", p * 0.5, s.np[p], med_pos[p] * 1e3);
+    }
+  }
+  printf(
+      "%s, later sweeps: %.1f ms = %.2f ms per position (per-position medians of %d "
+      "sweeps, summed); slowest position %.2f ms\n",
+      name, tot * 1e3, tot / NPOS * 1e3, reps, tmax * 1e3);
+  printf(
+      "per sweep: %d patches (largest %.0f elements in contact), mean iterations normal %.1f, "
+      "tangential %.1f; grid kept %d, re-gridded %d, extended after a cut %d\n",
+      s.npatch, s.area_max, (double)s.itn / s.npatch, (double)s.itt / s.npatch, s.nkept, s.nregrid,
+      s.ncut);
+  for (int side = 0; side < 2; ++side) {
+    for (int k = 0; k < SLOTS; ++k) {
+      wr_exact_free(sl[side][k].ws);
+    }
+  }
+  free(tp);
+  free(col);
 }
 
 static void manchester(int reps, const wr_material *mat, int verbose) {
@@ -319,56 +376,11 @@ static void manchester(int reps, const wr_material *mat, int verbose) {
     fprintf(stderr, "exact: cannot set up the wheelset\n");
     return;
   }
-  static slot sl[2][SLOTS];
-  memset(sl, 0, sizeof sl);
-  sweep_stats s;
   printf(
       "# 2. Manchester A-2.2-like sweep: S1002/UIC60, y 0..10 mm (0.5 mm), 54.5 kN per wheel, "
       "both wheels, all contacts, 0.2 mm elements, mu 0.3\n");
-  sweep(g, mat, sl, verbose, &s);
-  double first = 0.0;
-  for (int p = 0; p < NPOS; ++p) {
-    first += s.t_pos[p];
-  }
-  printf(
-      "first sweep (includes FFTW_MEASURE planning of each new grid size): %.1f ms per "
-      "position\n",
-      first / NPOS * 1e3);
-  double *tp = malloc(sizeof(double) * NPOS * (size_t)reps),
-         *col = malloc(sizeof(double) * (size_t)reps);
-  for (int k = 0; k < reps; ++k) {
-    sweep(g, mat, sl, 0, &s);
-    for (int p = 0; p < NPOS; ++p) {
-      tp[k * NPOS + p] = s.t_pos[p];
-    }
-  }
-  printf("%6s %8s %10s\n", "y_mm", "patches", "median_ms");
-  double tot = 0.0, tmax = 0.0;
-  for (int p = 0; p < NPOS; ++p) {
-    for (int k = 0; k < reps; ++k) {
-      col[k] = tp[k * NPOS + p];
-    }
-    double m = bench_median(col, (size_t)reps);
-    tot += m;
-    tmax = fmax(tmax, m);
-    printf("%6.1f %8d %10.2f\n", p * 0.5, s.np[p], m * 1e3);
-  }
-  printf(
-      "whole sweep: %.1f ms = %.2f ms per position (median over %d sweeps per position, "
-      "summed); slowest position %.2f ms\n",
-      tot * 1e3, tot / NPOS * 1e3, reps, tmax * 1e3);
-  printf(
-      "per sweep: %d patches (largest %.0f elements in contact), mean iterations normal %.1f, "
-      "tangential %.1f; grid kept %d, re-gridded %d, widened after a cut %d\n",
-      s.npatch, s.area_max, (double)s.itn / s.npatch, (double)s.itt / s.npatch, s.nkept, s.nregrid,
-      s.ncut);
-  for (int side = 0; side < 2; ++side) {
-    for (int k = 0; k < SLOTS; ++k) {
-      wr_exact_free(sl[side][k].ws);
-    }
-  }
-  free(tp);
-  free(col);
+  sweeps(g, mat, WR_EXACT_ESTIMATE, reps, 0, 0);
+  sweeps(g, mat, 0u, reps, verbose, 1);
   wr_geom_free(g);
   wr_profile_free(w);
   wr_profile_free(r);
