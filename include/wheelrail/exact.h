@@ -213,7 +213,7 @@ enum { WR_EXACT_EXTERIOR = 0, WR_EXACT_ADHESION = 1, WR_EXACT_SLIP = 2 };
  * w = (xi - phi y, eta + phi x)) and Coulomb friction coefficient mu (> 0),
  * on the pressure in the workspace.  Unknown: the traction q = (qx, qy) [Pa]
  * that the rail exerts on the wheel.  Discrete slip (Kalker 1990, sec. 5.2):
- *     s_I = w_I + (u_I - u_I') / dx,
+ *     s_I = w_I + (u_I - u_I') / dx,   w_I = w at the centre of element I,
  * u the tangential displacement difference of wheel and rail, I' the element
  * upstream of I (at x + dx: material flows towards -x).  Conditions on every
  * element with p > 0: |q| <= mu p;  s = 0 where |q| < mu p (adhesion);
@@ -222,8 +222,10 @@ enum { WR_EXACT_EXTERIOR = 0, WR_EXACT_ADHESION = 1, WR_EXACT_SLIP = 2 };
  * Algorithm: a FASTSIM-preconditioned fixed point on the tractions (the model
  * problem solved by marching each row from the leading edge with the exact
  * local slip constraint), Anderson-accelerated, the slip of every iterate
- * computed exactly with FFTs (see exact_tang.c; plain Gauss-Seidel / ConvexGS
- * does not converge for steady rolling).
+ * computed exactly with FFTs (see exact_tang.c: element Gauss-Seidel diverged
+ * in our tests for steady rolling; CONTACT's SteadyGS was not re-implemented).
+ * The scheme is first order in the element size: the eta + phi case of
+ * docs/exact.md converges to -0.625 from -0.593 (40 x 40 elements).
  * Returns WR_OK; WR_NOCONTACT (no pressure: zero traction); WR_ENOCONV (iteration
  * limit; last iterate kept); WR_EDOM (non-finite creepage, mu <= 0); WR_EINVAL
  * (NULL, or no pressure in the workspace). */

@@ -24,9 +24,11 @@
  * antisymmetric about k = -1/2 (B(-1-k) = -B(k)), the coupling of an element
  * with its upstream neighbour is as strong as its own diagonal, and a sweep in
  * the flow direction integrates the errors of the downstream tail (measured:
- * divergent already on a 24 x 22 grid, also with the full O(N^2) updates).
- * We use instead a preconditioned fixed point, x = G(x), on the tractions of
- * the contact elements:
+ * divergent already on a 24 x 22 grid, also with the full O(N^2) updates;
+ * Vollebregt's SteadyGS, which solves line by line, was not re-implemented,
+ * and a march with the exact upstream couplings of each line, K-banded, was
+ * not faster than the scalar model below: docs/exact.md).  We use instead a preconditioned fixed
+ * point, x = G(x), on the tractions of the contact elements:
  *   1. s = w + B x with FFTs (see exact_norm.c);
  *   2. G(x) = the solution of the *model* problem s~(q) = s + P (q - x) with
  *      P = (L/dx)(I - shift), i.e. FASTSIM's discretisation with flexibility
