@@ -377,13 +377,17 @@ static wr_status reference(wr_load *L, const double q[2]) {
         }
       }
       wr_status st = wr_geom_strips(L->g, s, k, j, du, stop, L->opt.strip_half_width, sp);
-      for (int wider = 0; st == WR_ERANGE && wider < 8; ++wider) {
+      for (int wider = 0; st == WR_ERANGE && wider < 8 &&
+                          2.0 * floor(L->opt.strip_half_width / du) + 1.0 > WR_STRIPS_MAX;
+           ++wider) {
         /* more than WR_STRIPS_MAX strips would be needed: coarser strips
          * rather than a patch cut at the last one */
         du *= 1.5;
         st = wr_geom_strips(L->g, s, k, j, du, stop, L->opt.strip_half_width, sp);
       }
-      if (wr_is_error(st)) {
+      /* WR_ERANGE left: the strips reach strip_half_width (a patch there
+       * reports WR_EDGE) */
+      if (wr_is_error(st) && st != WR_ERANGE) {
         return st;
       }
       if (sp->n < 3) {

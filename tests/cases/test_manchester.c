@@ -376,11 +376,13 @@ int main(void) {
   /* ---- the full run ---- */
   wr_mb_options o;
   wr_mb_options_default(&o);
-  CHECK("defaults: A1.1, A1.2, A2.1, A2.2, four normal models, 20 kN, E = 2.1e11, nu = 0.28, "
+  CHECK("defaults: A1.1, A1.2, A2.1, A2.2, all five normal and seven tangential models, 20 kN, E = 2.1e11, nu = 0.28, "
         "V = 2 m/s, mu = 0.3, 1000 runs",
-        o.cases == 15u && o.normal == 15u && o.load == 20e3 && o.E == 2.1e11 && o.nu == 0.28 &&
-            o.speed == 2.0 && o.mu == 0.3 && o.timing_runs == 1000);
-  o.cases = 3u; /* case A-1 here; case A-2 has its own checks */
+        o.cases == 15u && o.normal == 31u && o.tangential == 127u && o.load == 20e3 &&
+            o.E == 2.1e11 && o.nu == 0.28 && o.speed == 2.0 && o.mu == 0.3 &&
+            o.timing_runs == 1000 && o.exact_timing_runs == 20 && o.exact_element == 0.2e-3);
+  o.cases = 3u;  /* case A-1 here; case A-2 has its own checks */
+  o.normal = 15u; /* the exact model has its own checks */
   o.timing_runs = 2;
   snprintf(dir, sizeof dir, "%s/mb", tmp);
   prog pg = {0, 0, 0, 0, 1};

@@ -164,8 +164,9 @@ int main(void) {
     check_help("conicity --help", con);
     check_help("conicity --help", geo);
     const char *man[] = {"--case", "A1.1", "A1.2", "--normal", "hertz", "multi-hertz", "semi-hertz",
-                         "kik-piotrowski", "--wheel", "--rail", "--inclination", "--runs",
-                         "--no-plot", "-o", NULL};
+                         "kik-piotrowski", "exact", "--tangential", "fastsim", "--element",
+                         "--exact-runs", "--speed", "--mu", "--wheel", "--rail", "--inclination",
+                         "--runs", "--no-plot", "-o", NULL};
     check_help("manchester --help", man);
     const char *pro[] = {"generate", "check", "--inclination", "--flange-height",
                          "--flange-thickness", "--step", "-o", "--kind", NULL};
@@ -195,7 +196,9 @@ int main(void) {
     check_usage_error("conicity --dy 0 -o x.csv", "--dy");
     check_usage_error("conicity", "-o");
     check_usage_error("manchester --case B1", "B1");
-    check_usage_error("manchester --normal exact", "exact");
+    check_usage_error("manchester --normal exakt", "exakt");
+    check_usage_error("manchester --element 0", "--element");
+    check_usage_error("manchester --exact-runs -1", "--exact-runs");
     check_usage_error("manchester --runs 1.5", "--runs");
     check_usage_error("manchester --frob", "--frob");
     check_usage_error("profile frob", "frob");

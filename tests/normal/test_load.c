@@ -632,8 +632,13 @@ int main(void) {
     CHECK_STATUS("alloc: material with NaN E* -> WR_EDOM", wr_load_alloc(g, &bad_mat, &o, &L),
                  WR_EDOM);
     o.model = WR_NORMAL_EXACT;
-    CHECK_STATUS("alloc: exact model -> WR_EUNSUP (not a load-sharing model)",
-                 wr_load_alloc(g, &mat, &o, &L), WR_EUNSUP);
+    o.exact_element = 0.0;
+    CHECK_STATUS("alloc: exact model with element size 0 -> WR_EDOM",
+                 wr_load_alloc(g, &mat, &o, &L), WR_EDOM);
+    o.exact_element = NAN;
+    CHECK_STATUS("alloc: exact model with element size NaN -> WR_EDOM",
+                 wr_load_alloc(g, &mat, &o, &L), WR_EDOM);
+    o.model = WR_NORMAL_MULTI_HERTZ;
     o.model = (wr_normal_model)42;
     CHECK_STATUS("alloc: unknown model -> WR_EUNSUP", wr_load_alloc(g, &mat, &o, &L), WR_EUNSUP);
     wr_load_free(NULL); /* no-op */
