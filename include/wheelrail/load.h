@@ -91,7 +91,7 @@ struct wr_exact;
  * exact model its own solution; with the other models the patch's pressure
  * distribution (wr_patch_pressure) sampled at the element centres of a grid of
  * exact_element from wr_exact_grid_for_patch (made on the first call after a
- * solve).  For the exact tangential problem (wr_exact_tang_solve); *warm is set
+ * solve) and scaled to carry the patch's force exactly.  For the exact tangential problem (wr_exact_tang_solve); *warm is set
  * to 1 when a tangential solution of this position is already in the
  * workspace (a warm start), and marked for the next call.  Returns WR_OK;
  * WR_NOCONTACT (no loaded patch); WR_EDOM (out of range); WR_ENOMEM; the

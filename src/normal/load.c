@@ -951,11 +951,23 @@ wr_status wr_load_exact(const wr_load *L, int side, int k, wr_exact **ws, int *w
     int nx, ny;
     double dx, dy;
     wr_exact_grid(w, &nx, &ny, &dx, &dy);
+    double f = 0.0;
     for (int jj = 0; jj < ny; ++jj) {
       double u = wr_exact_y(w, jj);
       for (int ii = 0; ii < nx; ++ii) {
-        ex->h[(size_t)ii + (size_t)nx * (size_t)jj] = wr_patch_pressure(p, wr_exact_x(w, ii), u);
+        double pe = wr_patch_pressure(p, wr_exact_x(w, ii), u);
+        ex->h[(size_t)ii + (size_t)nx * (size_t)jj] = pe;
+        f += pe;
       }
+    }
+    /* the samples carry the patch's force exactly (a narrow flange patch
+     * sampled at element centres is off by a few per cent otherwise) */
+    f *= dx * dy;
+    if (!(f > 0.0)) {
+      return WR_NOCONTACT; /* narrower than the elements: no centre inside */
+    }
+    for (size_t e = 0; e < (size_t)nx * (size_t)ny; ++e) {
+      ex->h[e] *= p->fn / f;
     }
     st = wr_exact_set_pressure(w, ex->h);
     if (st != WR_OK) {

@@ -434,6 +434,101 @@ int main(void) {
     free_text(&t);
   }
 
+  /* ---- case A-2: multi-Hertz and exact normal, FASTSIM and exact creep ---- */
+  {
+    wr_mb_options s;
+    wr_mb_options_default(&s);
+    s.cases = (1u << WR_MB_A21) | (1u << WR_MB_A22);
+    s.normal = (1u << WR_NORMAL_MULTI_HERTZ) | (1u << WR_NORMAL_EXACT);
+    s.tangential = (1u << WR_CREEP_FASTSIM) | (1u << WR_CREEP_EXACT);
+    s.timing_runs = 0;
+    snprintf(dir, sizeof dir, "%s/a2", tmp);
+    CHECK_STATUS("wr_mb_run, A2.1 + A2.2, multi-hertz/exact x fastsim/exact",
+                 wr_mb_run(w, r, &s, dir, NULL, NULL, &err), WR_OK);
+    static const char *const a2c[2] = {"A2.1", "A2.2"}, *const nm[2] = {"multi-hertz", "exact"},
+                             *const tm[2] = {"fastsim", "exact"};
+    const char *a2cols[] = {"omega_rad_s", "xi", "eta", "phi_1pm", "fx_N", "fy_N", "mz_Nm",
+                            "fx_track_N", "fy_track_N", "fz_track_N"};
+    for (int c = 0; c < 2; ++c) {
+      for (int m = 0; m < 2; ++m) {
+        /* per row: forces of the two creep models on the same patches */
+        double fxs[2][WR_MB_NPOS][2][4], fys[2][WR_MB_NPOS][2][4];
+        memset(fxs, 0, sizeof fxs);
+        memset(fys, 0, sizeof fys);
+        for (int t = 0; t < 2; ++t) {
+          char name[256], what[400];
+          snprintf(name, sizeof name, "%s_%s_%s_traction.csv", a2c[c], nm[m], tm[t]);
+          snprintf(what, sizeof what, "%s written", name);
+          CHECK(what, exists(dir, name));
+          snprintf(name, sizeof name, "%s_%s_%s.csv", a2c[c], nm[m], tm[t]);
+          text tx = read_text(dir, name);
+          snprintf(what, sizeof what, "%s: readable", name);
+          if (!CHECK(what, tx.n > 1)) {
+            free_text(&tx);
+            continue;
+          }
+          char hcopy[4096], *h[64];
+          int nh = split(tx.line[0], hcopy, sizeof hcopy, h, 64), have = 1;
+          for (size_t i = 0; i < sizeof a2cols / sizeof a2cols[0]; ++i) {
+            have &= col(h, nh, a2cols[i]) >= 0;
+          }
+          snprintf(what, sizeof what, "%s: the A-2 columns", name);
+          CHECK(what, have);
+          int istep = col(h, nh, "step"), iside = col(h, nh, "side"), icon = col(h, nh, "contact");
+          int ifn = col(h, nh, "fn_N"), ifx = col(h, nh, "fx_N"), ify = col(h, nh, "fy_N");
+          int itx = col(h, nh, "fx_track_N"), ity = col(h, nh, "fy_track_N"),
+              itz = col(h, nh, "fz_track_N"), iang = col(h, nh, "angle_mrad");
+          double wsat = 0.0, wrot = 0.0;
+          int rows = 0;
+          for (int rr = 1; rr < tx.n && have; ++rr) {
+            char copy[4096], *f[64];
+            if (split(tx.line[rr], copy, sizeof copy, f, 64) != nh) {
+              continue;
+            }
+            double fn = atof(f[ifn]), fx = atof(f[ifx]), fy = atof(f[ify]);
+            if (!(fn > 0.0)) {
+              continue;
+            }
+            rows++;
+            wsat = fmax(wsat, hypot(fx, fy) / (s.mu * fn) - 1.0);
+            double ft = sqrt(pow(atof(f[itx]), 2) + pow(atof(f[ity]), 2) + pow(atof(f[itz]), 2));
+            wrot = fmax(wrot, fabs(ft - hypot(fx, fy)));
+            int st = atoi(f[istep]), sd = strcmp(f[iside], "right") == 0, cn = atoi(f[icon]) - 1;
+            if (st >= 0 && st < WR_MB_NPOS && cn >= 0 && cn < 4 && fabs(atof(f[iang])) < 200.0) {
+              fxs[t][st][sd][cn] = fx;
+              fys[t][st][sd][cn] = fy;
+            }
+          }
+          /* FASTSIM bounds every element's traction by mu p, so the total
+           * by mu times its own quadrature of the pressure (within 0.5 % of fn) */
+          snprintf(what, sizeof what, "%s: %d loaded rows, |(fx, fy)| <= mu fn (%s)", name, rows,
+                   t == 0 ? "0.5 %" : "1e-6");
+          CHECK(what, rows >= 2 * WR_MB_NPOS && wsat <= (t == 0 ? 5e-3 : 1e-6));
+          snprintf(what, sizeof what, "%s: the track-system force has the patch force's magnitude [N]",
+                   name);
+          CHECK_NEAR(what, wrot, 0.0, 1e-3);
+          free_text(&tx);
+        }
+        /* the primary tread patches (contact angle < 0.2 rad): exact and
+         * FASTSIM within 0.15 mu N; in flange contact the spin is large
+         * (phi sqrt(ab) ~ 5) and FASTSIM's lateral spin force is 20-30 % low
+         * against the exact theory, a known limitation of the simplified
+         * theory, not checked here */
+        double d = 0.0;
+        for (int st = 0; st < WR_MB_NPOS; ++st) {
+          for (int sd = 0; sd < 2; ++sd) {
+            d = fmax(d, hypot(fxs[0][st][sd][0] - fxs[1][st][sd][0],
+                              fys[0][st][sd][0] - fys[1][st][sd][0]));
+          }
+        }
+        char what[200];
+        snprintf(what, sizeof what, "%s %s: exact vs FASTSIM creep force on the primary patches [N]",
+                 a2c[c], nm[m]);
+        CHECK_NEAR(what, d, 0.0, 0.15 * s.mu * 0.5 * s.load * 1.7);
+      }
+    }
+  }
+
   /* ---- interrupted ---- */
   {
     wr_mb_options s;
