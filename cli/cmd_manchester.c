@@ -77,6 +77,20 @@ static int parse_tangential(const char *v, unsigned *mask) {
   return 0;
 }
 
+/* A repetition count: a whole number 0 ... 1e7.  0 or -1 (usage error, printed). */
+static int parse_count(const char *opt, const char *v, int *out) {
+  double x;
+  if (cli_number("manchester", opt, v, &x)) {
+    return -1;
+  }
+  if (!(x >= 0.0 && x <= 1e7) || x != (double)(int)x) {
+    cli_usage_error("manchester", "%s: a whole number >= 0", opt);
+    return -1;
+  }
+  *out = (int)x;
+  return 0;
+}
+
 int cmd_manchester(int argc, char **argv) {
   cli_geom_args ga;
   cli_geom_args_default(&ga);
@@ -134,23 +148,13 @@ int cmd_manchester(int argc, char **argv) {
         return EXIT_USAGE;
       }
     } else if ((r = cli_opt(argc, argv, &i, "--runs", &v))) {
-      double x;
-      if (r < 0 || cli_number("manchester", "--runs", v, &x)) {
+      if (r < 0 || parse_count("--runs", v, &mo.timing_runs)) {
         return EXIT_USAGE;
       }
-      if (!(x >= 0.0 && x <= 1e7) || x != (double)(int)x) {
-        return cli_usage_error("manchester", "--runs: a whole number >= 0");
-      }
-      mo.timing_runs = (int)x;
     } else if ((r = cli_opt(argc, argv, &i, "--exact-runs", &v))) {
-      double x;
-      if (r < 0 || cli_number("manchester", "--exact-runs", v, &x)) {
+      if (r < 0 || parse_count("--exact-runs", v, &mo.exact_timing_runs)) {
         return EXIT_USAGE;
       }
-      if (!(x >= 0.0 && x <= 1e7) || x != (double)(int)x) {
-        return cli_usage_error("manchester", "--exact-runs: a whole number >= 0");
-      }
-      mo.exact_timing_runs = (int)x;
     } else if ((r = cli_opt(argc, argv, &i, "--element", &v))) {
       double x;
       if (r < 0 || cli_number("manchester", "--element", v, &x)) {

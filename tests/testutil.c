@@ -19,15 +19,18 @@ static void report(int ok, const char *file, int line, const char *fmt_what, con
   printf("%s %s -- %s (%s:%d)\n", ok ? "ok  " : "FAIL", fmt_what, detail, file, line);
 }
 
-int wr_check_near(const char *what, double got, double want, double tol, const char *file, int line) {
+int wr_check_near(const char *what, double got, double want, double tol, const char *file,
+                  int line) {
   char buf[256];
   int ok = isfinite(got) && fabs(got - want) <= tol;
-  snprintf(buf, sizeof buf, "got %.10g, want %.10g, |diff| %.3g <= %.3g", got, want, fabs(got - want), tol);
+  snprintf(buf, sizeof buf, "got %.10g, want %.10g, |diff| %.3g <= %.3g", got, want,
+           fabs(got - want), tol);
   report(ok, file, line, what, buf);
   return ok;
 }
 
-int wr_check_rel(const char *what, double got, double want, double rtol, const char *file, int line) {
+int wr_check_rel(const char *what, double got, double want, double rtol, const char *file,
+                 int line) {
   char buf[256];
   double rel = fabs(got - want) / fabs(want);
   int ok = isfinite(got) && rel <= rtol;
@@ -73,4 +76,23 @@ int wr_test_done(void) {
     return 77;
   }
   return wr_test_failures ? 1 : 0;
+}
+
+int wr_test_benchmark_profiles(wr_profile **wheel, wr_profile **rail) {
+  wr_error err;
+  *wheel = *rail = NULL;
+  return CHECK_STATUS("generate S1002", wr_profile_generate("S1002", NULL, wheel, &err), WR_OK) &&
+         CHECK_STATUS("generate UIC60-MB", wr_profile_generate("UIC60-MB", NULL, rail, &err),
+                      WR_OK);
+}
+
+wr_geom *wr_test_benchmark_geom(const wr_profile *wheel, const wr_profile *rail) {
+  wr_geom_options go;
+  wr_geom_options_default(&go);
+  go.max_gap = 1e-3;
+  wr_geom *g = NULL;
+  wr_error err;
+  CHECK_STATUS("benchmark wheelset and track",
+               wr_geom_alloc(wheel, wheel, rail, rail, NULL, NULL, &go, &g, &err), WR_OK);
+  return g;
 }

@@ -8,6 +8,9 @@
 
 #include <stdio.h>
 
+#include "wheelrail/geometry.h"
+#include "wheelrail/profile.h"
+
 extern int wr_test_failures;
 extern int wr_test_checks;
 
@@ -26,6 +29,15 @@ int wr_check_status(const char *what, int got, int want, const char *file, int l
 /* Path of a file in ../shared/data/profiles, or NULL (with a message) when
  * the shared data is not present: tests then skip that part. */
 const char *wr_test_shared_profile(const char *name);
+
+/* The Manchester benchmark's pair, generated: S1002 wheels, UIC60-MB rails
+ * (two checks).  Returns 1 when both were made. */
+int wr_test_benchmark_profiles(wr_profile **wheel, wr_profile **rail);
+
+/* A wr_geom of wheel and rail on both sides with the benchmark wheelset and
+ * track and max_gap 1 mm (the candidates of the load sharing); NULL (a
+ * failed check) when it cannot be made. */
+wr_geom *wr_test_benchmark_geom(const wr_profile *wheel, const wr_profile *rail);
 
 /* Exit code of the test program. */
 int wr_test_done(void);

@@ -349,8 +349,7 @@ static void check_report(const char *dir, int runs) {
 int main(void) {
   wr_error err;
   wr_profile *w = NULL, *r = NULL;
-  if (!CHECK_STATUS("generate S1002", wr_profile_generate("S1002", NULL, &w, &err), WR_OK) ||
-      !CHECK_STATUS("generate UIC60-MB", wr_profile_generate("UIC60-MB", NULL, &r, &err), WR_OK)) {
+  if (!wr_test_benchmark_profiles(&w, &r)) {
     return wr_test_done();
   }
   const char *tmp = wr_test_tmpdir();

@@ -68,16 +68,11 @@ static double grid_force(const wr_load *L, int side, int j) {
 }
 
 int main(void) {
-  wr_error err;
   wr_profile *w = NULL, *r = NULL;
-  if (!CHECK_STATUS("generate S1002", wr_profile_generate("S1002", NULL, &w, &err), WR_OK) ||
-      !CHECK_STATUS("generate UIC60-MB", wr_profile_generate("UIC60-MB", NULL, &r, &err), WR_OK)) {
+  if (!wr_test_benchmark_profiles(&w, &r)) {
     return wr_test_done();
   }
-  wr_geom_options go;
-  wr_geom_options_default(&go);
-  go.max_gap = 1e-3;
-  wr_geom_alloc(w, w, r, r, NULL, NULL, &go, &g, &err);
+  g = wr_test_benchmark_geom(w, r);
   wr_material_init(&mat, 2.1e11, 0.28);
   const double W = 20e3;
 

@@ -23,8 +23,7 @@
 int main(void) {
   wr_error err;
   wr_profile *w = NULL, *r = NULL;
-  if (!CHECK_STATUS("generate S1002", wr_profile_generate("S1002", NULL, &w, &err), WR_OK) ||
-      !CHECK_STATUS("generate UIC60-MB", wr_profile_generate("UIC60-MB", NULL, &r, &err), WR_OK)) {
+  if (!wr_test_benchmark_profiles(&w, &r)) {
     return wr_test_done();
   }
   wr_geom_options go;
