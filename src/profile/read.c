@@ -3,7 +3,9 @@
  * Formats, chosen by the extension of the path:
  *  - plain table (any other extension): exactly two numbers per line,
  *    "y_mm z_mm", separated by blanks/tabs or one ',' or ';'; '#' starts a
- *    comment (whole line or after the numbers); blank lines are ignored.
+ *    comment (whole line or after the numbers); blank lines are ignored.  A
+ *    first comment "# wheel profile..." or "# rail profile..." (as wheelrail
+ *    writes it) gives the kind when the caller leaves it unknown.
  *  - SIMPACK .prw (wheel) / .prr (rail): '!' comments; "header.begin ...
  *    header.end" with "type = 0|1" (rail|wheel); "spline.begin ... spline.end"
  *    with the processing flags and the block "point.begin <y z [weight]>
@@ -265,14 +267,34 @@ static wr_status row_error(wr_error *err, const char *path, long line, int r, co
 
 /* ---- plain table ------------------------------------------------------- */
 
-static wr_status read_plain(rd *r, pts *out, wr_error *err) {
+/* The kind a plain table's first comment states, as wheelrail writes it
+ * ("# wheel profile...", "# rail profile..."), else UNKNOWN. */
+static wr_profile_kind kind_of_comment(const char *t) {
+  t = wr_skip_blanks(t + 1);
+  if (strncmp(t, "wheel profile", 13) == 0) {
+    return WR_PROFILE_WHEEL;
+  }
+  if (strncmp(t, "rail profile", 12) == 0) {
+    return WR_PROFILE_RAIL;
+  }
+  return WR_PROFILE_UNKNOWN;
+}
+
+static wr_status read_plain(rd *r, pts *out, wr_profile_kind *kind, wr_error *err) {
   char *s;
   wr_status st;
+  int first = 1;
+  *kind = WR_PROFILE_UNKNOWN;
   while ((st = rd_next(r, &s, err)) == WR_OK && s != NULL) {
     const char *t = wr_skip_blanks(s);
+    if (*t == '#' && first) {
+      *kind = kind_of_comment(t);
+    }
     if (*t == '#' || *t == '\0') {
+      first = first && *t == '\0';
       continue;
     }
+    first = 0;
     double v[2];
     int n, e = parse_row(t, v, 2, 2, "#", &n);
     if (e != ROW_OK) {
@@ -697,7 +719,11 @@ wr_status wr_profile_read(const char *path, wr_profile_kind kind, const wr_profi
       st = miniprof_wheel_check(path, &p, err);
     }
   } else {
-    st = read_plain(&r, &p, err);
+    wr_profile_kind ck;
+    st = read_plain(&r, &p, &ck, err);
+    if (kind == WR_PROFILE_UNKNOWN) {
+      kind = ck; /* the header comment's, if any */
+    }
   }
   long last = r.lineno;
   free(r.buf);
