@@ -54,6 +54,175 @@ static run measure(wr_hunting_sim *s, double V, const double *x0, double T, int 
   return r;
 }
 
+/* ---- Part 3: the profile provider, with a breakdown of its cost ---- */
+
+/* A recording wrapper around the profile provider: every call's kinematics,
+ * for the replay that splits the cost into geometry / load sharing / creep. */
+typedef struct recorder {
+  wr_hunting_profile_contact *pc;
+  wr_hunting_kin *k;
+  size_t n, cap;
+} recorder;
+
+static int recording_provider(const wr_hunting_model *model, const wr_hunting_kin *kin,
+                              wr_hunting_forces *out, void *user_data) {
+  recorder *r = user_data;
+  if (r->n < r->cap) {
+    r->k[r->n++] = *kin;
+  }
+  return wr_hunting_contact_profile(model, kin, out, r->pc);
+}
+
+typedef struct breakdown {
+  double geom, load, creep; /* CPU per call [s]: rigid search; loaded wheelset; creep */
+} breakdown;
+
+/* Replay the recorded calls (same order, so the same warm starts), in blocks:
+ * the rigid search alone (wr_geom_solve on a geometry with the provider's
+ * options), the loaded wheelset (wr_load_solve: rigid search + load sharing),
+ * and the provider called twice per pose, the second call reusing the pose's
+ * solve (creepages, FASTSIM, resultants only).  Medians over reps. */
+static breakdown replay(const recorder *r, const wr_hunting_model *m, const wr_profile *wp,
+                        const wr_profile *rp, wr_normal_model nm, int reps) {
+  breakdown b = {NAN, NAN, NAN};
+  wr_error err;
+  wr_geom_options go;
+  wr_geom_options_default(&go);
+  go.max_gap = 1e-3; /* as hunting_profile.c */
+  wr_geom *g = NULL;
+  wr_material mat;
+  wr_material_init(&mat, m->E, m->nu);
+  wr_load_options lo;
+  wr_load_options_default(&lo);
+  lo.model = nm;
+  lo.load = m->W;
+  lo.tol = 1e-8;
+  wr_load *L = NULL;
+  wr_hunting_profile_contact *pc = NULL;
+  double *tg = malloc((size_t)reps * sizeof *tg), *tl = malloc((size_t)reps * sizeof *tl);
+  double *tc = malloc((size_t)reps * sizeof *tc);
+  if (r->n == 0 || wr_geom_alloc(wp, wp, rp, rp, NULL, NULL, &go, &g, &err) != WR_OK ||
+      wr_load_alloc(g, &mat, &lo, &L) != WR_OK ||
+      wr_hunting_profile_contact_alloc(wp, rp, NULL, NULL, nm, WR_CREEP_FASTSIM, m->W, m->E, m->nu,
+                                       m->mu, &pc, &err) != WR_OK) {
+    goto done;
+  }
+  wr_geom_state gs;
+  wr_hunting_forces f;
+  for (int k = 0; k < reps; ++k) {
+    double c0 = bench_cpu_now();
+    for (size_t i = 0; i < r->n; ++i) {
+      wr_geom_solve(g, r->k[i].y, r->k[i].psi, &gs);
+    }
+    double c1 = bench_cpu_now();
+    for (size_t i = 0; i < r->n; ++i) {
+      wr_load_solve(L, r->k[i].y, r->k[i].psi);
+    }
+    double c2 = bench_cpu_now(), sc = 0.0;
+    for (size_t i = 0; i < r->n; ++i) {
+      wr_hunting_contact_profile(m, &r->k[i], &f, pc);
+      double c3 = bench_cpu_now();
+      wr_hunting_contact_profile(m, &r->k[i], &f, pc); /* same pose: creep only */
+      sc += bench_cpu_now() - c3;
+    }
+    tg[k] = (c1 - c0) / (double)r->n;
+    tl[k] = (c2 - c1) / (double)r->n;
+    tc[k] = sc / (double)r->n;
+  }
+  b.geom = bench_median(tg, (size_t)reps);
+  b.load = bench_median(tl, (size_t)reps);
+  b.creep = bench_median(tc, (size_t)reps);
+done:
+  free(tg);
+  free(tl);
+  free(tc);
+  wr_hunting_profile_contact_free(pc);
+  wr_load_free(L);
+  wr_geom_free(g);
+  return b;
+}
+
+static void part3(const wr_hunting_model *m, int reps) {
+  wr_error err;
+  wr_profile *wp = NULL, *rp = NULL;
+  if (wr_profile_generate("S1002", NULL, &wp, &err) != WR_OK ||
+      wr_profile_generate("UIC60-MB", NULL, &rp, &err) != WR_OK) {
+    printf("profiles: %s\n", err.msg);
+    wr_profile_free(wp);
+    return;
+  }
+  int rr = reps < 5 ? reps : 5;
+  printf("\n## Full online contact: S1002 / UIC60-MB, rigid search + load sharing + creep law, "
+         "model C's wheelset and suspension, rkf45 rtol 1e-4, 1 s from (y0, 0, 0, 0)\n\n");
+  printf("At 15 m/s the motion settles on a tread limit cycle (|y| ~ 5.3 mm, no flange); at "
+         "30 m/s on a flange-contact limit cycle (|y| ~ 8 mm).\n\n");
+  printf("| normal + tangential | V [m/s] | y0 [mm] | RHS per s | steps per s | rejected per s "
+         "| CPU per simulated s [ms] | CPU per RHS [us] |\n");
+  printf("|---|---|---|---|---|---|---|---|\n");
+  const wr_normal_model nms[2] = {WR_NORMAL_MULTI_HERTZ, WR_NORMAL_HERTZ};
+  const double vv[2] = {15.0, 30.0}, yy[2] = {0.5e-3, 3e-3};
+  recorder rec[2][2];
+  breakdown bd[2][2];
+  memset(rec, 0, sizeof rec);
+  for (int a = 0; a < 2; ++a) {
+    wr_hunting_profile_contact *pc;
+    if (wr_hunting_profile_contact_alloc(wp, rp, NULL, NULL, nms[a], WR_CREEP_FASTSIM, m->W, m->E,
+                                         m->nu, m->mu, &pc, &err) != WR_OK) {
+      printf("| %s + fastsim | set-up failed | | | | | | |\n", wr_normal_model_name(nms[a]));
+      continue;
+    }
+    wr_hunting_sim *s;
+    wr_hunting_sim_create(m, wr_hunting_contact_profile, pc, &s);
+    for (int k = 0; k < 2; ++k) {
+      double x1[4] = {yy[k], 0.0, 0.0, 0.0};
+      run q = measure(s, vv[k], x1, 1.0, rr);
+      wr_hunting_stats st;
+      wr_hunting_sim_get_stats(s, &st);
+      printf("| %s + fastsim | %g | %g | %ld | %ld | %ld | %.1f | %.1f |\n",
+             wr_normal_model_name(nms[a]), vv[k], yy[k] * 1e3, q.nrhs, st.nsteps, st.nfailed,
+             q.cpu * 1e3, q.nrhs > 0 ? q.cpu / (double)q.nrhs * 1e6 : NAN);
+      /* one more run through the recorder for the breakdown below */
+      recorder *r = &rec[a][k];
+      r->pc = pc;
+      r->cap = (size_t)q.nrhs + 1000;
+      r->k = malloc(r->cap * sizeof *r->k);
+      wr_hunting_sim *sr;
+      wr_hunting_sim_create(m, recording_provider, r, &sr);
+      double x[4];
+      wr_hunting_sim_init(sr, vv[k], x1);
+      wr_hunting_sim_advance(sr, 1.0, x);
+      wr_hunting_sim_free(sr);
+    }
+    wr_hunting_sim_free(s);
+    for (int k = 0; k < 2; ++k) {
+      bd[a][k] = replay(&rec[a][k], m, wp, rp, nms[a], rr);
+    }
+    wr_hunting_profile_contact_free(pc);
+  }
+  printf("\nCost per provider call, split by replaying the recorded calls of one run in order "
+         "(same warm starts): rigid search = wr_geom_solve; load sharing = wr_load_solve minus "
+         "the rigid search (it includes following the contacts to the loaded pose); creep = a "
+         "second provider call at the same pose (creepages, FASTSIM, resultants).\n\n");
+  printf("| normal | V [m/s] | calls | rigid search [us] | load sharing [us] | creep [us] | "
+         "sum [us] |\n|---|---|---|---|---|---|---|\n");
+  for (int a = 0; a < 2; ++a) {
+    for (int k = 0; k < 2; ++k) {
+      recorder *r = &rec[a][k];
+      if (r->k == NULL) {
+        continue;
+      }
+      double g = bd[a][k].geom, l = bd[a][k].load, c = bd[a][k].creep;
+      printf("| %s | %g | %zu | %.1f | %.1f | %.1f | %.1f |\n", wr_normal_model_name(nms[a]),
+             vv[k], r->n, g * 1e6, (l - g) * 1e6, c * 1e6, (l + c) * 1e6);
+      free(r->k);
+    }
+  }
+  wr_profile_free(wp);
+  wr_profile_free(rp);
+  printf("\nBudget for the full online contact at <= 20 ms CPU per simulated second:\n");
+  printf("  20 ms / RHS-per-second = per-call budget of the contact provider (both wheels).\n");
+}
+
 int main(int argc, char **argv) {
   int reps = argc > 1 ? atoi(argv[1]) : 31;
   if (reps < 1) {
@@ -127,37 +296,6 @@ int main(int argc, char **argv) {
 
   /* Part 3: the full online contact of real profiles (issue target <= 20 ms
    * CPU per simulated second with multi-Hertz + FASTSIM) */
-  wr_error err;
-  wr_profile *wp, *rp;
-  wr_profile_generate("S1002", NULL, &wp, &err);
-  wr_profile_generate("UIC60-MB", NULL, &rp, &err);
-  printf("\n## Full online contact: S1002 / UIC60-MB, rigid search + load sharing + creep law, "
-         "model C's wheelset and suspension, rkf45 rtol 1e-4\n\n");
-  printf("| normal + tangential | V [m/s] | y0 [mm] | RHS per s | CPU per simulated s [ms] | CPU per RHS [us] |\n");
-  printf("|---|---|---|---|---|---|\n");
-  const wr_normal_model nms[2] = {WR_NORMAL_MULTI_HERTZ, WR_NORMAL_HERTZ};
-  const double vv[2] = {15.0, 30.0}, yy[2] = {0.5e-3, 3e-3};
-  for (int a = 0; a < 2; ++a) {
-    wr_hunting_profile_contact *pc;
-    if (wr_hunting_profile_contact_alloc(wp, rp, NULL, NULL, nms[a], WR_CREEP_FASTSIM, m.W, m.E, m.nu,
-                                         m.mu, &pc, &err) != WR_OK) {
-      printf("| %s + fastsim | set-up failed | | | | |\n", wr_normal_model_name(nms[a]));
-      continue;
-    }
-    wr_hunting_sim_create(&m, wr_hunting_contact_profile, pc, &s);
-    for (int k = 0; k < 2; ++k) {
-      double x1[4] = {yy[k], 0.0, 0.0, 0.0};
-      int rr = reps < 5 ? reps : 5;
-      run q = measure(s, vv[k], x1, 1.0, rr);
-      printf("| %s + fastsim | %g | %g | %ld | %.1f | %.1f |\n", wr_normal_model_name(nms[a]), vv[k],
-             yy[k] * 1e3, q.nrhs, q.cpu * 1e3, q.nrhs > 0 ? q.cpu / (double)q.nrhs * 1e6 : NAN);
-    }
-    wr_hunting_sim_free(s);
-    wr_hunting_profile_contact_free(pc);
-  }
-  wr_profile_free(wp);
-  wr_profile_free(rp);
-  printf("\nBudget for the full online contact at <= 20 ms CPU per simulated second:\n");
-  printf("  20 ms / RHS-per-second = per-call budget of the contact provider (both wheels).\n");
+  part3(&m, reps);
   return 0;
 }

@@ -247,6 +247,10 @@ void wr_hunting_profile_contact_free(wr_hunting_profile_contact *c); /* NULL: no
 /* Calls of the provider, and how many were refused (recoverable failures). */
 void wr_hunting_profile_contact_stats(const wr_hunting_profile_contact *c, long *calls,
                                       long *failures);
+/* Loaded-wheelset solves (wr_load_solve) so far: a call at exactly the pose
+ * (y, psi) of the last successful solve reuses it and costs only the creep
+ * forces (the normal problem does not depend on the velocities). */
+long wr_hunting_profile_contact_solves(const wr_hunting_profile_contact *c);
 int wr_hunting_contact_profile(const wr_hunting_model *model, const wr_hunting_kin *kin,
                                wr_hunting_forces *out, void *user_data);
 

@@ -11,7 +11,13 @@
  * resultant on the wheelset: lateral force sum (N n_y + F_y) -- the normal
  * forces' lateral components are the gravitational stiffness and, in flange
  * contact, the flange force -- and the yaw moment about the centre
- * sum ((P - C) x F)_z + M_z n_z. */
+ * sum ((P - C) x F)_z + M_z n_z.
+ *
+ * Reuse: the rigid contact and the loaded wheelset depend on the pose (y, psi)
+ * only.  A call at exactly the pose of the last successful solve (bit for bit;
+ * e.g. the split stepper's velocity iterations, or the output call at the end
+ * of a step) skips wr_load_solve and recomputes only the creepages and creep
+ * forces: no approximation. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -29,6 +35,12 @@ struct wr_hunting_profile_contact {
   double mu;
   double r0;
   long calls, failures;
+  long solves; /* wr_load_solve calls (the rest reused the last solve) */
+  /* the pose of the last successful wr_load_solve: a call at the same (y, psi),
+   * bit for bit, reuses it (the normal problem depends on the pose only; the
+   * velocities enter through the creepages) */
+  int have_pose;
+  double pose_y, pose_psi;
 };
 
 wr_status wr_hunting_profile_contact_alloc(const wr_profile *wheel, const wr_profile *rail,
@@ -93,17 +105,28 @@ void wr_hunting_profile_contact_stats(const wr_hunting_profile_contact *c, long 
   *failures = c->failures;
 }
 
+long wr_hunting_profile_contact_solves(const wr_hunting_profile_contact *c) {
+  return c->solves;
+}
+
 int wr_hunting_contact_profile(const wr_hunting_model *model, const wr_hunting_kin *kin,
                                wr_hunting_forces *out, void *user_data) {
   wr_hunting_profile_contact *c = user_data;
   (void)model;
   c->calls++;
-  wr_status st = wr_load_solve(c->L, kin->y, kin->psi);
-  if (wr_is_error(st) || st == WR_NOCONTACT) {
-    c->failures++;
-    /* a wheel lifting off or no contact at a trial state: let the integrator
-     * retry with a smaller step; errors of the arguments are fatal */
-    return st == WR_EDOM || st == WR_EINVAL ? (int)st : 1;
+  if (!(c->have_pose && kin->y == c->pose_y && kin->psi == c->pose_psi)) {
+    c->have_pose = 0;
+    c->solves++;
+    wr_status st = wr_load_solve(c->L, kin->y, kin->psi);
+    if (wr_is_error(st) || st == WR_NOCONTACT) {
+      c->failures++;
+      /* a wheel lifting off or no contact at a trial state: let the integrator
+       * retry with a smaller step; errors of the arguments are fatal */
+      return st == WR_EDOM || st == WR_EINVAL ? (int)st : 1;
+    }
+    c->have_pose = 1;
+    c->pose_y = kin->y;
+    c->pose_psi = kin->psi;
   }
   const wr_geom_state *s = wr_load_state(c->L);
   double fy = 0.0, mz = 0.0;
