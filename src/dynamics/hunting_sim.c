@@ -37,6 +37,13 @@
 #include "dynamics/hunting_internal.h"
 #include "wheelrail/hunting.h"
 
+/* The kick of an accepted split step: midpoint time, acceleration a(qm, v0),
+ * its velocity Jacobian, the start velocities (for the error estimate of the
+ * next step). */
+typedef struct split_kick {
+  double tm, a[2], J[4], v[2];
+} split_kick;
+
 struct wr_hunting_sim {
   wr_hunting_model m;
   wr_hunting_coef c;
@@ -55,6 +62,10 @@ struct wr_hunting_sim {
   double *pk_t, *pk_y;
   size_t npk, cappk;
   int lost;
+  /* adaptive split stepper: the last accepted kick and the pose-force rate */
+  int have_kick, have_rate;
+  split_kick kick;
+  double rate[2], rate_tau;
   /* counters */
   long nrhs, nsteps, nfailed, nretries;
   int retry_run;
@@ -62,8 +73,8 @@ struct wr_hunting_sim {
   wr_error err;
 };
 
-static const char *const stepper_names[] = {"rkf45",     "rkck",   "rk8pd", "rk4",
-                                            "rk4-fixed", "rk4imp", "msbdf"};
+static const char *const stepper_names[] = {"rkf45",  "rkck",  "rk8pd", "rk4", "rk4-fixed",
+                                            "rk4imp", "msbdf", "split", "split-fixed"};
 
 const char *wr_hunting_stepper_name(wr_hunting_stepper s) {
   if ((int)s < 0 || (size_t)s >= sizeof stepper_names / sizeof stepper_names[0]) {
@@ -101,6 +112,9 @@ static const gsl_odeiv2_step_type *step_type(wr_hunting_stepper s) {
       return gsl_odeiv2_step_rk4imp;
     case WR_HUNTING_MSBDF:
       return gsl_odeiv2_step_msbdf;
+    case WR_HUNTING_SPLIT:
+    case WR_HUNTING_SPLIT_FIXED:
+      return gsl_odeiv2_step_rk4; /* not used: the step is written out below */
   }
   return NULL;
 }
@@ -323,6 +337,7 @@ wr_status wr_hunting_sim_init(wr_hunting_sim *s, double V, const double x0[4]) {
   memcpy(s->x, x0, sizeof s->x);
   s->npk = 0;
   s->lost = 0;
+  s->have_kick = s->have_rate = 0;
   s->nrhs = s->nsteps = s->nfailed = s->nretries = 0;
   s->retry_run = 0;
   s->fatal = WR_OK;
@@ -400,8 +415,136 @@ static int rk4_step(wr_hunting_sim *s, double t, double h, double *x) {
   return GSL_SUCCESS;
 }
 
+/* 2x2 matrices, row-major: C = A B */
+static void mul2(const double A[4], const double B[4], double C[4]) {
+  double c0 = A[0] * B[0] + A[1] * B[2], c1 = A[0] * B[1] + A[1] * B[3];
+  double c2 = A[2] * B[0] + A[3] * B[2], c3 = A[2] * B[1] + A[3] * B[3];
+  C[0] = c0;
+  C[1] = c1;
+  C[2] = c2;
+  C[3] = c3;
+}
+
+/* phi1(Z) = Z^-1 (e^Z - I) and phi2(Z) = Z^-2 (e^Z - I - Z) of a 2x2 matrix Z
+ * (defined by their series, so also for a singular Z) by scaling and
+ * squaring: the series sum_j W^j / (j + k)! of W = Z / 2^m with |W| <= 1/2,
+ * then m doublings
+ *     phi2(2W) = ((e^W + I) phi2(W) + phi1(W)) / 4,
+ *     phi1(2W) = (e^W + I) phi1(W) / 2,   e^(2W) = (e^W)^2
+ * (from phi_k(Z) = int_0^1 e^((1 - s) Z) s^(k-1) / (k-1)! ds). */
+static void phi12_2x2(const double Z[4], double P1[4], double P2[4]) {
+  double nrm = fmax(fabs(Z[0]) + fabs(Z[1]), fabs(Z[2]) + fabs(Z[3])); /* infinity norm */
+  int m = 0;
+  double sc = 1.0;
+  while (nrm * sc > 0.5 && m < 60) {
+    sc *= 0.5;
+    ++m;
+  }
+  const double W[4] = {Z[0] * sc, Z[1] * sc, Z[2] * sc, Z[3] * sc};
+  /* 16 terms: |W| <= 1/2 leaves a remainder below 1e-19 */
+  double T[4] = {1.0, 0.0, 0.0, 1.0}, E[4] = {1.0, 0.0, 0.0, 1.0};
+  double f1 = 1.0, f2 = 0.5; /* 1 / (j + 1)!, 1 / (j + 2)! at j = 0 */
+  for (int i = 0; i < 4; ++i) {
+    P1[i] = T[i] * f1;
+    P2[i] = T[i] * f2;
+  }
+  for (int j = 1; j <= 16; ++j) {
+    mul2(T, W, T);
+    for (int i = 0; i < 4; ++i) {
+      T[i] /= j; /* W^j / j! */
+    }
+    f1 = 1.0 / (j + 1.0);
+    f2 = 1.0 / ((j + 1.0) * (j + 2.0));
+    for (int i = 0; i < 4; ++i) {
+      E[i] += T[i];
+      P1[i] += T[i] * f1;
+      P2[i] += T[i] * f2;
+    }
+  }
+  for (; m > 0; --m) {
+    double Ep[4] = {E[0] + 1.0, E[1], E[2], E[3] + 1.0}, Q[4];
+    mul2(Ep, P2, Q);
+    for (int i = 0; i < 4; ++i) {
+      P2[i] = 0.25 * (Q[i] + P1[i]);
+    }
+    mul2(Ep, P1, Q);
+    for (int i = 0; i < 4; ++i) {
+      P1[i] = 0.5 * Q[i];
+    }
+    mul2(E, E, E);
+  }
+}
+
+/* One step of the split stepper (see the file comment).  The pose-dependent
+ * forces are taken at the midpoint pose qm = q0 + h/2 v0, frozen over the
+ * step; the velocity dependence is linearised, a(qm, v) = a0 + J (v - v0)
+ * with a0 = a(qm, v0), J = d a / d v (qm, v0), and the linear system
+ * q' = v, v' = a0 + J (v - v0) is solved exactly over the step:
+ *     v1 = v0 + h phi1(h J) a0,   q1 = q0 + h v0 + h^2 phi2(h J) a0.
+ * Without stiffness this is q1 = q0 + h v0 + h^2/2 a(qm, v0) + O(h^3) and
+ * v1 = v0 + h a(qm, v0) + h^2/2 J a0 + O(h^3): second order.  With the fast
+ * relaxation of the creep forces (eigenvalues of J ~ -2 f22 / (m V), -2 f11
+ * l0^2 / (Iz V), far beyond 1/h at low speed) the velocity relaxes within the
+ * step to its kinematic value at qm and q1 = q0 + h v*(qm): the midpoint rule
+ * of the kinematic (Klingel) motion, second order again, where a step with
+ * the end velocity would lag by h/2.  The price of the frozen pose: the
+ * velocity at the end of a step is relaxed to qm, not q1 (in the stiff limit
+ * an O(h) lag of the velocities, not of the positions).  J by forward
+ * differences in yd and psid (steps of a creepage change of about 1e-6:
+ * lateral yd / V, longitudinal l0 psid / V).  All three calls of a step are
+ * at the pose qm: a provider that keeps its pose-dependent work (the profile
+ * provider's loaded wheelset) pays for one pose per step. */
+static int split_step(wr_hunting_sim *s, double t, double h, double *x, split_kick *k) {
+  double tm = t + 0.5 * h, xm[4], a0[4], ad[4];
+  xm[0] = x[0] + 0.5 * h * x[2];
+  xm[1] = x[1] + 0.5 * h * x[3];
+  xm[2] = x[2];
+  xm[3] = x[3];
+  int gs = rhs(tm, xm, a0, s);
+  if (gs != GSL_SUCCESS) {
+    return gs;
+  }
+  double Z[4], dv[2] = {1e-6 * s->V, 1e-6 * s->V / s->m.l0};
+  for (int j = 0; j < 2; ++j) {
+    double xp[4] = {xm[0], xm[1], xm[2], xm[3]};
+    xp[2 + j] += dv[j];
+    gs = rhs(tm, xp, ad, s);
+    if (gs != GSL_SUCCESS) {
+      return gs;
+    }
+    for (int i = 0; i < 2; ++i) {
+      Z[2 * i + j] = h * (ad[2 + i] - a0[2 + i]) / dv[j];
+    }
+  }
+  double P1[4], P2[4];
+  phi12_2x2(Z, P1, P2);
+  if (k != NULL) {
+    k->tm = tm;
+    k->a[0] = a0[2];
+    k->a[1] = a0[3];
+    for (int i = 0; i < 4; ++i) {
+      k->J[i] = Z[i] / h;
+    }
+    k->v[0] = x[2];
+    k->v[1] = x[3];
+  }
+  double a = a0[2], b = a0[3];
+  double v0 = x[2] + h * (P1[0] * a + P1[1] * b), v1 = x[3] + h * (P1[2] * a + P1[3] * b);
+  double q0 = x[0] + h * x[2] + h * h * (P2[0] * a + P2[1] * b);
+  double q1 = x[1] + h * x[3] + h * h * (P2[2] * a + P2[3] * b);
+  if (!isfinite(v0) || !isfinite(v1) || !isfinite(q0) || !isfinite(q1)) {
+    return GSL_FAILURE;
+  }
+  x[0] = q0;
+  x[1] = q1;
+  x[2] = v0;
+  x[3] = v1;
+  return GSL_SUCCESS;
+}
+
 static int fixed_step(wr_hunting_sim *s, double t, double h, double *x, int depth) {
-  int gs = rk4_step(s, t, h, x);
+  int gs = s->stepper == WR_HUNTING_SPLIT_FIXED ? split_step(s, t, h, x, NULL)
+                                                 : rk4_step(s, t, h, x);
   if (gs == GSL_SUCCESS) {
     s->retry_run = 0;
     return gs;
@@ -422,6 +565,95 @@ static int fixed_step(wr_hunting_sim *s, double t, double h, double *x, int dept
   return fixed_step(s, t + 0.5 * h, 0.5 * h, x, depth + 1);
 }
 
+/* Largest step of the adaptive split stepper [s]: at least ~30 steps per
+ * hunting period (0.15 .. 0.5 s here), so that the backward-looking error
+ * estimate below samples every cycle. */
+#define SPLIT_H_MAX 10e-3
+/* Smallest step before giving up [s]. */
+#define SPLIT_H_MIN 1e-9
+
+/* One accepted step of the adaptive split stepper, towards tout.  The step's
+ * error comes from the variation of the pose-dependent force that the
+ * frozen midpoint pose ignores: with a(t) = am + a' (t - tm) + a'' (t - tm)^2
+ * / 2 over the step, freezing it at am leaves the local errors
+ *     q: h^3 |a'| / 12,   v: h^3 |a''| / 24
+ * (the integrals of (h - t) (t - h/2) and (t - h/2)^2 / 2 over the step).  a'
+ * is the difference between this kick's acceleration and the last accepted
+ * one, carried to this kick's velocities by the last Jacobian (so that only
+ * the pose's part remains), over the time between the two midpoints; a'' is
+ * the difference of two such rates.  Scaled by atol + rtol |x| as GSL's
+ * standard control; accepted when the largest is <= 1; the next step is
+ * h 0.9 err^(-1/3), within [h / 5, 5 h] and SPLIT_H_MAX.  The estimate looks
+ * back one step: a kink of the force (a contact point jump) is seen in the
+ * step after the one that crossed it, which is then repeated with smaller
+ * steps.  A recoverable provider failure halves the step. */
+static int split_apply(wr_hunting_sim *s, double tout) {
+  for (;;) {
+    double h = fmin(s->h, tout - s->t);
+    int last = 0;
+    if (tout - (s->t + h) <= 1e-9 * h) {
+      h = tout - s->t;
+      last = 1;
+    }
+    double x1[4];
+    memcpy(x1, s->x, sizeof x1);
+    split_kick k;
+    int gs = split_step(s, s->t, h, x1, &k);
+    if (gs == GSL_EBADFUNC) {
+      return gs;
+    }
+    if (gs != GSL_SUCCESS) {
+      s->nfailed++;
+      s->h = 0.5 * h;
+      if (s->h < SPLIT_H_MIN) {
+        return GSL_FAILURE;
+      }
+      continue;
+    }
+    double err = 0.0, rate[2] = {0.0, 0.0}, tau = 0.0;
+    int have_rate = 0;
+    if (s->have_kick) {
+      const split_kick *p = &s->kick;
+      tau = k.tm - p->tm;
+      for (int i = 0; i < 2; ++i) {
+        double pred = p->a[i] + p->J[2 * i] * (k.v[0] - p->v[0]) + p->J[2 * i + 1] * (k.v[1] - p->v[1]);
+        rate[i] = (k.a[i] - pred) / tau;
+        double dq = s->atol_pos + s->rtol * fabs(x1[i]);
+        err = fmax(err, h * h * h / 12.0 * fabs(rate[i]) / dq);
+        if (s->have_rate) {
+          double a2 = (rate[i] - s->rate[i]) / (0.5 * (tau + s->rate_tau));
+          double dv = s->atol_vel + s->rtol * fabs(x1[2 + i]);
+          err = fmax(err, h * h * h / 24.0 * fabs(a2) / dv);
+        }
+      }
+      have_rate = 1;
+    }
+    if (!(err <= 1.0)) {
+      s->nfailed++;
+      s->h = h * (isfinite(err) ? fmax(0.2, 0.9 * pow(err, -1.0 / 3.0)) : 0.2);
+      if (s->h < SPLIT_H_MIN) {
+        return GSL_FAILURE;
+      }
+      continue;
+    }
+    s->t = last ? tout : s->t + h;
+    memcpy(s->x, x1, sizeof x1);
+    s->kick = k;
+    s->have_kick = 1;
+    if (have_rate) {
+      s->rate[0] = rate[0];
+      s->rate[1] = rate[1];
+      s->rate_tau = tau;
+      s->have_rate = 1;
+    }
+    /* a step cut short by tout does not shrink the next one */
+    double base = last ? fmax(h, s->h) : h;
+    double grow = err > 0.0 ? fmin(5.0, 0.9 * pow(err, -1.0 / 3.0)) : 5.0;
+    s->h = fmin(SPLIT_H_MAX, base * (last ? fmax(grow, 1.0) : grow));
+    return GSL_SUCCESS;
+  }
+}
+
 wr_status wr_hunting_sim_advance(wr_hunting_sim *s, double tout, double x[4]) {
   if (s == NULL || !s->ready) {
     return WR_EINVAL;
@@ -435,7 +667,9 @@ wr_status wr_hunting_sim_advance(wr_hunting_sim *s, double tout, double x[4]) {
     double t0 = s->t, x0[4];
     memcpy(x0, s->x, sizeof x0);
     int gs;
-    if (s->stepper == WR_HUNTING_RK4_FIXED) {
+    if (s->stepper == WR_HUNTING_SPLIT) {
+      gs = split_apply(s, tout);
+    } else if (s->stepper == WR_HUNTING_RK4_FIXED || s->stepper == WR_HUNTING_SPLIT_FIXED) {
       double h = fmin(s->h0, tout - s->t);
       /* avoid a sliver of a last step: stretch the step instead */
       if (tout - (s->t + h) < 1e-9 * s->h0) {
