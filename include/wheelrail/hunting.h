@@ -265,10 +265,11 @@ typedef enum wr_hunting_stepper {
   WR_HUNTING_RK4_FIXED, /* classical RK4 at the fixed step of _set_step (real time) */
   WR_HUNTING_RK4IMP,    /* implicit Gauss 4th order, adaptive (finite-difference Jacobian) */
   WR_HUNTING_MSBDF,     /* variable-order BDF (finite-difference Jacobian) */
-  WR_HUNTING_SPLIT,     /* adaptive, second order, one pose per step: the pose-dependent
-                           forces at the step's midpoint pose, the velocities' response
-                           (the fast creep relaxation) exactly; 3 provider calls per step
-                           at one pose (see docs/hunting.md) */
+  WR_HUNTING_SPLIT,     /* adaptive, second order, one new pose (y, psi) per step: the
+                           pose-dependent forces linear in time over the step, the
+                           velocities' response (the fast creep relaxation) exact; for the
+                           profile provider (see docs/hunting.md); 3 calls at the start,
+                           1 per trial step, 3 more at the pose of an accepted step */
   WR_HUNTING_SPLIT_FIXED /* the same at the fixed step of _set_step (real time) */
 } wr_hunting_stepper;
 
@@ -292,7 +293,8 @@ wr_status wr_hunting_sim_set_stepper(wr_hunting_sim *s, wr_hunting_stepper st);
 /* rtol in (0, 0.1]; atol_pos [m or rad] > 0; atol_vel [m/s or rad/s] > 0. */
 wr_status wr_hunting_sim_set_tolerances(wr_hunting_sim *s, double rtol, double atol_pos,
                                         double atol_vel);
-/* Initial step (adaptive steppers) or the step (WR_HUNTING_RK4_FIXED, WR_HUNTING_SPLIT_FIXED) [s], > 0. */
+/* Initial step (adaptive steppers) or the step (WR_HUNTING_RK4_FIXED,
+ * WR_HUNTING_SPLIT_FIXED) [s], > 0. */
 wr_status wr_hunting_sim_set_step(wr_hunting_sim *s, double h);
 /* Capacity of the peak record (allocates; >= 2). */
 wr_status wr_hunting_sim_set_max_peaks(wr_hunting_sim *s, size_t n);

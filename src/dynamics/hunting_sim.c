@@ -17,6 +17,23 @@
  * straight-track problem is autonomous).  The stepper choice is measured in
  * bench/hunting.c and discussed in docs/hunting.md.
  *
+ * Split steppers (split, split-fixed; written out here): for providers whose
+ * cost is in the pose (y, psi) -- the profile provider's rigid contact search
+ * and load sharing -- while the velocities enter only through the creepages.
+ * One new pose per step, at the step's end: the pose-dependent part of the
+ * acceleration is taken as linear in time between the two ends, the
+ * velocities' response to it through the linearisation a(q, v) = a(q, v0) +
+ * J (v - v0) is solved exactly (phi functions of h J, J = d a / d v by
+ * finite differences at the pose already solved), the end pose comes from a
+ * predictor with the last step's rate of the pose part.  Exact for the fast
+ * relaxation of the creep forces (eigenvalues ~ -2 f22 / (m V), far beyond
+ * 1/h at low speed: no stability limit on h there), second order with and
+ * without it (split_trial).  Calls: 3 at the start, then 1 per trial step
+ * (the new pose) and 3 more at the pose of an accepted step.  The error
+ * control looks forward (the new pose's acceleration against the
+ * extrapolation), so a kink or jump of the contact force rejects the step
+ * that crosses it.
+ *
  * Callback contract: a provider's > 0 return becomes a non-success GSL status,
  * on which gsl_odeiv2_evolve_apply restores the state and halves the step; we
  * allow WR_HUNTING_MAX_RETRIES such halvings in a row before giving up with
@@ -37,13 +54,6 @@
 #include "dynamics/hunting_internal.h"
 #include "wheelrail/hunting.h"
 
-/* The kick of an accepted split step: midpoint time, acceleration a(qm, v0),
- * its velocity Jacobian, the start velocities (for the error estimate of the
- * next step). */
-typedef struct split_kick {
-  double tm, a[2], J[4], v[2];
-} split_kick;
-
 struct wr_hunting_sim {
   wr_hunting_model m;
   wr_hunting_coef c;
@@ -62,10 +72,12 @@ struct wr_hunting_sim {
   double *pk_t, *pk_y;
   size_t npk, cappk;
   int lost;
-  /* adaptive split stepper: the last accepted kick and the pose-force rate */
-  int have_kick, have_rate;
-  split_kick kick;
-  double rate[2], rate_tau;
+  /* split steppers: at the current state, the acceleration sp_a = a(q, v) and
+   * its velocity Jacobian sp_J (valid when sp_ready); the rate of the pose's
+   * part of the acceleration over the last step, sp_r (when sp_have_r), and
+   * that step's size */
+  int sp_ready, sp_have_r;
+  double sp_a[2], sp_J[4], sp_r[2], sp_hlast;
   /* counters */
   long nrhs, nsteps, nfailed, nretries;
   int retry_run;
@@ -73,7 +85,7 @@ struct wr_hunting_sim {
   wr_error err;
 };
 
-static const char *const stepper_names[] = {"rkf45",  "rkck",  "rk8pd", "rk4", "rk4-fixed",
+static const char *const stepper_names[] = {"rkf45",  "rkck",  "rk8pd", "rk4",        "rk4-fixed",
                                             "rk4imp", "msbdf", "split", "split-fixed"};
 
 const char *wr_hunting_stepper_name(wr_hunting_stepper s) {
@@ -337,7 +349,7 @@ wr_status wr_hunting_sim_init(wr_hunting_sim *s, double V, const double x0[4]) {
   memcpy(s->x, x0, sizeof s->x);
   s->npk = 0;
   s->lost = 0;
-  s->have_kick = s->have_rate = 0;
+  s->sp_ready = s->sp_have_r = 0;
   s->nrhs = s->nsteps = s->nfailed = s->nretries = 0;
   s->retry_run = 0;
   s->fatal = WR_OK;
@@ -415,7 +427,7 @@ static int rk4_step(wr_hunting_sim *s, double t, double h, double *x) {
   return GSL_SUCCESS;
 }
 
-/* 2x2 matrices, row-major: C = A B */
+/* 2x2 matrices, row-major: C = A B (C may alias A or B). */
 static void mul2(const double A[4], const double B[4], double C[4]) {
   double c0 = A[0] * B[0] + A[1] * B[2], c1 = A[0] * B[1] + A[1] * B[3];
   double c2 = A[2] * B[0] + A[3] * B[2], c3 = A[2] * B[1] + A[3] * B[3];
@@ -425,14 +437,24 @@ static void mul2(const double A[4], const double B[4], double C[4]) {
   C[3] = c3;
 }
 
-/* phi1(Z) = Z^-1 (e^Z - I) and phi2(Z) = Z^-2 (e^Z - I - Z) of a 2x2 matrix Z
- * (defined by their series, so also for a singular Z) by scaling and
- * squaring: the series sum_j W^j / (j + k)! of W = Z / 2^m with |W| <= 1/2,
- * then m doublings
- *     phi2(2W) = ((e^W + I) phi2(W) + phi1(W)) / 4,
- *     phi1(2W) = (e^W + I) phi1(W) / 2,   e^(2W) = (e^W)^2
- * (from phi_k(Z) = int_0^1 e^((1 - s) Z) s^(k-1) / (k-1)! ds). */
-static void phi12_2x2(const double Z[4], double P1[4], double P2[4]) {
+/* y = A x for a 2x2 A. */
+static void mv2(const double A[4], const double x[2], double y[2]) {
+  double y0 = A[0] * x[0] + A[1] * x[1], y1 = A[2] * x[0] + A[3] * x[1];
+  y[0] = y0;
+  y[1] = y1;
+}
+
+/* phi_k(Z), k = 1 .. 4, of a 2x2 matrix Z: phi_k(Z) = sum_j Z^j / (j + k)!
+ * (phi1 = Z^-1 (e^Z - I), phi2 = Z^-2 (e^Z - I - Z), ...; defined by the
+ * series, so also for a singular Z, e.g. no creep), by scaling and squaring:
+ * the series of W = Z / 2^m with |W| <= 1/2, then m doublings
+ *     phi4(2W) = ((e^W + I) phi4 + phi3 + phi2 / 2 + phi1 / 6) / 16,
+ *     phi3(2W) = ((e^W + I) phi3 + phi2 + phi1 / 2) / 8,
+ *     phi2(2W) = ((e^W + I) phi2 + phi1) / 4,
+ *     phi1(2W) = (e^W + I) phi1 / 2,   e^(2W) = (e^W)^2
+ * (all of W on the right; from h^k phi_k(h Z) = int_0^h e^((h - t) Z)
+ * t^(k-1) / (k-1)! dt).  P[k-1] receives phi_k. */
+static void phi_2x2(const double Z[4], double P[4][4]) {
   double nrm = fmax(fabs(Z[0]) + fabs(Z[1]), fabs(Z[2]) + fabs(Z[3])); /* infinity norm */
   int m = 0;
   double sc = 1.0;
@@ -443,108 +465,205 @@ static void phi12_2x2(const double Z[4], double P1[4], double P2[4]) {
   const double W[4] = {Z[0] * sc, Z[1] * sc, Z[2] * sc, Z[3] * sc};
   /* 16 terms: |W| <= 1/2 leaves a remainder below 1e-19 */
   double T[4] = {1.0, 0.0, 0.0, 1.0}, E[4] = {1.0, 0.0, 0.0, 1.0};
-  double f1 = 1.0, f2 = 0.5; /* 1 / (j + 1)!, 1 / (j + 2)! at j = 0 */
-  for (int i = 0; i < 4; ++i) {
-    P1[i] = T[i] * f1;
-    P2[i] = T[i] * f2;
+  const double f0[4] = {1.0, 0.5, 1.0 / 6.0, 1.0 / 24.0};
+  for (int k = 0; k < 4; ++k) {
+    for (int i = 0; i < 4; ++i) {
+      P[k][i] = T[i] * f0[k];
+    }
   }
   for (int j = 1; j <= 16; ++j) {
     mul2(T, W, T);
+    double f = 1.0;
     for (int i = 0; i < 4; ++i) {
       T[i] /= j; /* W^j / j! */
-    }
-    f1 = 1.0 / (j + 1.0);
-    f2 = 1.0 / ((j + 1.0) * (j + 2.0));
-    for (int i = 0; i < 4; ++i) {
       E[i] += T[i];
-      P1[i] += T[i] * f1;
-      P2[i] += T[i] * f2;
+    }
+    for (int k = 0; k < 4; ++k) {
+      f /= j + k + 1.0; /* j! / (j + k + 1)! */
+      for (int i = 0; i < 4; ++i) {
+        P[k][i] += T[i] * f;
+      }
     }
   }
   for (; m > 0; --m) {
     double Ep[4] = {E[0] + 1.0, E[1], E[2], E[3] + 1.0}, Q[4];
-    mul2(Ep, P2, Q);
+    mul2(Ep, P[3], Q);
     for (int i = 0; i < 4; ++i) {
-      P2[i] = 0.25 * (Q[i] + P1[i]);
+      P[3][i] = (Q[i] + P[2][i] + P[1][i] / 2.0 + P[0][i] / 6.0) / 16.0;
     }
-    mul2(Ep, P1, Q);
+    mul2(Ep, P[2], Q);
     for (int i = 0; i < 4; ++i) {
-      P1[i] = 0.5 * Q[i];
+      P[2][i] = (Q[i] + P[1][i] + P[0][i] / 2.0) / 8.0;
+    }
+    mul2(Ep, P[1], Q);
+    for (int i = 0; i < 4; ++i) {
+      P[1][i] = (Q[i] + P[0][i]) / 4.0;
+    }
+    mul2(Ep, P[0], Q);
+    for (int i = 0; i < 4; ++i) {
+      P[0][i] = Q[i] / 2.0;
     }
     mul2(E, E, E);
   }
 }
 
-/* One step of the split stepper (see the file comment).  The pose-dependent
- * forces are taken at the midpoint pose qm = q0 + h/2 v0, frozen over the
- * step; the velocity dependence is linearised, a(qm, v) = a0 + J (v - v0)
- * with a0 = a(qm, v0), J = d a / d v (qm, v0), and the linear system
- * q' = v, v' = a0 + J (v - v0) is solved exactly over the step:
- *     v1 = v0 + h phi1(h J) a0,   q1 = q0 + h v0 + h^2 phi2(h J) a0.
- * Without stiffness this is q1 = q0 + h v0 + h^2/2 a(qm, v0) + O(h^3) and
- * v1 = v0 + h a(qm, v0) + h^2/2 J a0 + O(h^3): second order.  With the fast
- * relaxation of the creep forces (eigenvalues of J ~ -2 f22 / (m V), -2 f11
- * l0^2 / (Iz V), far beyond 1/h at low speed) the velocity relaxes within the
- * step to its kinematic value at qm and q1 = q0 + h v*(qm): the midpoint rule
- * of the kinematic (Klingel) motion, second order again, where a step with
- * the end velocity would lag by h/2.  The price of the frozen pose: the
- * velocity at the end of a step is relaxed to qm, not q1 (in the stiff limit
- * an O(h) lag of the velocities, not of the positions).  J by forward
- * differences in yd and psid (steps of a creepage change of about 1e-6:
- * lateral yd / V, longitudinal l0 psid / V).  All three calls of a step are
- * at the pose qm: a provider that keeps its pose-dependent work (the profile
- * provider's loaded wheelset) pays for one pose per step. */
-static int split_step(wr_hunting_sim *s, double t, double h, double *x, split_kick *k) {
-  double tm = t + 0.5 * h, xm[4], a0[4], ad[4];
-  xm[0] = x[0] + 0.5 * h * x[2];
-  xm[1] = x[1] + 0.5 * h * x[3];
-  xm[2] = x[2];
-  xm[3] = x[3];
-  int gs = rhs(tm, xm, a0, s);
+/* The acceleration a = (ydd, psidd) at the state x and its Jacobian d a / d v
+ * by forward differences in yd and psid (steps of a creepage change of about
+ * 1e-6: lateral yd / V, longitudinal l0 psid / V); three provider calls at
+ * the pose of x. */
+static int split_eval(wr_hunting_sim *s, double t, const double *x, double a[2], double J[4]) {
+  double f0[4], f1[4];
+  int gs = rhs(t, x, f0, s);
   if (gs != GSL_SUCCESS) {
     return gs;
   }
-  double Z[4], dv[2] = {1e-6 * s->V, 1e-6 * s->V / s->m.l0};
+  const double dv[2] = {1e-6 * s->V, 1e-6 * s->V / s->m.l0};
   for (int j = 0; j < 2; ++j) {
-    double xp[4] = {xm[0], xm[1], xm[2], xm[3]};
+    double xp[4] = {x[0], x[1], x[2], x[3]};
     xp[2 + j] += dv[j];
-    gs = rhs(tm, xp, ad, s);
+    gs = rhs(t, xp, f1, s);
     if (gs != GSL_SUCCESS) {
       return gs;
     }
-    for (int i = 0; i < 2; ++i) {
-      Z[2 * i + j] = h * (ad[2 + i] - a0[2 + i]) / dv[j];
-    }
+    J[j] = (f1[2] - f0[2]) / dv[j];
+    J[2 + j] = (f1[3] - f0[3]) / dv[j];
   }
-  double P1[4], P2[4];
-  phi12_2x2(Z, P1, P2);
-  if (k != NULL) {
-    k->tm = tm;
-    k->a[0] = a0[2];
-    k->a[1] = a0[3];
-    for (int i = 0; i < 4; ++i) {
-      k->J[i] = Z[i] / h;
-    }
-    k->v[0] = x[2];
-    k->v[1] = x[3];
-  }
-  double a = a0[2], b = a0[3];
-  double v0 = x[2] + h * (P1[0] * a + P1[1] * b), v1 = x[3] + h * (P1[2] * a + P1[3] * b);
-  double q0 = x[0] + h * x[2] + h * h * (P2[0] * a + P2[1] * b);
-  double q1 = x[1] + h * x[3] + h * h * (P2[2] * a + P2[3] * b);
-  if (!isfinite(v0) || !isfinite(v1) || !isfinite(q0) || !isfinite(q1)) {
-    return GSL_FAILURE;
-  }
-  x[0] = q0;
-  x[1] = q1;
-  x[2] = v0;
-  x[3] = v1;
+  a[0] = f0[2];
+  a[1] = f0[3];
   return GSL_SUCCESS;
 }
 
+/* One trial step of the split steppers from (t, x) over h (see the file
+ * comment): the pose-dependent part of the acceleration is taken as linear in
+ * time over the step, from its value at the start to that at the end pose;
+ * the velocities' response to it through a(q, v) = a(q, v0) + J (v - v0) is
+ * exact.  With a0 = a(q0, v0), J = d a / d v there, r the rate of the pose
+ * part over the last step (0 on the first):
+ *     q1 = q0 + h v0 + h^2 phi2(hJ) a0 + h^3 phi3(hJ) r            (predictor)
+ *     ae = a(q1, v0)                         (the one new pose of the step)
+ *     v1 = v0 + h phi1(hJ) a0 + h phi2(hJ) (ae - a0).
+ * The pose part of a over the step is then a0 + r t in the predictor and
+ * a0 + (ae - a0) t / h in the velocity update, ae - a0 being the pose's part
+ * exactly (both at v0).  Without stiffness: q1 = q0 + h v0 + h^2/2 a0 +
+ * h^3/6 r, v1 = v0 + h (a0 + ae)/2 + O(h^3): velocity Verlet with a
+ * second-order position predictor.  In the stiff limit (the fast creep
+ * relaxation, h |J| >> 1) the velocities are their kinematic values v*(q)
+ * at each end and q1 = q0 + h (3 v*(q0) - v*(q_-1))/2: the two-step
+ * Adams-Bashforth rule of the kinematic (Klingel) motion -- second order
+ * both ways.  The local errors, from the deviation d = ae - a0 - h r of the
+ * new pose's acceleration from the extrapolation (d = a'' h (h + hl) / 2 for
+ * a smooth a(t), hl the last step):
+ *     q: h^4 (hl/2 phi3 + h phi4) a'',   v: h^3 (phi3 - phi2/2) a''
+ * (the forcings a'' hl/2 t + a'' t^2/2 and a'' (t^2 - h t)/2 left out,
+ * through e^((h - t) J)); on the first step (no r) d = a' h and the q error
+ * is h^2 phi3 d.  *eq, *ev: those errors scaled by atol + rtol |x|, the
+ * larger component of each. */
+static int split_trial(wr_hunting_sim *s, double t, double h, const double *x0, double *x1,
+                       double ae[2], double *eq, double *ev) {
+  double Z[4], P[4][4];
+  for (int i = 0; i < 4; ++i) {
+    Z[i] = h * s->sp_J[i];
+  }
+  phi_2x2(Z, P);
+  const double *a0 = s->sp_a, zero[2] = {0.0, 0.0};
+  const double *r = s->sp_have_r ? s->sp_r : zero;
+  double p2a[2], p3r[2], p1a[2];
+  mv2(P[1], a0, p2a);
+  mv2(P[2], r, p3r);
+  mv2(P[0], a0, p1a);
+  double h2 = h * h, h3 = h2 * h;
+  x1[0] = x0[0] + h * x0[2] + h2 * p2a[0] + h3 * p3r[0];
+  x1[1] = x0[1] + h * x0[3] + h2 * p2a[1] + h3 * p3r[1];
+  x1[2] = x0[2];
+  x1[3] = x0[3];
+  double f[4];
+  int gs = rhs(t + h, x1, f, s);
+  if (gs != GSL_SUCCESS) {
+    return gs;
+  }
+  ae[0] = f[2];
+  ae[1] = f[3];
+  double da[2] = {ae[0] - a0[0], ae[1] - a0[1]}, p2d[2];
+  mv2(P[1], da, p2d);
+  x1[2] = x0[2] + h * (p1a[0] + p2d[0]);
+  x1[3] = x0[3] + h * (p1a[1] + p2d[1]);
+  if (!isfinite(x1[0]) || !isfinite(x1[1]) || !isfinite(x1[2]) || !isfinite(x1[3])) {
+    return GSL_FAILURE;
+  }
+  double d[2] = {da[0] - h * r[0], da[1] - h * r[1]}, Eq[2], Ev[2];
+  if (s->sp_have_r) {
+    /* a'' = 2 d / (h (h + hl)) */
+    double hl = s->sp_hlast, c = 2.0 / (h * (h + hl)), Fq[4], Fv[4];
+    for (int i = 0; i < 4; ++i) {
+      Fq[i] = h3 * (0.5 * hl * P[2][i] + h * P[3][i]) * c;
+      Fv[i] = h3 * (P[2][i] - 0.5 * P[1][i]) * c;
+    }
+    mv2(Fq, d, Eq);
+    mv2(Fv, d, Ev);
+  } else {
+    mv2(P[2], d, Eq);
+    Eq[0] *= h2;
+    Eq[1] *= h2;
+    Ev[0] = Ev[1] = 0.0;
+  }
+  *eq = fmax(fabs(Eq[0]) / (s->atol_pos + s->rtol * fabs(x1[0])),
+             fabs(Eq[1]) / (s->atol_pos + s->rtol * fabs(x1[1])));
+  *ev = fmax(fabs(Ev[0]) / (s->atol_vel + s->rtol * fabs(x1[2])),
+             fabs(Ev[1]) / (s->atol_vel + s->rtol * fabs(x1[3])));
+  return GSL_SUCCESS;
+}
+
+/* Accept the trial step x0 -> x1 over h: the rate of the pose part, and the
+ * acceleration and Jacobian at the new state (three calls, at the pose just
+ * solved).  On a provider failure the state is left at x0 (the caller
+ * retries with a smaller step). */
+static int split_accept(wr_hunting_sim *s, double t1, double h, const double *x1,
+                        const double ae[2]) {
+  double a[2], J[4];
+  int gs = split_eval(s, t1, x1, a, J);
+  if (gs != GSL_SUCCESS) {
+    return gs;
+  }
+  s->sp_r[0] = (ae[0] - s->sp_a[0]) / h;
+  s->sp_r[1] = (ae[1] - s->sp_a[1]) / h;
+  s->sp_have_r = 1;
+  s->sp_hlast = h;
+  memcpy(s->sp_a, a, sizeof a);
+  memcpy(s->sp_J, J, sizeof J);
+  return GSL_SUCCESS;
+}
+
+/* The split steppers' data at the current state, once after _init. */
+static int split_start(wr_hunting_sim *s) {
+  if (s->sp_ready) {
+    return GSL_SUCCESS;
+  }
+  int gs = split_eval(s, s->t, s->x, s->sp_a, s->sp_J);
+  if (gs == GSL_SUCCESS) {
+    s->sp_ready = 1;
+    s->sp_have_r = 0;
+  }
+  return gs;
+}
+
+/* A fixed split step (no error control), x updated on success. */
+static int split_fixed(wr_hunting_sim *s, double t, double h, double *x) {
+  double x1[4], ae[2], eq, ev;
+  int gs = split_start(s);
+  if (gs == GSL_SUCCESS) {
+    gs = split_trial(s, t, h, x, x1, ae, &eq, &ev);
+  }
+  if (gs == GSL_SUCCESS) {
+    gs = split_accept(s, t + h, h, x1, ae);
+  }
+  if (gs == GSL_SUCCESS) {
+    memcpy(x, x1, sizeof x1);
+  }
+  return gs;
+}
+
 static int fixed_step(wr_hunting_sim *s, double t, double h, double *x, int depth) {
-  int gs = s->stepper == WR_HUNTING_SPLIT_FIXED ? split_step(s, t, h, x, NULL)
-                                                 : rk4_step(s, t, h, x);
+  int gs = s->stepper == WR_HUNTING_SPLIT_FIXED ? split_fixed(s, t, h, x) : rk4_step(s, t, h, x);
   if (gs == GSL_SUCCESS) {
     s->retry_run = 0;
     return gs;
@@ -566,71 +685,52 @@ static int fixed_step(wr_hunting_sim *s, double t, double h, double *x, int dept
 }
 
 /* Largest step of the adaptive split stepper [s]: at least ~30 steps per
- * hunting period (0.15 .. 0.5 s here), so that the backward-looking error
- * estimate below samples every cycle. */
+ * hunting period (0.15 .. 0.5 s here). */
 #define SPLIT_H_MAX 10e-3
 /* Smallest step before giving up [s]. */
 #define SPLIT_H_MIN 1e-9
+/* Safety factor of the step-size choice. */
+#define SPLIT_SAFETY 0.9
 
-/* One accepted step of the adaptive split stepper, towards tout.  The step's
- * error comes from the variation of the pose-dependent force that the
- * frozen midpoint pose ignores: with a(t) = am + a' (t - tm) + a'' (t - tm)^2
- * / 2 over the step, freezing it at am leaves the local errors
- *     q: h^3 |a'| / 12,   v: h^3 |a''| / 24
- * (the integrals of (h - t) (t - h/2) and (t - h/2)^2 / 2 over the step).  a'
- * is the difference between this kick's acceleration and the last accepted
- * one, carried to this kick's velocities by the last Jacobian (so that only
- * the pose's part remains), over the time between the two midpoints; a'' is
- * the difference of two such rates.  Scaled by atol + rtol |x| as GSL's
- * standard control; accepted when the largest is <= 1; the next step is
- * h 0.9 err^(-1/3), within [h / 5, 5 h] and SPLIT_H_MAX.  The estimate looks
- * back one step: a kink of the force (a contact point jump) is seen in the
- * step after the one that crossed it, which is then repeated with smaller
- * steps.  A recoverable provider failure halves the step. */
+/* One accepted step of the adaptive split stepper, towards tout.  Error
+ * control on the local errors of split_trial, scaled as GSL's standard
+ * control (atol + rtol |x|, positions and velocities apart): accepted when
+ * the larger is <= 1; the next step is h SPLIT_SAFETY err^(-1/3), within
+ * [h / 5, 5 h] and SPLIT_H_MAX.  The estimate looks forward: the new pose's
+ * acceleration against the extrapolation, so a kink or a jump of the force
+ * within the step (a contact point jump, the flange) rejects it.  A rejected
+ * step costs one provider call (its pose); an accepted one four.  A
+ * recoverable provider failure halves the step. */
 static int split_apply(wr_hunting_sim *s, double tout) {
+  int gs = split_start(s);
+  if (gs != GSL_SUCCESS) {
+    return gs;
+  }
   for (;;) {
-    double h = fmin(s->h, tout - s->t);
+    /* to tout in one step if it is within reach, in two equal ones if within
+     * two: no sliver of a step before an output time */
+    double rest = tout - s->t, h = s->h;
     int last = 0;
-    if (tout - (s->t + h) <= 1e-9 * h) {
-      h = tout - s->t;
+    if (rest <= h * (1.0 + 1e-9)) {
+      h = rest;
       last = 1;
+    } else if (rest < 2.0 * h) {
+      h = 0.5 * rest;
     }
-    double x1[4];
-    memcpy(x1, s->x, sizeof x1);
-    split_kick k;
-    int gs = split_step(s, s->t, h, x1, &k);
+    double x1[4], ae[2], eq = 0.0, ev = 0.0;
+    gs = split_trial(s, s->t, h, s->x, x1, ae, &eq, &ev);
+    double err = fmax(eq, ev);
+    if (gs == GSL_SUCCESS && err <= 1.0) {
+      gs = split_accept(s, last ? tout : s->t + h, h, x1, ae);
+    }
     if (gs == GSL_EBADFUNC) {
       return gs;
     }
-    if (gs != GSL_SUCCESS) {
+    if (gs != GSL_SUCCESS || !(err <= 1.0)) {
       s->nfailed++;
-      s->h = 0.5 * h;
-      if (s->h < SPLIT_H_MIN) {
-        return GSL_FAILURE;
-      }
-      continue;
-    }
-    double err = 0.0, rate[2] = {0.0, 0.0}, tau = 0.0;
-    int have_rate = 0;
-    if (s->have_kick) {
-      const split_kick *p = &s->kick;
-      tau = k.tm - p->tm;
-      for (int i = 0; i < 2; ++i) {
-        double pred = p->a[i] + p->J[2 * i] * (k.v[0] - p->v[0]) + p->J[2 * i + 1] * (k.v[1] - p->v[1]);
-        rate[i] = (k.a[i] - pred) / tau;
-        double dq = s->atol_pos + s->rtol * fabs(x1[i]);
-        err = fmax(err, h * h * h / 12.0 * fabs(rate[i]) / dq);
-        if (s->have_rate) {
-          double a2 = (rate[i] - s->rate[i]) / (0.5 * (tau + s->rate_tau));
-          double dv = s->atol_vel + s->rtol * fabs(x1[2 + i]);
-          err = fmax(err, h * h * h / 24.0 * fabs(a2) / dv);
-        }
-      }
-      have_rate = 1;
-    }
-    if (!(err <= 1.0)) {
-      s->nfailed++;
-      s->h = h * (isfinite(err) ? fmax(0.2, 0.9 * pow(err, -1.0 / 3.0)) : 0.2);
+      s->h = gs != GSL_SUCCESS || !isfinite(err)
+                 ? 0.5 * h
+                 : h * fmax(0.2, SPLIT_SAFETY * pow(err, -1.0 / 3.0));
       if (s->h < SPLIT_H_MIN) {
         return GSL_FAILURE;
       }
@@ -638,18 +738,11 @@ static int split_apply(wr_hunting_sim *s, double tout) {
     }
     s->t = last ? tout : s->t + h;
     memcpy(s->x, x1, sizeof x1);
-    s->kick = k;
-    s->have_kick = 1;
-    if (have_rate) {
-      s->rate[0] = rate[0];
-      s->rate[1] = rate[1];
-      s->rate_tau = tau;
-      s->have_rate = 1;
+    /* a step cut short by tout leaves the step size as it was */
+    if (!last || h > s->h) {
+      double grow = err > 0.0 ? fmin(5.0, SPLIT_SAFETY * pow(err, -1.0 / 3.0)) : 5.0;
+      s->h = fmin(SPLIT_H_MAX, h * grow);
     }
-    /* a step cut short by tout does not shrink the next one */
-    double base = last ? fmax(h, s->h) : h;
-    double grow = err > 0.0 ? fmin(5.0, 0.9 * pow(err, -1.0 / 3.0)) : 5.0;
-    s->h = fmin(SPLIT_H_MAX, base * (last ? fmax(grow, 1.0) : grow));
     return GSL_SUCCESS;
   }
 }

@@ -5,8 +5,8 @@
  *    x0 (gsl_linalg_exponential_ss), linear conical provider, model B at
  *    50 m/s; split-fixed converges at second order (error ratio ~4 per
  *    halving of h);
- *  - stiffness: at 5 m/s the creep relaxation eigenvalues are ~ -2000 1/s,
- *    where rk4-fixed needs h < 1.4 ms; split-fixed at h = 10 ms (h |eig| ~ 20)
+ *  - stiffness: at 5 m/s the fastest creep relaxation eigenvalue is -2800 1/s,
+ *    where rk4-fixed needs h < 2.8 / 2800 = 1 ms; split-fixed at h = 10 ms (h |eig| ~ 20)
  *    stays within 2e-4 of y0 of the exact solution, and is not worse than at
  *    5 ms by more than second order says;
  *  - the limit cycle of model C (flanged provider) at 306 km/h with split at
@@ -14,9 +14,11 @@
  *    within 3 % (docs/hunting.md: 7.92 mm, 13.4 kN);
  *  - the profile provider at an unchanged pose: the same forces without a new
  *    solve, and at the same pose with other velocities the forces of a fresh
- *    provider (the reuse is exact); each stepper's three calls per step share
- *    one solve;
- *  - names and the callback contract's halving. */
+ *    provider (the reuse is exact); the split steppers' calls of a step share
+ *    one solve (3 calls at the start, then 4 per accepted step at its end pose,
+ *    1 per rejected step);
+ *  - names, and the callback contract: recoverable failures of the provider
+ *    (every 11th call) are retried with a smaller step, same answer. */
 #include <gsl/gsl_linalg.h>
 #include <gsl/gsl_matrix.h>
 #include <math.h>
@@ -69,19 +71,20 @@ static void test_linear(void) {
   /* the same bound as the other steppers in test_hunting_sim.c (measured 1.0e-4) */
   CHECK_NEAR("split: y(1 s) = expm(A t) x0 to 2e-4 of y0 (rtol 1e-6)", x[0], xe[0], 2e-7);
   CHECK_NEAR("split: psi(1 s)", x[1], xe[1], 2e-7);
-  CHECK("split: three calls per attempted step", ss.nrhs == 3 * (ss.nsteps + ss.nfailed));
+  CHECK("split: 3 calls at the start, 4 per accepted step, 1 per rejected one",
+        ss.nrhs == 3 + 4 * ss.nsteps + ss.nfailed);
 
   CHECK_STATUS("split-fixed", wr_hunting_sim_set_stepper(s, WR_HUNTING_SPLIT_FIXED), WR_OK);
   double e[3];
-  const double hs[3] = {2e-3, 1e-3, 0.5e-3};
+  const double hs[3] = {0.5e-3, 0.25e-3, 0.125e-3}; /* the asymptotic range */
   for (int i = 0; i < 3; ++i) {
     wr_hunting_sim_set_step(s, hs[i]);
     CHECK_STATUS("split-fixed: advance", run_to(s, 50.0, x0, 1.0, x, &ss), WR_OK);
     e[i] = fabs(x[0] - xe[0]);
   }
-  printf("split-fixed at 50 m/s: error y %.2e, %.2e, %.2e of y0 at h = 2, 1, 0.5 ms\n", e[0] / x0[0],
-         e[1] / x0[0], e[2] / x0[0]);
-  CHECK_NEAR("split-fixed h = 0.5 ms: y(1 s) to 2e-4 of y0", x[0], xe[0], 2e-7);
+  printf("split-fixed at 50 m/s: error y %.2e, %.2e, %.2e of y0 at h = 0.5, 0.25, 0.125 ms\n",
+         e[0] / x0[0], e[1] / x0[0], e[2] / x0[0]);
+  CHECK_NEAR("split-fixed h = 0.125 ms: y(1 s) to 2e-4 of y0", x[0], xe[0], 2e-7);
   CHECK("split-fixed: second order (error ratio 3 .. 5.5 per halving)",
         e[0] / e[1] > 3.0 && e[0] / e[1] < 5.5 && e[1] / e[2] > 3.0 && e[1] / e[2] < 5.5);
 
@@ -99,9 +102,10 @@ static void test_linear(void) {
   wr_hunting_sim_set_step(s, 5e-3);
   run_to(s, 5.0, x0, 1.0, x, &ss);
   double e5 = fabs(x[0] - xe[0]);
-  printf("split-fixed at 5 m/s (fastest eigenvalue %.0f 1/s): error y %.2e / %.2e of y0 at "
-         "h = 10 / 5 ms\n",
-         eigmin, e10 / x0[0], e5 / x0[0]);
+  printf(
+      "split-fixed at 5 m/s (fastest eigenvalue %.0f 1/s): error y %.2e / %.2e of y0 at "
+      "h = 10 / 5 ms\n",
+      eigmin, e10 / x0[0], e5 / x0[0]);
   CHECK("5 m/s is stiff for explicit steps: h |eig| > 10 at 10 ms", -eigmin * 10e-3 > 10.0);
   CHECK("split-fixed, stiff, h = 10 ms: y(1 s) to 2e-4 of y0", e10 < 2e-4 * x0[0]);
   CHECK("split-fixed, stiff: no worse than second order between 5 and 10 ms", e10 < 5.5 * e5);
@@ -115,6 +119,48 @@ static void test_linear(void) {
   CHECK("name", strcmp(wr_hunting_stepper_name(WR_HUNTING_SPLIT_FIXED), "split-fixed") == 0);
 }
 
+/* every `every`-th call fails (recoverable) */
+typedef struct fault {
+  long calls, every;
+} fault;
+
+static int faulty(const wr_hunting_model *m, const wr_hunting_kin *k, wr_hunting_forces *f,
+                  void *ud) {
+  fault *q = ud;
+  if (++q->calls % q->every == 0) {
+    return 1;
+  }
+  return wr_hunting_contact_linear(m, k, f, NULL);
+}
+
+static void test_faults(void) {
+  wr_hunting_model m;
+  wr_hunting_model_builtin("B", &m);
+  const double x0[4] = {1e-3, 0.0, 0.0, 0.0};
+  double xe[4], x[4];
+  exact_linear(&m, 50.0, x0, 1.0, xe);
+  for (int k = 0; k < 2; ++k) {
+    /* every 11th call: a step takes 4 calls, so that with period 7 more than
+     * half of the retries would fail again and the step would shrink without
+     * end (a real provider's failures depend on the state, not on the count;
+     * test_hunting_sim.c does the same for rk4-fixed) */
+    fault q = {0, 11};
+    wr_hunting_sim *s;
+    wr_hunting_sim_create(&m, faulty, &q, &s);
+    wr_hunting_sim_set_stepper(s, k == 0 ? WR_HUNTING_SPLIT : WR_HUNTING_SPLIT_FIXED);
+    wr_hunting_sim_set_tolerances(s, 1e-6, 1e-9, 1e-8);
+    wr_hunting_sim_set_step(s, 0.25e-3);
+    wr_hunting_stats ss;
+    CHECK_STATUS("recoverable failures: advance succeeds", run_to(s, 50.0, x0, 1.0, x, &ss), WR_OK);
+    printf("%s with every 11th call failing: %ld retries, %ld rejected steps\n",
+           wr_hunting_stepper_name(k == 0 ? WR_HUNTING_SPLIT : WR_HUNTING_SPLIT_FIXED), ss.nretries,
+           ss.nfailed);
+    CHECK("recoverable failures were retried", ss.nretries > 10);
+    CHECK_NEAR("recoverable failures: y(1 s) still to 2e-4 of y0", x[0], xe[0], 2e-7);
+    wr_hunting_sim_free(s);
+  }
+}
+
 static void test_limit_cycle(void) {
   wr_hunting_model m;
   wr_hunting_model_builtin("C", &m);
@@ -124,14 +170,14 @@ static void test_limit_cycle(void) {
     wr_hunting_sim_create(&m, wr_hunting_contact_flange, NULL, &s);
     wr_hunting_sim_set_stepper(s, k == 0 ? WR_HUNTING_RKF45 : WR_HUNTING_SPLIT);
     double x0[4] = {8e-3, 0.0, 0.0, 0.0};
-    CHECK_STATUS("limit cycle", wr_hunting_limit_cycle(s, 85.0, x0, 15.0, 2.0, 1e-3, &c[k]),
-                 WR_OK);
+    CHECK_STATUS("limit cycle", wr_hunting_limit_cycle(s, 85.0, x0, 15.0, 2.0, 1e-3, &c[k]), WR_OK);
     wr_hunting_stats ss;
     wr_hunting_sim_get_stats(s, &ss);
-    printf("C at 306 km/h, %s: |y| %.4f mm, %.4f Hz, flange %.3f kN (%ld calls, measuring "
-           "window)\n",
-           wr_hunting_stepper_name(k == 0 ? WR_HUNTING_RKF45 : WR_HUNTING_SPLIT), c[k].y_amp * 1e3,
-           c[k].freq, c[k].fyflange_max * 1e-3, ss.nrhs);
+    printf(
+        "C at 306 km/h, %s: |y| %.4f mm, %.4f Hz, flange %.3f kN (%ld calls, measuring "
+        "window)\n",
+        wr_hunting_stepper_name(k == 0 ? WR_HUNTING_RKF45 : WR_HUNTING_SPLIT), c[k].y_amp * 1e3,
+        c[k].freq, c[k].fyflange_max * 1e-3, ss.nrhs);
     wr_hunting_sim_free(s);
   }
   CHECK_REL("split: limit-cycle amplitude as rkf45 (1 %)", c[1].y_amp, c[0].y_amp, 0.01);
@@ -147,9 +193,9 @@ static void test_profile_reuse(void) {
   wr_hunting_model m;
   wr_hunting_model_builtin("C", &m);
   wr_hunting_profile_contact *pc = NULL, *fresh = NULL;
-  CHECK_STATUS("provider", wr_hunting_profile_contact_alloc(wp, rp, NULL, NULL,
-                                                            WR_NORMAL_MULTI_HERTZ, WR_CREEP_FASTSIM,
-                                                            m.W, m.E, m.nu, m.mu, &pc, &err),
+  CHECK_STATUS("provider",
+               wr_hunting_profile_contact_alloc(wp, rp, NULL, NULL, WR_NORMAL_MULTI_HERTZ,
+                                                WR_CREEP_FASTSIM, m.W, m.E, m.nu, m.mu, &pc, &err),
                WR_OK);
   wr_hunting_kin k = {0.0, 20.0, 20.0 / m.r0, 3e-3, 1e-3, 0.02, -0.05, 1};
   wr_hunting_forces f1, f2, f3, f4;
@@ -157,17 +203,17 @@ static void test_profile_reuse(void) {
   long n1 = wr_hunting_profile_contact_solves(pc);
   CHECK("second call at the same state", wr_hunting_contact_profile(&m, &k, &f2, pc) == 0);
   CHECK("same pose: no new solve", wr_hunting_profile_contact_solves(pc) == n1);
-  CHECK("same state: identical forces", f1.fy == f2.fy && f1.mz == f2.mz &&
-                                            f1.wheel[1].fn == f2.wheel[1].fn);
+  CHECK("same state: identical forces",
+        f1.fy == f2.fy && f1.mz == f2.mz && f1.wheel[1].fn == f2.wheel[1].fn);
   k.yd = -0.01;
   k.psid = 0.08;
   CHECK("other velocities", wr_hunting_contact_profile(&m, &k, &f3, pc) == 0);
   CHECK("same pose, other velocities: no new solve", wr_hunting_profile_contact_solves(pc) == n1);
-  CHECK_STATUS("fresh provider", wr_hunting_profile_contact_alloc(wp, rp, NULL, NULL,
-                                                                  WR_NORMAL_MULTI_HERTZ,
-                                                                  WR_CREEP_FASTSIM, m.W, m.E, m.nu,
-                                                                  m.mu, &fresh, &err),
-               WR_OK);
+  CHECK_STATUS(
+      "fresh provider",
+      wr_hunting_profile_contact_alloc(wp, rp, NULL, NULL, WR_NORMAL_MULTI_HERTZ, WR_CREEP_FASTSIM,
+                                       m.W, m.E, m.nu, m.mu, &fresh, &err),
+      WR_OK);
   CHECK("fresh provider call", wr_hunting_contact_profile(&m, &k, &f4, fresh) == 0);
   /* a fresh solve starts elsewhere and stops at the load tolerance 1e-8 W */
   CHECK_NEAR("reused pose: fy as a fresh solve (1e-2 N)", f3.fy, f4.fy, 1e-2);
@@ -188,10 +234,11 @@ static void test_profile_reuse(void) {
   wr_hunting_stats ss;
   CHECK_STATUS("split-fixed with the profile provider", run_to(s, 15.0, x0, 0.1, x, &ss), WR_OK);
   long ns = wr_hunting_profile_contact_solves(pc) - n0;
-  printf("profile provider, split-fixed 2 ms, 0.1 s: %ld steps, %ld calls, %ld solves\n",
-         ss.nsteps, ss.nrhs, ns);
+  printf("profile provider, split-fixed 2 ms, 0.1 s: %ld steps, %ld calls, %ld solves\n", ss.nsteps,
+         ss.nrhs, ns);
   CHECK("split-fixed: 50 steps", ss.nsteps == 50);
-  CHECK("split-fixed: three calls and one solve per step", ss.nrhs == 150 && ns == 50);
+  CHECK("split-fixed: 3 + 4 calls per step, one solve per step (and the start)",
+        ss.nrhs == 203 && ns == 51);
   wr_hunting_sim_free(s);
   wr_hunting_profile_contact_free(pc);
   wr_hunting_profile_contact_free(fresh);
@@ -201,6 +248,7 @@ static void test_profile_reuse(void) {
 
 int main(void) {
   test_linear();
+  test_faults();
   test_limit_cycle();
   test_profile_reuse();
   return wr_test_done();
