@@ -247,6 +247,14 @@ void wr_hunting_profile_contact_free(wr_hunting_profile_contact *c); /* NULL: no
 /* Calls of the provider, and how many were refused (recoverable failures). */
 void wr_hunting_profile_contact_stats(const wr_hunting_profile_contact *c, long *calls,
                                       long *failures);
+struct wr_fastsim_opts;
+/* FASTSIM's options for the creep forces (grid nx x ny, scheme, ...; copied;
+ * NULL: the library defaults, 20 x 20 original scheme, which the provider
+ * starts with).  The accuracy and cost of coarser grids in the time domain:
+ * docs/hunting.md.  WR_EINVAL (c NULL), WR_EDOM (an option out of range, grid
+ * above 1000). */
+wr_status wr_hunting_profile_contact_set_fastsim(wr_hunting_profile_contact *c,
+                                                 const struct wr_fastsim_opts *o);
 /* Loaded-wheelset solves (wr_load_solve) so far: a call at exactly the pose
  * (y, psi) of the last successful solve reuses it and costs only the creep
  * forces (the normal problem does not depend on the velocities). */

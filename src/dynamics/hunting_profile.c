@@ -23,6 +23,7 @@
 #include <string.h>
 
 #include "core/internal.h"
+#include "wheelrail/fastsim.h"
 #include "wheelrail/hunting.h"
 #include "wheelrail/load.h"
 #include "wheelrail/rolling.h"
@@ -32,6 +33,7 @@ struct wr_hunting_profile_contact {
   wr_load *L;
   wr_material mat;
   wr_creep_opts creep;
+  wr_fastsim_opts fastsim; /* FASTSIM's grid and scheme (creep.fastsim points here) */
   double mu;
   double r0;
   long calls, failures;
@@ -79,6 +81,8 @@ wr_status wr_hunting_profile_contact_alloc(const wr_profile *wheel, const wr_pro
     return wr_error_set(err, st, NULL, 0, "cannot set up the normal model");
   }
   wr_creep_opts_init(&c->creep, tangential);
+  wr_fastsim_opts_init(&c->fastsim);
+  c->creep.fastsim = &c->fastsim;
   if (tangential == WR_CREEP_TABLE || tangential == WR_CREEP_EXACT) {
     wr_hunting_profile_contact_free(c);
     return wr_error_set(err, WR_EUNSUP, NULL, 0, "the time-domain provider takes the closed-form "
@@ -103,6 +107,26 @@ void wr_hunting_profile_contact_stats(const wr_hunting_profile_contact *c, long 
                                       long *failures) {
   *calls = c->calls;
   *failures = c->failures;
+}
+
+wr_status wr_hunting_profile_contact_set_fastsim(wr_hunting_profile_contact *c,
+                                                 const wr_fastsim_opts *o) {
+  if (c == NULL) {
+    return WR_EINVAL;
+  }
+  wr_fastsim_opts def;
+  if (o == NULL) {
+    wr_fastsim_opts_init(&def);
+    o = &def;
+  }
+  if (o->nx < 1 || o->ny < 1 || o->nx > 1000 || o->ny > 1000 || (int)o->flex < 0 ||
+      o->flex > WR_FASTSIM_FLEX1 || (int)o->bound < 0 || o->bound > WR_FASTSIM_ELLIPTIC ||
+      (int)o->layout < 0 || o->layout > WR_FASTSIM_RECT || (int)o->scheme < 0 ||
+      o->scheme > WR_FASTSIM_MIDPOINT || !(o->pot >= 1.0) || !isfinite(o->pot)) {
+    return WR_EDOM;
+  }
+  c->fastsim = *o;
+  return WR_OK;
 }
 
 long wr_hunting_profile_contact_solves(const wr_hunting_profile_contact *c) {

@@ -17,6 +17,7 @@
  *    provider (the reuse is exact); the split steppers' calls of a step share
  *    one solve (3 calls at the start, then 4 per accepted step at its end pose,
  *    1 per rejected step);
+ *  - FASTSIM's options of the profile provider (set, bad values, defaults);
  *  - names, and the callback contract: recoverable failures of the provider
  *    (every 11th call) are retried with a smaller step, same answer. */
 #include <gsl/gsl_linalg.h>
@@ -26,6 +27,7 @@
 #include <string.h>
 
 #include "testutil.h"
+#include "wheelrail/fastsim.h"
 #include "wheelrail/hunting.h"
 #include "wheelrail/profile.h"
 
@@ -222,6 +224,31 @@ static void test_profile_reuse(void) {
   k.y += 1e-9;
   wr_hunting_contact_profile(&m, &k, &f3, pc);
   CHECK("a new pose: a new solve", wr_hunting_profile_contact_solves(pc) == n1 + 1);
+
+  /* FASTSIM's options: a 12 x 12 midpoint grid against the default 20 x 20
+   * original one at the same pose -- within the default's discretisation
+   * error (a few % of the creep force, docs/hunting.md), no new solve */
+  wr_fastsim_opts fo;
+  wr_fastsim_opts_init(&fo);
+  fo.nx = 0;
+  CHECK_STATUS("set_fastsim: nx = 0", wr_hunting_profile_contact_set_fastsim(pc, &fo), WR_EDOM);
+  CHECK_STATUS("set_fastsim: NULL handle", wr_hunting_profile_contact_set_fastsim(NULL, &fo),
+               WR_EINVAL);
+  fo.nx = fo.ny = 12;
+  fo.scheme = WR_FASTSIM_MIDPOINT;
+  CHECK_STATUS("set_fastsim: 12 x 12 midpoint", wr_hunting_profile_contact_set_fastsim(pc, &fo),
+               WR_OK);
+  long n2 = wr_hunting_profile_contact_solves(pc);
+  wr_hunting_forces f5;
+  wr_hunting_contact_profile(&m, &k, &f5, pc);
+  CHECK("set_fastsim: same pose, no new solve", wr_hunting_profile_contact_solves(pc) == n2);
+  printf("fy: 20 x 20 original %.1f N, 12 x 12 midpoint %.1f N\n", f3.fy, f5.fy);
+  CHECK("set_fastsim: the grid is used", f5.fy != f3.fy);
+  CHECK_REL("set_fastsim: fy within 10 % of the default grid's", f5.fy, f3.fy, 0.1);
+  CHECK_STATUS("set_fastsim: back to the defaults",
+               wr_hunting_profile_contact_set_fastsim(pc, NULL), WR_OK);
+  wr_hunting_contact_profile(&m, &k, &f5, pc);
+  CHECK("set_fastsim(NULL): the default grid again", f5.fy == f3.fy);
 
   /* split: three calls per step, one pose */
   wr_hunting_sim *s;
