@@ -11,9 +11,17 @@
  *
  * Part 2, the headline: CPU time for 1 s of simulated time with the default
  * stepper and tolerance (the library's defaults), flanged provider, median of
- * repetitions; RHS evaluations per simulated second.  The later full online
- * contact (multi-Hertz + FASTSIM) should stay <= 20 ms CPU per simulated
- * second: divide 20 ms by the RHS count to get the budget per contact call.
+ * repetitions; RHS evaluations per simulated second.
+ *
+ * Part 3, the full online contact of real profiles (S1002 / UIC60, provider
+ * wr_hunting_contact_profile; issue aim <= 20 ms CPU per simulated second
+ * with multi-Hertz + FASTSIM): the library default (rkf45 1e-4) against the
+ * split steppers and FASTSIM grids, on a tread limit cycle (15 m/s) and a
+ * flange-contact one (30 m/s): provider calls, loaded-wheelset solves, steps
+ * and rejected steps per simulated second, CPU (median) and the ratio to the
+ * default in the same run; then the cost split into rigid search / load
+ * sharing / creep by replaying one run's calls.  The accuracy of each setting
+ * is in docs/hunting.md.
  *
  * Usage: hunting [repetitions]   (default 31) */
 #include "wheelrail/hunting.h"
@@ -73,50 +81,96 @@ static int recording_provider(const wr_hunting_model *model, const wr_hunting_ki
   return wr_hunting_contact_profile(model, kin, out, r->pc);
 }
 
+/* One setting of part 3: stepper, tolerance or step, FASTSIM grid. */
+typedef struct setting {
+  const char *label;
+  wr_normal_model normal;
+  wr_hunting_stepper stepper;
+  double rtol;    /* adaptive steppers (atol = 1e-3 rtol m, 1e-2 rtol m/s as the defaults) */
+  double h;       /* fixed steps [s] */
+  int fs_n;       /* FASTSIM grid n x n (0: the library default 20 x 20, original scheme) */
+  int fs_mid;     /* FASTSIM midpoint scheme */
+} setting;
+
+static wr_hunting_profile_contact *make_provider(const setting *g, const wr_hunting_model *m,
+                                                 const wr_profile *wp, const wr_profile *rp) {
+  wr_error err;
+  wr_hunting_profile_contact *pc = NULL;
+  if (wr_hunting_profile_contact_alloc(wp, rp, NULL, NULL, g->normal, WR_CREEP_FASTSIM, m->W, m->E,
+                                       m->nu, m->mu, &pc, &err) != WR_OK) {
+    return NULL;
+  }
+  if (g->fs_n > 0) {
+    wr_fastsim_opts fo;
+    wr_fastsim_opts_init(&fo);
+    fo.nx = fo.ny = g->fs_n;
+    fo.scheme = g->fs_mid ? WR_FASTSIM_MIDPOINT : WR_FASTSIM_ORIGINAL;
+    wr_hunting_profile_contact_set_fastsim(pc, &fo);
+  }
+  return pc;
+}
+
+static void configure(wr_hunting_sim *s, const setting *g) {
+  wr_hunting_sim_set_stepper(s, g->stepper);
+  if (g->stepper == WR_HUNTING_SPLIT_FIXED || g->stepper == WR_HUNTING_RK4_FIXED) {
+    wr_hunting_sim_set_step(s, g->h);
+  } else {
+    wr_hunting_sim_set_tolerances(s, g->rtol, 1e-3 * g->rtol, 1e-2 * g->rtol);
+  }
+}
+
 typedef struct breakdown {
-  double geom, load, creep; /* CPU per call [s]: rigid search; loaded wheelset; creep */
+  double geom, load, creep; /* CPU per solve / per call [s]: rigid search; loaded wheelset; creep */
+  long solves, calls;       /* in the recorded run (1 s) */
 } breakdown;
 
-/* Replay the recorded calls (same order, so the same warm starts), in blocks:
- * the rigid search alone (wr_geom_solve on a geometry with the provider's
- * options), the loaded wheelset (wr_load_solve: rigid search + load sharing),
- * and the provider called twice per pose, the second call reusing the pose's
- * solve (creepages, FASTSIM, resultants only).  Medians over reps. */
-static breakdown replay(const recorder *r, const wr_hunting_model *m, const wr_profile *wp,
-                        const wr_profile *rp, wr_normal_model nm, int reps) {
-  breakdown b = {NAN, NAN, NAN};
+/* Replay the recorded calls of one run (same order, so the same warm starts),
+ * in blocks: the rigid search alone (wr_geom_solve on a geometry with the
+ * provider's options) and the loaded wheelset (wr_load_solve: rigid search +
+ * load sharing) at every new pose, as the provider solves them; and the
+ * creep part of every call, timed as a second provider call at the same pose
+ * (creepages, FASTSIM, resultants).  Medians over reps. */
+static breakdown replay(const recorder *r, const setting *g, const wr_hunting_model *m,
+                        const wr_profile *wp, const wr_profile *rp, int reps) {
+  breakdown b = {NAN, NAN, NAN, 0, (long)r->n};
   wr_error err;
   wr_geom_options go;
   wr_geom_options_default(&go);
   go.max_gap = 1e-3; /* as hunting_profile.c */
-  wr_geom *g = NULL;
+  wr_geom *geo = NULL;
   wr_material mat;
   wr_material_init(&mat, m->E, m->nu);
   wr_load_options lo;
   wr_load_options_default(&lo);
-  lo.model = nm;
+  lo.model = g->normal;
   lo.load = m->W;
-  lo.tol = 1e-8;
+  lo.tol = 1e-8; /* as hunting_profile.c */
   wr_load *L = NULL;
-  wr_hunting_profile_contact *pc = NULL;
+  wr_hunting_profile_contact *pc = make_provider(g, m, wp, rp);
   double *tg = malloc((size_t)reps * sizeof *tg), *tl = malloc((size_t)reps * sizeof *tl);
   double *tc = malloc((size_t)reps * sizeof *tc);
-  if (r->n == 0 || wr_geom_alloc(wp, wp, rp, rp, NULL, NULL, &go, &g, &err) != WR_OK ||
-      wr_load_alloc(g, &mat, &lo, &L) != WR_OK ||
-      wr_hunting_profile_contact_alloc(wp, rp, NULL, NULL, nm, WR_CREEP_FASTSIM, m->W, m->E, m->nu,
-                                       m->mu, &pc, &err) != WR_OK) {
+  if (r->n == 0 || pc == NULL ||
+      wr_geom_alloc(wp, wp, rp, rp, NULL, NULL, &go, &geo, &err) != WR_OK ||
+      wr_load_alloc(geo, &mat, &lo, &L) != WR_OK) {
     goto done;
+  }
+  for (size_t i = 0; i < r->n; ++i) {
+    b.solves += i == 0 || r->k[i].y != r->k[i - 1].y || r->k[i].psi != r->k[i - 1].psi;
   }
   wr_geom_state gs;
   wr_hunting_forces f;
   for (int k = 0; k < reps; ++k) {
     double c0 = bench_cpu_now();
     for (size_t i = 0; i < r->n; ++i) {
-      wr_geom_solve(g, r->k[i].y, r->k[i].psi, &gs);
+      if (i == 0 || r->k[i].y != r->k[i - 1].y || r->k[i].psi != r->k[i - 1].psi) {
+        wr_geom_solve(geo, r->k[i].y, r->k[i].psi, &gs);
+      }
     }
     double c1 = bench_cpu_now();
     for (size_t i = 0; i < r->n; ++i) {
-      wr_load_solve(L, r->k[i].y, r->k[i].psi);
+      if (i == 0 || r->k[i].y != r->k[i - 1].y || r->k[i].psi != r->k[i - 1].psi) {
+        wr_load_solve(L, r->k[i].y, r->k[i].psi);
+      }
     }
     double c2 = bench_cpu_now(), sc = 0.0;
     for (size_t i = 0; i < r->n; ++i) {
@@ -125,8 +179,8 @@ static breakdown replay(const recorder *r, const wr_hunting_model *m, const wr_p
       wr_hunting_contact_profile(m, &r->k[i], &f, pc); /* same pose: creep only */
       sc += bench_cpu_now() - c3;
     }
-    tg[k] = (c1 - c0) / (double)r->n;
-    tl[k] = (c2 - c1) / (double)r->n;
+    tg[k] = (c1 - c0) / (double)b.solves;
+    tl[k] = (c2 - c1) / (double)b.solves;
     tc[k] = sc / (double)r->n;
   }
   b.geom = bench_median(tg, (size_t)reps);
@@ -138,7 +192,7 @@ done:
   free(tc);
   wr_hunting_profile_contact_free(pc);
   wr_load_free(L);
-  wr_geom_free(g);
+  wr_geom_free(geo);
   return b;
 }
 
@@ -152,75 +206,96 @@ static void part3(const wr_hunting_model *m, int reps) {
     return;
   }
   int rr = reps < 5 ? reps : 5;
-  printf("\n## Full online contact: S1002 / UIC60-MB, rigid search + load sharing + creep law, "
-         "model C's wheelset and suspension, rkf45 rtol 1e-4, 1 s from (y0, 0, 0, 0)\n\n");
-  printf("At 15 m/s the motion settles on a tread limit cycle (|y| ~ 5.3 mm, no flange); at "
-         "30 m/s on a flange-contact limit cycle (|y| ~ 8 mm).\n\n");
-  printf("| normal + tangential | V [m/s] | y0 [mm] | RHS per s | steps per s | rejected per s "
-         "| CPU per simulated s [ms] | CPU per RHS [us] |\n");
-  printf("|---|---|---|---|---|---|---|---|\n");
-  const wr_normal_model nms[2] = {WR_NORMAL_MULTI_HERTZ, WR_NORMAL_HERTZ};
+  const setting set[] = {
+      {"before: rkf45 1e-4, FASTSIM 20 orig", WR_NORMAL_MULTI_HERTZ, WR_HUNTING_RKF45, 1e-4, 0, 0, 0},
+      {"split 1e-4, FASTSIM 20 orig", WR_NORMAL_MULTI_HERTZ, WR_HUNTING_SPLIT, 1e-4, 0, 0, 0},
+      {"split 1e-3, FASTSIM 20 orig", WR_NORMAL_MULTI_HERTZ, WR_HUNTING_SPLIT, 1e-3, 0, 0, 0},
+      {"split 1e-4, FASTSIM 12 mid", WR_NORMAL_MULTI_HERTZ, WR_HUNTING_SPLIT, 1e-4, 0, 12, 1},
+      {"split 1e-3, FASTSIM 12 mid", WR_NORMAL_MULTI_HERTZ, WR_HUNTING_SPLIT, 1e-3, 0, 12, 1},
+      {"split-fixed 2 ms, FASTSIM 12 mid", WR_NORMAL_MULTI_HERTZ, WR_HUNTING_SPLIT_FIXED, 0, 2e-3,
+       12, 1},
+      {"before: rkf45 1e-4, FASTSIM 20 orig", WR_NORMAL_HERTZ, WR_HUNTING_RKF45, 1e-4, 0, 0, 0},
+      {"split 1e-3, FASTSIM 12 mid", WR_NORMAL_HERTZ, WR_HUNTING_SPLIT, 1e-3, 0, 12, 1},
+  };
+  const int nset = (int)(sizeof set / sizeof set[0]);
   const double vv[2] = {15.0, 30.0}, yy[2] = {0.5e-3, 3e-3};
-  recorder rec[2][2];
-  breakdown bd[2][2];
-  memset(rec, 0, sizeof rec);
-  for (int a = 0; a < 2; ++a) {
-    wr_hunting_profile_contact *pc;
-    if (wr_hunting_profile_contact_alloc(wp, rp, NULL, NULL, nms[a], WR_CREEP_FASTSIM, m->W, m->E,
-                                         m->nu, m->mu, &pc, &err) != WR_OK) {
-      printf("| %s + fastsim | set-up failed | | | | | | |\n", wr_normal_model_name(nms[a]));
+  printf("\n## Full online contact: S1002 / UIC60-MB, rigid search + load sharing + FASTSIM, "
+         "model C's wheelset and suspension, 1 s from (y0, 0, 0, 0)\n\n");
+  printf("15 m/s, y0 = 0.5 mm: the motion settles on a tread limit cycle (|y| ~ 5.3 mm, no "
+         "flange); 30 m/s, y0 = 3 mm: on a flange-contact limit cycle (|y| ~ 8 mm).  The "
+         "accuracy of each setting: docs/hunting.md.  Median of %d runs, all in this run.\n\n",
+         rr);
+  printf("| normal | setting | V [m/s] | calls per s | solves per s | steps per s | rejected "
+         "per s | CPU per simulated s [ms] | vs before |\n");
+  printf("|---|---|---|---|---|---|---|---|---|\n");
+  breakdown *bd = calloc((size_t)nset * 2, sizeof *bd);
+  double before[2] = {NAN, NAN};
+  for (int a = 0; a < nset; ++a) {
+    const setting *g = &set[a];
+    wr_hunting_profile_contact *pc = make_provider(g, m, wp, rp);
+    if (pc == NULL) {
+      printf("| %s | %s | set-up failed | | | | | | |\n", wr_normal_model_name(g->normal),
+             g->label);
       continue;
     }
     wr_hunting_sim *s;
     wr_hunting_sim_create(m, wr_hunting_contact_profile, pc, &s);
+    configure(s, g);
+    if (a > 0 && g->stepper == WR_HUNTING_RKF45) {
+      before[0] = before[1] = NAN; /* a new "before" for the next normal model */
+    }
     for (int k = 0; k < 2; ++k) {
       double x1[4] = {yy[k], 0.0, 0.0, 0.0};
+      long s0 = wr_hunting_profile_contact_solves(pc);
       run q = measure(s, vv[k], x1, 1.0, rr);
+      long ns = (wr_hunting_profile_contact_solves(pc) - s0) / rr;
       wr_hunting_stats st;
       wr_hunting_sim_get_stats(s, &st);
-      printf("| %s + fastsim | %g | %g | %ld | %ld | %ld | %.1f | %.1f |\n",
-             wr_normal_model_name(nms[a]), vv[k], yy[k] * 1e3, q.nrhs, st.nsteps, st.nfailed,
-             q.cpu * 1e3, q.nrhs > 0 ? q.cpu / (double)q.nrhs * 1e6 : NAN);
+      if (g->stepper == WR_HUNTING_RKF45) {
+        before[k] = q.cpu;
+      }
+      printf("| %s | %s | %g | %ld | %ld | %ld | %ld | %.1f | %.2f |\n",
+             wr_normal_model_name(g->normal), g->label, vv[k], q.nrhs, ns, st.nsteps, st.nfailed,
+             q.cpu * 1e3, before[k] / q.cpu);
       /* one more run through the recorder for the breakdown below */
-      recorder *r = &rec[a][k];
-      r->pc = pc;
-      r->cap = (size_t)q.nrhs + 1000;
-      r->k = malloc(r->cap * sizeof *r->k);
+      recorder r = {pc, NULL, 0, (size_t)q.nrhs + 1000};
+      r.k = malloc(r.cap * sizeof *r.k);
       wr_hunting_sim *sr;
-      wr_hunting_sim_create(m, recording_provider, r, &sr);
+      wr_hunting_sim_create(m, recording_provider, &r, &sr);
+      configure(sr, g);
       double x[4];
       wr_hunting_sim_init(sr, vv[k], x1);
       wr_hunting_sim_advance(sr, 1.0, x);
       wr_hunting_sim_free(sr);
+      bd[2 * a + k] = replay(&r, g, m, wp, rp, rr);
+      free(r.k);
     }
     wr_hunting_sim_free(s);
-    for (int k = 0; k < 2; ++k) {
-      bd[a][k] = replay(&rec[a][k], m, wp, rp, nms[a], rr);
-    }
     wr_hunting_profile_contact_free(pc);
   }
-  printf("\nCost per provider call, split by replaying the recorded calls of one run in order "
-         "(same warm starts): rigid search = wr_geom_solve; load sharing = wr_load_solve minus "
-         "the rigid search (it includes following the contacts to the loaded pose); creep = a "
-         "second provider call at the same pose (creepages, FASTSIM, resultants).\n\n");
-  printf("| normal | V [m/s] | calls | rigid search [us] | load sharing [us] | creep [us] | "
-         "sum [us] |\n|---|---|---|---|---|---|---|\n");
-  for (int a = 0; a < 2; ++a) {
+  printf("\nCost split by replaying the recorded calls of one run in order (same warm starts): "
+         "rigid search = wr_geom_solve and load sharing = wr_load_solve minus it, at each new "
+         "pose (solve); creep = a second provider call at the same pose (creepages, FASTSIM, "
+         "resultants), at every call.  Per simulated second: solves x (search + sharing) + "
+         "calls x creep.\n\n");
+  printf("| normal | setting | V [m/s] | solves | calls | search [us/solve] | sharing [us/solve] | "
+         "creep [us/call] | search [ms/s] | sharing [ms/s] | creep [ms/s] | sum [ms/s] |\n");
+  printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (int a = 0; a < nset; ++a) {
     for (int k = 0; k < 2; ++k) {
-      recorder *r = &rec[a][k];
-      if (r->k == NULL) {
-        continue;
-      }
-      double g = bd[a][k].geom, l = bd[a][k].load, c = bd[a][k].creep;
-      printf("| %s | %g | %zu | %.1f | %.1f | %.1f | %.1f |\n", wr_normal_model_name(nms[a]),
-             vv[k], r->n, g * 1e6, (l - g) * 1e6, c * 1e6, (l + c) * 1e6);
-      free(r->k);
+      const breakdown *b = &bd[2 * a + k];
+      double g = b->geom * (double)b->solves, l = (b->load - b->geom) * (double)b->solves;
+      double c = b->creep * (double)b->calls;
+      printf("| %s | %s | %g | %ld | %ld | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n",
+             wr_normal_model_name(set[a].normal), set[a].label, vv[k], b->solves, b->calls,
+             b->geom * 1e6, (b->load - b->geom) * 1e6, b->creep * 1e6, g * 1e3, l * 1e3, c * 1e3,
+             (g + l + c) * 1e3);
     }
   }
+  free(bd);
   wr_profile_free(wp);
   wr_profile_free(rp);
-  printf("\nBudget for the full online contact at <= 20 ms CPU per simulated second:\n");
-  printf("  20 ms / RHS-per-second = per-call budget of the contact provider (both wheels).\n");
+  printf("\nAim (issue 6 sec. 6): <= 20 ms CPU per simulated second with multi-Hertz + FASTSIM.\n");
 }
 
 int main(int argc, char **argv) {
@@ -231,6 +306,7 @@ int main(int argc, char **argv) {
   char cpu[256];
   bench_cpu_model(cpu, sizeof cpu);
   printf("# bench/hunting: suspended wheelset, model C, flanged provider\n");
+  bench_print_machine(stdout);
   printf("# CPU: %s; median of %d repetitions\n\n", cpu, reps);
 
   wr_hunting_model m;
