@@ -207,7 +207,8 @@ static void part3(const wr_hunting_model *m, int reps) {
   }
   int rr = reps < 5 ? reps : 5;
   const setting set[] = {
-      {"before: rkf45 1e-4, FASTSIM 20 orig", WR_NORMAL_MULTI_HERTZ, WR_HUNTING_RKF45, 1e-4, 0, 0, 0},
+      {"before: rkf45 1e-4, FASTSIM 20 orig", WR_NORMAL_MULTI_HERTZ, WR_HUNTING_RKF45, 1e-4, 0, 0,
+       0},
       {"split 1e-4, FASTSIM 20 orig", WR_NORMAL_MULTI_HERTZ, WR_HUNTING_SPLIT, 1e-4, 0, 0, 0},
       {"split 1e-3, FASTSIM 20 orig", WR_NORMAL_MULTI_HERTZ, WR_HUNTING_SPLIT, 1e-3, 0, 0, 0},
       {"split 1e-4, FASTSIM 12 mid", WR_NORMAL_MULTI_HERTZ, WR_HUNTING_SPLIT, 1e-4, 0, 12, 1},
