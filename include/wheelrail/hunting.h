@@ -247,6 +247,18 @@ void wr_hunting_profile_contact_free(wr_hunting_profile_contact *c); /* NULL: no
 /* Calls of the provider, and how many were refused (recoverable failures). */
 void wr_hunting_profile_contact_stats(const wr_hunting_profile_contact *c, long *calls,
                                       long *failures);
+struct wr_fastsim_opts;
+/* FASTSIM's options for the creep forces (grid nx x ny, scheme, ...; copied;
+ * NULL: the library defaults, 20 x 20 original scheme, which the provider
+ * starts with).  The accuracy and cost of coarser grids in the time domain:
+ * docs/hunting.md.  WR_EINVAL (c NULL), WR_EDOM (an option out of range, grid
+ * above 1000). */
+wr_status wr_hunting_profile_contact_set_fastsim(wr_hunting_profile_contact *c,
+                                                 const struct wr_fastsim_opts *o);
+/* Loaded-wheelset solves (wr_load_solve) so far: a call at exactly the pose
+ * (y, psi) of the last successful solve reuses it and costs only the creep
+ * forces (the normal problem does not depend on the velocities). */
+long wr_hunting_profile_contact_solves(const wr_hunting_profile_contact *c);
 int wr_hunting_contact_profile(const wr_hunting_model *model, const wr_hunting_kin *kin,
                                wr_hunting_forces *out, void *user_data);
 
@@ -260,10 +272,16 @@ typedef enum wr_hunting_stepper {
   WR_HUNTING_RK4,       /* classical RK4, adaptive by step doubling */
   WR_HUNTING_RK4_FIXED, /* classical RK4 at the fixed step of _set_step (real time) */
   WR_HUNTING_RK4IMP,    /* implicit Gauss 4th order, adaptive (finite-difference Jacobian) */
-  WR_HUNTING_MSBDF      /* variable-order BDF (finite-difference Jacobian) */
+  WR_HUNTING_MSBDF,     /* variable-order BDF (finite-difference Jacobian) */
+  WR_HUNTING_SPLIT,     /* adaptive, second order, one new pose (y, psi) per step: the
+                           pose-dependent forces linear in time over the step, the
+                           velocities' response (the fast creep relaxation) exact; for the
+                           profile provider (see docs/hunting.md); 3 calls at the start,
+                           1 per trial step, 3 more at the pose of an accepted step */
+  WR_HUNTING_SPLIT_FIXED /* the same at the fixed step of _set_step (real time) */
 } wr_hunting_stepper;
 
-/* "rkf45", "rkck", "rk8pd", "rk4", "rk4-fixed", "rk4imp", "msbdf". */
+/* "rkf45", "rkck", "rk8pd", "rk4", "rk4-fixed", "rk4imp", "msbdf", "split", "split-fixed". */
 const char *wr_hunting_stepper_name(wr_hunting_stepper s);
 wr_status wr_hunting_stepper_parse(const char *name, wr_hunting_stepper *s);
 
@@ -283,7 +301,8 @@ wr_status wr_hunting_sim_set_stepper(wr_hunting_sim *s, wr_hunting_stepper st);
 /* rtol in (0, 0.1]; atol_pos [m or rad] > 0; atol_vel [m/s or rad/s] > 0. */
 wr_status wr_hunting_sim_set_tolerances(wr_hunting_sim *s, double rtol, double atol_pos,
                                         double atol_vel);
-/* Initial step (adaptive steppers) or the step (WR_HUNTING_RK4_FIXED) [s], > 0. */
+/* Initial step (adaptive steppers) or the step (WR_HUNTING_RK4_FIXED,
+ * WR_HUNTING_SPLIT_FIXED) [s], > 0. */
 wr_status wr_hunting_sim_set_step(wr_hunting_sim *s, double h);
 /* Capacity of the peak record (allocates; >= 2). */
 wr_status wr_hunting_sim_set_max_peaks(wr_hunting_sim *s, size_t n);
