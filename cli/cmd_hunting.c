@@ -9,7 +9,8 @@
 
 static const char usage[] =
     "usage: wheelrail hunting [--model A|B|C|FILE.yaml] [--speed-from KMH --speed-to KMH --step KMH]\n"
-    "                         [--linear|--nonlinear] [--contact linear|flange|profile] [-o DIR]\n"
+    "                         [--linear|--nonlinear] [--contact linear|flange|profile]\n"
+    "                         [--stepper NAME] [--rtol X] [-o DIR]\n"
     "\n"
     "Hunting of the suspended wheelset: the linear 2-DOF model (eigenvalues, damping\n"
     "against speed, critical speed) and the nonlinear wheelset in the time domain\n"
@@ -27,6 +28,10 @@ static const char usage[] =
     "  --tangential NAME   creep law for --contact profile (default fastsim)\n"
     "  --y0 MM             initial lateral disturbance (default 1)\n"
     "  --time S            simulated time per speed (default 6)\n"
+    "  --stepper NAME      rkf45, rkck, rk8pd, rk4, rk4imp, msbdf or split (docs/hunting.md);\n"
+    "                      default rkf45, and split for --contact profile (one contact\n"
+    "                      solve per step; within 1 % of rkf45 1e-6, 2-3x faster)\n"
+    "  --rtol X            relative tolerance of the adaptive stepper (default 1e-4)\n"
     "  --no-plot           no PNG plots\n"
     "  -o DIR              output directory (default ./hunting): critical.csv\n"
     "                      (model,method,critical_speed_kmh), damping.csv, logdec.csv,\n"
@@ -39,7 +44,8 @@ static int path_join(char *buf, size_t n, const char *dir, const char *name) {
 int cmd_hunting(int argc, char **argv) {
   const char *model_arg = "B", *dir = "hunting", *contact = NULL;
   const char *wheel = "S1002", *rail = "UIC60-MB", *normal = "multi-hertz", *tang = "fastsim";
-  double v0 = 50, v1 = 400, dv = 10, y0 = 1.0, tend = 6.0;
+  const char *stepper = NULL;
+  double v0 = 50, v1 = 400, dv = 10, y0 = 1.0, tend = 6.0, rtol = 1e-4;
   int do_lin = 1, do_nl = 1, no_plot = 0;
   for (int i = 1; i < argc; ++i) {
     const char *v;
@@ -50,9 +56,11 @@ int cmd_hunting(int argc, char **argv) {
     }
     struct { const char *name; const char **dst; } str[] = {
         {"--model", &model_arg}, {"--contact", &contact}, {"--wheel", &wheel}, {"--rail", &rail},
-        {"--normal", &normal},   {"--tangential", &tang}, {"-o", &dir},       {"--output", &dir}};
+        {"--normal", &normal},   {"--tangential", &tang}, {"-o", &dir},       {"--output", &dir},
+        {"--stepper", &stepper}};
     struct { const char *name; double *dst; } num[] = {
-        {"--speed-from", &v0}, {"--speed-to", &v1}, {"--step", &dv}, {"--y0", &y0}, {"--time", &tend}};
+        {"--speed-from", &v0}, {"--speed-to", &v1}, {"--step", &dv}, {"--y0", &y0}, {"--time", &tend},
+        {"--rtol", &rtol}};
     int done = 0;
     for (size_t k = 0; k < sizeof str / sizeof str[0] && !done; ++k) {
       if ((r = cli_opt(argc, argv, &i, str[k].name, &v))) {
@@ -91,6 +99,15 @@ int cmd_hunting(int argc, char **argv) {
   }
   if (!(y0 > 0.0) || !(tend > 0.5)) {
     return cli_usage_error("hunting", "need --y0 > 0 and --time > 0.5");
+  }
+  if (!(rtol > 0.0 && rtol <= 0.1)) {
+    return cli_usage_error("hunting", "--rtol: a tolerance in (0, 0.1]");
+  }
+  wr_hunting_stepper stp = WR_HUNTING_RKF45;
+  if (stepper != NULL && (wr_hunting_stepper_parse(stepper, &stp) != WR_OK ||
+                          stp == WR_HUNTING_RK4_FIXED || stp == WR_HUNTING_SPLIT_FIXED)) {
+    return cli_usage_error("hunting", "--stepper: rkf45, rkck, rk8pd, rk4, rk4imp, msbdf or split, "
+                                      "not \"%s\"", stepper);
   }
   wr_error err;
   wr_error_clear(&err);
@@ -177,6 +194,15 @@ int cmd_hunting(int argc, char **argv) {
       ud = pc;
     }
     wr_status st = wr_hunting_sim_create(&m, fn, ud, &sim);
+    if (st == WR_OK) {
+      if (stepper == NULL && fn == wr_hunting_contact_profile) {
+        stp = WR_HUNTING_SPLIT; /* one loaded-wheelset solve per step */
+      }
+      st = wr_hunting_sim_set_stepper(sim, stp);
+    }
+    if (st == WR_OK) {
+      st = wr_hunting_sim_set_tolerances(sim, rtol, 1e-7, 1e-6);
+    }
     if (st != WR_OK) {
       rc = cli_failf("hunting: %s", wr_strerror(st));
     }
