@@ -12,11 +12,25 @@
  * so with g = b/a the shape equation is B/A = R_D(0, 1, g^2)/R_D(0, g^2, 1),
  * with no cancellation anywhere (Johnson's K - E over e^2 is 0/0 at the circle).
  *
- * Algorithm: the shape equation is solved for s = ln g with GSL's Brent method
- * (allocation-free driver, normal_internal.h) in a bracket around the classical
- * approximation b/a ~ (A/B)^(2/3); by the symmetry rho(1/g) = 1/rho(g) only
- * B >= A is solved (g <= 1) and the other case is swapped.  A == B is the
- * circle g = 1 exactly.  Integrals from GSL (gsl_sf_ellint_RD/RF).
+ * Algorithm: the shape equation ln rho(s) = ln(B/A), rho = R_D(0,1,g^2) /
+ * R_D(0,g^2,1), s = ln g, is solved by Newton's method with the exact
+ * derivative, safeguarded by the bracket that the monotone residual keeps
+ * (rho decreases with g), from the classical approximation b/a ~ (A/B)^(2/3)
+ * or, for a warm update, from the previous solution (whose integrals give the
+ * first step without a new evaluation).  The derivatives need no further
+ * integral: with y = g^2, the Euler-Poisson-Darboux equation of Carlson's R
+ * functions (B.C. Carlson, Special Functions of Applied Mathematics (1977)
+ * ch. 5; (z_i - z_j) d^2R/dz_i dz_j = b_j dR/dz_i - b_i dR/dz_j, here for
+ * R_F, whose z-derivative is -R_D/6) and Euler's relation for R_D (homogeneous
+ * of degree -3/2) give
+ *     d R_D(0,y,1)/dy = (R_D(0,y,1) - R_D(0,1,y)) / (2 (1 - y))  =: q,
+ *     d R_D(0,1,y)/dy = (-1.5 R_D(0,1,y) - q) / y,
+ * with the circle's limits -9 pi/32 and -27 pi/32 at y = 1; and
+ *     R_F(0,1,y) = (R_D(0,y,1) + y R_D(0,1,y)) / 3
+ * (from the Legendre forms, both terms positive), so a shape costs two R_D
+ * per Newton step and nothing else.  The last step (|ds| <= 1e-9) is taken by
+ * moving the integrals along their derivatives (second-order error ~1e-18).
+ * A == B is the circle g = 1 exactly.  Integrals from GSL (gsl_sf_ellint_RD).
  *
  * Invariants: a, b, p0, delta scale as fn^(1/3), fn^(1/3), fn^(1/3), fn^(2/3);
  * swapping A and B swaps a and b. */
@@ -40,73 +54,44 @@ static void hertz_nan(wr_hertz *h) {
   h->area = h->k = h->stiffness = h->g = h->e = NAN;
 }
 
-/* ln(R_D(0,1,g^2)/R_D(0,g^2,1)) - ln(ratio) as a function of s = ln g. */
-static double shape_residual(double s, void *par, wr_status *stop) {
-  (void)stop;
-  double lnratio = *(const double *)par;
-  double g2 = exp(2.0 * s);
-  double rdu = gsl_sf_ellint_RD(0.0, 1.0, g2, GSL_PREC_DOUBLE);
-  double rdx = gsl_sf_ellint_RD(0.0, g2, 1.0, GSL_PREC_DOUBLE);
-  return log(rdu / rdx) - lnratio;
+/* The two integrals at y = g^2. */
+static void rd_pair(double y, double *rdx, double *rdu) {
+  *rdx = gsl_sf_ellint_RD(0.0, y, 1.0, GSL_PREC_DOUBLE);
+  *rdu = gsl_sf_ellint_RD(0.0, 1.0, y, GSL_PREC_DOUBLE);
 }
 
-static void shape_core(wr_hertz_shape *s, double ratio, double g) {
+/* d/dy of rdx = R_D(0,y,1) and rdu = R_D(0,1,y) (file comment). */
+static void rd_dy(double y, double rdx, double rdu, double *drdx, double *drdu) {
+  double e = 1.0 - y;
+  if (!(fabs(e) >= 1e-8)) { /* the circle's limits (the divided difference is 0/0) */
+    *drdx = -9.0 * WR_PI / 32.0;
+    *drdu = -27.0 * WR_PI / 32.0;
+    return;
+  }
+  double q = (rdx - rdu) / (2.0 * e);
+  *drdx = q;
+  *drdu = (-1.5 * rdu - q) / y;
+}
+
+static void shape_core(wr_hertz_shape *s, double ratio, double g, double rdx, double rdu) {
   double g2 = g * g;
   s->ratio = ratio;
   s->g = g;
-  s->rd_x = gsl_sf_ellint_RD(0.0, g2, 1.0, GSL_PREC_DOUBLE);
-  s->rd_u = gsl_sf_ellint_RD(0.0, 1.0, g2, GSL_PREC_DOUBLE);
-  s->rf = gsl_sf_ellint_RF(0.0, 1.0, g2, GSL_PREC_DOUBLE);
+  s->rd_x = rdx;
+  s->rd_u = rdu;
+  s->rf = (rdx + g2 * rdu) / 3.0; /* R_F(0,1,g^2) (file comment) */
   /* lambda_x = A a^2/delta = R_D(0,g^2,1) / (3 R_F); lambda_u = g^2 R_D(0,1,g^2) / (3 R_F) */
   s->lambda_x = s->rd_x / (3.0 * s->rf);
   s->lambda_u = g2 * s->rd_u / (3.0 * s->rf);
   s->phi = 3.0 / (g * s->rd_x);
 }
 
-/* The shape at g; the ratio derivatives are filled on request
- * (wr_hertz_shape_derivatives): they cost three more integrals. */
-static void shape_fill(wr_hertz_shape *s, double ratio, double g) {
-  shape_core(s, ratio, g);
+/* The shape at g with its integrals; the ratio derivatives are filled on
+ * request (wr_hertz_shape_derivatives). */
+static void shape_fill(wr_hertz_shape *s, double ratio, double g, double rdx, double rdu) {
+  shape_core(s, ratio, g, rdx, rdu);
   s->dlambda_x = s->dlambda_u = s->dphi = NAN;
   s->dlnr_dlng = NAN;
-}
-
-/* Warm update by the chord method: from the previous solution s_p = ln g_p
- * with the stored slope d ln(rho)/d ln g, Newton-like steps
- * s <- s - (ln rho(s) - ln ratio) / slope, the slope refreshed by the secant
- * of the iterates; converges in 2-3 steps for the small ratio changes of
- * load iterations (each step: two integrals, against ~20 for the bracketed
- * solve).  Returns 0 with *s_out, or -1 to fall back to the bracketed solve. */
-static int chord_update(const wr_hertz_shape *prev, double ratio, double *s_out, double *slope_out) {
-  if (!isfinite(prev->dlnr_dlng) || !(fabs(prev->dlnr_dlng) > 0.0) || !isfinite(prev->g)) {
-    return -1;
-  }
-  double lnr = log(ratio);
-  double s = log(prev->g), f = log(prev->ratio) - lnr, slope = prev->dlnr_dlng;
-  if (!(fabs(f) < 0.05)) {
-    return -1; /* far: the bracketed solve is safer */
-  }
-  for (int it = 0; it < 8; ++it) {
-    double sn = s - f / slope;
-    if (!(fabs(sn) < WR_HERTZ_MAX_LOG_RATIO)) {
-      return -1;
-    }
-    double g2 = exp(2.0 * sn);
-    double fn = log(gsl_sf_ellint_RD(0.0, 1.0, g2, GSL_PREC_DOUBLE) /
-                    gsl_sf_ellint_RD(0.0, g2, 1.0, GSL_PREC_DOUBLE)) - lnr;
-    if (sn != s && fn != f) {
-      slope = (fn - f) / (sn - s);
-    }
-    double ds = fabs(sn - s);
-    s = sn;
-    f = fn;
-    if (fabs(f) < 1e-14 || ds < 1e-14) {
-      *s_out = s;
-      *slope_out = slope;
-      return 0;
-    }
-  }
-  return -1;
 }
 
 wr_status wr_hertz_shape_derivatives(wr_hertz_shape *s) {
@@ -116,45 +101,92 @@ wr_status wr_hertz_shape_derivatives(wr_hertz_shape *s) {
   if (isfinite(s->dphi)) {
     return WR_OK;
   }
-  wr_hertz_shape t;
-  shape_core(&t, s->ratio, s->g * (1.0 + 1e-6));
-  double dr = t.rd_u / t.rd_x - s->rd_u / s->rd_x;
-  s->dlambda_x = (t.lambda_x - s->lambda_x) / dr;
-  s->dlambda_u = (t.lambda_u - s->lambda_u) / dr;
-  s->dphi = (t.phi - s->phi) / dr;
+  /* exact derivatives with respect to y = g^2 (file comment), then divided
+   * by d rho / dy */
+  double g = s->g, y = g * g, rdx = s->rd_x, rdu = s->rd_u, rf = s->rf, drdx, drdu;
+  rd_dy(y, rdx, rdu, &drdx, &drdu);
+  double drho = (drdu * rdx - rdu * drdx) / (rdx * rdx);
+  double drf = (drdx + rdu + y * drdu) / 3.0;
+  double dlx = (drdx * rf - rdx * drf) / (3.0 * rf * rf);
+  double dlu = ((rdu + y * drdu) * rf - y * rdu * drf) / (3.0 * rf * rf);
+  double dphi = -s->phi * (0.5 / y + drdx / rdx);
+  s->dlambda_x = dlx / drho;
+  s->dlambda_u = dlu / drho;
+  s->dphi = dphi / drho;
   return WR_OK;
 }
 
-/* Solve the shape equation for lnr = |ln(B/A)| > 0 (g <= 1, s = ln g <= 0)
- * from the guess s0 with the bracket half-width w, expanded as needed. */
-static wr_status solve_s(double lnr, double s0, double w, double *sr) {
-  const double smin = -WR_HERTZ_MAX_LOG_RATIO;
-  s0 = fmin(0.0, fmax(smin, s0)); /* keep the GSL arguments in range */
-  double lo = fmax(smin, s0 - w), hi = fmin(0.0, s0 + w);
-  if (!(lo < hi)) {
-    lo = smin;
-    hi = 0.0;
+/* Newton's method for ln rho(s) = lnr from s (with the integrals rdx, rdu at
+ * y = e^(2s) when have, else evaluated), safeguarded: the residual
+ * f = ln rho - lnr decreases in s, each evaluation narrows [lo, hi], and a step
+ * out of it bisects; the ends +-WR_HERTZ_MAX_LOG_RATIO are evaluated before
+ * they are used (WR_ERANGE when the root lies beyond).  On return s, y and the
+ * integrals at the root, *slope = d ln rho / d ln g there. */
+static wr_status shape_newton(double lnr, double *sp, int have, double *yp, double *rdxp,
+                              double *rdup, double *slope) {
+  const double smax = WR_HERTZ_MAX_LOG_RATIO;
+  double s = fmin(smax, fmax(-smax, *sp)), y = *yp, rdx = *rdxp, rdu = *rdup;
+  double lo = -smax, hi = smax;
+  int lo_ok = 0, hi_ok = 0; /* the residual's sign at lo (>= 0), hi (<= 0) seen */
+  if (!have) {
+    y = exp(2.0 * s);
+    rd_pair(y, &rdx, &rdu);
   }
-  double flo = shape_residual(lo, &lnr, NULL), fhi = shape_residual(hi, &lnr, NULL);
-  /* the residual decreases with s: f(lo) >= 0 >= f(hi) brackets the root */
-  while (flo < 0.0) {
-    if (lo == smin) {
-      return WR_ERANGE; /* rho(g) at the largest elongation is still below the ratio */
+  for (int it = 0; it < 200; ++it) {
+    double drdx, drdu;
+    rd_dy(y, rdx, rdu, &drdx, &drdu);
+    double f = log(rdu / rdx) - lnr;
+    double fp = 2.0 * y * (drdu / rdu - drdx / rdx);
+    if (!isfinite(f) || !isfinite(fp)) {
+      return WR_ERANGE;
     }
-    hi = lo;
-    fhi = flo;
-    lo = fmax(smin, lo - 2.0 * w);
-    w *= 2.0;
-    flo = shape_residual(lo, &lnr, NULL);
+    if (f >= 0.0) {
+      lo = s;
+      lo_ok = 1;
+    }
+    if (f <= 0.0) {
+      hi = s;
+      hi_ok = 1;
+    }
+    if ((s <= -smax && f < 0.0) || (s >= smax && f > 0.0)) {
+      return WR_ERANGE; /* rho at the largest elongation is still short of the ratio */
+    }
+    double ds = fp < 0.0 ? -f / fp : (f > 0.0 ? INFINITY : -INFINITY);
+    if (fabs(ds) <= 1e-9 && s + ds > lo - 1e-9 && s + ds < hi + 1e-9) {
+      /* the last step: the integrals moved along their derivatives */
+      double dy = y * expm1(2.0 * ds);
+      rdx += drdx * dy;
+      rdu += drdu * dy;
+      y += dy;
+      s += ds;
+      *sp = s;
+      *yp = y;
+      *rdxp = rdx;
+      *rdup = rdu;
+      *slope = fp;
+      return WR_OK;
+    }
+    double sn = s + ds;
+    if (!(sn > lo && sn < hi)) {
+      if (!(sn > lo)) {
+        sn = lo_ok ? 0.5 * (s + lo) : -smax;
+      } else {
+        sn = hi_ok ? 0.5 * (s + hi) : smax;
+      }
+      if (lo_ok && hi_ok && !(hi - lo > 1e-15)) {
+        sn = 0.5 * (lo + hi); /* a residual flat to rounding: the bracket is the root */
+        *sp = sn;
+        *yp = exp(2.0 * sn);
+        rd_pair(*yp, rdxp, rdup);
+        *slope = fp;
+        return WR_OK;
+      }
+    }
+    s = sn;
+    y = exp(2.0 * s);
+    rd_pair(y, &rdx, &rdu);
   }
-  while (fhi > 0.0 && hi < 0.0) { /* f(0) = -lnr < 0 ends this */
-    lo = hi;
-    flo = fhi;
-    hi = fmin(0.0, hi + 2.0 * w);
-    w *= 2.0;
-    fhi = shape_residual(hi, &lnr, NULL);
-  }
-  return wr_root_brent(shape_residual, &lnr, lo, hi, flo, fhi, 1e-14, 0.0, 100, sr);
+  return WR_ENOCONV;
 }
 
 static wr_status shape_solve(double A, double B, const wr_hertz_shape *prev, wr_hertz_shape *s) {
@@ -180,45 +212,33 @@ static wr_status shape_solve(double A, double B, const wr_hertz_shape *prev, wr_
     }
     return WR_OK;
   }
+  double y, rdx, rdu;
   if (ratio == 1.0) {
-    shape_fill(s, ratio, 1.0);
+    rd_pair(1.0, &rdx, &rdu);
+    shape_fill(s, ratio, 1.0, rdx, rdu);
     return WR_OK;
   }
-  if (prev != NULL) {
-    double sc, slope;
-    if (chord_update(prev, ratio, &sc, &slope) == 0) {
-      shape_fill(s, ratio, exp(sc));
-      s->dlnr_dlng = slope;
-      return WR_OK;
-    }
+  double lnr = log(ratio), sg, slope;
+  int have = 0;
+  if (prev != NULL && isfinite(prev->g) && prev->g > 0.0 && isfinite(prev->rd_x) &&
+      isfinite(prev->rd_u)) {
+    /* warm: Newton from the previous solution, its integrals at hand */
+    sg = log(prev->g);
+    y = prev->g * prev->g;
+    rdx = prev->rd_x;
+    rdu = prev->rd_u;
+    have = 1;
+  } else {
+    sg = -(2.0 / 3.0) * lnr; /* b/a ~ (A/B)^(2/3) */
+    y = rdx = rdu = NAN;
   }
-  /* solve for r = max(ratio, 1/ratio) >= 1, i.e. g <= 1 */
-  int swap = ratio < 1.0;
-  double lnr = fabs(log(ratio));
-  /* guess: b/a ~ (A/B)^(2/3), or the previous solution moved along that law;
-   * bracket half-width: the guess's error (a few % of ln g; the change) */
-  double s0 = -(2.0 / 3.0) * lnr, w = 0.05 * (1.0 + fabs(s0));
-  if (prev != NULL && isfinite(prev->g) && isfinite(prev->ratio) && prev->ratio > 0.0 &&
-      prev->ratio != 1.0 && (prev->ratio < 1.0) == swap) {
-    double sp = swap ? -log(prev->g) : log(prev->g), lnp = fabs(log(prev->ratio));
-    s0 = sp - (2.0 / 3.0) * (lnr - lnp);
-    w = 0.05 * fabs(lnr - lnp) + 1e-12;
-  }
-  double sr;
-  wr_status st = solve_s(lnr, s0, w, &sr);
+  wr_status st = shape_newton(lnr, &sg, have, &y, &rdx, &rdu, &slope);
   if (st != WR_OK) {
     shape_nan(s);
     return st;
   }
-  double g = exp(sr);
-  shape_fill(s, ratio, swap ? 1.0 / g : g);
-  /* the slope d ln(rho) / d ln g for later warm updates (one more integral pair) */
-  {
-    double h = 1e-6, gg = s->g * exp(h), g2 = gg * gg;
-    double lr = log(gsl_sf_ellint_RD(0.0, 1.0, g2, GSL_PREC_DOUBLE) /
-                    gsl_sf_ellint_RD(0.0, g2, 1.0, GSL_PREC_DOUBLE));
-    s->dlnr_dlng = (lr - log(s->rd_u / s->rd_x)) / h;
-  }
+  shape_fill(s, ratio, exp(sg), rdx, rdu);
+  s->dlnr_dlng = slope; /* for later warm updates */
   return WR_OK;
 }
 
@@ -239,7 +259,9 @@ wr_status wr_hertz_shape_g(double g, wr_hertz_shape *s) {
     shape_nan(s);
     return WR_EDOM;
   }
-  shape_fill(s, 1.0, g);
+  double rdx, rdu;
+  rd_pair(g * g, &rdx, &rdu);
+  shape_fill(s, 1.0, g, rdx, rdu);
   s->ratio = s->rd_u / s->rd_x;
   return WR_OK;
 }

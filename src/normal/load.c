@@ -67,7 +67,8 @@ struct wr_load {
   wr_patch patch[2][MC];
   wr_strips strips[2][MC];
   wr_status pst[2][MC];
-  wr_hertz_shape cache[2][MC];
+  wr_hertz_shape cache[2][MC];  /* Hertz shapes of the contact points' curvatures */
+  wr_hertz_shape scache[2][MC]; /* semi-Hertzian patches' shapes (warm across solves) */
   /* the linear model about the reference pose qref (exact geometry there) */
   double qref[2];
   int active[2][MC];            /* contact carries a patch (not merged, valid) */
@@ -141,6 +142,7 @@ wr_status wr_load_alloc(wr_geom *g, const wr_material *m, const wr_load_options 
   for (int k = 0; k < 2; ++k) {
     for (int j = 0; j < MC; ++j) {
       wr_hertz_shape_invalidate(&L->cache[k][j]);
+      wr_hertz_shape_invalidate(&L->scache[k][j]);
     }
   }
   *out = L;
@@ -371,7 +373,10 @@ static wr_status reference(wr_load *L, const double q[2]) {
         hertz_AB(c, &A, &B);
         wr_hertz h;
         double cz = fmax(cos(c->angle), 0.2);
-        if (wr_hertz_solve(A, B, L->opt.load * 0.5 / cz, L->mat.estar, &h) == WR_OK && h.b > 0.0) {
+        if (wr_hertz_shape_update(A, B, &L->cache[k][j]) == WR_OK &&
+            wr_hertz_solve_shape(&L->cache[k][j], A, L->opt.load * 0.5 / cz, L->mat.estar, &h) ==
+                WR_OK &&
+            h.b > 0.0) {
           du = fmin(du, fmax(h.b / 15.0, 0.01e-3));
           stop = fmin(stop, fmax(L->stop_factor * h.delta, 0.02e-3));
         }
@@ -498,6 +503,7 @@ static wr_status forces(wr_load *L, const double q[2], int fill, int surrogate, 
       } else if (!surrogate) {
         wr_strips *sp = &L->strips[k][j];
         move_strips(L, k, j, q, sp);
+        L->nopt.cache = &L->scache[k][j]; /* the patch's shape, warm */
         st = L->opt.model == WR_NORMAL_EXACT ? exact_solve(L, k, j, sp, p)
                                              : wr_normal_solve(sp, &L->mat, &L->nopt, p);
         double ty = cos(c->angle), tz = -sin(c->angle);
@@ -607,7 +613,10 @@ static wr_status solve_hertz(wr_load *L) {
       double A, B;
       hertz_AB(c, &A, &B);
       wr_hertz h1;
-      wr_status st = wr_hertz_solve(A, B, 1.0, L->mat.estar, &h1);
+      wr_status st = wr_hertz_shape_update(A, B, &L->cache[k][0]);
+      if (st == WR_OK) {
+        st = wr_hertz_solve_shape(&L->cache[k][0], A, 1.0, L->mat.estar, &h1);
+      }
       if (st != WR_OK) {
         L->pst[k][0] = st;
         return st;
@@ -628,7 +637,11 @@ static wr_status solve_hertz(wr_load *L) {
     double A, B;
     hertz_AB(c, &A, &B);
     wr_hertz h;
-    wr_status st = wr_hertz_solve(A, B, N[k], L->mat.estar, &h);
+    /* the shape warm from the last position (wr_hertz_shape_update) */
+    wr_status st = wr_hertz_shape_update(A, B, &L->cache[k][0]);
+    if (st == WR_OK) {
+      st = wr_hertz_solve_shape(&L->cache[k][0], A, N[k], L->mat.estar, &h);
+    }
     if (st == WR_OK) {
       st = wr_hertz_fill_patch(&h, L->opt.hertz_nstrip, 0.0, 0.0, &L->patch[k][0]);
       L->patch[k][0].stiffness = h.stiffness;
