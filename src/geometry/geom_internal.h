@@ -42,6 +42,7 @@ struct wr_geom {
   int have_last;
   int prev_n[2];      /* contacts of the last solve: warm start of the next */
   double prev_s[2][8];
+  double prev_fs[2][8]; /* their d^2 gap / ds^2 (refine's secant slope) */
 };
 
 /* A point of the silhouette, continuous in the wheel profile parameter s,
@@ -70,6 +71,12 @@ void wr_geom_pose_init(pose *p, double sign, double y, double yaw, double zc, do
 /* hint: segment index guess, updated (in/out) */
 void wr_geom_sil_eval(const struct wr_geom *g, const side_data *sd, const pose *p, double s,
                       size_t *hint, sil_point *o);
+
+/* The silhouette point's position Y, Z and its s-derivatives only (what the
+ * iterations need; the same numbers as wr_geom_sil_eval).  Returns 1, or 0
+ * where there is no silhouette point (sil_point.ok == 0). */
+int wr_geom_sil_pos(const struct wr_geom *g, const side_data *sd, const pose *p, double s,
+                    size_t *hint, double *Y, double *Z, double *dY, double *dZ);
 
 /* Rail top surface at local lateral position yr: parameter, z, slope dz/dy.
  * s is the starting guess on input.  Returns 0, or -1 when yr is off the rail. */

@@ -37,6 +37,7 @@ typedef struct cand {
   double sr, slope; /* rail parameter and slope dz/dy there */
   int edge;         /* the minimum sits at the end of the valid data */
   int warm;         /* s is a refined minimum from an earlier pose */
+  double fslope;    /* d^2 gap / ds^2 at the last refined minimum (secant estimate; NaN: none) */
 } cand;
 
 typedef struct gp_ctx {
@@ -45,20 +46,41 @@ typedef struct gp_ctx {
   const pose *p;
   double sr;            /* last rail parameter (starting guess) */
   size_t whint, rhint;  /* segment hints on wheel and rail */
+  /* the last successful evaluation: wheel parameter, silhouette point, rail
+   * height and slope there (the refined candidate without re-evaluating) */
+  int lok;
+  double ls, lY, lZ, lz, lm;
 } gp_ctx;
 
 /* d gap / ds at wheel parameter s; NaN where there is no silhouette or rail. */
 static double gap_slope(double s, gp_ctx *c) {
-  sil_point sp;
-  wr_geom_sil_eval(c->g, c->sd, c->p, s, &c->whint, &sp);
-  if (!sp.ok) {
+  double Y, Z, dY, dZ;
+  c->lok = 0;
+  if (!wr_geom_sil_pos(c->g, c->sd, c->p, s, &c->whint, &Y, &Z, &dY, &dZ)) {
     return NAN;
   }
   double z, m;
-  if (wr_geom_rail_at(c->sd, sp.Y - c->sd->yr0, &c->sr, &c->rhint, &z, &m) != 0) {
+  if (wr_geom_rail_at(c->sd, Y - c->sd->yr0, &c->sr, &c->rhint, &z, &m) != 0) {
     return NAN;
   }
-  return m * sp.dY - sp.dZ;
+  c->lok = 1;
+  c->ls = s;
+  c->lY = Y;
+  c->lZ = Z;
+  c->lz = z;
+  c->lm = m;
+  return m * dY - dZ;
+}
+
+/* The candidate's gap data from the context's last evaluation, at c->s. */
+static void cand_from_ctx(const side_data *sd, const pose *p, const gp_ctx *x, cand *c) {
+  c->s = x->ls;
+  c->seg = x->whint;
+  c->g = x->lz - x->lZ;
+  c->sr = x->sr;
+  c->slope = x->lm;
+  /* as gap_at */
+  c->droll = sd->sign * (-x->lm * (x->lZ - p->zc) - (x->lY - p->yl));
 }
 
 /* Gap and derivative data of the silhouette point at s. Returns 0 or -1. */
@@ -91,7 +113,7 @@ static int gap_at(const wr_geom *g, const side_data *sd, const pose *p, double s
  * candidate has no minimum nearby (it vanished or merged). */
 static int refine(wr_geom *g, const side_data *sd, const pose *p, cand *c) {
   const wr_profile *w = sd->wheel;
-  gp_ctx ctx = {g, sd, p, c->sr, c->seg, 0};
+  gp_ctx ctx = {g, sd, p, c->sr, c->seg, 0, 0, NAN, NAN, NAN, NAN, NAN};
   if (!isfinite(ctx.sr)) {
     ctx.sr = 0.5 * sd->rail->s[sd->rail->n - 1];
   }
@@ -99,37 +121,47 @@ static int refine(wr_geom *g, const side_data *sd, const pose *p, cand *c) {
   long last = (long)w->n - 2;
   double a, b, fa, fb;
   int edge = 0;
+  double fslope = NAN;
   if (c->warm) {
-    /* a refined minimum from a nearby pose: secant steps on d gap/ds from a
-     * tight pair around it usually land next to the new minimum; the first
-     * sign change gives the bracket */
+    /* a refined minimum from a nearby pose: secant steps on d gap/ds from it
+     * (the slope d^2 gap/ds^2 from the last refine, else a 1e-6 difference)
+     * converge in two or three steps; they must stay nearby with a positive
+     * slope (a minimum), else the bracketing walk below takes over from where
+     * they got to */
     const double d = 1e-6, L = w->s[w->n - 1];
-    double x0 = fmax(c->s - d, 0.0), x1 = fmin(c->s + d, L);
-    double f0 = gap_slope(x0, &ctx), f1 = gap_slope(x1, &ctx);
-    for (int it = 0; it < 6 && !isnan(f0) && !isnan(f1); ++it) {
-      if ((f0 <= 0.0) != (f1 <= 0.0)) {
-        a = fmin(x0, x1);
-        b = fmax(x0, x1);
-        fa = a == x0 ? f0 : f1;
-        fb = a == x0 ? f1 : f0;
-        if (fa <= 0.0 && fb >= 0.0) {
-          goto bracketed;
-        }
-        break; /* a maximum in between: leave it to the walk */
-      }
-      if (f1 == f0) {
-        break;
-      }
-      double x2 = x1 - f1 * (x1 - x0) / (f1 - f0);
+    double x1 = fmin(fmax(c->s, 0.0), L), f1 = gap_slope(x1, &ctx), sl = c->fslope;
+    int conv = 0;
+    if (!isnan(f1) && fabs(f1) < 1e-12) {
+      conv = 1;
+    } else if (!isnan(f1) && !(sl > 0.0)) {
+      double x0 = x1, f0 = f1;
+      x1 = x0 + d <= L ? x0 + d : x0 - d;
+      f1 = gap_slope(x1, &ctx);
+      sl = (f1 - f0) / (x1 - x0);
+      conv = !isnan(f1) && fabs(f1) < 1e-12;
+    }
+    for (int it = 0; it < 8 && !conv && !isnan(f1) && sl > 0.0; ++it) {
+      double x2 = x1 - f1 / sl;
       if (!(x2 >= 0.0 && x2 <= L) || fabs(x2 - x1) > 5e-3) {
         break;
       }
-      /* step slightly past the secant root so that the pair straddles it */
-      double over = 1e-7 * (x2 > x1 ? 1.0 : -1.0);
-      x0 = x1;
-      f0 = f1;
-      x1 = fmin(fmax(x2 + over, 0.0), L);
-      f1 = gap_slope(x1, &ctx);
+      double f2 = gap_slope(x2, &ctx);
+      if (isnan(f2)) {
+        break;
+      }
+      if (x2 != x1 && f2 != f1) {
+        sl = (f2 - f1) / (x2 - x1);
+      }
+      conv = fabs(f2) < 1e-12 || fabs(x2 - x1) < 1e-14;
+      x1 = x2;
+      f1 = f2;
+    }
+    if (conv && sl > 0.0 && ctx.lok && ctx.ls == x1) {
+      cand_from_ctx(sd, p, &ctx, c);
+      c->edge = 0;
+      c->warm = 1;
+      c->fslope = sl;
+      return 0;
     }
     i = (long)wr_profile_segment(w, fmin(fmax(x1, 0.0), L));
     if (i > last) {
@@ -186,7 +218,6 @@ static int refine(wr_geom *g, const side_data *sd, const pose *p, cand *c) {
     }
     break; /* fa <= 0 <= fb: bracketed */
   }
-bracketed:;
   double s;
   if (edge == 1) {
     s = isnan(fa) ? b : a;
@@ -202,6 +233,7 @@ bracketed:;
      * secant step is already close.  Hand-written rather than GSL's Brent to
      * keep the hot path free of indirect calls and segment re-searches. */
     double x0 = a, f0 = fa, x1 = b, f1 = fb;
+    double xp = b, fpv = fb; /* the last true evaluation (Illinois halves f0, f1) */
     int side = 0;
     s = a - fa * (b - a) / (fb - fa);
     for (int it = 0; it < 60; ++it) {
@@ -211,6 +243,11 @@ bracketed:;
         break;
       }
       s = x;
+      if (x != xp) {
+        fslope = (fx - fpv) / (x - xp);
+      }
+      xp = x;
+      fpv = fx;
       /* |d gap/ds| < 1e-12 puts s within 1e-12 m / (relative curvature in
        * 1/m) of the minimum, and the gap within ~1e-24 m of it */
       if (fabs(fx) < 1e-12 || x1 - x0 < 1e-14) {
@@ -233,13 +270,18 @@ bracketed:;
       }
     }
   }
-  c->sr = ctx.sr;
-  c->seg = ctx.whint;
-  if (gap_at(g, sd, p, s, c) != 0) {
-    return -1;
+  if (ctx.lok && ctx.ls == s) {
+    cand_from_ctx(sd, p, &ctx, c); /* s is the last point evaluated */
+  } else {
+    c->sr = ctx.sr;
+    c->seg = ctx.whint;
+    if (gap_at(g, sd, p, s, c) != 0) {
+      return -1;
+    }
   }
   c->edge = edge != 0;
   c->warm = 1;
+  c->fslope = fslope > 0.0 ? fslope : NAN;
   return 0;
 }
 
@@ -350,6 +392,7 @@ static void cand_init(const side_data *sd, size_t i, cand *c) {
   c->g = INFINITY;
   c->edge = 0;
   c->warm = 0;
+  c->fslope = NAN;
 }
 
 static int known(const cand *c, int nc, size_t knot) {
@@ -602,6 +645,8 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
         double sj = g->prev_s[k][j];
         cand_init(&g->sd[k], wr_profile_segment(g->sd[k].wheel, sj), &c[k][j]);
         c[k][j].s = sj;
+        c[k][j].fslope = g->prev_fs[k][j];
+        c[k][j].warm = 1;
       }
     } else if (collect(g, k, &pz[k], c[k], &nc[k], window) == WR_NOCONTACT) {
       state_nan(out, y, yaw);
@@ -724,6 +769,7 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
     g->prev_n[k] = nc[k] < 8 ? nc[k] : 8;
     for (int j = 0; j < g->prev_n[k]; ++j) {
       g->prev_s[k][j] = c[k][j].s;
+      g->prev_fs[k][j] = c[k][j].fslope;
     }
   }
   return st;
@@ -756,6 +802,7 @@ wr_status wr_geom_follow(wr_geom *g, const wr_geom_state *ref, double zc, double
       c.g = INFINITY;
       c.edge = 0;
       c.warm = 1;
+      c.fslope = NAN;
       if (refine(g, sd, &p, &c) != 0) {
         out->c[k][j] = tmp.c[k][j];
         out->c[k][j].gap = out->c[k][j].gap_n = INFINITY;
