@@ -372,7 +372,7 @@ wr_status wr_geom_alloc(const wr_profile *wheel_left, const wr_profile *wheel_ri
     }
     const wr_profile *w = sd->wheel;
     size_t n = w->n;
-    sd->kq = malloc(5 * n * sizeof(double));
+    sd->kq = malloc(7 * n * sizeof(double));
     if (sd->kq == NULL) {
       st = wr_error_set(err, WR_ENOMEM, NULL, 0, "out of memory");
       break;
@@ -381,6 +381,10 @@ wr_status wr_geom_alloc(const wr_profile *wheel_left, const wr_profile *wheel_ri
     sd->ku = sd->kq + 2 * n;
     sd->wt = sd->kq + 3 * n;
     sd->wz = sd->kq + 4 * n;
+    sd->kYw = sd->kq + 5 * n;
+    sd->kZw = sd->kq + 6 * n;
+    sd->kcy = sd->ksy = NAN; /* no silhouette cached */
+    sd->kc0 = sd->kc1 = 0;
     sd->krmin = INFINITY;
     sd->krmax = -INFINITY;
     for (size_t i = 0; i < n; ++i) {

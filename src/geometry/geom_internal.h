@@ -29,6 +29,13 @@ typedef struct side_data {
   size_t kv0, kv1;
   double krmin, krmax;  /* range of r over the knots */
   double *wt, *wz;      /* scan scratch: envelope coordinate and Z per knot */
+  /* the silhouette at the knots before roll and translation (Yw, Zw of
+   * wr_geom_sil_eval) for the side-local yaw whose cos, sin are kcy, ksy:
+   * the scan's yaw-dependent part, kept while the yaw does not change (the
+   * file comment of search.c, step 1) */
+  double *kYw, *kZw;
+  double kcy, ksy;
+  size_t kc0, kc1; /* the knots [kc0, kc1) that hold them */
 } side_data;
 
 struct wr_geom {
@@ -40,6 +47,8 @@ struct wr_geom {
   double zc0;
   double last_roll, last_y, last_yaw;
   int have_last;
+  double last2_roll, last2_y, last2_yaw; /* the solve before the last */
+  int have_last2;
   int prev_n[2];      /* contacts of the last solve: warm start of the next */
   double prev_s[2][8];
   double prev_fs[2][8]; /* their d^2 gap / ds^2 (refine's secant slope) */

@@ -2,7 +2,7 @@
  *
  * Algorithm (docs/geometry.md sec. 3):
  *  1. Silhouettes of both wheels for the yaw angle (geom.c, eqs G1-G3), at the
- *     profile knots; cached while the yaw does not change.
+ *     profile knots; cached while the yaw does not change (side_data.kYw).
  *  2. Discrete scan: at the current roll, the vertical gap between each knot's
  *     silhouette point and the rail's top envelope; every local minimum of the
  *     gap along the wheel is a candidate contact: tread, flange, and the
@@ -16,7 +16,9 @@
  *  4. Roll: F(roll) = min gap right - min gap left is decreasing in roll; a
  *     Newton iteration with the envelope-theorem derivative d gap/d roll at the
  *     minimising material point, safeguarded by bisection on a bracket, gives
- *     F = 0.  The height then puts both minima at zero gap.
+ *     F = 0 (starting from the last solve's roll, extrapolated linearly from
+ *     the last two in a sweep of constant step).  The height then puts both
+ *     minima at zero gap.
  *  5. Check: a final scan at the converged roll; a local minimum not yet known
  *     and lower than the contact restarts 3-4 with it (the contact jumped, e.g.
  *     from the tread to the flange).
@@ -324,6 +326,20 @@ static void insert_min(size_t *idx, double *gap, int *m, int max, size_t i, doub
   }
 }
 
+/* The silhouette at knots [i0, i1) before roll and translation (eqs G1, G3),
+ * into the side's cache; branch-free, NaN where there is no silhouette point. */
+static void sil_knots(side_data *sd, const pose *p, size_t i0, size_t i1) {
+  const double *restrict q = sd->kq, *restrict r = sd->kr, *restrict u = sd->ku;
+  const double ty = p->ty, cy = p->cy, sy = p->sy;
+  double *restrict Yw = sd->kYw, *restrict Zw = sd->kZw;
+  for (size_t i = i0; i < i1; ++i) {
+    double S = ty * u[i];
+    double C = sqrt(1.0 - S * S);
+    Yw[i] = q[i] * cy + r[i] * S * sy;
+    Zw[i] = r[i] * C;
+  }
+}
+
 /* Discrete scan: the vertical gap between each knot's silhouette point (eqs
  * G1, G3 at the knot) and the rail's top envelope (linear between its grid
  * points); local minima along the wheel (knot index, gap), sorted by gap. */
@@ -345,18 +361,35 @@ static int scan(side_data *sd, const pose *p, size_t *idx, double *gap, int max)
       i1 = n;
     }
   }
-  const double *q = sd->kq, *r = sd->kr, *u = sd->ku, *ez = sd->e_z;
+  const double *ez = sd->e_z;
   double *wt = sd->wt, *wz = sd->wz;
   double inv_h = 1.0 / sd->e_h, off = sd->yr0 + sd->e_y0, tmax = (double)(sd->ne - 1);
-  const double ty = p->ty, cy = p->cy, sy = p->sy, cr = p->cr, sr = p->sr, yl = p->yl, zc = p->zc;
-  /* pass 1, branch-free (vectorisable): silhouette point and envelope
-   * coordinate; NaN propagates where there is no silhouette point */
-  for (size_t i = i0; i < i1; ++i) {
-    double S = ty * u[i];
-    double C = sqrt(1.0 - S * S);
-    double Yw = q[i] * cy + r[i] * S * sy, Zw = r[i] * C;
-    wt[i] = ((Yw * cr - Zw * sr + yl) - off) * inv_h;
-    wz[i] = Yw * sr + Zw * cr + zc;
+  const double cr = p->cr, sr = p->sr, yl = p->yl, zc = p->zc;
+  /* pass 1, branch-free (vectorisable): the silhouette at the knots before
+   * roll and translation, cached while the yaw stays (NaN propagates where
+   * there is no silhouette point), then rolled and translated into the
+   * envelope coordinate */
+  if (!(p->cy == sd->kcy && p->sy == sd->ksy)) {
+    sil_knots(sd, p, i0, i1);
+    sd->kcy = p->cy;
+    sd->ksy = p->sy;
+    sd->kc0 = i0;
+    sd->kc1 = i1;
+  } else if (!(i0 >= sd->kc0 && i1 <= sd->kc1)) {
+    /* another scan at this yaw over more knots: extend the cached range */
+    size_t lo = i0 < sd->kc0 ? i0 : sd->kc0, hi = i1 > sd->kc1 ? i1 : sd->kc1;
+    sil_knots(sd, p, lo, sd->kc0);
+    sil_knots(sd, p, sd->kc1, hi);
+    sd->kc0 = lo;
+    sd->kc1 = hi;
+  }
+  {
+    const double *restrict Yw = sd->kYw, *restrict Zw = sd->kZw;
+    double *restrict wtr = wt, *restrict wzr = wz;
+    for (size_t i = i0; i < i1; ++i) {
+      wtr[i] = ((Yw[i] * cr - Zw[i] * sr + yl) - off) * inv_h;
+      wzr[i] = Yw[i] * sr + Zw[i] * cr + zc;
+    }
   }
   /* pass 2: envelope lookup and local minima */
   int m = 0;
@@ -633,6 +666,16 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
    * lateral displacement needs ~11 mrad): that is the bracket. */
   const double window = 3e-3, roll_max = 0.03;
   double roll = g->have_last ? g->last_roll : 0.0;
+  if (g->have_last && g->have_last2) {
+    /* a sweep with a constant step (y, yaw): start from the roll extrapolated
+     * linearly from the last two solves (the Newton iteration below keeps its
+     * bracket, so a poor start costs iterations only) */
+    double dy0 = g->last_y - g->last2_y, dw0 = g->last_yaw - g->last2_yaw;
+    double dy1 = y - g->last_y, dw1 = yaw - g->last_yaw, sc = fabs(dy0) + fabs(dw0);
+    if (sc > 0.0 && fabs(dy1 - dy0) <= 1e-6 * sc && fabs(dw1 - dw0) <= 1e-6 * sc) {
+      roll = fmin(fmax(2.0 * g->last_roll - g->last2_roll, -roll_max), roll_max);
+    }
+  }
   pose pz[2];
   cand c[2][MAXC];
   int nc[2];
@@ -747,7 +790,7 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
   }
   if (!converged) {
     state_nan(out, y, yaw);
-    g->have_last = 0;
+    g->have_last = g->have_last2 = 0;
     return isfinite(F) ? WR_ENOCONV : WR_NOCONTACT;
   }
   /* height: both minima to zero gap (gap = z_rail - Z decreases as zc grows) */
@@ -761,6 +804,10 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
   wr_status st = WR_OK;
   finish(g, pz, c, nc, y, yaw, m, roll, g->opt.max_gap, 1, out, &st);
   out->iterations = iter;
+  g->have_last2 = g->have_last;
+  g->last2_roll = g->last_roll;
+  g->last2_y = g->last_y;
+  g->last2_yaw = g->last_yaw;
   g->last_roll = roll;
   g->last_y = y;
   g->last_yaw = yaw;
