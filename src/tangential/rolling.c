@@ -18,8 +18,9 @@
  * with F = fx e_x + fy u the creep force on the wheel.  In every side's
  * mirrored frame this is the real moment about the real axle (the reflections
  * of the pseudovector and of the axle cancel), and it increases with Omega.
- * The root is bracketed around V / r0 and refined by the Illinois method (a
- * safeguarded secant, allocation-free), to |T| <= tol mu W r0.
+ * The root is found by secant steps from V / r0, safeguarded by the bracket
+ * the evaluations build up (bisection when a step leaves it or stalls), to
+ * |T| <= tol mu W r0.
  *
  * Exact creep (Kalker's TANG, wheelrail/exact.h) on the workspace of each
  * patch that wr_load_exact provides (the exact model's pressure, or the
@@ -326,55 +327,68 @@ wr_status wr_rolling_solve(const wr_load *L, const wr_material *m, const wr_roll
     memset(out->c, 0, sizeof out->c);
     t.worst = WR_OK;
   }
-  /* bracket: T increases with Omega; creepages of a few per mille saturate
-   * any law, so +-1 % of V/r0 brackets the root unless the radii differ more */
-  double Om = out->ref_omega, h = 0.002 * Om;
-  double a = Om - h, b = Om + h;
-  double fa = torque_at(a, &t), fb = torque_at(b, &t);
-  for (int k = 0; k < 30 && !(fa <= 0.0 && fb >= 0.0); ++k) {
-    if (fa > 0.0) {
-      b = a;
-      fb = fa;
-      a -= h;
-      fa = torque_at(a, &t);
-    } else {
-      a = b;
-      fa = fb;
-      b += h;
-      fb = torque_at(b, &t);
-    }
-    h *= 2.0;
-  }
-  if (!(fa <= 0.0 && fb >= 0.0)) {
-    return wr_is_error(t.worst) ? t.worst : WR_ENOCONV;
-  }
   double Ttol = (o->creep.model == WR_CREEP_EXACT ? fmax(o->tol, 1e-6) : o->tol) *
                 fmax(o->mu, 1e-3) * W * r0;
-  /* Illinois (modified regula falsi) on the bracket: superlinear, keeps the
-   * bracket, allocation-free (one evaluation per step) */
-  double root = fa == 0.0 ? a : b, froot = fa == 0.0 ? fa : fb;
-  int side_kept = 0;
-  for (int it = 0; it < o->max_iter && fabs(froot) > Ttol && b - a > 1e-15 * Om; ++it) {
-    root = (a * fb - b * fa) / (fb - fa);
-    froot = torque_at(root, &t);
-    if ((froot > 0.0) == (fb > 0.0)) {
-      b = root;
-      fb = froot;
-      if (side_kept == 1) {
-        fa *= 0.5;
+  /* T increases with Omega.  Secant steps from V/r0 and a point 1e-4 beyond
+   * it toward the root, safeguarded by the bracket that the evaluations build
+   * up: until both signs are seen a step goes toward the root, at most 5 %
+   * of V/r0 (creepages of a few per mille saturate any law: T flattens far
+   * from the root, and the secant overshoots, which brackets the root); then
+   * a step out of the bracket, or after one that did not halve |T|, bisects.  The last evaluation is
+   * the root's: the contacts hold its forces. */
+  double Om = out->ref_omega;
+  double a = -INFINITY, b = INFINITY; /* T(a) < 0 < T(b) */
+  double x0 = Om, f0 = torque_at(x0, &t);
+  double root = x0, froot = f0;
+  if (f0 <= 0.0) {
+    a = x0;
+  }
+  if (f0 >= 0.0) {
+    b = x0;
+  }
+  if (fabs(f0) > Ttol && isfinite(f0)) {
+    double x1 = Om * (1.0 + (f0 > 0.0 ? -1e-4 : 1e-4)), f1;
+    int secant = 0; /* x1 came from a secant step inside the bracket */
+    for (int it = 0; it < o->max_iter; ++it) {
+      f1 = torque_at(x1, &t);
+      root = x1;
+      froot = f1;
+      if (!isfinite(f1) || fabs(f1) <= Ttol) {
+        break;
       }
-      side_kept = 1;
-    } else {
-      a = root;
-      fa = froot;
-      if (side_kept == -1) {
-        fb *= 0.5;
+      if (f1 < 0.0) {
+        a = x1;
+      } else {
+        b = x1;
       }
-      side_kept = -1;
+      double xs = f1 != f0 ? x1 - f1 * (x1 - x0) / (f1 - f0) : NAN;
+      double next;
+      if (isfinite(a) && isfinite(b)) {
+        if (!(b - a > 1e-15 * Om)) {
+          break; /* bracket collapsed: T jumps at the root */
+        }
+        /* the secant while it stays inside and its last step at least
+         * halved |T|; else bisection */
+        int ok = xs > a && xs < b && (!secant || fabs(f1) <= 0.5 * fabs(f0));
+        next = ok ? xs : 0.5 * (a + b);
+        secant = ok;
+      } else {
+        /* one side only: the secant toward the root, at most 5 % of V/r0
+         * (a saturated, flat T overshoots: that brackets the root) */
+        double dir = f1 > 0.0 ? -1.0 : 1.0, last = fabs(x1 - x0);
+        double step = (xs - x1) * dir;
+        if (!(step > 0.0)) {
+          step = 4.0 * last;
+        }
+        next = x1 + dir * fmin(step, 0.05 * Om);
+      }
+      x0 = x1;
+      f0 = f1;
+      x1 = next;
     }
   }
   out->omega = root;
-  out->torque = torque_at(root, &t); /* leaves the contacts at the root */
+  out->torque = froot; /* the last evaluation: the contacts hold its forces */
   out->iterations = t.evals;
   if (wr_is_error(t.worst)) {
     return t.worst;
