@@ -68,7 +68,6 @@ struct wr_load {
   wr_strips strips[2][MC];
   wr_status pst[2][MC];
   wr_hertz_shape cache[2][MC];  /* Hertz shapes of the contact points' curvatures */
-  wr_hertz_shape scache[2][MC]; /* semi-Hertzian patches' shapes (warm across solves) */
   /* the linear model about the reference pose qref (exact geometry there) */
   double qref[2];
   int active[2][MC];            /* contact carries a patch (not merged, valid) */
@@ -85,6 +84,11 @@ struct wr_load {
   int have_prev;   /* the last solve's elastic offsets from the rigid pose: warm start */
   double prev_dz, prev_droll;
   wr_load_info info;
+  wr_hertz_shape scache[2][MC]; /* semi-Hertzian patches' shapes (warm across solves) */
+  /* Broyden's correction of the linear model's Jacobian (newton()): the
+   * inner residual is R_model(q) + bE (q - qref) */
+  double bE[2][2];
+  int bE_on;
 };
 
 void wr_load_options_default(wr_load_options *o) {
@@ -569,6 +573,22 @@ static wr_status forces(wr_load *L, const double q[2], int fill, int surrogate, 
   return WR_OK;
 }
 
+/* The inner iterations' model: the forces of the linear model about qref,
+ * plus Broyden's correction bE (q - qref) of its residual and Jacobian
+ * (zero at qref itself, so the exact reference's residual is untouched). */
+static wr_status model_forces(wr_load *L, const double q[2], int surrogate, eval_out *e) {
+  wr_status st = forces(L, q, 0, surrogate, e);
+  if (L->bE_on && !wr_is_error(st)) {
+    double d0 = q[0] - L->qref[0], d1 = q[1] - L->qref[1];
+    for (int i = 0; i < 2; ++i) {
+      e->R[i] += L->bE[i][0] * d0 + L->bE[i][1] * d1;
+      e->J[i][0] += L->bE[i][0];
+      e->J[i][1] += L->bE[i][1];
+    }
+  }
+  return st;
+}
+
 static double rnorm(const wr_load *L, const eval_out *e) {
   double a = fabs(e->R[0]) / L->opt.load, b = fabs(e->R[1]) / L->opt.load;
   return a > b ? a : b;
@@ -669,7 +689,7 @@ static double resid(const wr_load *L, const eval_out *e, int full) {
 static int inner(wr_load *L, double q[2], wr_load_balance bal, double dz0, eval_out *e, int *iters) {
   int full = bal == WR_LOAD_FULL;
   int sur = is_strips_model(L->opt.model);
-  if (wr_is_error(forces(L, q, 0, sur, e))) {
+  if (wr_is_error(model_forces(L, q, sur, e))) {
     return -2;
   }
   double r = resid(L, e, full);
@@ -700,7 +720,7 @@ static int inner(wr_load *L, double q[2], wr_load_balance bal, double dz0, eval_
     for (int ls = 0; ls < 30; ++ls, t *= 0.5) {
       qn[0] = q[0] + t * dq[0];
       qn[1] = q[1] + t * dq[1];
-      if (wr_is_error(forces(L, qn, 0, sur, &en))) {
+      if (wr_is_error(model_forces(L, qn, sur, &en))) {
         continue;
       }
       rn = resid(L, &en, full);
@@ -720,10 +740,31 @@ static int inner(wr_load *L, double q[2], wr_load_balance bal, double dz0, eval_
   return r > L->opt.tol ? -2 : 0;
 }
 
+/* Broyden's update of the model correction once the exact residual e->R at
+ * the new reference q is known (the last reference was qp, where the
+ * corrected model was solved: it predicted zero at q, so e->R is its error):
+ * bE += R dq^T / |dq|^2.  Only the vertical force in vertical balance. */
+static void broyden_update(wr_load *L, const double qp[2], const double q[2], const eval_out *e,
+                           int full) {
+  double d0 = q[0] - qp[0], d1 = full ? q[1] - qp[1] : 0.0, n2 = d0 * d0 + d1 * d1;
+  if (!(n2 > 0.0)) {
+    return;
+  }
+  for (int i = 0; i < (full ? 2 : 1); ++i) {
+    L->bE[i][0] += e->R[i] * d0 / n2;
+    L->bE[i][1] += e->R[i] * d1 / n2;
+  }
+}
+
 /* The equilibrium: Newton on the linear model about an exact reference,
  * re-linearised at the result until the exact geometry there is in
- * equilibrium (the linear model is first-order exact, so each outer step
- * squares the error).  Leaves the final state with complete patches. */
+ * equilibrium.  The linear model keeps the contact points' positions,
+ * normals and curvatures (and the strip models their patches' stiffness) of
+ * the reference, so its Jacobian misses their change with the pose and the
+ * re-linearisations converge linearly (error ratio ~1e-3); Broyden's rank-one
+ * updates of a correction to it (broyden_update, model_forces) from the exact
+ * residuals make that superlinear.  Not for the exact model (its secant
+ * stiffness does the same).  Leaves the final state with complete patches. */
 static wr_status newton(wr_load *L, double dz0, wr_load_balance bal) {
   double q[2] = {L->rigid.zc + dz0, L->rigid.roll};
   if (L->have_prev && bal == WR_LOAD_FULL) {
@@ -735,7 +776,12 @@ static wr_status newton(wr_load *L, double dz0, wr_load_balance bal) {
   int full = bal == WR_LOAD_FULL, iters = 0, outer = 0;
   eval_out e;
   wr_status st = WR_OK;
+  memset(L->bE, 0, sizeof L->bE);
+  L->bE_on = L->opt.model != WR_NORMAL_EXACT;
+  double qp[2] = {NAN, NAN}, rp = INFINITY; /* the last reference and its residual */
   for (; outer < 12; ++outer) {
+    double qs0 = L->qs[0], qs1 = L->qs[1];
+    int had_strips = L->have_strips;
     st = reference(L, q);
     if (wr_is_error(st)) {
       return st;
@@ -743,8 +789,22 @@ static wr_status newton(wr_load *L, double dz0, wr_load_balance bal) {
     if (wr_is_error(forces(L, q, 0, 0, &e))) {
       return WR_ENOCONV;
     }
-    if (!(resid(L, &e, full) > L->opt.tol) && e.loaded[0] > 0 && e.loaded[1] > 0) {
+    double rr = resid(L, &e, full);
+    if (!(rr > L->opt.tol) && e.loaded[0] > 0 && e.loaded[1] > 0) {
       break; /* the exact reference itself is in equilibrium */
+    }
+    if (L->bE_on) {
+      /* a resampling changes the strip model itself: no update from it */
+      int resampled = is_strips_model(L->opt.model) &&
+                      (!had_strips || L->qs[0] != qs0 || L->qs[1] != qs1);
+      if (!(rr < rp)) {
+        memset(L->bE, 0, sizeof L->bE); /* no progress: drop the correction */
+      } else if (!resampled) {
+        broyden_update(L, qp, q, &e, full);
+      }
+      qp[0] = q[0];
+      qp[1] = q[1];
+      rp = rr;
     }
     int r = inner(L, q, bal, dz0, &e, &iters);
     if (r == -1) {
@@ -773,9 +833,20 @@ static wr_status newton(wr_load *L, double dz0, wr_load_balance bal) {
       if (wr_is_error(forces(L, q, 0, 0, &e))) {
         return WR_ENOCONV;
       }
-      if (!(resid(L, &e, full) > L->opt.tol)) {
+      double rr = resid(L, &e, full);
+      if (!(rr > L->opt.tol)) {
         ok = 1;
         break;
+      }
+      if (L->bE_on) {
+        if (far || !(rr < rp)) {
+          rp = rr; /* resampled: the model changed; the next step updates */
+        } else {
+          broyden_update(L, qp, q, &e, full);
+          rp = rr;
+        }
+        qp[0] = q[0];
+        qp[1] = q[1];
       }
       if (inner(L, q, bal, dz0, &e, &iters) != 0) {
         return WR_ENOCONV;
