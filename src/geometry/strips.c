@@ -15,13 +15,34 @@
 #include "core/internal.h"
 #include "geometry/geom_internal.h"
 
+/* The next strip's starting parameter from the last nh (0..3) converged ones
+ * of the march, latest first: their quadratic (linear) extrapolation, which
+ * Newton's method refines in a step or two less than from the last one. */
+static double extrapolate(const double *h, int nh, double s0) {
+  if (nh >= 3) {
+    return 3.0 * (h[0] - h[1]) + h[2];
+  }
+  return nh == 2 ? 2.0 * h[0] - h[1] : nh == 1 ? h[0] : s0;
+}
+
+/* Push the rail and wheel parameters of a converged strip. */
+static void push(double *hr, double *hw, int *nh, double sr, double sw) {
+  hr[2] = hr[1];
+  hr[1] = hr[0];
+  hr[0] = sr;
+  hw[2] = hw[1];
+  hw[1] = hw[0];
+  hw[0] = sw;
+  *nh = *nh < 3 ? *nh + 1 : 3;
+}
+
 /* Solve (R(s) - Q) . t = 0 on the rail near s; returns zeta = (R - Q) . n. */
 static int rail_cross(const side_data *sd, double Qy, double Qz, double ty, double tz,
-                      double *s, double *zeta, double *ang) {
+                      double *s, size_t *hint, double *zeta, double *ang) {
   const wr_profile *r = sd->rail;
   double L = r->s[r->n - 1], ss = *s;
   double y, z, y1, z1, y2, z2;
-  size_t i = wr_profile_segment(r, ss);
+  size_t i = *hint;
   for (int it = 0; it < 40; ++it) {
     i = wr_profile_segment_near(r, ss, i);
     wr_profile_eval_seg(r, i, ss, &y, &z, &y1, &z1, &y2, &z2);
@@ -40,6 +61,7 @@ static int rail_cross(const side_data *sd, double Qy, double Qz, double ty, doub
     ss = sn;
   }
   *s = ss;
+  *hint = i;
   *zeta = (y + sd->yr0 - Qy) * tz - (z - Qz) * ty;
   *ang = -atan2(z1, y1);
   return 0;
@@ -47,12 +69,11 @@ static int rail_cross(const side_data *sd, double Qy, double Qz, double ty, doub
 
 /* Solve (W(s) - Q) . t = 0 on the wheel silhouette near s. */
 static int wheel_cross(const wr_geom *g, const side_data *sd, const pose *p, double Qy, double Qz,
-                       double ty, double tz, double *s, double *zeta, sil_point *sp) {
+                       double ty, double tz, double *s, size_t *hint, double *zeta, sil_point *sp) {
   const wr_profile *w = sd->wheel;
   double L = w->s[w->n - 1], ss = *s;
-  size_t hint = wr_profile_segment(w, ss);
   for (int it = 0; it < 40; ++it) {
-    wr_geom_sil_eval(g, sd, p, ss, &hint, sp);
+    wr_geom_sil_eval(g, sd, p, ss, hint, sp);
     if (!sp->ok) {
       return -1;
     }
@@ -102,17 +123,49 @@ wr_status wr_geom_strips(const wr_geom *g, const wr_geom_state *st, int side, in
     kmax = (WR_STRIPS_MAX - 1) / 2;
   }
   int truncated = 0;
+  /* each march starts its Newton iterations from the extrapolation of the
+   * strips before (the one to the right from u = 0 and the left one's -du) */
+  double hr[3] = {c->s_rail, NAN, NAN}, hw[3] = {c->s_wheel, NAN, NAN}, rm1 = NAN, wm1 = NAN;
+  int nh = 1;
+  size_t rh0 = wr_profile_segment(sd->rail, c->s_rail), wh0 = h0;
   for (int d = 0; d < 2; ++d) {
     double sr = c->s_rail, sw = c->s_wheel, hprev = -INFINITY;
+    size_t rh = rh0, wh = wh0;
     int rising = 0;
+    if (d == 1) {
+      nh = 0;
+    }
     for (int j = (d == 0 ? 1 : 0); j <= kmax; ++j) {
       double u = dirs[d] * j * du;
       double Qy = Py + u * ty, Qz = Pz + u * tz;
       double zr, zw, ang;
       sil_point sp;
-      if (rail_cross(sd, Qy, Qz, ty, tz, &sr, &zr, &ang) != 0 ||
-          wheel_cross(g, sd, &p, Qy, Qz, ty, tz, &sw, &zw, &sp) != 0) {
-        break;
+      /* the extrapolated start; should Newton's method fail from it, the last
+       * strip's parameter (the plain continuation) */
+      double sr0 = nh > 0 ? hr[0] : c->s_rail, sw0 = nh > 0 ? hw[0] : c->s_wheel;
+      sr = extrapolate(hr, nh, c->s_rail);
+      if (rail_cross(sd, Qy, Qz, ty, tz, &sr, &rh, &zr, &ang) != 0) {
+        sr = sr0;
+        if (nh < 2 || rail_cross(sd, Qy, Qz, ty, tz, &sr, &rh, &zr, &ang) != 0) {
+          break;
+        }
+      }
+      sw = extrapolate(hw, nh, c->s_wheel);
+      if (wheel_cross(g, sd, &p, Qy, Qz, ty, tz, &sw, &wh, &zw, &sp) != 0) {
+        sw = sw0;
+        if (nh < 2 || wheel_cross(g, sd, &p, Qy, Qz, ty, tz, &sw, &wh, &zw, &sp) != 0) {
+          break;
+        }
+      }
+      if (d == 1 && j == 0 && isfinite(rm1)) {
+        hr[0] = rm1; /* the right march: -du, then 0 */
+        hw[0] = wm1;
+        nh = 1;
+      }
+      push(hr, hw, &nh, sr, sw);
+      if (d == 0 && j == 1) {
+        rm1 = sr;
+        wm1 = sw;
       }
       double h = zw - zr;
       if (h > h_stop) {
