@@ -779,6 +779,12 @@ static wr_status newton(wr_load *L, double dz0, wr_load_balance bal) {
   memset(L->bE, 0, sizeof L->bE);
   L->bE_on = L->opt.model != WR_NORMAL_EXACT;
   double qp[2] = {NAN, NAN}, rp = INFINITY; /* the last reference and its residual */
+  /* fresh: the patches and e are the exact reference's at q (no step since);
+   * the semi-Hertzian and Kik-Piotrowski patches need no second evaluation
+   * there (the exact model's solves tighten their tolerance per call: it
+   * keeps its evaluations) */
+  int fresh = 0, reuse = L->opt.model == WR_NORMAL_SEMI_HERTZ ||
+                         L->opt.model == WR_NORMAL_KIK_PIOTROWSKI;
   for (; outer < 12; ++outer) {
     double qs0 = L->qs[0], qs1 = L->qs[1];
     int had_strips = L->have_strips;
@@ -791,6 +797,7 @@ static wr_status newton(wr_load *L, double dz0, wr_load_balance bal) {
     }
     double rr = resid(L, &e, full);
     if (!(rr > L->opt.tol) && e.loaded[0] > 0 && e.loaded[1] > 0) {
+      fresh = 1;
       break; /* the exact reference itself is in equilibrium */
     }
     if (L->bE_on) {
@@ -824,6 +831,11 @@ static wr_status newton(wr_load *L, double dz0, wr_load_balance bal) {
     int ok = 0;
     for (int extra = 0; extra < 6 && !ok; ++extra) {
       int far = fabs(q[0] - L->qs[0]) > 5e-6 || fabs(q[1] - L->qs[1]) > 5e-6;
+      if (!far && fresh && reuse) {
+        ok = 1; /* converged at this very reference: the same strips again */
+        break;
+      }
+      fresh = 0;
       L->resample_dz = L->resample_dr = far ? 0.0 : INFINITY;
       st = reference(L, q);
       L->resample_dz = L->resample_dr = 30e-6;
@@ -836,6 +848,7 @@ static wr_status newton(wr_load *L, double dz0, wr_load_balance bal) {
       double rr = resid(L, &e, full);
       if (!(rr > L->opt.tol)) {
         ok = 1;
+        fresh = 1;
         break;
       }
       if (L->bE_on) {
@@ -856,7 +869,9 @@ static wr_status newton(wr_load *L, double dz0, wr_load_balance bal) {
       return WR_ENOCONV;
     }
   }
-  forces(L, q, 1, 0, &e);
+  if (!(fresh && reuse)) {
+    forces(L, q, 1, 0, &e); /* the complete patches (Hertz: fill) */
+  }
   if (resid(L, &e, full) > L->opt.tol) {
     return WR_ENOCONV;
   }
