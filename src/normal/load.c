@@ -85,6 +85,7 @@ struct wr_load {
   double prev_dz, prev_droll;
   wr_load_info info;
   wr_hertz_shape scache[2][MC]; /* semi-Hertzian patches' shapes (warm across solves) */
+  double d1[2][MC]; /* multi-Hertz: a contact's approach at 1 N for its shape (0: not yet) */
   /* Broyden's correction of the linear model's Jacobian (newton()): the
    * inner residual is R_model(q) + bE (q - qref) */
   double bE[2][2];
@@ -265,12 +266,17 @@ static void hertz_AB(const wr_contact_point *c, double *A, double *B) {
 
 /* Hertz force for approach delta > 0 with the contact's (current) shape. */
 static wr_status hertz_force(wr_load *L, int k, int j, double A, double delta, int fill) {
-  wr_hertz h1, h;
-  wr_status st = wr_hertz_solve_shape(&L->cache[k][j], A, 1.0, L->mat.estar, &h1);
-  if (st != WR_OK) {
-    return st;
+  wr_hertz h;
+  wr_status st = WR_OK;
+  if (!(L->d1[k][j] > 0.0)) { /* the approach at 1 N, once per reference */
+    st = wr_hertz_solve_shape(&L->cache[k][j], A, 1.0, L->mat.estar, &h);
+    if (st != WR_OK) {
+      return st;
+    }
+    L->d1[k][j] = h.delta;
   }
-  double fn = pow(delta / h1.delta, 1.5); /* fn = k delta^1.5, k = 1 / delta(1 N)^1.5 */
+  double x = delta / L->d1[k][j];
+  double fn = x * sqrt(x); /* fn = k delta^1.5, k = 1 / delta(1 N)^1.5 */
   wr_patch *p = &L->patch[k][j];
   if (fill) {
     st = wr_hertz_solve_shape(&L->cache[k][j], A, fn, L->mat.estar, &h);
@@ -335,6 +341,7 @@ static wr_status reference(wr_load *L, const double q[2]) {
       if (!strips_model) {
         double A, B;
         hertz_AB(c, &A, &B);
+        L->d1[k][j] = 0.0; /* the curvatures of this reference */
         /* a B/A within 1e-10 of the cached shape's: the shape is exact to
          * ~1e-11 (its sensitivity to the ratio is below 1) */
         wr_hertz_shape *sh = &L->cache[k][j];
