@@ -83,6 +83,7 @@ struct wr_load {
   unsigned long solve_id; /* counts the solves (validity of the workspaces' contents) */
   int have_prev;   /* the last solve's elastic offsets from the rigid pose: warm start */
   double prev_dz, prev_droll;
+  double dz0; /* start_dz() of this solve (NaN: not yet) */
   wr_load_info info;
   wr_hertz_shape scache[2][MC]; /* semi-Hertzian patches' shapes (warm across solves) */
   double d1[2][MC]; /* multi-Hertz: a contact's approach at 1 N for its shape (0: not yet) */
@@ -690,10 +691,39 @@ static double resid(const wr_load *L, const eval_out *e, int full) {
   return full ? rnorm(L, e) : fabs(e->R[0]) / L->opt.load;
 }
 
+/* The starting approach (when there is no previous solution to start from,
+ * and the step when nothing touches): Hertz with half the load on each
+ * primary point; computed on first use in a solve. */
+static double start_dz(wr_load *L) {
+  if (!isnan(L->dz0)) {
+    return L->dz0;
+  }
+  double dz0 = 0.0;
+  int nd = 0;
+  for (int k = 0; k < 2; ++k) {
+    const wr_contact_point *c = &L->rigid.c[k][0];
+    double A, B;
+    hertz_AB(c, &A, &B);
+    wr_hertz h;
+    double cz = fmax(cos(c->angle), 0.2);
+    /* warm from the contact's shape, which is left as it is (it may be in
+     * use by the iterations) */
+    wr_hertz_shape sh = L->cache[k][0];
+    if (wr_hertz_shape_update(A, B, &sh) == WR_OK &&
+        wr_hertz_solve_shape(&sh, A, 0.5 * L->opt.load / cz, L->mat.estar, &h) == WR_OK) {
+      dz0 += h.delta / cz;
+      nd++;
+    }
+  }
+  dz0 = nd ? dz0 / nd : 5e-5;
+  L->dz0 = dz0;
+  return dz0;
+}
+
 /* Newton's method on q = (zc, roll) -- or zc alone for WR_LOAD_VERTICAL -- on
  * the linear model about the reference pose qref; returns 0 when converged to
  * tol, -1 when a wheel stays unloaded, -2 when the line search fails. */
-static int inner(wr_load *L, double q[2], wr_load_balance bal, double dz0, eval_out *e, int *iters) {
+static int inner(wr_load *L, double q[2], wr_load_balance bal, eval_out *e, int *iters) {
   int full = bal == WR_LOAD_FULL;
   int sur = is_strips_model(L->opt.model);
   if (wr_is_error(model_forces(L, q, sur, e))) {
@@ -712,11 +742,11 @@ static int inner(wr_load *L, double q[2], wr_load_balance bal, double dz0, eval_
     double dq[2] = {0.0, 0.0};
     double det = e->J[0][0] * e->J[1][1] - e->J[0][1] * e->J[1][0];
     if (e->loaded[0] == 0 && e->loaded[1] == 0) {
-      dq[0] = dz0; /* nothing touches: lower the wheelset */
+      dq[0] = start_dz(L); /* nothing touches: lower the wheelset */
     } else if (!full) {
-      dq[0] = fabs(e->J[0][0]) > 0.0 ? -e->R[0] / e->J[0][0] : dz0;
+      dq[0] = fabs(e->J[0][0]) > 0.0 ? -e->R[0] / e->J[0][0] : start_dz(L);
     } else if (e->loaded[0] == 0 || e->loaded[1] == 0 || !(fabs(det) > 0.0)) {
-      dq[1] = e->loaded[0] == 0 ? -dz0 / 0.75 : dz0 / 0.75; /* roll toward the unloaded wheel */
+      dq[1] = (e->loaded[0] == 0 ? -start_dz(L) : start_dz(L)) / 0.75; /* roll toward the unloaded wheel */
     } else {
       dq[0] = -(e->J[1][1] * e->R[0] - e->J[0][1] * e->R[1]) / det;
       dq[1] = -(-e->J[1][0] * e->R[0] + e->J[0][0] * e->R[1]) / det;
@@ -772,13 +802,15 @@ static void broyden_update(wr_load *L, const double qp[2], const double q[2], co
  * updates of a correction to it (broyden_update, model_forces) from the exact
  * residuals make that superlinear.  Not for the exact model (its secant
  * stiffness does the same).  Leaves the final state with complete patches. */
-static wr_status newton(wr_load *L, double dz0, wr_load_balance bal) {
-  double q[2] = {L->rigid.zc + dz0, L->rigid.roll};
+static wr_status newton(wr_load *L, wr_load_balance bal) {
+  double q[2] = {L->rigid.zc, L->rigid.roll};
   if (L->have_prev && bal == WR_LOAD_FULL) {
     q[0] = L->rigid.zc + L->prev_dz;
     q[1] = L->rigid.roll + L->prev_droll;
   } else if (L->have_prev && L->opt.model == WR_NORMAL_EXACT) {
     q[0] = L->rigid.zc + L->prev_dz; /* from the semi-Hertzian solution */
+  } else {
+    q[0] = L->rigid.zc + start_dz(L);
   }
   int full = bal == WR_LOAD_FULL, iters = 0, outer = 0;
   eval_out e;
@@ -820,7 +852,7 @@ static wr_status newton(wr_load *L, double dz0, wr_load_balance bal) {
       qp[1] = q[1];
       rp = rr;
     }
-    int r = inner(L, q, bal, dz0, &e, &iters);
+    int r = inner(L, q, bal, &e, &iters);
     if (r == -1) {
       return WR_NOCONTACT;
     }
@@ -868,7 +900,7 @@ static wr_status newton(wr_load *L, double dz0, wr_load_balance bal) {
         qp[0] = q[0];
         qp[1] = q[1];
       }
-      if (inner(L, q, bal, dz0, &e, &iters) != 0) {
+      if (inner(L, q, bal, &e, &iters) != 0) {
         return WR_ENOCONV;
       }
     }
@@ -901,16 +933,16 @@ static wr_status newton(wr_load *L, double dz0, wr_load_balance bal) {
 /* The strip models (and Multi-Hertz): full balance, or vertical only where
  * no roll-moment equilibrium exists; strips widened while a patch reaches
  * their end. */
-static wr_status solve_strips(wr_load *L, double dz0) {
+static wr_status solve_strips(wr_load *L) {
   wr_status st = WR_OK;
   L->stop_factor = 2.5;
   for (int widen = 0; widen < 3; ++widen) {
     L->have_strips = 0;
-    st = newton(L, dz0, WR_LOAD_FULL);
+    st = newton(L, WR_LOAD_FULL);
     if (st == WR_ENOCONV || st == WR_NOCONTACT) {
       /* no roll-moment equilibrium (steep flange contact): vertical only */
       L->have_strips = 0;
-      st = newton(L, dz0, WR_LOAD_VERTICAL);
+      st = newton(L, WR_LOAD_VERTICAL);
     }
     /* a strip patch that reaches the end of its strips: sample wider */
     int edge = 0;
@@ -941,32 +973,16 @@ wr_status wr_load_solve(wr_load *L, double y, double yaw) {
     wr_status st = solve_hertz(L);
     return st == WR_OK ? gst : st;
   }
-  /* starting approach: Hertz with half the load on each primary point */
-  double dz0 = 0.0;
-  int nd = 0;
-  for (int k = 0; k < 2; ++k) {
-    const wr_contact_point *c = &L->rigid.c[k][0];
-    double A, B;
-    hertz_AB(c, &A, &B);
-    wr_hertz h;
-    double cz = fmax(cos(c->angle), 0.2);
-    /* through the contact's shape cache (warm from the last position) */
-    if (wr_hertz_shape_update(A, B, &L->cache[k][0]) == WR_OK &&
-        wr_hertz_solve_shape(&L->cache[k][0], A, 0.5 * L->opt.load / cz, L->mat.estar, &h) == WR_OK) {
-      dz0 += h.delta / cz;
-      nd++;
-    }
-  }
-  dz0 = nd ? dz0 / nd : 5e-5;
+  L->dz0 = NAN; /* start_dz(): computed when first needed */
   wr_status st;
   if (L->opt.model != WR_NORMAL_EXACT) {
-    st = solve_strips(L, dz0);
+    st = solve_strips(L);
   } else {
     /* exact: the semi-Hertzian solution first (pose, load sharing, a grid
      * per patch from its patch), then the same Newton iterations with the
      * exact patches from there -- two or three exact solves per patch */
     L->opt.model = WR_NORMAL_SEMI_HERTZ;
-    st = solve_strips(L, dz0);
+    st = solve_strips(L);
     L->opt.model = WR_NORMAL_EXACT;
     if (!wr_is_error(st)) {
       wr_load_balance bal = L->info.balance;
@@ -981,7 +997,7 @@ wr_status wr_load_solve(wr_load *L, double y, double yaw) {
       double tol = L->opt.tol;
       L->opt.tol = fmax(tol, 1e-7);
       for (int widen = 0; widen < 4; ++widen) {
-        st = newton(L, dz0, bal);
+        st = newton(L, bal);
         if (wr_is_error(st)) {
           break;
         }
