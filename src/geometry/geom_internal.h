@@ -52,6 +52,7 @@ struct wr_geom {
   int prev_n[2];      /* contacts of the last solve: warm start of the next */
   double prev_s[2][8];
   double prev_fs[2][8]; /* their d^2 gap / ds^2 (refine's secant slope) */
+  double fol_s[2][8], fol_fs[2][8]; /* wr_geom_follow's last points and their slopes */
 };
 
 /* A point of the silhouette, continuous in the wheel profile parameter s,

@@ -849,11 +849,16 @@ wr_status wr_geom_follow(wr_geom *g, const wr_geom_state *ref, double zc, double
       c.g = INFINITY;
       c.edge = 0;
       c.warm = 1;
-      c.fslope = NAN;
+      /* following on from the last follow's point: its d^2 gap / ds^2 */
+      c.fslope = j < 8 && g->fol_s[k][j] == c.s ? g->fol_fs[k][j] : NAN;
       if (refine(g, sd, &p, &c) != 0) {
         out->c[k][j] = tmp.c[k][j];
         out->c[k][j].gap = out->c[k][j].gap_n = INFINITY;
         continue;
+      }
+      if (j < 8) {
+        g->fol_s[k][j] = c.s;
+        g->fol_fs[k][j] = c.fslope;
       }
       fill_contact(g, sd, &p, &c, &out->c[k][j]);
       if (is_edge(sd, &c) && st == WR_OK) {

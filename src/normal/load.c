@@ -84,6 +84,7 @@ struct wr_load {
   int have_prev;   /* the last solve's elastic offsets from the rigid pose: warm start */
   double prev_dz, prev_droll;
   double dz0; /* start_dz() of this solve (NaN: not yet) */
+  unsigned long trial_id; /* solve_id of the followed contacts in trial (0: none) */
   wr_load_info info;
   wr_hertz_shape scache[2][MC]; /* semi-Hertzian patches' shapes (warm across solves) */
   double d1[2][MC]; /* multi-Hertz: a contact's approach at 1 N for its shape (0: not yet) */
@@ -307,7 +308,11 @@ typedef struct eval_out {
  * every contact followed to q; for the strip models its strips; for Hertz the
  * shape of its curvatures.  Also marks contacts merged into another patch. */
 static wr_status reference(wr_load *L, const double q[2]) {
-  wr_status gst = wr_geom_follow(L->g, &L->rigid, q[0], q[1], &L->trial);
+  /* the contacts followed on from the last reference of this solve (closer
+   * than the rigid points: fewer refinement steps) */
+  const wr_geom_state *from = L->trial_id == L->solve_id ? &L->trial : &L->rigid;
+  wr_status gst = wr_geom_follow(L->g, from, q[0], q[1], &L->trial);
+  L->trial_id = wr_is_error(gst) ? 0 : L->solve_id;
   if (wr_is_error(gst)) {
     return gst;
   }
