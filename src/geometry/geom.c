@@ -107,6 +107,48 @@ void wr_geom_sil_eval(const struct wr_geom *g, const side_data *sd, const pose *
   o->dZ = dYw * p->sr + dZw * p->cr;
 }
 
+int wr_geom_sil_cross(const struct wr_geom *g, const side_data *sd, const pose *p, double s,
+                      size_t *hint, sil_point *o) {
+  const wr_profile *w = sd->wheel;
+  double L = w->s[w->n - 1];
+  if (s < 0.0) {
+    s = 0.0;
+  } else if (s > L) {
+    s = L;
+  }
+  size_t i = wr_profile_segment_near(w, s, *hint);
+  *hint = i;
+  double y, z, y1, z1, y2, z2;
+  wr_profile_eval_seg(w, i, s, &y, &z, &y1, &z1, &y2, &z2);
+  /* as wr_geom_sil_eval, without the profile point's unit tangent and
+   * curvature (y1, z1 kept for them) */
+  o->y1 = y1;
+  o->z1 = z1;
+  double q = sd->q0 + y, r = g->r0 + z;
+  o->q = q;
+  o->r = r;
+  if (!(y1 > 0.0)) {
+    o->ok = 0;
+    return 0;
+  }
+  double u = -z1 / y1, du = -(y1 * z2 - z1 * y2) / (y1 * y1);
+  double S = p->ty * u, dS = p->ty * du;
+  if (!(fabs(S) < 1.0)) {
+    o->ok = 0;
+    return 0;
+  }
+  double C = sqrt(1.0 - S * S), dC = -S * dS / C;
+  double Yw = q * p->cy + r * S * p->sy, Zw = r * C;
+  double dYw = y1 * p->cy + (z1 * S + r * dS) * p->sy, dZw = z1 * C + r * dC;
+  o->ok = 1;
+  o->lead = r * S * p->cy;
+  o->Y = Yw * p->cr - Zw * p->sr + p->yl;
+  o->Z = Yw * p->sr + Zw * p->cr + p->zc;
+  o->dY = dYw * p->cr - dZw * p->sr;
+  o->dZ = dYw * p->sr + dZw * p->cr;
+  return 1;
+}
+
 int wr_geom_sil_pos(const struct wr_geom *g, const side_data *sd, const pose *p, double s,
                     size_t *hint, double *Y, double *Z, double *dY, double *dZ) {
   const wr_profile *w = sd->wheel;

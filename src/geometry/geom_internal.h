@@ -69,6 +69,7 @@ typedef struct sil_point {
   double sin_theta;
   double q, r;        /* axial position and radius */
   wr_profile_point pp; /* the profile point */
+  double y1, z1;       /* profile derivative d(y, z)/ds (wr_geom_sil_cross) */
 } sil_point;
 
 typedef struct pose {
@@ -80,6 +81,12 @@ typedef struct pose {
 void wr_geom_pose_init(pose *p, double sign, double y, double yaw, double zc, double roll);
 /* hint: segment index guess, updated (in/out) */
 void wr_geom_sil_eval(const struct wr_geom *g, const side_data *sd, const pose *p, double s,
+                      size_t *hint, sil_point *o);
+
+/* For the strips' crossings: ok, Y, Z, dY, dZ, q, r, lead and the profile
+ * derivative y1, z1 of wr_geom_sil_eval's point (the same numbers), without
+ * pp, Yw, Zw, xt, sin_theta.  Returns ok. */
+int wr_geom_sil_cross(const struct wr_geom *g, const side_data *sd, const pose *p, double s,
                       size_t *hint, sil_point *o);
 
 /* The silhouette point's position Y, Z and its s-derivatives only (what the

@@ -73,7 +73,7 @@ static int wheel_cross(const wr_geom *g, const side_data *sd, const pose *p, dou
   const wr_profile *w = sd->wheel;
   double L = w->s[w->n - 1], ss = *s;
   for (int it = 0; it < 40; ++it) {
-    wr_geom_sil_eval(g, sd, p, ss, hint, sp);
+    wr_geom_sil_cross(g, sd, p, ss, hint, sp);
     if (!sp->ok) {
       return -1;
     }
@@ -182,7 +182,8 @@ wr_status wr_geom_strips(const wr_geom *g, const wr_geom_state *st, int side, in
       int m = cnt[d]++;
       tu[d][m] = u;
       th[d][m] = h;
-      tax[d][m] = 0.5 * sp.pp.ty / sp.r;
+      double pty = sp.y1 / sqrt(sp.y1 * sp.y1 + sp.z1 * sp.z1); /* the unit tangent's y */
+      tax[d][m] = 0.5 * pty / sp.r;
       txc[d][m] = sp.lead - sp0.lead;
       tr[d][m] = sp.r;
       ta[d][m] = ang;

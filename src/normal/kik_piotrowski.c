@@ -242,10 +242,18 @@ static double w_far(double l, double X, double vc, double du, double *dwdl) {
 wr_status wr_normal_kik_piotrowski(const wr_strips *s, double shift, double estar, double eps,
                                    wr_patch *out) {
   wr_status st = wr_strips_check(s);
-  if (st != WR_OK || !isfinite(shift) || !(estar > 0.0) || !isfinite(estar) || !(eps > 0.0) ||
-      !(eps <= 1.0)) {
+  if (st != WR_OK) {
     wr_patch_set_nan(out);
-    return st != WR_OK ? st : WR_EDOM;
+    return st;
+  }
+  return wr_normal_kik_piotrowski_trusted(s, shift, estar, eps, out);
+}
+
+wr_status wr_normal_kik_piotrowski_trusted(const wr_strips *s, double shift, double estar,
+                                           double eps, wr_patch *out) {
+  if (!isfinite(shift) || !(estar > 0.0) || !isfinite(estar) || !(eps > 0.0) || !(eps <= 1.0)) {
+    wr_patch_set_nan(out);
+    return WR_EDOM;
   }
   const int n = s->n;
   const double du = s->du;

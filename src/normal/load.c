@@ -30,6 +30,7 @@
 #include <string.h>
 
 #include "core/internal.h"
+#include "normal/normal_internal.h"
 #include "wheelrail/exact.h"
 #include "wheelrail/hertz.h"
 #include "wheelrail/load.h"
@@ -521,8 +522,9 @@ static wr_status forces(wr_load *L, const double q[2], int fill, int surrogate, 
         wr_strips *sp = &L->strips[k][j];
         move_strips(L, k, j, q, sp);
         L->nopt.cache = &L->scache[k][j]; /* the patch's shape, warm */
+        /* the strips are wr_geom_strips', moved: valid by construction */
         st = L->opt.model == WR_NORMAL_EXACT ? exact_solve(L, k, j, sp, p)
-                                             : wr_normal_solve(sp, &L->mat, &L->nopt, p);
+                                             : wr_normal_solve_trusted(sp, &L->mat, &L->nopt, p);
         double ty = cos(c->angle), tz = -sin(c->angle);
         if (L->opt.model == WR_NORMAL_EXACT && (st == WR_OK || st == WR_EDGE)) {
           exact_secant(L, k, j, q, c->y_track + sgn * p->u_c * ty, c->z_track + p->u_c * tz, p);

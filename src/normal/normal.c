@@ -133,6 +133,18 @@ wr_status wr_normal_solve(const wr_strips *s, const wr_material *m, const wr_nor
   return dispatch(s, 0.0, m, opt, out);
 }
 
+wr_status wr_normal_solve_trusted(const wr_strips *s, const wr_material *m,
+                                  const wr_normal_options *opt, wr_patch *out) {
+  switch (opt->model) {
+    case WR_NORMAL_SEMI_HERTZ:
+      return wr_normal_semi_hertz_trusted(s, 0.0, m->estar, opt->cache, out);
+    case WR_NORMAL_KIK_PIOTROWSKI:
+      return wr_normal_kik_piotrowski_trusted(s, 0.0, m->estar, opt->kp_epsilon, out);
+    default:
+      return wr_normal_solve(s, m, opt, out);
+  }
+}
+
 typedef struct {
   const wr_strips *s;
   const wr_material *m;

@@ -14,6 +14,7 @@
 #define WR_NORMAL_INTERNAL_H
 
 #include "wheelrail/contact.h"
+#include "wheelrail/normal.h"
 #include "wheelrail/status.h"
 
 typedef double (*wr_root_fn)(double x, void *par, wr_status *stop);
@@ -32,6 +33,19 @@ void wr_patch_set_empty(wr_patch *p, int nstrip, const double *u, double du);
 void wr_patch_set_nan(wr_patch *p);
 
 #endif
+
+/* ---- the models on strips the library made itself ---- */
+
+/* wr_normal_semi_hertz, wr_normal_kik_piotrowski and wr_normal_solve without
+ * wr_strips_check (the strips of wr_geom_strips, moved by the load solver:
+ * valid by construction; the check costs ~10 % of a solve) and, for the
+ * last, without the option check (options validated once by the caller). */
+wr_status wr_normal_semi_hertz_trusted(const wr_strips *s, double shift, double estar,
+                                       wr_hertz_shape *cache, wr_patch *out);
+wr_status wr_normal_kik_piotrowski_trusted(const wr_strips *s, double shift, double estar,
+                                           double eps, wr_patch *out);
+wr_status wr_normal_solve_trusted(const wr_strips *s, const wr_material *m,
+                                  const wr_normal_options *opt, wr_patch *out);
 
 /* ---- strip gap helpers (strips.c) ---- */
 

@@ -46,9 +46,19 @@
 wr_status wr_normal_semi_hertz(const wr_strips *s, double shift, double estar,
                                wr_hertz_shape *cache, wr_patch *out) {
   wr_status st = wr_strips_check(s);
-  if (st != WR_OK || !isfinite(shift) || !(estar > 0.0) || !isfinite(estar)) {
+  if (st != WR_OK) {
     wr_patch_set_nan(out);
-    return st != WR_OK ? st : WR_EDOM;
+    return st;
+  }
+  return wr_normal_semi_hertz_trusted(s, shift, estar, cache, out);
+}
+
+wr_status wr_normal_semi_hertz_trusted(const wr_strips *s, double shift, double estar,
+                                       wr_hertz_shape *cache, wr_patch *out) {
+  wr_status st;
+  if (!isfinite(shift) || !(estar > 0.0) || !isfinite(estar)) {
+    wr_patch_set_nan(out);
+    return WR_EDOM;
   }
   const int n = s->n;
   int j0;
