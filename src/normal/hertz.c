@@ -28,8 +28,11 @@
  * with the circle's limits -9 pi/32 and -27 pi/32 at y = 1; and
  *     R_F(0,1,y) = (R_D(0,y,1) + y R_D(0,1,y)) / 3
  * (from the Legendre forms, both terms positive), so a shape costs two R_D
- * per Newton step and nothing else.  The last step (|ds| <= 1e-9) is taken by
- * moving the integrals along their derivatives (second-order error ~1e-18).
+ * per Newton step and nothing else.  The last step (|ds| <= 1e-6) is taken
+ * without evaluating: to second order, with the residual's curvature and the
+ * integrals moved along their first and second derivatives (error ~ds^3
+ * <= 1e-18; near the circle, where the second derivatives are 0/0, to first
+ * order for |ds| <= 1e-9).
  * A == B is the circle g = 1 exactly.  Integrals from GSL (gsl_sf_ellint_RD).
  *
  * Invariants: a, b, p0, delta scale as fn^(1/3), fn^(1/3), fn^(1/3), fn^(2/3);
@@ -71,6 +74,17 @@ static void rd_dy(double y, double rdx, double rdu, double *drdx, double *drdu) 
   double q = (rdx - rdu) / (2.0 * e);
   *drdx = q;
   *drdu = (-1.5 * rdu - q) / y;
+}
+
+/* Second derivatives d^2/dy^2 of rdx and rdu from the first ones (by
+ * differentiating rd_dy): rdx'' = (3 q - rdu') / (2 (1 - y)) with q = rdx',
+ * rdu'' = (-2.5 rdu' - rdx'') / y.  Not near the circle (0/0 there). */
+static void rd_dy2(double y, double rdx, double rdu, double drdx, double drdu, double *d2x,
+                   double *d2u) {
+  (void)rdx;
+  (void)rdu;
+  *d2x = (3.0 * drdx - drdu) / (2.0 * (1.0 - y));
+  *d2u = (-2.5 * drdu - *d2x) / y;
 }
 
 static void shape_core(wr_hertz_shape *s, double ratio, double g, double rdx, double rdu) {
@@ -152,8 +166,31 @@ static wr_status shape_newton(double lnr, double *sp, int have, double *yp, doub
       return WR_ERANGE; /* rho at the largest elongation is still short of the ratio */
     }
     double ds = fp < 0.0 ? -f / fp : (f > 0.0 ? INFINITY : -INFINITY);
+    if (fabs(ds) <= 1e-6 && fabs(1.0 - y) >= 1e-4 && s + ds > lo - 1e-6 && s + ds < hi + 1e-6) {
+      /* the last step, to second order (error ~ds^3 <= 1e-18): the step
+       * with the residual's curvature, the integrals moved along their
+       * first and second derivatives (file comment) */
+      double d2x, d2u;
+      rd_dy2(y, rdx, rdu, drdx, drdu, &d2x, &d2u);
+      double gu = drdu / rdu, gx = drdx / rdx;
+      double dG = d2u / rdu - gu * gu - d2x / rdx + gx * gx;
+      double fpp = 2.0 * y * (2.0 * (gu - gx) + 2.0 * y * dG);
+      ds = ds / (1.0 + 0.5 * fpp * ds / fp);
+      double dy = y * expm1(2.0 * ds);
+      rdx += (drdx + 0.5 * d2x * dy) * dy;
+      rdu += (drdu + 0.5 * d2u * dy) * dy;
+      y += dy;
+      s += ds;
+      *sp = s;
+      *yp = y;
+      *rdxp = rdx;
+      *rdup = rdu;
+      *slope = fp + fpp * ds;
+      return WR_OK;
+    }
     if (fabs(ds) <= 1e-9 && s + ds > lo - 1e-9 && s + ds < hi + 1e-9) {
-      /* the last step: the integrals moved along their derivatives */
+      /* the last step near the circle: the integrals moved along their
+       * derivatives (error ~ds^2 <= 1e-18) */
       double dy = y * expm1(2.0 * ds);
       rdx += drdx * dy;
       rdu += drdu * dy;
