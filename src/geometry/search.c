@@ -665,8 +665,11 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
    * of a wheelset on rails stays within +-30 mrad (flange climbing at 10 mm
    * lateral displacement needs ~11 mrad): that is the bracket. */
   const double window = 3e-3, roll_max = 0.03;
-  double roll = g->have_last ? g->last_roll : 0.0;
-  if (g->have_last && g->have_last2) {
+  /* warm from the last solve unless the position jumped (a new sweep: the
+   * last contacts would be walked to across the profile; a scan is cheaper) */
+  int warm = g->have_last && fabs(y - g->last_y) <= 2e-3 && fabs(yaw - g->last_yaw) <= 10e-3;
+  double roll = warm ? g->last_roll : 0.0;
+  if (warm && g->have_last2) {
     /* a sweep with a constant step (y, yaw): start from the roll extrapolated
      * linearly from the last two solves (the Newton iteration below keeps its
      * bracket, so a poor start costs iterations only) */
@@ -681,7 +684,7 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
   int nc[2];
   for (int k = 0; k < 2; ++k) {
     wr_geom_pose_init(&pz[k], g->sd[k].sign, y, yaw, 0.0, roll);
-    if (g->have_last && g->prev_n[k] > 0) {
+    if (warm && g->prev_n[k] > 0) {
       /* warm start: the last solve's contacts; the final scan adds what's new */
       nc[k] = g->prev_n[k];
       for (int j = 0; j < nc[k]; ++j) {
