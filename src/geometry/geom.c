@@ -188,7 +188,7 @@ int wr_geom_rail_at(const side_data *sd, double yr, double *s, size_t *hint, dou
   if (!(t >= 0.0) || t > (double)(sd->ne - 1)) {
     return -1;
   }
-  size_t k = (size_t)t;
+  size_t k = (size_t)(long)t; /* t >= 0: the signed conversion is the cheap one */
   if (k >= sd->ne - 1) {
     k = sd->ne - 2;
   }

@@ -397,7 +397,7 @@ static int scan(side_data *sd, const pose *p, size_t *idx, double *gap, int max)
   for (size_t i = i0; i < i1; ++i) {
     double gi = INFINITY, t = wt[i];
     if (t >= 0.0 && t < tmax) { /* false for NaN */
-      size_t k = (size_t)t;
+      long k = (long)t; /* signed: one instruction (unsigned is a branchy sequence) */
       double za = ez[k], zb = ez[k + 1];
       if (za != INFINITY && zb != INFINITY) {
         gi = za + (t - (double)k) * (zb - za) - wz[i];
