@@ -86,6 +86,7 @@ struct wr_load {
   double prev_dz, prev_droll;
   double dz0; /* start_dz() of this solve (NaN: not yet) */
   unsigned long trial_id; /* solve_id of the followed contacts in trial (0: none) */
+  double cang[2][MC], sang[2][MC]; /* cos, sin of trial's contact angles (reference()) */
   wr_load_info info;
   wr_hertz_shape scache[2][MC]; /* semi-Hertzian patches' shapes (warm across solves) */
   double d1[2][MC]; /* multi-Hertz: a contact's approach at 1 N for its shape (0: not yet) */
@@ -321,6 +322,12 @@ static wr_status reference(wr_load *L, const double q[2]) {
   L->qref[1] = q[1];
   const wr_geom_state *s = &L->trial;
   int strips_model = is_strips_model(L->opt.model);
+  for (int k = 0; k < 2; ++k) {
+    for (int j = 0; j < s->n[k]; ++j) { /* the contact angles' cosines and sines, once */
+      L->cang[k][j] = cos(s->c[k][j].angle);
+      L->sang[k][j] = sin(s->c[k][j].angle);
+    }
+  }
   /* The strips are sampled once per position and then moved with the wheel:
    * their gaps change by the rigid motion of the wheel point on each strip,
    * n . d - wslope (t . d), first-order exact; resampled when the pose has
@@ -439,7 +446,7 @@ static void move_strips(const wr_load *L, int k, int j, const double q[2], wr_st
   memcpy(sp->ang, s0->ang, nb);
   memcpy(sp->wslope, s0->wslope, nb);
   double sgn = k == WR_RIGHT ? 1.0 : -1.0;
-  double ty = cos(c->angle), tz = -sin(c->angle); /* side-local tangent */
+  double ty = L->cang[k][j], tz = -L->sang[k][j]; /* side-local tangent */
   double Ty = sgn * ty, Tz = tz, ny = c->ny, nz = c->nz; /* track frame */
   double dz = q[0] - L->qs[0], dr = q[1] - L->qs[1];
   for (int m = 0; m < sp->n; ++m) {
@@ -511,7 +518,7 @@ static wr_status forces(wr_load *L, const double q[2], int fill, int surrogate, 
       wr_status st;
       if (!strips_model) {
         double gap = c->gap - dz + c->dgap_droll * dr;
-        double delta = -gap * cos(c->angle);
+        double delta = -gap * L->cang[k][j];
         if (!(delta > 0.0)) {
           continue;
         }
@@ -525,7 +532,7 @@ static wr_status forces(wr_load *L, const double q[2], int fill, int surrogate, 
         /* the strips are wr_geom_strips', moved: valid by construction */
         st = L->opt.model == WR_NORMAL_EXACT ? exact_solve(L, k, j, sp, p)
                                              : wr_normal_solve_trusted(sp, &L->mat, &L->nopt, p);
-        double ty = cos(c->angle), tz = -sin(c->angle);
+        double ty = L->cang[k][j], tz = -L->sang[k][j];
         if (L->opt.model == WR_NORMAL_EXACT && (st == WR_OK || st == WR_EDGE)) {
           exact_secant(L, k, j, q, c->y_track + sgn * p->u_c * ty, c->z_track + p->u_c * tz, p);
         }
@@ -568,7 +575,7 @@ static wr_status forces(wr_load *L, const double q[2], int fill, int surrogate, 
       e->loaded[k]++;
       /* force along the normal at the pressure centroid (the patch's u axis
        * is the rail tangent, pointing to the field side) */
-      double ty = cos(c->angle), tz = -sin(c->angle);
+      double ty = L->cang[k][j], tz = -L->sang[k][j];
       double Y = c->y_track + sgn * p->u_c * ty, Z = c->z_track + p->u_c * tz;
       double ny = c->ny, nz = c->nz;
       double arm = (Y - s->y) * nz - (Z - q[0]) * ny;
