@@ -154,8 +154,11 @@ static wr_status exact_forces(const wr_load *L, const wr_rolling_options *o, int
   return WR_OK;
 }
 
+/* pre: the contact's kinematics when known (the free-rolling iterations
+ * compute them once), else NULL. */
 static wr_status patch_forces(const wr_load *L, const wr_material *m, const wr_rolling_options *o,
-                              int side, int k, double Omega, wr_rolling_contact *rc, double *torque) {
+                              int side, int k, double Omega, const kin *pre, wr_rolling_contact *rc,
+                              double *torque) {
   const wr_geom_state *s = wr_load_state(L);
   const wr_patch *p = wr_load_patch(L, side, k);
   memset(rc, 0, sizeof *rc);
@@ -164,7 +167,11 @@ static wr_status patch_forces(const wr_load *L, const wr_material *m, const wr_r
     return WR_NOCONTACT;
   }
   kin q;
-  kinematics(s, side, k, &q);
+  if (pre != NULL) {
+    q = *pre;
+  } else {
+    kinematics(s, side, k, &q);
+  }
   creepage_of(&q, o->speed, Omega, 0.0, 0.0, &rc->creep);
   wr_status st;
   if (o->creep.model == WR_CREEP_EXACT) {
@@ -199,7 +206,7 @@ wr_status wr_rolling_patch_forces(const wr_load *L, const wr_material *m,
   if (L == NULL || m == NULL || o == NULL || out == NULL || !isfinite(Omega)) {
     return WR_EDOM;
   }
-  return patch_forces(L, m, o, side, k, Omega, out, NULL);
+  return patch_forces(L, m, o, side, k, Omega, NULL, out, NULL);
 }
 
 typedef struct tctx {
@@ -209,17 +216,39 @@ typedef struct tctx {
   wr_rolling_result *res;
   wr_status worst;
   int evals;
+  int have_kin;                         /* kq filled (the state is fixed during a solve) */
+  kin kq[2][WR_GEOM_MAX_CONTACTS];
 } tctx;
+
+static void tctx_init(tctx *t, const wr_load *L, const wr_material *m, const wr_rolling_options *o,
+                      wr_rolling_result *res) {
+  memset(t, 0, sizeof *t);
+  t->L = L;
+  t->m = m;
+  t->o = o;
+  t->res = res;
+  t->worst = WR_OK;
+}
 
 static double torque_at(double Omega, void *vp) {
   tctx *t = vp;
   double T = 0.0;
   t->evals++;
+  if (!t->have_kin) {
+    const wr_geom_state *s = wr_load_state(t->L);
+    for (int side = 0; side < 2; ++side) {
+      for (int k = 0; k < wr_load_count(t->L, side) && k < WR_GEOM_MAX_CONTACTS; ++k) {
+        kinematics(s, side, k, &t->kq[side][k]);
+      }
+    }
+    t->have_kin = 1;
+  }
   for (int side = 0; side < 2; ++side) {
     int n = wr_load_count(t->L, side);
     t->res->n[side] = n;
     for (int k = 0; k < n; ++k) {
-      wr_status st = patch_forces(t->L, t->m, t->o, side, k, Omega, &t->res->c[side][k], &T);
+      wr_status st =
+          patch_forces(t->L, t->m, t->o, side, k, Omega, &t->kq[side][k], &t->res->c[side][k], &T);
       if (wr_is_error(st)) {
         t->worst = st;
       }
@@ -243,7 +272,8 @@ static wr_status exact_free_rolling(const wr_load *L, const wr_material *m,
   }
   /* FASTSIM's slope from two evaluations about its root */
   double h = 1e-5 * rf.omega;
-  tctx tf = {L, m, &of, &rf, WR_OK, 0};
+  tctx tf;
+  tctx_init(&tf, L, m, &of, &rf);
   double s0 = (torque_at(rf.omega + h, &tf) - torque_at(rf.omega - h, &tf)) / (2.0 * h);
   if (!(s0 > 0.0)) {
     return WR_ENOCONV;
@@ -308,7 +338,8 @@ wr_status wr_rolling_solve(const wr_load *L, const wr_material *m, const wr_roll
   }
   r0 /= nr;
   out->ref_omega = o->speed / r0;
-  tctx t = {L, m, o, out, WR_OK, 0};
+  tctx t;
+  tctx_init(&t, L, m, o, out);
   if (!o->free_rolling) {
     if (!isfinite(o->omega)) {
       return WR_EDOM;
