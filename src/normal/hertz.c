@@ -13,8 +13,8 @@
  * with no cancellation anywhere (Johnson's K - E over e^2 is 0/0 at the circle).
  *
  * Algorithm: the shape equation ln rho(s) = ln(B/A), rho = R_D(0,1,g^2) /
- * R_D(0,g^2,1), s = ln g, is solved by Newton's method with the exact
- * derivative, safeguarded by the bracket that the monotone residual keeps
+ * R_D(0,g^2,1), s = ln g, is solved by Halley's method (Newton's near the
+ * circle) with the exact derivatives, safeguarded by the bracket that the monotone residual keeps
  * (rho decreases with g), from the classical approximation b/a ~ (A/B)^(2/3)
  * or, for a warm update, from the previous solution (whose integrals give the
  * first step without a new evaluation).  The derivatives need no further
@@ -166,16 +166,26 @@ static wr_status shape_newton(double lnr, double *sp, int have, double *yp, doub
       return WR_ERANGE; /* rho at the largest elongation is still short of the ratio */
     }
     double ds = fp < 0.0 ? -f / fp : (f > 0.0 ? INFINITY : -INFINITY);
-    if (fabs(ds) <= 1e-6 && fabs(1.0 - y) >= 1e-4 && s + ds > lo - 1e-6 && s + ds < hi + 1e-6) {
-      /* the last step, to second order (error ~ds^3 <= 1e-18): the step
-       * with the residual's curvature, the integrals moved along their
-       * first and second derivatives (file comment) */
-      double d2x, d2u;
+    /* away from the circle the residual's curvature is at hand too: Halley's
+     * step (cubic convergence), when it is a modest correction of Newton's */
+    int far_circle = fabs(1.0 - y) >= 1e-4;
+    double d2x = 0.0, d2u = 0.0, fpp = 0.0;
+    if (far_circle && isfinite(ds)) {
       rd_dy2(y, rdx, rdu, drdx, drdu, &d2x, &d2u);
       double gu = drdu / rdu, gx = drdx / rdx;
       double dG = d2u / rdu - gu * gu - d2x / rdx + gx * gx;
-      double fpp = 2.0 * y * (2.0 * (gu - gx) + 2.0 * y * dG);
-      ds = ds / (1.0 + 0.5 * fpp * ds / fp);
+      fpp = 2.0 * y * (2.0 * (gu - gx) + 2.0 * y * dG);
+      double den = 1.0 + 0.5 * fpp * ds / fp;
+      if (den > 0.5 && den < 2.0) {
+        ds /= den;
+      } else {
+        far_circle = 0; /* far from the root: Newton's step (no second-order end) */
+      }
+    }
+    if (fabs(ds) <= 1e-6 && far_circle && s + ds > lo - 1e-6 && s + ds < hi + 1e-6) {
+      /* the last step, to second order (error ~ds^3 <= 1e-18): Halley's step,
+       * the integrals moved along their first and second derivatives (file
+       * comment) */
       double dy = y * expm1(2.0 * ds);
       rdx += (drdx + 0.5 * d2x * dy) * dy;
       rdu += (drdu + 0.5 * d2u * dy) * dy;
