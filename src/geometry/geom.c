@@ -298,6 +298,14 @@ static wr_status build_envelope(side_data *sd, double h) {
       ps = s;
     }
   }
+  sd->e_d = malloc(sd->ne * sizeof *sd->e_d);
+  if (sd->e_d == NULL) {
+    return WR_ENOMEM;
+  }
+  for (size_t k = 0; k < sd->ne; ++k) {
+    double za = sd->e_z[k], zb = k + 1 < sd->ne ? sd->e_z[k + 1] : INFINITY;
+    sd->e_d[k] = za != INFINITY && zb != INFINITY ? zb - za : INFINITY;
+  }
   return WR_OK;
 }
 
@@ -325,6 +333,7 @@ static void side_free(side_data *sd) {
   wr_profile_free(sd->rail);
   free(sd->e_z);
   free(sd->e_s);
+  free(sd->e_d);
   free(sd->kq);
 }
 

@@ -21,6 +21,7 @@ typedef struct side_data {
   size_t ne;
   double e_y0, e_h;
   double *e_z, *e_s;
+  double *e_d;          /* e_z[k + 1] - e_z[k]; INFINITY where either is (the scan's form) */
   /* the wheel at the knots, for the scan: axial position q, radius r, and
    * u = N_q / N_r of the outward normal (NaN where the meridian is vertical
    * or overhanging: no silhouette point) */

@@ -361,7 +361,7 @@ static int scan(side_data *sd, const pose *p, size_t *idx, double *gap, int max)
       i1 = n;
     }
   }
-  const double *ez = sd->e_z;
+  const double *ez = sd->e_z, *ed = sd->e_d;
   double *wt = sd->wt, *wz = sd->wz;
   double inv_h = 1.0 / sd->e_h, off = sd->yr0 + sd->e_y0, tmax = (double)(sd->ne - 1);
   const double cr = p->cr, sr = p->sr, yl = p->yl, zc = p->zc;
@@ -398,9 +398,9 @@ static int scan(side_data *sd, const pose *p, size_t *idx, double *gap, int max)
     double gi = INFINITY, t = wt[i];
     if (t >= 0.0 && t < tmax) { /* false for NaN */
       long k = (long)t; /* signed: one instruction (unsigned is a branchy sequence) */
-      double za = ez[k], zb = ez[k + 1];
-      if (za != INFINITY && zb != INFINITY) {
-        gi = za + (t - (double)k) * (zb - za) - wz[i];
+      double dz = ed[k]; /* ez[k + 1] - ez[k], INFINITY where either is */
+      if (dz != INFINITY) {
+        gi = ez[k] + (t - (double)k) * dz - wz[i];
       }
     }
     if (g1 != INFINITY && g1 <= g2 && g1 < gi) {
