@@ -196,10 +196,15 @@ int wr_geom_rail_at(const side_data *sd, double yr, double *s, size_t *hint, dou
     return -1;
   }
   const wr_profile *r = sd->rail;
-  double sa = sd->e_s[k], sb = sd->e_s[k + 1];
-  double s0 = sa + (t - (double)k) * (sb - sa);
+  double sa = sd->e_s[k], sb = sd->e_s[k + 1], u = t - (double)k;
+  double s0 = sa + u * (sb - sa);
   if (fabs(sb - sa) > 4.0 * sd->e_h) { /* the envelope jumps between branches here */
-    s0 = (t - (double)k) < 0.5 ? sa : sb;
+    s0 = u < 0.5 ? sa : sb;
+  } else if (isfinite(sd->e_sp[k]) && isfinite(sd->e_sp[k + 1])) {
+    /* cubic Hermite in u through the exact parameters and slopes */
+    double pa = sd->e_sx[k], pb = sd->e_sx[k + 1], ma = sd->e_h * sd->e_sp[k],
+           mb = sd->e_h * sd->e_sp[k + 1], dp = pb - pa;
+    s0 = pa + u * (ma + u * ((3.0 * dp - 2.0 * ma - mb) + u * (-2.0 * dp + ma + mb)));
   }
   size_t i = *hint;
   /* Newton on y(s) = yr from the envelope's interpolated parameter (already
@@ -306,6 +311,41 @@ static wr_status build_envelope(side_data *sd, double h) {
     double za = sd->e_z[k], zb = k + 1 < sd->ne ? sd->e_z[k + 1] : INFINITY;
     sd->e_d[k] = za != INFINITY && zb != INFINITY ? zb - za : INFINITY;
   }
+  sd->e_sx = malloc(2 * sd->ne * sizeof *sd->e_sx);
+  if (sd->e_sx == NULL) {
+    return WR_ENOMEM;
+  }
+  sd->e_sp = sd->e_sx + sd->ne;
+  double L = r->s[r->n - 1];
+  for (size_t k = 0; k < sd->ne; ++k) {
+    sd->e_sx[k] = sd->e_sp[k] = NAN;
+    if (!isfinite(sd->e_s[k])) {
+      continue;
+    }
+    /* Newton on y(s) = y_k from the interpolated parameter */
+    double yk = sd->e_y0 + (double)k * h, ss = sd->e_s[k], y, z, y1, z1;
+    size_t i = wr_profile_segment(r, ss);
+    int ok = 0;
+    for (int it = 0; it < 20; ++it) {
+      wr_profile_eval_seg1(r, i, ss, &y, &z, &y1, &z1);
+      if (!(fabs(y1) > 1e-3)) {
+        break;
+      }
+      if (fabs(y - yk) < 1e-15) {
+        ok = 1;
+        break;
+      }
+      ss -= (y - yk) / y1;
+      if (!(ss >= 0.0 && ss <= L) || fabs(ss - sd->e_s[k]) > 4.0 * h) {
+        break;
+      }
+      i = wr_profile_segment_near(r, ss, i);
+    }
+    if (ok) {
+      sd->e_sx[k] = ss;
+      sd->e_sp[k] = 1.0 / y1;
+    }
+  }
   return WR_OK;
 }
 
@@ -334,6 +374,7 @@ static void side_free(side_data *sd) {
   free(sd->e_z);
   free(sd->e_s);
   free(sd->e_d);
+  free(sd->e_sx);
   free(sd->kq);
 }
 

@@ -22,6 +22,11 @@ typedef struct side_data {
   double e_y0, e_h;
   double *e_z, *e_s;
   double *e_d;          /* e_z[k + 1] - e_z[k]; INFINITY where either is (the scan's form) */
+  /* the rail parameter exactly at y = e_y0 + k e_h on the envelope's branch and
+   * ds/dy there (NaN where unknown): the cubic Hermite start of
+   * wr_geom_rail_at's Newton iteration (its first evaluation usually meets
+   * the 1e-13 m test) */
+  double *e_sx, *e_sp;
   /* the wheel at the knots, for the scan: axial position q, radius r, and
    * u = N_q / N_r of the outward normal (NaN where the meridian is vertical
    * or overhanging: no silhouette point) */
