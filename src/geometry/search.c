@@ -40,6 +40,7 @@ typedef struct cand {
   int edge;         /* the minimum sits at the end of the valid data */
   int warm;         /* s is a refined minimum from an earlier pose */
   double fslope;    /* d^2 gap / ds^2 at the last refined minimum (secant estimate; NaN: none) */
+  size_t rseg;      /* rail segment of sr (a hint) */
 } cand;
 
 typedef struct gp_ctx {
@@ -80,6 +81,7 @@ static void cand_from_ctx(const side_data *sd, const pose *p, const gp_ctx *x, c
   c->seg = x->whint;
   c->g = x->lz - x->lZ;
   c->sr = x->sr;
+  c->rseg = x->rhint;
   c->slope = x->lm;
   /* as gap_at */
   c->droll = sd->sign * (-x->lm * (x->lZ - p->zc) - (x->lY - p->yl));
@@ -104,6 +106,7 @@ static int gap_at(const wr_geom *g, const side_data *sd, const pose *p, double s
   c->seg = wh;
   c->g = z - sp.Z;
   c->sr = sr;
+  c->rseg = rh;
   c->slope = m;
   /* d/d(local roll) of (z_rail(Y) - Z) with the material point fixed:
    * dY = -(Z - zc) droll, dZ = (Y - yl) droll; track roll = sign * local roll */
@@ -426,6 +429,7 @@ static void cand_init(const side_data *sd, size_t i, cand *c) {
   c->edge = 0;
   c->warm = 0;
   c->fslope = NAN;
+  c->rseg = 0;
 }
 
 static int known(const cand *c, int nc, size_t knot) {
@@ -511,10 +515,26 @@ static void fill_contact(const wr_geom *g, const side_data *sd, const pose *p, c
   size_t hint = c->seg;
   wr_geom_sil_eval(g, sd, p, c->s, &hint, &sp);
   wr_profile_point rp;
-  wr_profile_eval(sd->rail, c->sr, &rp);
+  const wr_profile *r = sd->rail;
+  if (c->sr >= 0.0 && c->sr <= r->s[r->n - 1]) {
+    /* wr_profile_eval from the segment hint (no binary search, no hypot) */
+    size_t i = c->rseg + 1 < r->n ? wr_profile_segment_near(r, c->sr, c->rseg)
+                                  : wr_profile_segment(r, c->sr);
+    double y, z, y1, z1, y2, z2;
+    wr_profile_eval_seg(r, i, c->sr, &y, &z, &y1, &z1, &y2, &z2);
+    double spd = sqrt(y1 * y1 + z1 * z1);
+    rp.s = c->sr;
+    rp.y = y;
+    rp.z = z;
+    rp.ty = y1 / spd;
+    rp.tz = z1 / spd;
+    rp.kappa = (y1 * z2 - z1 * y2) / (spd * spd * spd);
+  } else {
+    wr_profile_eval(r, c->sr, &rp);
+  }
   o->gap = c->g;
   o->angle = -atan2(rp.tz, rp.ty);
-  o->gap_n = c->g * cos(o->angle);
+  o->gap_n = c->g * rp.ty; /* cos(angle): the unit tangent's y */
   o->x = sp.lead;
   o->x_track = sp.xt;
   o->y_track = sd->sign * (rp.y + sd->yr0);
@@ -852,6 +872,7 @@ wr_status wr_geom_follow(wr_geom *g, const wr_geom_state *ref, double zc, double
       c.g = INFINITY;
       c.edge = 0;
       c.warm = 1;
+      c.rseg = 0;
       /* following on from the last follow's point: its d^2 gap / ds^2 */
       c.fslope = j < 8 && g->fol_s[k][j] == c.s ? g->fol_fs[k][j] : NAN;
       if (refine(g, sd, &p, &c) != 0) {
