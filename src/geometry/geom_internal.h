@@ -58,6 +58,8 @@ struct wr_geom {
   int prev_n[2];      /* contacts of the last solve: warm start of the next */
   double prev_s[2][8];
   double prev_fs[2][8]; /* their d^2 gap / ds^2 (refine's secant slope) */
+  int prev2_n[2];       /* the contacts of the solve before (sweep extrapolation) */
+  double prev2_s[2][8];
   double fol_s[2][8], fol_fs[2][8]; /* wr_geom_follow's last points and their slopes */
 };
 

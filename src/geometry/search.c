@@ -689,6 +689,7 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
    * last contacts would be walked to across the profile; a scan is cheaper) */
   int warm = g->have_last && fabs(y - g->last_y) <= 2e-3 && fabs(yaw - g->last_yaw) <= 10e-3;
   double roll = warm ? g->last_roll : 0.0;
+  int sweep = 0; /* a constant step: extrapolate from the last two solves */
   if (warm && g->have_last2) {
     /* a sweep with a constant step (y, yaw): start from the roll extrapolated
      * linearly from the last two solves (the Newton iteration below keeps its
@@ -697,6 +698,7 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
     double dy1 = y - g->last_y, dw1 = yaw - g->last_yaw, sc = fabs(dy0) + fabs(dw0);
     if (sc > 0.0 && fabs(dy1 - dy0) <= 1e-6 * sc && fabs(dw1 - dw0) <= 1e-6 * sc) {
       roll = fmin(fmax(2.0 * g->last_roll - g->last2_roll, -roll_max), roll_max);
+      sweep = 1;
     }
   }
   pose pz[2];
@@ -707,8 +709,18 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
     if (warm && g->prev_n[k] > 0) {
       /* warm start: the last solve's contacts; the final scan adds what's new */
       nc[k] = g->prev_n[k];
+      /* in a sweep each contact starts where the last two put it (the same
+       * number of contacts, each within 5 mm of its place before) */
+      int ext = sweep && g->prev2_n[k] == g->prev_n[k];
+      for (int j = 0; j < nc[k] && ext; ++j) {
+        ext = fabs(g->prev_s[k][j] - g->prev2_s[k][j]) < 5e-3;
+      }
+      const double Lw = g->sd[k].wheel->s[g->sd[k].wheel->n - 1];
       for (int j = 0; j < nc[k]; ++j) {
         double sj = g->prev_s[k][j];
+        if (ext) {
+          sj = fmin(fmax(2.0 * sj - g->prev2_s[k][j], 0.0), Lw);
+        }
         cand_init(&g->sd[k], wr_profile_segment(g->sd[k].wheel, sj), &c[k][j]);
         c[k][j].s = sj;
         c[k][j].fslope = g->prev_fs[k][j];
@@ -814,6 +826,7 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
   if (!converged) {
     state_nan(out, y, yaw);
     g->have_last = g->have_last2 = 0;
+    g->prev2_n[0] = g->prev2_n[1] = 0;
     return isfinite(F) ? WR_ENOCONV : WR_NOCONTACT;
   }
   /* height: both minima to zero gap (gap = z_rail - Z decreases as zc grows) */
@@ -836,10 +849,15 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
   g->last_yaw = yaw;
   g->have_last = 1;
   for (int k = 0; k < 2; ++k) {
+    g->prev2_n[k] = g->prev_n[k];
+    memcpy(g->prev2_s[k], g->prev_s[k], sizeof g->prev2_s[k]);
     g->prev_n[k] = nc[k] < 8 ? nc[k] : 8;
     for (int j = 0; j < g->prev_n[k]; ++j) {
       g->prev_s[k][j] = c[k][j].s;
       g->prev_fs[k][j] = c[k][j].fslope;
+      /* the contacts (sorted as reported) are where a follow starts next */
+      g->fol_s[k][j] = c[k][j].s;
+      g->fol_fs[k][j] = c[k][j].fslope;
     }
   }
   return st;
