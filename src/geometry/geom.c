@@ -182,8 +182,59 @@ int wr_geom_sil_pos(const struct wr_geom *g, const side_data *sd, const pose *p,
   return 1;
 }
 
+int wr_geom_sil_pos2(const struct wr_geom *g, const side_data *sd, const pose *p, double s,
+                     size_t *hint, double *Y, double *Z, double *dY, double *dZ, double *d2Y,
+                     double *d2Z) {
+  const wr_profile *w = sd->wheel;
+  double L = w->s[w->n - 1];
+  if (s < 0.0) {
+    s = 0.0;
+  } else if (s > L) {
+    s = L;
+  }
+  size_t i = wr_profile_segment_near(w, s, *hint);
+  *hint = i;
+  double y, z, y1, z1, y2, z2;
+  wr_profile_eval_seg(w, i, s, &y, &z, &y1, &z1, &y2, &z2);
+  if (!(y1 > 0.0)) {
+    return 0;
+  }
+  /* as wr_geom_sil_pos (the same numbers), and the second derivatives: the
+   * cubic segment's third derivative is constant */
+  double q = sd->q0 + y, r = g->r0 + z;
+  double u = -z1 / y1, du = -(y1 * z2 - z1 * y2) / (y1 * y1);
+  double S = p->ty * u, dS = p->ty * du;
+  if (!(fabs(S) < 1.0)) {
+    return 0;
+  }
+  double C = sqrt(1.0 - S * S), dC = -S * dS / C;
+  double Yw = q * p->cy + r * S * p->sy, Zw = r * C;
+  double dYw = y1 * p->cy + (z1 * S + r * dS) * p->sy, dZw = z1 * C + r * dC;
+  *Y = Yw * p->cr - Zw * p->sr + p->yl;
+  *Z = Yw * p->sr + Zw * p->cr + p->zc;
+  *dY = dYw * p->cr - dZw * p->sr;
+  *dZ = dYw * p->sr + dZw * p->cr;
+  double d2Yw, d2Zw;
+  if (p->ty == 0.0) { /* no yaw: S = 0, C = 1 */
+    d2Yw = y2 * p->cy;
+    d2Zw = z2;
+  } else {
+    double h = w->s[i + 1] - w->s[i], h3 = h * h * h;
+    double y3 = 6.0 * (2.0 * (w->y[i] - w->y[i + 1]) + h * (w->dy[i] + w->dy[i + 1])) / h3;
+    double z3 = 6.0 * (2.0 * (w->z[i] - w->z[i + 1]) + h * (w->dz[i] + w->dz[i + 1])) / h3;
+    double d2u = -(y1 * z3 - z1 * y3) / (y1 * y1) + 2.0 * y2 * (y1 * z2 - z1 * y2) / (y1 * y1 * y1);
+    double d2S = p->ty * d2u;
+    double d2C = -(dS * dS + S * d2S) / C - (S * dS) * (S * dS) / (C * C * C);
+    d2Yw = y2 * p->cy + (z2 * S + 2.0 * z1 * dS + r * d2S) * p->sy;
+    d2Zw = z2 * C + 2.0 * z1 * dC + r * d2C;
+  }
+  *d2Y = d2Yw * p->cr - d2Zw * p->sr;
+  *d2Z = d2Yw * p->sr + d2Zw * p->cr;
+  return 1;
+}
+
 int wr_geom_rail_at(const side_data *sd, double yr, double *s, size_t *hint, double *z,
-                    double *slope) {
+                    double *slope, double *dslope) {
   double t = (yr - sd->e_y0) / sd->e_h;
   if (!(t >= 0.0) || t > (double)(sd->ne - 1)) {
     return -1;
@@ -237,6 +288,15 @@ int wr_geom_rail_at(const side_data *sd, double yr, double *s, size_t *hint, dou
   *s = ss;
   *z = zv;
   *slope = z1 / y1;
+  if (dslope != NULL) { /* d slope / dy = (y1 z2 - z1 y2) / y1^3 on the same cubic */
+    const double h = r->s[i + 1] - r->s[i], tt = (ss - r->s[i]) / h;
+    const double ma = h * r->dy[i], mb = h * r->dy[i + 1], na = h * r->dz[i], nb = h * r->dz[i + 1];
+    const double dyv = r->y[i + 1] - r->y[i], dzv = r->z[i + 1] - r->z[i];
+    const double ay2 = 3.0 * dyv - 2.0 * ma - mb, ay3 = -2.0 * dyv + ma + mb;
+    const double az2 = 3.0 * dzv - 2.0 * na - nb, az3 = -2.0 * dzv + na + nb;
+    double y2 = (2.0 * ay2 + 6.0 * tt * ay3) / (h * h), z2 = (2.0 * az2 + 6.0 * tt * az3) / (h * h);
+    *dslope = (y1 * z2 - z1 * y2) / (y1 * y1 * y1);
+  }
   return 0;
 }
 

@@ -103,9 +103,15 @@ int wr_geom_sil_cross(const struct wr_geom *g, const side_data *sd, const pose *
 int wr_geom_sil_pos(const struct wr_geom *g, const side_data *sd, const pose *p, double s,
                     size_t *hint, double *Y, double *Z, double *dY, double *dZ);
 
-/* Rail top surface at local lateral position yr: parameter, z, slope dz/dy.
- * s is the starting guess on input.  Returns 0, or -1 when yr is off the rail. */
+/* Rail top surface at local lateral position yr: parameter, z, slope dz/dy
+ * and (dslope not NULL) its derivative d^2z/dy^2.  s is the starting guess on
+ * input.  Returns 0, or -1 when yr is off the rail. */
 int wr_geom_rail_at(const side_data *sd, double yr, double *s, size_t *hint, double *z,
-                    double *slope);
+                    double *slope, double *dslope);
+
+/* wr_geom_sil_pos and the second derivatives d2Y, d2Z with respect to s. */
+int wr_geom_sil_pos2(const struct wr_geom *g, const side_data *sd, const pose *p, double s,
+                     size_t *hint, double *Y, double *Z, double *dY, double *dZ, double *d2Y,
+                     double *d2Z);
 
 #endif

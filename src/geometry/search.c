@@ -63,7 +63,7 @@ static double gap_slope(double s, gp_ctx *c) {
     return NAN;
   }
   double z, m;
-  if (wr_geom_rail_at(c->sd, Y - c->sd->yr0, &c->sr, &c->rhint, &z, &m) != 0) {
+  if (wr_geom_rail_at(c->sd, Y - c->sd->yr0, &c->sr, &c->rhint, &z, &m, NULL) != 0) {
     return NAN;
   }
   c->lok = 1;
@@ -72,6 +72,30 @@ static double gap_slope(double s, gp_ctx *c) {
   c->lZ = Z;
   c->lz = z;
   c->lm = m;
+  return m * dY - dZ;
+}
+
+/* d gap / ds at s and, in *fp, its exact derivative d^2 gap / ds^2 =
+ * m' Y'^2 + m Y'' - Z'' (m the rail's slope dz/dy, m' its derivative);
+ * NaN where there is no silhouette or rail. */
+static double gap_slope2(double s, gp_ctx *c, double *fp) {
+  double Y, Z, dY, dZ, d2Y, d2Z;
+  c->lok = 0;
+  *fp = NAN;
+  if (!wr_geom_sil_pos2(c->g, c->sd, c->p, s, &c->whint, &Y, &Z, &dY, &dZ, &d2Y, &d2Z)) {
+    return NAN;
+  }
+  double z, m, dm;
+  if (wr_geom_rail_at(c->sd, Y - c->sd->yr0, &c->sr, &c->rhint, &z, &m, &dm) != 0) {
+    return NAN;
+  }
+  c->lok = 1;
+  c->ls = s;
+  c->lY = Y;
+  c->lZ = Z;
+  c->lz = z;
+  c->lm = m;
+  *fp = dm * dY * dY + m * d2Y - d2Z;
   return m * dY - dZ;
 }
 
@@ -99,7 +123,7 @@ static int gap_at(const wr_geom *g, const side_data *sd, const pose *p, double s
   if (!isfinite(sr)) {
     sr = 0.5 * sd->rail->s[sd->rail->n - 1];
   }
-  if (wr_geom_rail_at(sd, sp.Y - sd->yr0, &sr, &rh, &z, &m) != 0) {
+  if (wr_geom_rail_at(sd, sp.Y - sd->yr0, &sr, &rh, &z, &m, NULL) != 0) {
     return -1;
   }
   c->s = s;
@@ -115,7 +139,11 @@ static int gap_at(const wr_geom *g, const side_data *sd, const pose *p, double s
 }
 
 /* Refine a candidate: minimise the gap near c->s.  Returns 0, or -1 when the
- * candidate has no minimum nearby (it vanished or merged). */
+ * candidate has no minimum nearby (it vanished or merged).  A warm candidate
+ * (a minimum of a nearby pose) takes Newton's steps with the exact second
+ * derivative; the others, and a warm one whose steps leave its
+ * neighbourhood or meet a maximum, walk the knots to a bracket and refine it
+ * by the Illinois method. */
 static int refine(wr_geom *g, const side_data *sd, const pose *p, cand *c) {
   const wr_profile *w = sd->wheel;
   gp_ctx ctx = {g, sd, p, c->sr, c->seg, 0, 0, NAN, NAN, NAN, NAN, NAN};
@@ -128,38 +156,27 @@ static int refine(wr_geom *g, const side_data *sd, const pose *p, cand *c) {
   int edge = 0;
   double fslope = NAN;
   if (c->warm) {
-    /* a refined minimum from a nearby pose: secant steps on d gap/ds from it
-     * (the slope d^2 gap/ds^2 from the last refine, else a 1e-6 difference)
-     * converge in two or three steps; they must stay nearby with a positive
-     * slope (a minimum), else the bracketing walk below takes over from where
-     * they got to */
-    const double d = 1e-6, L = w->s[w->n - 1];
-    double x1 = fmin(fmax(c->s, 0.0), L), f1 = gap_slope(x1, &ctx), sl = c->fslope;
-    int conv = 0;
-    if (!isnan(f1) && fabs(f1) < 1e-12) {
-      conv = 1;
-    } else if (!isnan(f1) && !(sl > 0.0)) {
-      double x0 = x1, f0 = f1;
-      x1 = x0 + d <= L ? x0 + d : x0 - d;
-      f1 = gap_slope(x1, &ctx);
-      sl = (f1 - f0) / (x1 - x0);
-      conv = !isnan(f1) && fabs(f1) < 1e-12;
-    }
+    /* a refined minimum from a nearby pose: Newton's steps on d gap/ds from
+     * it with the exact second derivative converge in one to three steps;
+     * they must stay nearby with a positive slope (a minimum), else the
+     * bracketing walk below takes over from where they got to */
+    const double L = w->s[w->n - 1];
+    double x1 = fmin(fmax(c->s, 0.0), L), sl, f1 = gap_slope2(x1, &ctx, &sl);
+    int conv = !isnan(f1) && fabs(f1) < 1e-12;
+    /* Newton's steps with the exact d^2 gap / ds^2 */
     for (int it = 0; it < 8 && !conv && !isnan(f1) && sl > 0.0; ++it) {
       double x2 = x1 - f1 / sl;
       if (!(x2 >= 0.0 && x2 <= L) || fabs(x2 - x1) > 5e-3) {
         break;
       }
-      double f2 = gap_slope(x2, &ctx);
+      double sl2, f2 = gap_slope2(x2, &ctx, &sl2);
       if (isnan(f2)) {
         break;
-      }
-      if (x2 != x1 && f2 != f1) {
-        sl = (f2 - f1) / (x2 - x1);
       }
       conv = fabs(f2) < 1e-12 || fabs(x2 - x1) < 1e-14;
       x1 = x2;
       f1 = f2;
+      sl = sl2;
     }
     if (conv && sl > 0.0 && ctx.lok && ctx.ls == x1) {
       cand_from_ctx(sd, p, &ctx, c);
