@@ -118,8 +118,12 @@ int wr_geom_sil_cross(const struct wr_geom *g, const side_data *sd, const pose *
   }
   size_t i = wr_profile_segment_near(w, s, *hint);
   *hint = i;
-  double y, z, y1, z1, y2, z2;
-  wr_profile_eval_seg(w, i, s, &y, &z, &y1, &z1, &y2, &z2);
+  double y, z, y1, z1, y2 = 0.0, z2 = 0.0;
+  if (p->ty == 0.0) {
+    wr_profile_eval_seg1(w, i, s, &y, &z, &y1, &z1); /* no yaw: no second derivatives needed */
+  } else {
+    wr_profile_eval_seg(w, i, s, &y, &z, &y1, &z1, &y2, &z2);
+  }
   /* as wr_geom_sil_eval, without the profile point's unit tangent and
    * curvature (y1, z1 kept for them) */
   o->y1 = y1;

@@ -41,11 +41,11 @@ static int rail_cross(const side_data *sd, double Qy, double Qz, double ty, doub
                       double *s, size_t *hint, double *zeta, double *ang) {
   const wr_profile *r = sd->rail;
   double L = r->s[r->n - 1], ss = *s;
-  double y, z, y1, z1, y2, z2;
+  double y, z, y1, z1;
   size_t i = *hint;
   for (int it = 0; it < 40; ++it) {
     i = wr_profile_segment_near(r, ss, i);
-    wr_profile_eval_seg(r, i, ss, &y, &z, &y1, &z1, &y2, &z2);
+    wr_profile_eval_seg1(r, i, ss, &y, &z, &y1, &z1); /* no second derivatives needed */
     double f = (y + sd->yr0 - Qy) * ty + (z - Qz) * tz;
     if (fabs(f) < 1e-13) {
       break; /* on the line to 1e-13 m */
