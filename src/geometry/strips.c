@@ -15,11 +15,15 @@
 #include "core/internal.h"
 #include "geometry/geom_internal.h"
 
-/* The next strip's starting parameter from the last nh (0..3) converged ones
- * of the march, latest first: their quadratic (linear) extrapolation, which
- * Newton's method refines in a step or two less than from the last one. */
+/* The next strip's starting parameter from the last nh (0..4) converged ones
+ * of the march, latest first: their cubic (quadratic, linear) extrapolation,
+ * which often meets the crossing's test at once and otherwise takes a
+ * Newton step or two less than the last strip's parameter. */
 static double extrapolate(const double *h, int nh, double s0) {
-  if (nh >= 3) {
+  if (nh >= 4) {
+    return 4.0 * (h[0] + h[2]) - 6.0 * h[1] - h[3];
+  }
+  if (nh == 3) {
     return 3.0 * (h[0] - h[1]) + h[2];
   }
   return nh == 2 ? 2.0 * h[0] - h[1] : nh == 1 ? h[0] : s0;
@@ -27,13 +31,13 @@ static double extrapolate(const double *h, int nh, double s0) {
 
 /* Push the rail and wheel parameters of a converged strip. */
 static void push(double *hr, double *hw, int *nh, double sr, double sw) {
-  hr[2] = hr[1];
-  hr[1] = hr[0];
+  for (int i = 3; i > 0; --i) {
+    hr[i] = hr[i - 1];
+    hw[i] = hw[i - 1];
+  }
   hr[0] = sr;
-  hw[2] = hw[1];
-  hw[1] = hw[0];
   hw[0] = sw;
-  *nh = *nh < 3 ? *nh + 1 : 3;
+  *nh = *nh < 4 ? *nh + 1 : 4;
 }
 
 /* Solve (R(s) - Q) . t = 0 on the rail near s; returns zeta = (R - Q) . n. */
@@ -125,7 +129,8 @@ wr_status wr_geom_strips(const wr_geom *g, const wr_geom_state *st, int side, in
   int truncated = 0;
   /* each march starts its Newton iterations from the extrapolation of the
    * strips before (the one to the right from u = 0 and the left one's -du) */
-  double hr[3] = {c->s_rail, NAN, NAN}, hw[3] = {c->s_wheel, NAN, NAN}, rm1 = NAN, wm1 = NAN;
+  double hr[4] = {c->s_rail, NAN, NAN, NAN}, hw[4] = {c->s_wheel, NAN, NAN, NAN};
+  double rm1 = NAN, wm1 = NAN;
   int nh = 1;
   size_t rh0 = wr_profile_segment(sd->rail, c->s_rail), wh0 = h0;
   for (int d = 0; d < 2; ++d) {
