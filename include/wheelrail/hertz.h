@@ -73,15 +73,16 @@ wr_status wr_hertz_shape_solve(double A, double B, wr_hertz_shape *s);
 /* Warm start: *s holds a previous shape (or NaN fields after
  * wr_hertz_shape_invalidate); it is replaced by the shape of B/A.  The same
  * ratio (to 1e-13 relative) returns at once (a hit); a nearby ratio starts the solve
- * from the previous b/a with a narrow bracket.  Errors as wr_hertz_shape_solve. */
+ * from the previous b/a and its integrals (a change below ~1e-6 costs no integral).
+ * Agrees with a fresh wr_hertz_shape_solve to ~1e-14.  Errors as wr_hertz_shape_solve. */
 wr_status wr_hertz_shape_update(double A, double B, wr_hertz_shape *s);
 
 /* Mark a shape as empty (all NaN) so that wr_hertz_shape_update solves afresh. */
 void wr_hertz_shape_invalidate(wr_hertz_shape *s);
 
-/* Fill the derivatives of lambda_x, lambda_u, phi with respect to B/A (by a
- * relative difference 1e-6 in g: ~1e-6 accurate; kept once filled, so a cached
- * shape pays once).  WR_EDOM for an empty shape. */
+/* Fill the derivatives of lambda_x, lambda_u, phi with respect to B/A (exact,
+ * from the shape's integrals: no further integral; kept once filled).  WR_EDOM
+ * for an empty shape. */
 wr_status wr_hertz_shape_derivatives(wr_hertz_shape *s);
 
 /* The shape of a given ratio g = b/a > 0 directly (no root solve; ratio is

@@ -17,7 +17,8 @@
  * eqs (9)-(11): xi = 1 - Omega r / V, eta = -yaw cos(delta), phi = -sin(delta) / r.
  *
  * Free rolling: Omega such that the moment about the axle of all creep forces
- * and spin moments vanishes (bracketed secant / Brent, GSL).
+ * and spin moments vanishes (secant steps from V/r0 safeguarded by a bracket;
+ * docs/rolling.md).
  *
  *   wr_rolling_options ro;  wr_rolling_options_default(&ro);   // V = 2 m/s, mu = 0.3
  *   wr_creep_opts_init(&ro.creep, WR_CREEP_FASTSIM);
