@@ -11,8 +11,10 @@
  *     separate concave search only because it works with convex surface
  *     normals).
  *  3. Refinement: each candidate's gap is minimised on the splines, i.e. the
- *     root of d gap / ds = m_rail Y'(s) - Z'(s) = 0 (equal slopes: tangency),
- *     bracketed by walking along the knots and solved by Brent's method (GSL).
+ *     root of d gap / ds = m_rail Y'(s) - Z'(s) = 0 (equal slopes: tangency):
+ *     Newton's method with the exact second derivative from the minimum of a
+ *     nearby pose, else bracketed by walking along the knots and solved by the
+ *     Illinois method.
  *  4. Roll: F(roll) = min gap right - min gap left is decreasing in roll; a
  *     Newton iteration with the envelope-theorem derivative d gap/d roll at the
  *     minimising material point, safeguarded by bisection on a bracket, gives

@@ -24,7 +24,10 @@
  * d approach / d zc = -n_z, d approach / d roll = -(n_y dY/droll + n_z dZ/droll),
  * dY/droll = -(Z - zc), dZ/droll = Y - y, halving the step while the residual
  * does not decrease.  Converged when |W + sum N n_z| <= tol W and the roll
- * moment <= tol W x 1 m. */
+ * moment <= tol W x 1 m.  The linear model is re-made at the result (an exact
+ * reference: the contacts followed to that pose) until the reference itself
+ * is in equilibrium; Broyden's rank-one corrections of the model from the
+ * references' residuals make those outer iterations superlinear (newton()). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
