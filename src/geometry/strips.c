@@ -67,7 +67,9 @@ static int rail_cross(const side_data *sd, double Qy, double Qz, double ty, doub
   *s = ss;
   *hint = i;
   *zeta = (y + sd->yr0 - Qy) * tz - (z - Qz) * ty;
-  *ang = -atan2(z1, y1);
+  /* the strip's surface angle (an output only): atan of the slope where the
+   * surface rises along y, as atan2 there but cheaper */
+  *ang = y1 > 0.0 ? -atan(z1 / y1) : -atan2(z1, y1);
   return 0;
 }
 

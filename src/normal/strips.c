@@ -171,8 +171,9 @@ void wr_patch_from_strips(const wr_strips *s, const double *l, const double *pm,
       area += 2.0 * l[j] * du;
       fu += f * s->u[j];
       fx += f * s->xc[j];
-      xmin = fmin(xmin, p->xl[j]);
-      xmax = fmax(xmax, p->xr[j]);
+      /* (finite values: plain comparisons, not the libm calls of fmin/fmax) */
+      xmin = p->xl[j] < xmin ? p->xl[j] : xmin;
+      xmax = p->xr[j] > xmax ? p->xr[j] : xmax;
       if (kp < 0 || pm[j] > pm[kp]) {
         kp = j;
       }
