@@ -90,6 +90,9 @@ struct wr_load {
   double dz0; /* start_dz() of this solve (NaN: not yet) */
   unsigned long trial_id; /* solve_id of the followed contacts in trial (0: none) */
   double cang[2][MC], sang[2][MC]; /* cos, sin of trial's contact angles (reference()) */
+  /* strips0's sampling (counts the resamplings) and the sampling whose
+   * invariant arrays strips[k][j] holds (move_strips) */
+  unsigned long strips_gen, moved_gen[2][MC];
   wr_load_info info;
   wr_hertz_shape scache[2][MC]; /* semi-Hertzian patches' shapes (warm across solves) */
   double d1[2][MC]; /* multi-Hertz: a contact's approach at 1 N for its shape (0: not yet) */
@@ -343,6 +346,7 @@ static wr_status reference(wr_load *L, const double q[2]) {
     L->qs[0] = q[0];
     L->qs[1] = q[1];
     L->have_strips = 1;
+    L->strips_gen++;
   }
   for (int k = 0; k < 2; ++k) {
     double sgn = k == WR_RIGHT ? 1.0 : -1.0;
@@ -433,21 +437,26 @@ static wr_status reference(wr_load *L, const double q[2]) {
 }
 
 /* The gaps of a contact's strips at the pose q, moved from the pose qs. */
-static void move_strips(const wr_load *L, int k, int j, const double q[2], wr_strips *sp) {
+static void move_strips(wr_load *L, int k, int j, const double q[2], wr_strips *sp) {
   const wr_contact_point *c = &L->trial.c[k][j];
   const wr_strips *s0 = &L->strips0[k][j];
-  /* copy the used part only (the arrays are WR_STRIPS_MAX long) */
+  /* copy the used part only (the arrays are WR_STRIPS_MAX long); all but the
+   * gaps are the sampled strips' and stay from the last move of the same
+   * sampling */
   size_t nb = (size_t)s0->n * sizeof(double);
-  sp->n = s0->n;
-  sp->du = s0->du;
-  sp->iref = s0->iref;
-  memcpy(sp->u, s0->u, nb);
   memcpy(sp->h, s0->h, nb);
-  memcpy(sp->ax, s0->ax, nb);
-  memcpy(sp->xc, s0->xc, nb);
-  memcpy(sp->r, s0->r, nb);
-  memcpy(sp->ang, s0->ang, nb);
-  memcpy(sp->wslope, s0->wslope, nb);
+  if (L->moved_gen[k][j] != L->strips_gen) {
+    sp->n = s0->n;
+    sp->du = s0->du;
+    sp->iref = s0->iref;
+    memcpy(sp->u, s0->u, nb);
+    memcpy(sp->ax, s0->ax, nb);
+    memcpy(sp->xc, s0->xc, nb);
+    memcpy(sp->r, s0->r, nb);
+    memcpy(sp->ang, s0->ang, nb);
+    memcpy(sp->wslope, s0->wslope, nb);
+    L->moved_gen[k][j] = L->strips_gen;
+  }
   double sgn = k == WR_RIGHT ? 1.0 : -1.0;
   double ty = L->cang[k][j], tz = -L->sang[k][j]; /* side-local tangent */
   double Ty = sgn * ty, Tz = tz, ny = c->ny, nz = c->nz; /* track frame */
