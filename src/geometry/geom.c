@@ -135,13 +135,25 @@ int wr_geom_sil_cross(const struct wr_geom *g, const side_data *sd, const pose *
     o->ok = 0;
     return 0;
   }
-  double u = -z1 / y1, du = -(y1 * z2 - z1 * y2) / (y1 * y1);
-  double S = p->ty * u, dS = p->ty * du;
-  if (!(fabs(S) < 1.0)) {
-    o->ok = 0;
-    return 0;
+  double S, dS, C, dC;
+  if (p->ty == 0.0) {
+    /* no yaw: the same numbers (sin theta = +-0 with the sign the general
+     * formulas give, cos theta = 1) without the divisions and the root */
+    S = p->ty * -z1;
+    dS = p->ty * -(y1 * z2 - z1 * y2);
+    C = 1.0;
+    dC = -S * dS;
+  } else {
+    double u = -z1 / y1, du = -(y1 * z2 - z1 * y2) / (y1 * y1);
+    S = p->ty * u;
+    dS = p->ty * du;
+    if (!(fabs(S) < 1.0)) {
+      o->ok = 0;
+      return 0;
+    }
+    C = sqrt(1.0 - S * S);
+    dC = -S * dS / C;
   }
-  double C = sqrt(1.0 - S * S), dC = -S * dS / C;
   double Yw = q * p->cy + r * S * p->sy, Zw = r * C;
   double dYw = y1 * p->cy + (z1 * S + r * dS) * p->sy, dZw = z1 * C + r * dC;
   o->ok = 1;
@@ -171,12 +183,24 @@ int wr_geom_sil_pos(const struct wr_geom *g, const side_data *sd, const pose *p,
   }
   /* as wr_geom_sil_eval, without the profile point's unit tangent and curvature */
   double q = sd->q0 + y, r = g->r0 + z;
-  double u = -z1 / y1, du = -(y1 * z2 - z1 * y2) / (y1 * y1);
-  double S = p->ty * u, dS = p->ty * du;
-  if (!(fabs(S) < 1.0)) {
-    return 0;
+  double S, dS, C, dC;
+  if (p->ty == 0.0) {
+    /* no yaw: the same numbers (sin theta = +-0 with the sign the general
+     * formulas give, cos theta = 1) without the divisions and the root */
+    S = p->ty * -z1;
+    dS = p->ty * -(y1 * z2 - z1 * y2);
+    C = 1.0;
+    dC = -S * dS;
+  } else {
+    double u = -z1 / y1, du = -(y1 * z2 - z1 * y2) / (y1 * y1);
+    S = p->ty * u;
+    dS = p->ty * du;
+    if (!(fabs(S) < 1.0)) {
+      return 0;
+    }
+    C = sqrt(1.0 - S * S);
+    dC = -S * dS / C;
   }
-  double C = sqrt(1.0 - S * S), dC = -S * dS / C;
   double Yw = q * p->cy + r * S * p->sy, Zw = r * C;
   double dYw = y1 * p->cy + (z1 * S + r * dS) * p->sy, dZw = z1 * C + r * dC;
   *Y = Yw * p->cr - Zw * p->sr + p->yl;
@@ -206,12 +230,24 @@ int wr_geom_sil_pos2(const struct wr_geom *g, const side_data *sd, const pose *p
   /* as wr_geom_sil_pos (the same numbers), and the second derivatives: the
    * cubic segment's third derivative is constant */
   double q = sd->q0 + y, r = g->r0 + z;
-  double u = -z1 / y1, du = -(y1 * z2 - z1 * y2) / (y1 * y1);
-  double S = p->ty * u, dS = p->ty * du;
-  if (!(fabs(S) < 1.0)) {
-    return 0;
+  double S, dS, C, dC;
+  if (p->ty == 0.0) {
+    /* no yaw: the same numbers (sin theta = +-0 with the sign the general
+     * formulas give, cos theta = 1) without the divisions and the root */
+    S = p->ty * -z1;
+    dS = p->ty * -(y1 * z2 - z1 * y2);
+    C = 1.0;
+    dC = -S * dS;
+  } else {
+    double u = -z1 / y1, du = -(y1 * z2 - z1 * y2) / (y1 * y1);
+    S = p->ty * u;
+    dS = p->ty * du;
+    if (!(fabs(S) < 1.0)) {
+      return 0;
+    }
+    C = sqrt(1.0 - S * S);
+    dC = -S * dS / C;
   }
-  double C = sqrt(1.0 - S * S), dC = -S * dS / C;
   double Yw = q * p->cy + r * S * p->sy, Zw = r * C;
   double dYw = y1 * p->cy + (z1 * S + r * dS) * p->sy, dZw = z1 * C + r * dC;
   *Y = Yw * p->cr - Zw * p->sr + p->yl;
