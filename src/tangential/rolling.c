@@ -367,9 +367,23 @@ wr_status wr_rolling_solve(const wr_load *L, const wr_material *m, const wr_roll
    * from the root, and the secant overshoots, which brackets the root); then
    * a step out of the bracket, or after one that did not halve |T|, bisects.  The last evaluation is
    * the root's: the contacts hold its forces. */
-  double Om = out->ref_omega;
+  double Om = out->ref_omega, x0 = Om;
+  if (o->creep.model == WR_CREEP_FASTSIM) {
+    /* FASTSIM (a torque evaluation is a FASTSIM solve per patch) starts from
+     * the free rolling of Polach's closed-form law, which saturates alike:
+     * within ~1e-3 of FASTSIM's root also on the flange, where that lies ~2 %
+     * from V/r0 (a seed only: the root and its test are FASTSIM's) */
+    wr_rolling_options op = *o;
+    wr_creep_opts_init(&op.creep, WR_CREEP_POLACH);
+    op.tol = 1e-8;
+    wr_rolling_result rp;
+    if (wr_rolling_solve(L, m, &op, &rp) == WR_OK && isfinite(rp.omega) &&
+        fabs(rp.omega / Om - 1.0) < 0.1) {
+      x0 = rp.omega;
+    }
+  }
   double a = -INFINITY, b = INFINITY; /* T(a) < 0 < T(b) */
-  double x0 = Om, f0 = torque_at(x0, &t);
+  double f0 = torque_at(x0, &t);
   double root = x0, froot = f0;
   if (f0 <= 0.0) {
     a = x0;
@@ -378,7 +392,7 @@ wr_status wr_rolling_solve(const wr_load *L, const wr_material *m, const wr_roll
     b = x0;
   }
   if (fabs(f0) > Ttol && isfinite(f0)) {
-    double x1 = Om * (1.0 + (f0 > 0.0 ? -1e-4 : 1e-4)), f1;
+    double x1 = x0 * (1.0 + (f0 > 0.0 ? -1e-4 : 1e-4)), f1;
     int secant = 0; /* x1 came from a secant step inside the bracket */
     for (int it = 0; it < o->max_iter; ++it) {
       f1 = torque_at(x1, &t);
