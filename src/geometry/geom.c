@@ -107,13 +107,179 @@ void wr_geom_sil_eval(const struct wr_geom *g, const side_data *sd, const pose *
   o->dZ = dYw * p->sr + dZw * p->cr;
 }
 
+int wr_geom_sil_cross(const struct wr_geom *g, const side_data *sd, const pose *p, double s,
+                      size_t *hint, sil_point *o) {
+  const wr_profile *w = sd->wheel;
+  double L = w->s[w->n - 1];
+  if (s < 0.0) {
+    s = 0.0;
+  } else if (s > L) {
+    s = L;
+  }
+  size_t i = wr_profile_segment_near(w, s, *hint);
+  *hint = i;
+  double y, z, y1, z1, y2 = 0.0, z2 = 0.0;
+  if (p->ty == 0.0) {
+    wr_profile_eval_seg1(w, i, s, &y, &z, &y1, &z1); /* no yaw: no second derivatives needed */
+  } else {
+    wr_profile_eval_seg(w, i, s, &y, &z, &y1, &z1, &y2, &z2);
+  }
+  /* as wr_geom_sil_eval, without the profile point's unit tangent and
+   * curvature (y1, z1 kept for them) */
+  o->y1 = y1;
+  o->z1 = z1;
+  double q = sd->q0 + y, r = g->r0 + z;
+  o->q = q;
+  o->r = r;
+  if (!(y1 > 0.0)) {
+    o->ok = 0;
+    return 0;
+  }
+  double S, dS, C, dC;
+  if (p->ty == 0.0) {
+    /* no yaw: the same numbers (sin theta = +-0 with the sign the general
+     * formulas give, cos theta = 1) without the divisions and the root */
+    S = p->ty * -z1;
+    dS = p->ty * -(y1 * z2 - z1 * y2);
+    C = 1.0;
+    dC = -S * dS;
+  } else {
+    double u = -z1 / y1, du = -(y1 * z2 - z1 * y2) / (y1 * y1);
+    S = p->ty * u;
+    dS = p->ty * du;
+    if (!(fabs(S) < 1.0)) {
+      o->ok = 0;
+      return 0;
+    }
+    C = sqrt(1.0 - S * S);
+    dC = -S * dS / C;
+  }
+  double Yw = q * p->cy + r * S * p->sy, Zw = r * C;
+  double dYw = y1 * p->cy + (z1 * S + r * dS) * p->sy, dZw = z1 * C + r * dC;
+  o->ok = 1;
+  o->lead = r * S * p->cy;
+  o->Y = Yw * p->cr - Zw * p->sr + p->yl;
+  o->Z = Yw * p->sr + Zw * p->cr + p->zc;
+  o->dY = dYw * p->cr - dZw * p->sr;
+  o->dZ = dYw * p->sr + dZw * p->cr;
+  return 1;
+}
+
+int wr_geom_sil_pos(const struct wr_geom *g, const side_data *sd, const pose *p, double s,
+                    size_t *hint, double *Y, double *Z, double *dY, double *dZ) {
+  const wr_profile *w = sd->wheel;
+  double L = w->s[w->n - 1];
+  if (s < 0.0) {
+    s = 0.0;
+  } else if (s > L) {
+    s = L;
+  }
+  size_t i = wr_profile_segment_near(w, s, *hint);
+  *hint = i;
+  double y, z, y1, z1, y2, z2;
+  wr_profile_eval_seg(w, i, s, &y, &z, &y1, &z1, &y2, &z2);
+  if (!(y1 > 0.0)) {
+    return 0;
+  }
+  /* as wr_geom_sil_eval, without the profile point's unit tangent and curvature */
+  double q = sd->q0 + y, r = g->r0 + z;
+  double S, dS, C, dC;
+  if (p->ty == 0.0) {
+    /* no yaw: the same numbers (sin theta = +-0 with the sign the general
+     * formulas give, cos theta = 1) without the divisions and the root */
+    S = p->ty * -z1;
+    dS = p->ty * -(y1 * z2 - z1 * y2);
+    C = 1.0;
+    dC = -S * dS;
+  } else {
+    double u = -z1 / y1, du = -(y1 * z2 - z1 * y2) / (y1 * y1);
+    S = p->ty * u;
+    dS = p->ty * du;
+    if (!(fabs(S) < 1.0)) {
+      return 0;
+    }
+    C = sqrt(1.0 - S * S);
+    dC = -S * dS / C;
+  }
+  double Yw = q * p->cy + r * S * p->sy, Zw = r * C;
+  double dYw = y1 * p->cy + (z1 * S + r * dS) * p->sy, dZw = z1 * C + r * dC;
+  *Y = Yw * p->cr - Zw * p->sr + p->yl;
+  *Z = Yw * p->sr + Zw * p->cr + p->zc;
+  *dY = dYw * p->cr - dZw * p->sr;
+  *dZ = dYw * p->sr + dZw * p->cr;
+  return 1;
+}
+
+int wr_geom_sil_pos2(const struct wr_geom *g, const side_data *sd, const pose *p, double s,
+                     size_t *hint, double *Y, double *Z, double *dY, double *dZ, double *d2Y,
+                     double *d2Z) {
+  const wr_profile *w = sd->wheel;
+  double L = w->s[w->n - 1];
+  if (s < 0.0) {
+    s = 0.0;
+  } else if (s > L) {
+    s = L;
+  }
+  size_t i = wr_profile_segment_near(w, s, *hint);
+  *hint = i;
+  double y, z, y1, z1, y2, z2;
+  wr_profile_eval_seg(w, i, s, &y, &z, &y1, &z1, &y2, &z2);
+  if (!(y1 > 0.0)) {
+    return 0;
+  }
+  /* as wr_geom_sil_pos (the same numbers), and the second derivatives: the
+   * cubic segment's third derivative is constant */
+  double q = sd->q0 + y, r = g->r0 + z;
+  double S, dS, C, dC;
+  if (p->ty == 0.0) {
+    /* no yaw: the same numbers (sin theta = +-0 with the sign the general
+     * formulas give, cos theta = 1) without the divisions and the root */
+    S = p->ty * -z1;
+    dS = p->ty * -(y1 * z2 - z1 * y2);
+    C = 1.0;
+    dC = -S * dS;
+  } else {
+    double u = -z1 / y1, du = -(y1 * z2 - z1 * y2) / (y1 * y1);
+    S = p->ty * u;
+    dS = p->ty * du;
+    if (!(fabs(S) < 1.0)) {
+      return 0;
+    }
+    C = sqrt(1.0 - S * S);
+    dC = -S * dS / C;
+  }
+  double Yw = q * p->cy + r * S * p->sy, Zw = r * C;
+  double dYw = y1 * p->cy + (z1 * S + r * dS) * p->sy, dZw = z1 * C + r * dC;
+  *Y = Yw * p->cr - Zw * p->sr + p->yl;
+  *Z = Yw * p->sr + Zw * p->cr + p->zc;
+  *dY = dYw * p->cr - dZw * p->sr;
+  *dZ = dYw * p->sr + dZw * p->cr;
+  double d2Yw, d2Zw;
+  if (p->ty == 0.0) { /* no yaw: S = 0, C = 1 */
+    d2Yw = y2 * p->cy;
+    d2Zw = z2;
+  } else {
+    double h = w->s[i + 1] - w->s[i], h3 = h * h * h;
+    double y3 = 6.0 * (2.0 * (w->y[i] - w->y[i + 1]) + h * (w->dy[i] + w->dy[i + 1])) / h3;
+    double z3 = 6.0 * (2.0 * (w->z[i] - w->z[i + 1]) + h * (w->dz[i] + w->dz[i + 1])) / h3;
+    double d2u = -(y1 * z3 - z1 * y3) / (y1 * y1) + 2.0 * y2 * (y1 * z2 - z1 * y2) / (y1 * y1 * y1);
+    double d2S = p->ty * d2u;
+    double d2C = -(dS * dS + S * d2S) / C - (S * dS) * (S * dS) / (C * C * C);
+    d2Yw = y2 * p->cy + (z2 * S + 2.0 * z1 * dS + r * d2S) * p->sy;
+    d2Zw = z2 * C + 2.0 * z1 * dC + r * d2C;
+  }
+  *d2Y = d2Yw * p->cr - d2Zw * p->sr;
+  *d2Z = d2Yw * p->sr + d2Zw * p->cr;
+  return 1;
+}
+
 int wr_geom_rail_at(const side_data *sd, double yr, double *s, size_t *hint, double *z,
-                    double *slope) {
+                    double *slope, double *dslope) {
   double t = (yr - sd->e_y0) / sd->e_h;
   if (!(t >= 0.0) || t > (double)(sd->ne - 1)) {
     return -1;
   }
-  size_t k = (size_t)t;
+  size_t k = (size_t)(long)t; /* t >= 0: the signed conversion is the cheap one */
   if (k >= sd->ne - 1) {
     k = sd->ne - 2;
   }
@@ -121,10 +287,15 @@ int wr_geom_rail_at(const side_data *sd, double yr, double *s, size_t *hint, dou
     return -1;
   }
   const wr_profile *r = sd->rail;
-  double sa = sd->e_s[k], sb = sd->e_s[k + 1];
-  double s0 = sa + (t - (double)k) * (sb - sa);
+  double sa = sd->e_s[k], sb = sd->e_s[k + 1], u = t - (double)k;
+  double s0 = sa + u * (sb - sa);
   if (fabs(sb - sa) > 4.0 * sd->e_h) { /* the envelope jumps between branches here */
-    s0 = (t - (double)k) < 0.5 ? sa : sb;
+    s0 = u < 0.5 ? sa : sb;
+  } else if (isfinite(sd->e_sp[k]) && isfinite(sd->e_sp[k + 1])) {
+    /* cubic Hermite in u through the exact parameters and slopes */
+    double pa = sd->e_sx[k], pb = sd->e_sx[k + 1], ma = sd->e_h * sd->e_sp[k],
+           mb = sd->e_h * sd->e_sp[k + 1], dp = pb - pa;
+    s0 = pa + u * (ma + u * ((3.0 * dp - 2.0 * ma - mb) + u * (-2.0 * dp + ma + mb)));
   }
   size_t i = *hint;
   /* Newton on y(s) = yr from the envelope's interpolated parameter (already
@@ -157,6 +328,15 @@ int wr_geom_rail_at(const side_data *sd, double yr, double *s, size_t *hint, dou
   *s = ss;
   *z = zv;
   *slope = z1 / y1;
+  if (dslope != NULL) { /* d slope / dy = (y1 z2 - z1 y2) / y1^3 on the same cubic */
+    const double h = r->s[i + 1] - r->s[i], tt = (ss - r->s[i]) / h;
+    const double ma = h * r->dy[i], mb = h * r->dy[i + 1], na = h * r->dz[i], nb = h * r->dz[i + 1];
+    const double dyv = r->y[i + 1] - r->y[i], dzv = r->z[i + 1] - r->z[i];
+    const double ay2 = 3.0 * dyv - 2.0 * ma - mb, ay3 = -2.0 * dyv + ma + mb;
+    const double az2 = 3.0 * dzv - 2.0 * na - nb, az3 = -2.0 * dzv + na + nb;
+    double y2 = (2.0 * ay2 + 6.0 * tt * ay3) / (h * h), z2 = (2.0 * az2 + 6.0 * tt * az3) / (h * h);
+    *dslope = (y1 * z2 - z1 * y2) / (y1 * y1 * y1);
+  }
   return 0;
 }
 
@@ -223,6 +403,49 @@ static wr_status build_envelope(side_data *sd, double h) {
       ps = s;
     }
   }
+  sd->e_d = malloc(sd->ne * sizeof *sd->e_d);
+  if (sd->e_d == NULL) {
+    return WR_ENOMEM;
+  }
+  for (size_t k = 0; k < sd->ne; ++k) {
+    double za = sd->e_z[k], zb = k + 1 < sd->ne ? sd->e_z[k + 1] : INFINITY;
+    sd->e_d[k] = za != INFINITY && zb != INFINITY ? zb - za : INFINITY;
+  }
+  sd->e_sx = malloc(2 * sd->ne * sizeof *sd->e_sx);
+  if (sd->e_sx == NULL) {
+    return WR_ENOMEM;
+  }
+  sd->e_sp = sd->e_sx + sd->ne;
+  double L = r->s[r->n - 1];
+  for (size_t k = 0; k < sd->ne; ++k) {
+    sd->e_sx[k] = sd->e_sp[k] = NAN;
+    if (!isfinite(sd->e_s[k])) {
+      continue;
+    }
+    /* Newton on y(s) = y_k from the interpolated parameter */
+    double yk = sd->e_y0 + (double)k * h, ss = sd->e_s[k], y, z, y1, z1;
+    size_t i = wr_profile_segment(r, ss);
+    int ok = 0;
+    for (int it = 0; it < 20; ++it) {
+      wr_profile_eval_seg1(r, i, ss, &y, &z, &y1, &z1);
+      if (!(fabs(y1) > 1e-3)) {
+        break;
+      }
+      if (fabs(y - yk) < 1e-15) {
+        ok = 1;
+        break;
+      }
+      ss -= (y - yk) / y1;
+      if (!(ss >= 0.0 && ss <= L) || fabs(ss - sd->e_s[k]) > 4.0 * h) {
+        break;
+      }
+      i = wr_profile_segment_near(r, ss, i);
+    }
+    if (ok) {
+      sd->e_sx[k] = ss;
+      sd->e_sp[k] = 1.0 / y1;
+    }
+  }
   return WR_OK;
 }
 
@@ -250,6 +473,8 @@ static void side_free(side_data *sd) {
   wr_profile_free(sd->rail);
   free(sd->e_z);
   free(sd->e_s);
+  free(sd->e_d);
+  free(sd->e_sx);
   free(sd->kq);
 }
 
@@ -339,7 +564,7 @@ wr_status wr_geom_alloc(const wr_profile *wheel_left, const wr_profile *wheel_ri
     }
     const wr_profile *w = sd->wheel;
     size_t n = w->n;
-    sd->kq = malloc(5 * n * sizeof(double));
+    sd->kq = malloc(7 * n * sizeof(double));
     if (sd->kq == NULL) {
       st = wr_error_set(err, WR_ENOMEM, NULL, 0, "out of memory");
       break;
@@ -348,6 +573,10 @@ wr_status wr_geom_alloc(const wr_profile *wheel_left, const wr_profile *wheel_ri
     sd->ku = sd->kq + 2 * n;
     sd->wt = sd->kq + 3 * n;
     sd->wz = sd->kq + 4 * n;
+    sd->kYw = sd->kq + 5 * n;
+    sd->kZw = sd->kq + 6 * n;
+    sd->kcy = sd->ksy = NAN; /* no silhouette cached */
+    sd->kc0 = sd->kc1 = 0;
     sd->krmin = INFINITY;
     sd->krmax = -INFINITY;
     for (size_t i = 0; i < n; ++i) {

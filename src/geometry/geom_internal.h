@@ -21,6 +21,12 @@ typedef struct side_data {
   size_t ne;
   double e_y0, e_h;
   double *e_z, *e_s;
+  double *e_d;          /* e_z[k + 1] - e_z[k]; INFINITY where either is (the scan's form) */
+  /* the rail parameter exactly at y = e_y0 + k e_h on the envelope's branch and
+   * ds/dy there (NaN where unknown): the cubic Hermite start of
+   * wr_geom_rail_at's Newton iteration (its first evaluation usually meets
+   * the 1e-13 m test) */
+  double *e_sx, *e_sp;
   /* the wheel at the knots, for the scan: axial position q, radius r, and
    * u = N_q / N_r of the outward normal (NaN where the meridian is vertical
    * or overhanging: no silhouette point) */
@@ -29,6 +35,13 @@ typedef struct side_data {
   size_t kv0, kv1;
   double krmin, krmax;  /* range of r over the knots */
   double *wt, *wz;      /* scan scratch: envelope coordinate and Z per knot */
+  /* the silhouette at the knots before roll and translation (Yw, Zw of
+   * wr_geom_sil_eval) for the side-local yaw whose cos, sin are kcy, ksy:
+   * the scan's yaw-dependent part, kept while the yaw does not change (the
+   * file comment of search.c, step 1) */
+  double *kYw, *kZw;
+  double kcy, ksy;
+  size_t kc0, kc1; /* the knots [kc0, kc1) that hold them */
 } side_data;
 
 struct wr_geom {
@@ -40,8 +53,14 @@ struct wr_geom {
   double zc0;
   double last_roll, last_y, last_yaw;
   int have_last;
+  double last2_roll, last2_y, last2_yaw; /* the solve before the last */
+  int have_last2;
   int prev_n[2];      /* contacts of the last solve: warm start of the next */
   double prev_s[2][8];
+  double prev_fs[2][8]; /* their d^2 gap / ds^2 (refine's secant slope) */
+  int prev2_n[2];       /* the contacts of the solve before (sweep extrapolation) */
+  double prev2_s[2][8];
+  double fol_s[2][8], fol_fs[2][8]; /* wr_geom_follow's last points and their slopes */
 };
 
 /* A point of the silhouette, continuous in the wheel profile parameter s,
@@ -58,6 +77,7 @@ typedef struct sil_point {
   double sin_theta;
   double q, r;        /* axial position and radius */
   wr_profile_point pp; /* the profile point */
+  double y1, z1;       /* profile derivative d(y, z)/ds (wr_geom_sil_cross) */
 } sil_point;
 
 typedef struct pose {
@@ -71,9 +91,27 @@ void wr_geom_pose_init(pose *p, double sign, double y, double yaw, double zc, do
 void wr_geom_sil_eval(const struct wr_geom *g, const side_data *sd, const pose *p, double s,
                       size_t *hint, sil_point *o);
 
-/* Rail top surface at local lateral position yr: parameter, z, slope dz/dy.
- * s is the starting guess on input.  Returns 0, or -1 when yr is off the rail. */
+/* For the strips' crossings: ok, Y, Z, dY, dZ, q, r, lead and the profile
+ * derivative y1, z1 of wr_geom_sil_eval's point (the same numbers), without
+ * pp, Yw, Zw, xt, sin_theta.  Returns ok. */
+int wr_geom_sil_cross(const struct wr_geom *g, const side_data *sd, const pose *p, double s,
+                      size_t *hint, sil_point *o);
+
+/* The silhouette point's position Y, Z and its s-derivatives only (what the
+ * iterations need; the same numbers as wr_geom_sil_eval).  Returns 1, or 0
+ * where there is no silhouette point (sil_point.ok == 0). */
+int wr_geom_sil_pos(const struct wr_geom *g, const side_data *sd, const pose *p, double s,
+                    size_t *hint, double *Y, double *Z, double *dY, double *dZ);
+
+/* Rail top surface at local lateral position yr: parameter, z, slope dz/dy
+ * and (dslope not NULL) its derivative d^2z/dy^2.  s is the starting guess on
+ * input.  Returns 0, or -1 when yr is off the rail. */
 int wr_geom_rail_at(const side_data *sd, double yr, double *s, size_t *hint, double *z,
-                    double *slope);
+                    double *slope, double *dslope);
+
+/* wr_geom_sil_pos and the second derivatives d2Y, d2Z with respect to s. */
+int wr_geom_sil_pos2(const struct wr_geom *g, const side_data *sd, const pose *p, double s,
+                     size_t *hint, double *Y, double *Z, double *dY, double *dZ, double *d2Y,
+                     double *d2Z);
 
 #endif

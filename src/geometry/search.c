@@ -2,7 +2,7 @@
  *
  * Algorithm (docs/geometry.md sec. 3):
  *  1. Silhouettes of both wheels for the yaw angle (geom.c, eqs G1-G3), at the
- *     profile knots; cached while the yaw does not change.
+ *     profile knots; cached while the yaw does not change (side_data.kYw).
  *  2. Discrete scan: at the current roll, the vertical gap between each knot's
  *     silhouette point and the rail's top envelope; every local minimum of the
  *     gap along the wheel is a candidate contact: tread, flange, and the
@@ -11,12 +11,16 @@
  *     separate concave search only because it works with convex surface
  *     normals).
  *  3. Refinement: each candidate's gap is minimised on the splines, i.e. the
- *     root of d gap / ds = m_rail Y'(s) - Z'(s) = 0 (equal slopes: tangency),
- *     bracketed by walking along the knots and solved by Brent's method (GSL).
+ *     root of d gap / ds = m_rail Y'(s) - Z'(s) = 0 (equal slopes: tangency):
+ *     Newton's method with the exact second derivative from the minimum of a
+ *     nearby pose, else bracketed by walking along the knots and solved by the
+ *     Illinois method.
  *  4. Roll: F(roll) = min gap right - min gap left is decreasing in roll; a
  *     Newton iteration with the envelope-theorem derivative d gap/d roll at the
  *     minimising material point, safeguarded by bisection on a bracket, gives
- *     F = 0.  The height then puts both minima at zero gap.
+ *     F = 0 (starting from the last solve's roll, extrapolated linearly from
+ *     the last two in a sweep of constant step).  The height then puts both
+ *     minima at zero gap.
  *  5. Check: a final scan at the converged roll; a local minimum not yet known
  *     and lower than the contact restarts 3-4 with it (the contact jumped, e.g.
  *     from the tread to the flange).
@@ -37,6 +41,8 @@ typedef struct cand {
   double sr, slope; /* rail parameter and slope dz/dy there */
   int edge;         /* the minimum sits at the end of the valid data */
   int warm;         /* s is a refined minimum from an earlier pose */
+  double fslope;    /* d^2 gap / ds^2 at the last refined minimum (secant estimate; NaN: none) */
+  size_t rseg;      /* rail segment of sr (a hint) */
 } cand;
 
 typedef struct gp_ctx {
@@ -45,20 +51,66 @@ typedef struct gp_ctx {
   const pose *p;
   double sr;            /* last rail parameter (starting guess) */
   size_t whint, rhint;  /* segment hints on wheel and rail */
+  /* the last successful evaluation: wheel parameter, silhouette point, rail
+   * height and slope there (the refined candidate without re-evaluating) */
+  int lok;
+  double ls, lY, lZ, lz, lm;
 } gp_ctx;
 
 /* d gap / ds at wheel parameter s; NaN where there is no silhouette or rail. */
 static double gap_slope(double s, gp_ctx *c) {
-  sil_point sp;
-  wr_geom_sil_eval(c->g, c->sd, c->p, s, &c->whint, &sp);
-  if (!sp.ok) {
+  double Y, Z, dY, dZ;
+  c->lok = 0;
+  if (!wr_geom_sil_pos(c->g, c->sd, c->p, s, &c->whint, &Y, &Z, &dY, &dZ)) {
     return NAN;
   }
   double z, m;
-  if (wr_geom_rail_at(c->sd, sp.Y - c->sd->yr0, &c->sr, &c->rhint, &z, &m) != 0) {
+  if (wr_geom_rail_at(c->sd, Y - c->sd->yr0, &c->sr, &c->rhint, &z, &m, NULL) != 0) {
     return NAN;
   }
-  return m * sp.dY - sp.dZ;
+  c->lok = 1;
+  c->ls = s;
+  c->lY = Y;
+  c->lZ = Z;
+  c->lz = z;
+  c->lm = m;
+  return m * dY - dZ;
+}
+
+/* d gap / ds at s and, in *fp, its exact derivative d^2 gap / ds^2 =
+ * m' Y'^2 + m Y'' - Z'' (m the rail's slope dz/dy, m' its derivative);
+ * NaN where there is no silhouette or rail. */
+static double gap_slope2(double s, gp_ctx *c, double *fp) {
+  double Y, Z, dY, dZ, d2Y, d2Z;
+  c->lok = 0;
+  *fp = NAN;
+  if (!wr_geom_sil_pos2(c->g, c->sd, c->p, s, &c->whint, &Y, &Z, &dY, &dZ, &d2Y, &d2Z)) {
+    return NAN;
+  }
+  double z, m, dm;
+  if (wr_geom_rail_at(c->sd, Y - c->sd->yr0, &c->sr, &c->rhint, &z, &m, &dm) != 0) {
+    return NAN;
+  }
+  c->lok = 1;
+  c->ls = s;
+  c->lY = Y;
+  c->lZ = Z;
+  c->lz = z;
+  c->lm = m;
+  *fp = dm * dY * dY + m * d2Y - d2Z;
+  return m * dY - dZ;
+}
+
+/* The candidate's gap data from the context's last evaluation, at c->s. */
+static void cand_from_ctx(const side_data *sd, const pose *p, const gp_ctx *x, cand *c) {
+  c->s = x->ls;
+  c->seg = x->whint;
+  c->g = x->lz - x->lZ;
+  c->sr = x->sr;
+  c->rseg = x->rhint;
+  c->slope = x->lm;
+  /* as gap_at */
+  c->droll = sd->sign * (-x->lm * (x->lZ - p->zc) - (x->lY - p->yl));
 }
 
 /* Gap and derivative data of the silhouette point at s. Returns 0 or -1. */
@@ -73,13 +125,14 @@ static int gap_at(const wr_geom *g, const side_data *sd, const pose *p, double s
   if (!isfinite(sr)) {
     sr = 0.5 * sd->rail->s[sd->rail->n - 1];
   }
-  if (wr_geom_rail_at(sd, sp.Y - sd->yr0, &sr, &rh, &z, &m) != 0) {
+  if (wr_geom_rail_at(sd, sp.Y - sd->yr0, &sr, &rh, &z, &m, NULL) != 0) {
     return -1;
   }
   c->s = s;
   c->seg = wh;
   c->g = z - sp.Z;
   c->sr = sr;
+  c->rseg = rh;
   c->slope = m;
   /* d/d(local roll) of (z_rail(Y) - Z) with the material point fixed:
    * dY = -(Z - zc) droll, dZ = (Y - yl) droll; track roll = sign * local roll */
@@ -88,10 +141,14 @@ static int gap_at(const wr_geom *g, const side_data *sd, const pose *p, double s
 }
 
 /* Refine a candidate: minimise the gap near c->s.  Returns 0, or -1 when the
- * candidate has no minimum nearby (it vanished or merged). */
+ * candidate has no minimum nearby (it vanished or merged).  A warm candidate
+ * (a minimum of a nearby pose) takes Newton's steps with the exact second
+ * derivative; the others, and a warm one whose steps leave its
+ * neighbourhood or meet a maximum, walk the knots to a bracket and refine it
+ * by the Illinois method. */
 static int refine(wr_geom *g, const side_data *sd, const pose *p, cand *c) {
   const wr_profile *w = sd->wheel;
-  gp_ctx ctx = {g, sd, p, c->sr, c->seg, 0};
+  gp_ctx ctx = {g, sd, p, c->sr, c->seg, 0, 0, NAN, NAN, NAN, NAN, NAN};
   if (!isfinite(ctx.sr)) {
     ctx.sr = 0.5 * sd->rail->s[sd->rail->n - 1];
   }
@@ -99,37 +156,36 @@ static int refine(wr_geom *g, const side_data *sd, const pose *p, cand *c) {
   long last = (long)w->n - 2;
   double a, b, fa, fb;
   int edge = 0;
+  double fslope = NAN;
   if (c->warm) {
-    /* a refined minimum from a nearby pose: secant steps on d gap/ds from a
-     * tight pair around it usually land next to the new minimum; the first
-     * sign change gives the bracket */
-    const double d = 1e-6, L = w->s[w->n - 1];
-    double x0 = fmax(c->s - d, 0.0), x1 = fmin(c->s + d, L);
-    double f0 = gap_slope(x0, &ctx), f1 = gap_slope(x1, &ctx);
-    for (int it = 0; it < 6 && !isnan(f0) && !isnan(f1); ++it) {
-      if ((f0 <= 0.0) != (f1 <= 0.0)) {
-        a = fmin(x0, x1);
-        b = fmax(x0, x1);
-        fa = a == x0 ? f0 : f1;
-        fb = a == x0 ? f1 : f0;
-        if (fa <= 0.0 && fb >= 0.0) {
-          goto bracketed;
-        }
-        break; /* a maximum in between: leave it to the walk */
-      }
-      if (f1 == f0) {
-        break;
-      }
-      double x2 = x1 - f1 * (x1 - x0) / (f1 - f0);
+    /* a refined minimum from a nearby pose: Newton's steps on d gap/ds from
+     * it with the exact second derivative converge in one to three steps;
+     * they must stay nearby with a positive slope (a minimum), else the
+     * bracketing walk below takes over from where they got to */
+    const double L = w->s[w->n - 1];
+    double x1 = fmin(fmax(c->s, 0.0), L), sl, f1 = gap_slope2(x1, &ctx, &sl);
+    int conv = !isnan(f1) && fabs(f1) < 1e-12;
+    /* Newton's steps with the exact d^2 gap / ds^2 */
+    for (int it = 0; it < 8 && !conv && !isnan(f1) && sl > 0.0; ++it) {
+      double x2 = x1 - f1 / sl;
       if (!(x2 >= 0.0 && x2 <= L) || fabs(x2 - x1) > 5e-3) {
         break;
       }
-      /* step slightly past the secant root so that the pair straddles it */
-      double over = 1e-7 * (x2 > x1 ? 1.0 : -1.0);
-      x0 = x1;
-      f0 = f1;
-      x1 = fmin(fmax(x2 + over, 0.0), L);
-      f1 = gap_slope(x1, &ctx);
+      double sl2, f2 = gap_slope2(x2, &ctx, &sl2);
+      if (isnan(f2)) {
+        break;
+      }
+      conv = fabs(f2) < 1e-12 || fabs(x2 - x1) < 1e-14;
+      x1 = x2;
+      f1 = f2;
+      sl = sl2;
+    }
+    if (conv && sl > 0.0 && ctx.lok && ctx.ls == x1) {
+      cand_from_ctx(sd, p, &ctx, c);
+      c->edge = 0;
+      c->warm = 1;
+      c->fslope = sl;
+      return 0;
     }
     i = (long)wr_profile_segment(w, fmin(fmax(x1, 0.0), L));
     if (i > last) {
@@ -186,7 +242,6 @@ static int refine(wr_geom *g, const side_data *sd, const pose *p, cand *c) {
     }
     break; /* fa <= 0 <= fb: bracketed */
   }
-bracketed:;
   double s;
   if (edge == 1) {
     s = isnan(fa) ? b : a;
@@ -202,6 +257,7 @@ bracketed:;
      * secant step is already close.  Hand-written rather than GSL's Brent to
      * keep the hot path free of indirect calls and segment re-searches. */
     double x0 = a, f0 = fa, x1 = b, f1 = fb;
+    double xp = b, fpv = fb; /* the last true evaluation (Illinois halves f0, f1) */
     int side = 0;
     s = a - fa * (b - a) / (fb - fa);
     for (int it = 0; it < 60; ++it) {
@@ -211,6 +267,11 @@ bracketed:;
         break;
       }
       s = x;
+      if (x != xp) {
+        fslope = (fx - fpv) / (x - xp);
+      }
+      xp = x;
+      fpv = fx;
       /* |d gap/ds| < 1e-12 puts s within 1e-12 m / (relative curvature in
        * 1/m) of the minimum, and the gap within ~1e-24 m of it */
       if (fabs(fx) < 1e-12 || x1 - x0 < 1e-14) {
@@ -233,13 +294,18 @@ bracketed:;
       }
     }
   }
-  c->sr = ctx.sr;
-  c->seg = ctx.whint;
-  if (gap_at(g, sd, p, s, c) != 0) {
-    return -1;
+  if (ctx.lok && ctx.ls == s) {
+    cand_from_ctx(sd, p, &ctx, c); /* s is the last point evaluated */
+  } else {
+    c->sr = ctx.sr;
+    c->seg = ctx.whint;
+    if (gap_at(g, sd, p, s, c) != 0) {
+      return -1;
+    }
   }
   c->edge = edge != 0;
   c->warm = 1;
+  c->fslope = fslope > 0.0 ? fslope : NAN;
   return 0;
 }
 
@@ -282,6 +348,20 @@ static void insert_min(size_t *idx, double *gap, int *m, int max, size_t i, doub
   }
 }
 
+/* The silhouette at knots [i0, i1) before roll and translation (eqs G1, G3),
+ * into the side's cache; branch-free, NaN where there is no silhouette point. */
+static void sil_knots(side_data *sd, const pose *p, size_t i0, size_t i1) {
+  const double *restrict q = sd->kq, *restrict r = sd->kr, *restrict u = sd->ku;
+  const double ty = p->ty, cy = p->cy, sy = p->sy;
+  double *restrict Yw = sd->kYw, *restrict Zw = sd->kZw;
+  for (size_t i = i0; i < i1; ++i) {
+    double S = ty * u[i];
+    double C = sqrt(1.0 - S * S);
+    Yw[i] = q[i] * cy + r[i] * S * sy;
+    Zw[i] = r[i] * C;
+  }
+}
+
 /* Discrete scan: the vertical gap between each knot's silhouette point (eqs
  * G1, G3 at the knot) and the rail's top envelope (linear between its grid
  * points); local minima along the wheel (knot index, gap), sorted by gap. */
@@ -303,18 +383,35 @@ static int scan(side_data *sd, const pose *p, size_t *idx, double *gap, int max)
       i1 = n;
     }
   }
-  const double *q = sd->kq, *r = sd->kr, *u = sd->ku, *ez = sd->e_z;
+  const double *ez = sd->e_z, *ed = sd->e_d;
   double *wt = sd->wt, *wz = sd->wz;
   double inv_h = 1.0 / sd->e_h, off = sd->yr0 + sd->e_y0, tmax = (double)(sd->ne - 1);
-  const double ty = p->ty, cy = p->cy, sy = p->sy, cr = p->cr, sr = p->sr, yl = p->yl, zc = p->zc;
-  /* pass 1, branch-free (vectorisable): silhouette point and envelope
-   * coordinate; NaN propagates where there is no silhouette point */
-  for (size_t i = i0; i < i1; ++i) {
-    double S = ty * u[i];
-    double C = sqrt(1.0 - S * S);
-    double Yw = q[i] * cy + r[i] * S * sy, Zw = r[i] * C;
-    wt[i] = ((Yw * cr - Zw * sr + yl) - off) * inv_h;
-    wz[i] = Yw * sr + Zw * cr + zc;
+  const double cr = p->cr, sr = p->sr, yl = p->yl, zc = p->zc;
+  /* pass 1, branch-free (vectorisable): the silhouette at the knots before
+   * roll and translation, cached while the yaw stays (NaN propagates where
+   * there is no silhouette point), then rolled and translated into the
+   * envelope coordinate */
+  if (!(p->cy == sd->kcy && p->sy == sd->ksy)) {
+    sil_knots(sd, p, i0, i1);
+    sd->kcy = p->cy;
+    sd->ksy = p->sy;
+    sd->kc0 = i0;
+    sd->kc1 = i1;
+  } else if (!(i0 >= sd->kc0 && i1 <= sd->kc1)) {
+    /* another scan at this yaw over more knots: extend the cached range */
+    size_t lo = i0 < sd->kc0 ? i0 : sd->kc0, hi = i1 > sd->kc1 ? i1 : sd->kc1;
+    sil_knots(sd, p, lo, sd->kc0);
+    sil_knots(sd, p, sd->kc1, hi);
+    sd->kc0 = lo;
+    sd->kc1 = hi;
+  }
+  {
+    const double *restrict Yw = sd->kYw, *restrict Zw = sd->kZw;
+    double *restrict wtr = wt, *restrict wzr = wz;
+    for (size_t i = i0; i < i1; ++i) {
+      wtr[i] = ((Yw[i] * cr - Zw[i] * sr + yl) - off) * inv_h;
+      wzr[i] = Yw[i] * sr + Zw[i] * cr + zc;
+    }
   }
   /* pass 2: envelope lookup and local minima */
   int m = 0;
@@ -322,10 +419,10 @@ static int scan(side_data *sd, const pose *p, size_t *idx, double *gap, int max)
   for (size_t i = i0; i < i1; ++i) {
     double gi = INFINITY, t = wt[i];
     if (t >= 0.0 && t < tmax) { /* false for NaN */
-      size_t k = (size_t)t;
-      double za = ez[k], zb = ez[k + 1];
-      if (za != INFINITY && zb != INFINITY) {
-        gi = za + (t - (double)k) * (zb - za) - wz[i];
+      long k = (long)t; /* signed: one instruction (unsigned is a branchy sequence) */
+      double dz = ed[k]; /* ez[k + 1] - ez[k], INFINITY where either is */
+      if (dz != INFINITY) {
+        gi = ez[k] + (t - (double)k) * dz - wz[i];
       }
     }
     if (g1 != INFINITY && g1 <= g2 && g1 < gi) {
@@ -350,6 +447,8 @@ static void cand_init(const side_data *sd, size_t i, cand *c) {
   c->g = INFINITY;
   c->edge = 0;
   c->warm = 0;
+  c->fslope = NAN;
+  c->rseg = 0;
 }
 
 static int known(const cand *c, int nc, size_t knot) {
@@ -435,10 +534,26 @@ static void fill_contact(const wr_geom *g, const side_data *sd, const pose *p, c
   size_t hint = c->seg;
   wr_geom_sil_eval(g, sd, p, c->s, &hint, &sp);
   wr_profile_point rp;
-  wr_profile_eval(sd->rail, c->sr, &rp);
+  const wr_profile *r = sd->rail;
+  if (c->sr >= 0.0 && c->sr <= r->s[r->n - 1]) {
+    /* wr_profile_eval from the segment hint (no binary search, no hypot) */
+    size_t i = c->rseg + 1 < r->n ? wr_profile_segment_near(r, c->sr, c->rseg)
+                                  : wr_profile_segment(r, c->sr);
+    double y, z, y1, z1, y2, z2;
+    wr_profile_eval_seg(r, i, c->sr, &y, &z, &y1, &z1, &y2, &z2);
+    double spd = sqrt(y1 * y1 + z1 * z1);
+    rp.s = c->sr;
+    rp.y = y;
+    rp.z = z;
+    rp.ty = y1 / spd;
+    rp.tz = z1 / spd;
+    rp.kappa = (y1 * z2 - z1 * y2) / (spd * spd * spd);
+  } else {
+    wr_profile_eval(r, c->sr, &rp);
+  }
   o->gap = c->g;
   o->angle = -atan2(rp.tz, rp.ty);
-  o->gap_n = c->g * cos(o->angle);
+  o->gap_n = c->g * rp.ty; /* cos(angle): the unit tangent's y */
   o->x = sp.lead;
   o->x_track = sp.xt;
   o->y_track = sd->sign * (rp.y + sd->yr0);
@@ -589,19 +704,46 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
    * of a wheelset on rails stays within +-30 mrad (flange climbing at 10 mm
    * lateral displacement needs ~11 mrad): that is the bracket. */
   const double window = 3e-3, roll_max = 0.03;
-  double roll = g->have_last ? g->last_roll : 0.0;
+  /* warm from the last solve unless the position jumped (a new sweep: the
+   * last contacts would be walked to across the profile; a scan is cheaper) */
+  int warm = g->have_last && fabs(y - g->last_y) <= 2e-3 && fabs(yaw - g->last_yaw) <= 10e-3;
+  double roll = warm ? g->last_roll : 0.0;
+  int sweep = 0; /* a constant step: extrapolate from the last two solves */
+  if (warm && g->have_last2) {
+    /* a sweep with a constant step (y, yaw): start from the roll extrapolated
+     * linearly from the last two solves (the Newton iteration below keeps its
+     * bracket, so a poor start costs iterations only) */
+    double dy0 = g->last_y - g->last2_y, dw0 = g->last_yaw - g->last2_yaw;
+    double dy1 = y - g->last_y, dw1 = yaw - g->last_yaw, sc = fabs(dy0) + fabs(dw0);
+    if (sc > 0.0 && fabs(dy1 - dy0) <= 1e-6 * sc && fabs(dw1 - dw0) <= 1e-6 * sc) {
+      roll = fmin(fmax(2.0 * g->last_roll - g->last2_roll, -roll_max), roll_max);
+      sweep = 1;
+    }
+  }
   pose pz[2];
   cand c[2][MAXC];
   int nc[2];
   for (int k = 0; k < 2; ++k) {
     wr_geom_pose_init(&pz[k], g->sd[k].sign, y, yaw, 0.0, roll);
-    if (g->have_last && g->prev_n[k] > 0) {
+    if (warm && g->prev_n[k] > 0) {
       /* warm start: the last solve's contacts; the final scan adds what's new */
       nc[k] = g->prev_n[k];
+      /* in a sweep each contact starts where the last two put it (the same
+       * number of contacts, each within 5 mm of its place before) */
+      int ext = sweep && g->prev2_n[k] == g->prev_n[k];
+      for (int j = 0; j < nc[k] && ext; ++j) {
+        ext = fabs(g->prev_s[k][j] - g->prev2_s[k][j]) < 5e-3;
+      }
+      const double Lw = g->sd[k].wheel->s[g->sd[k].wheel->n - 1];
       for (int j = 0; j < nc[k]; ++j) {
         double sj = g->prev_s[k][j];
+        if (ext) {
+          sj = fmin(fmax(2.0 * sj - g->prev2_s[k][j], 0.0), Lw);
+        }
         cand_init(&g->sd[k], wr_profile_segment(g->sd[k].wheel, sj), &c[k][j]);
         c[k][j].s = sj;
+        c[k][j].fslope = g->prev_fs[k][j];
+        c[k][j].warm = 1;
       }
     } else if (collect(g, k, &pz[k], c[k], &nc[k], window) == WR_NOCONTACT) {
       state_nan(out, y, yaw);
@@ -702,7 +844,8 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
   }
   if (!converged) {
     state_nan(out, y, yaw);
-    g->have_last = 0;
+    g->have_last = g->have_last2 = 0;
+    g->prev2_n[0] = g->prev2_n[1] = 0;
     return isfinite(F) ? WR_ENOCONV : WR_NOCONTACT;
   }
   /* height: both minima to zero gap (gap = z_rail - Z decreases as zc grows) */
@@ -716,14 +859,24 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
   wr_status st = WR_OK;
   finish(g, pz, c, nc, y, yaw, m, roll, g->opt.max_gap, 1, out, &st);
   out->iterations = iter;
+  g->have_last2 = g->have_last;
+  g->last2_roll = g->last_roll;
+  g->last2_y = g->last_y;
+  g->last2_yaw = g->last_yaw;
   g->last_roll = roll;
   g->last_y = y;
   g->last_yaw = yaw;
   g->have_last = 1;
   for (int k = 0; k < 2; ++k) {
+    g->prev2_n[k] = g->prev_n[k];
+    memcpy(g->prev2_s[k], g->prev_s[k], sizeof g->prev2_s[k]);
     g->prev_n[k] = nc[k] < 8 ? nc[k] : 8;
     for (int j = 0; j < g->prev_n[k]; ++j) {
       g->prev_s[k][j] = c[k][j].s;
+      g->prev_fs[k][j] = c[k][j].fslope;
+      /* the contacts (sorted as reported) are where a follow starts next */
+      g->fol_s[k][j] = c[k][j].s;
+      g->fol_fs[k][j] = c[k][j].fslope;
     }
   }
   return st;
@@ -756,10 +909,17 @@ wr_status wr_geom_follow(wr_geom *g, const wr_geom_state *ref, double zc, double
       c.g = INFINITY;
       c.edge = 0;
       c.warm = 1;
+      c.rseg = 0;
+      /* following on from the last follow's point: its d^2 gap / ds^2 */
+      c.fslope = j < 8 && g->fol_s[k][j] == c.s ? g->fol_fs[k][j] : NAN;
       if (refine(g, sd, &p, &c) != 0) {
         out->c[k][j] = tmp.c[k][j];
         out->c[k][j].gap = out->c[k][j].gap_n = INFINITY;
         continue;
+      }
+      if (j < 8) {
+        g->fol_s[k][j] = c.s;
+        g->fol_fs[k][j] = c.fslope;
       }
       fill_contact(g, sd, &p, &c, &out->c[k][j]);
       if (is_edge(sd, &c) && st == WR_OK) {

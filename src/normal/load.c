@@ -24,12 +24,16 @@
  * d approach / d zc = -n_z, d approach / d roll = -(n_y dY/droll + n_z dZ/droll),
  * dY/droll = -(Z - zc), dZ/droll = Y - y, halving the step while the residual
  * does not decrease.  Converged when |W + sum N n_z| <= tol W and the roll
- * moment <= tol W x 1 m. */
+ * moment <= tol W x 1 m.  The linear model is re-made at the result (an exact
+ * reference: the contacts followed to that pose) until the reference itself
+ * is in equilibrium; Broyden's rank-one corrections of the model from the
+ * references' residuals make those outer iterations superlinear (newton()). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "core/internal.h"
+#include "normal/normal_internal.h"
 #include "wheelrail/exact.h"
 #include "wheelrail/hertz.h"
 #include "wheelrail/load.h"
@@ -67,7 +71,7 @@ struct wr_load {
   wr_patch patch[2][MC];
   wr_strips strips[2][MC];
   wr_status pst[2][MC];
-  wr_hertz_shape cache[2][MC];
+  wr_hertz_shape cache[2][MC];  /* Hertz shapes of the contact points' curvatures */
   /* the linear model about the reference pose qref (exact geometry there) */
   double qref[2];
   int active[2][MC];            /* contact carries a patch (not merged, valid) */
@@ -83,7 +87,19 @@ struct wr_load {
   unsigned long solve_id; /* counts the solves (validity of the workspaces' contents) */
   int have_prev;   /* the last solve's elastic offsets from the rigid pose: warm start */
   double prev_dz, prev_droll;
+  double dz0; /* start_dz() of this solve (NaN: not yet) */
+  unsigned long trial_id; /* solve_id of the followed contacts in trial (0: none) */
+  double cang[2][MC], sang[2][MC]; /* cos, sin of trial's contact angles (reference()) */
+  /* strips0's sampling (counts the resamplings) and the sampling whose
+   * invariant arrays strips[k][j] holds (move_strips) */
+  unsigned long strips_gen, moved_gen[2][MC];
   wr_load_info info;
+  wr_hertz_shape scache[2][MC]; /* semi-Hertzian patches' shapes (warm across solves) */
+  double d1[2][MC]; /* multi-Hertz: a contact's approach at 1 N for its shape (0: not yet) */
+  /* Broyden's correction of the linear model's Jacobian (newton()): the
+   * inner residual is R_model(q) + bE (q - qref) */
+  double bE[2][2];
+  int bE_on;
 };
 
 void wr_load_options_default(wr_load_options *o) {
@@ -141,6 +157,7 @@ wr_status wr_load_alloc(wr_geom *g, const wr_material *m, const wr_load_options 
   for (int k = 0; k < 2; ++k) {
     for (int j = 0; j < MC; ++j) {
       wr_hertz_shape_invalidate(&L->cache[k][j]);
+      wr_hertz_shape_invalidate(&L->scache[k][j]);
     }
   }
   *out = L;
@@ -259,12 +276,17 @@ static void hertz_AB(const wr_contact_point *c, double *A, double *B) {
 
 /* Hertz force for approach delta > 0 with the contact's (current) shape. */
 static wr_status hertz_force(wr_load *L, int k, int j, double A, double delta, int fill) {
-  wr_hertz h1, h;
-  wr_status st = wr_hertz_solve_shape(&L->cache[k][j], A, 1.0, L->mat.estar, &h1);
-  if (st != WR_OK) {
-    return st;
+  wr_hertz h;
+  wr_status st = WR_OK;
+  if (!(L->d1[k][j] > 0.0)) { /* the approach at 1 N, once per reference */
+    st = wr_hertz_solve_shape(&L->cache[k][j], A, 1.0, L->mat.estar, &h);
+    if (st != WR_OK) {
+      return st;
+    }
+    L->d1[k][j] = h.delta;
   }
-  double fn = pow(delta / h1.delta, 1.5); /* fn = k delta^1.5, k = 1 / delta(1 N)^1.5 */
+  double x = delta / L->d1[k][j];
+  double fn = x * sqrt(x); /* fn = k delta^1.5, k = 1 / delta(1 N)^1.5 */
   wr_patch *p = &L->patch[k][j];
   if (fill) {
     st = wr_hertz_solve_shape(&L->cache[k][j], A, fn, L->mat.estar, &h);
@@ -294,7 +316,11 @@ typedef struct eval_out {
  * every contact followed to q; for the strip models its strips; for Hertz the
  * shape of its curvatures.  Also marks contacts merged into another patch. */
 static wr_status reference(wr_load *L, const double q[2]) {
-  wr_status gst = wr_geom_follow(L->g, &L->rigid, q[0], q[1], &L->trial);
+  /* the contacts followed on from the last reference of this solve (closer
+   * than the rigid points: fewer refinement steps) */
+  const wr_geom_state *from = L->trial_id == L->solve_id ? &L->trial : &L->rigid;
+  wr_status gst = wr_geom_follow(L->g, from, q[0], q[1], &L->trial);
+  L->trial_id = wr_is_error(gst) ? 0 : L->solve_id;
   if (wr_is_error(gst)) {
     return gst;
   }
@@ -302,6 +328,12 @@ static wr_status reference(wr_load *L, const double q[2]) {
   L->qref[1] = q[1];
   const wr_geom_state *s = &L->trial;
   int strips_model = is_strips_model(L->opt.model);
+  for (int k = 0; k < 2; ++k) {
+    for (int j = 0; j < s->n[k]; ++j) { /* the contact angles' cosines and sines, once */
+      L->cang[k][j] = cos(s->c[k][j].angle);
+      L->sang[k][j] = sin(s->c[k][j].angle);
+    }
+  }
   /* The strips are sampled once per position and then moved with the wheel:
    * their gaps change by the rigid motion of the wheel point on each strip,
    * n . d - wslope (t . d), first-order exact; resampled when the pose has
@@ -314,6 +346,7 @@ static wr_status reference(wr_load *L, const double q[2]) {
     L->qs[0] = q[0];
     L->qs[1] = q[1];
     L->have_strips = 1;
+    L->strips_gen++;
   }
   for (int k = 0; k < 2; ++k) {
     double sgn = k == WR_RIGHT ? 1.0 : -1.0;
@@ -329,6 +362,7 @@ static wr_status reference(wr_load *L, const double q[2]) {
       if (!strips_model) {
         double A, B;
         hertz_AB(c, &A, &B);
+        L->d1[k][j] = 0.0; /* the curvatures of this reference */
         /* a B/A within 1e-10 of the cached shape's: the shape is exact to
          * ~1e-11 (its sensitivity to the ratio is below 1) */
         wr_hertz_shape *sh = &L->cache[k][j];
@@ -371,7 +405,10 @@ static wr_status reference(wr_load *L, const double q[2]) {
         hertz_AB(c, &A, &B);
         wr_hertz h;
         double cz = fmax(cos(c->angle), 0.2);
-        if (wr_hertz_solve(A, B, L->opt.load * 0.5 / cz, L->mat.estar, &h) == WR_OK && h.b > 0.0) {
+        if (wr_hertz_shape_update(A, B, &L->cache[k][j]) == WR_OK &&
+            wr_hertz_solve_shape(&L->cache[k][j], A, L->opt.load * 0.5 / cz, L->mat.estar, &h) ==
+                WR_OK &&
+            h.b > 0.0) {
           du = fmin(du, fmax(h.b / 15.0, 0.01e-3));
           stop = fmin(stop, fmax(L->stop_factor * h.delta, 0.02e-3));
         }
@@ -400,23 +437,28 @@ static wr_status reference(wr_load *L, const double q[2]) {
 }
 
 /* The gaps of a contact's strips at the pose q, moved from the pose qs. */
-static void move_strips(const wr_load *L, int k, int j, const double q[2], wr_strips *sp) {
+static void move_strips(wr_load *L, int k, int j, const double q[2], wr_strips *sp) {
   const wr_contact_point *c = &L->trial.c[k][j];
   const wr_strips *s0 = &L->strips0[k][j];
-  /* copy the used part only (the arrays are WR_STRIPS_MAX long) */
+  /* copy the used part only (the arrays are WR_STRIPS_MAX long); all but the
+   * gaps are the sampled strips' and stay from the last move of the same
+   * sampling */
   size_t nb = (size_t)s0->n * sizeof(double);
-  sp->n = s0->n;
-  sp->du = s0->du;
-  sp->iref = s0->iref;
-  memcpy(sp->u, s0->u, nb);
   memcpy(sp->h, s0->h, nb);
-  memcpy(sp->ax, s0->ax, nb);
-  memcpy(sp->xc, s0->xc, nb);
-  memcpy(sp->r, s0->r, nb);
-  memcpy(sp->ang, s0->ang, nb);
-  memcpy(sp->wslope, s0->wslope, nb);
+  if (L->moved_gen[k][j] != L->strips_gen) {
+    sp->n = s0->n;
+    sp->du = s0->du;
+    sp->iref = s0->iref;
+    memcpy(sp->u, s0->u, nb);
+    memcpy(sp->ax, s0->ax, nb);
+    memcpy(sp->xc, s0->xc, nb);
+    memcpy(sp->r, s0->r, nb);
+    memcpy(sp->ang, s0->ang, nb);
+    memcpy(sp->wslope, s0->wslope, nb);
+    L->moved_gen[k][j] = L->strips_gen;
+  }
   double sgn = k == WR_RIGHT ? 1.0 : -1.0;
-  double ty = cos(c->angle), tz = -sin(c->angle); /* side-local tangent */
+  double ty = L->cang[k][j], tz = -L->sang[k][j]; /* side-local tangent */
   double Ty = sgn * ty, Tz = tz, ny = c->ny, nz = c->nz; /* track frame */
   double dz = q[0] - L->qs[0], dr = q[1] - L->qs[1];
   for (int m = 0; m < sp->n; ++m) {
@@ -488,7 +530,7 @@ static wr_status forces(wr_load *L, const double q[2], int fill, int surrogate, 
       wr_status st;
       if (!strips_model) {
         double gap = c->gap - dz + c->dgap_droll * dr;
-        double delta = -gap * cos(c->angle);
+        double delta = -gap * L->cang[k][j];
         if (!(delta > 0.0)) {
           continue;
         }
@@ -498,9 +540,11 @@ static wr_status forces(wr_load *L, const double q[2], int fill, int surrogate, 
       } else if (!surrogate) {
         wr_strips *sp = &L->strips[k][j];
         move_strips(L, k, j, q, sp);
+        L->nopt.cache = &L->scache[k][j]; /* the patch's shape, warm */
+        /* the strips are wr_geom_strips', moved: valid by construction */
         st = L->opt.model == WR_NORMAL_EXACT ? exact_solve(L, k, j, sp, p)
-                                             : wr_normal_solve(sp, &L->mat, &L->nopt, p);
-        double ty = cos(c->angle), tz = -sin(c->angle);
+                                             : wr_normal_solve_trusted(sp, &L->mat, &L->nopt, p);
+        double ty = L->cang[k][j], tz = -L->sang[k][j];
         if (L->opt.model == WR_NORMAL_EXACT && (st == WR_OK || st == WR_EDGE)) {
           exact_secant(L, k, j, q, c->y_track + sgn * p->u_c * ty, c->z_track + p->u_c * tz, p);
         }
@@ -543,7 +587,7 @@ static wr_status forces(wr_load *L, const double q[2], int fill, int surrogate, 
       e->loaded[k]++;
       /* force along the normal at the pressure centroid (the patch's u axis
        * is the rail tangent, pointing to the field side) */
-      double ty = cos(c->angle), tz = -sin(c->angle);
+      double ty = L->cang[k][j], tz = -L->sang[k][j];
       double Y = c->y_track + sgn * p->u_c * ty, Z = c->z_track + p->u_c * tz;
       double ny = c->ny, nz = c->nz;
       double arm = (Y - s->y) * nz - (Z - q[0]) * ny;
@@ -561,6 +605,22 @@ static wr_status forces(wr_load *L, const double q[2], int fill, int surrogate, 
     }
   }
   return WR_OK;
+}
+
+/* The inner iterations' model: the forces of the linear model about qref,
+ * plus Broyden's correction bE (q - qref) of its residual and Jacobian
+ * (zero at qref itself, so the exact reference's residual is untouched). */
+static wr_status model_forces(wr_load *L, const double q[2], int surrogate, eval_out *e) {
+  wr_status st = forces(L, q, 0, surrogate, e);
+  if (L->bE_on && !wr_is_error(st)) {
+    double d0 = q[0] - L->qref[0], d1 = q[1] - L->qref[1];
+    for (int i = 0; i < 2; ++i) {
+      e->R[i] += L->bE[i][0] * d0 + L->bE[i][1] * d1;
+      e->J[i][0] += L->bE[i][0];
+      e->J[i][1] += L->bE[i][1];
+    }
+  }
+  return st;
 }
 
 static double rnorm(const wr_load *L, const eval_out *e) {
@@ -607,7 +667,10 @@ static wr_status solve_hertz(wr_load *L) {
       double A, B;
       hertz_AB(c, &A, &B);
       wr_hertz h1;
-      wr_status st = wr_hertz_solve(A, B, 1.0, L->mat.estar, &h1);
+      wr_status st = wr_hertz_shape_update(A, B, &L->cache[k][0]);
+      if (st == WR_OK) {
+        st = wr_hertz_solve_shape(&L->cache[k][0], A, 1.0, L->mat.estar, &h1);
+      }
       if (st != WR_OK) {
         L->pst[k][0] = st;
         return st;
@@ -628,7 +691,11 @@ static wr_status solve_hertz(wr_load *L) {
     double A, B;
     hertz_AB(c, &A, &B);
     wr_hertz h;
-    wr_status st = wr_hertz_solve(A, B, N[k], L->mat.estar, &h);
+    /* the shape warm from the last position (wr_hertz_shape_update) */
+    wr_status st = wr_hertz_shape_update(A, B, &L->cache[k][0]);
+    if (st == WR_OK) {
+      st = wr_hertz_solve_shape(&L->cache[k][0], A, N[k], L->mat.estar, &h);
+    }
     if (st == WR_OK) {
       st = wr_hertz_fill_patch(&h, L->opt.hertz_nstrip, 0.0, 0.0, &L->patch[k][0]);
       L->patch[k][0].stiffness = h.stiffness;
@@ -650,13 +717,42 @@ static double resid(const wr_load *L, const eval_out *e, int full) {
   return full ? rnorm(L, e) : fabs(e->R[0]) / L->opt.load;
 }
 
+/* The starting approach (when there is no previous solution to start from,
+ * and the step when nothing touches): Hertz with half the load on each
+ * primary point; computed on first use in a solve. */
+static double start_dz(wr_load *L) {
+  if (!isnan(L->dz0)) {
+    return L->dz0;
+  }
+  double dz0 = 0.0;
+  int nd = 0;
+  for (int k = 0; k < 2; ++k) {
+    const wr_contact_point *c = &L->rigid.c[k][0];
+    double A, B;
+    hertz_AB(c, &A, &B);
+    wr_hertz h;
+    double cz = fmax(cos(c->angle), 0.2);
+    /* warm from the contact's shape, which is left as it is (it may be in
+     * use by the iterations) */
+    wr_hertz_shape sh = L->cache[k][0];
+    if (wr_hertz_shape_update(A, B, &sh) == WR_OK &&
+        wr_hertz_solve_shape(&sh, A, 0.5 * L->opt.load / cz, L->mat.estar, &h) == WR_OK) {
+      dz0 += h.delta / cz;
+      nd++;
+    }
+  }
+  dz0 = nd ? dz0 / nd : 5e-5;
+  L->dz0 = dz0;
+  return dz0;
+}
+
 /* Newton's method on q = (zc, roll) -- or zc alone for WR_LOAD_VERTICAL -- on
  * the linear model about the reference pose qref; returns 0 when converged to
  * tol, -1 when a wheel stays unloaded, -2 when the line search fails. */
-static int inner(wr_load *L, double q[2], wr_load_balance bal, double dz0, eval_out *e, int *iters) {
+static int inner(wr_load *L, double q[2], wr_load_balance bal, eval_out *e, int *iters) {
   int full = bal == WR_LOAD_FULL;
   int sur = is_strips_model(L->opt.model);
-  if (wr_is_error(forces(L, q, 0, sur, e))) {
+  if (wr_is_error(model_forces(L, q, sur, e))) {
     return -2;
   }
   double r = resid(L, e, full);
@@ -672,11 +768,11 @@ static int inner(wr_load *L, double q[2], wr_load_balance bal, double dz0, eval_
     double dq[2] = {0.0, 0.0};
     double det = e->J[0][0] * e->J[1][1] - e->J[0][1] * e->J[1][0];
     if (e->loaded[0] == 0 && e->loaded[1] == 0) {
-      dq[0] = dz0; /* nothing touches: lower the wheelset */
+      dq[0] = start_dz(L); /* nothing touches: lower the wheelset */
     } else if (!full) {
-      dq[0] = fabs(e->J[0][0]) > 0.0 ? -e->R[0] / e->J[0][0] : dz0;
+      dq[0] = fabs(e->J[0][0]) > 0.0 ? -e->R[0] / e->J[0][0] : start_dz(L);
     } else if (e->loaded[0] == 0 || e->loaded[1] == 0 || !(fabs(det) > 0.0)) {
-      dq[1] = e->loaded[0] == 0 ? -dz0 / 0.75 : dz0 / 0.75; /* roll toward the unloaded wheel */
+      dq[1] = (e->loaded[0] == 0 ? -start_dz(L) : start_dz(L)) / 0.75; /* roll toward the unloaded wheel */
     } else {
       dq[0] = -(e->J[1][1] * e->R[0] - e->J[0][1] * e->R[1]) / det;
       dq[1] = -(-e->J[1][0] * e->R[0] + e->J[0][0] * e->R[1]) / det;
@@ -687,7 +783,7 @@ static int inner(wr_load *L, double q[2], wr_load_balance bal, double dz0, eval_
     for (int ls = 0; ls < 30; ++ls, t *= 0.5) {
       qn[0] = q[0] + t * dq[0];
       qn[1] = q[1] + t * dq[1];
-      if (wr_is_error(forces(L, qn, 0, sur, &en))) {
+      if (wr_is_error(model_forces(L, qn, sur, &en))) {
         continue;
       }
       rn = resid(L, &en, full);
@@ -707,22 +803,56 @@ static int inner(wr_load *L, double q[2], wr_load_balance bal, double dz0, eval_
   return r > L->opt.tol ? -2 : 0;
 }
 
+/* Broyden's update of the model correction once the exact residual e->R at
+ * the new reference q is known (the last reference was qp, where the
+ * corrected model was solved: it predicted zero at q, so e->R is its error):
+ * bE += R dq^T / |dq|^2.  Only the vertical force in vertical balance. */
+static void broyden_update(wr_load *L, const double qp[2], const double q[2], const eval_out *e,
+                           int full) {
+  double d0 = q[0] - qp[0], d1 = full ? q[1] - qp[1] : 0.0, n2 = d0 * d0 + d1 * d1;
+  if (!(n2 > 0.0)) {
+    return;
+  }
+  for (int i = 0; i < (full ? 2 : 1); ++i) {
+    L->bE[i][0] += e->R[i] * d0 / n2;
+    L->bE[i][1] += e->R[i] * d1 / n2;
+  }
+}
+
 /* The equilibrium: Newton on the linear model about an exact reference,
  * re-linearised at the result until the exact geometry there is in
- * equilibrium (the linear model is first-order exact, so each outer step
- * squares the error).  Leaves the final state with complete patches. */
-static wr_status newton(wr_load *L, double dz0, wr_load_balance bal) {
-  double q[2] = {L->rigid.zc + dz0, L->rigid.roll};
+ * equilibrium.  The linear model keeps the contact points' positions,
+ * normals and curvatures (and the strip models their patches' stiffness) of
+ * the reference, so its Jacobian misses their change with the pose and the
+ * re-linearisations converge linearly (error ratio ~1e-3); Broyden's rank-one
+ * updates of a correction to it (broyden_update, model_forces) from the exact
+ * residuals make that superlinear.  Not for the exact model (its secant
+ * stiffness does the same).  Leaves the final state with complete patches. */
+static wr_status newton(wr_load *L, wr_load_balance bal) {
+  double q[2] = {L->rigid.zc, L->rigid.roll};
   if (L->have_prev && bal == WR_LOAD_FULL) {
     q[0] = L->rigid.zc + L->prev_dz;
     q[1] = L->rigid.roll + L->prev_droll;
   } else if (L->have_prev && L->opt.model == WR_NORMAL_EXACT) {
     q[0] = L->rigid.zc + L->prev_dz; /* from the semi-Hertzian solution */
+  } else {
+    q[0] = L->rigid.zc + start_dz(L);
   }
   int full = bal == WR_LOAD_FULL, iters = 0, outer = 0;
   eval_out e;
   wr_status st = WR_OK;
+  memset(L->bE, 0, sizeof L->bE);
+  L->bE_on = L->opt.model != WR_NORMAL_EXACT;
+  double qp[2] = {NAN, NAN}, rp = INFINITY; /* the last reference and its residual */
+  /* fresh: the patches and e are the exact reference's at q (no step since);
+   * the semi-Hertzian and Kik-Piotrowski patches need no second evaluation
+   * there (the exact model's solves tighten their tolerance per call: it
+   * keeps its evaluations) */
+  int fresh = 0, reuse = L->opt.model == WR_NORMAL_SEMI_HERTZ ||
+                         L->opt.model == WR_NORMAL_KIK_PIOTROWSKI;
   for (; outer < 12; ++outer) {
+    double qs0 = L->qs[0], qs1 = L->qs[1];
+    int had_strips = L->have_strips;
     st = reference(L, q);
     if (wr_is_error(st)) {
       return st;
@@ -730,10 +860,25 @@ static wr_status newton(wr_load *L, double dz0, wr_load_balance bal) {
     if (wr_is_error(forces(L, q, 0, 0, &e))) {
       return WR_ENOCONV;
     }
-    if (!(resid(L, &e, full) > L->opt.tol) && e.loaded[0] > 0 && e.loaded[1] > 0) {
+    double rr = resid(L, &e, full);
+    if (!(rr > L->opt.tol) && e.loaded[0] > 0 && e.loaded[1] > 0) {
+      fresh = 1;
       break; /* the exact reference itself is in equilibrium */
     }
-    int r = inner(L, q, bal, dz0, &e, &iters);
+    if (L->bE_on) {
+      /* a resampling changes the strip model itself: no update from it */
+      int resampled = is_strips_model(L->opt.model) &&
+                      (!had_strips || L->qs[0] != qs0 || L->qs[1] != qs1);
+      if (!(rr < rp)) {
+        memset(L->bE, 0, sizeof L->bE); /* no progress: drop the correction */
+      } else if (!resampled) {
+        broyden_update(L, qp, q, &e, full);
+      }
+      qp[0] = q[0];
+      qp[1] = q[1];
+      rp = rr;
+    }
+    int r = inner(L, q, bal, &e, &iters);
     if (r == -1) {
       return WR_NOCONTACT;
     }
@@ -751,6 +896,11 @@ static wr_status newton(wr_load *L, double dz0, wr_load_balance bal) {
     int ok = 0;
     for (int extra = 0; extra < 6 && !ok; ++extra) {
       int far = fabs(q[0] - L->qs[0]) > 5e-6 || fabs(q[1] - L->qs[1]) > 5e-6;
+      if (!far && fresh && reuse) {
+        ok = 1; /* converged at this very reference: the same strips again */
+        break;
+      }
+      fresh = 0;
       L->resample_dz = L->resample_dr = far ? 0.0 : INFINITY;
       st = reference(L, q);
       L->resample_dz = L->resample_dr = 30e-6;
@@ -760,11 +910,23 @@ static wr_status newton(wr_load *L, double dz0, wr_load_balance bal) {
       if (wr_is_error(forces(L, q, 0, 0, &e))) {
         return WR_ENOCONV;
       }
-      if (!(resid(L, &e, full) > L->opt.tol)) {
+      double rr = resid(L, &e, full);
+      if (!(rr > L->opt.tol)) {
         ok = 1;
+        fresh = 1;
         break;
       }
-      if (inner(L, q, bal, dz0, &e, &iters) != 0) {
+      if (L->bE_on) {
+        if (far || !(rr < rp)) {
+          rp = rr; /* resampled: the model changed; the next step updates */
+        } else {
+          broyden_update(L, qp, q, &e, full);
+          rp = rr;
+        }
+        qp[0] = q[0];
+        qp[1] = q[1];
+      }
+      if (inner(L, q, bal, &e, &iters) != 0) {
         return WR_ENOCONV;
       }
     }
@@ -772,7 +934,9 @@ static wr_status newton(wr_load *L, double dz0, wr_load_balance bal) {
       return WR_ENOCONV;
     }
   }
-  forces(L, q, 1, 0, &e);
+  if (!(fresh && reuse)) {
+    forces(L, q, 1, 0, &e); /* the complete patches (Hertz: fill) */
+  }
   if (resid(L, &e, full) > L->opt.tol) {
     return WR_ENOCONV;
   }
@@ -795,16 +959,16 @@ static wr_status newton(wr_load *L, double dz0, wr_load_balance bal) {
 /* The strip models (and Multi-Hertz): full balance, or vertical only where
  * no roll-moment equilibrium exists; strips widened while a patch reaches
  * their end. */
-static wr_status solve_strips(wr_load *L, double dz0) {
+static wr_status solve_strips(wr_load *L) {
   wr_status st = WR_OK;
   L->stop_factor = 2.5;
   for (int widen = 0; widen < 3; ++widen) {
     L->have_strips = 0;
-    st = newton(L, dz0, WR_LOAD_FULL);
+    st = newton(L, WR_LOAD_FULL);
     if (st == WR_ENOCONV || st == WR_NOCONTACT) {
       /* no roll-moment equilibrium (steep flange contact): vertical only */
       L->have_strips = 0;
-      st = newton(L, dz0, WR_LOAD_VERTICAL);
+      st = newton(L, WR_LOAD_VERTICAL);
     }
     /* a strip patch that reaches the end of its strips: sample wider */
     int edge = 0;
@@ -835,32 +999,16 @@ wr_status wr_load_solve(wr_load *L, double y, double yaw) {
     wr_status st = solve_hertz(L);
     return st == WR_OK ? gst : st;
   }
-  /* starting approach: Hertz with half the load on each primary point */
-  double dz0 = 0.0;
-  int nd = 0;
-  for (int k = 0; k < 2; ++k) {
-    const wr_contact_point *c = &L->rigid.c[k][0];
-    double A, B;
-    hertz_AB(c, &A, &B);
-    wr_hertz h;
-    double cz = fmax(cos(c->angle), 0.2);
-    /* through the contact's shape cache (warm from the last position) */
-    if (wr_hertz_shape_update(A, B, &L->cache[k][0]) == WR_OK &&
-        wr_hertz_solve_shape(&L->cache[k][0], A, 0.5 * L->opt.load / cz, L->mat.estar, &h) == WR_OK) {
-      dz0 += h.delta / cz;
-      nd++;
-    }
-  }
-  dz0 = nd ? dz0 / nd : 5e-5;
+  L->dz0 = NAN; /* start_dz(): computed when first needed */
   wr_status st;
   if (L->opt.model != WR_NORMAL_EXACT) {
-    st = solve_strips(L, dz0);
+    st = solve_strips(L);
   } else {
     /* exact: the semi-Hertzian solution first (pose, load sharing, a grid
      * per patch from its patch), then the same Newton iterations with the
      * exact patches from there -- two or three exact solves per patch */
     L->opt.model = WR_NORMAL_SEMI_HERTZ;
-    st = solve_strips(L, dz0);
+    st = solve_strips(L);
     L->opt.model = WR_NORMAL_EXACT;
     if (!wr_is_error(st)) {
       wr_load_balance bal = L->info.balance;
@@ -875,7 +1023,7 @@ wr_status wr_load_solve(wr_load *L, double y, double yaw) {
       double tol = L->opt.tol;
       L->opt.tol = fmax(tol, 1e-7);
       for (int widen = 0; widen < 4; ++widen) {
-        st = newton(L, dz0, bal);
+        st = newton(L, bal);
         if (wr_is_error(st)) {
           break;
         }

@@ -18,8 +18,9 @@
  * with F = fx e_x + fy u the creep force on the wheel.  In every side's
  * mirrored frame this is the real moment about the real axle (the reflections
  * of the pseudovector and of the axle cancel), and it increases with Omega.
- * The root is bracketed around V / r0 and refined by the Illinois method (a
- * safeguarded secant, allocation-free), to |T| <= tol mu W r0.
+ * The root is found by secant steps from V / r0, safeguarded by the bracket
+ * the evaluations build up (bisection when a step leaves it or stalls), to
+ * |T| <= tol mu W r0.
  *
  * Exact creep (Kalker's TANG, wheelrail/exact.h) on the workspace of each
  * patch that wr_load_exact provides (the exact model's pressure, or the
@@ -153,8 +154,11 @@ static wr_status exact_forces(const wr_load *L, const wr_rolling_options *o, int
   return WR_OK;
 }
 
+/* pre: the contact's kinematics when known (the free-rolling iterations
+ * compute them once), else NULL. */
 static wr_status patch_forces(const wr_load *L, const wr_material *m, const wr_rolling_options *o,
-                              int side, int k, double Omega, wr_rolling_contact *rc, double *torque) {
+                              int side, int k, double Omega, const kin *pre, wr_rolling_contact *rc,
+                              double *torque) {
   const wr_geom_state *s = wr_load_state(L);
   const wr_patch *p = wr_load_patch(L, side, k);
   memset(rc, 0, sizeof *rc);
@@ -163,7 +167,11 @@ static wr_status patch_forces(const wr_load *L, const wr_material *m, const wr_r
     return WR_NOCONTACT;
   }
   kin q;
-  kinematics(s, side, k, &q);
+  if (pre != NULL) {
+    q = *pre;
+  } else {
+    kinematics(s, side, k, &q);
+  }
   creepage_of(&q, o->speed, Omega, 0.0, 0.0, &rc->creep);
   wr_status st;
   if (o->creep.model == WR_CREEP_EXACT) {
@@ -198,7 +206,7 @@ wr_status wr_rolling_patch_forces(const wr_load *L, const wr_material *m,
   if (L == NULL || m == NULL || o == NULL || out == NULL || !isfinite(Omega)) {
     return WR_EDOM;
   }
-  return patch_forces(L, m, o, side, k, Omega, out, NULL);
+  return patch_forces(L, m, o, side, k, Omega, NULL, out, NULL);
 }
 
 typedef struct tctx {
@@ -208,17 +216,39 @@ typedef struct tctx {
   wr_rolling_result *res;
   wr_status worst;
   int evals;
+  int have_kin;                         /* kq filled (the state is fixed during a solve) */
+  kin kq[2][WR_GEOM_MAX_CONTACTS];
 } tctx;
+
+static void tctx_init(tctx *t, const wr_load *L, const wr_material *m, const wr_rolling_options *o,
+                      wr_rolling_result *res) {
+  memset(t, 0, sizeof *t);
+  t->L = L;
+  t->m = m;
+  t->o = o;
+  t->res = res;
+  t->worst = WR_OK;
+}
 
 static double torque_at(double Omega, void *vp) {
   tctx *t = vp;
   double T = 0.0;
   t->evals++;
+  if (!t->have_kin) {
+    const wr_geom_state *s = wr_load_state(t->L);
+    for (int side = 0; side < 2; ++side) {
+      for (int k = 0; k < wr_load_count(t->L, side) && k < WR_GEOM_MAX_CONTACTS; ++k) {
+        kinematics(s, side, k, &t->kq[side][k]);
+      }
+    }
+    t->have_kin = 1;
+  }
   for (int side = 0; side < 2; ++side) {
     int n = wr_load_count(t->L, side);
     t->res->n[side] = n;
     for (int k = 0; k < n; ++k) {
-      wr_status st = patch_forces(t->L, t->m, t->o, side, k, Omega, &t->res->c[side][k], &T);
+      wr_status st =
+          patch_forces(t->L, t->m, t->o, side, k, Omega, &t->kq[side][k], &t->res->c[side][k], &T);
       if (wr_is_error(st)) {
         t->worst = st;
       }
@@ -242,7 +272,8 @@ static wr_status exact_free_rolling(const wr_load *L, const wr_material *m,
   }
   /* FASTSIM's slope from two evaluations about its root */
   double h = 1e-5 * rf.omega;
-  tctx tf = {L, m, &of, &rf, WR_OK, 0};
+  tctx tf;
+  tctx_init(&tf, L, m, &of, &rf);
   double s0 = (torque_at(rf.omega + h, &tf) - torque_at(rf.omega - h, &tf)) / (2.0 * h);
   if (!(s0 > 0.0)) {
     return WR_ENOCONV;
@@ -307,7 +338,8 @@ wr_status wr_rolling_solve(const wr_load *L, const wr_material *m, const wr_roll
   }
   r0 /= nr;
   out->ref_omega = o->speed / r0;
-  tctx t = {L, m, o, out, WR_OK, 0};
+  tctx t;
+  tctx_init(&t, L, m, o, out);
   if (!o->free_rolling) {
     if (!isfinite(o->omega)) {
       return WR_EDOM;
@@ -326,55 +358,82 @@ wr_status wr_rolling_solve(const wr_load *L, const wr_material *m, const wr_roll
     memset(out->c, 0, sizeof out->c);
     t.worst = WR_OK;
   }
-  /* bracket: T increases with Omega; creepages of a few per mille saturate
-   * any law, so +-1 % of V/r0 brackets the root unless the radii differ more */
-  double Om = out->ref_omega, h = 0.002 * Om;
-  double a = Om - h, b = Om + h;
-  double fa = torque_at(a, &t), fb = torque_at(b, &t);
-  for (int k = 0; k < 30 && !(fa <= 0.0 && fb >= 0.0); ++k) {
-    if (fa > 0.0) {
-      b = a;
-      fb = fa;
-      a -= h;
-      fa = torque_at(a, &t);
-    } else {
-      a = b;
-      fa = fb;
-      b += h;
-      fb = torque_at(b, &t);
-    }
-    h *= 2.0;
-  }
-  if (!(fa <= 0.0 && fb >= 0.0)) {
-    return wr_is_error(t.worst) ? t.worst : WR_ENOCONV;
-  }
   double Ttol = (o->creep.model == WR_CREEP_EXACT ? fmax(o->tol, 1e-6) : o->tol) *
                 fmax(o->mu, 1e-3) * W * r0;
-  /* Illinois (modified regula falsi) on the bracket: superlinear, keeps the
-   * bracket, allocation-free (one evaluation per step) */
-  double root = fa == 0.0 ? a : b, froot = fa == 0.0 ? fa : fb;
-  int side_kept = 0;
-  for (int it = 0; it < o->max_iter && fabs(froot) > Ttol && b - a > 1e-15 * Om; ++it) {
-    root = (a * fb - b * fa) / (fb - fa);
-    froot = torque_at(root, &t);
-    if ((froot > 0.0) == (fb > 0.0)) {
-      b = root;
-      fb = froot;
-      if (side_kept == 1) {
-        fa *= 0.5;
+  /* T increases with Omega.  Secant steps from V/r0 and a point 1e-4 beyond
+   * it toward the root, safeguarded by the bracket that the evaluations build
+   * up: until both signs are seen a step goes toward the root, at most 5 %
+   * of V/r0 (creepages of a few per mille saturate any law: T flattens far
+   * from the root, and the secant overshoots, which brackets the root); then
+   * a step out of the bracket, or after one that did not halve |T|, bisects.  The last evaluation is
+   * the root's: the contacts hold its forces. */
+  double Om = out->ref_omega, x0 = Om;
+  if (o->creep.model == WR_CREEP_FASTSIM) {
+    /* FASTSIM (a torque evaluation is a FASTSIM solve per patch) starts from
+     * the free rolling of Polach's closed-form law, which saturates alike:
+     * within ~1e-3 of FASTSIM's root also on the flange, where that lies ~2 %
+     * from V/r0 (a seed only: the root and its test are FASTSIM's) */
+    wr_rolling_options op = *o;
+    wr_creep_opts_init(&op.creep, WR_CREEP_POLACH);
+    op.tol = 1e-8;
+    wr_rolling_result rp;
+    if (wr_rolling_solve(L, m, &op, &rp) == WR_OK && isfinite(rp.omega) &&
+        fabs(rp.omega / Om - 1.0) < 0.1) {
+      x0 = rp.omega;
+    }
+  }
+  double a = -INFINITY, b = INFINITY; /* T(a) < 0 < T(b) */
+  double f0 = torque_at(x0, &t);
+  double root = x0, froot = f0;
+  if (f0 <= 0.0) {
+    a = x0;
+  }
+  if (f0 >= 0.0) {
+    b = x0;
+  }
+  if (fabs(f0) > Ttol && isfinite(f0)) {
+    double x1 = x0 * (1.0 + (f0 > 0.0 ? -1e-4 : 1e-4)), f1;
+    int secant = 0; /* x1 came from a secant step inside the bracket */
+    for (int it = 0; it < o->max_iter; ++it) {
+      f1 = torque_at(x1, &t);
+      root = x1;
+      froot = f1;
+      if (!isfinite(f1) || fabs(f1) <= Ttol) {
+        break;
       }
-      side_kept = 1;
-    } else {
-      a = root;
-      fa = froot;
-      if (side_kept == -1) {
-        fb *= 0.5;
+      if (f1 < 0.0) {
+        a = x1;
+      } else {
+        b = x1;
       }
-      side_kept = -1;
+      double xs = f1 != f0 ? x1 - f1 * (x1 - x0) / (f1 - f0) : NAN;
+      double next;
+      if (isfinite(a) && isfinite(b)) {
+        if (!(b - a > 1e-15 * Om)) {
+          break; /* bracket collapsed: T jumps at the root */
+        }
+        /* the secant while it stays inside and its last step at least
+         * halved |T|; else bisection */
+        int ok = xs > a && xs < b && (!secant || fabs(f1) <= 0.5 * fabs(f0));
+        next = ok ? xs : 0.5 * (a + b);
+        secant = ok;
+      } else {
+        /* one side only: the secant toward the root, at most 5 % of V/r0
+         * (a saturated, flat T overshoots: that brackets the root) */
+        double dir = f1 > 0.0 ? -1.0 : 1.0, last = fabs(x1 - x0);
+        double step = (xs - x1) * dir;
+        if (!(step > 0.0)) {
+          step = 4.0 * last;
+        }
+        next = x1 + dir * fmin(step, 0.05 * Om);
+      }
+      x0 = x1;
+      f0 = f1;
+      x1 = next;
     }
   }
   out->omega = root;
-  out->torque = torque_at(root, &t); /* leaves the contacts at the root */
+  out->torque = froot; /* the last evaluation: the contacts hold its forces */
   out->iterations = t.evals;
   if (wr_is_error(t.worst)) {
     return t.worst;
