@@ -55,6 +55,11 @@ typedef struct wr_load_options {
   double kp_epsilon;       /* Kik-Piotrowski penetration reduction; default 0.55 */
   double exact_element;    /* exact model (and exact creep on any model's patch): element
                               size of the uniform grid [m], 1e-6 .. 1e-2; default 0.2e-3 */
+  int vertical_only;       /* 1: balance the vertical force only, the roll that of the rigid
+                              contact (a wheelset whose roll is kinematic, as in the 2-DOF
+                              dynamics model); default 0: vertical force and roll moment, and
+                              vertical only where no roll-moment equilibrium exists (steep
+                              flange contact; docs/manchester.md) */
 } wr_load_options;
 
 void wr_load_options_default(wr_load_options *o);

@@ -74,6 +74,12 @@ wr_status wr_hunting_profile_contact_alloc(const wr_profile *wheel, const wr_pro
   lo.model = normal;
   lo.load = load;
   lo.tol = 1e-8;
+  /* the 2-DOF wheelset: roll and height are kinematic (the rigid contact
+   * lowered into both rails), only the vertical force is balanced; full
+   * roll-moment balance about the axle centre (the Manchester set-up) would
+   * switch to vertical-only in steep flange contact and back, a force jump of
+   * ~100 kN (docs/hunting.md) */
+  lo.vertical_only = 1;
   st = wr_load_alloc(c->g, &c->mat, &lo, &c->L);
   if (st != WR_OK) {
     wr_geom_free(c->g);

@@ -113,6 +113,7 @@ void wr_load_options_default(wr_load_options *o) {
   o->hertz_nstrip = 48;
   o->kp_epsilon = 0.55;
   o->exact_element = 0.2e-3;
+  o->vertical_only = 0;
 }
 
 wr_status wr_load_alloc(wr_geom *g, const wr_material *m, const wr_load_options *o, wr_load **out) {
@@ -655,7 +656,7 @@ static wr_status solve_hertz(wr_load *L) {
   double W = L->opt.load;
   double N[2] = {-W * m[1] / det, W * m[0] / det};
   L->info.balance = WR_LOAD_FULL;
-  if (!(N[0] > 0.0) || !(N[1] > 0.0)) {
+  if (!(N[0] > 0.0) || !(N[1] > 0.0) || L->opt.vertical_only) {
     /* A wheel would have to pull: no roll-moment equilibrium on these two
      * points (steep flange contact, see load.h).  Vertical balance only, the
      * load split by the elastic approach d of both points at the kinematic
@@ -830,6 +831,9 @@ static void broyden_update(wr_load *L, const double qp[2], const double q[2], co
  * stiffness does the same).  Leaves the final state with complete patches. */
 static wr_status newton(wr_load *L, wr_load_balance bal) {
   double q[2] = {L->rigid.zc, L->rigid.roll};
+  /* every attempt follows the contacts from the rigid points (a failed
+   * attempt's last reference may have lost some) */
+  L->trial_id = 0;
   if (L->have_prev && bal == WR_LOAD_FULL) {
     q[0] = L->rigid.zc + L->prev_dz;
     q[1] = L->rigid.roll + L->prev_droll;
@@ -964,7 +968,14 @@ static wr_status solve_strips(wr_load *L) {
   L->stop_factor = 2.5;
   for (int widen = 0; widen < 3; ++widen) {
     L->have_strips = 0;
-    st = newton(L, WR_LOAD_FULL);
+    st = L->opt.vertical_only ? WR_ENOCONV : newton(L, WR_LOAD_FULL);
+    if (!L->opt.vertical_only && (st == WR_ENOCONV || st == WR_NOCONTACT) && L->have_prev) {
+      /* the warm start (the last position's offsets) failed: a cold start,
+       * so that whether full balance exists does not depend on the history */
+      L->have_prev = 0;
+      L->have_strips = 0;
+      st = newton(L, WR_LOAD_FULL);
+    }
     if (st == WR_ENOCONV || st == WR_NOCONTACT) {
       /* no roll-moment equilibrium (steep flange contact): vertical only */
       L->have_strips = 0;

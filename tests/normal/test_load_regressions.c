@@ -87,6 +87,78 @@ int main(void) {
     wr_geom_free(gf);
   }
 
+  /* history: near the switch between full and vertical-only balance
+   * (y = 6.25 mm, 99 kN) the result must not depend on the pose solved
+   * before (a failed warm start once fell back to vertical-only balance, and
+   * a retry followed the contacts of the failed attempt) */
+  for (int m = WR_NORMAL_MULTI_HERTZ; m <= WR_NORMAL_SEMI_HERTZ; ++m) {
+    const double prev[] = {0.0, 3e-3, 6.2e-3, 6.3e-3, 8e-3, -5e-3, -9e-3};
+    wr_load_options o;
+    wr_load_options_default(&o);
+    o.model = (wr_normal_model)m;
+    o.load = 99e3;
+    wr_load *F = NULL;
+    wr_load_alloc(g2, &mat, &o, &F);
+    wr_load_solve(F, 6.25e-3, 0.0);
+    wr_load_info ref;
+    wr_load_get_info(F, &ref);
+    double d = 0.0;
+    int same_balance = 1;
+    for (size_t i = 0; i < sizeof prev / sizeof prev[0]; ++i) {
+      wr_load *L = NULL;
+      wr_load_alloc(g, &mat, &o, &L);
+      wr_load_solve(L, prev[i], 0.0);
+      wr_load_solve(L, 6.25e-3, 0.0);
+      wr_load_info in;
+      wr_load_get_info(L, &in);
+      same_balance &= in.balance == ref.balance;
+      d = fmax(d, fabs(in.fy_total - ref.fy_total) / o.load);
+      wr_load_free(L);
+    }
+    char what[200];
+    snprintf(what, sizeof what, "%s at y = 6.25 mm after 7 other poses: the same balance (%s)",
+             wr_normal_model_name((wr_normal_model)m), ref.balance == WR_LOAD_FULL ? "full" : "vertical");
+    CHECK(what, same_balance);
+    /* the strip models sample their strips within 5 um / 5 urad of the
+     * solution, at a pose that depends on the iteration path: the strip
+     * integral's discretisation then differs at ~1e-4 (docs/normal.md) */
+    double tol = m == WR_NORMAL_MULTI_HERTZ ? 1e-6 : 2e-4;
+    snprintf(what, sizeof what, "%s:   the same lateral force (/ W; %.0e: %s)",
+             wr_normal_model_name((wr_normal_model)m), tol,
+             m == WR_NORMAL_MULTI_HERTZ ? "solver tolerance" : "strips sampled near the solution");
+    CHECK_NEAR(what, d, 0.0, tol);
+    wr_load_free(F);
+  }
+
+  /* vertical_only: the roll of the rigid contact, vertical balance */
+  {
+    wr_load_options o;
+    wr_load_options_default(&o);
+    o.vertical_only = 1;
+    double wr = 0.0, wf = 0.0;
+    int vert = 1;
+    for (int m = WR_NORMAL_HERTZ; m <= WR_NORMAL_KIK_PIOTROWSKI; ++m) {
+      o.model = (wr_normal_model)m;
+      wr_load *L = NULL;
+      wr_load_alloc(g, &mat, &o, &L);
+      for (int k = 0; k <= 20; ++k) {
+        if (wr_is_error(wr_load_solve(L, k * 0.5e-3, 0.0))) {
+          vert = 0;
+          continue;
+        }
+        wr_load_info in;
+        wr_load_get_info(L, &in);
+        vert &= in.balance == WR_LOAD_VERTICAL;
+        wr = fmax(wr, fabs(wr_load_state(L)->roll - wr_load_rigid(L)->roll));
+        wf = fmax(wf, fabs(in.fz_residual) / o.load);
+      }
+      wr_load_free(L);
+    }
+    CHECK("vertical_only: every model, A1.1 positions: solved, balance vertical", vert);
+    CHECK_NEAR("vertical_only: roll - rigid roll [rad]", wr, 0.0, 1e-12);
+    CHECK_NEAR("vertical_only: |W + sum N n_z| / W", wf, 0.0, 1e-8);
+  }
+
   wr_geom_free(g);
   wr_geom_free(g2);
   wr_profile_free(w);
