@@ -227,10 +227,13 @@ int wr_hunting_contact_flange(const wr_hunting_model *model, const wr_hunting_ki
  * profiles -- the rigid contact search with every contact point (tread,
  * flange, two-point contact), the loaded wheelset under the axle load with a
  * normal model (load sharing by elasticity; wheelrail/load.h), creepages from
- * the wheelset's velocities with Omega = kin->omega (wheelrail/rolling.h) and
- * a tangential model.  The model's wheelset and suspension data are used by
- * the solver; its contact data (lambda, a, b, c_ij, flange) are not: they come
- * from the profiles.  user_data: a wr_hunting_profile_contact. */
+ * the wheelset's velocities (wheelrail/rolling.h) and a tangential model.  The
+ * model's mass, inertia and suspension are used by the solver; its contact
+ * data (lambda, a, b, c_ij, flange) and its r0 are not: they come from the
+ * profiles.  The axle spins at Omega = V / r_roll, r_roll the free-rolling
+ * radius of the centred wheelset on the profiles (kin->omega = V / r0 is not
+ * used: a mismatch would drive or brake the wheelset; docs/hunting.md).
+ * user_data: a wr_hunting_profile_contact. */
 typedef struct wr_hunting_profile_contact wr_hunting_profile_contact;
 
 /* Wheel and rail profiles (the same on both sides), wheelset and track
@@ -255,6 +258,13 @@ struct wr_fastsim_opts;
  * above 1000). */
 wr_status wr_hunting_profile_contact_set_fastsim(wr_hunting_profile_contact *c,
                                                  const struct wr_fastsim_opts *o);
+/* The free-rolling radius r_roll [m] of the centred wheelset (y = psi = 0,
+ * zero torque of the creep forces about the axle under the load, with the
+ * tangential model given at _alloc and FASTSIM's grid of that moment; the
+ * mean rolling radius of the loaded contacts when mu = 0), found at _alloc:
+ * the axle spins at V / r_roll.  S1002 / UIC60-MB 1:40 at the benchmark's
+ * gauge: 0.45998 m.  NaN for c NULL. */
+double wr_hunting_profile_contact_rolling_radius(const wr_hunting_profile_contact *c);
 /* Loaded-wheelset solves (wr_load_solve) so far: a call at exactly the pose
  * (y, psi) of the last successful solve reuses it and costs only the creep
  * forces (the normal problem does not depend on the velocities). */

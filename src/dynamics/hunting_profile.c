@@ -6,8 +6,18 @@
  * (quasi-static vertical and roll equilibrium, any normal model: load sharing
  * between tread and flange by elasticity, wheelrail/load.h), the creepages of
  * every patch from the wheelset's velocities (forward V, lateral yd, yaw rate
- * psid, spin Omega = V / r0: the 2-DOF model has no pitch degree of freedom;
- * wheelrail/rolling.h) and the creep forces of any tangential model.  The
+ * psid, spin Omega = V / r_roll: the 2-DOF model has no pitch degree of
+ * freedom; wheelrail/rolling.h) and the creep forces of any tangential model.
+ *
+ * The spin: r_roll is the radius at which the centred wheelset (y = psi = 0)
+ * on these profiles rolls freely under the axle load (zero torque of its creep
+ * forces about the axle, wr_rolling_solve with the provider's tangential
+ * model), found once at set-up.  The model's r0, and so kin->omega = V / r0,
+ * is not used, like the model's other contact data: a wheelset spinning at
+ * V / r0 with r0 != r_roll is driven or braked.  Model C's r0 = 0.4566 m on
+ * S1002 / UIC60-MB (r_roll = 0.45998 m) gave a longitudinal creepage of
+ * -0.73 % on both wheels at the centre, 10.7 kN forward on each: saturated
+ * longitudinal creep that reversed the steering yaw moment.  The
  * resultant on the wheelset: lateral force sum (N n_y + F_y) -- the normal
  * forces' lateral components are the gravitational stiffness and, in flange
  * contact, the flange force -- and the yaw moment about the centre
@@ -35,7 +45,7 @@ struct wr_hunting_profile_contact {
   wr_creep_opts creep;
   wr_fastsim_opts fastsim; /* FASTSIM's grid and scheme (creep.fastsim points here) */
   double mu;
-  double r0;
+  double r_roll; /* the centred wheelset's free-rolling radius [m]: Omega = V / r_roll */
   long calls, failures;
   long solves; /* wr_load_solve calls (the rest reused the last solve) */
   /* the pose of the last successful wr_load_solve: a call at the same (y, psi),
@@ -44,6 +54,46 @@ struct wr_hunting_profile_contact {
   int have_pose;
   double pose_y, pose_psi;
 };
+
+/* The free-rolling radius of the centred wheelset: the rigid contact at
+ * y = psi = 0 under the load, then Omega for zero torque about the axle at
+ * V = 1 m/s (creepages scale with Omega r / V: the radius does not depend on
+ * V).  Without friction (mu = 0) there is no creep force to balance: the mean
+ * rolling radius of the loaded contacts. */
+static wr_status centre_rolling_radius(wr_hunting_profile_contact *c, double *r) {
+  *r = NAN;
+  wr_status st = wr_load_solve(c->L, 0.0, 0.0);
+  if (wr_is_error(st) || st == WR_NOCONTACT) {
+    return st == WR_NOCONTACT ? WR_ENOCONV : st;
+  }
+  if (!(c->mu > 0.0)) {
+    const wr_geom_state *s = wr_load_state(c->L);
+    double sum = 0.0;
+    int n = 0;
+    for (int side = 0; side < 2; ++side) {
+      for (int k = 0; k < wr_load_count(c->L, side); ++k) {
+        if (wr_load_patch(c->L, side, k)->fn > 0.0) {
+          sum += s->c[side][k].rolling_radius;
+          n++;
+        }
+      }
+    }
+    *r = n > 0 ? sum / n : NAN;
+    return n > 0 ? WR_OK : WR_ENOCONV;
+  }
+  wr_rolling_options ro;
+  wr_rolling_options_default(&ro);
+  ro.speed = 1.0;
+  ro.mu = c->mu;
+  ro.creep = c->creep;
+  wr_rolling_result rr;
+  st = wr_rolling_solve(c->L, &c->mat, &ro, &rr);
+  if (st != WR_OK || !(rr.omega > 0.0)) {
+    return wr_is_error(st) ? st : WR_ENOCONV;
+  }
+  *r = ro.speed / rr.omega;
+  return WR_OK;
+}
 
 wr_status wr_hunting_profile_contact_alloc(const wr_profile *wheel, const wr_profile *rail,
                                            const wr_wheelset_params *ws,
@@ -95,9 +145,17 @@ wr_status wr_hunting_profile_contact_alloc(const wr_profile *wheel, const wr_pro
                                                  "laws and FASTSIM");
   }
   c->mu = mu;
-  c->r0 = ws ? ws->tape_radius : 0.46;
+  st = centre_rolling_radius(c, &c->r_roll);
+  if (st != WR_OK) {
+    wr_hunting_profile_contact_free(c);
+    return wr_error_set(err, st, NULL, 0, "no free rolling of the centred wheelset");
+  }
   *out = c;
   return WR_OK;
+}
+
+double wr_hunting_profile_contact_rolling_radius(const wr_hunting_profile_contact *c) {
+  return c != NULL ? c->r_roll : NAN;
 }
 
 void wr_hunting_profile_contact_free(wr_hunting_profile_contact *c) {
@@ -174,7 +232,7 @@ int wr_hunting_contact_profile(const wr_hunting_model *model, const wr_hunting_k
       }
       const wr_contact_point *cp = &s->c[side][k];
       wr_creepage cr;
-      wr_rolling_creepage_vel(s, side, k, kin->V, kin->omega, kin->yd, kin->psid, &cr);
+      wr_rolling_creepage_vel(s, side, k, kin->V, kin->V / c->r_roll, kin->yd, kin->psid, &cr);
       wr_creep_force f;
       wr_status cs = wr_creep_forces(&c->creep, p, &c->mat, c->mu, &cr, &f);
       if (wr_is_error(cs)) {

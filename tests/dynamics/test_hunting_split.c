@@ -18,6 +18,11 @@
  *    one solve (3 calls at the start, then 4 per accepted step at its end pose,
  *    1 per rejected step);
  *  - FASTSIM's options of the profile provider (set, bad values, defaults);
+ *  - the profile provider's spin: Omega = V / r_roll with r_roll the free
+ *    rolling radius of the centred wheelset, against wr_rolling_solve on a
+ *    loaded wheelset of its own (to 1e-12 m); kin->omega (V / the model's r0)
+ *    is not used; at the centre the tread creepage is that of the two-point
+ *    contact (< 5e-4), not the -7.3e-3 that V / r0 with model C's r0 gave;
  *  - names, and the callback contract: recoverable failures of the provider
  *    (every 11th call) are retried with a smaller step, same answer. */
 #include <gsl/gsl_linalg.h>
@@ -30,6 +35,7 @@
 #include "wheelrail/fastsim.h"
 #include "wheelrail/hunting.h"
 #include "wheelrail/profile.h"
+#include "wheelrail/rolling.h"
 
 static void exact_linear(const wr_hunting_model *m, double V, const double x0[4], double t,
                          double x[4]) {
@@ -273,10 +279,79 @@ static void test_profile_reuse(void) {
   wr_profile_free(rp);
 }
 
+static void test_profile_spin(void) {
+  wr_error err;
+  wr_profile *wp = NULL, *rp = NULL;
+  CHECK_STATUS("S1002", wr_profile_generate("S1002", NULL, &wp, &err), WR_OK);
+  CHECK_STATUS("UIC60-MB", wr_profile_generate("UIC60-MB", NULL, &rp, &err), WR_OK);
+  wr_hunting_model m;
+  wr_hunting_model_builtin("C", &m);
+  wr_hunting_profile_contact *pc = NULL;
+  CHECK_STATUS("provider",
+               wr_hunting_profile_contact_alloc(wp, rp, NULL, NULL, WR_NORMAL_MULTI_HERTZ,
+                                                WR_CREEP_FASTSIM, m.W, m.E, m.nu, m.mu, &pc, &err),
+               WR_OK);
+  double rr = wr_hunting_profile_contact_rolling_radius(pc);
+  CHECK("rolling radius of a NULL provider is NaN",
+        isnan(wr_hunting_profile_contact_rolling_radius(NULL)));
+  /* the reference: the same loaded wheelset (as the provider sets it up:
+   * contacts within 1 mm, multi-Hertz, vertical balance, tolerance 1e-8 W),
+   * free rolling with FASTSIM's default grid */
+  wr_geom_options go;
+  wr_geom_options_default(&go);
+  go.max_gap = 1e-3;
+  wr_geom *g = NULL;
+  CHECK_STATUS("geometry", wr_geom_alloc(wp, wp, rp, rp, NULL, NULL, &go, &g, &err), WR_OK);
+  wr_material mat;
+  wr_material_init(&mat, m.E, m.nu);
+  wr_load_options lo;
+  wr_load_options_default(&lo);
+  lo.model = WR_NORMAL_MULTI_HERTZ;
+  lo.load = m.W;
+  lo.tol = 1e-8;
+  lo.vertical_only = 1;
+  wr_load *L = NULL;
+  CHECK_STATUS("load", wr_load_alloc(g, &mat, &lo, &L), WR_OK);
+  CHECK_STATUS("centred", wr_load_solve(L, 0.0, 0.0), WR_OK);
+  wr_rolling_options ro;
+  wr_rolling_options_default(&ro);
+  ro.speed = 1.0;
+  ro.mu = m.mu;
+  wr_creep_opts_init(&ro.creep, WR_CREEP_FASTSIM);
+  wr_rolling_result res;
+  CHECK_STATUS("free rolling", wr_rolling_solve(L, &mat, &ro, &res), WR_OK);
+  printf("profile provider: r_roll %.6f m (free rolling of the centred wheelset; model r0 %.4f, "
+         "tape circle 0.46)\n",
+         rr, m.r0);
+  CHECK_NEAR("r_roll = V / Omega of the centred wheelset's free rolling", rr, 1.0 / res.omega,
+             1e-12);
+  CHECK("r_roll within 0.1 mm of the tape circle (S1002 / UIC60-MB, centred)",
+        fabs(rr - 0.46) < 1e-4);
+  /* kin->omega is not used: the same forces at any omega */
+  wr_hunting_kin k = {0.0, 30.0, 30.0 / m.r0, 0.0, 0.0, 0.0, 0.0, 1};
+  wr_hunting_forces f1, f2;
+  CHECK("centred call", wr_hunting_contact_profile(&m, &k, &f1, pc) == 0);
+  k.omega = 30.0 / 0.5;
+  CHECK("centred call, other omega", wr_hunting_contact_profile(&m, &k, &f2, pc) == 0);
+  CHECK("kin->omega is not used", f1.fy == f2.fy && f1.mz == f2.mz &&
+                                      f1.wheel[0].fx == f2.wheel[0].fx);
+  printf("centred: tread creepage xi %.2e / %.2e, fx %.0f / %.0f N (left / right)\n",
+         f1.wheel[0].xi, f1.wheel[1].xi, f1.wheel[0].fx, f1.wheel[1].fx);
+  CHECK("centred: tread creepage of the two-point contact only (|xi| < 5e-4)",
+        fabs(f1.wheel[0].xi) < 5e-4 && fabs(f1.wheel[1].xi) < 5e-4);
+  CHECK_NEAR("centred: mirror symmetry, xi left = right", f1.wheel[0].xi, f1.wheel[1].xi, 1e-9);
+  wr_load_free(L);
+  wr_geom_free(g);
+  wr_hunting_profile_contact_free(pc);
+  wr_profile_free(wp);
+  wr_profile_free(rp);
+}
+
 int main(void) {
   test_linear();
   test_faults();
   test_limit_cycle();
   test_profile_reuse();
+  test_profile_spin();
   return wr_test_done();
 }
