@@ -215,8 +215,13 @@ int cmd_hunting(int argc, char **argv) {
     double *delta = malloc(nv * sizeof *delta);
     size_t done = 0;
     for (size_t k = 0; k < nv; ++k) {
-      if (wr_hunting_logdec_at(sim, V[k], &dop, &delta[k]) != WR_OK) {
+      wr_status ls = wr_hunting_logdec_at(sim, V[k], &dop, &delta[k]);
+      if (ls != WR_OK) {
         delta[k] = NAN;
+        if (ls == WR_EDERAIL || ls == WR_ENOCONV) {
+          fprintf(stderr, "wheelrail: hunting: decay at %.4g km/h: %s\n", V[k] * 3.6,
+                  wr_hunting_sim_last_error(sim)->msg);
+        }
       }
       done++;
       if (cli_progress((void *)"hunting", done, nv)) {
@@ -281,8 +286,13 @@ int cmd_hunting(int argc, char **argv) {
         if (V[k] <= vc) {
           continue;
         }
-        if (wr_hunting_limit_cycle(sim, V[k], x0, 0.6 * tend, 0.4 * tend, 0.1, &cyc[nc]) == WR_OK) {
+        /* forces checked every 2 ms: the flange force's peak in a 5 Hz cycle */
+        wr_status cs = wr_hunting_limit_cycle(sim, V[k], x0, 0.6 * tend, 0.4 * tend, 2e-3, &cyc[nc]);
+        if (cs == WR_OK) {
           nc++;
+        } else {
+          fprintf(stderr, "wheelrail: hunting: limit cycle at %.4g km/h: %s\n", V[k] * 3.6,
+                  wr_hunting_sim_last_error(sim)->msg);
         }
       }
       path_join(path, sizeof path, dir, "cycles.csv");

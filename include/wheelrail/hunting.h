@@ -233,7 +233,8 @@ int wr_hunting_contact_flange(const wr_hunting_model *model, const wr_hunting_ki
  * profiles.  The axle spins at Omega = V / r_roll, r_roll the free-rolling
  * radius of the centred wheelset on the profiles (kin->omega = V / r0 is not
  * used: a mismatch would drive or brake the wheelset; docs/hunting.md).
- * user_data: a wr_hunting_profile_contact. */
+ * Beyond the derailment limit of |y| (wr_hunting_profile_contact_flange_limits)
+ * it returns WR_EDERAIL.  user_data: a wr_hunting_profile_contact. */
 typedef struct wr_hunting_profile_contact wr_hunting_profile_contact;
 
 /* Wheel and rail profiles (the same on both sides), wheelset and track
@@ -252,9 +253,10 @@ void wr_hunting_profile_contact_stats(const wr_hunting_profile_contact *c, long 
                                       long *failures);
 struct wr_fastsim_opts;
 /* FASTSIM's options for the creep forces (grid nx x ny, scheme, ...; copied;
- * NULL: the library defaults, 20 x 20 original scheme, which the provider
- * starts with).  The accuracy and cost of coarser grids in the time domain:
- * docs/hunting.md.  WR_EINVAL (c NULL), WR_EDOM (an option out of range, grid
+ * NULL: the provider's default, 12 x 12 with the midpoint scheme, which it
+ * starts with -- within 0.6 % of the converged FASTSIM on the limit cycles, at
+ * a third of the cost of the library's 20 x 20 original grid, 2 % off).  The
+ * accuracy and cost of the grids in the time domain: docs/hunting.md.  WR_EINVAL (c NULL), WR_EDOM (an option out of range, grid
  * above 1000). */
 wr_status wr_hunting_profile_contact_set_fastsim(wr_hunting_profile_contact *c,
                                                  const struct wr_fastsim_opts *o);
@@ -265,6 +267,15 @@ wr_status wr_hunting_profile_contact_set_fastsim(wr_hunting_profile_contact *c,
  * the axle spins at V / r_roll.  S1002 / UIC60-MB 1:40 at the benchmark's
  * gauge: 0.45998 m.  NaN for c NULL. */
 double wr_hunting_profile_contact_rolling_radius(const wr_hunting_profile_contact *c);
+/* Flange climb and derailment (found at _alloc by scanning the rigid contact
+ * at psi = 0): *y_steep [m], where the flange contact reaches the flange's
+ * steepest angle (beyond it the wheel climbs its flange), and *y_derail [m],
+ * where the climbing contact's angle has fallen to half the steepest one (or
+ * the contact is lost).  A provider call with |y| > y_derail returns
+ * WR_EDERAIL (fatal: the integration stops, wr_hunting_sim_last_error says
+ * when).  S1002 / UIC60-MB 1:40: 6.4 and 13.5 mm.  WR_EINVAL for NULL. */
+wr_status wr_hunting_profile_contact_flange_limits(const wr_hunting_profile_contact *c,
+                                                   double *y_steep, double *y_derail);
 /* Loaded-wheelset solves (wr_load_solve) so far: a call at exactly the pose
  * (y, psi) of the last successful solve reuses it and costs only the creep
  * forces (the normal problem does not depend on the velocities). */

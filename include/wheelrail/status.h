@@ -31,7 +31,8 @@ typedef enum wr_status {
   WR_ENOTHERTZ = -8, /* Hertz theory does not apply (non-positive curvatures) */
   WR_ERANGE = -9,    /* result outside the range a table or model covers */
   WR_EUNSUP = -10,   /* unsupported feature, format or option combination */
-  WR_EINTR = -11     /* interrupted by the caller's cancel flag */
+  WR_EINTR = -11,    /* interrupted by the caller's cancel flag */
+  WR_EDERAIL = -12   /* derailment: a wheel climbed its flange onto the rail (dynamics) */
 } wr_status;
 
 /* Short English text of a status code; never NULL. */

@@ -23,6 +23,7 @@ const char *wr_strerror(wr_status s) {
     case WR_ERANGE: return "outside the range covered";
     case WR_EUNSUP: return "unsupported";
     case WR_EINTR: return "interrupted";
+    case WR_EDERAIL: return "derailment (a wheel climbed its flange onto the rail)";
   }
   return "unknown status";
 }

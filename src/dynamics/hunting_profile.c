@@ -23,6 +23,20 @@
  * contact, the flange force -- and the yaw moment about the centre
  * sum ((P - C) x F)_z + M_z n_z.
  *
+ * Flange climb and derailment: at set-up the rigid contact is scanned at
+ * psi = 0 from y = 0 in 0.1 mm steps.  y_steep is where the flange contact
+ * reaches the flange's steepest angle delta_max (S1002 / UIC60-MB: 6.4 mm,
+ * 1.18 rad); beyond it the contact climbs the flange at falling angle, the
+ * flange's lateral reaction ~ Q tan(delta) falls with y and the quasi-static
+ * climb no longer restores itself (Nadal's argument; seed 004).  The wheel is
+ * taken as derailed where the climbing contact's angle has fallen to
+ * delta_max / 2 (tan(delta) at 28 % of its steepest value, the wheel risen
+ * ~11 mm up its flange: 13.5 mm for S1002 / UIC60-MB) or the rigid search
+ * loses the contact: a call with |y| beyond it returns WR_EDERAIL (fatal; the
+ * integration stops and says so) instead of integrating a wheelset riding on
+ * its flange tip.  Between y_steep and the derailment limit the wheelset may
+ * climb and come back (dynamic flange climb).
+ *
  * Reuse: the rigid contact and the loaded wheelset depend on the pose (y, psi)
  * only.  A call at exactly the pose of the last successful solve (bit for bit;
  * e.g. the split stepper's velocity iterations, or the output call at the end
@@ -46,6 +60,7 @@ struct wr_hunting_profile_contact {
   wr_fastsim_opts fastsim; /* FASTSIM's grid and scheme (creep.fastsim points here) */
   double mu;
   double r_roll; /* the centred wheelset's free-rolling radius [m]: Omega = V / r_roll */
+  double y_steep, y_derail; /* flange climb starts / derailment limit of |y| [m] (header) */
   long calls, failures;
   long solves; /* wr_load_solve calls (the rest reused the last solve) */
   /* the pose of the last successful wr_load_solve: a call at the same (y, psi),
@@ -95,6 +110,47 @@ static wr_status centre_rolling_radius(wr_hunting_profile_contact *c, double *r)
   return WR_OK;
 }
 
+/* The provider's FASTSIM default: 12 x 12 midpoint scheme (docs/hunting.md
+ * section 6: within 0.6 % of the converged FASTSIM in the time domain, at a
+ * third of the cost of the library's 20 x 20 original grid, which is 2 % off). */
+static void provider_fastsim_default(wr_fastsim_opts *o) {
+  wr_fastsim_opts_init(o);
+  o->nx = o->ny = 12;
+  o->scheme = WR_FASTSIM_MIDPOINT;
+}
+
+/* The flange-climb limits (header comment): scan the rigid contact at psi = 0. */
+static void flange_limits(wr_geom *g, double *y_steep, double *y_derail) {
+  const double dy = 1e-4, ymax = 0.1;
+  double amax = 0.0;
+  *y_steep = *y_derail = NAN;
+  wr_geom_state gs;
+  for (double y = 0.0; y <= ymax; y += dy) {
+    wr_status st = wr_geom_solve(g, y, 0.0, &gs);
+    if (st != WR_OK) {
+      if (isfinite(*y_steep)) {
+        *y_derail = y;
+        return;
+      }
+      continue;
+    }
+    double a = 0.0;
+    for (int side = 0; side < 2; ++side) {
+      for (int k = 0; k < gs.n[side]; ++k) {
+        a = fmax(a, gs.c[side][k].angle);
+      }
+    }
+    if (a > amax) {
+      amax = a;
+      *y_steep = y;
+    } else if (isfinite(*y_steep) && a < 0.5 * amax) {
+      *y_derail = y;
+      return;
+    }
+  }
+  *y_derail = ymax;
+}
+
 wr_status wr_hunting_profile_contact_alloc(const wr_profile *wheel, const wr_profile *rail,
                                            const wr_wheelset_params *ws,
                                            const wr_track_params *tr, wr_normal_model normal,
@@ -137,7 +193,7 @@ wr_status wr_hunting_profile_contact_alloc(const wr_profile *wheel, const wr_pro
     return wr_error_set(err, st, NULL, 0, "cannot set up the normal model");
   }
   wr_creep_opts_init(&c->creep, tangential);
-  wr_fastsim_opts_init(&c->fastsim);
+  provider_fastsim_default(&c->fastsim);
   c->creep.fastsim = &c->fastsim;
   if (tangential == WR_CREEP_TABLE || tangential == WR_CREEP_EXACT) {
     wr_hunting_profile_contact_free(c);
@@ -145,12 +201,28 @@ wr_status wr_hunting_profile_contact_alloc(const wr_profile *wheel, const wr_pro
                                                  "laws and FASTSIM");
   }
   c->mu = mu;
+  flange_limits(c->g, &c->y_steep, &c->y_derail);
+  if (!isfinite(c->y_steep)) {
+    wr_hunting_profile_contact_free(c);
+    return wr_error_set(err, WR_ENOCONV, NULL, 0,
+                        "no rigid contact of the wheelset between y = 0 and 100 mm");
+  }
   st = centre_rolling_radius(c, &c->r_roll);
   if (st != WR_OK) {
     wr_hunting_profile_contact_free(c);
     return wr_error_set(err, st, NULL, 0, "no free rolling of the centred wheelset");
   }
   *out = c;
+  return WR_OK;
+}
+
+wr_status wr_hunting_profile_contact_flange_limits(const wr_hunting_profile_contact *c,
+                                                   double *y_steep, double *y_derail) {
+  if (c == NULL || y_steep == NULL || y_derail == NULL) {
+    return WR_EINVAL;
+  }
+  *y_steep = c->y_steep;
+  *y_derail = c->y_derail;
   return WR_OK;
 }
 
@@ -180,7 +252,7 @@ wr_status wr_hunting_profile_contact_set_fastsim(wr_hunting_profile_contact *c,
   }
   wr_fastsim_opts def;
   if (o == NULL) {
-    wr_fastsim_opts_init(&def);
+    provider_fastsim_default(&def);
     o = &def;
   }
   if (o->nx < 1 || o->ny < 1 || o->nx > 1000 || o->ny > 1000 || (int)o->flex < 0 ||
@@ -202,6 +274,9 @@ int wr_hunting_contact_profile(const wr_hunting_model *model, const wr_hunting_k
   wr_hunting_profile_contact *c = user_data;
   (void)model;
   c->calls++;
+  if (fabs(kin->y) > c->y_derail) {
+    return (int)WR_EDERAIL; /* riding up the flange towards its tip: stop (header) */
+  }
   if (!(c->have_pose && kin->y == c->pose_y && kin->psi == c->pose_psi)) {
     c->have_pose = 0;
     c->solves++;

@@ -155,10 +155,17 @@ static int rhs(double t, const double x[], double dxdt[], void *p) {
     return GSL_FAILURE;
   }
   if (rc < 0) {
-    s->fatal = rc >= WR_EINTR ? (wr_status)rc : WR_EINVAL;
-    wr_error_set(&s->err, s->fatal, NULL, 0,
-                 "contact provider failed (code %d) at t = %.9g s, y = %.6g m, psi = %.6g rad", rc,
-                 t, x[0], x[1]);
+    s->fatal = rc >= WR_EDERAIL ? (wr_status)rc : WR_EINVAL;
+    if (rc == WR_EDERAIL) {
+      wr_error_set(&s->err, s->fatal, NULL, 0,
+                   "derailment: a wheel climbed its flange at t = %.9g s, y = %.6g mm, "
+                   "psi = %.6g mrad (beyond the provider's limit)",
+                   t, x[0] * 1e3, x[1] * 1e3);
+    } else {
+      wr_error_set(&s->err, s->fatal, NULL, 0,
+                   "contact provider failed (code %d) at t = %.9g s, y = %.6g m, psi = %.6g rad",
+                   rc, t, x[0], x[1]);
+    }
     return GSL_EBADFUNC;
   }
   dxdt[0] = x[2];
@@ -815,7 +822,7 @@ wr_status wr_hunting_sim_forces(wr_hunting_sim *s, double t, const double x[4],
   s->nrhs++;
   int rc = s->fn(&s->m, &k, f, s->ud);
   if (rc != 0) {
-    return rc < 0 && rc >= WR_EINTR ? (wr_status)rc : WR_ENOCONV;
+    return rc < 0 && rc >= WR_EDERAIL ? (wr_status)rc : WR_ENOCONV;
   }
   return WR_OK;
 }

@@ -23,6 +23,10 @@
  *    loaded wheelset of its own (to 1e-12 m); kin->omega (V / the model's r0)
  *    is not used; at the centre the tread creepage is that of the two-point
  *    contact (< 5e-4), not the -7.3e-3 that V / r0 with model C's r0 gave;
+ *  - flange climb and derailment: y_steep is the rigid contact's steepest
+ *    angle (against a finer scan written here), the angle falls past it, the
+ *    derailment limit is where it has halved; a call beyond it (either side)
+ *    is WR_EDERAIL, a run started beyond it stops with WR_EDERAIL and says so;
  *  - names, and the callback contract: recoverable failures of the provider
  *    (every 11th call) are retried with a smaller step, same answer. */
 #include <gsl/gsl_linalg.h>
@@ -231,24 +235,25 @@ static void test_profile_reuse(void) {
   wr_hunting_contact_profile(&m, &k, &f3, pc);
   CHECK("a new pose: a new solve", wr_hunting_profile_contact_solves(pc) == n1 + 1);
 
-  /* FASTSIM's options: a 12 x 12 midpoint grid against the default 20 x 20
-   * original one at the same pose -- within the default's discretisation
-   * error (a few % of the creep force, docs/hunting.md), no new solve */
+  /* FASTSIM's options: the library's 20 x 20 original grid against the
+   * provider's default 12 x 12 midpoint one at the same pose -- within the
+   * discretisation error (a few % of the creep force, docs/hunting.md), no
+   * new solve */
   wr_fastsim_opts fo;
   wr_fastsim_opts_init(&fo);
   fo.nx = 0;
   CHECK_STATUS("set_fastsim: nx = 0", wr_hunting_profile_contact_set_fastsim(pc, &fo), WR_EDOM);
   CHECK_STATUS("set_fastsim: NULL handle", wr_hunting_profile_contact_set_fastsim(NULL, &fo),
                WR_EINVAL);
-  fo.nx = fo.ny = 12;
-  fo.scheme = WR_FASTSIM_MIDPOINT;
-  CHECK_STATUS("set_fastsim: 12 x 12 midpoint", wr_hunting_profile_contact_set_fastsim(pc, &fo),
+  fo.nx = fo.ny = 20;
+  fo.scheme = WR_FASTSIM_ORIGINAL;
+  CHECK_STATUS("set_fastsim: 20 x 20 original", wr_hunting_profile_contact_set_fastsim(pc, &fo),
                WR_OK);
   long n2 = wr_hunting_profile_contact_solves(pc);
   wr_hunting_forces f5;
   wr_hunting_contact_profile(&m, &k, &f5, pc);
   CHECK("set_fastsim: same pose, no new solve", wr_hunting_profile_contact_solves(pc) == n2);
-  printf("fy: 20 x 20 original %.1f N, 12 x 12 midpoint %.1f N\n", f3.fy, f5.fy);
+  printf("fy: 12 x 12 midpoint (default) %.1f N, 20 x 20 original %.1f N\n", f3.fy, f5.fy);
   CHECK("set_fastsim: the grid is used", f5.fy != f3.fy);
   CHECK_REL("set_fastsim: fy within 10 % of the default grid's", f5.fy, f3.fy, 0.1);
   CHECK_STATUS("set_fastsim: back to the defaults",
@@ -296,7 +301,7 @@ static void test_profile_spin(void) {
         isnan(wr_hunting_profile_contact_rolling_radius(NULL)));
   /* the reference: the same loaded wheelset (as the provider sets it up:
    * contacts within 1 mm, multi-Hertz, vertical balance, tolerance 1e-8 W),
-   * free rolling with FASTSIM's default grid */
+   * free rolling with the provider's FASTSIM grid (12 x 12 midpoint) */
   wr_geom_options go;
   wr_geom_options_default(&go);
   go.max_gap = 1e-3;
@@ -318,6 +323,11 @@ static void test_profile_spin(void) {
   ro.speed = 1.0;
   ro.mu = m.mu;
   wr_creep_opts_init(&ro.creep, WR_CREEP_FASTSIM);
+  wr_fastsim_opts fo; /* the provider's default grid */
+  wr_fastsim_opts_init(&fo);
+  fo.nx = fo.ny = 12;
+  fo.scheme = WR_FASTSIM_MIDPOINT;
+  ro.creep.fastsim = &fo;
   wr_rolling_result res;
   CHECK_STATUS("free rolling", wr_rolling_solve(L, &mat, &ro, &res), WR_OK);
   printf("profile provider: r_roll %.6f m (free rolling of the centred wheelset; model r0 %.4f, "
@@ -347,11 +357,94 @@ static void test_profile_spin(void) {
   wr_profile_free(rp);
 }
 
+static double max_angle(wr_geom *g, double y) {
+  wr_geom_state gs;
+  if (wr_geom_solve(g, y, 0.0, &gs) != WR_OK) {
+    return NAN;
+  }
+  double a = 0.0;
+  for (int side = 0; side < 2; ++side) {
+    for (int k = 0; k < gs.n[side]; ++k) {
+      a = fmax(a, gs.c[side][k].angle);
+    }
+  }
+  return a;
+}
+
+static void test_profile_derail(void) {
+  wr_error err;
+  wr_profile *wp = NULL, *rp = NULL;
+  CHECK_STATUS("S1002", wr_profile_generate("S1002", NULL, &wp, &err), WR_OK);
+  CHECK_STATUS("UIC60-MB", wr_profile_generate("UIC60-MB", NULL, &rp, &err), WR_OK);
+  wr_hunting_model m;
+  wr_hunting_model_builtin("C", &m);
+  wr_hunting_profile_contact *pc = NULL;
+  CHECK_STATUS("provider",
+               wr_hunting_profile_contact_alloc(wp, rp, NULL, NULL, WR_NORMAL_MULTI_HERTZ,
+                                                WR_CREEP_FASTSIM, m.W, m.E, m.nu, m.mu, &pc, &err),
+               WR_OK);
+  double ys = NAN, yd = NAN;
+  CHECK_STATUS("flange limits", wr_hunting_profile_contact_flange_limits(pc, &ys, &yd), WR_OK);
+  CHECK_STATUS("flange limits of NULL", wr_hunting_profile_contact_flange_limits(NULL, &ys, &yd),
+               WR_EINVAL);
+  printf("flange climb from |y| = %.2f mm, derailment beyond %.2f mm\n", ys * 1e3, yd * 1e3);
+  /* the reference: a scan at 0.02 mm of the rigid contact, written here */
+  wr_geom_options go;
+  wr_geom_options_default(&go);
+  go.max_gap = 1e-3;
+  wr_geom *g = NULL;
+  CHECK_STATUS("geometry", wr_geom_alloc(wp, wp, rp, rp, NULL, NULL, &go, &g, &err), WR_OK);
+  double amax = 0.0, yref = NAN;
+  for (int i = 0; i <= 1000; ++i) {
+    double a = max_angle(g, i * 2e-5);
+    if (a > amax) {
+      amax = a;
+      yref = i * 2e-5;
+    }
+  }
+  CHECK_NEAR("y_steep at the steepest angle of a 0.02 mm scan (to the 0.1 mm step)", ys, yref,
+             1.01e-4);
+  CHECK("beyond y_steep the angle falls", max_angle(g, ys + 1e-3) < max_angle(g, ys) &&
+                                              max_angle(g, ys + 3e-3) < max_angle(g, ys + 1e-3));
+  CHECK("the derailment limit: the angle has halved there, not 0.1 mm before",
+        max_angle(g, yd) < 0.5 * amax + 1e-3 && max_angle(g, yd - 1e-4) >= 0.5 * amax - 1e-3);
+  CHECK("flange climb of S1002 / UIC60-MB between 6 and 7 mm, derailment between 10 and 20 mm",
+        ys > 6e-3 && ys < 7e-3 && yd > 10e-3 && yd < 20e-3);
+  wr_hunting_kin k = {0.0, 30.0, 30.0 / m.r0, yd - 1e-4, 0.0, 0.0, 0.0, 0};
+  wr_hunting_forces f;
+  CHECK("climbing, before the limit: forces", wr_hunting_contact_profile(&m, &k, &f, pc) == 0 &&
+                                                   isfinite(f.fy) && f.fy < 0.0);
+  k.y = yd + 1e-4;
+  CHECK("beyond the limit: WR_EDERAIL", wr_hunting_contact_profile(&m, &k, &f, pc) == WR_EDERAIL);
+  k.y = -(yd + 1e-4);
+  CHECK("beyond the limit, other side: WR_EDERAIL",
+        wr_hunting_contact_profile(&m, &k, &f, pc) == WR_EDERAIL);
+  wr_hunting_sim *s = NULL;
+  CHECK_STATUS("sim", wr_hunting_sim_create(&m, wr_hunting_contact_profile, pc, &s), WR_OK);
+  wr_hunting_sim_set_stepper(s, WR_HUNTING_SPLIT);
+  double x0[4] = {yd + 1e-3, 0.0, 0.0, 0.0}, x[4];
+  wr_status st = wr_hunting_sim_init(s, 30.0, x0);
+  if (st == WR_OK) {
+    st = wr_hunting_sim_advance(s, 0.1, x);
+  }
+  CHECK_STATUS("a run from beyond the limit stops: WR_EDERAIL", st, WR_EDERAIL);
+  printf("%s\n", wr_hunting_sim_last_error(s)->msg);
+  CHECK("the message says derailment",
+        strstr(wr_hunting_sim_last_error(s)->msg, "derailment") != NULL);
+  CHECK("wr_strerror(WR_EDERAIL) names it", strstr(wr_strerror(WR_EDERAIL), "derail") != NULL);
+  wr_hunting_sim_free(s);
+  wr_geom_free(g);
+  wr_hunting_profile_contact_free(pc);
+  wr_profile_free(wp);
+  wr_profile_free(rp);
+}
+
 int main(void) {
   test_linear();
   test_faults();
   test_limit_cycle();
   test_profile_reuse();
   test_profile_spin();
+  test_profile_derail();
   return wr_test_done();
 }
