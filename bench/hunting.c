@@ -16,8 +16,9 @@
  * Part 3, the full online contact of real profiles (S1002 / UIC60, provider
  * wr_hunting_contact_profile; issue aim <= 20 ms CPU per simulated second
  * with multi-Hertz + FASTSIM): the library default (rkf45 1e-4) against the
- * split steppers and FASTSIM grids, on a tread limit cycle (15 m/s) and a
- * flange-contact one (30 m/s): provider calls, loaded-wheelset solves, steps
+ * split steppers and FASTSIM grids, below the critical speed (15 m/s, a
+ * decaying motion), on a tread limit cycle (30 m/s) and on a flange-contact
+ * one (60 m/s): provider calls, loaded-wheelset solves, steps
  * and rejected steps per simulated second, CPU (median) and the ratio to the
  * default in the same run; then the cost split into rigid search / load
  * sharing / creep by replaying one run's calls.  The accuracy of each setting
@@ -88,7 +89,7 @@ typedef struct setting {
   wr_hunting_stepper stepper;
   double rtol;    /* adaptive steppers (atol = 1e-3 rtol m, 1e-2 rtol m/s as the defaults) */
   double h;       /* fixed steps [s] */
-  int fs_n;       /* FASTSIM grid n x n (0: the library default 20 x 20, original scheme) */
+  int fs_n;       /* FASTSIM grid n x n (0: the provider's default, 12 x 12 midpoint) */
   int fs_mid;     /* FASTSIM midpoint scheme */
 } setting;
 
@@ -207,30 +208,32 @@ static void part3(const wr_hunting_model *m, int reps) {
   }
   int rr = reps < 5 ? reps : 5;
   const setting set[] = {
-      {"before: rkf45 1e-4, FASTSIM 20 orig", WR_NORMAL_MULTI_HERTZ, WR_HUNTING_RKF45, 1e-4, 0, 0,
+      {"before: rkf45 1e-4, FASTSIM 20 orig", WR_NORMAL_MULTI_HERTZ, WR_HUNTING_RKF45, 1e-4, 0, 20,
        0},
-      {"split 1e-4, FASTSIM 20 orig", WR_NORMAL_MULTI_HERTZ, WR_HUNTING_SPLIT, 1e-4, 0, 0, 0},
-      {"split 1e-3, FASTSIM 20 orig", WR_NORMAL_MULTI_HERTZ, WR_HUNTING_SPLIT, 1e-3, 0, 0, 0},
-      {"split 1e-4, FASTSIM 12 mid", WR_NORMAL_MULTI_HERTZ, WR_HUNTING_SPLIT, 1e-4, 0, 12, 1},
-      {"split 1e-3, FASTSIM 12 mid", WR_NORMAL_MULTI_HERTZ, WR_HUNTING_SPLIT, 1e-3, 0, 12, 1},
+      {"split 1e-4, FASTSIM 20 orig", WR_NORMAL_MULTI_HERTZ, WR_HUNTING_SPLIT, 1e-4, 0, 20, 0},
+      {"split 1e-4, FASTSIM 12 mid (CLI default)", WR_NORMAL_MULTI_HERTZ, WR_HUNTING_SPLIT, 1e-4,
+       0, 0, 0},
+      {"split 1e-3, FASTSIM 12 mid", WR_NORMAL_MULTI_HERTZ, WR_HUNTING_SPLIT, 1e-3, 0, 0, 0},
       {"split-fixed 2 ms, FASTSIM 12 mid", WR_NORMAL_MULTI_HERTZ, WR_HUNTING_SPLIT_FIXED, 0, 2e-3,
-       12, 1},
-      {"before: rkf45 1e-4, FASTSIM 20 orig", WR_NORMAL_HERTZ, WR_HUNTING_RKF45, 1e-4, 0, 0, 0},
-      {"split 1e-3, FASTSIM 12 mid", WR_NORMAL_HERTZ, WR_HUNTING_SPLIT, 1e-3, 0, 12, 1},
+       0, 0},
+      {"before: rkf45 1e-4, FASTSIM 20 orig", WR_NORMAL_HERTZ, WR_HUNTING_RKF45, 1e-4, 0, 20, 0},
+      {"split 1e-3, FASTSIM 12 mid", WR_NORMAL_HERTZ, WR_HUNTING_SPLIT, 1e-3, 0, 0, 0},
   };
   const int nset = (int)(sizeof set / sizeof set[0]);
-  const double vv[2] = {15.0, 30.0}, yy[2] = {0.5e-3, 3e-3};
+  enum { NV = 3 };
+  const double vv[NV] = {15.0, 30.0, 60.0}, yy[NV] = {3e-3, 3e-3, 6e-3};
   printf("\n## Full online contact: S1002 / UIC60-MB, rigid search + load sharing + FASTSIM, "
          "model C's wheelset and suspension, 1 s from (y0, 0, 0, 0)\n\n");
-  printf("15 m/s, y0 = 0.5 mm: the motion settles on a tread limit cycle (|y| ~ 5.3 mm, no "
-         "flange); 30 m/s, y0 = 3 mm: on a flange-contact limit cycle (|y| ~ 8 mm).  The "
-         "accuracy of each setting: docs/hunting.md.  Median of %d runs, all in this run.\n\n",
+  printf("Critical speed 21.8 m/s (78.5 km/h).  15 m/s, y0 = 3 mm: the motion decays; 30 m/s, "
+         "y0 = 3 mm: a tread limit cycle (|y| 3.4 mm); 60 m/s, y0 = 6 mm: a flange-contact "
+         "limit cycle (|y| 7.1 mm, the flange climbing past its steepest point).  The accuracy "
+         "of each setting: docs/hunting.md.  Median of %d runs, all in this run.\n\n",
          rr);
   printf("| normal | setting | V [m/s] | calls per s | solves per s | steps per s | rejected "
          "per s | CPU per simulated s [ms] | vs before |\n");
   printf("|---|---|---|---|---|---|---|---|---|\n");
-  breakdown *bd = calloc((size_t)nset * 2, sizeof *bd);
-  double before[2] = {NAN, NAN};
+  breakdown *bd = calloc((size_t)nset * NV, sizeof *bd);
+  double before[NV] = {NAN, NAN, NAN};
   for (int a = 0; a < nset; ++a) {
     const setting *g = &set[a];
     wr_hunting_profile_contact *pc = make_provider(g, m, wp, rp);
@@ -243,9 +246,9 @@ static void part3(const wr_hunting_model *m, int reps) {
     wr_hunting_sim_create(m, wr_hunting_contact_profile, pc, &s);
     configure(s, g);
     if (a > 0 && g->stepper == WR_HUNTING_RKF45) {
-      before[0] = before[1] = NAN; /* a new "before" for the next normal model */
+      before[0] = before[1] = before[2] = NAN; /* a new "before" for the next normal model */
     }
-    for (int k = 0; k < 2; ++k) {
+    for (int k = 0; k < NV; ++k) {
       double x1[4] = {yy[k], 0.0, 0.0, 0.0};
       long s0 = wr_hunting_profile_contact_solves(pc);
       run q = measure(s, vv[k], x1, 1.0, rr);
@@ -268,7 +271,7 @@ static void part3(const wr_hunting_model *m, int reps) {
       wr_hunting_sim_init(sr, vv[k], x1);
       wr_hunting_sim_advance(sr, 1.0, x);
       wr_hunting_sim_free(sr);
-      bd[2 * a + k] = replay(&r, g, m, wp, rp, rr);
+      bd[NV * a + k] = replay(&r, g, m, wp, rp, rr);
       free(r.k);
     }
     wr_hunting_sim_free(s);
@@ -283,8 +286,8 @@ static void part3(const wr_hunting_model *m, int reps) {
          "creep [us/call] | search [ms/s] | sharing [ms/s] | creep [ms/s] | sum [ms/s] |\n");
   printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (int a = 0; a < nset; ++a) {
-    for (int k = 0; k < 2; ++k) {
-      const breakdown *b = &bd[2 * a + k];
+    for (int k = 0; k < NV; ++k) {
+      const breakdown *b = &bd[NV * a + k];
       double g = b->geom * (double)b->solves, l = (b->load - b->geom) * (double)b->solves;
       double c = b->creep * (double)b->calls;
       printf("| %s | %s | %g | %ld | %ld | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n",

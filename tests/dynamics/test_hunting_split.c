@@ -27,6 +27,13 @@
  *    angle (against a finer scan written here), the angle falls past it, the
  *    derailment limit is where it has halved; a call beyond it (either side)
  *    is WR_EDERAIL, a run started beyond it stops with WR_EDERAIL and says so;
+ *  - S1002 / UIC60-MB in the time domain (issue 6 point 4): a critical speed
+ *    between a decaying motion at 15 m/s and a growing one at 30 m/s (21.81
+ *    m/s in the reference run, rkf45 1e-6 on FASTSIM 40 x 40: within 1 %); a
+ *    tread limit cycle at 30 m/s; at 60 m/s a limit cycle bounded by the
+ *    flange (beyond the flange's steepest point, short of derailment) whose
+ *    lateral wheel force is many times the tread cycle's; quasi-statically the
+ *    lateral stiffness rises abruptly when the flange gap closes;
  *  - names, and the callback contract: recoverable failures of the provider
  *    (every 11th call) are retried with a smaller step, same answer. */
 #include <gsl/gsl_linalg.h>
@@ -439,6 +446,73 @@ static void test_profile_derail(void) {
   wr_profile_free(rp);
 }
 
+static void test_profile_cycle(void) {
+  wr_error err;
+  wr_profile *wp = NULL, *rp = NULL;
+  CHECK_STATUS("S1002", wr_profile_generate("S1002", NULL, &wp, &err), WR_OK);
+  CHECK_STATUS("UIC60-MB", wr_profile_generate("UIC60-MB", NULL, &rp, &err), WR_OK);
+  wr_hunting_model m;
+  wr_hunting_model_builtin("C", &m);
+  wr_hunting_profile_contact *pc = NULL;
+  CHECK_STATUS("provider",
+               wr_hunting_profile_contact_alloc(wp, rp, NULL, NULL, WR_NORMAL_MULTI_HERTZ,
+                                                WR_CREEP_FASTSIM, m.W, m.E, m.nu, m.mu, &pc, &err),
+               WR_OK);
+  double ys, yd;
+  wr_hunting_profile_contact_flange_limits(pc, &ys, &yd);
+  /* quasi-static: the kinematic wheelset (no velocities) pushed towards the
+   * right flange; the lateral force of the right wheel at 4.0, 4.4 mm (tread)
+   * and 5.9, 6.2 mm (the flange gap closing) */
+  const double yq[4] = {4.0e-3, 4.4e-3, 5.9e-3, 6.2e-3};
+  double fq[4];
+  for (int i = 0; i < 4; ++i) {
+    wr_hunting_kin k = {0.0, 30.0, 30.0 / m.r0, yq[i], 0.0, 0.0, 0.0, 1};
+    wr_hunting_forces f;
+    fq[i] = wr_hunting_contact_profile(&m, &k, &f, pc) == 0 ? f.wheel[WR_RIGHT].fy_total : NAN;
+  }
+  double k_tread = (fq[0] - fq[1]) / (yq[1] - yq[0]), k_flange = (fq[2] - fq[3]) / (yq[3] - yq[2]);
+  printf("quasi-static lateral stiffness of the right wheel: %.1f kN/mm on the tread (4.0-4.4 mm), "
+         "%.1f kN/mm as the flange gap closes (5.9-6.2 mm; flange climb from %.2f mm)\n",
+         k_tread * 1e-6, k_flange * 1e-6, ys * 1e3);
+  CHECK("the flange gap closes: lateral stiffness > 5 x the tread's", k_flange > 5.0 * k_tread &&
+                                                                          k_tread > 0.0);
+
+  wr_hunting_sim *s = NULL;
+  CHECK_STATUS("sim", wr_hunting_sim_create(&m, wr_hunting_contact_profile, pc, &s), WR_OK);
+  wr_hunting_sim_set_stepper(s, WR_HUNTING_SPLIT);
+  wr_hunting_decay_opts o;
+  wr_hunting_decay_opts_default(&o);
+  o.v_tol = 0.05;
+  double V[2] = {15.0, 30.0}, delta[2], vc = NAN;
+  CHECK_STATUS("critical speed bracketed between 15 and 30 m/s",
+               wr_hunting_logdec_critical(s, V, 2, &o, delta, &vc), WR_OK);
+  printf("S1002 / UIC60-MB, model C: logdec %.4f at 15 m/s, %.4f at 30 m/s; critical speed %.3f "
+         "m/s (%.1f km/h)\n", delta[0], delta[1], vc, vc * 3.6);
+  CHECK("decays at 15 m/s, grows at 30 m/s", delta[0] > 0.0 && delta[1] < 0.0);
+  CHECK_REL("critical speed: the reference run's 21.81 m/s within 1 %", vc, 21.81, 0.01);
+  double x3[4] = {3e-3, 0.0, 0.0, 0.0}, x6[4] = {6e-3, 0.0, 0.0, 0.0};
+  wr_hunting_cycle c30, c60;
+  CHECK_STATUS("tread cycle at 30 m/s", wr_hunting_limit_cycle(s, 30.0, x3, 3.0, 2.0, 1e-3, &c30),
+               WR_OK);
+  CHECK_STATUS("flange cycle at 60 m/s", wr_hunting_limit_cycle(s, 60.0, x6, 3.0, 2.0, 1e-3, &c60),
+               WR_OK);
+  printf("limit cycles: 30 m/s |y| %.3f mm, %.3f Hz, max wheel lateral force %.1f kN, flange %d; "
+         "60 m/s |y| %.3f mm, %.3f Hz, %.1f kN, flange %d\n",
+         c30.y_amp * 1e3, c30.freq, c30.fy_max * 1e-3, c30.flange, c60.y_amp * 1e3, c60.freq,
+         c60.fy_max * 1e-3, c60.flange);
+  CHECK("30 m/s: a tread cycle short of the flange", c30.y_amp > 2e-3 && c30.y_amp < ys - 1e-3 &&
+                                                          !c30.flange);
+  CHECK("60 m/s: bounded by the flange -- past its steepest point, short of derailment",
+        c60.y_amp > ys && c60.y_amp < yd && c60.flange);
+  CHECK("60 m/s: the lateral wheel force of flange contact, > 5 x the tread cycle's",
+        c60.fy_max > 5 * c30.fy_max);
+  CHECK("the frequency rises with speed", c60.freq > c30.freq);
+  wr_hunting_sim_free(s);
+  wr_hunting_profile_contact_free(pc);
+  wr_profile_free(wp);
+  wr_profile_free(rp);
+}
+
 int main(void) {
   test_linear();
   test_faults();
@@ -446,5 +520,6 @@ int main(void) {
   test_profile_reuse();
   test_profile_spin();
   test_profile_derail();
+  test_profile_cycle();
   return wr_test_done();
 }
