@@ -60,6 +60,11 @@ typedef struct wr_load_options {
                               dynamics model); default 0: vertical force and roll moment, and
                               vertical only where no roll-moment equilibrium exists (steep
                               flange contact; docs/manchester.md) */
+  int equal_wheel_loads;   /* 1: each wheel carries half the load vertically, height and roll
+                              solved for it (the suspension of a vehicle model takes the roll
+                              moment: the 2-DOF dynamics wheelset); the split between a
+                              wheel's tread and flange by elasticity; not with vertical_only
+                              (WR_EDOM); default 0 */
 } wr_load_options;
 
 void wr_load_options_default(wr_load_options *o);
@@ -109,16 +114,24 @@ wr_status wr_load_patch_status(const wr_load *L, int side, int k);
 
 typedef enum wr_load_balance {
   WR_LOAD_FULL = 0,    /* vertical force and roll moment balanced */
-  WR_LOAD_VERTICAL = 1 /* vertical force only; roll from the rigid contact */
+  WR_LOAD_VERTICAL = 1, /* vertical force only; roll from the rigid contact */
+  WR_LOAD_WHEELS = 2    /* equal vertical wheel loads (equal_wheel_loads) */
 } wr_load_balance;
 
 typedef struct wr_load_info {
   double fz_residual; /* W + sum of the vertical contact forces [N] */
-  double mx_residual; /* roll moment about the axle centre [N m] */
+  double mx_residual; /* roll moment about the axle centre [N m]; WR_LOAD_WHEELS: left minus
+                         right vertical wheel load [N] */
   int iterations;     /* Newton iterations on the linearised geometry */
   int outer;          /* exact geometry evaluations (re-linearisations) */
   double fy_total;    /* lateral force of the rails on the wheelset [N] */
   wr_load_balance balance; /* which equilibrium the solution satisfies */
+  int blended;             /* WR_LOAD_WHEELS, Hertz patches: 1 if a wheel's load jumps over W/2
+                              at a contact jump (the deepest point of a near-conformal flange
+                              root contact jumping between root and flange face) and the
+                              wheel's patches are the two sides' blended to carry W/2; its
+                              count then includes the other side's patches (beyond the rigid
+                              state's contacts) */
 } wr_load_info;
 void wr_load_get_info(const wr_load *L, wr_load_info *info);
 

@@ -180,12 +180,15 @@ wr_status wr_hunting_profile_contact_alloc(const wr_profile *wheel, const wr_pro
   lo.model = normal;
   lo.load = load;
   lo.tol = 1e-8;
-  /* the 2-DOF wheelset: roll and height are kinematic (the rigid contact
-   * lowered into both rails), only the vertical force is balanced; full
-   * roll-moment balance about the axle centre (the Manchester set-up) would
-   * switch to vertical-only in steep flange contact and back, a force jump of
-   * ~100 kN (docs/hunting.md) */
-  lo.vertical_only = 1;
+  /* the 2-DOF wheelset: each wheel carries half the axle load (the model's
+   * suspension takes the roll moment, as the flanged provider's N = W/2);
+   * height and roll follow from it, the split between a wheel's tread and
+   * flange by elasticity (wheelrail/load.h, equal_wheel_loads).  Not the
+   * Manchester set-up's roll-moment balance about the axle centre (none
+   * exists in steep flange contact), nor the rigid contact's roll, whose
+   * vertical-only balance unloads the flanging wheel (16 kN against 93 kN
+   * on the other at y = 6.4 mm) */
+  lo.equal_wheel_loads = 1;
   st = wr_load_alloc(c->g, &c->mat, &lo, &c->L);
   if (st != WR_OK) {
     wr_geom_free(c->g);

@@ -27,7 +27,14 @@
  * moment <= tol W x 1 m.  The linear model is re-made at the result (an exact
  * reference: the contacts followed to that pose) until the reference itself
  * is in equilibrium; Broyden's rank-one corrections of the model from the
- * references' residuals make those outer iterations superlinear (newton()). */
+ * references' residuals make those outer iterations superlinear (newton()).
+ *
+ * Equal wheel loads (option equal_wheel_loads, the wheelset of a vehicle
+ * model whose suspension takes the roll moment, e.g. the 2-DOF dynamics
+ * wheelset, seed 002 eq. 16 with N = W/2 per wheel): the second equation is
+ * sum_left N n_z - sum_right N n_z = 0 instead of the roll moment -- each
+ * wheel carries W/2 vertically, the split between its tread and flange by
+ * elasticity; the same Newton iterations on (zc, roll). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -89,6 +96,8 @@ struct wr_load {
   double prev_dz, prev_droll;
   double dz0; /* start_dz() of this solve (NaN: not yet) */
   unsigned long trial_id; /* solve_id of the followed contacts in trial (0: none) */
+  double dscale[2]; /* Hertz approach factor per wheel: 1, except while blending the two
+                       sides of a contact jump (solve_wheels_split) */
   double cang[2][MC], sang[2][MC]; /* cos, sin of trial's contact angles (reference()) */
   /* strips0's sampling (counts the resamplings) and the sampling whose
    * invariant arrays strips[k][j] holds (move_strips) */
@@ -114,6 +123,7 @@ void wr_load_options_default(wr_load_options *o) {
   o->kp_epsilon = 0.55;
   o->exact_element = 0.2e-3;
   o->vertical_only = 0;
+  o->equal_wheel_loads = 0;
 }
 
 wr_status wr_load_alloc(wr_geom *g, const wr_material *m, const wr_load_options *o, wr_load **out) {
@@ -130,6 +140,7 @@ wr_status wr_load_alloc(wr_geom *g, const wr_material *m, const wr_load_options 
       !(o->strip_width > 0.0) || !(o->strip_stop > 0.0) || !(o->strip_half_width > 0.0) ||
       o->hertz_nstrip < 1 || o->hertz_nstrip > WR_STRIPS_MAX || !(m->estar > 0.0) ||
       !(o->kp_epsilon > 0.0 && o->kp_epsilon <= 1.0) ||
+      (o->vertical_only != 0 && o->equal_wheel_loads != 0) ||
       (o->model == WR_NORMAL_EXACT && !(o->exact_element >= 1e-6 && o->exact_element <= 0.01))) {
     return WR_EDOM;
   }
@@ -531,7 +542,7 @@ static wr_status forces(wr_load *L, const double q[2], int fill, int surrogate, 
       wr_status st;
       if (!strips_model) {
         double gap = c->gap - dz + c->dgap_droll * dr;
-        double delta = -gap * L->cang[k][j];
+        double delta = -gap * L->cang[k][j] * L->dscale[k];
         if (!(delta > 0.0)) {
           continue;
         }
@@ -591,7 +602,8 @@ static wr_status forces(wr_load *L, const double q[2], int fill, int surrogate, 
       double ty = L->cang[k][j], tz = -L->sang[k][j];
       double Y = c->y_track + sgn * p->u_c * ty, Z = c->z_track + p->u_c * tz;
       double ny = c->ny, nz = c->nz;
-      double arm = (Y - s->y) * nz - (Z - q[0]) * ny;
+      double arm = L->opt.equal_wheel_loads ? (k == WR_LEFT ? nz : -nz) * 1.0 /* m */
+                                            : (Y - s->y) * nz - (Z - q[0]) * ny;
       e->R[0] += N * nz;
       e->R[1] += N * arm;
       e->fy += N * ny;
@@ -650,13 +662,19 @@ static wr_status solve_hertz(wr_load *L) {
     m[k] = (c->y_track - r->y) * c->nz - (c->z_track - r->zc) * c->ny;
   }
   double det = nz[0] * m[1] - nz[1] * m[0];
-  if (!(fabs(det) > 0.0)) {
+  if (!(fabs(det) > 0.0) && !L->opt.equal_wheel_loads) {
     return WR_ENOCONV;
   }
   double W = L->opt.load;
   double N[2] = {-W * m[1] / det, W * m[0] / det};
   L->info.balance = WR_LOAD_FULL;
-  if (!(N[0] > 0.0) || !(N[1] > 0.0) || L->opt.vertical_only) {
+  if (L->opt.equal_wheel_loads) {
+    for (int k = 0; k < 2; ++k) {
+      N[k] = 0.5 * W / -nz[k];
+      m[k] = (k == WR_LEFT ? nz[k] : -nz[k]) * 1.0; /* the residual: left - right load */
+    }
+    L->info.balance = WR_LOAD_WHEELS;
+  } else if (!(N[0] > 0.0) || !(N[1] > 0.0) || L->opt.vertical_only) {
     /* A wheel would have to pull: no roll-moment equilibrium on these two
      * points (steep flange contact, see load.h).  Vertical balance only, the
      * load split by the elastic approach d of both points at the kinematic
@@ -751,7 +769,7 @@ static double start_dz(wr_load *L) {
  * the linear model about the reference pose qref; returns 0 when converged to
  * tol, -1 when a wheel stays unloaded, -2 when the line search fails. */
 static int inner(wr_load *L, double q[2], wr_load_balance bal, eval_out *e, int *iters) {
-  int full = bal == WR_LOAD_FULL;
+  int full = bal != WR_LOAD_VERTICAL;
   int sur = is_strips_model(L->opt.model);
   if (wr_is_error(model_forces(L, q, sur, e))) {
     return -2;
@@ -834,7 +852,7 @@ static wr_status newton(wr_load *L, wr_load_balance bal) {
   /* every attempt follows the contacts from the rigid points (a failed
    * attempt's last reference may have lost some) */
   L->trial_id = 0;
-  if (L->have_prev && bal == WR_LOAD_FULL) {
+  if (L->have_prev && bal != WR_LOAD_VERTICAL) {
     q[0] = L->rigid.zc + L->prev_dz;
     q[1] = L->rigid.roll + L->prev_droll;
   } else if (L->have_prev && L->opt.model == WR_NORMAL_EXACT) {
@@ -842,7 +860,7 @@ static wr_status newton(wr_load *L, wr_load_balance bal) {
   } else {
     q[0] = L->rigid.zc + start_dz(L);
   }
-  int full = bal == WR_LOAD_FULL, iters = 0, outer = 0;
+  int full = bal != WR_LOAD_VERTICAL, iters = 0, outer = 0;
   eval_out e;
   wr_status st = WR_OK;
   memset(L->bE, 0, sizeof L->bE);
@@ -960,6 +978,262 @@ static wr_status newton(wr_load *L, wr_load_balance bal) {
   return st;
 }
 
+/* Equal wheel loads where Newton's method fails (steep flange contact: the
+ * followed contacts' linear model is poor over the large approach there).
+ * Each wheel's vertical load is monotone in its own approach
+ * u_k = dz + a_k droll (a_k = -d gap / d roll of its primary rigid contact),
+ * nearly independent of the other wheel's: Gauss-Seidel over the two wheels,
+ * each a bracketed regula falsi (Illinois) on the exact forces. */
+static int wheels_eval(wr_load *L, const double u[2], const double a[2], double q[2], double Q[2],
+                       eval_out *e) {
+  double dr = (u[1] - u[0]) / (a[1] - a[0]);
+  q[0] = L->rigid.zc + u[0] - a[0] * dr;
+  q[1] = L->rigid.roll + dr;
+  L->trial_id = 0; /* followed from the rigid points: the same forces at the same u */
+  if (wr_is_error(reference(L, q)) || wr_is_error(forces(L, q, 0, 0, e))) {
+    return -1;
+  }
+  double sum = e->R[0] - L->opt.load; /* sum N n_z over both wheels */
+  Q[WR_LEFT] = -0.5 * (sum + e->R[1]);
+  Q[WR_RIGHT] = -0.5 * (sum - e->R[1]);
+  return 0;
+}
+
+/* One wheel's approach u[k] for its load W/2 (the other's fixed): bracketed
+ * Illinois regula falsi.  Returns 0 converged (|Q_k - W/2| <= tol), 1 when
+ * the bracket closed on a jump of the load (lo, hi: its two sides), < 0 on
+ * failure (-2: no approach carries the load). */
+static int wheel_root(wr_load *L, int k, double u[2], const double a[2], double tol, double *lo_out,
+                      double *hi_out) {
+  const double half = 0.5 * L->opt.load;
+  double q[2], Q[2];
+  eval_out e;
+  if (wheels_eval(L, u, a, q, Q, &e) != 0) {
+    return -1;
+  }
+  double f = Q[k] - half;
+  if (fabs(f) <= tol) {
+    return 0;
+  }
+  double step = fmax(0.05 * fabs(u[k]), 1e-7), lo = NAN, hi = NAN, flo = NAN, fhi = NAN;
+  (f < 0.0 ? (lo = u[k], flo = f) : (hi = u[k], fhi = f));
+  for (int b = 0; b < 40 && (isnan(lo) || isnan(hi)); ++b, step *= 2.0) {
+    u[k] += isnan(hi) ? step : -step;
+    if (wheels_eval(L, u, a, q, Q, &e) != 0) {
+      return -1;
+    }
+    f = Q[k] - half;
+    (f < 0.0 ? (lo = u[k], flo = f) : (hi = u[k], fhi = f));
+  }
+  if (isnan(lo) || isnan(hi)) {
+    return -2;
+  }
+  /* Illinois on a smooth load; a jump shows as a bracket below 0.1 nm with
+   * the loads at its ends (not the Illinois-weighted values) still more
+   * than 1e-3 W apart (a Hertz contact changes by ~0.2 N over 0.1 nm) */
+  double Flo = flo, Fhi = fhi;
+  int side = 0;
+  for (int it = 0; it < 200 && fabs(f) > tol; ++it) {
+    if (hi - lo <= 1e-10 && Fhi - Flo > 1e-3 * L->opt.load) {
+      *lo_out = lo;
+      *hi_out = hi;
+      u[k] = hi;
+      return 1;
+    }
+    if (hi - lo <= 1e-15 * fmax(fabs(hi), 1e-3)) {
+      return 0; /* converged to the resolution of u */
+    }
+    u[k] = (lo * fhi - hi * flo) / (fhi - flo);
+    if (!(u[k] > lo && u[k] < hi)) {
+      u[k] = 0.5 * (lo + hi);
+    }
+    if (wheels_eval(L, u, a, q, Q, &e) != 0) {
+      return -1;
+    }
+    f = Q[k] - half;
+    if (f < 0.0) {
+      lo = u[k];
+      flo = Flo = f;
+      fhi *= side == -1 ? 0.5 : 1.0;
+      side = -1;
+    } else {
+      hi = u[k];
+      fhi = Fhi = f;
+      flo *= side == 1 ? 0.5 : 1.0;
+      side = 1;
+    }
+  }
+  return 0;
+}
+
+/* The jump of wheel k's load near u[k] at the current pose of the other
+ * wheel: bisection within u[k] -+ w0 until the bracket is below 0.1 nm.
+ * 1 with the bracket (lo, hi) when it straddles W/2, 0 otherwise. */
+static int wheel_jump(wr_load *L, int k, double u[2], const double a[2], double w0, double *lo,
+                      double *hi) {
+  const double half = 0.5 * L->opt.load;
+  double q[2], Q[2], uk = u[k];
+  eval_out e;
+  double l = uk - w0, h = uk + w0;
+  u[k] = l;
+  int ok = wheels_eval(L, u, a, q, Q, &e) == 0 && Q[k] < half;
+  u[k] = h;
+  ok = ok && wheels_eval(L, u, a, q, Q, &e) == 0 && Q[k] > half;
+  while (ok && h - l > 1e-10) {
+    u[k] = 0.5 * (l + h);
+    if (wheels_eval(L, u, a, q, Q, &e) != 0) {
+      ok = 0;
+      break;
+    }
+    (Q[k] < half ? (l = u[k]) : (h = u[k]));
+  }
+  u[k] = ok ? h : uk;
+  *lo = l;
+  *hi = h;
+  return ok;
+}
+
+static wr_status wheels_split_from(wr_load *L, int warm);
+
+static wr_status solve_wheels_split(wr_load *L) {
+  wr_status st = L->have_prev ? wheels_split_from(L, 1) : WR_ENOCONV;
+  if (st != WR_OK && st != WR_EDGE) {
+    st = wheels_split_from(L, 0); /* cold: the last solve's offsets may be far off */
+  }
+  return st;
+}
+
+/* warm: start from the last solve's offsets (the result does not depend on
+ * the start, except for which of several equilibria is found) */
+static wr_status wheels_split_from(wr_load *L, int warm) {
+  L->trial_id = 0;
+  L->dscale[0] = L->dscale[1] = 1.0;
+  const double half = 0.5 * L->opt.load, tol = 0.25 * L->opt.tol * L->opt.load;
+  double a[2], u[2], q[2], Q[2];
+  for (int k = 0; k < 2; ++k) {
+    if (L->rigid.n[k] < 1) {
+      return WR_NOCONTACT;
+    }
+    a[k] = -L->rigid.c[k][0].dgap_droll;
+    u[k] = warm ? L->prev_dz + a[k] * L->prev_droll : start_dz(L);
+  }
+  if (!(fabs(a[1] - a[0]) > 0.1)) {
+    return WR_ENOCONV;
+  }
+  eval_out e;
+  int jump[2] = {0, 0}, done = 0;
+  double lo[2] = {NAN, NAN}, hi[2] = {NAN, NAN};
+  /* each wheel at W/2 (its root, the other wheel fixed; nearly independent),
+   * or -- at most one wheel -- on a jump of its load that straddles W/2:
+   * then the other wheel's root at that pose and the jump located again
+   * there, until neither moves */
+  for (int sweep = 0; sweep < 20 && !done; ++sweep) {
+    done = 1;
+    for (int k = 0; k < 2; ++k) {
+      if (jump[k]) {
+        if (wheel_jump(L, k, u, a, 1e-8, &lo[k], &hi[k])) {
+          continue;
+        }
+        jump[k] = 0;
+      } else if (sweep > 0) {
+        if (wheels_eval(L, u, a, q, Q, &e) != 0) {
+          return WR_ENOCONV;
+        }
+        /* beside a jump (located to 0.1 nm, which moves this wheel's load
+         * by ~0.01 N) the other wheel is balanced to 1e-6 W */
+        if (fabs(Q[k] - half) <= (jump[1 - k] ? fmax(tol, 1e-6 * L->opt.load) : tol)) {
+          continue;
+        }
+      }
+      int r = wheel_root(L, k, u, a, tol, &lo[k], &hi[k]);
+      if (r < 0) {
+        return r == -2 ? WR_NOCONTACT : WR_ENOCONV;
+      }
+      jump[k] = r;
+      done = 0;
+    }
+  }
+  if (!done || (jump[0] && jump[1])) {
+    return WR_ENOCONV;
+  }
+  int k = jump[0] ? 0 : 1, other = 1 - k;
+  wr_contact_point cl[WR_GEOM_MAX_CONTACTS];
+  wr_patch pl[WR_GEOM_MAX_CONTACTS];
+  wr_status sl[WR_GEOM_MAX_CONTACTS];
+  int nl = 0;
+  if (jump[k]) {
+    /* the bracket closed on a jump of the wheel's load: the deepest point
+     * of a near-conformal contact (flange root against the gauge corner)
+     * jumping between the flange face and the root, two states at the same
+     * pose (|hi - lo| < 1e-10 m) carrying Q_lo < W/2 < Q_hi.  The wheel's
+     * patches are the two states' blended, weights w and 1 - w with
+     * w Q_lo + (1 - w) Q_hi = W/2 (Hertz: N ~ approach^1.5, the approaches
+     * scaled by w^(2/3)): the load moving continuously from one side of the
+     * jump to the other across the band of poses where it straddles W/2,
+     * as in a conformal patch covering both.  The strip models have no such
+     * blend: not converged (their caller falls back). */
+    if (is_strips_model(L->opt.model) || L->opt.model == WR_NORMAL_EXACT) {
+      return WR_ENOCONV;
+    }
+    double Qs[2];
+    const double us[2] = {lo[k], hi[k]};
+    for (int i = 0; i < 2; ++i) {
+      u[k] = us[i];
+      if (wheels_eval(L, u, a, q, Q, &e) != 0) {
+        return WR_ENOCONV;
+      }
+      Qs[i] = Q[k];
+    }
+    double w = (Qs[1] - half) / (Qs[1] - Qs[0]);
+    u[k] = lo[k];
+    L->dscale[k] = pow(w, 2.0 / 3.0);
+    if (wheels_eval(L, u, a, q, Q, &e) != 0) {
+      return WR_ENOCONV;
+    }
+    forces(L, q, 1, 0, &e);
+    for (int j = 0; j < L->trial.n[k]; ++j) {
+      if (L->patch[k][j].fn > 0.0 && nl < WR_GEOM_MAX_CONTACTS) {
+        cl[nl] = L->trial.c[k][j];
+        pl[nl] = L->patch[k][j];
+        sl[nl++] = L->pst[k][j];
+      }
+    }
+    u[k] = hi[k];
+    L->dscale[k] = pow(1.0 - w, 2.0 / 3.0);
+    L->info.blended = 1;
+  }
+  (void)other;
+  if (wheels_eval(L, u, a, q, Q, &e) != 0) {
+    return WR_ENOCONV;
+  }
+  forces(L, q, 1, 0, &e); /* the complete patches (Hertz: fill) */
+  L->state = L->trial;
+  /* the other side of the jump: its patches appended to the wheel's */
+  for (int i = 0; i < nl && L->state.n[k] < WR_GEOM_MAX_CONTACTS; ++i) {
+    int j = L->state.n[k]++;
+    L->state.c[k][j] = cl[i];
+    L->patch[k][j] = pl[i];
+    L->pst[k][j] = sl[i];
+    e.R[0] += pl[i].fn * cl[i].nz;
+    e.R[1] += pl[i].fn * (k == WR_LEFT ? cl[i].nz : -cl[i].nz);
+    e.fy += pl[i].fn * cl[i].ny;
+    e.loaded[k]++;
+  }
+  L->dscale[0] = L->dscale[1] = 1.0;
+  double rtol = fmax(L->opt.tol, nl > 0 ? 2e-6 : 0.0) * L->opt.load;
+  if (!(fabs(e.R[0]) <= rtol && fabs(e.R[1]) <= rtol)) {
+    return WR_ENOCONV;
+  }
+  L->info.fz_residual = e.R[0];
+  L->info.mx_residual = e.R[1];
+  L->info.fy_total = e.fy;
+  L->info.balance = WR_LOAD_WHEELS;
+  L->have_prev = 1;
+  L->prev_dz = q[0] - L->rigid.zc;
+  L->prev_droll = q[1] - L->rigid.roll;
+  return e.loaded[0] == 0 || e.loaded[1] == 0 ? WR_NOCONTACT : WR_OK;
+}
+
 /* The strip models (and Multi-Hertz): full balance, or vertical only where
  * no roll-moment equilibrium exists; strips widened while a patch reaches
  * their end. */
@@ -968,16 +1242,26 @@ static wr_status solve_strips(wr_load *L) {
   L->stop_factor = 2.5;
   for (int widen = 0; widen < 3; ++widen) {
     L->have_strips = 0;
-    st = L->opt.vertical_only ? WR_ENOCONV : newton(L, WR_LOAD_FULL);
-    if (!L->opt.vertical_only && (st == WR_ENOCONV || st == WR_NOCONTACT) && L->have_prev) {
+    wr_load_balance bal = L->opt.equal_wheel_loads ? WR_LOAD_WHEELS : WR_LOAD_FULL;
+    st = L->opt.vertical_only ? WR_ENOCONV : newton(L, bal);
+    if (!L->opt.vertical_only && !L->opt.equal_wheel_loads &&
+        (st == WR_ENOCONV || st == WR_NOCONTACT) && L->have_prev) {
       /* the warm start (the last position's offsets) failed: a cold start,
        * so that whether full balance exists does not depend on the history */
       L->have_prev = 0;
       L->have_strips = 0;
-      st = newton(L, WR_LOAD_FULL);
+      st = newton(L, bal);
+    }
+    if ((st == WR_ENOCONV || st == WR_NOCONTACT) && L->opt.equal_wheel_loads) {
+      L->have_strips = 0;
+      st = solve_wheels_split(L);
+      if (st != WR_OK && st != WR_EDGE) {
+        L->dscale[0] = L->dscale[1] = 1.0;
+      }
     }
     if (st == WR_ENOCONV || st == WR_NOCONTACT) {
-      /* no roll-moment equilibrium (steep flange contact): vertical only */
+      /* no roll-moment equilibrium (steep flange contact), or equal wheel
+       * loads with a strip model at a contact jump: vertical only */
       L->have_strips = 0;
       st = newton(L, WR_LOAD_VERTICAL);
     }
@@ -998,6 +1282,7 @@ static wr_status solve_strips(wr_load *L) {
 
 wr_status wr_load_solve(wr_load *L, double y, double yaw) {
   L->solve_id++;
+  L->dscale[0] = L->dscale[1] = 1.0;
   memset(&L->info, 0, sizeof L->info);
   L->have_strips = 0;
   L->info.fz_residual = L->info.mx_residual = NAN;

@@ -28,12 +28,14 @@
  *    derailment limit is where it has halved; a call beyond it (either side)
  *    is WR_EDERAIL, a run started beyond it stops with WR_EDERAIL and says so;
  *  - S1002 / UIC60-MB in the time domain (issue 6 point 4): a critical speed
- *    between a decaying motion at 15 m/s and a growing one at 30 m/s (21.81
+ *    between a decaying motion at 15 m/s and a growing one at 30 m/s (22.96
  *    m/s in the reference run, rkf45 1e-6 on FASTSIM 40 x 40: within 1 %); a
  *    tread limit cycle at 30 m/s; at 60 m/s a limit cycle bounded by the
  *    flange (beyond the flange's steepest point, short of derailment) whose
  *    lateral wheel force is many times the tread cycle's; quasi-statically the
- *    lateral stiffness rises abruptly when the flange gap closes;
+ *    lateral stiffness rises abruptly when the flange gap closes, and the
+ *    flanging wheel's lateral force reaches Q tan(delta) of the flange's
+ *    steepest point with Q = W/2 (equal wheel loads);
  *  - names, and the callback contract: recoverable failures of the provider
  *    (every 11th call) are retried with a smaller step, same answer. */
 #include <gsl/gsl_linalg.h>
@@ -476,6 +478,17 @@ static void test_profile_cycle(void) {
          k_tread * 1e-6, k_flange * 1e-6, ys * 1e3);
   CHECK("the flange gap closes: lateral stiffness > 5 x the tread's", k_flange > 5.0 * k_tread &&
                                                                           k_tread > 0.0);
+  {
+    wr_hunting_kin k = {0.0, 30.0, 30.0 / m.r0, ys, 0.0, 0.0, 0.0, 1};
+    wr_hunting_forces f;
+    CHECK("at the steepest point", wr_hunting_contact_profile(&m, &k, &f, pc) == 0);
+    double nadal = 0.5 * m.W * tan(1.18); /* the flange's steepest contact angle (rigid scan) */
+    printf("at y_steep %.2f mm: lateral force of the right wheel %.1f kN, (W/2) tan(1.18) = %.1f kN\n",
+           ys * 1e3, f.wheel[WR_RIGHT].fy_total * 1e-3, nadal * 1e-3);
+    CHECK_REL("at the steepest point the flange's lateral force is about (W/2) tan(delta) (15 %; "
+              "the creep forces and the throat's share make the rest)",
+              -f.wheel[WR_RIGHT].fy_total, nadal, 0.15);
+  }
 
   wr_hunting_sim *s = NULL;
   CHECK_STATUS("sim", wr_hunting_sim_create(&m, wr_hunting_contact_profile, pc, &s), WR_OK);
@@ -489,7 +502,7 @@ static void test_profile_cycle(void) {
   printf("S1002 / UIC60-MB, model C: logdec %.4f at 15 m/s, %.4f at 30 m/s; critical speed %.3f "
          "m/s (%.1f km/h)\n", delta[0], delta[1], vc, vc * 3.6);
   CHECK("decays at 15 m/s, grows at 30 m/s", delta[0] > 0.0 && delta[1] < 0.0);
-  CHECK_REL("critical speed: the reference run's 21.81 m/s within 1 %", vc, 21.81, 0.01);
+  CHECK_REL("critical speed: the reference run's 22.96 m/s within 1 %", vc, 22.96, 0.01);
   double x3[4] = {3e-3, 0.0, 0.0, 0.0}, x6[4] = {6e-3, 0.0, 0.0, 0.0};
   wr_hunting_cycle c30, c60;
   CHECK_STATUS("tread cycle at 30 m/s", wr_hunting_limit_cycle(s, 30.0, x3, 3.0, 2.0, 1e-3, &c30),
