@@ -145,7 +145,8 @@ static breakdown replay(const recorder *r, const setting *g, const wr_hunting_mo
   wr_load_options_default(&lo);
   lo.model = g->normal;
   lo.load = m->W;
-  lo.tol = 1e-8; /* as hunting_profile.c */
+  lo.tol = 1e-8;             /* as hunting_profile.c */
+  lo.equal_wheel_loads = 1; /* as hunting_profile.c */
   wr_load *L = NULL;
   wr_hunting_profile_contact *pc = make_provider(g, m, wp, rp);
   double *tg = malloc((size_t)reps * sizeof *tg), *tl = malloc((size_t)reps * sizeof *tl);
@@ -224,9 +225,9 @@ static void part3(const wr_hunting_model *m, int reps) {
   const double vv[NV] = {15.0, 30.0, 60.0}, yy[NV] = {3e-3, 3e-3, 6e-3};
   printf("\n## Full online contact: S1002 / UIC60-MB, rigid search + load sharing + FASTSIM, "
          "model C's wheelset and suspension, 1 s from (y0, 0, 0, 0)\n\n");
-  printf("Critical speed 21.8 m/s (78.5 km/h).  15 m/s, y0 = 3 mm: the motion decays; 30 m/s, "
-         "y0 = 3 mm: a tread limit cycle (|y| 3.4 mm); 60 m/s, y0 = 6 mm: a flange-contact "
-         "limit cycle (|y| 7.1 mm, the flange climbing past its steepest point).  The accuracy "
+  printf("Critical speed 23.0 m/s (82.6 km/h).  15 m/s, y0 = 3 mm: the motion decays; 30 m/s, "
+         "y0 = 3 mm: a tread limit cycle (|y| 3.3 mm); 60 m/s, y0 = 6 mm: a flange-contact "
+         "limit cycle (|y| 6.6 mm, lateral wheel force 132 kN at the flange).  The accuracy "
          "of each setting: docs/hunting.md.  Median of %d runs, all in this run.\n\n",
          rr);
   printf("| normal | setting | V [m/s] | calls per s | solves per s | steps per s | rejected "

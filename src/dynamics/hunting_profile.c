@@ -3,8 +3,9 @@
  *
  * At each call: the rigid contact of the real profiles at (y, psi) with its
  * secondary points (flange, throat), the loaded wheelset under the axle load
- * (quasi-static vertical and roll equilibrium, any normal model: load sharing
- * between tread and flange by elasticity, wheelrail/load.h), the creepages of
+ * (quasi-static, each wheel carrying half the axle load, any normal model:
+ * load sharing between tread and flange by elasticity, wheelrail/load.h's
+ * equal_wheel_loads), the creepages of
  * every patch from the wheelset's velocities (forward V, lateral yd, yaw rate
  * psid, spin Omega = V / r_roll: the 2-DOF model has no pitch degree of
  * freedom; wheelrail/rolling.h) and the creep forces of any tangential model.
@@ -111,8 +112,8 @@ static wr_status centre_rolling_radius(wr_hunting_profile_contact *c, double *r)
 }
 
 /* The provider's FASTSIM default: 12 x 12 midpoint scheme (docs/hunting.md
- * section 6: within 0.6 % of the converged FASTSIM in the time domain, at a
- * third of the cost of the library's 20 x 20 original grid, which is 2 % off). */
+ * section 6: limit cycles within 1.3 % of the converged FASTSIM's, the
+ * library's 20 x 20 original grid 1.9 %, at about half its cost per patch). */
 static void provider_fastsim_default(wr_fastsim_opts *o) {
   wr_fastsim_opts_init(o);
   o->nx = o->ny = 12;

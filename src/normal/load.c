@@ -1003,8 +1003,8 @@ static int wheels_eval(wr_load *L, const double u[2], const double a[2], double 
  * Illinois regula falsi.  Returns 0 converged (|Q_k - W/2| <= tol), 1 when
  * the bracket closed on a jump of the load (lo, hi: its two sides), < 0 on
  * failure (-2: no approach carries the load). */
-static int wheel_root(wr_load *L, int k, double u[2], const double a[2], double tol, double *lo_out,
-                      double *hi_out) {
+static int wheel_root(wr_load *L, int k, double u[2], const double a[2], double tol, double step,
+                      double *lo_out, double *hi_out) {
   const double half = 0.5 * L->opt.load;
   double q[2], Q[2];
   eval_out e;
@@ -1015,7 +1015,7 @@ static int wheel_root(wr_load *L, int k, double u[2], const double a[2], double 
   if (fabs(f) <= tol) {
     return 0;
   }
-  double step = fmax(0.05 * fabs(u[k]), 1e-7), lo = NAN, hi = NAN, flo = NAN, fhi = NAN;
+  double lo = NAN, hi = NAN, flo = NAN, fhi = NAN;
   (f < 0.0 ? (lo = u[k], flo = f) : (hi = u[k], fhi = f));
   for (int b = 0; b < 40 && (isnan(lo) || isnan(hi)); ++b, step *= 2.0) {
     u[k] += isnan(hi) ? step : -step;
@@ -1028,13 +1028,13 @@ static int wheel_root(wr_load *L, int k, double u[2], const double a[2], double 
   if (isnan(lo) || isnan(hi)) {
     return -2;
   }
-  /* Illinois on a smooth load; a jump shows as a bracket below 0.1 nm with
+  /* Illinois on a smooth load; a jump shows as a bracket below 1 nm with
    * the loads at its ends (not the Illinois-weighted values) still more
-   * than 1e-3 W apart (a Hertz contact changes by ~0.2 N over 0.1 nm) */
+   * than 1e-3 W apart (a Hertz contact changes by ~2 N over 1 nm) */
   double Flo = flo, Fhi = fhi;
   int side = 0;
   for (int it = 0; it < 200 && fabs(f) > tol; ++it) {
-    if (hi - lo <= 1e-10 && Fhi - Flo > 1e-3 * L->opt.load) {
+    if (hi - lo <= 1e-9 && Fhi - Flo > 1e-3 * L->opt.load) {
       *lo_out = lo;
       *hi_out = hi;
       u[k] = hi;
@@ -1067,7 +1067,7 @@ static int wheel_root(wr_load *L, int k, double u[2], const double a[2], double 
 }
 
 /* The jump of wheel k's load near u[k] at the current pose of the other
- * wheel: bisection within u[k] -+ w0 until the bracket is below 0.1 nm.
+ * wheel: bisection within u[k] -+ w0 until the bracket is below 1 nm.
  * 1 with the bracket (lo, hi) when it straddles W/2, 0 otherwise. */
 static int wheel_jump(wr_load *L, int k, double u[2], const double a[2], double w0, double *lo,
                       double *hi) {
@@ -1079,7 +1079,7 @@ static int wheel_jump(wr_load *L, int k, double u[2], const double a[2], double 
   int ok = wheels_eval(L, u, a, q, Q, &e) == 0 && Q[k] < half;
   u[k] = h;
   ok = ok && wheels_eval(L, u, a, q, Q, &e) == 0 && Q[k] > half;
-  while (ok && h - l > 1e-10) {
+  while (ok && h - l > 1e-9) {
     u[k] = 0.5 * (l + h);
     if (wheels_eval(L, u, a, q, Q, &e) != 0) {
       ok = 0;
@@ -1139,13 +1139,16 @@ static wr_status wheels_split_from(wr_load *L, int warm) {
         if (wheels_eval(L, u, a, q, Q, &e) != 0) {
           return WR_ENOCONV;
         }
-        /* beside a jump (located to 0.1 nm, which moves this wheel's load
-         * by ~0.01 N) the other wheel is balanced to 1e-6 W */
+        /* beside a jump (located to 1 nm, which moves this wheel's load by
+         * ~0.02 N) the other wheel is balanced to 1e-6 W */
         if (fabs(Q[k] - half) <= (jump[1 - k] ? fmax(tol, 1e-6 * L->opt.load) : tol)) {
           continue;
         }
       }
-      int r = wheel_root(L, k, u, a, tol, &lo[k], &hi[k]);
+      /* the first bracket: small from the last solve's offsets (a jump moves
+       * little from one pose to the next), 5 % of the approach cold */
+      double step = warm && sweep == 0 ? 2e-7 : fmax(0.05 * fabs(u[k]), 1e-7);
+      int r = wheel_root(L, k, u, a, tol, step, &lo[k], &hi[k]);
       if (r < 0) {
         return r == -2 ? WR_NOCONTACT : WR_ENOCONV;
       }
@@ -1165,7 +1168,7 @@ static wr_status wheels_split_from(wr_load *L, int warm) {
     /* the bracket closed on a jump of the wheel's load: the deepest point
      * of a near-conformal contact (flange root against the gauge corner)
      * jumping between the flange face and the root, two states at the same
-     * pose (|hi - lo| < 1e-10 m) carrying Q_lo < W/2 < Q_hi.  The wheel's
+     * pose (|hi - lo| < 1e-9 m) carrying Q_lo < W/2 < Q_hi.  The wheel's
      * patches are the two states' blended, weights w and 1 - w with
      * w Q_lo + (1 - w) Q_hi = W/2 (Hertz: N ~ approach^1.5, the approaches
      * scaled by w^(2/3)): the load moving continuously from one side of the
