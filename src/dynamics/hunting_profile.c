@@ -113,7 +113,7 @@ static wr_status centre_rolling_radius(wr_hunting_profile_contact *c, double *r)
 
 /* The provider's FASTSIM default: 12 x 12 midpoint scheme (docs/hunting.md
  * section 6: limit cycles within 1.3 % of the converged FASTSIM's, the
- * library's 20 x 20 original grid 1.9 %, at about half its cost per patch). */
+ * library's 20 x 20 original grid 1.6 %, at about half its cost per patch). */
 static void provider_fastsim_default(wr_fastsim_opts *o) {
   wr_fastsim_opts_init(o);
   o->nx = o->ny = 12;

@@ -28,7 +28,7 @@
  *    derailment limit is where it has halved; a call beyond it (either side)
  *    is WR_EDERAIL, a run started beyond it stops with WR_EDERAIL and says so;
  *  - S1002 / UIC60-MB in the time domain (issue 6 point 4): a critical speed
- *    between a decaying motion at 15 m/s and a growing one at 30 m/s (22.96
+ *    between a decaying motion at 15 m/s and a growing one at 30 m/s (23.02
  *    m/s in the reference run, rkf45 1e-6 on FASTSIM 40 x 40: within 1 %); a
  *    tread limit cycle at 30 m/s; at 60 m/s a limit cycle bounded by the
  *    flange (beyond the flange's steepest point, short of derailment) whose
@@ -502,7 +502,7 @@ static void test_profile_cycle(void) {
   printf("S1002 / UIC60-MB, model C: logdec %.4f at 15 m/s, %.4f at 30 m/s; critical speed %.3f "
          "m/s (%.1f km/h)\n", delta[0], delta[1], vc, vc * 3.6);
   CHECK("decays at 15 m/s, grows at 30 m/s", delta[0] > 0.0 && delta[1] < 0.0);
-  CHECK_REL("critical speed: the reference run's 22.96 m/s within 1 %", vc, 22.96, 0.01);
+  CHECK_REL("critical speed: the reference run's 23.02 m/s within 1 %", vc, 23.02, 0.01);
   double x3[4] = {3e-3, 0.0, 0.0, 0.0}, x6[4] = {6e-3, 0.0, 0.0, 0.0};
   wr_hunting_cycle c30, c60;
   CHECK_STATUS("tread cycle at 30 m/s", wr_hunting_limit_cycle(s, 30.0, x3, 3.0, 2.0, 1e-3, &c30),
