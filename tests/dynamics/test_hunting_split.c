@@ -293,18 +293,28 @@ static void test_profile_reuse(void) {
   wr_profile_free(rp);
 }
 
+/* Generated S1002 / UIC60-MB, model C, and the profile provider on them
+ * (multi-Hertz + FASTSIM, its defaults). */
+static wr_hunting_profile_contact *profile_provider(wr_hunting_model *m, wr_profile **wp,
+                                                   wr_profile **rp) {
+  wr_error err;
+  *wp = *rp = NULL;
+  CHECK_STATUS("S1002", wr_profile_generate("S1002", NULL, wp, &err), WR_OK);
+  CHECK_STATUS("UIC60-MB", wr_profile_generate("UIC60-MB", NULL, rp, &err), WR_OK);
+  wr_hunting_model_builtin("C", m);
+  wr_hunting_profile_contact *pc = NULL;
+  CHECK_STATUS("provider",
+               wr_hunting_profile_contact_alloc(*wp, *rp, NULL, NULL, WR_NORMAL_MULTI_HERTZ,
+                                                WR_CREEP_FASTSIM, m->W, m->E, m->nu, m->mu, &pc, &err),
+               WR_OK);
+  return pc;
+}
+
 static void test_profile_spin(void) {
   wr_error err;
   wr_profile *wp = NULL, *rp = NULL;
-  CHECK_STATUS("S1002", wr_profile_generate("S1002", NULL, &wp, &err), WR_OK);
-  CHECK_STATUS("UIC60-MB", wr_profile_generate("UIC60-MB", NULL, &rp, &err), WR_OK);
   wr_hunting_model m;
-  wr_hunting_model_builtin("C", &m);
-  wr_hunting_profile_contact *pc = NULL;
-  CHECK_STATUS("provider",
-               wr_hunting_profile_contact_alloc(wp, rp, NULL, NULL, WR_NORMAL_MULTI_HERTZ,
-                                                WR_CREEP_FASTSIM, m.W, m.E, m.nu, m.mu, &pc, &err),
-               WR_OK);
+  wr_hunting_profile_contact *pc = profile_provider(&m, &wp, &rp);
   double rr = wr_hunting_profile_contact_rolling_radius(pc);
   CHECK("rolling radius of a NULL provider is NaN",
         isnan(wr_hunting_profile_contact_rolling_radius(NULL)));
@@ -383,15 +393,8 @@ static double max_angle(wr_geom *g, double y) {
 static void test_profile_derail(void) {
   wr_error err;
   wr_profile *wp = NULL, *rp = NULL;
-  CHECK_STATUS("S1002", wr_profile_generate("S1002", NULL, &wp, &err), WR_OK);
-  CHECK_STATUS("UIC60-MB", wr_profile_generate("UIC60-MB", NULL, &rp, &err), WR_OK);
   wr_hunting_model m;
-  wr_hunting_model_builtin("C", &m);
-  wr_hunting_profile_contact *pc = NULL;
-  CHECK_STATUS("provider",
-               wr_hunting_profile_contact_alloc(wp, rp, NULL, NULL, WR_NORMAL_MULTI_HERTZ,
-                                                WR_CREEP_FASTSIM, m.W, m.E, m.nu, m.mu, &pc, &err),
-               WR_OK);
+  wr_hunting_profile_contact *pc = profile_provider(&m, &wp, &rp);
   double ys = NAN, yd = NAN;
   CHECK_STATUS("flange limits", wr_hunting_profile_contact_flange_limits(pc, &ys, &yd), WR_OK);
   CHECK_STATUS("flange limits of NULL", wr_hunting_profile_contact_flange_limits(NULL, &ys, &yd),
@@ -449,17 +452,9 @@ static void test_profile_derail(void) {
 }
 
 static void test_profile_cycle(void) {
-  wr_error err;
   wr_profile *wp = NULL, *rp = NULL;
-  CHECK_STATUS("S1002", wr_profile_generate("S1002", NULL, &wp, &err), WR_OK);
-  CHECK_STATUS("UIC60-MB", wr_profile_generate("UIC60-MB", NULL, &rp, &err), WR_OK);
   wr_hunting_model m;
-  wr_hunting_model_builtin("C", &m);
-  wr_hunting_profile_contact *pc = NULL;
-  CHECK_STATUS("provider",
-               wr_hunting_profile_contact_alloc(wp, rp, NULL, NULL, WR_NORMAL_MULTI_HERTZ,
-                                                WR_CREEP_FASTSIM, m.W, m.E, m.nu, m.mu, &pc, &err),
-               WR_OK);
+  wr_hunting_profile_contact *pc = profile_provider(&m, &wp, &rp);
   double ys, yd;
   wr_hunting_profile_contact_flange_limits(pc, &ys, &yd);
   /* quasi-static: the kinematic wheelset (no velocities) pushed towards the

@@ -48,16 +48,14 @@ static void wheel_sums(const wr_load *L, double Q[2], double Y[2], double amax[2
 }
 
 int main(void) {
-  wr_error err;
   wr_profile *w = NULL, *r = NULL;
   if (!wr_test_benchmark_profiles(&w, &r)) {
     return wr_test_done();
   }
-  wr_geom_options go;
-  wr_geom_options_default(&go);
-  go.max_gap = 1e-3;
-  wr_geom *g = NULL;
-  CHECK_STATUS("geometry", wr_geom_alloc(w, w, r, r, NULL, NULL, &go, &g, &err), WR_OK);
+  wr_geom *g = wr_test_benchmark_geom(w, r);
+  if (g == NULL) {
+    return wr_test_done();
+  }
   wr_material mat;
   wr_material_init(&mat, 2.1e11, 0.28);
   const double W = 99e3;
