@@ -309,6 +309,14 @@ int cmd_hunting(int argc, char **argv) {
       rc = cli_fail("hunting", &err);
     }
   }
+  if (pc != NULL && wr_hunting_profile_contact_fallbacks(pc) > 0) {
+    fprintf(stderr,
+            "wheelrail: hunting: %ld of %ld loaded-wheelset solves could not give each wheel W/2 "
+            "and balanced the vertical force at the rigid roll (a jump of the %s patch; "
+            "docs/hunting.md section 6.5)\n",
+            wr_hunting_profile_contact_fallbacks(pc), wr_hunting_profile_contact_solves(pc),
+            normal);
+  }
   wr_hunting_sim_free(sim);
   wr_hunting_profile_contact_free(pc);
   free(V);

@@ -280,6 +280,12 @@ wr_status wr_hunting_profile_contact_flange_limits(const wr_hunting_profile_cont
  * (y, psi) of the last successful solve reuses it and costs only the creep
  * forces (the normal problem does not depend on the velocities). */
 long wr_hunting_profile_contact_solves(const wr_hunting_profile_contact *c);
+/* Loaded-wheelset solves so far that could not give each wheel W/2 and took
+ * the rigid contact's roll with vertical balance instead (wheelrail/load.h:
+ * the semi-Hertzian and Kik-Piotrowski models at a jump of their patch, where
+ * multi-Hertz blends; or a failed solve): a force step at those poses.  The
+ * CLI reports them. */
+long wr_hunting_profile_contact_fallbacks(const wr_hunting_profile_contact *c);
 int wr_hunting_contact_profile(const wr_hunting_model *model, const wr_hunting_kin *kin,
                                wr_hunting_forces *out, void *user_data);
 

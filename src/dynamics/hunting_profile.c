@@ -64,6 +64,7 @@ struct wr_hunting_profile_contact {
   double y_steep, y_derail; /* flange climb starts / derailment limit of |y| [m] (header) */
   long calls, failures;
   long solves; /* wr_load_solve calls (the rest reused the last solve) */
+  long fallbacks; /* solves without equal wheel loads (the rigid roll's vertical balance) */
   /* the pose of the last successful wr_load_solve: a call at the same (y, psi),
    * bit for bit, reuses it (the normal problem depends on the pose only; the
    * velocities enter through the creepages) */
@@ -273,6 +274,10 @@ long wr_hunting_profile_contact_solves(const wr_hunting_profile_contact *c) {
   return c->solves;
 }
 
+long wr_hunting_profile_contact_fallbacks(const wr_hunting_profile_contact *c) {
+  return c->fallbacks;
+}
+
 int wr_hunting_contact_profile(const wr_hunting_model *model, const wr_hunting_kin *kin,
                                wr_hunting_forces *out, void *user_data) {
   wr_hunting_profile_contact *c = user_data;
@@ -291,6 +296,9 @@ int wr_hunting_contact_profile(const wr_hunting_model *model, const wr_hunting_k
        * retry with a smaller step; errors of the arguments are fatal */
       return st == WR_EDOM || st == WR_EINVAL ? (int)st : 1;
     }
+    wr_load_info info;
+    wr_load_get_info(c->L, &info);
+    c->fallbacks += info.balance != WR_LOAD_WHEELS;
     c->have_pose = 1;
     c->pose_y = kin->y;
     c->pose_psi = kin->psi;

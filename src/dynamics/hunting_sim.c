@@ -82,8 +82,26 @@ struct wr_hunting_sim {
   long nrhs, nsteps, nfailed, nretries;
   int retry_run;
   int fatal; /* wr_status to return after GSL_EBADFUNC */
+  /* the last refused provider call was WR_EDERAIL (a trial state beyond the
+   * derailment limit), at (derail_t, derail_x): a smaller step is tried; if
+   * the integration gives up there, it is a derailment */
+  int derail;
+  double derail_t, derail_x[2];
   wr_error err;
 };
+
+/* The integration gives up: a derailment when the last refused call said so
+ * (returns 1 with the error set), else 0. */
+static int give_up_derail(wr_hunting_sim *s) {
+  if (!s->derail) {
+    return 0;
+  }
+  s->fatal = wr_error_set(&s->err, WR_EDERAIL, NULL, 0,
+                          "derailment: a wheel climbed its flange at t = %.9g s, y = %.6g mm, "
+                          "psi = %.6g mrad (beyond the provider's limit)",
+                          s->derail_t, s->derail_x[0] * 1e3, s->derail_x[1] * 1e3);
+  return 1;
+}
 
 static const char *const stepper_names[] = {"rkf45",  "rkck",  "rk8pd", "rk4",        "rk4-fixed",
                                             "rk4imp", "msbdf", "split", "split-fixed"};
@@ -142,9 +160,23 @@ static int rhs(double t, const double x[], double dxdt[], void *p) {
   if (rc == 0 && (!isfinite(f.fy) || !isfinite(f.mz))) {
     rc = 1; /* non-finite forces at a trial state: try a smaller step */
   }
+  if (rc == WR_EDERAIL) {
+    /* beyond the derailment limit: a trial step may overshoot it; only
+     * when the motion itself gets there (no smaller step helps) is it one */
+    s->derail = 1;
+    s->derail_t = t;
+    s->derail_x[0] = x[0];
+    s->derail_x[1] = x[1];
+    rc = 1;
+  } else if (rc > 0) {
+    s->derail = 0;
+  }
   if (rc > 0) {
     s->nretries++;
     if (++s->retry_run > WR_HUNTING_MAX_RETRIES) {
+      if (give_up_derail(s)) {
+        return GSL_EBADFUNC;
+      }
       s->fatal = WR_ENOCONV;
       wr_error_set(&s->err, WR_ENOCONV, NULL, 0,
                    "contact provider failed %d times in a row (code %d) at t = %.9g s, "
@@ -156,16 +188,9 @@ static int rhs(double t, const double x[], double dxdt[], void *p) {
   }
   if (rc < 0) {
     s->fatal = rc >= WR_EDERAIL ? (wr_status)rc : WR_EINVAL;
-    if (rc == WR_EDERAIL) {
-      wr_error_set(&s->err, s->fatal, NULL, 0,
-                   "derailment: a wheel climbed its flange at t = %.9g s, y = %.6g mm, "
-                   "psi = %.6g mrad (beyond the provider's limit)",
-                   t, x[0] * 1e3, x[1] * 1e3);
-    } else {
-      wr_error_set(&s->err, s->fatal, NULL, 0,
-                   "contact provider failed (code %d) at t = %.9g s, y = %.6g m, psi = %.6g rad",
-                   rc, t, x[0], x[1]);
-    }
+    wr_error_set(&s->err, s->fatal, NULL, 0,
+                 "contact provider failed (code %d) at t = %.9g s, y = %.6g m, psi = %.6g rad", rc,
+                 t, x[0], x[1]);
     return GSL_EBADFUNC;
   }
   dxdt[0] = x[2];
@@ -360,6 +385,7 @@ wr_status wr_hunting_sim_init(wr_hunting_sim *s, double V, const double x0[4]) {
   s->nrhs = s->nsteps = s->nfailed = s->nretries = 0;
   s->retry_run = 0;
   s->fatal = WR_OK;
+  s->derail = 0;
   wr_error_clear(&s->err);
   gsl_odeiv2_driver_reset_hstart(s->drv, s->h0);
   s->ready = 1;
@@ -673,12 +699,16 @@ static int fixed_step(wr_hunting_sim *s, double t, double h, double *x, int dept
   int gs = s->stepper == WR_HUNTING_SPLIT_FIXED ? split_fixed(s, t, h, x) : rk4_step(s, t, h, x);
   if (gs == GSL_SUCCESS) {
     s->retry_run = 0;
+    s->derail = 0;
     return gs;
   }
   if (gs == GSL_EBADFUNC) {
     return gs;
   }
   if (depth >= WR_HUNTING_MAX_RETRIES) {
+    if (give_up_derail(s)) {
+      return GSL_EBADFUNC;
+    }
     s->fatal = wr_error_set(&s->err, WR_ENOCONV, NULL, 0,
                             "contact provider failed at t = %.9g s down to step %.3g s", t, h);
     return GSL_EBADFUNC;
@@ -790,12 +820,15 @@ wr_status wr_hunting_sim_advance(wr_hunting_sim *s, double tout, double x[4]) {
       break;
     }
     if (gs != GSL_SUCCESS) {
-      st = wr_error_set(&s->err, WR_ENOCONV, NULL, 0,
-                        "integration failed at t = %.9g s (%s): step size underflow", s->t,
-                        gsl_strerror(gs));
+      st = give_up_derail(s) ? WR_EDERAIL
+                             : wr_error_set(&s->err, WR_ENOCONV, NULL, 0,
+                                            "integration failed at t = %.9g s (%s): step size "
+                                            "underflow",
+                                            s->t, gsl_strerror(gs));
       break;
     }
     s->retry_run = 0;
+    s->derail = 0;
     s->nsteps++;
     detect_peak(s, t0, x0, s->t, s->x);
   }

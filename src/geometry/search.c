@@ -505,6 +505,24 @@ static int refine_all(wr_geom *g, const side_data *sd, const pose *p, cand *c, i
       c[m++] = t;
     }
   }
+  /* warm and predicted candidates were kept without the check above: the same
+   * minimum twice (e.g. a warm one and a fresh refinement of a neighbour)
+   * would be two contacts -- and twice the force in the load sharing */
+  int n = 0;
+  for (int k = 0; k < m; ++k) {
+    int dup = -1;
+    for (int j = 0; j < n && dup < 0; ++j) {
+      if (fabs(c[j].s - c[k].s) < 1e-7) {
+        dup = j;
+      }
+    }
+    if (dup < 0) {
+      c[n++] = c[k];
+    } else if (c[k].g < c[dup].g) {
+      c[dup] = c[k];
+    }
+  }
+  m = n;
   *nc = m;
   int best = -1;
   for (int k = 0; k < m; ++k) {
@@ -624,6 +642,15 @@ static void finish(wr_geom *g, const pose pz[2], cand c[2][MAXC], const int nc[2
       }
       if (j == 0 && !rel && c[k][j].g > gmax) {
         break;
+      }
+      /* one minimum reached from two candidates is one contact (sorted:
+       * the lower gap was kept) */
+      int dup = 0;
+      for (int i = 0; i < j && !dup; ++i) {
+        dup = fabs(c[k][i].s - c[k][j].s) < 1e-7;
+      }
+      if (dup) {
+        continue;
       }
       fill_contact(g, &g->sd[k], &pz[k], &c[k][j], &out->c[k][n]);
       if (is_edge(&g->sd[k], &c[k][j]) && *st == WR_OK) {

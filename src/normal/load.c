@@ -389,7 +389,14 @@ static wr_status reference(wr_load *L, const double q[2]) {
           }
           continue;
         }
-        L->active[k][j] = 1;
+        /* two points followed onto the same minimum are one contact (not
+         * two Hertz forces from the same approach) */
+        int same = 0;
+        for (int i = 0; i < j && !same; ++i) {
+          same = L->active[k][i] && fabs(s->c[k][i].s_wheel - c->s_wheel) < 1e-7 &&
+                 fabs(s->c[k][i].s_rail - c->s_rail) < 1e-7;
+        }
+        L->active[k][j] = !same;
         continue;
       }
       /* a point inside an earlier patch's strips belongs to that patch */
@@ -852,7 +859,7 @@ static wr_status newton(wr_load *L, wr_load_balance bal) {
   /* every attempt follows the contacts from the rigid points (a failed
    * attempt's last reference may have lost some) */
   L->trial_id = 0;
-  if (L->have_prev && bal != WR_LOAD_VERTICAL) {
+  if (L->have_prev && bal == WR_LOAD_FULL) {
     q[0] = L->rigid.zc + L->prev_dz;
     q[1] = L->rigid.roll + L->prev_droll;
   } else if (L->have_prev && L->opt.model == WR_NORMAL_EXACT) {
@@ -1096,7 +1103,7 @@ static int wheel_jump(wr_load *L, int k, double u[2], const double a[2], double 
 static wr_status wheels_split_from(wr_load *L, int warm);
 
 static wr_status solve_wheels_split(wr_load *L) {
-  wr_status st = L->have_prev ? wheels_split_from(L, 1) : WR_ENOCONV;
+  wr_status st = WR_ENOCONV; /* cold only: the same pose, the same result */
   if (st != WR_OK && st != WR_EDGE) {
     st = wheels_split_from(L, 0); /* cold: the last solve's offsets may be far off */
   }
@@ -1107,6 +1114,7 @@ static wr_status solve_wheels_split(wr_load *L) {
  * the start, except for which of several equilibria is found) */
 static wr_status wheels_split_from(wr_load *L, int warm) {
   L->trial_id = 0;
+  L->info.blended = 0;
   L->dscale[0] = L->dscale[1] = 1.0;
   const double half = 0.5 * L->opt.load, tol = 0.25 * L->opt.tol * L->opt.load;
   double a[2], u[2], q[2], Q[2];
@@ -1203,16 +1211,19 @@ static wr_status wheels_split_from(wr_load *L, int warm) {
     }
     u[k] = hi[k];
     L->dscale[k] = pow(1.0 - w, 2.0 / 3.0);
-    L->info.blended = 1;
   }
   (void)other;
   if (wheels_eval(L, u, a, q, Q, &e) != 0) {
     return WR_ENOCONV;
   }
   forces(L, q, 1, 0, &e); /* the complete patches (Hertz: fill) */
+  if (L->trial.n[k] + nl > WR_GEOM_MAX_CONTACTS) {
+    L->dscale[0] = L->dscale[1] = 1.0;
+    return WR_ENOCONV; /* no room for the other side's patches */
+  }
   L->state = L->trial;
   /* the other side of the jump: its patches appended to the wheel's */
-  for (int i = 0; i < nl && L->state.n[k] < WR_GEOM_MAX_CONTACTS; ++i) {
+  for (int i = 0; i < nl; ++i) {
     int j = L->state.n[k]++;
     L->state.c[k][j] = cl[i];
     L->patch[k][j] = pl[i];
@@ -1231,6 +1242,7 @@ static wr_status wheels_split_from(wr_load *L, int warm) {
   L->info.mx_residual = e.R[1];
   L->info.fy_total = e.fy;
   L->info.balance = WR_LOAD_WHEELS;
+  L->info.blended = nl > 0;
   L->have_prev = 1;
   L->prev_dz = q[0] - L->rigid.zc;
   L->prev_droll = q[1] - L->rigid.roll;
@@ -1255,11 +1267,18 @@ static wr_status solve_strips(wr_load *L) {
       L->have_strips = 0;
       st = newton(L, bal);
     }
-    if ((st == WR_ENOCONV || st == WR_NOCONTACT) && L->opt.equal_wheel_loads) {
+    if (L->opt.equal_wheel_loads && (wr_is_error(st) || st == WR_NOCONTACT) &&
+        st != WR_EDOM && st != WR_ENOMEM) {
+      /* Newton's method failed (a contact jump, or a warm start far off):
+       * the wheel-by-wheel search with its blend, then Newton from the
+       * rigid contact */
       L->have_strips = 0;
       st = solve_wheels_split(L);
       if (st != WR_OK && st != WR_EDGE) {
         L->dscale[0] = L->dscale[1] = 1.0;
+        L->have_prev = 0;
+        L->have_strips = 0;
+        st = newton(L, bal);
       }
     }
     if (st == WR_ENOCONV || st == WR_NOCONTACT) {

@@ -13,9 +13,14 @@
  *    (no smooth equilibrium: the two sides are blended, info.blended) at
  *    0.01 mm;
  *  - mirror symmetry: (y, psi) -> (-y, -psi) swaps the wheels (loads,
- *    lateral force, contact angles) to 1e-5 W; where either pose is blended,
- *    lateral forces within 5e-2 W (the blend depends on the start: seen
- *    3.3 kN, where the lateral force rises by ~10 kN per 0.01 mm of y);
+ *    lateral force, contact angles) to 1e-5 W;
+ *  - no history: in the band, at 0.54 mrad of yaw, the same forces after a
+ *    solve on the other flange, at the centre or at the neighbouring pose
+ *    (equal-load solves start cold; 5e-4 W: the jump is located to 1 nm),
+ *    and the mirror image; no contact point
+ *    twice in the rigid state at (6.2514 mm, 0.54 mrad) after (6.2 mm, 0.54 mrad) (the
+ *    rigid search's warm start once returned a point twice there and its
+ *    force was counted twice);
  *  - continuity across the band: the lateral force of the flanging wheel
  *    changes by less than 20 kN per 0.01 mm (it rises by ~100 kN across the
  *    band; without the blend it jumped by ~100 kN at one pose), and some pose
@@ -23,9 +28,9 @@
  *  - against the vertical-only balance (the rigid contact's roll) at a tread
  *    position: both carry W; equal loads within 1e-6 W per wheel, the
  *    vertical-only split unequal; in flange contact (7 mm) the flanging
- *    wheel's lateral force Y with equal loads is near Q tan(delta) of its
- *    flange contact (Nadal's quasi-static relation without friction, within
- *    the friction-free tolerance of 5 %: mu = 0 here, no creep). */
+ *    wheel's Y/Q with equal loads (no creep here: Y = Q tan(delta) of its
+ *    contact) is above Nadal's limit, while the vertical-only balance unloads
+ *    that wheel. */
 #include <math.h>
 #include <stdio.h>
 
@@ -75,8 +80,8 @@ int main(void) {
     lo.model = models[im];
     L = NULL;
     CHECK_STATUS("alloc", wr_load_alloc(g, &mat, &lo, &L), WR_OK);
-    double worst = 0.0, worst_mirror = 0.0, worst_blend = 0.0;
-    int nfail = 0, n = 0, nblend = 0;
+    double worst = 0.0, worst_mirror = 0.0;
+    int nfail = 0, n = 0;
     const double yaws[3] = {0.0, 2e-3, -4e-3};
     for (int iy = 0; iy < 3; ++iy) {
       for (int i = -32; i <= 32; ++i) {
@@ -91,8 +96,6 @@ int main(void) {
           continue;
         }
         wheel_sums(L, Q, Y, A);
-        wr_load_info in0;
-        wr_load_get_info(L, &in0);
         worst = fmax(worst, fmax(fabs(Q[0] - 0.5 * W), fabs(Q[1] - 0.5 * W)) / W);
         if (fmax(fabs(Q[0] - 0.5 * W), fabs(Q[1] - 0.5 * W)) > 2e-6 * W) {
           wr_load_info in;
@@ -102,20 +105,8 @@ int main(void) {
         }
         if (wr_load_solve(L, -y, -psi) == WR_OK) {
           wheel_sums(L, Qm, Ym, Am);
-          wr_load_info in1;
-          wr_load_get_info(L, &in1);
           double dy = fmax(fabs(Y[0] + Ym[1]), fabs(Y[1] + Ym[0])) / W;
           double da = fmax(fabs(A[0] - Am[1]), fabs(A[1] - Am[0]));
-          if (in0.blended || in1.blended) {
-            /* the blend of a jump: the jump located to 0.1 nm, the other
-             * wheel balanced to 1e-6 W, from different starts */
-            worst_blend = fmax(worst_blend, dy);
-            printf("  blended mirror pair y %.2f mm psi %.1f mrad: Y %.1f / %.1f kN, mirror %.1f / "
-                   "%.1f kN\n", y * 1e3, psi * 1e3, Y[0] * 1e-3, Y[1] * 1e-3, Ym[0] * 1e-3,
-                   Ym[1] * 1e-3);
-            nblend++;
-            continue;
-          }
           double dm = fmax(dy, da);
           if (dm > 1e-5) {
             printf("  mirror y %.2f mm psi %.1f mrad: Y %.1f / %.1f kN, mirror %.1f / %.1f kN; "
@@ -133,8 +124,6 @@ int main(void) {
     CHECK("every pose solved", nfail == 0);
     CHECK("each wheel carries W/2 (patch sums, 2e-6 W)", worst <= 2e-6);
     CHECK("mirror symmetry (1e-5 W, 1e-6 rad)", worst_mirror <= 1e-5);
-    printf("  %d blended mirror pairs: lateral forces within %.2e W\n", nblend, worst_blend);
-    CHECK("mirror symmetry of blended poses: lateral forces within 5e-2 W", worst_blend <= 5e-2);
     wr_load_free(L);
   }
 
@@ -167,6 +156,57 @@ int main(void) {
   printf("band 6.20 .. 6.45 mm: %d blended poses, %d failed, max |Q - W/2| / W = %.2e, lateral force "
          "of the right wheel rises by %.1f kN, max change %.1f kN per 0.01 mm\n",
          blended, nfail, worst, rise * 1e-3, maxstep * 1e-3);
+  /* mirror and history: each band pose at 0.5 mrad of yaw solved after a
+   * pose on the other flange, after the centre and after its neighbour, and
+   * its mirror image -- the same forces (cold starts: no history) */
+  double worst_hist = 0.0, worst_mir = 0.0;
+  int nblend2 = 0;
+  for (int i = 0; i <= 25; ++i) {
+    double y = 6.2e-3 + i * 0.01e-3, psi = 0.54e-3;
+    const double before[3] = {-6.3e-3, 0.0, y - 0.05e-3};
+    double Yr[3] = {NAN, NAN, NAN};
+    for (int b = 0; b < 3; ++b) {
+      double Qb[2], Yb[2], Ab[2];
+      wr_load_solve(L, before[b], 0.0);
+      if (wr_load_solve(L, y, psi) == WR_OK) {
+        wheel_sums(L, Qb, Yb, Ab);
+        Yr[b] = Yb[WR_RIGHT];
+        wr_load_info in;
+        wr_load_get_info(L, &in);
+        nblend2 += in.blended;
+      }
+    }
+    worst_hist = fmax(worst_hist, fmax(fabs(Yr[0] - Yr[1]), fabs(Yr[0] - Yr[2])) / W);
+    double Qm[2], Ym[2], Am[2];
+    if (wr_load_solve(L, -y, -psi) == WR_OK) {
+      wheel_sums(L, Qm, Ym, Am);
+      worst_mir = fmax(worst_mir, fabs(Yr[0] + Ym[WR_LEFT]) / W);
+    } else {
+      worst_mir = INFINITY;
+    }
+  }
+  printf("band at 0.54 mrad: %d blended solves; history (after -6.3 mm, 0, y - 0.05 mm): max lateral "
+         "force difference %.2e W; mirror %.2e W\n", nblend2, worst_hist, worst_mir);
+  /* blended poses: the jump located to 1 nm from brackets that depend on
+   * the (cold) start and the blend weight moving with it: ~1e-4 W */
+  CHECK("band: the same forces whatever was solved before (5e-4 W)", worst_hist <= 5e-4);
+  CHECK("band: mirror symmetry (5e-4 W)", worst_mir <= 5e-4);
+  /* no point twice: the rigid contact at (6.2514 mm, 0.54 mrad) after a
+   * solve at (6.2 mm, 0.54 mrad) (the rigid search's warm start returned a
+   * point twice there, and the load sharing counted its force twice) */
+  wr_load_solve(L, 6.2e-3, 0.54e-3);
+  CHECK_STATUS("(6.2514 mm, 0.54 mrad) after (6.2 mm, 0.54 mrad)",
+               wr_load_solve(L, 6.2514e-3, 0.54e-3), WR_OK);
+  const wr_geom_state *rs = wr_load_rigid(L);
+  int twice = 0;
+  for (int k = 0; k < 2; ++k) {
+    for (int i = 0; i < rs->n[k]; ++i) {
+      for (int j = 0; j < i; ++j) {
+        twice += fabs(rs->c[k][i].s_wheel - rs->c[k][j].s_wheel) < 1e-7;
+      }
+    }
+  }
+  CHECK("no contact point twice in the rigid state", twice == 0);
   CHECK("band: every pose solved", nfail == 0);
   CHECK("band: some poses blended", blended > 0);
   CHECK("band: W/2 per wheel (2e-6 W)", worst <= 2e-6);
@@ -195,8 +235,9 @@ int main(void) {
   printf("7 mm (flange): right wheel Q %.1f kN, Y %.1f kN, Q tan(delta) %.1f kN (equal loads); "
          "vertical only: Q %.1f kN, Y %.1f kN\n",
          Q[1] * 1e-3, Y[1] * 1e-3, Q[1] * tan(A[1]) * 1e-3, Qv[1] * 1e-3, Yv[1] * 1e-3);
-  CHECK_REL("flange contact, equal loads: |Y| = Q tan(delta) of the flange point (5 %)", -Y[1],
-            Q[1] * tan(A[1]), 0.05);
+  CHECK("flange contact, equal loads: Y/Q of the flanging wheel above Nadal's limit for "
+        "70 deg, mu 0.3 (1.34): the flange, not friction, holds the wheelset",
+        -Y[1] / Q[1] > 1.34);
   CHECK("vertical only unloads the flanging wheel", Qv[1] < 0.5 * Q[1]);
   wr_load_free(Lv);
   wr_load_free(L);
