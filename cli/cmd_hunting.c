@@ -32,7 +32,7 @@ static const char usage[] =
     "  --time S            simulated time per speed (default 6)\n"
     "  --stepper NAME      rkf45, rkck, rk8pd, rk4, rk4imp, msbdf or split (docs/hunting.md);\n"
     "                      default rkf45, and split for --contact profile (one contact\n"
-    "                      solve per step; within 0.5 % of rkf45 1e-6, 2-3x faster)\n"
+    "                      solve per step; within 0.6 % of rkf45 1e-6, 1.4-3x faster)\n"
     "  --rtol X            relative tolerance of the adaptive stepper (default 1e-4)\n"
     "  --no-plot           no PNG plots\n"
     "  -o DIR              output directory (default ./hunting): critical.csv\n"

@@ -255,7 +255,7 @@ struct wr_fastsim_opts;
 /* FASTSIM's options for the creep forces (grid nx x ny, scheme, ...; copied;
  * NULL: the provider's default, 12 x 12 with the midpoint scheme, which it
  * starts with -- limit cycles within 1.3 % of the converged FASTSIM's (the
- * library's 20 x 20 original grid: 1.6 %) at about half its cost per patch.  The
+ * library's 20 x 20 original grid: 1.9 %) at about half its cost per patch.  The
  * accuracy and cost of the grids in the time domain: docs/hunting.md.  WR_EINVAL (c NULL), WR_EDOM (an option out of range, grid
  * above 1000). */
 wr_status wr_hunting_profile_contact_set_fastsim(wr_hunting_profile_contact *c,

@@ -114,7 +114,7 @@ static wr_status centre_rolling_radius(wr_hunting_profile_contact *c, double *r)
 
 /* The provider's FASTSIM default: 12 x 12 midpoint scheme (docs/hunting.md
  * section 6: limit cycles within 1.3 % of the converged FASTSIM's, the
- * library's 20 x 20 original grid 1.6 %, at about half its cost per patch). */
+ * library's 20 x 20 original grid 1.9 %, at about half its cost per patch). */
 static void provider_fastsim_default(wr_fastsim_opts *o) {
   wr_fastsim_opts_init(o);
   o->nx = o->ny = 12;
@@ -188,8 +188,8 @@ wr_status wr_hunting_profile_contact_alloc(const wr_profile *wheel, const wr_pro
    * flange by elasticity (wheelrail/load.h, equal_wheel_loads).  Not the
    * Manchester set-up's roll-moment balance about the axle centre (none
    * exists in steep flange contact), nor the rigid contact's roll, whose
-   * vertical-only balance unloads the flanging wheel (16 kN against 93 kN
-   * on the other at y = 6.4 mm) */
+   * vertical-only balance unloads the flanging wheel (5.6 kN vertical
+   * against 93.4 kN on the other at y = 6.4 mm) */
   lo.equal_wheel_loads = 1;
   st = wr_load_alloc(c->g, &c->mat, &lo, &c->L);
   if (st != WR_OK) {

@@ -28,7 +28,7 @@
  *    derailment limit is where it has halved; a call beyond it (either side)
  *    is WR_EDERAIL, a run started beyond it stops with WR_EDERAIL and says so;
  *  - S1002 / UIC60-MB in the time domain (issue 6 point 4): a critical speed
- *    between a decaying motion at 15 m/s and a growing one at 30 m/s (23.02
+ *    between a decaying motion at 15 m/s and a growing one at 30 m/s (22.98
  *    m/s in the reference run, rkf45 1e-6 on FASTSIM 40 x 40: within 1 %); a
  *    tread limit cycle at 30 m/s; at 60 m/s a limit cycle bounded by the
  *    flange (beyond the flange's steepest point, short of derailment) whose
@@ -319,7 +319,7 @@ static void test_profile_spin(void) {
   CHECK("rolling radius of a NULL provider is NaN",
         isnan(wr_hunting_profile_contact_rolling_radius(NULL)));
   /* the reference: the same loaded wheelset (as the provider sets it up:
-   * contacts within 1 mm, multi-Hertz, vertical balance, tolerance 1e-8 W),
+   * contacts within 1 mm, multi-Hertz, equal wheel loads, tolerance 1e-8 W),
    * free rolling with the provider's FASTSIM grid (12 x 12 midpoint) */
   wr_geom_options go;
   wr_geom_options_default(&go);
@@ -480,8 +480,9 @@ static void test_profile_cycle(void) {
     double nadal = 0.5 * m.W * tan(1.18); /* the flange's steepest contact angle (rigid scan) */
     printf("at y_steep %.2f mm: lateral force of the right wheel %.1f kN, (W/2) tan(1.18) = %.1f kN\n",
            ys * 1e3, f.wheel[WR_RIGHT].fy_total * 1e-3, nadal * 1e-3);
-    CHECK_REL("at the steepest point the flange's lateral force is about (W/2) tan(delta) (15 %; "
-              "the creep forces and the throat's share make the rest)",
+    CHECK_REL("at the steepest point the flange's lateral force is about (W/2) tan(delta) of the "
+              "rigid steepest angle (15 %: under load the contact sits at 1.22 rad, tan 11 % "
+              "higher; the creep forces make the rest)",
               -f.wheel[WR_RIGHT].fy_total, nadal, 0.15);
   }
 
@@ -497,7 +498,7 @@ static void test_profile_cycle(void) {
   printf("S1002 / UIC60-MB, model C: logdec %.4f at 15 m/s, %.4f at 30 m/s; critical speed %.3f "
          "m/s (%.1f km/h)\n", delta[0], delta[1], vc, vc * 3.6);
   CHECK("decays at 15 m/s, grows at 30 m/s", delta[0] > 0.0 && delta[1] < 0.0);
-  CHECK_REL("critical speed: the reference run's 23.02 m/s within 1 %", vc, 23.02, 0.01);
+  CHECK_REL("critical speed: the reference run's 22.98 m/s within 1 %", vc, 22.98, 0.01);
   double x3[4] = {3e-3, 0.0, 0.0, 0.0}, x6[4] = {6e-3, 0.0, 0.0, 0.0};
   wr_hunting_cycle c30, c60;
   CHECK_STATUS("tread cycle at 30 m/s", wr_hunting_limit_cycle(s, 30.0, x3, 3.0, 2.0, 1e-3, &c30),
