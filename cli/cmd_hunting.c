@@ -321,8 +321,15 @@ int cmd_hunting(int argc, char **argv) {
   wr_hunting_profile_contact_free(pc);
   free(V);
   if (rc == EXIT_OK) {
-    printf("model %s: critical speed linear %.1f km/h, nonlinear (%s) %.1f km/h -> %s/critical.csv\n",
-           m.name, vc_lin * 3.6, contact, vc_nl * 3.6, dir);
+    printf("model %s: critical speed", m.name);
+    if (do_lin) {
+      printf(" linear %.1f km/h%s", vc_lin * 3.6, do_nl ? "," : "");
+    }
+    if (do_nl) {
+      printf(" nonlinear (%s) %.1f km/h", contact, vc_nl * 3.6);
+    }
+    int none = (do_lin && isnan(vc_lin)) || (do_nl && isnan(vc_nl));
+    printf(" -> %s/critical.csv%s\n", dir, none ? " (nan: none in the sweep)" : "");
     if (!no_plot) {
       const char *args[] = {dir, NULL};
       if (cli_run_python("plot_hunting.py", args) != 0) {

@@ -21,7 +21,13 @@
  *  - outputs in a non-existent directory, over a directory, under a file
  *    fail with exit 1 and leave no file (nor temporary) behind; a failed run
  *    leaves an earlier result untouched;
- *  - SIGINT during a long manchester run: exit 130, no report.md, no temporary. */
+ *  - SIGINT during a long manchester run: exit 130, no report.md, no temporary;
+ *  - hunting: --help names its options; bad usage exits 2; an unknown model
+ *    file exits 1 naming it; --linear on model B writes critical.csv with
+ *    B,linear-eigenvalue at the eigenvalue critical speed (234.956 km/h,
+ *    tests/dynamics/test_hunting_linear.c); the profile contact at 290 and
+ *    300 km/h, above the derailment speed of S1002 / UIC60-MB, exits 0 with
+ *    the tables and says "derailment", with time and position, per speed. */
 #include <dirent.h>
 #include <math.h>
 #include <signal.h>
@@ -151,7 +157,7 @@ int main(void) {
 
   /* ---- help ---- */
   {
-    const char *top[] = {"manchester", "geometry", "conicity", "profile", "--help", NULL};
+    const char *top[] = {"manchester", "geometry", "conicity", "profile", "hunting", "--help", NULL};
     check_help("--help", top);
     const char *geo[] = {"--wheel", "--rail", "--wheel-left", "--rail-left", "--inclination",
                          "--rail-rotation", "--gauge", "--gauge-depth", "--flange-back",
@@ -479,6 +485,49 @@ int main(void) {
     snprintf(what, sizeof what, "SIGINT: exit code 130 (got %d)", code);
     CHECK(what, code == 130);
     CHECK("SIGINT: no report.md, no temporary left", !exists(p2) && count_tmp(p1) == 0);
+  }
+
+  /* ---- hunting ---- */
+  {
+    const char *hun[] = {"--model", "--speed-from", "--speed-to", "--step", "--linear",
+                         "--nonlinear", "--contact", "--wheel", "--rail", "--normal",
+                         "--tangential", "--y0", "--time", "--stepper", "--rtol", "--no-plot", "-o",
+                         NULL};
+    check_help("hunting --help", hun);
+    check_usage_error("hunting --contact foo", "--contact");
+    check_usage_error("hunting --speed-from 100 --speed-to 50", "--speed-from");
+    snprintf(p1, sizeof p1, "%s/no-such-model.yaml", tmp);
+    snprintf(p2, sizeof p2, "%s/hunting-bad", tmp);
+    int rc = run("hunting --model '%s' -o '%s'", p1, p2);
+    CHECK("hunting --model MISSING.yaml: exit 1, names the file",
+          rc == 1 && strstr(out, "no-such-model.yaml") != NULL);
+    snprintf(p2, sizeof p2, "%s/hunting-B", tmp);
+    rc = run("hunting --model B --linear --speed-from 200 --speed-to 260 --step 10 --no-plot -o '%s'",
+             p2);
+    char p4[2100];
+    snprintf(p4, sizeof p4, "%s/critical.csv", p2);
+    char line[256] = "";
+    FILE *fp = fopen(p4, "r");
+    double vc = NAN;
+    if (fp != NULL) {
+      if (fgets(line, sizeof line, fp) != NULL && strncmp(line, "model,method,critical_speed_kmh", 31) == 0 &&
+          fgets(line, sizeof line, fp) != NULL) {
+        sscanf(line, "B,linear-eigenvalue,%lf", &vc);
+      }
+      fclose(fp);
+    }
+    snprintf(what, sizeof what, "hunting --model B --linear: exit 0, critical.csv row "
+             "B,linear-eigenvalue,234.956 (got %.6g)", vc);
+    CHECK(what, rc == 0 && fabs(vc - 234.956) < 1e-3);
+    snprintf(p2, sizeof p2, "%s/hunting-derail", tmp);
+    rc = run("hunting --model C --nonlinear --contact profile --speed-from 290 --speed-to 300 "
+             "--step 10 --time 1 --no-plot -o '%s'", p2);
+    snprintf(p4, sizeof p4, "%s/logdec.csv", p2);
+    const char *d1 = strstr(out, "at 290 km/h: derailment: a wheel climbed its flange at t = ");
+    const char *d2 = strstr(out, "at 300 km/h: derailment");
+    snprintf(what, sizeof what, "hunting C --contact profile at 290, 300 km/h: exit 0, logdec.csv, "
+             "a derailment message per speed naming t and y [%.200s]", out);
+    CHECK(what, rc == 0 && exists(p4) && d1 != NULL && d2 != NULL && strstr(d1, "y = ") != NULL);
   }
 
   return wr_test_done();
