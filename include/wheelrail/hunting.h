@@ -197,7 +197,10 @@ typedef struct wr_hunting_forces {
  *    search that did not converge, or WR_NOCONTACT): the integrator retries with
  *    a smaller step (at most WR_HUNTING_MAX_RETRIES halvings in a row);
  *  - return < 0 for a fatal failure: the solver stops and returns that value
- *    (a wr_status error code; other negative values become WR_EINVAL).
+ *    (a wr_status error code; other negative values become WR_EINVAL);
+ *    except WR_EDERAIL (the state is beyond a derailment limit): retried
+ *    with smaller steps like a recoverable failure, the solver returns
+ *    WR_EDERAIL when no smaller step avoids it.
  * The provider may be called at trial states that are later rejected, and in
  * any order of time; it must not keep state that assumes monotonic time unless
  * it is only a hint (e.g. a warm start).  It must not allocate if it is to be
@@ -272,8 +275,10 @@ double wr_hunting_profile_contact_rolling_radius(const wr_hunting_profile_contac
  * steepest angle (beyond it the wheel climbs its flange), and *y_derail [m],
  * where the climbing contact's angle has fallen to half the steepest one (or
  * the contact is lost).  A provider call with |y| > y_derail returns
- * WR_EDERAIL (fatal: the integration stops, wr_hunting_sim_last_error says
- * when).  S1002 / UIC60-MB 1:40: 6.4 and 13.5 mm.  WR_EINVAL for NULL. */
+ * WR_EDERAIL; the solver takes it at a trial state as a reason for a smaller
+ * step, and when the motion itself reaches the limit stops with WR_EDERAIL
+ * (wr_hunting_sim_last_error says when and where).  S1002 / UIC60-MB 1:40:
+ * 6.4 and 13.5 mm.  WR_EINVAL for NULL. */
 wr_status wr_hunting_profile_contact_flange_limits(const wr_hunting_profile_contact *c,
                                                    double *y_steep, double *y_derail);
 /* Loaded-wheelset solves (wr_load_solve) so far: a call at exactly the pose

@@ -33,9 +33,9 @@
  * taken as derailed where the climbing contact's angle has fallen to
  * delta_max / 2 (tan(delta) at 28 % of its steepest value, the wheel risen
  * ~11 mm up its flange: 13.5 mm for S1002 / UIC60-MB) or the rigid search
- * loses the contact: a call with |y| beyond it returns WR_EDERAIL (fatal; the
- * integration stops and says so) instead of integrating a wheelset riding on
- * its flange tip.  Between y_steep and the derailment limit the wheelset may
+ * loses the contact: a call with |y| beyond it returns WR_EDERAIL (the
+ * solver retries smaller steps and stops with it when the motion itself gets
+ * there) instead of integrating a wheelset riding on its flange tip.  Between y_steep and the derailment limit the wheelset may
  * climb and come back (dynamic flange climb).
  *
  * Reuse: the rigid contact and the loaded wheelset depend on the pose (y, psi)
