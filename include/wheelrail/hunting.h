@@ -277,8 +277,10 @@ double wr_hunting_profile_contact_rolling_radius(const wr_hunting_profile_contac
  * the contact is lost).  A provider call with |y| > y_derail returns
  * WR_EDERAIL; the solver takes it at a trial state as a reason for a smaller
  * step, and when the motion itself reaches the limit stops with WR_EDERAIL
- * (wr_hunting_sim_last_error says when and where).  S1002 / UIC60-MB 1:40:
- * 6.4 and 13.5 mm.  WR_EINVAL for NULL. */
+ * (wr_hunting_sim_last_error says when and where).  The steepest angle counts
+ * once above 0.5 rad (a flange's); profiles whose contact angle never gets
+ * there within 100 mm have no limit: *y_steep NaN, *y_derail infinite.
+ * S1002 / UIC60-MB 1:40: 6.4 and 13.5 mm.  WR_EINVAL for NULL. */
 wr_status wr_hunting_profile_contact_flange_limits(const wr_hunting_profile_contact *c,
                                                    double *y_steep, double *y_derail);
 /* Loaded-wheelset solves (wr_load_solve) so far: a call at exactly the pose

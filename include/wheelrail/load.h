@@ -120,8 +120,8 @@ typedef enum wr_load_balance {
 
 typedef struct wr_load_info {
   double fz_residual; /* W + sum of the vertical contact forces [N] */
-  double mx_residual; /* roll moment about the axle centre [N m]; WR_LOAD_WHEELS: left minus
-                         right vertical wheel load [N] */
+  double mx_residual; /* roll moment about the axle centre [N m]; WR_LOAD_WHEELS: right minus
+                         left vertical wheel load [N] */
   int iterations;     /* Newton iterations on the linearised geometry */
   int outer;          /* exact geometry evaluations (re-linearisations) */
   double fy_total;    /* lateral force of the rails on the wheelset [N] */

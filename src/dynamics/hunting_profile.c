@@ -121,21 +121,32 @@ static void provider_fastsim_default(wr_fastsim_opts *o) {
   o->scheme = WR_FASTSIM_MIDPOINT;
 }
 
-/* The flange-climb limits (header comment): scan the rigid contact at psi = 0. */
-static void flange_limits(wr_geom *g, double *y_steep, double *y_derail) {
-  const double dy = 1e-4, ymax = 0.1;
+/* The flange-climb limits (header comment): scan the rigid contact at psi = 0
+ * outwards.  The steepest angle counts once it is a flange's (above 0.5 rad,
+ * the provider's flange classification); from then on a climbing angle below
+ * half of it, or the contact lost, is the derailment limit.  No flange contact
+ * in the scan (e.g. flat or worn profiles that never reach 0.5 rad within
+ * 100 mm): no limit (y_steep NaN, y_derail infinite).  WR_EDGE (a contact on
+ * the last segment of the data) is a usable result.  Returns 0, or -1 when no
+ * position of the scan has a rigid contact at all. */
+static int flange_limits(wr_geom *g, double *y_steep, double *y_derail) {
+  const double dy = 1e-4, ymax = 0.1, flange = 0.5;
   double amax = 0.0;
-  *y_steep = *y_derail = NAN;
+  int any = 0;
+  *y_steep = NAN;
+  *y_derail = INFINITY;
   wr_geom_state gs;
-  for (double y = 0.0; y <= ymax; y += dy) {
+  for (int i = 0; i * dy <= ymax; ++i) {
+    double y = i * dy;
     wr_status st = wr_geom_solve(g, y, 0.0, &gs);
-    if (st != WR_OK) {
+    if (st != WR_OK && st != WR_EDGE) {
       if (isfinite(*y_steep)) {
-        *y_derail = y;
-        return;
+        *y_derail = y; /* the contact lost beyond the flange's steepest point */
+        return 0;
       }
       continue;
     }
+    any = 1;
     double a = 0.0;
     for (int side = 0; side < 2; ++side) {
       for (int k = 0; k < gs.n[side]; ++k) {
@@ -144,13 +155,15 @@ static void flange_limits(wr_geom *g, double *y_steep, double *y_derail) {
     }
     if (a > amax) {
       amax = a;
-      *y_steep = y;
+      if (amax > flange) {
+        *y_steep = y;
+      }
     } else if (isfinite(*y_steep) && a < 0.5 * amax) {
       *y_derail = y;
-      return;
+      return 0;
     }
   }
-  *y_derail = ymax;
+  return any ? 0 : -1;
 }
 
 wr_status wr_hunting_profile_contact_alloc(const wr_profile *wheel, const wr_profile *rail,
@@ -206,8 +219,7 @@ wr_status wr_hunting_profile_contact_alloc(const wr_profile *wheel, const wr_pro
                                                  "laws and FASTSIM");
   }
   c->mu = mu;
-  flange_limits(c->g, &c->y_steep, &c->y_derail);
-  if (!isfinite(c->y_steep)) {
+  if (flange_limits(c->g, &c->y_steep, &c->y_derail) != 0) {
     wr_hunting_profile_contact_free(c);
     return wr_error_set(err, WR_ENOCONV, NULL, 0,
                         "no rigid contact of the wheelset between y = 0 and 100 mm");

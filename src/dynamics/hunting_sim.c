@@ -854,8 +854,18 @@ wr_status wr_hunting_sim_forces(wr_hunting_sim *s, double t, const double x[4],
   wr_hunting_kin k = {t, V, V / s->m.r0, x[0], x[1], x[2], x[3], 1};
   s->nrhs++;
   int rc = s->fn(&s->m, &k, f, s->ud);
+  if (rc == WR_EDERAIL) {
+    return wr_error_set(&s->err, WR_EDERAIL, NULL, 0,
+                        "derailment: a wheel climbed its flange at t = %.9g s, y = %.6g mm, "
+                        "psi = %.6g mrad (beyond the provider's limit)",
+                        t, x[0] * 1e3, x[1] * 1e3);
+  }
   if (rc != 0) {
-    return rc < 0 && rc >= WR_EDERAIL ? (wr_status)rc : WR_ENOCONV;
+    wr_status st = rc < 0 && rc >= WR_EDERAIL ? (wr_status)rc : WR_ENOCONV;
+    return wr_error_set(&s->err, st, NULL, 0,
+                        "contact provider failed (code %d) at t = %.9g s, y = %.6g m, psi = %.6g "
+                        "rad (forces at an accepted state)",
+                        rc, t, x[0], x[1]);
   }
   return WR_OK;
 }

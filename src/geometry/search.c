@@ -901,9 +901,18 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
     for (int j = 0; j < g->prev_n[k]; ++j) {
       g->prev_s[k][j] = c[k][j].s;
       g->prev_fs[k][j] = c[k][j].fslope;
-      /* the contacts (sorted as reported) are where a follow starts next */
-      g->fol_s[k][j] = c[k][j].s;
-      g->fol_fs[k][j] = c[k][j].fslope;
+    }
+    /* the contacts as reported (sorted, duplicates skipped as in finish())
+     * are where a follow starts next */
+    for (int j = 0, n = 0; j < nc[k] && n < 8; ++j) {
+      int dup = 0;
+      for (int i = 0; i < j && !dup; ++i) {
+        dup = fabs(c[k][i].s - c[k][j].s) < 1e-7;
+      }
+      if (!dup) {
+        g->fol_s[k][n] = c[k][j].s;
+        g->fol_fs[k][n++] = c[k][j].fslope;
+      }
     }
   }
   return st;

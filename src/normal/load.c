@@ -864,6 +864,9 @@ static wr_status newton(wr_load *L, wr_load_balance bal) {
     q[1] = L->rigid.roll + L->prev_droll;
   } else if (L->have_prev && L->opt.model == WR_NORMAL_EXACT) {
     q[0] = L->rigid.zc + L->prev_dz; /* from the semi-Hertzian solution */
+    if (bal == WR_LOAD_WHEELS) {
+      q[1] = L->rigid.roll + L->prev_droll; /* its roll too (this very pose's) */
+    }
   } else {
     q[0] = L->rigid.zc + start_dz(L);
   }
@@ -1269,16 +1272,12 @@ static wr_status solve_strips(wr_load *L) {
     }
     if (L->opt.equal_wheel_loads && (wr_is_error(st) || st == WR_NOCONTACT) &&
         st != WR_EDOM && st != WR_ENOMEM) {
-      /* Newton's method failed (a contact jump, or a warm start far off):
-       * the wheel-by-wheel search with its blend, then Newton from the
-       * rigid contact */
+      /* Newton's method (from the rigid contact) failed, e.g. at a contact
+       * jump: the wheel-by-wheel search with its blend */
       L->have_strips = 0;
       st = solve_wheels_split(L);
       if (st != WR_OK && st != WR_EDGE) {
-        L->dscale[0] = L->dscale[1] = 1.0;
-        L->have_prev = 0;
-        L->have_strips = 0;
-        st = newton(L, bal);
+        L->dscale[0] = L->dscale[1] = 1.0; /* Newton started cold already: the fallback below */
       }
     }
     if (st == WR_ENOCONV || st == WR_NOCONTACT) {

@@ -523,8 +523,8 @@ int main(void) {
     rc = run("hunting --model C --nonlinear --contact profile --speed-from 290 --speed-to 300 "
              "--step 10 --time 1 --no-plot -o '%s'", p2);
     snprintf(p4, sizeof p4, "%s/logdec.csv", p2);
-    const char *d1 = strstr(out, "at 290 km/h: derailment: a wheel climbed its flange at t = ");
-    const char *d2 = strstr(out, "at 300 km/h: derailment");
+    const char *d1 = strstr(out, "decay at 290 km/h: derailment: a wheel climbed its flange at t = ");
+    const char *d2 = strstr(out, "decay at 300 km/h: derailment");
     snprintf(what, sizeof what, "hunting C --contact profile at 290, 300 km/h: exit 0, logdec.csv, "
              "a derailment message per speed naming t and y [%.200s]", out);
     CHECK(what, rc == 0 && exists(p4) && d1 != NULL && d2 != NULL && strstr(d1, "y = ") != NULL);

@@ -27,6 +27,7 @@
  *    angle (against a finer scan written here), the angle falls past it, the
  *    derailment limit is where it has halved; a call beyond it (either side)
  *    is WR_EDERAIL, a run started beyond it stops with WR_EDERAIL and says so;
+ *    a wheel without a flange has no limit;
  *  - S1002 / UIC60-MB in the time domain (issue 6 point 4): a critical speed
  *    between a decaying motion at 15 m/s and a growing one at 30 m/s (22.98
  *    m/s in the reference run, rkf45 1e-6 on FASTSIM 40 x 40: within 1 %); a
@@ -447,6 +448,35 @@ static void test_profile_derail(void) {
   wr_hunting_sim_free(s);
   wr_geom_free(g);
   wr_hunting_profile_contact_free(pc);
+
+  /* a wheel without a flange (S1002's tread alone, y > -20 mm): no flange
+   * contact, so no flange climb and no derailment limit */
+  size_t n = wr_profile_npoints(wp), nt = 0;
+  const double *py = wr_profile_ydata(wp), *pz = wr_profile_zdata(wp);
+  double ty[4096], tz[4096];
+  for (size_t i = 0; i < n && nt < 4096; ++i) {
+    if (py[i] > -20e-3) {
+      ty[nt] = py[i];
+      tz[nt++] = pz[i];
+    }
+  }
+  wr_profile *tread = NULL;
+  CHECK_STATUS("tread-only wheel", wr_profile_from_points(WR_PROFILE_WHEEL, ty, tz, nt, NULL, NULL,
+                                                          NULL, &tread, &err),
+               WR_OK);
+  wr_hunting_profile_contact *pt = NULL;
+  CHECK_STATUS("provider on the tread-only wheel",
+               wr_hunting_profile_contact_alloc(tread, rp, NULL, NULL, WR_NORMAL_MULTI_HERTZ,
+                                                WR_CREEP_FASTSIM, m.W, m.E, m.nu, m.mu, &pt, &err),
+               WR_OK);
+  CHECK_STATUS("its flange limits", wr_hunting_profile_contact_flange_limits(pt, &ys, &yd), WR_OK);
+  printf("tread-only wheel: y_steep %g, y_derail %g\n", ys, yd);
+  CHECK("no flange: no flange climb (NaN) and no derailment limit (inf)", isnan(ys) && isinf(yd));
+  wr_hunting_kin kt = {0.0, 30.0, 30.0 / m.r0, 15e-3, 0.0, 0.0, 0.0, 0};
+  CHECK("no flange: no WR_EDERAIL at 15 mm", wr_hunting_contact_profile(&m, &kt, &f, pt) !=
+                                                 WR_EDERAIL);
+  wr_hunting_profile_contact_free(pt);
+  wr_profile_free(tread);
   wr_profile_free(wp);
   wr_profile_free(rp);
 }
