@@ -165,8 +165,19 @@ int wr_geom_sil_cross(const struct wr_geom *g, const side_data *sd, const pose *
   return 1;
 }
 
-int wr_geom_sil_pos(const struct wr_geom *g, const side_data *sd, const pose *p, double s,
-                    size_t *hint, double *Y, double *Z, double *dY, double *dZ) {
+/* The silhouette point at s and its first derivative in the track system
+ * (wr_geom_sil_pos), keeping what wr_geom_sil_pos2 needs for the second:
+ * the segment, the profile derivatives, r and the silhouette angle's sine and
+ * cosine with their derivatives.  0 where the profile turns back (y' <= 0)
+ * or the yaw leaves no silhouette. */
+typedef struct sil_first {
+  size_t i;
+  double y1, z1, y2, z2, r, S, dS, C, dC;
+} sil_first;
+
+static inline int sil_pos_first(const struct wr_geom *g, const side_data *sd, const pose *p,
+                                double s, size_t *hint, sil_first *f, double *Y, double *Z,
+                                double *dY, double *dZ) {
   const wr_profile *w = sd->wheel;
   double L = w->s[w->n - 1];
   if (s < 0.0) {
@@ -207,66 +218,40 @@ int wr_geom_sil_pos(const struct wr_geom *g, const side_data *sd, const pose *p,
   *Z = Yw * p->sr + Zw * p->cr + p->zc;
   *dY = dYw * p->cr - dZw * p->sr;
   *dZ = dYw * p->sr + dZw * p->cr;
+  *f = (sil_first){i, y1, z1, y2, z2, r, S, dS, C, dC};
   return 1;
+}
+
+int wr_geom_sil_pos(const struct wr_geom *g, const side_data *sd, const pose *p, double s,
+                    size_t *hint, double *Y, double *Z, double *dY, double *dZ) {
+  sil_first f;
+  return sil_pos_first(g, sd, p, s, hint, &f, Y, Z, dY, dZ);
 }
 
 int wr_geom_sil_pos2(const struct wr_geom *g, const side_data *sd, const pose *p, double s,
                      size_t *hint, double *Y, double *Z, double *dY, double *dZ, double *d2Y,
                      double *d2Z) {
-  const wr_profile *w = sd->wheel;
-  double L = w->s[w->n - 1];
-  if (s < 0.0) {
-    s = 0.0;
-  } else if (s > L) {
-    s = L;
-  }
-  size_t i = wr_profile_segment_near(w, s, *hint);
-  *hint = i;
-  double y, z, y1, z1, y2, z2;
-  wr_profile_eval_seg(w, i, s, &y, &z, &y1, &z1, &y2, &z2);
-  if (!(y1 > 0.0)) {
+  sil_first f;
+  if (!sil_pos_first(g, sd, p, s, hint, &f, Y, Z, dY, dZ)) {
     return 0;
   }
-  /* as wr_geom_sil_pos (the same numbers), and the second derivatives: the
-   * cubic segment's third derivative is constant */
-  double q = sd->q0 + y, r = g->r0 + z;
-  double S, dS, C, dC;
-  if (p->ty == 0.0) {
-    /* no yaw: the same numbers (sin theta = +-0 with the sign the general
-     * formulas give, cos theta = 1) without the divisions and the root */
-    S = p->ty * -z1;
-    dS = p->ty * -(y1 * z2 - z1 * y2);
-    C = 1.0;
-    dC = -S * dS;
-  } else {
-    double u = -z1 / y1, du = -(y1 * z2 - z1 * y2) / (y1 * y1);
-    S = p->ty * u;
-    dS = p->ty * du;
-    if (!(fabs(S) < 1.0)) {
-      return 0;
-    }
-    C = sqrt(1.0 - S * S);
-    dC = -S * dS / C;
-  }
-  double Yw = q * p->cy + r * S * p->sy, Zw = r * C;
-  double dYw = y1 * p->cy + (z1 * S + r * dS) * p->sy, dZw = z1 * C + r * dC;
-  *Y = Yw * p->cr - Zw * p->sr + p->yl;
-  *Z = Yw * p->sr + Zw * p->cr + p->zc;
-  *dY = dYw * p->cr - dZw * p->sr;
-  *dZ = dYw * p->sr + dZw * p->cr;
+  /* the second derivatives: the cubic segment's third derivative is constant */
   double d2Yw, d2Zw;
   if (p->ty == 0.0) { /* no yaw: S = 0, C = 1 */
-    d2Yw = y2 * p->cy;
-    d2Zw = z2;
+    d2Yw = f.y2 * p->cy;
+    d2Zw = f.z2;
   } else {
+    const wr_profile *w = sd->wheel;
+    size_t i = f.i;
+    double y1 = f.y1, z1 = f.z1, y2 = f.y2, z2 = f.z2, S = f.S, dS = f.dS, C = f.C;
     double h = w->s[i + 1] - w->s[i], h3 = h * h * h;
     double y3 = 6.0 * (2.0 * (w->y[i] - w->y[i + 1]) + h * (w->dy[i] + w->dy[i + 1])) / h3;
     double z3 = 6.0 * (2.0 * (w->z[i] - w->z[i + 1]) + h * (w->dz[i] + w->dz[i + 1])) / h3;
     double d2u = -(y1 * z3 - z1 * y3) / (y1 * y1) + 2.0 * y2 * (y1 * z2 - z1 * y2) / (y1 * y1 * y1);
     double d2S = p->ty * d2u;
     double d2C = -(dS * dS + S * d2S) / C - (S * dS) * (S * dS) / (C * C * C);
-    d2Yw = y2 * p->cy + (z2 * S + 2.0 * z1 * dS + r * d2S) * p->sy;
-    d2Zw = z2 * C + 2.0 * z1 * dC + r * d2C;
+    d2Yw = y2 * p->cy + (z2 * S + 2.0 * z1 * dS + f.r * d2S) * p->sy;
+    d2Zw = z2 * C + 2.0 * z1 * f.dC + f.r * d2C;
   }
   *d2Y = d2Yw * p->cr - d2Zw * p->sr;
   *d2Z = d2Yw * p->sr + d2Zw * p->cr;

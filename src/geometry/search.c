@@ -57,6 +57,16 @@ typedef struct gp_ctx {
   double ls, lY, lZ, lz, lm;
 } gp_ctx;
 
+/* Keep the successful evaluation at s (cand_from_ctx takes it from here). */
+static void remember(gp_ctx *c, double s, double Y, double Z, double z, double m) {
+  c->lok = 1;
+  c->ls = s;
+  c->lY = Y;
+  c->lZ = Z;
+  c->lz = z;
+  c->lm = m;
+}
+
 /* d gap / ds at wheel parameter s; NaN where there is no silhouette or rail. */
 static double gap_slope(double s, gp_ctx *c) {
   double Y, Z, dY, dZ;
@@ -68,12 +78,7 @@ static double gap_slope(double s, gp_ctx *c) {
   if (wr_geom_rail_at(c->sd, Y - c->sd->yr0, &c->sr, &c->rhint, &z, &m, NULL) != 0) {
     return NAN;
   }
-  c->lok = 1;
-  c->ls = s;
-  c->lY = Y;
-  c->lZ = Z;
-  c->lz = z;
-  c->lm = m;
+  remember(c, s, Y, Z, z, m);
   return m * dY - dZ;
 }
 
@@ -91,12 +96,7 @@ static double gap_slope2(double s, gp_ctx *c, double *fp) {
   if (wr_geom_rail_at(c->sd, Y - c->sd->yr0, &c->sr, &c->rhint, &z, &m, &dm) != 0) {
     return NAN;
   }
-  c->lok = 1;
-  c->ls = s;
-  c->lY = Y;
-  c->lZ = Z;
-  c->lz = z;
-  c->lm = m;
+  remember(c, s, Y, Z, z, m);
   *fp = dm * dY * dY + m * d2Y - d2Z;
   return m * dY - dZ;
 }
