@@ -1,6 +1,8 @@
 /* testutil.c -- see testutil.h. */
 #include "testutil.h"
 
+#include <gsl/gsl_linalg.h>
+#include <gsl/gsl_matrix.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -95,4 +97,21 @@ wr_geom *wr_test_benchmark_geom(const wr_profile *wheel, const wr_profile *rail)
   CHECK_STATUS("benchmark wheelset and track",
                wr_geom_alloc(wheel, wheel, rail, rail, NULL, NULL, &go, &g, &err), WR_OK);
   return g;
+}
+
+void wr_test_hunting_linear_exact(const wr_hunting_model *m, double V, const double x0[4], double t,
+                                  double x[4]) {
+  double A[16], E[16];
+  wr_hunting_linear_matrix(m, V, A);
+  for (int i = 0; i < 16; ++i) {
+    A[i] *= t;
+  }
+  gsl_matrix_view Av = gsl_matrix_view_array(A, 4, 4), Ev = gsl_matrix_view_array(E, 4, 4);
+  gsl_linalg_exponential_ss(&Av.matrix, &Ev.matrix, GSL_PREC_DOUBLE);
+  for (int i = 0; i < 4; ++i) {
+    x[i] = 0.0;
+    for (int j = 0; j < 4; ++j) {
+      x[i] += E[i * 4 + j] * x0[j];
+    }
+  }
 }

@@ -9,6 +9,7 @@
 #include <stdio.h>
 
 #include "wheelrail/geometry.h"
+#include "wheelrail/hunting.h"
 #include "wheelrail/profile.h"
 
 extern int wr_test_failures;
@@ -38,6 +39,12 @@ int wr_test_benchmark_profiles(wr_profile **wheel, wr_profile **rail);
  * track and max_gap 1 mm (the candidates of the load sharing); NULL (a
  * failed check) when it cannot be made. */
 wr_geom *wr_test_benchmark_geom(const wr_profile *wheel, const wr_profile *rail);
+
+/* The exact solution of the linear wheelset, x(t) = expm(A t) x0 with A of
+ * wr_hunting_linear_matrix at speed V (GSL's matrix exponential): the
+ * reference of the time-domain solvers' tests. */
+void wr_test_hunting_linear_exact(const wr_hunting_model *m, double V, const double x0[4], double t,
+                                  double x[4]);
 
 /* Exit code of the test program. */
 int wr_test_done(void);

@@ -14,8 +14,6 @@
  *  - the callback contract: recoverable failures (retry, same answer), fatal
  *    failures (code passed up), persistent failures (WR_ENOCONV);
  *  - bad arguments. */
-#include <gsl/gsl_linalg.h>
-#include <gsl/gsl_matrix.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -23,29 +21,12 @@
 #include "testutil.h"
 #include "wheelrail/hunting.h"
 
-static void exact_linear(const wr_hunting_model *m, double V, const double x0[4], double t,
-                         double x[4]) {
-  double A[16], E[16];
-  wr_hunting_linear_matrix(m, V, A);
-  for (int i = 0; i < 16; ++i) {
-    A[i] *= t;
-  }
-  gsl_matrix_view Av = gsl_matrix_view_array(A, 4, 4), Ev = gsl_matrix_view_array(E, 4, 4);
-  gsl_linalg_exponential_ss(&Av.matrix, &Ev.matrix, GSL_PREC_DOUBLE);
-  for (int i = 0; i < 4; ++i) {
-    x[i] = 0.0;
-    for (int j = 0; j < 4; ++j) {
-      x[i] += E[i * 4 + j] * x0[j];
-    }
-  }
-}
-
 static void test_steppers(void) {
   wr_hunting_model m;
   wr_hunting_model_builtin("B", &m);
   const double V = 50.0, x0[4] = {1e-3, 0.0, 0.0, 0.0}, T = 1.0;
   double xe[4];
-  exact_linear(&m, V, x0, T, xe);
+  wr_test_hunting_linear_exact(&m, V, x0, T, xe);
   wr_hunting_sim *s;
   CHECK_STATUS("create", wr_hunting_sim_create(&m, wr_hunting_contact_linear, NULL, &s), WR_OK);
   CHECK_STATUS("tolerances", wr_hunting_sim_set_tolerances(s, 1e-6, 1e-9, 1e-8), WR_OK);
@@ -241,7 +222,7 @@ static void test_callback_contract(void) {
   wr_hunting_model_builtin("B", &m);
   const double x0[4] = {1e-3, 0.0, 0.0, 0.0};
   double xe[4], x[4];
-  exact_linear(&m, 50.0, x0, 1.0, xe);
+  wr_test_hunting_linear_exact(&m, 50.0, x0, 1.0, xe);
   for (int k = 0; k < 2; ++k) {
     wr_hunting_stepper stp = k == 0 ? WR_HUNTING_RKF45 : WR_HUNTING_RK4_FIXED;
     /* A call-periodic failure: every 7th call for rkf45; every 11th for the fixed

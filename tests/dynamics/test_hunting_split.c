@@ -39,8 +39,6 @@
  *    steepest point with Q = W/2 (equal wheel loads);
  *  - names, and the callback contract: recoverable failures of the provider
  *    (every 11th call) are retried with a smaller step, same answer. */
-#include <gsl/gsl_linalg.h>
-#include <gsl/gsl_matrix.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -50,23 +48,6 @@
 #include "wheelrail/hunting.h"
 #include "wheelrail/profile.h"
 #include "wheelrail/rolling.h"
-
-static void exact_linear(const wr_hunting_model *m, double V, const double x0[4], double t,
-                         double x[4]) {
-  double A[16], E[16];
-  wr_hunting_linear_matrix(m, V, A);
-  for (int i = 0; i < 16; ++i) {
-    A[i] *= t;
-  }
-  gsl_matrix_view Av = gsl_matrix_view_array(A, 4, 4), Ev = gsl_matrix_view_array(E, 4, 4);
-  gsl_linalg_exponential_ss(&Av.matrix, &Ev.matrix, GSL_PREC_DOUBLE);
-  for (int i = 0; i < 4; ++i) {
-    x[i] = 0.0;
-    for (int j = 0; j < 4; ++j) {
-      x[i] += E[i * 4 + j] * x0[j];
-    }
-  }
-}
 
 static double run_to(wr_hunting_sim *s, double V, const double x0[4], double T, double x[4],
                      wr_hunting_stats *ss) {
@@ -86,7 +67,7 @@ static void test_linear(void) {
   CHECK_STATUS("create", wr_hunting_sim_create(&m, wr_hunting_contact_linear, NULL, &s), WR_OK);
   CHECK_STATUS("split", wr_hunting_sim_set_stepper(s, WR_HUNTING_SPLIT), WR_OK);
   CHECK_STATUS("tolerances", wr_hunting_sim_set_tolerances(s, 1e-6, 1e-9, 1e-8), WR_OK);
-  exact_linear(&m, 50.0, x0, 1.0, xe);
+  wr_test_hunting_linear_exact(&m, 50.0, x0, 1.0, xe);
   CHECK_STATUS("split: advance", run_to(s, 50.0, x0, 1.0, x, &ss), WR_OK);
   printf("split (rtol 1e-6) at 50 m/s: error y %.2e of y0, %ld steps, %ld rejected, %ld calls\n",
          (x[0] - xe[0]) / x0[0], ss.nsteps, ss.nfailed, ss.nrhs);
@@ -117,7 +98,7 @@ static void test_linear(void) {
   for (int i = 0; i < 4; ++i) {
     eigmin = fmin(eigmin, md.eig_re[i]);
   }
-  exact_linear(&m, 5.0, x0, 1.0, xe);
+  wr_test_hunting_linear_exact(&m, 5.0, x0, 1.0, xe);
   wr_hunting_sim_set_step(s, 10e-3);
   CHECK_STATUS("split-fixed, 5 m/s, h = 10 ms: advance", run_to(s, 5.0, x0, 1.0, x, &ss), WR_OK);
   double e10 = fabs(x[0] - xe[0]);
@@ -160,7 +141,7 @@ static void test_faults(void) {
   wr_hunting_model_builtin("B", &m);
   const double x0[4] = {1e-3, 0.0, 0.0, 0.0};
   double xe[4], x[4];
-  exact_linear(&m, 50.0, x0, 1.0, xe);
+  wr_test_hunting_linear_exact(&m, 50.0, x0, 1.0, xe);
   for (int k = 0; k < 2; ++k) {
     /* every 11th call: a step takes 4 calls, so that with period 7 more than
      * half of the retries would fail again and the step would shrink without
