@@ -11,13 +11,13 @@ angles and the roll angle against y.  Writes OUT.png atomically.
 """
 import os
 import sys
-import tempfile
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from wrplot import save_png  # noqa: E402
 
 
 def read_table(path):
@@ -110,17 +110,7 @@ def main(argv):
 
     yaw = t["yaw_mrad"][0] if len(t) else 0.0
     fig.suptitle(f"wheelrail geometry: {os.path.basename(table)} (yaw {yaw:g} mrad)")
-    fd, tmp = tempfile.mkstemp(suffix=".png", dir=os.path.dirname(os.path.abspath(out)))
-    os.close(fd)
-    try:
-        fig.savefig(tmp, dpi=110)
-        mask = os.umask(0)
-        os.umask(mask)
-        os.chmod(tmp, 0o666 & ~mask)
-        os.replace(tmp, out)
-    except BaseException:
-        os.unlink(tmp)
-        raise
+    save_png(fig, out, 110)
     return 0
 
 

@@ -16,7 +16,6 @@ import glob
 import os
 import re
 import sys
-import tempfile
 
 import matplotlib
 
@@ -24,6 +23,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.collections import PolyCollection  # noqa: E402
 import numpy as np  # noqa: E402
+from wrplot import save_png  # noqa: E402
 
 MODELS = ["hertz", "multi-hertz", "semi-hertz", "kik-piotrowski", "exact"]
 COLORS = {"hertz": "tab:blue", "multi-hertz": "tab:orange", "semi-hertz": "tab:green",
@@ -31,19 +31,7 @@ COLORS = {"hertz": "tab:blue", "multi-hertz": "tab:orange", "semi-hertz": "tab:g
 
 
 def save(fig, path):
-    fd, tmp = tempfile.mkstemp(suffix=".png", dir=os.path.dirname(os.path.abspath(path)))
-    os.close(fd)
-    try:
-        fig.savefig(tmp, dpi=90)
-        mask = os.umask(0)
-        os.umask(mask)
-        os.chmod(tmp, 0o666 & ~mask)
-        os.replace(tmp, path)
-    except BaseException:
-        os.unlink(tmp)
-        raise
-    finally:
-        plt.close(fig)
+    save_png(fig, path, 90)
 
 
 def read_csv(path):
