@@ -1,6 +1,7 @@
 /* testutil.c -- see testutil.h. */
 #include "testutil.h"
 
+#include <dirent.h>
 #include <gsl/gsl_linalg.h>
 #include <gsl/gsl_matrix.h>
 #include <math.h>
@@ -114,4 +115,18 @@ void wr_test_hunting_linear_exact(const wr_hunting_model *m, double V, const dou
       x[i] += E[i * 4 + j] * x0[j];
     }
   }
+}
+
+int wr_test_count_tmp(const char *dir) {
+  DIR *d = opendir(dir);
+  int n = 0;
+  if (d == NULL) {
+    return 0;
+  }
+  struct dirent *e;
+  while ((e = readdir(d)) != NULL) {
+    n += strstr(e->d_name, ".tmp.") != NULL;
+  }
+  closedir(d);
+  return n;
 }

@@ -46,6 +46,11 @@ wr_geom *wr_test_benchmark_geom(const wr_profile *wheel, const wr_profile *rail)
 void wr_test_hunting_linear_exact(const wr_hunting_model *m, double V, const double x0[4], double t,
                                   double x[4]);
 
+/* Entries of directory dir whose name contains ".tmp." (the atomic writer's
+ * temporaries, wheelrail/io.h): 0 when none is left; 0 too when dir cannot
+ * be opened. */
+int wr_test_count_tmp(const char *dir);
+
 /* Exit code of the test program. */
 int wr_test_done(void);
 

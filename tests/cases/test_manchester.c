@@ -23,7 +23,6 @@
  *    root: root writes anyway), report.md that cannot be replaced: WR_EIO
  *    with a message naming the path;
  *  - option errors (WR_EDOM), case names and positions. */
-#include <dirent.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -51,21 +50,6 @@ static int exists(const char *dir, const char *name) {
   char path[2048];
   snprintf(path, sizeof path, "%s/%s", dir, name);
   return access(path, F_OK) == 0;
-}
-
-/* number of directory entries containing ".tmp." */
-static int count_tmp(const char *dir) {
-  DIR *d = opendir(dir);
-  int n = 0;
-  if (d == NULL) {
-    return 0;
-  }
-  struct dirent *e;
-  while ((e = readdir(d)) != NULL) {
-    n += strstr(e->d_name, ".tmp.") != NULL;
-  }
-  closedir(d);
-  return n;
 }
 
 typedef struct text {
@@ -401,7 +385,7 @@ int main(void) {
       }
     }
     CHECK("all files exist: 8 CSV, 8 patch CSV, wheel.txt, rail.txt, report.md", all);
-    CHECK("no temporary (*.tmp.*) left", count_tmp(dir) == 0);
+    CHECK("no temporary (*.tmp.*) left", wr_test_count_tmp(dir) == 0);
     for (int c = 0; c < 2; ++c) {
       for (int m = 0; m < 4; ++m) {
         check_csv(dir, c, m, o.load);
@@ -540,7 +524,7 @@ int main(void) {
                  WR_EINTR);
     CHECK("  the error report says WR_EINTR", err.status == WR_EINTR);
     CHECK("  no report.md", !exists(dir, "report.md"));
-    CHECK("  no temporary (*.tmp.*) left", count_tmp(dir) == 0);
+    CHECK("  no temporary (*.tmp.*) left", wr_test_count_tmp(dir) == 0);
     CHECK("  the unfinished A1.1_multi-hertz.csv and its patches absent",
           !exists(dir, "A1.1_multi-hertz.csv") && !exists(dir, "A1.1_multi-hertz_patches.csv"));
     CHECK("  nothing of the later models/cases", !exists(dir, "A1.1_semi-hertz.csv") &&
@@ -549,7 +533,7 @@ int main(void) {
     p = (prog){0, 0, 30, 0, 1}; /* inside hertz's timing runs */
     CHECK_STATUS("interrupted during the timing runs -> WR_EINTR",
                  wr_mb_run(w, r, &s, dir, on_progress, &p, &err), WR_EINTR);
-    CHECK("  no report.md, no temporary", !exists(dir, "report.md") && count_tmp(dir) == 0);
+    CHECK("  no report.md, no temporary", !exists(dir, "report.md") && wr_test_count_tmp(dir) == 0);
   }
 
   /* ---- output failures ---- */
@@ -588,7 +572,7 @@ int main(void) {
     wr_error_format(&err, msg, sizeof msg);
     printf("     message: %s\n", msg);
     CHECK("  the message names report.md", strstr(msg, "report.md") != NULL);
-    CHECK("  no temporary left", count_tmp(dir) == 0);
+    CHECK("  no temporary left", wr_test_count_tmp(dir) == 0);
 
     if (geteuid() != 0) {
       snprintf(dir, sizeof dir, "%s/readonly", tmp);

@@ -28,7 +28,6 @@
  *    tests/dynamics/test_hunting_linear.c); the profile contact at 290 and
  *    300 km/h, above the derailment speed of S1002 / UIC60-MB, exits 0 with
  *    the tables and says "derailment", with time and position, per speed. */
-#include <dirent.h>
 #include <math.h>
 #include <signal.h>
 #include <stdarg.h>
@@ -75,20 +74,6 @@ static int lines(const char *s) {
 }
 
 static int exists(const char *path) { return access(path, F_OK) == 0; }
-
-static int count_tmp(const char *dir) {
-  DIR *d = opendir(dir);
-  int n = 0;
-  if (d == NULL) {
-    return 0;
-  }
-  struct dirent *e;
-  while ((e = readdir(d)) != NULL) {
-    n += strstr(e->d_name, ".tmp.") != NULL;
-  }
-  closedir(d);
-  return n;
-}
 
 static long file_size(const char *path) {
   struct stat st;
@@ -414,7 +399,7 @@ int main(void) {
     snprintf(p2, sizeof p2, "%s/A1.2_hertz.csv", p1);
     snprintf(p3, sizeof p3, "%s/A1.1_multi-hertz.csv", p1);
     CHECK("  nothing of A1.2 or other models", !exists(p2) && !exists(p3));
-    CHECK("  no temporary left", count_tmp(p1) == 0);
+    CHECK("  no temporary left", wr_test_count_tmp(p1) == 0);
   }
 
   /* ---- output failures leave nothing behind ---- */
@@ -435,7 +420,7 @@ int main(void) {
     mkdir(p1, 0777);
     rc = run("geometry --y-from 0 --y-to 1 --step 0.5 --no-plot -o '%s'", p1);
     CHECK("geometry -o over a directory: exit 1, no temporary left next to it",
-          rc == 1 && count_tmp(tmp) == 0);
+          rc == 1 && wr_test_count_tmp(tmp) == 0);
     snprintf(p1, sizeof p1, "%s/afile", tmp);
     write_file(p1, "keep\n");
     rc = run("manchester --case A1.1 --normal hertz --runs 0 --no-plot -o '%s/out'", p1);
@@ -484,7 +469,7 @@ int main(void) {
     snprintf(p2, sizeof p2, "%s/report.md", p1);
     snprintf(what, sizeof what, "SIGINT: exit code 130 (got %d)", code);
     CHECK(what, code == 130);
-    CHECK("SIGINT: no report.md, no temporary left", !exists(p2) && count_tmp(p1) == 0);
+    CHECK("SIGINT: no report.md, no temporary left", !exists(p2) && wr_test_count_tmp(p1) == 0);
   }
 
   /* ---- hunting ---- */
