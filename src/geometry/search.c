@@ -505,25 +505,7 @@ static int refine_all(wr_geom *g, const side_data *sd, const pose *p, cand *c, i
       c[m++] = t;
     }
   }
-  /* warm and predicted candidates were kept without the check above: the same
-   * minimum twice (e.g. a warm one and a fresh refinement of a neighbour)
-   * would be two contacts -- and twice the force in the load sharing */
-  int n = 0;
-  for (int k = 0; k < m; ++k) {
-    int dup = -1;
-    for (int j = 0; j < n && dup < 0; ++j) {
-      if (fabs(c[j].s - c[k].s) < 1e-7) {
-        dup = j;
-      }
-    }
-    if (dup < 0) {
-      c[n++] = c[k];
-    } else if (c[k].g < c[dup].g) {
-      c[dup] = c[k];
-    }
-  }
-  m = n;
-  *nc = m;
+  *nc = m; /* warm and predicted candidates may repeat a minimum: finish() reports it once */
   int best = -1;
   for (int k = 0; k < m; ++k) {
     if (best < 0 || c[k].g < c[best].g) {
