@@ -339,10 +339,8 @@ int wr_hunting_contact_profile(const wr_hunting_model *model, const wr_hunting_k
         return 1;
       }
       /* track frame: normal N n + creep fx e_x + fy u (u = (sg cos d, -sin d)) */
-      double cd = cos(cp->angle), sd = sin(cp->angle);
+      double cd = cos(cp->angle);
       double Fx = f.fx, Fy = p->fn * cp->ny + f.fy * sg * cd;
-      double Fz_creep = -f.fy * sd;
-      (void)Fz_creep;
       double rx = cp->x_track, ry = cp->y_track - s->y;
       fy += Fy;
       /* yaw moment (about +z, down): (r x F)_z = rx Fy - ry Fx, plus the spin
