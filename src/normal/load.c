@@ -1103,19 +1103,9 @@ static int wheel_jump(wr_load *L, int k, double u[2], const double a[2], double 
   return ok;
 }
 
-static wr_status wheels_split_from(wr_load *L, int warm);
-
+/* From the rigid contact (not the last solve's offsets): the same pose, the
+ * same result. */
 static wr_status solve_wheels_split(wr_load *L) {
-  wr_status st = WR_ENOCONV; /* cold only: the same pose, the same result */
-  if (st != WR_OK && st != WR_EDGE) {
-    st = wheels_split_from(L, 0); /* cold: the last solve's offsets may be far off */
-  }
-  return st;
-}
-
-/* warm: start from the last solve's offsets (the result does not depend on
- * the start, except for which of several equilibria is found) */
-static wr_status wheels_split_from(wr_load *L, int warm) {
   L->trial_id = 0;
   L->info.blended = 0;
   L->dscale[0] = L->dscale[1] = 1.0;
@@ -1126,7 +1116,7 @@ static wr_status wheels_split_from(wr_load *L, int warm) {
       return WR_NOCONTACT;
     }
     a[k] = -L->rigid.c[k][0].dgap_droll;
-    u[k] = warm ? L->prev_dz + a[k] * L->prev_droll : start_dz(L);
+    u[k] = start_dz(L);
   }
   if (!(fabs(a[1] - a[0]) > 0.1)) {
     return WR_ENOCONV;
@@ -1156,9 +1146,7 @@ static wr_status wheels_split_from(wr_load *L, int warm) {
           continue;
         }
       }
-      /* the first bracket: small from the last solve's offsets (a jump moves
-       * little from one pose to the next), 5 % of the approach cold */
-      double step = warm && sweep == 0 ? 2e-7 : fmax(0.05 * fabs(u[k]), 1e-7);
+      double step = fmax(0.05 * fabs(u[k]), 1e-7); /* the first bracket: 5 % of the approach */
       int r = wheel_root(L, k, u, a, tol, step, &lo[k], &hi[k]);
       if (r < 0) {
         return r == -2 ? WR_NOCONTACT : WR_ENOCONV;
