@@ -9,7 +9,8 @@
 static const char usage[] =
     "usage: wheelrail manchester [--case A1.1|A1.2|A1|A2.1|A2.2|A2|all] [--normal LIST|all]\n"
     "                            [--tangential LIST|all] [--wheel FILE|NAME --rail FILE|NAME]\n"
-    "                            [--element MM] [--runs N] [--exact-runs N] [--no-plot] [-o DIR]\n"
+    "                            [--element MM] [--rolling-step MM] [--runs N] [--exact-runs N]\n"
+    "                            [--no-plot] [-o DIR]\n"
     "\n"
     "The Manchester contact benchmark, case A.  A-1 (normal contact): lateral\n"
     "displacement 0 ... 10 mm in 0.5 mm steps (A1.1), with yaw 0 ... -24 mrad (A1.2);\n"
@@ -23,6 +24,8 @@ static const char usage[] =
     "  --tangential LIST  case A-2: linear, johnson-vermeulen, shen-hedrick-elkins, polach,\n"
     "                     fastsim, table, exact or all (default)\n"
     "  --element MM       exact models: element size of the boundary-element grid (default 0.2)\n"
+    "  --rolling-step MM  exact creep: rolling step of the steady-rolling slip difference\n"
+    "                     (CONTACT's DQ), at most the element size (default: the element size)\n"
     "  --speed M/S, --mu  case A-2: forward speed (default 2) and friction (default 0.3)\n"
     "  --wheel, --rail    profiles (file or standard name; default S1002 and UIC60-MB);\n"
     "                     --inclination 1:N applies to generated rails\n"
@@ -164,6 +167,15 @@ int cmd_manchester(int argc, char **argv) {
         return cli_usage_error("manchester", "--element: a size in mm, 0.001 ... 10");
       }
       mo.exact_element = x * 1e-3;
+    } else if ((r = cli_opt(argc, argv, &i, "--rolling-step", &v))) {
+      double x;
+      if (r < 0 || cli_number("manchester", "--rolling-step", v, &x)) {
+        return EXIT_USAGE;
+      }
+      if (!(x > 0.0 && x <= 10.0)) {
+        return cli_usage_error("manchester", "--rolling-step: a length in mm, > 0 and at most --element");
+      }
+      mo.exact_rolling_step = x * 1e-3;
     } else if (cli_flag(argv, i, "--no-plot")) {
       no_plot = 1;
     } else if ((r = cli_opt(argc, argv, &i, "-o", &v)) || (r = cli_opt(argc, argv, &i, "--output", &v))) {
@@ -174,6 +186,10 @@ int cmd_manchester(int argc, char **argv) {
     } else {
       return cli_usage_error("manchester", "unknown option or argument \"%s\"", argv[i]);
     }
+  }
+  if (mo.exact_rolling_step > mo.exact_element) {
+    return cli_usage_error("manchester", "--rolling-step %g mm exceeds the element size %g mm",
+                           mo.exact_rolling_step * 1e3, mo.exact_element * 1e3);
   }
   wr_error err;
   wr_error_clear(&err);

@@ -109,6 +109,19 @@ wr_status wr_exact_grid_for_patch(const wr_patch *p, double dx, double dy, doubl
  * creepage, moments), not the influence coefficients.  WR_EDOM if not finite. */
 wr_status wr_exact_set_centre(wr_exact *ws, double xc, double yc);
 
+/* Rolling step dq [m] of the steady-rolling slip (CONTACT's DQ), 0 < dq <= dx
+ * (else WR_EDOM; WR_EINVAL for NULL or a workspace without a grid).  The slip
+ * is s_I = w_I + (u_I - u'_I)/dq with u' the displacement of the same tractions
+ * on the grid shifted upstream by dq (Kalker's transient formulation at steady
+ * state; the coefficients at the shifted offsets come from the element
+ * formula).  dq = dx, the default and Kalker's choice, is the difference with
+ * the upstream element; smaller steps move the difference towards the element
+ * centre (and need more iterations: about 1x at dq = dx/2, 3x at dx/4, 15x at
+ * dx/10 on 40 x 40).  Kept over wr_exact_resize; invalidates the tangential
+ * warm start.  See docs/exact.md, "The rolling step". */
+wr_status wr_exact_set_rolling_step(wr_exact *ws, double dq);
+double wr_exact_rolling_step(const wr_exact *ws); /* [m]; NaN for NULL */
+
 /* Grid description. */
 void wr_exact_grid(const wr_exact *ws, int *nx, int *ny, double *dx, double *dy);
 double wr_exact_x(const wr_exact *ws, int i); /* centre of column i [m] */
@@ -215,7 +228,9 @@ enum { WR_EXACT_EXTERIOR = 0, WR_EXACT_ADHESION = 1, WR_EXACT_SLIP = 2 };
  * that the rail exerts on the wheel.  Discrete slip (Kalker 1990, sec. 5.2):
  *     s_I = w_I + (u_I - u_I') / dx,   w_I = w at the centre of element I,
  * u the tangential displacement difference of wheel and rail, I' the element
- * upstream of I (at x + dx: material flows towards -x).  Conditions on every
+ * upstream of I (at x + dx: material flows towards -x); with a rolling step
+ * dq != dx (wr_exact_set_rolling_step) u_I' is the displacement at x_I + dq
+ * and the difference is divided by dq.  Conditions on every
  * element with p > 0: |q| <= mu p;  s = 0 where |q| < mu p (adhesion);
  * q = -mu p s / |s| where |s| > 0 (slip).  Elsewhere q = 0.  Forces oppose the
  * creepage: for small xi, fx = -G a b C11 xi (Kalker's linear theory).

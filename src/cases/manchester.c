@@ -58,6 +58,7 @@ void wr_mb_options_default(wr_mb_options *o) {
   o->timing_runs = 1000;
   o->exact_timing_runs = 20;
   o->exact_element = 0.2e-3;
+  o->exact_rolling_step = 0.0;
   wr_wheelset_params_default(&o->ws);
   wr_track_params_default(&o->tr);
   o->wheel_name = "S1002";
@@ -412,6 +413,12 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
     return wr_error_set(err, WR_EDOM, NULL, 0, "exact element size %g m out of range (1e-6 ... 1e-2)",
                         o->exact_element);
   }
+  if (!(o->exact_rolling_step >= 0.0 && o->exact_rolling_step <= o->exact_element)) {
+    return wr_error_set(err, WR_EDOM, NULL, 0,
+                        "exact rolling step %g m out of range (0 = the element size, else at most "
+                        "the element size %g m)",
+                        o->exact_rolling_step, o->exact_element);
+  }
   wr_status st = wr_mkdir_p(dir, err);
   if (st != WR_OK) {
     return st;
@@ -548,6 +555,7 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
         lo.model = (wr_normal_model)m;
         lo.load = o->load;
         lo.exact_element = o->exact_element;
+        lo.exact_rolling_step = o->exact_rolling_step;
         wr_load *L = NULL;
         st = wr_load_alloc(g, &mat, &lo, &L);
         if (st != WR_OK) {
@@ -686,9 +694,11 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
     fprintf(rp, "## Computational time for 1000 runs\n\n");
     fprintf(rp, "Each run solves the sub-case's 21 positions in order (rigid contact search, then the "
                 "loaded wheelset with the model); measured over %d runs and scaled to 1000 "
-                "(combinations with an exact model: over %d runs; element size %.3g mm).\n\n",
+                "(combinations with an exact model: over %d runs; element size %.3g mm, rolling "
+                "step %.3g mm).\n\n",
             o->timing_runs, o->exact_timing_runs < o->timing_runs ? o->exact_timing_runs : o->timing_runs,
-            o->exact_element * 1e3);
+            o->exact_element * 1e3,
+            (o->exact_rolling_step > 0.0 ? o->exact_rolling_step : o->exact_element) * 1e3);
     fprintf(rp, "| sub-case | normal model | tangential model | time for 1000 runs [s] | per position [us] |\n|---|---|---|---|---|\n");
     for (int c = 0; c < WR_MB_NCASES; ++c) {
       for (int m = 0; m <= WR_NORMAL_EXACT; ++m) {

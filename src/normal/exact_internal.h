@@ -24,6 +24,9 @@ struct wr_exact {
    * the midpoint of the displacement difference (u_I - u_I')/dx.  Private, for
    * the discretisation study in tests/tangential (docs/exact.md). */
   double w_offset;
+  /* rolling step dq of the steady-rolling difference [m] (wr_exact_set_rolling_step; dx by
+   * default) */
+  double dq;
   int lx, ly;    /* padded FFT grid (x fastest, ly rows of lx) */
   size_t nr, nc; /* real and complex sizes: lx*ly, (ly+2)*(lx/2+1) */
   /* Pruned 2-D transforms (the data occupy rows 0..ny-1 of the padded grid),

@@ -127,6 +127,10 @@ void wr_exact_free(wr_exact *ws) {
 typedef struct ktab {
   int nk;
   const double *zz, *xx, *yy, *xy;
+  /* rolling step dq != dx only: the coefficients at the shifted offsets
+   * (k dx + dq, l dy), k = -k0 .. k0, l >= 0, rows of 2 k0 + 1 */
+  const double *sxx, *syy, *sxy;
+  int k0;
 } ktab;
 
 typedef double (*kernel_fn)(const ktab *t, int k, int l);
@@ -145,9 +149,10 @@ static double a_xy(const ktab *t, int k, int l) {
   return ((k < 0) != (l < 0)) ? -v : v;
 }
 
-/* Steady rolling: s_I = w_I + (u(x_I) - u(x_I + dx)) / dx, so the slip kernel
- * at offset k is B(k) = (A(k) - A(k + 1)) / dx; the 1/dx is applied with the
- * spectrum scaling. */
+/* Steady rolling: s_I = w_I + (u(x_I) - u'(x_I)) / dq with u' the displacement
+ * of the same tractions on the grid shifted upstream by dq, so the slip kernel
+ * at offset k is B(k) = (A(k dx) - A(k dx + dq)) / dq; the 1/dq is applied with
+ * the spectrum scaling.  dq = dx (the default): A at k + 1 from the table. */
 static double k_bxx(const ktab *t, int k, int l) {
   return a_xx(t, k, l) - a_xx(t, k + 1, l);
 }
@@ -156,6 +161,30 @@ static double k_bxy(const ktab *t, int k, int l) {
 }
 static double k_byy(const ktab *t, int k, int l) {
   return a_yy(t, k, l) - a_yy(t, k + 1, l);
+}
+/* dq != dx: A(k dx + dq, l dy) from the shifted table (even in l for xx and
+ * yy, odd for xy). */
+static size_t s_at(const ktab *t, int k, int l) {
+  return (size_t)(k + t->k0) + (size_t)(2 * t->k0 + 1) * (size_t)abs(l);
+}
+static double k_sxx(const ktab *t, int k, int l) {
+  return a_xx(t, k, l) - t->sxx[s_at(t, k, l)];
+}
+static double k_sxy(const ktab *t, int k, int l) {
+  double v = t->sxy[s_at(t, k, l)];
+  return a_xy(t, k, l) - (l < 0 ? -v : v);
+}
+static double k_syy(const ktab *t, int k, int l) {
+  return a_yy(t, k, l) - t->syy[s_at(t, k, l)];
+}
+
+/* Doubles of ws->tab for an nx x ny grid: the quadrant tables zz, xx, yy, xy
+ * (nx + 1) x ny and their corner scratch, then for a rolling step dq != dx the
+ * shifted tables xx, yy, xy (2 nx - 1) x ny and their corner scratch. */
+static size_t tab_size(int nx, int ny, int shifted) {
+  const size_t nt = (size_t)(nx + 1) * (size_t)ny, ncor = (size_t)(nx + 2) * (size_t)(ny + 1);
+  const size_t ns = (size_t)(2 * nx - 1) * (size_t)ny, nsc = (size_t)(2 * nx) * (size_t)(ny + 1);
+  return 4 * nt + 4 * ncor + (shifted ? 3 * ns + 4 * nsc : 0);
 }
 
 /* Spectrum, scaled by s/(lx ly), of a kernel given at offsets
@@ -186,6 +215,32 @@ static void kernel_spectrum(wr_exact *ws, const ktab *t, kernel_fn f, double sca
   memset(r, 0, ws->nr * sizeof *r);
 }
 
+/* The three steady-rolling slip kernels for the workspace's rolling step, from
+ * the quadrant tables at the start of ws->tab (and, dq != dx, the shifted
+ * tables made here after them; tab_size). */
+static void tang_spectra(wr_exact *ws) {
+  const int nx = ws->nx, ny = ws->ny, nk = nx + 1;
+  const size_t nt = (size_t)nk * (size_t)ny, ncor = (size_t)(nk + 1) * (size_t)(ny + 1);
+  const double *tab = ws->tab;
+  ktab t = {nk, tab, tab + nt, tab + 2 * nt, tab + 3 * nt, NULL, NULL, NULL, nx - 1};
+  if (ws->dq == ws->dx) {
+    kernel_spectrum(ws, &t, k_bxx, 1.0 / ws->dx, ws->kbxx);
+    kernel_spectrum(ws, &t, k_bxy, 1.0 / ws->dx, ws->kbxy);
+    kernel_spectrum(ws, &t, k_byy, 1.0 / ws->dx, ws->kbyy);
+    return;
+  }
+  const size_t ns = (size_t)(2 * nx - 1) * (size_t)ny;
+  double *s = ws->tab + 4 * nt + 4 * ncor;
+  wr_infl_table_x(&ws->mat, -(nx - 1) * ws->dx + ws->dq, 2 * nx - 1, ny, ws->dx, ws->dy, NULL, s,
+                  s + ns, s + 2 * ns, s + 3 * ns);
+  t.sxx = s;
+  t.syy = s + ns;
+  t.sxy = s + 2 * ns;
+  kernel_spectrum(ws, &t, k_sxx, 1.0 / ws->dq, ws->kbxx);
+  kernel_spectrum(ws, &t, k_sxy, 1.0 / ws->dq, ws->kbxy);
+  kernel_spectrum(ws, &t, k_syy, 1.0 / ws->dq, ws->kbyy);
+}
+
 /* Make the workspace an nx x ny grid: buffers grown when too small (kept
  * otherwise: no page faults in a sweep), FFT plans remade when the padded
  * lengths or ny change, kernels recomputed.  On failure the workspace holds no
@@ -195,8 +250,8 @@ static wr_status setup(wr_exact *ws, int nx, int ny) {
   const size_t n = (size_t)nx * (size_t)ny, nr = (size_t)lx * (size_t)ly,
                nc = (size_t)ldy * (size_t)(lx / 2 + 1);
   const int nk = nx + 1;
-  const size_t nt = (size_t)nk * (size_t)ny, ncor = (size_t)(nk + 1) * (size_t)(ny + 1);
-  const size_t ntab = 4 * nt + 4 * ncor;
+  const size_t nt = (size_t)nk * (size_t)ny;
+  const size_t ntab = tab_size(nx, ny, ws->dq != ws->dx);
   ws->have_p = ws->have_q = 0;
   int replan = ws->fx == NULL || lx != ws->lx || ly != ws->ly || ny != ws->ny;
   ws->nx = ws->ny = 0;
@@ -289,11 +344,9 @@ static wr_status setup(wr_exact *ws, int nx, int ny) {
   double *tab = ws->tab;
   wr_infl_table(&ws->mat, nk, ny, ws->dx, ws->dy, tab, tab + nt, tab + 2 * nt, tab + 3 * nt,
                 tab + 4 * nt);
-  const ktab t = {nk, tab, tab + nt, tab + 2 * nt, tab + 3 * nt};
+  const ktab t = {nk, tab, tab + nt, tab + 2 * nt, tab + 3 * nt, NULL, NULL, NULL, 0};
   kernel_spectrum(ws, &t, k_zz, 1.0, ws->kzz);
-  kernel_spectrum(ws, &t, k_bxx, 1.0 / ws->dx, ws->kbxx);
-  kernel_spectrum(ws, &t, k_bxy, 1.0 / ws->dx, ws->kbxy);
-  kernel_spectrum(ws, &t, k_byy, 1.0 / ws->dx, ws->kbyy);
+  tang_spectra(ws);
   for (int l = 0; l < ny; ++l) {
     for (int k = 0; k < nx; ++k) {
       ws->azz[(size_t)k + (size_t)nx * (size_t)l] = k_zz(&t, k, l);
@@ -319,6 +372,7 @@ wr_status wr_exact_alloc(int nx, int ny, double dx, double dy, const wr_material
   }
   ws->dx = dx;
   ws->dy = dy;
+  ws->dq = dx;
   ws->mat = *mat;
   ws->flags = flags;
   wr_status st = setup(ws, nx, ny);
@@ -341,6 +395,38 @@ wr_status wr_exact_resize(wr_exact *ws, int nx, int ny) {
     return WR_OK; /* same grid: keep the solution */
   }
   return setup(ws, nx, ny);
+}
+
+wr_status wr_exact_set_rolling_step(wr_exact *ws, double dq) {
+  if (ws == NULL) {
+    return WR_EINVAL;
+  }
+  if (!(dq > 0.0 && dq <= ws->dx)) {
+    return WR_EDOM;
+  }
+  if (ws->nx == 0) {
+    return WR_EINVAL; /* no grid (a failed resize) */
+  }
+  if (dq == ws->dq) {
+    return WR_OK;
+  }
+  size_t need = tab_size(ws->nx, ws->ny, dq != ws->dx);
+  if (need > ws->tabcap) {
+    double *t = realloc(ws->tab, need * sizeof *t); /* keeps the quadrant tables */
+    if (t == NULL) {
+      return WR_ENOMEM;
+    }
+    ws->tab = t;
+    ws->tabcap = need;
+  }
+  ws->dq = dq;
+  ws->have_q = 0;
+  tang_spectra(ws);
+  return WR_OK;
+}
+
+double wr_exact_rolling_step(const wr_exact *ws) {
+  return ws == NULL ? NAN : ws->dq;
 }
 
 wr_status wr_exact_grid_for_patch(const wr_patch *p, double dx, double dy, double margin, int pad,

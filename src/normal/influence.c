@@ -80,15 +80,20 @@ void wr_infl_eval(const wr_material *m, double X, double Y, double dx, double dy
 
 void wr_infl_table(const wr_material *m, int nk, int nl, double dx, double dy, double *zz,
                    double *xx, double *yy, double *xy, double *scratch) {
-  /* corner c, d at s = (c - 1/2) dx, t = (d - 1/2) dy; the element at offset
-   * (k, l) has the corners c = k, k + 1 and d = l, l + 1. */
+  wr_infl_table_x(m, 0.0, nk, nl, dx, dy, zz, xx, yy, xy, scratch);
+}
+
+void wr_infl_table_x(const wr_material *m, double x0, int nk, int nl, double dx, double dy,
+                     double *zz, double *xx, double *yy, double *xy, double *scratch) {
+  /* corner c, d at s = x0 + (c - 1/2) dx, t = (d - 1/2) dy; the element at
+   * offset (k, l) has the corners c = k, k + 1 and d = l, l + 1. */
   const size_t w = (size_t)nk + 1, nc = w * ((size_t)nl + 1);
   double *f1 = scratch, *fxx = scratch + nc, *fyy = scratch + 2 * nc, *fxy = scratch + 3 * nc;
   for (int d = 0; d <= nl; ++d) {
     double t = (d - 0.5) * dy;
     for (int c = 0; c <= nk; ++c) {
       size_t i = (size_t)c + w * (size_t)d;
-      corner((c - 0.5) * dx, t, &f1[i], &fxx[i], &fyy[i], &fxy[i]);
+      corner(x0 + (c - 0.5) * dx, t, &f1[i], &fxx[i], &fyy[i], &fxy[i]);
     }
   }
   const double cz = 1.0 / (WR_PI * m->estar), ct = 1.0 / (WR_PI * m->G);
@@ -116,7 +121,9 @@ void wr_infl_table(const wr_material *m, int nk, int nl, double dx, double dy, d
       ixy -= fxy[mp];
       ixy += fxy[mm];
       size_t o = (size_t)k + (size_t)nk * (size_t)l;
-      zz[o] = cz * i1;
+      if (zz != NULL) {
+        zz[o] = cz * i1;
+      }
       xx[o] = ct * ((1.0 - m->nu) * i1 + m->nu * ixx);
       yy[o] = ct * ((1.0 - m->nu) * i1 + m->nu * iyy);
       xy[o] = ct * m->nu * ixy;

@@ -33,4 +33,9 @@ void wr_infl_eval(const wr_material *m, double X, double Y, double dx, double dy
 void wr_infl_table(const wr_material *m, int nk, int nl, double dx, double dy, double *zz,
                    double *xx, double *yy, double *xy, double *scratch);
 
+/* The same at the offsets (x0 + k dx, l dy), 0 <= k < nk, 0 <= l < nl (no symmetry in k unless
+ * x0 = 0: wr_infl_table is x0 = 0); zz may be NULL (not wanted).  Same scratch size. */
+void wr_infl_table_x(const wr_material *m, double x0, int nk, int nl, double dx, double dy,
+                     double *zz, double *xx, double *yy, double *xy, double *scratch);
+
 #endif

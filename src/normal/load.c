@@ -122,6 +122,7 @@ void wr_load_options_default(wr_load_options *o) {
   o->hertz_nstrip = 48;
   o->kp_epsilon = 0.55;
   o->exact_element = 0.2e-3;
+  o->exact_rolling_step = 0.0;
   o->vertical_only = 0;
   o->equal_wheel_loads = 0;
 }
@@ -141,7 +142,9 @@ wr_status wr_load_alloc(wr_geom *g, const wr_material *m, const wr_load_options 
       o->hertz_nstrip < 1 || o->hertz_nstrip > WR_STRIPS_MAX || !(m->estar > 0.0) ||
       !(o->kp_epsilon > 0.0 && o->kp_epsilon <= 1.0) ||
       (o->vertical_only != 0 && o->equal_wheel_loads != 0) ||
-      (o->model == WR_NORMAL_EXACT && !(o->exact_element >= 1e-6 && o->exact_element <= 0.01))) {
+      (o->model == WR_NORMAL_EXACT && !(o->exact_element >= 1e-6 && o->exact_element <= 0.01)) ||
+      !(o->exact_rolling_step >= 0.0) ||
+      (o->exact_rolling_step > 0.0 && !(o->exact_rolling_step <= o->exact_element))) {
     return WR_EDOM;
   }
   if (o->model != WR_NORMAL_HERTZ && o->model != WR_NORMAL_MULTI_HERTZ &&
@@ -205,6 +208,9 @@ static wr_status exact_grid(const wr_load *L, int k, int j, const wr_patch *ap) 
   }
   if (ex->ws[k][j] == NULL) {
     st = wr_exact_alloc(nx, ny, dx, dx, &L->mat, WR_EXACT_ESTIMATE, &ex->ws[k][j]);
+    if (st == WR_OK && L->opt.exact_rolling_step > 0.0) {
+      st = wr_exact_set_rolling_step(ex->ws[k][j], L->opt.exact_rolling_step);
+    }
   } else {
     st = wr_exact_resize(ex->ws[k][j], nx, ny);
   }

@@ -12,7 +12,11 @@
  * +x).  Hence s = w + B q with the Toeplitz operator
  *     B(k, l) = (A(k dx, l dy) - A((k + 1) dx, l dy)) / dx,
  * applied with zero-padded FFTs like A_zz (exact_norm.c).  Rigid slip
- * w = (xi - phi y, eta + phi x) at the element centre.
+ * w = (xi - phi y, eta + phi x) at the element centre.  With a rolling step
+ * dq < dx (CONTACT's DQ, wr_exact_set_rolling_step) the upstream displacement
+ * is that of the grid shifted by dq: B(k, l) = (A(k dx, l dy) - A(k dx + dq,
+ * l dy)) / dq (Kalker's transient formulation at steady state); the model
+ * problem of the solver below keeps the upstream-element difference.
  *
  * Conditions per element with traction bound g_I = mu p_I > 0:
  *     |q_I| <= g_I,  s_I = 0 if |q_I| < g_I,  q_I = -g_I s_I / |s_I| if s_I != 0,

@@ -363,7 +363,8 @@ int main(void) {
         "V = 2 m/s, mu = 0.3, 1000 runs",
         o.cases == 15u && o.normal == 31u && o.tangential == 127u && o.load == 20e3 &&
             o.E == 2.1e11 && o.nu == 0.28 && o.speed == 2.0 && o.mu == 0.3 &&
-            o.timing_runs == 1000 && o.exact_timing_runs == 20 && o.exact_element == 0.2e-3);
+            o.timing_runs == 1000 && o.exact_timing_runs == 20 && o.exact_element == 0.2e-3 &&
+            o.exact_rolling_step == 0.0);
   o.cases = 3u;  /* case A-1 here; case A-2 has its own checks */
   o.normal = 15u; /* the exact model has its own checks */
   o.timing_runs = 2;

@@ -189,6 +189,8 @@ int main(void) {
     check_usage_error("manchester --case B1", "B1");
     check_usage_error("manchester --normal exakt", "exakt");
     check_usage_error("manchester --element 0", "--element");
+    check_usage_error("manchester --rolling-step 0", "--rolling-step");
+    check_usage_error("manchester --rolling-step 0.3", "exceeds the element size");
     check_usage_error("manchester --exact-runs -1", "--exact-runs");
     check_usage_error("manchester --runs 1.5", "--runs");
     check_usage_error("manchester --frob", "--frob");

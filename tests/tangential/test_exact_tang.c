@@ -58,35 +58,55 @@ static wr_exact *hertz_ws(double a, double b, double N, int nx, int ny, double f
 static void test_bruteforce(void) {
   const int nx = 11, ny = 8;
   const double dx = 0.4e-3, dy = 0.25e-3;
+  /* rolling steps: the default dx, and shorter ones (shifted coefficients);
+   * 0.5 puts the upstream point on an element edge */
+  const double frac[3] = {1.0, 0.5, 0.3};
   wr_exact *ws;
   wr_exact_alloc(nx, ny, dx, dy, &mat, WR_EXACT_ESTIMATE, &ws);
+  CHECK_NEAR("default rolling step = dx [m]", wr_exact_rolling_step(ws), dx, 0.0);
   double qx[88], qy[88], sx[88], sy[88];
   srand(3);
   for (int i = 0; i < nx * ny; ++i) {
     qx[i] = 1e8 * (rand() / (double)RAND_MAX - 0.5);
     qy[i] = 1e8 * (rand() / (double)RAND_MAX - 0.5);
   }
-  wr_exact_conv_tang(ws, qx, qy, sx, sy);
-  double emax = 0.0, smax = 0.0;
-  for (int i = 0; i < nx; ++i) {
-    for (int j = 0; j < ny; ++j) {
-      double bx = 0.0, by = 0.0;
-      for (int k = 0; k < nx; ++k) {
-        for (int l = 0; l < ny; ++l) {
-          wr_infl a0, a1;
-          wr_infl_eval(&mat, (i - k) * dx, (j - l) * dy, dx, dy, &a0);
-          wr_infl_eval(&mat, (i + 1 - k) * dx, (j - l) * dy, dx, dy, &a1);
-          double q1 = qx[k + nx * l], q2 = qy[k + nx * l];
-          bx += ((a0.xx - a1.xx) * q1 + (a0.xy - a1.xy) * q2) / dx;
-          by += ((a0.xy - a1.xy) * q1 + (a0.yy - a1.yy) * q2) / dx;
+  for (int f = 0; f < 3; ++f) {
+    const double dq = frac[f] * dx;
+    CHECK_STATUS("set the rolling step", wr_exact_set_rolling_step(ws, dq), WR_OK);
+    wr_exact_conv_tang(ws, qx, qy, sx, sy);
+    double emax = 0.0, smax = 0.0;
+    for (int i = 0; i < nx; ++i) {
+      for (int j = 0; j < ny; ++j) {
+        double bx = 0.0, by = 0.0;
+        for (int k = 0; k < nx; ++k) {
+          for (int l = 0; l < ny; ++l) {
+            wr_infl a0, a1;
+            wr_infl_eval(&mat, (i - k) * dx, (j - l) * dy, dx, dy, &a0);
+            wr_infl_eval(&mat, (i - k) * dx + dq, (j - l) * dy, dx, dy, &a1);
+            double q1 = qx[k + nx * l], q2 = qy[k + nx * l];
+            bx += ((a0.xx - a1.xx) * q1 + (a0.xy - a1.xy) * q2) / dq;
+            by += ((a0.xy - a1.xy) * q1 + (a0.yy - a1.yy) * q2) / dq;
+          }
         }
+        emax = fmax(emax, fmax(fabs(bx - sx[i + nx * j]), fabs(by - sy[i + nx * j])));
+        smax = fmax(smax, fmax(fabs(bx), fabs(by)));
       }
-      emax = fmax(emax, fmax(fabs(bx - sx[i + nx * j]), fabs(by - sy[i + nx * j])));
-      smax = fmax(smax, fmax(fabs(bx), fabs(by)));
     }
+    char what[160];
+    snprintf(what, sizeof what,
+             "steady-rolling slip operator, dq = %.1f dx: FFT vs O(N^2) direct sum, "
+             "max|diff|/max|s|",
+             frac[f]);
+    CHECK_NEAR(what, emax / smax, 0.0, 1e-12);
   }
-  CHECK_NEAR("steady-rolling slip operator: FFT vs O(N^2) direct sum, max|diff|/max|s|",
-             emax / smax, 0.0, 1e-12);
+  /* the step survives a resize (the kernels are remade with it) */
+  wr_exact_resize(ws, 12, 9);
+  CHECK_NEAR("rolling step kept over a resize [m]", wr_exact_rolling_step(ws), 0.3 * dx, 0.0);
+  CHECK_STATUS("rolling step 0: EDOM", wr_exact_set_rolling_step(ws, 0.0), WR_EDOM);
+  CHECK_STATUS("rolling step > dx: EDOM", wr_exact_set_rolling_step(ws, 1.01 * dx), WR_EDOM);
+  CHECK_STATUS("rolling step NaN: EDOM", wr_exact_set_rolling_step(ws, NAN), WR_EDOM);
+  CHECK_STATUS("rolling step, NULL: EINVAL", wr_exact_set_rolling_step(NULL, dx), WR_EINVAL);
+  CHECK("rolling step of NULL: NaN", isnan(wr_exact_rolling_step(NULL)));
   wr_exact_free(ws);
 }
 
@@ -168,13 +188,14 @@ static void test_creep_curve(void) {
 }
 
 /* ---- 3, 6 ---- */
-static double spin_case(int n, double w_offset, wr_exact_tang *t) {
+static double spin_case(int n, double w_offset, double dq_frac, wr_exact_tang *t) {
   const double a = 8e-3, b = 4e-3, N = 82e3, mu = 0.3, eta = -6.25e-4, phi = 0.625;
   wr_exact *ws = hertz_ws(a, b, N, n, n, 1.0);
   ws->w_offset = w_offset;
+  wr_exact_set_rolling_step(ws, dq_frac * ws->dx);
   wr_status st = wr_exact_tang_solve(ws, 0.0, eta, phi, mu, NULL, t);
   double F = st == WR_OK ? t->fy / (mu * N) : NAN;
-  if (n == 40 && w_offset == 0.0) {
+  if (n == 40 && w_offset == 0.0 && dq_frac == 1.0) {
     CHECK_STATUS("eta + phi 40x40 solve", st, WR_OK);
     CHECK_NEAR("eta + phi on a symmetric patch: Fx = 0 (/ mu N)", t->fx / (mu * N), 0.0, 1e-6);
     wr_exact_tang tm;
@@ -187,50 +208,55 @@ static double spin_case(int n, double w_offset, wr_exact_tang *t) {
 }
 
 static void test_spin(void) {
-  /* Kalker's discretisation (rigid slip at the element centre, w_offset 0) and
-   * the variant with the rigid slip at the midpoint of the displacement
-   * difference (w_offset 0.5), on 40^2, 80^2, 160^2 over the ellipse's
-   * bounding box. */
+  /* Three discretisations on 40^2, 80^2, 160^2 over the ellipse's bounding box
+   * (dx = 2a/n = 2 dy): Kalker's (rigid slip at the element centre, rolling
+   * step dx), the variant with the rigid slip at the midpoint of the
+   * displacement difference (w_offset 0.5), and Kalker's with the rolling step
+   * dq = dx/2 (= dy; 0.2 mm on 40^2). */
   const int ns[3] = {40, 80, 160};
-  const double off[2] = {0.0, 0.5};
-  double F[2][3], R[2];
-  for (int v = 0; v < 2; ++v) {
+  const double off[3] = {0.0, 0.5, 0.0}, dqf[3] = {1.0, 1.0, 0.5};
+  double F[3][3], R[3];
+  for (int v = 0; v < 3; ++v) {
     for (int k = 0; k < 3; ++k) {
       wr_exact_tang t;
-      F[v][k] = spin_case(ns[k], off[v], &t);
-      printf("  eta + phi, w at x + %.1f dx, %3dx%-3d: Fy/(mu N) = %.5f  Mz = %.3f N m  (%d it)\n",
-             off[v], ns[k], ns[k], F[v][k], t.mz, t.iter);
+      F[v][k] = spin_case(ns[k], off[v], dqf[v], &t);
+      printf(
+          "  eta + phi, w at x + %.1f dx, dq = %.1f dx, %3dx%-3d: Fy/(mu N) = %.5f  "
+          "Mz = %.3f N m  (%d it)\n",
+          off[v], dqf[v], ns[k], ns[k], F[v][k], t.mz, t.iter);
     }
     R[v] = 2.0 * F[v][2] - F[v][1]; /* first-order Richardson from 80^2 and 160^2 */
-    printf(
-        "  w at x + %.1f dx: successive differences %.5f, %.5f; first-order extrapolation %.5f\n",
-        off[v], F[v][1] - F[v][0], F[v][2] - F[v][1], R[v]);
+    printf("  variant %d: successive differences %.5f, %.5f; first-order extrapolation %.5f\n", v,
+           F[v][1] - F[v][0], F[v][2] - F[v][1], R[v]);
   }
-  /* REFERENCES sec. 3 gives -0.6074 for 40x40 (CONTACT).  Kalker's scheme
-   * gives -0.593 here; it converges at first order (differences halve) to
-   * -0.625, which both variants reach (320^2: -0.6214 and -0.6263, docs).  No
-   * grid layout, pressure or evaluation point that we could justify gives
-   * -0.6074 at 40^2 (docs/exact.md, "The eta + phi case"), so the check stays
-   * at 3 % and the convergence is checked instead. */
-  CHECK_REL("eta + phi, 40x40: Fy/(mu N) vs CONTACT -0.6074 (3 %, see note)", F[0][0], -0.6074,
-            0.03);
-  for (int v = 0; v < 2; ++v) {
+  /* REFERENCES sec. 3 gives -0.6074 for 40x40 (CONTACT).  Kalker's scheme with
+   * dq = dx gives -0.593 here (the same scheme reproduces CONTACT's creep curve
+   * to 1e-4 above); with dq = dx/2 = 0.2 mm it gives -0.6059.  Which rolling
+   * step CONTACT's example used is not known to us: the dq = dx/2 match is a
+   * hypothesis, the default stays dx (docs/exact.md, "The eta + phi case"). */
+  CHECK_REL("eta + phi, 40x40, dq = dx: Fy/(mu N) vs CONTACT -0.6074 (3 %, see note)", F[0][0],
+            -0.6074, 0.03);
+  CHECK_REL("eta + phi, 40x40, dq = dx/2 = 0.2 mm: Fy/(mu N) vs CONTACT -0.6074 (1 %)", F[2][0],
+            -0.6074, 0.01);
+  for (int v = 0; v < 3; ++v) {
     char what[160];
-    snprintf(what, sizeof what,
-             "eta + phi, w at x + %.1f dx: Fy changes monotonically under refinement", off[v]);
+    snprintf(what, sizeof what, "eta + phi, variant %d: Fy changes monotonically under refinement",
+             v);
     CHECK(what, (F[v][1] - F[v][0]) * (F[v][2] - F[v][1]) > 0.0);
     snprintf(what, sizeof what,
-             "eta + phi, w at x + %.1f dx: first order, differences 80->160 / 40->80 in 0.3 .. 0.7",
-             off[v]);
+             "eta + phi, variant %d: first order, differences 80->160 / 40->80 in 0.3 .. 0.7", v);
     double q = (F[v][2] - F[v][1]) / (F[v][1] - F[v][0]);
     CHECK(what, q > 0.3 && q < 0.7);
   }
   CHECK(
-      "eta + phi: Kalker's scheme converges from below (|Fy| grows), the midpoint variant from "
-      "above",
-      F[0][0] > F[0][1] && F[0][1] > F[0][2] && F[1][0] < F[1][1] && F[1][1] < F[1][2]);
-  CHECK_REL("eta + phi: both variants extrapolate to the same limit (0.3 %)", R[0], R[1], 0.003);
-  CHECK_REL("eta + phi: extrapolated limit -0.625 (320^2 study, 0.3 %)", 0.5 * (R[0] + R[1]),
+      "eta + phi: Kalker's scheme (both rolling steps) converges from below (|Fy| grows), the "
+      "midpoint variant from above",
+      F[0][0] > F[0][1] && F[0][1] > F[0][2] && F[2][0] > F[2][1] && F[2][1] > F[2][2] &&
+          F[1][0] < F[1][1] && F[1][1] < F[1][2]);
+  CHECK_REL("eta + phi: the midpoint variant extrapolates to Kalker's limit (0.3 %)", R[1], R[0],
+            0.003);
+  CHECK_REL("eta + phi: dq = dx/2 extrapolates to Kalker's limit (0.3 %)", R[2], R[0], 0.003);
+  CHECK_REL("eta + phi: extrapolated limit -0.625 (320^2 study, 0.3 %)", (R[0] + R[1] + R[2]) / 3.0,
             -0.6252, 0.003);
 }
 

@@ -170,6 +170,45 @@ int main(void) {
     wr_load_free(B);
   }
 
+  /* ---- the rolling step option reaches every workspace ---- */
+  {
+    wr_load_options o;
+    wr_load_options_default(&o);
+    o.model = WR_NORMAL_EXACT;
+    o.exact_rolling_step = 0.1e-3;
+    wr_load *L = NULL;
+    CHECK_STATUS("load with a rolling step of 0.1 mm", wr_load_alloc(g, &mat, &o, &L), WR_OK);
+    double y, yaw;
+    wr_mb_position(WR_MB_A22, 16, &y, &yaw);
+    wr_rolling_options ro;
+    opts(&ro, WR_CREEP_EXACT);
+    wr_rolling_result rr;
+    int solved = L && !wr_is_error(wr_load_solve(L, y, yaw)) &&
+                 !wr_is_error(wr_rolling_solve(L, &mat, &ro, &rr));
+    CHECK("rolling step 0.1 mm: A2.2 step 16 solved", solved);
+    double dqmin = INFINITY, dqmax = 0.0, sat = 0.0;
+    for (int k = 0; solved && k < 2; ++k) {
+      for (int j = 0; j < wr_load_count(L, k); ++j) {
+        wr_exact *ws;
+        int warm;
+        const wr_patch *p = wr_load_patch(L, k, j);
+        if (p->fn > 0.0 && wr_load_exact(L, k, j, &ws, &warm) == WR_OK) {
+          dqmin = fmin(dqmin, wr_exact_rolling_step(ws));
+          dqmax = fmax(dqmax, wr_exact_rolling_step(ws));
+          sat = fmax(sat, hypot(rr.c[k][j].f.fx, rr.c[k][j].f.fy) / (mu * p->fn) - 1.0);
+        }
+      }
+    }
+    CHECK("rolling step 0.1 mm on every workspace", dqmin == 0.1e-3 && dqmax == 0.1e-3);
+    CHECK("rolling step 0.1 mm: |F| <= mu N on every patch (1e-6)", solved && sat <= 1e-6);
+    wr_load_free(L);
+    o.exact_rolling_step = 0.25e-3; /* beyond the 0.2 mm element */
+    CHECK_STATUS("rolling step above the element size: EDOM", wr_load_alloc(g, &mat, &o, &L),
+                 WR_EDOM);
+    o.exact_rolling_step = -1e-4;
+    CHECK_STATUS("negative rolling step: EDOM", wr_load_alloc(g, &mat, &o, &L), WR_EDOM);
+  }
+
   wr_geom_free(g);
   wr_profile_free(w);
   wr_profile_free(r);
