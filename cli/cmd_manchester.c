@@ -25,7 +25,8 @@ static const char usage[] =
     "                     fastsim, table, exact or all (default)\n"
     "  --element MM       exact models: element size of the boundary-element grid (default 0.2)\n"
     "  --rolling-step MM  exact creep: rolling step of the steady-rolling slip difference\n"
-    "                     (CONTACT's DQ), at most the element size (default: the element size)\n"
+    "                     (CONTACT's DQ), a tenth of the element size up to the element size\n"
+    "                     (default: the element size)\n"
     "  --speed M/S, --mu  case A-2: forward speed (default 2) and friction (default 0.3)\n"
     "  --wheel, --rail    profiles (file or standard name; default S1002 and UIC60-MB);\n"
     "                     --inclination 1:N applies to generated rails\n"
@@ -173,7 +174,8 @@ int cmd_manchester(int argc, char **argv) {
         return EXIT_USAGE;
       }
       if (!(x > 0.0 && x <= 10.0)) {
-        return cli_usage_error("manchester", "--rolling-step: a length in mm, > 0 and at most --element");
+        return cli_usage_error("manchester",
+                               "--rolling-step: a length in mm, from a tenth of --element up to it");
       }
       mo.exact_rolling_step = x * 1e-3;
     } else if (cli_flag(argv, i, "--no-plot")) {
@@ -189,6 +191,11 @@ int cmd_manchester(int argc, char **argv) {
   }
   if (mo.exact_rolling_step > mo.exact_element) {
     return cli_usage_error("manchester", "--rolling-step %g mm exceeds the element size %g mm",
+                           mo.exact_rolling_step * 1e3, mo.exact_element * 1e3);
+  }
+  if (mo.exact_rolling_step > 0.0 && mo.exact_rolling_step < 0.1 * mo.exact_element) {
+    return cli_usage_error("manchester",
+                           "--rolling-step %g mm is below a tenth of the element size %g mm",
                            mo.exact_rolling_step * 1e3, mo.exact_element * 1e3);
   }
   wr_error err;

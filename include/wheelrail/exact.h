@@ -109,15 +109,16 @@ wr_status wr_exact_grid_for_patch(const wr_patch *p, double dx, double dy, doubl
  * creepage, moments), not the influence coefficients.  WR_EDOM if not finite. */
 wr_status wr_exact_set_centre(wr_exact *ws, double xc, double yc);
 
-/* Rolling step dq [m] of the steady-rolling slip (CONTACT's DQ), 0 < dq <= dx
+/* Rolling step dq [m] of the steady-rolling slip (CONTACT's DQ), dx/10 <= dq <= dx
  * (else WR_EDOM; WR_EINVAL for NULL or a workspace without a grid).  The slip
  * is s_I = w_I + (u_I - u'_I)/dq with u' the displacement of the same tractions
  * on the grid shifted upstream by dq (Kalker's transient formulation at steady
  * state; the coefficients at the shifted offsets come from the element
  * formula).  dq = dx, the default and Kalker's choice, is the difference with
  * the upstream element; smaller steps move the difference towards the element
- * centre (and need more iterations: about 1x at dq = dx/2, 3x at dx/4, 15x at
- * dx/10 on 40 x 40).  Kept over wr_exact_resize; invalidates the tangential
+ * centre (and need more iterations: about 1x at dq = dx/2, 3x at dx/4, 14x at
+ * dx/10 on 40 x 40, beyond the default iteration limit; below dx/10 the solver
+ * stalls and the difference loses precision, hence the bound).  Kept over wr_exact_resize; invalidates the tangential
  * warm start.  See docs/exact.md, "The rolling step". */
 wr_status wr_exact_set_rolling_step(wr_exact *ws, double dq);
 double wr_exact_rolling_step(const wr_exact *ws); /* [m]; NaN for NULL */

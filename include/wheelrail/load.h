@@ -66,7 +66,8 @@ typedef struct wr_load_options {
                               wheel's tread and flange by elasticity; not with vertical_only
                               (WR_EDOM); default 0 */
   /* exact creep: rolling step dq of the steady-rolling slip (wr_exact_set_rolling_step),
-   * 0 < dq <= exact_element [m]; default 0: the element size (Kalker's scheme) */
+   * exact_element/10 <= dq <= exact_element [m]; default 0: the element size (Kalker's
+   * scheme) */
   double exact_rolling_step;
 } wr_load_options;
 

@@ -59,8 +59,8 @@ typedef struct wr_mb_options {
   int exact_timing_runs; /* the same for combinations with an exact model, at most timing_runs;
                             default 20 */
   double exact_element;  /* exact models: element size [m]; default 0.2e-3 */
-  /* exact creep: rolling step dq [m], 0 < dq <= exact_element; default 0: the element size
-   * (wr_exact_set_rolling_step) */
+  /* exact creep: rolling step dq [m], exact_element/10 <= dq <= exact_element; default 0:
+   * the element size (wr_exact_set_rolling_step) */
   double exact_rolling_step;
   wr_wheelset_params ws;              /* default: the benchmark's */
   wr_track_params tr;                 /* default: the benchmark's */

@@ -413,10 +413,11 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
     return wr_error_set(err, WR_EDOM, NULL, 0, "exact element size %g m out of range (1e-6 ... 1e-2)",
                         o->exact_element);
   }
-  if (!(o->exact_rolling_step >= 0.0 && o->exact_rolling_step <= o->exact_element)) {
+  if (!(o->exact_rolling_step == 0.0 || (o->exact_rolling_step >= 0.1 * o->exact_element &&
+                                          o->exact_rolling_step <= o->exact_element))) {
     return wr_error_set(err, WR_EDOM, NULL, 0,
-                        "exact rolling step %g m out of range (0 = the element size, else at most "
-                        "the element size %g m)",
+                        "exact rolling step %g m out of range (0 = the element size, else a tenth "
+                        "of the element size %g m up to the element size)",
                         o->exact_rolling_step, o->exact_element);
   }
   wr_status st = wr_mkdir_p(dir, err);

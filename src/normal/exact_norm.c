@@ -401,7 +401,7 @@ wr_status wr_exact_set_rolling_step(wr_exact *ws, double dq) {
   if (ws == NULL) {
     return WR_EINVAL;
   }
-  if (!(dq > 0.0 && dq <= ws->dx)) {
+  if (!(dq >= 0.1 * ws->dx && dq <= ws->dx)) {
     return WR_EDOM;
   }
   if (ws->nx == 0) {

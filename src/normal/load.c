@@ -144,7 +144,8 @@ wr_status wr_load_alloc(wr_geom *g, const wr_material *m, const wr_load_options 
       (o->vertical_only != 0 && o->equal_wheel_loads != 0) ||
       (o->model == WR_NORMAL_EXACT && !(o->exact_element >= 1e-6 && o->exact_element <= 0.01)) ||
       !(o->exact_rolling_step >= 0.0) ||
-      (o->exact_rolling_step > 0.0 && !(o->exact_rolling_step <= o->exact_element))) {
+      (o->exact_rolling_step > 0.0 && !(o->exact_rolling_step <= o->exact_element &&
+                                        o->exact_rolling_step >= 0.1 * o->exact_element))) {
     return WR_EDOM;
   }
   if (o->model != WR_NORMAL_HERTZ && o->model != WR_NORMAL_MULTI_HERTZ &&
@@ -208,11 +209,12 @@ static wr_status exact_grid(const wr_load *L, int k, int j, const wr_patch *ap) 
   }
   if (ex->ws[k][j] == NULL) {
     st = wr_exact_alloc(nx, ny, dx, dx, &L->mat, WR_EXACT_ESTIMATE, &ex->ws[k][j]);
-    if (st == WR_OK && L->opt.exact_rolling_step > 0.0) {
-      st = wr_exact_set_rolling_step(ex->ws[k][j], L->opt.exact_rolling_step);
-    }
   } else {
     st = wr_exact_resize(ex->ws[k][j], nx, ny);
+  }
+  if (st == WR_OK && L->opt.exact_rolling_step > 0.0) {
+    /* on every grid (a no-op when set): a failed set (ENOMEM) is retried next time */
+    st = wr_exact_set_rolling_step(ex->ws[k][j], L->opt.exact_rolling_step);
   }
   if (st != WR_OK) {
     return st;

@@ -191,6 +191,7 @@ int main(void) {
     check_usage_error("manchester --element 0", "--element");
     check_usage_error("manchester --rolling-step 0", "--rolling-step");
     check_usage_error("manchester --rolling-step 0.3", "exceeds the element size");
+    check_usage_error("manchester --rolling-step 0.01", "below a tenth");
     check_usage_error("manchester --exact-runs -1", "--exact-runs");
     check_usage_error("manchester --runs 1.5", "--runs");
     check_usage_error("manchester --frob", "--frob");

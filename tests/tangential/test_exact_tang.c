@@ -103,6 +103,9 @@ static void test_bruteforce(void) {
   wr_exact_resize(ws, 12, 9);
   CHECK_NEAR("rolling step kept over a resize [m]", wr_exact_rolling_step(ws), 0.3 * dx, 0.0);
   CHECK_STATUS("rolling step 0: EDOM", wr_exact_set_rolling_step(ws, 0.0), WR_EDOM);
+  CHECK_STATUS("rolling step below dx/10: EDOM", wr_exact_set_rolling_step(ws, 0.099 * dx),
+               WR_EDOM);
+  CHECK_STATUS("rolling step dx/10: OK", wr_exact_set_rolling_step(ws, 0.1 * dx), WR_OK);
   CHECK_STATUS("rolling step > dx: EDOM", wr_exact_set_rolling_step(ws, 1.01 * dx), WR_EDOM);
   CHECK_STATUS("rolling step NaN: EDOM", wr_exact_set_rolling_step(ws, NAN), WR_EDOM);
   CHECK_STATUS("rolling step, NULL: EINVAL", wr_exact_set_rolling_step(NULL, dx), WR_EINVAL);

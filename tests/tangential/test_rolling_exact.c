@@ -205,6 +205,9 @@ int main(void) {
     o.exact_rolling_step = 0.25e-3; /* beyond the 0.2 mm element */
     CHECK_STATUS("rolling step above the element size: EDOM", wr_load_alloc(g, &mat, &o, &L),
                  WR_EDOM);
+    o.exact_rolling_step = 0.01e-3; /* below a tenth of the element */
+    CHECK_STATUS("rolling step below a tenth of the element size: EDOM",
+                 wr_load_alloc(g, &mat, &o, &L), WR_EDOM);
     o.exact_rolling_step = -1e-4;
     CHECK_STATUS("negative rolling step: EDOM", wr_load_alloc(g, &mat, &o, &L), WR_EDOM);
   }
