@@ -13,6 +13,10 @@
  *    setup (wr_exact_alloc with FFTW wisdom present), normal and tangential
  *    solve (cold), and "warm": both solves again from the previous solution
  *    after perturbing the force by 1 % and the creepages by 5 %.
+ * 1b. The rolling step (wr_exact_set_rolling_step, CONTACT's DQ) on the
+ *    6 x 5 mm tread patch of 1.: the time of switching the step (the shifted
+ *    influence table and three kernel spectra) and of the tangential solve
+ *    (cold) at dq = dx, dx/2, dx/4.
  * 2. A Manchester A-2.2-like sweep: S1002 wheels on UIC60 rails (the default
  *    profiles of bench/geometry), y = 0 ... 10 mm in 0.5 mm steps, no yaw,
  *    54.5 kN per wheel (REFERENCES sec. 6 vehicle: 44.5 t on 8 wheels), both
@@ -138,6 +142,60 @@ static void per_patch(int reps, const wr_material *mat) {
   free(tn);
   free(tt);
   free(tw);
+}
+
+/* ---- 1b. rolling step ------------------------------------------------------- */
+
+static void rolling_step(int reps, const wr_material *mat) {
+  const double a = 6e-3, b = 5e-3, fn = 55e3, dx = 0.2e-3, mu = 0.3;
+  const double frac[3] = {1.0, 0.5, 0.25};
+  wr_hertz hz;
+  double A, B;
+  hertz_curv(a, b, fn, mat->estar, &A, &B);
+  wr_hertz_solve(A, B, fn, mat->estar, &hz);
+  static wr_patch pa;
+  wr_hertz_fill_patch(&hz, 64, 0.0, 0.0, &pa);
+  int nx, ny;
+  double xc, yc;
+  wr_exact_grid_for_patch(&pa, dx, dx, 0.1, 2, &nx, &ny, &xc, &yc);
+  wr_exact *ws = NULL;
+  wr_exact_alloc(nx, ny, dx, dx, mat, 0, &ws);
+  wr_exact_set_centre(ws, xc, yc);
+  double *h = malloc(sizeof(double) * (size_t)(nx * ny));
+  double *tset = malloc(sizeof(double) * (size_t)reps), *tt = malloc(sizeof(double) * (size_t)reps);
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      double x = wr_exact_x(ws, i), y = wr_exact_y(ws, j);
+      h[i + nx * j] = A * x * x + B * y * y;
+    }
+  }
+  wr_exact_normal rn;
+  wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, fn, NULL, &rn);
+  printf("# 1b. rolling step dq on the tread 6 x 5 mm patch (%dx%d grid), ms (median of %d)\n", nx,
+         ny, reps);
+  printf("%-10s %10s %10s %4s %10s\n", "dq", "set step", "tang", "it", "Fx/(mu N)");
+  for (int f = 0; f < 3; ++f) {
+    wr_exact_tang rt;
+    for (int r = 0; r < reps; ++r) {
+      /* switch away and back, timing the switch to this step */
+      wr_exact_set_rolling_step(ws, frac[(f + 1) % 3] * dx);
+      double t0 = bench_cpu_now();
+      wr_exact_set_rolling_step(ws, frac[f] * dx);
+      double t1 = bench_cpu_now();
+      wr_exact_tang_solve(ws, 1e-3, 5e-4, 0.2, mu, NULL, &rt);
+      double t2 = bench_cpu_now();
+      tset[r] = t1 - t0;
+      tt[r] = t2 - t1;
+    }
+    char name[16];
+    snprintf(name, sizeof name, "%.2f dx", frac[f]);
+    printf("%-10s %10.3f %10.2f %4d %10.5f\n", name, med(tset, reps), med(tt, reps), rt.iter,
+           rt.fx / (mu * fn));
+  }
+  free(h);
+  free(tset);
+  free(tt);
+  wr_exact_free(ws);
 }
 
 /* ---- 2. Manchester A-2.2-like sweep ---------------------------------------- */
@@ -404,6 +462,7 @@ int main(int argc, char **argv) {
   wr_material mat;
   wr_material_init(&mat, 2.0 * 82e9 * 1.28, 0.28);
   per_patch(reps, &mat);
+  rolling_step(reps, &mat);
   manchester(reps, &mat, verbose);
   return 0;
 }
