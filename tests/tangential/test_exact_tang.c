@@ -19,7 +19,11 @@
  *  6. Odd symmetry F(-w) = -F(w); Fx = 0 for eta + phi on a symmetric patch.
  *  7. Convergence of Fx under refinement (24x22 -> 48x44 -> 96x88).
  *  8. The adhesion area is at the leading edge, the slip area at the trailing
- *     edge; tractions obey |q| <= mu p and q = -mu p s/|s| in slip.
+ *     edge; tractions obey |q| <= mu p and q = -mu p s/|s| in slip.  For the
+ *     eta + phi case (slip in two directions), at tol 1e-9, Kalker's discrete
+ *     conditions with the slip recomputed from the final traction (s = w + B q,
+ *     not the solver's map): s = 0 in adhesion, q = -mu p s/|s| in slip, |q| <=
+ *     mu p, for dq = dx and dx/2.
  *  9. Warm start, and every error code. */
 #include <math.h>
 #include <stdio.h>
@@ -190,7 +194,46 @@ static void test_creep_curve(void) {
   wr_exact_free(ws);
 }
 
-/* ---- 3, 6 ---- */
+/* ---- 3, 6, 8 ---- */
+/* Kalker's discrete conditions checked independently of the solver's map: the
+ * slip recomputed from the final traction, s = w + B q (FFT operator checked
+ * against the O(N^2) sum in 1.), rigid slip at the element centres.  Returns
+ * the largest adhesion slip relative to the largest slip, the largest
+ * direction error in slip and the largest excess of |q| over mu p / (mu p0). */
+static void kkt(wr_exact *ws, double eta, double phi, double mu, double out[3]) {
+  const int nx = ws->nx, ny = ws->ny;
+  const size_t n = (size_t)nx * (size_t)ny;
+  double *sx = malloc(n * sizeof *sx), *sy = malloc(n * sizeof *sy);
+  const double *p = wr_exact_pressure(ws), *qx = wr_exact_traction_x(ws),
+               *qy = wr_exact_traction_y(ws);
+  const unsigned char *st = wr_exact_state(ws);
+  wr_exact_conv_tang(ws, qx, qy, sx, sy);
+  double sadh = 0.0, smax = 0.0, dir = 0.0, over = 0.0, pmax = 0.0;
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      size_t I = (size_t)i + (size_t)nx * (size_t)j;
+      if (!(p[I] > 0.0)) {
+        continue;
+      }
+      double wx = -phi * wr_exact_y(ws, j), wy = eta + phi * wr_exact_x(ws, i);
+      double s1 = sx[I] + wx, s2 = sy[I] + wy, sm = hypot(s1, s2), g = mu * p[I];
+      pmax = fmax(pmax, p[I]);
+      over = fmax(over, hypot(qx[I], qy[I]) - g);
+      if (st[I] == WR_EXACT_ADHESION) {
+        sadh = fmax(sadh, sm);
+      } else {
+        smax = fmax(smax, sm);
+        dir = fmax(dir, hypot(qx[I] / g + s1 / sm, qy[I] / g + s2 / sm));
+      }
+    }
+  }
+  out[0] = sadh / smax;
+  out[1] = dir;
+  out[2] = fmax(over, 0.0) / (mu * pmax);
+  free(sx);
+  free(sy);
+}
+
 static double spin_case(int n, double w_offset, double dq_frac, wr_exact_tang *t) {
   const double a = 8e-3, b = 4e-3, N = 82e3, mu = 0.3, eta = -6.25e-4, phi = 0.625;
   wr_exact *ws = hertz_ws(a, b, N, n, n, 1.0);
@@ -205,6 +248,30 @@ static double spin_case(int n, double w_offset, double dq_frac, wr_exact_tang *t
     wr_exact_tang_solve(ws, 0.0, -eta, -phi, mu, NULL, &tm);
     CHECK_REL("odd symmetry: Fy(-eta, -phi) = -Fy(eta, phi)", -tm.fy, t->fy, 1e-6);
     CHECK_REL("odd symmetry: Mz(-eta, -phi) = -Mz(eta, phi)", -tm.mz, t->mz, 1e-5);
+  }
+  if (n == 40 && w_offset == 0.0) {
+    /* 8. the discrete conditions at a tight tolerance, slip in two directions */
+    wr_exact_opts o;
+    wr_exact_opts_default(&o);
+    o.tol_tang = 1e-9;
+    o.maxit_tang = 2000;
+    wr_exact_tang tk;
+    char what[160];
+    snprintf(what, sizeof what, "eta + phi 40x40, dq = %.1f dx, tol 1e-9: solved", dq_frac);
+    CHECK_STATUS(what, wr_exact_tang_solve(ws, 0.0, eta, phi, mu, &o, &tk), WR_OK);
+    double r[3];
+    kkt(ws, eta, phi, mu, r);
+    printf("  eta + phi 40x40, dq = %.1f dx: adhesion slip / max slip %.2e, slip direction error "
+           "%.2e, bound excess %.2e (%d adhesion, %d slip)\n",
+           dq_frac, r[0], r[1], r[2], tk.nadh, tk.nslip);
+    snprintf(what, sizeof what, "eta + phi, dq = %.1f dx: s = 0 in adhesion (|s| / max |s|)",
+             dq_frac);
+    CHECK_NEAR(what, r[0], 0.0, 1e-6);
+    snprintf(what, sizeof what, "eta + phi, dq = %.1f dx: q = -mu p s/|s| in slip", dq_frac);
+    CHECK_NEAR(what, r[1], 0.0, 1e-6);
+    snprintf(what, sizeof what, "eta + phi, dq = %.1f dx: |q| <= mu p (/ mu p0)", dq_frac);
+    CHECK_NEAR(what, r[2], 0.0, 1e-12);
+    CHECK("eta + phi: adhesion and slip areas both present", tk.nadh > 0 && tk.nslip > 0);
   }
   wr_exact_free(ws);
   return F;
