@@ -261,9 +261,10 @@ static double spin_case(int n, double w_offset, double dq_frac, wr_exact_tang *t
     CHECK_STATUS(what, wr_exact_tang_solve(ws, 0.0, eta, phi, mu, &o, &tk), WR_OK);
     double r[3];
     kkt(ws, eta, phi, mu, r);
-    printf("  eta + phi 40x40, dq = %.1f dx: adhesion slip / max slip %.2e, slip direction error "
-           "%.2e, bound excess %.2e (%d adhesion, %d slip)\n",
-           dq_frac, r[0], r[1], r[2], tk.nadh, tk.nslip);
+    printf(
+        "  eta + phi 40x40, dq = %.1f dx: adhesion slip / max slip %.2e, slip direction error "
+        "%.2e, bound excess %.2e (%d adhesion, %d slip)\n",
+        dq_frac, r[0], r[1], r[2], tk.nadh, tk.nslip);
     snprintf(what, sizeof what, "eta + phi, dq = %.1f dx: s = 0 in adhesion (|s| / max |s|)",
              dq_frac);
     CHECK_NEAR(what, r[0], 0.0, 1e-6);
