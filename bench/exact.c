@@ -17,6 +17,10 @@
  *    6 x 5 mm tread patch of 1.: the time of switching the step (the shifted
  *    influence table and three kernel spectra) and of the tangential solve
  *    (cold) at dq = dx, dx/2, dx/4.
+ * 1c. Cost against the number of elements: the 6 mm circle (p0 1 GPa) of 1.
+ *    on n x n grids over 1.1 x the patch, n = 16 ... 256 (the element size
+ *    shrinks with n), same creepages; normal and tangential solve (cold),
+ *    iterations, and the time per element and iteration.
  * 2. A Manchester A-2.2-like sweep: S1002 wheels on UIC60 rails (the default
  *    profiles of bench/geometry), y = 0 ... 10 mm in 0.5 mm steps, no yaw,
  *    54.5 kN per wheel (REFERENCES sec. 6 vehicle: 44.5 t on 8 wheels), both
@@ -196,6 +200,51 @@ static void rolling_step(int reps, const wr_material *mat) {
   free(tset);
   free(tt);
   wr_exact_free(ws);
+}
+
+/* ---- 1c. cost against the number of elements -------------------------------- */
+
+static void scaling(int reps, const wr_material *mat) {
+  const double a = 6e-3, fn = 2.0 / 3.0 * PI * 36e-6 * 1e9, mu = 0.3;
+  double A, B;
+  hertz_curv(a, a, fn, mat->estar, &A, &B);
+  printf(
+      "# 1c. circle 6 mm on n x n grids over 1.1 x the patch, ms (median of %d; fewer for "
+      "n >= 128)\n",
+      reps);
+  printf("%5s %8s %8s %8s %4s %8s %4s %12s %12s\n", "n", "elems", "contact", "normal", "it", "tang",
+         "it", "norm ns/el/it", "tang ns/el/it");
+  for (int n = 16; n <= 256; n *= 2) {
+    int nr = n >= 128 ? (reps + 2) / 3 : reps;
+    double d = 2.2 * a / n;
+    wr_exact *ws = NULL;
+    wr_exact_alloc(n, n, d, d, mat, 0, &ws);
+    double *h = malloc(sizeof(double) * (size_t)(n * n));
+    double *tn = malloc(sizeof(double) * (size_t)nr), *tt = malloc(sizeof(double) * (size_t)nr);
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i) {
+        double x = wr_exact_x(ws, i), y = wr_exact_y(ws, j);
+        h[i + n * j] = A * x * x + B * y * y;
+      }
+    }
+    wr_exact_normal rn;
+    wr_exact_tang rt;
+    for (int r = 0; r < nr; ++r) {
+      double t0 = bench_cpu_now();
+      wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, fn, NULL, &rn);
+      double t1 = bench_cpu_now();
+      wr_exact_tang_solve(ws, 1e-3, 5e-4, 0.2, mu, NULL, &rt);
+      tt[r] = bench_cpu_now() - t1;
+      tn[r] = t1 - t0;
+    }
+    double mn = med(tn, nr), mt = med(tt, nr), ne = (double)n * n;
+    printf("%5d %8d %8d %8.2f %4d %8.2f %4d %12.1f %12.1f\n", n, n * n, rn.ncontact, mn, rn.iter,
+           mt, rt.iter, mn * 1e6 / (ne * rn.iter), mt * 1e6 / (ne * rt.iter));
+    free(h);
+    free(tn);
+    free(tt);
+    wr_exact_free(ws);
+  }
 }
 
 /* ---- 2. Manchester A-2.2-like sweep ---------------------------------------- */
@@ -463,6 +512,7 @@ int main(int argc, char **argv) {
   wr_material_init(&mat, 2.0 * 82e9 * 1.28, 0.28);
   per_patch(reps, &mat);
   rolling_step(reps, &mat);
+  scaling(reps, &mat);
   manchester(reps, &mat, verbose);
   return 0;
 }
