@@ -693,22 +693,26 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
   }
   if (st == WR_OK) {
     fprintf(rp, "## Computational time for 1000 runs\n\n");
-    fprintf(rp, "Each run solves the sub-case's 21 positions in order (rigid contact search, then the "
-                "loaded wheelset with the model); measured over %d runs and scaled to 1000 "
-                "(combinations with an exact model: over %d runs; element size %.3g mm, rolling "
-                "step %.3g mm).\n\n",
-            o->timing_runs, o->exact_timing_runs < o->timing_runs ? o->exact_timing_runs : o->timing_runs,
-            o->exact_element * 1e3,
-            (o->exact_rolling_step > 0.0 ? o->exact_rolling_step : o->exact_element) * 1e3);
-    fprintf(rp, "| sub-case | normal model | tangential model | time for 1000 runs [s] | per position [us] |\n|---|---|---|---|---|\n");
-    for (int c = 0; c < WR_MB_NCASES; ++c) {
-      for (int m = 0; m <= WR_NORMAL_EXACT; ++m) {
-        for (int t = 0; t <= WR_CREEP_NMODELS; ++t) {
-          if (isfinite(timings[c][m][t])) {
-            fprintf(rp, "| %s | %s | %s | %.3f | %.1f |\n", case_names[c],
-                    wr_normal_model_name((wr_normal_model)m),
-                    t == 0 ? "—" : wr_creep_model_name((wr_creep_model)(t - 1)), timings[c][m][t],
-                    timings[c][m][t] / (1000.0 * WR_MB_NPOS) * 1e6);
+    if (o->timing_runs == 0) {
+      fprintf(rp, "Not timed (timing runs 0: `--runs 0`).\n");
+    } else {
+      fprintf(rp, "Each run solves the sub-case's 21 positions in order (rigid contact search, then the "
+                  "loaded wheelset with the model); measured over %d runs and scaled to 1000 "
+                  "(combinations with an exact model: over %d runs; element size %.3g mm, rolling "
+                  "step %.3g mm).\n\n",
+              o->timing_runs, o->exact_timing_runs < o->timing_runs ? o->exact_timing_runs : o->timing_runs,
+              o->exact_element * 1e3,
+              (o->exact_rolling_step > 0.0 ? o->exact_rolling_step : o->exact_element) * 1e3);
+      fprintf(rp, "| sub-case | normal model | tangential model | time for 1000 runs [s] | per position [us] |\n|---|---|---|---|---|\n");
+      for (int c = 0; c < WR_MB_NCASES; ++c) {
+        for (int m = 0; m <= WR_NORMAL_EXACT; ++m) {
+          for (int t = 0; t <= WR_CREEP_NMODELS; ++t) {
+            if (isfinite(timings[c][m][t])) {
+              fprintf(rp, "| %s | %s | %s | %.3f | %.1f |\n", case_names[c],
+                      wr_normal_model_name((wr_normal_model)m),
+                      t == 0 ? "—" : wr_creep_model_name((wr_creep_model)(t - 1)), timings[c][m][t],
+                      timings[c][m][t] / (1000.0 * WR_MB_NPOS) * 1e6);
+            }
           }
         }
       }
