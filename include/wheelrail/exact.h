@@ -158,6 +158,9 @@ typedef struct wr_exact_normal {
   int ncontact;      /* number of elements in contact */
   int nedge;         /* contact elements on the grid boundary (first or last row or
                         column): > 0 means the potential area may cut the patch */
+  int ncut;          /* contact elements next to an excluded element (h = +inf, e.g.
+                        beyond the strips of wr_exact_gap_from_strips): > 0 means the
+                        patch is cut inside the grid */
   int iter;          /* CG iterations used */
   double resid;      /* last relative change sum|dp| / sum p */
 } wr_exact_normal;

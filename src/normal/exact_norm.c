@@ -603,7 +603,7 @@ static void normal_nan(wr_exact_normal *res) {
   res->fn = res->delta = res->area = res->p0 = res->x_p0 = res->y_p0 = NAN;
   res->resid = NAN;
   res->ncontact = 0;
-  res->nedge = 0;
+  res->nedge = res->ncut = 0;
   res->iter = 0;
 }
 
@@ -612,11 +612,14 @@ static void normal_finish(wr_exact *ws, const double *h, wr_exact_control ctl, d
   size_t n = (size_t)ws->nx * (size_t)ws->ny;
   double dA = ws->dx * ws->dy, sp = 0.0, sg = 0.0, pmax = 0.0;
   size_t imax = 0;
-  int nc = 0, ne = 0;
+  int nc = 0, ne = 0, ncut = 0;
+  const size_t nx = (size_t)ws->nx;
   for (size_t i = 0; i < n; ++i) {
     if (ws->p[i] > 0.0) {
-      int ix = (int)(i % (size_t)ws->nx), jy = (int)(i / (size_t)ws->nx);
+      int ix = (int)(i % nx), jy = (int)(i / nx);
       ne += ix == 0 || jy == 0 || ix == ws->nx - 1 || jy == ws->ny - 1;
+      ncut += (ix > 0 && h[i - 1] == INFINITY) || (ix < ws->nx - 1 && h[i + 1] == INFINITY) ||
+              (jy > 0 && h[i - nx] == INFINITY) || (jy < ws->ny - 1 && h[i + nx] == INFINITY);
       sp += ws->p[i];
       sg += h[i] + ws->u[i];
       nc++;
@@ -630,6 +633,7 @@ static void normal_finish(wr_exact *ws, const double *h, wr_exact_control ctl, d
   res->area = nc * dA;
   res->ncontact = nc;
   res->nedge = ne;
+  res->ncut = ncut;
   res->p0 = pmax;
   res->x_p0 = wr_exact_x(ws, (int)(imax % (size_t)ws->nx));
   res->y_p0 = wr_exact_y(ws, (int)(imax / (size_t)ws->nx));

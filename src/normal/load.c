@@ -279,7 +279,9 @@ static wr_status exact_solve(wr_load *L, int k, int j, const wr_strips *sp, wr_p
   if (st != WR_OK) {
     return st;
   }
-  return nr.nedge > 0 ? WR_EDGE : WR_OK;
+  /* at the grid boundary (widened by the caller) or cut where the strips end
+   * (sampled wider by the caller; reported as WR_EDGE if it stays cut) */
+  return nr.nedge > 0 || nr.ncut > 0 ? WR_EDGE : WR_OK;
 }
 
 static void empty_patch(wr_patch *p) {

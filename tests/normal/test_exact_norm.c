@@ -20,7 +20,8 @@
  *  9. Gap from strips and the wr_patch summary.
  * 10. Every error code of the module.
  * 11. Grid from an approximate patch (wr_exact_grid_for_patch): covers the
- *     patch, fills the FFT length; contact on the grid boundary (nedge).
+ *     patch, fills the FFT length; contact on the grid boundary (nedge);
+ *     contact next to excluded elements inside the grid (ncut).
  * 12. Re-gridding (wr_exact_resize): the same solution as a fresh workspace,
  *     buffers reused when shrinking, the solution discarded, errors. */
 #include <gsl/gsl_integration.h>
@@ -613,7 +614,20 @@ static void test_grid_for_patch(void) {
   CHECK_STATUS("exact normal on the fitted grid",
                wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, N_H, NULL, &r), WR_OK);
   CHECK("fitted grid: no contact on the grid boundary (nedge = 0)", r.nedge == 0);
+  CHECK("fitted grid, finite gap everywhere: not cut inside (ncut = 0)", r.ncut == 0);
   CHECK_REL("fitted grid: area vs pi a b (3 %: coarse edge elements)", r.area, hz.area, 0.03);
+  /* excluded rows beyond half the semi-axis b (as beyond the end of strips):
+   * the patch is cut inside the grid, reported by ncut, not by nedge */
+  for (int j = 0; j < ny; ++j) {
+    if (wr_exact_y(ws, j) - u0 > 0.5 * hz.b) {
+      for (int i = 0; i < nx; ++i) {
+        h[i + nx * j] = INFINITY;
+      }
+    }
+  }
+  wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, N_H, NULL, &r);
+  CHECK("rows excluded inside the patch: cut reported (ncut > 0), not at the grid boundary",
+        r.ncut > 0 && r.nedge == 0);
   wr_exact_free(ws);
   /* a grid of half the size cuts the patch: reported by nedge */
   wr_exact_alloc(nx / 2, ny / 2, dx, dy, &mat, WR_EXACT_ESTIMATE, &ws);
