@@ -56,17 +56,71 @@ void wr_geom_pose_init(pose *p, double sign, double y, double yaw, double zc, do
   p->ty = tan(sign * yaw);
 }
 
+/* s clamped to the wheel profile's range and its segment (hint updated). */
+static inline size_t wheel_segment(const side_data *sd, double *s, size_t *hint) {
+  const wr_profile *w = sd->wheel;
+  double L = w->s[w->n - 1];
+  if (*s < 0.0) {
+    *s = 0.0;
+  } else if (*s > L) {
+    *s = L;
+  }
+  size_t i = wr_profile_segment_near(w, *s, *hint);
+  *hint = i;
+  return i;
+}
+
+/* The silhouette angle theta of the wheel circle through the profile point
+ * with derivatives (y1, z1), (y2, z2) (needs y1 > 0): sin theta = S, cos theta
+ * = C and their derivatives along s.  0 when the yaw leaves no silhouette
+ * (|S| >= 1).  No yaw: the same numbers (sin theta = +-0 with the sign the
+ * general formulas give, cos theta = 1) without the divisions and the root. */
+static inline int sil_angle(const pose *p, double y1, double z1, double y2, double z2, double *S,
+                            double *dS, double *C, double *dC) {
+  if (p->ty == 0.0) {
+    *S = p->ty * -z1;
+    *dS = p->ty * -(y1 * z2 - z1 * y2);
+    *C = 1.0;
+    *dC = -*S * *dS;
+    return 1;
+  }
+  double u = -z1 / y1;                          /* N_q / N_r */
+  double du = -(y1 * z2 - z1 * y2) / (y1 * y1); /* d u / ds */
+  *S = p->ty * u;
+  *dS = p->ty * du;
+  if (!(fabs(*S) < 1.0)) {
+    return 0;
+  }
+  *C = sqrt(1.0 - *S * *S);
+  *dC = -*S * *dS / *C;
+  return 1;
+}
+
+/* The silhouette point (axial q, radius r, profile derivative y1, z1, angle
+ * S, dS, C, dC) in the wheelset frame (Yw, Zw) and in the side-local track
+ * frame with its derivative along s. */
+typedef struct sil_track {
+  double Yw, Zw, Y, Z, dY, dZ;
+} sil_track;
+
+static inline sil_track sil_to_track(const pose *p, double q, double r, double y1, double z1,
+                                     double S, double dS, double C, double dC) {
+  sil_track t;
+  t.Yw = q * p->cy + r * S * p->sy;
+  t.Zw = r * C;
+  double dYw = y1 * p->cy + (z1 * S + r * dS) * p->sy;
+  double dZw = z1 * C + r * dC;
+  t.Y = t.Yw * p->cr - t.Zw * p->sr + p->yl;
+  t.Z = t.Yw * p->sr + t.Zw * p->cr + p->zc;
+  t.dY = dYw * p->cr - dZw * p->sr;
+  t.dZ = dYw * p->sr + dZw * p->cr;
+  return t;
+}
+
 void wr_geom_sil_eval(const struct wr_geom *g, const side_data *sd, const pose *p, double s,
                       size_t *hint, sil_point *o) {
   const wr_profile *w = sd->wheel;
-  double L = w->s[w->n - 1];
-  if (s < 0.0) {
-    s = 0.0;
-  } else if (s > L) {
-    s = L;
-  }
-  size_t i = wr_profile_segment_near(w, s, *hint);
-  *hint = i;
+  size_t i = wheel_segment(sd, &s, hint);
   double y, z, y1, z1, y2, z2;
   wr_profile_eval_seg(w, i, s, &y, &z, &y1, &z1, &y2, &z2);
   double sp = sqrt(y1 * y1 + z1 * z1);
@@ -79,45 +133,29 @@ void wr_geom_sil_eval(const struct wr_geom *g, const side_data *sd, const pose *
   double q = sd->q0 + y, r = g->r0 + z;
   o->q = q;
   o->r = r;
-  if (!(y1 > 0.0)) { /* N_r = t_q <= 0: vertical or overhanging meridian */
+  double S, dS, C, dC;
+  /* N_r = t_q <= 0: vertical or overhanging meridian */
+  if (!(y1 > 0.0) || !sil_angle(p, y1, z1, y2, z2, &S, &dS, &C, &dC)) {
     o->ok = 0;
     return;
   }
-  double u = -z1 / y1;                          /* N_q / N_r */
-  double du = -(y1 * z2 - z1 * y2) / (y1 * y1); /* d u / ds */
-  double S = p->ty * u, dS = p->ty * du;
-  if (!(fabs(S) < 1.0)) {
-    o->ok = 0;
-    return;
-  }
-  double C = sqrt(1.0 - S * S), dC = -S * dS / C;
-  double Yw = q * p->cy + r * S * p->sy;
-  double Zw = r * C;
-  double dYw = y1 * p->cy + (z1 * S + r * dS) * p->sy;
-  double dZw = z1 * C + r * dC;
+  sil_track t = sil_to_track(p, q, r, y1, z1, S, dS, C, dC);
   o->ok = 1;
   o->sin_theta = S;
-  o->Yw = Yw;
-  o->Zw = Zw;
+  o->Yw = t.Yw;
+  o->Zw = t.Zw;
   o->lead = r * S * p->cy;
   o->xt = -q * p->sy + r * S * p->cy;
-  o->Y = Yw * p->cr - Zw * p->sr + p->yl;
-  o->Z = Yw * p->sr + Zw * p->cr + p->zc;
-  o->dY = dYw * p->cr - dZw * p->sr;
-  o->dZ = dYw * p->sr + dZw * p->cr;
+  o->Y = t.Y;
+  o->Z = t.Z;
+  o->dY = t.dY;
+  o->dZ = t.dZ;
 }
 
 int wr_geom_sil_cross(const struct wr_geom *g, const side_data *sd, const pose *p, double s,
                       size_t *hint, sil_point *o) {
   const wr_profile *w = sd->wheel;
-  double L = w->s[w->n - 1];
-  if (s < 0.0) {
-    s = 0.0;
-  } else if (s > L) {
-    s = L;
-  }
-  size_t i = wr_profile_segment_near(w, s, *hint);
-  *hint = i;
+  size_t i = wheel_segment(sd, &s, hint);
   double y, z, y1, z1, y2 = 0.0, z2 = 0.0;
   if (p->ty == 0.0) {
     wr_profile_eval_seg1(w, i, s, &y, &z, &y1, &z1); /* no yaw: no second derivatives needed */
@@ -131,37 +169,18 @@ int wr_geom_sil_cross(const struct wr_geom *g, const side_data *sd, const pose *
   double q = sd->q0 + y, r = g->r0 + z;
   o->q = q;
   o->r = r;
-  if (!(y1 > 0.0)) {
+  double S, dS, C, dC;
+  if (!(y1 > 0.0) || !sil_angle(p, y1, z1, y2, z2, &S, &dS, &C, &dC)) {
     o->ok = 0;
     return 0;
   }
-  double S, dS, C, dC;
-  if (p->ty == 0.0) {
-    /* no yaw: the same numbers (sin theta = +-0 with the sign the general
-     * formulas give, cos theta = 1) without the divisions and the root */
-    S = p->ty * -z1;
-    dS = p->ty * -(y1 * z2 - z1 * y2);
-    C = 1.0;
-    dC = -S * dS;
-  } else {
-    double u = -z1 / y1, du = -(y1 * z2 - z1 * y2) / (y1 * y1);
-    S = p->ty * u;
-    dS = p->ty * du;
-    if (!(fabs(S) < 1.0)) {
-      o->ok = 0;
-      return 0;
-    }
-    C = sqrt(1.0 - S * S);
-    dC = -S * dS / C;
-  }
-  double Yw = q * p->cy + r * S * p->sy, Zw = r * C;
-  double dYw = y1 * p->cy + (z1 * S + r * dS) * p->sy, dZw = z1 * C + r * dC;
+  sil_track t = sil_to_track(p, q, r, y1, z1, S, dS, C, dC);
   o->ok = 1;
   o->lead = r * S * p->cy;
-  o->Y = Yw * p->cr - Zw * p->sr + p->yl;
-  o->Z = Yw * p->sr + Zw * p->cr + p->zc;
-  o->dY = dYw * p->cr - dZw * p->sr;
-  o->dZ = dYw * p->sr + dZw * p->cr;
+  o->Y = t.Y;
+  o->Z = t.Z;
+  o->dY = t.dY;
+  o->dZ = t.dZ;
   return 1;
 }
 
@@ -179,45 +198,20 @@ static inline int sil_pos_first(const struct wr_geom *g, const side_data *sd, co
                                 double s, size_t *hint, sil_first *f, double *Y, double *Z,
                                 double *dY, double *dZ) {
   const wr_profile *w = sd->wheel;
-  double L = w->s[w->n - 1];
-  if (s < 0.0) {
-    s = 0.0;
-  } else if (s > L) {
-    s = L;
-  }
-  size_t i = wr_profile_segment_near(w, s, *hint);
-  *hint = i;
+  size_t i = wheel_segment(sd, &s, hint);
   double y, z, y1, z1, y2, z2;
   wr_profile_eval_seg(w, i, s, &y, &z, &y1, &z1, &y2, &z2);
-  if (!(y1 > 0.0)) {
+  /* as wr_geom_sil_eval, without the profile point's unit tangent and curvature */
+  double S, dS, C, dC;
+  if (!(y1 > 0.0) || !sil_angle(p, y1, z1, y2, z2, &S, &dS, &C, &dC)) {
     return 0;
   }
-  /* as wr_geom_sil_eval, without the profile point's unit tangent and curvature */
   double q = sd->q0 + y, r = g->r0 + z;
-  double S, dS, C, dC;
-  if (p->ty == 0.0) {
-    /* no yaw: the same numbers (sin theta = +-0 with the sign the general
-     * formulas give, cos theta = 1) without the divisions and the root */
-    S = p->ty * -z1;
-    dS = p->ty * -(y1 * z2 - z1 * y2);
-    C = 1.0;
-    dC = -S * dS;
-  } else {
-    double u = -z1 / y1, du = -(y1 * z2 - z1 * y2) / (y1 * y1);
-    S = p->ty * u;
-    dS = p->ty * du;
-    if (!(fabs(S) < 1.0)) {
-      return 0;
-    }
-    C = sqrt(1.0 - S * S);
-    dC = -S * dS / C;
-  }
-  double Yw = q * p->cy + r * S * p->sy, Zw = r * C;
-  double dYw = y1 * p->cy + (z1 * S + r * dS) * p->sy, dZw = z1 * C + r * dC;
-  *Y = Yw * p->cr - Zw * p->sr + p->yl;
-  *Z = Yw * p->sr + Zw * p->cr + p->zc;
-  *dY = dYw * p->cr - dZw * p->sr;
-  *dZ = dYw * p->sr + dZw * p->cr;
+  sil_track t = sil_to_track(p, q, r, y1, z1, S, dS, C, dC);
+  *Y = t.Y;
+  *Z = t.Z;
+  *dY = t.dY;
+  *dZ = t.dZ;
   *f = (sil_first){i, y1, z1, y2, z2, r, S, dS, C, dC};
   return 1;
 }
