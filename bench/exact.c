@@ -58,6 +58,18 @@ static void hertz_curv(double a, double b, double fn, double estar, double *A, d
        (4.0 * PI * estar);
 }
 
+/* The Hertzian gap A x^2 + B y^2 at the element centres of ws into h. */
+static void hertz_gap(const wr_exact *ws, double A, double B, double *h) {
+  int nx, ny;
+  wr_exact_grid(ws, &nx, &ny, NULL, NULL);
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      double x = wr_exact_x(ws, i), y = wr_exact_y(ws, j);
+      h[i + nx * j] = A * x * x + B * y * y;
+    }
+  }
+}
+
 static double med(double *v, int n) {
   return bench_median(v, (size_t)n) * 1e3;
 }
@@ -106,12 +118,7 @@ static void per_patch(int reps, const wr_material *mat) {
     }
     wr_exact_set_centre(ws, xc, yc);
     double *h = malloc(sizeof(double) * (size_t)(nx * ny));
-    for (int j = 0; j < ny; ++j) {
-      for (int i = 0; i < nx; ++i) {
-        double x = wr_exact_x(ws, i), y = wr_exact_y(ws, j);
-        h[i + nx * j] = A * x * x + B * y * y;
-      }
-    }
+    hertz_gap(ws, A, B, h);
     wr_exact_normal rn;
     wr_exact_tang rt;
     wr_exact_opts warm;
@@ -167,12 +174,7 @@ static void rolling_step(int reps, const wr_material *mat) {
   wr_exact_set_centre(ws, xc, yc);
   double *h = malloc(sizeof(double) * (size_t)(nx * ny));
   double *tset = malloc(sizeof(double) * (size_t)reps), *tt = malloc(sizeof(double) * (size_t)reps);
-  for (int j = 0; j < ny; ++j) {
-    for (int i = 0; i < nx; ++i) {
-      double x = wr_exact_x(ws, i), y = wr_exact_y(ws, j);
-      h[i + nx * j] = A * x * x + B * y * y;
-    }
-  }
+  hertz_gap(ws, A, B, h);
   wr_exact_normal rn;
   wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, fn, NULL, &rn);
   printf("# 1b. rolling step dq on the tread 6 x 5 mm patch (%dx%d grid), ms (median of %d)\n", nx,
@@ -221,12 +223,7 @@ static void scaling(int reps, const wr_material *mat) {
     wr_exact_alloc(n, n, d, d, mat, 0, &ws);
     double *h = malloc(sizeof(double) * (size_t)(n * n));
     double *tn = malloc(sizeof(double) * (size_t)nr), *tt = malloc(sizeof(double) * (size_t)nr);
-    for (int j = 0; j < n; ++j) {
-      for (int i = 0; i < n; ++i) {
-        double x = wr_exact_x(ws, i), y = wr_exact_y(ws, j);
-        h[i + n * j] = A * x * x + B * y * y;
-      }
-    }
+    hertz_gap(ws, A, B, h);
     wr_exact_normal rn;
     wr_exact_tang rt;
     for (int r = 0; r < nr; ++r) {

@@ -11,6 +11,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "hertz_ref.h"
+
 int wr_test_failures = 0;
 int wr_test_checks = 0;
 
@@ -129,4 +131,40 @@ int wr_test_count_tmp(const char *dir) {
   }
   closedir(d);
   return n;
+}
+
+void wr_test_hertz_gap(const wr_exact *ws, double A, double B, double *h) {
+  int nx, ny;
+  wr_exact_grid(ws, &nx, &ny, NULL, NULL);
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      double x = wr_exact_x(ws, i), y = wr_exact_y(ws, j);
+      h[i + nx * j] = A * x * x + B * y * y;
+    }
+  }
+}
+
+wr_exact *wr_test_hertz_ws(const wr_material *m, double a, double b, double N, int nx, int ny,
+                           double fac) {
+  double A, B;
+  hertz_curvatures(a, b, N, m->estar, &A, &B);
+  wr_exact *ws = NULL;
+  CHECK_STATUS(
+      "Hertz workspace: alloc",
+      wr_exact_alloc(nx, ny, 2.0 * fac * a / nx, 2.0 * fac * b / ny, m, WR_EXACT_ESTIMATE, &ws),
+      WR_OK);
+  if (ws == NULL) {
+    return NULL;
+  }
+  double *h = malloc(sizeof(double) * (size_t)nx * (size_t)ny);
+  if (!CHECK("Hertz workspace: gap buffer", h != NULL)) {
+    wr_exact_free(ws);
+    return NULL;
+  }
+  wr_test_hertz_gap(ws, A, B, h);
+  wr_exact_normal r;
+  CHECK_STATUS("Hertz workspace: exact normal solve",
+               wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, N, NULL, &r), WR_OK);
+  free(h);
+  return ws;
 }

@@ -8,6 +8,7 @@
 
 #include <stdio.h>
 
+#include "wheelrail/exact.h"
 #include "wheelrail/geometry.h"
 #include "wheelrail/hunting.h"
 #include "wheelrail/profile.h"
@@ -50,6 +51,18 @@ void wr_test_hunting_linear_exact(const wr_hunting_model *m, double V, const dou
  * temporaries, wheelrail/io.h): 0 when none is left; 0 too when dir cannot
  * be opened. */
 int wr_test_count_tmp(const char *dir);
+
+/* The gap A x^2 + B y^2 [m] (A, B [1/m]) at the element centres of ws into h
+ * (nx*ny entries, x fastest). */
+void wr_test_hertz_gap(const wr_exact *ws, double A, double B, double *h);
+
+/* A workspace (FFTW_ESTIMATE plans) of nx x ny elements over fac times the
+ * bounding box of the Hertz ellipse with semi-axes a (x), b (y) [m], holding
+ * the library's exact normal solution of the Hertzian gap for the force N [N]
+ * (curvatures from tests/hertz_ref.h, independent of the library).  Failures
+ * are failed checks; NULL if there is no workspace. */
+wr_exact *wr_test_hertz_ws(const wr_material *m, double a, double b, double N, int nx, int ny,
+                           double fac);
 
 /* Exit code of the test program. */
 int wr_test_done(void);

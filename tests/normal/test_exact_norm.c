@@ -194,17 +194,6 @@ static void test_bruteforce(void) {
 /* ---- helpers ---- */
 static const double A_H = 0.8, B_H = 0.2814, N_H = 106.7e3; /* REFERENCES sec. 2 */
 
-static void hertz_gap(const wr_exact *ws, double A, double B, double *h) {
-  int nx, ny;
-  wr_exact_grid(ws, &nx, &ny, NULL, NULL);
-  for (int j = 0; j < ny; ++j) {
-    for (int i = 0; i < nx; ++i) {
-      double x = wr_exact_x(ws, i), y = wr_exact_y(ws, j);
-      h[i + nx * j] = A * x * x + B * y * y;
-    }
-  }
-}
-
 /* Semi-axis from a line of pressures through the centre: Hertz has p^2 linear
  * in x^2, so fit p^2 = c0 + c1 x^2 by least squares over the inner 80 % of the
  * loaded elements and return sqrt(-c0/c1). */
@@ -237,7 +226,7 @@ static void test_hertz(void) {
   wr_exact *ws;
   wr_exact_alloc(nx, ny, dx, dy, &mat, WR_EXACT_ESTIMATE, &ws);
   double *h = malloc(sizeof(double) * nx * ny);
-  hertz_gap(ws, A_H, B_H, h);
+  wr_test_hertz_gap(ws, A_H, B_H, h);
   wr_exact_normal r;
   CHECK_STATUS("Hertz gap, force prescribed",
                wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, N_H, NULL, &r), WR_OK);
@@ -380,7 +369,7 @@ static void test_convergence(void) {
     wr_exact *ws;
     wr_exact_alloc(n, n, 2.2 * hz.a / n, 2.2 * hz.b / n, &mat, WR_EXACT_ESTIMATE, &ws);
     double *h = malloc(sizeof(double) * n * n);
-    hertz_gap(ws, A_H, B_H, h);
+    wr_test_hertz_gap(ws, A_H, B_H, h);
     wr_exact_normal r;
     wr_exact_normal_solve(ws, h, WR_EXACT_APPROACH, hz.delta, NULL, &r);
     F[k] = r.fn;

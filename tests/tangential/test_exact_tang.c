@@ -38,26 +38,6 @@
 
 static wr_material mat;
 
-/* A workspace with the exact normal solution of the Hertzian gap for the
- * semi-axes a, b and force N on an nx x ny grid over fac x the ellipse. */
-static wr_exact *hertz_ws(double a, double b, double N, int nx, int ny, double fac) {
-  double A, B;
-  hertz_curvatures(a, b, N, mat.estar, &A, &B);
-  wr_exact *ws;
-  wr_exact_alloc(nx, ny, 2.0 * fac * a / nx, 2.0 * fac * b / ny, &mat, WR_EXACT_ESTIMATE, &ws);
-  double *h = malloc(sizeof(double) * nx * ny);
-  for (int j = 0; j < ny; ++j) {
-    for (int i = 0; i < nx; ++i) {
-      double x = wr_exact_x(ws, i), y = wr_exact_y(ws, j);
-      h[i + nx * j] = A * x * x + B * y * y;
-    }
-  }
-  wr_exact_normal r;
-  wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, N, NULL, &r);
-  free(h);
-  return ws;
-}
-
 /* ---- 1 ---- */
 static void test_bruteforce(void) {
   const int nx = 11, ny = 8;
@@ -121,7 +101,7 @@ static void test_bruteforce(void) {
 static void test_creep_curve(void) {
   const double N = 106.7e3, mu = 0.33;
   hertz_ref hz = hertz_solve(0.8, 0.2814, N, mat.estar);
-  wr_exact *ws = hertz_ws(hz.a, hz.b, N, 48, 44, 1.1);
+  wr_exact *ws = wr_test_hertz_ws(&mat, hz.a, hz.b, N, 48, 44, 1.1);
   const double xi[10] = {1e-5, 4e-4, 8e-4, 1.2e-3, 1.6e-3, 2.0e-3, 2.4e-3, 2.8e-3, 3.2e-3, 4.0e-3};
   const double ref[10] = {-0.00702, -0.2588, -0.4742, -0.6482, -0.7831,
                           -0.8816,  -0.9467, -0.9832, -0.9976, -0.9993};
@@ -236,7 +216,7 @@ static void kkt(wr_exact *ws, double eta, double phi, double mu, double out[3]) 
 
 static double spin_case(int n, double w_offset, double dq_frac, wr_exact_tang *t) {
   const double a = 8e-3, b = 4e-3, N = 82e3, mu = 0.3, eta = -6.25e-4, phi = 0.625;
-  wr_exact *ws = hertz_ws(a, b, N, n, n, 1.0);
+  wr_exact *ws = wr_test_hertz_ws(&mat, a, b, N, n, n, 1.0);
   ws->w_offset = w_offset;
   wr_exact_set_rolling_step(ws, dq_frac * ws->dx);
   wr_status st = wr_exact_tang_solve(ws, 0.0, eta, phi, mu, NULL, t);
@@ -358,7 +338,7 @@ static void test_linear(void) {
   const double N = 50e3;
   for (int k = 0; k < 3; ++k) {
     double a = as[k], b = bs[k], ab = a * b, G = mat.G;
-    wr_exact *ws = hertz_ws(a, b, N, 80, 80, 1.05);
+    wr_exact *ws = wr_test_hertz_ws(&mat, a, b, N, 80, 80, 1.05);
     wr_exact_tang t;
     /* mu large: no slip anywhere (Kalker's linear theory) */
     wr_exact_tang_solve(ws, 1e-6, 0.0, 0.0, 1e3, NULL, &t);
@@ -392,7 +372,7 @@ static void test_refinement(void) {
   const int nx[3] = {24, 48, 96}, ny[3] = {22, 44, 88};
   double F[3];
   for (int k = 0; k < 3; ++k) {
-    wr_exact *ws = hertz_ws(hz.a, hz.b, N, nx[k], ny[k], 1.1);
+    wr_exact *ws = wr_test_hertz_ws(&mat, hz.a, hz.b, N, nx[k], ny[k], 1.1);
     wr_exact_tang t;
     wr_exact_tang_solve(ws, 8e-4, 0.0, 0.0, mu, NULL, &t);
     F[k] = t.fx / (mu * N);

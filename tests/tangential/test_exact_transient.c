@@ -35,39 +35,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "hertz_ref.h"
 #include "normal/exact_internal.h"
 #include "normal/influence.h"
 #include "testutil.h"
 #include "wheelrail/exact.h"
 
 static wr_material mat;
-
-/* A workspace with the library's exact normal solution of the Hertzian gap for
- * the semi-axes a, b and force N on an nx x ny grid over the ellipse's
- * bounding box. */
-static wr_exact *hertz_ws(double a, double b, double N, int nx, int ny) {
-  double A, B;
-  hertz_curvatures(a, b, N, mat.estar, &A, &B);
-  wr_exact *ws = NULL;
-  CHECK_STATUS("workspace",
-               wr_exact_alloc(nx, ny, 2.0 * a / nx, 2.0 * b / ny, &mat, WR_EXACT_ESTIMATE, &ws),
-               WR_OK);
-  if (ws == NULL) {
-    return NULL;
-  }
-  double *h = malloc(sizeof(double) * (size_t)nx * (size_t)ny);
-  for (int j = 0; j < ny; ++j) {
-    for (int i = 0; i < nx; ++i) {
-      double x = wr_exact_x(ws, i), y = wr_exact_y(ws, j);
-      h[i + nx * j] = A * x * x + B * y * y;
-    }
-  }
-  wr_exact_normal r;
-  CHECK_STATUS("normal solve", wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, N, NULL, &r), WR_OK);
-  free(h);
-  return ws;
-}
 
 /* The dense transient system on the nc contact elements (p > 0). */
 typedef struct ref_sys {
@@ -298,7 +271,7 @@ typedef struct tcase {
 } tcase;
 
 static void run_case(const tcase *tc) {
-  wr_exact *ws = hertz_ws(tc->a, tc->b, tc->N, tc->nx, tc->ny);
+  wr_exact *ws = wr_test_hertz_ws(&mat, tc->a, tc->b, tc->N, tc->nx, tc->ny, 1.0);
   if (ws == NULL) {
     return;
   }
