@@ -193,7 +193,7 @@ int cmd_manchester(int argc, char **argv) {
     return cli_usage_error("manchester", "--rolling-step %g mm exceeds the element size %g mm",
                            mo.exact_rolling_step * 1e3, mo.exact_element * 1e3);
   }
-  if (mo.exact_rolling_step > 0.0 && mo.exact_rolling_step < 0.1 * mo.exact_element) {
+  if (mo.exact_rolling_step > 0.0 && mo.exact_rolling_step < WR_EXACT_MIN_STEP * mo.exact_element) {
     return cli_usage_error("manchester",
                            "--rolling-step %g mm is below a tenth of the element size %g mm",
                            mo.exact_rolling_step * 1e3, mo.exact_element * 1e3);

@@ -121,6 +121,7 @@ wr_status wr_exact_set_centre(wr_exact *ws, double xc, double yc);
  * stalls and the difference loses precision, hence the bound).  Kept over wr_exact_resize; invalidates the tangential
  * warm start.  See docs/exact.md, "The rolling step". */
 wr_status wr_exact_set_rolling_step(wr_exact *ws, double dq);
+#define WR_EXACT_MIN_STEP 0.1 /* the shortest rolling step, in element sizes dx */
 double wr_exact_rolling_step(const wr_exact *ws); /* [m]; NaN for NULL */
 
 /* Grid description. */

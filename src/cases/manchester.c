@@ -413,7 +413,7 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
     return wr_error_set(err, WR_EDOM, NULL, 0, "exact element size %g m out of range (1e-6 ... 1e-2)",
                         o->exact_element);
   }
-  if (!(o->exact_rolling_step == 0.0 || (o->exact_rolling_step >= 0.1 * o->exact_element &&
+  if (!(o->exact_rolling_step == 0.0 || (o->exact_rolling_step >= WR_EXACT_MIN_STEP * o->exact_element &&
                                           o->exact_rolling_step <= o->exact_element))) {
     return wr_error_set(err, WR_EDOM, NULL, 0,
                         "exact rolling step %g m out of range (0 = the element size, else a tenth "

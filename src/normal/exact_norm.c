@@ -181,10 +181,13 @@ static double k_syy(const ktab *t, int k, int l) {
 /* Doubles of ws->tab for an nx x ny grid: the quadrant tables zz, xx, yy, xy
  * (nx + 1) x ny and their corner scratch, then for a rolling step dq != dx the
  * shifted tables xx, yy, xy (2 nx - 1) x ny and their corner scratch. */
-static size_t tab_size(int nx, int ny, int shifted) {
+static size_t tab_shifted_offset(int nx, int ny) {
   const size_t nt = (size_t)(nx + 1) * (size_t)ny, ncor = (size_t)(nx + 2) * (size_t)(ny + 1);
+  return 4 * nt + 4 * ncor;
+}
+static size_t tab_size(int nx, int ny, int shifted) {
   const size_t ns = (size_t)(2 * nx - 1) * (size_t)ny, nsc = (size_t)(2 * nx) * (size_t)(ny + 1);
-  return 4 * nt + 4 * ncor + (shifted ? 3 * ns + 4 * nsc : 0);
+  return tab_shifted_offset(nx, ny) + (shifted ? 3 * ns + 4 * nsc : 0);
 }
 
 /* Spectrum, scaled by s/(lx ly), of a kernel given at offsets
@@ -220,7 +223,7 @@ static void kernel_spectrum(wr_exact *ws, const ktab *t, kernel_fn f, double sca
  * tables made here after them; tab_size). */
 static void tang_spectra(wr_exact *ws) {
   const int nx = ws->nx, ny = ws->ny, nk = nx + 1;
-  const size_t nt = (size_t)nk * (size_t)ny, ncor = (size_t)(nk + 1) * (size_t)(ny + 1);
+  const size_t nt = (size_t)nk * (size_t)ny;
   const double *tab = ws->tab;
   ktab t = {nk, tab, tab + nt, tab + 2 * nt, tab + 3 * nt, NULL, NULL, NULL, nx - 1};
   if (ws->dq == ws->dx) {
@@ -230,7 +233,7 @@ static void tang_spectra(wr_exact *ws) {
     return;
   }
   const size_t ns = (size_t)(2 * nx - 1) * (size_t)ny;
-  double *s = ws->tab + 4 * nt + 4 * ncor;
+  double *s = ws->tab + tab_shifted_offset(nx, ny);
   wr_infl_table_x(&ws->mat, -(nx - 1) * ws->dx + ws->dq, 2 * nx - 1, ny, ws->dx, ws->dy, NULL, s,
                   s + ns, s + 2 * ns, s + 3 * ns);
   t.sxx = s;
@@ -401,7 +404,7 @@ wr_status wr_exact_set_rolling_step(wr_exact *ws, double dq) {
   if (ws == NULL) {
     return WR_EINVAL;
   }
-  if (!(dq >= 0.1 * ws->dx && dq <= ws->dx)) {
+  if (!(dq >= WR_EXACT_MIN_STEP * ws->dx && dq <= ws->dx)) {
     return WR_EDOM;
   }
   if (ws->nx == 0) {

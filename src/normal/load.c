@@ -145,7 +145,7 @@ wr_status wr_load_alloc(wr_geom *g, const wr_material *m, const wr_load_options 
       (o->model == WR_NORMAL_EXACT && !(o->exact_element >= 1e-6 && o->exact_element <= 0.01)) ||
       !(o->exact_rolling_step >= 0.0) ||
       (o->exact_rolling_step > 0.0 && !(o->exact_rolling_step <= o->exact_element &&
-                                        o->exact_rolling_step >= 0.1 * o->exact_element))) {
+                                        o->exact_rolling_step >= WR_EXACT_MIN_STEP * o->exact_element))) {
     return WR_EDOM;
   }
   if (o->model != WR_NORMAL_HERTZ && o->model != WR_NORMAL_MULTI_HERTZ &&
