@@ -118,8 +118,8 @@ wr_status wr_exact_set_centre(wr_exact *ws, double xc, double yc);
  * the upstream element; smaller steps move the difference towards the element
  * centre (and need more iterations: about 1x at dq = dx/2, 3x at dx/4, 14x at
  * dx/10 on 40 x 40, beyond the default iteration limit; below dx/10 the solver
- * stalls and the difference loses precision, hence the bound).  Kept over wr_exact_resize; invalidates the tangential
- * warm start.  See docs/exact.md, "The rolling step". */
+ * stalls and the difference loses precision, hence the bound).  Kept over wr_exact_resize;
+ * invalidates the tangential warm start.  See docs/exact.md, "The rolling step". */
 wr_status wr_exact_set_rolling_step(wr_exact *ws, double dq);
 #define WR_EXACT_MIN_STEP 0.1 /* the shortest rolling step, in element sizes dx */
 double wr_exact_rolling_step(const wr_exact *ws); /* [m]; NaN for NULL */
