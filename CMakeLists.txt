@@ -12,7 +12,6 @@ endif()
 option(WR_WERROR "Treat warnings as errors" OFF)
 option(WR_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(WR_NATIVE "Optimise for the build machine (-march=native)" OFF)
-option(WR_MPI "Build the MPI sweep driver if MPI is found" ON)
 
 set(WR_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
                 -Wstrict-prototypes -Wmissing-prototypes -Wundef)
