@@ -26,35 +26,85 @@ if(WR_NATIVE)
   add_compile_options(-march=native)
 endif()
 
+# The library's dependencies as pkg-config modules: found here, linked below and listed in
+# wheelrail.pc's Requires.private (changing a dependency is this one line).
+set(WR_DEPENDENCIES gsl fftw3 libfyaml)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
-pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)
-pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
+pkg_check_modules(WR_DEPS REQUIRED IMPORTED_TARGET ${WR_DEPENDENCIES})
 
-# The library: every C file under src/, one folder per layer (see docs/architecture.md).
+# The library: every C file under src/, one folder per layer (see docs/architecture.md),
+# compiled once as position-independent objects and packed twice: libwheelrail.a (target
+# wheelrail, which the CLI, the tests and the benchmarks link) and libwheelrail.so
+# (target wheelrail_shared). The generated wheelrail/version.h sits in the build tree.
+include(GNUInstallDirs)
+include(CheckCCompilerFlag)
+configure_file(${CMAKE_SOURCE_DIR}/include/wheelrail/version.h.in
+               ${CMAKE_BINARY_DIR}/include/wheelrail/version.h @ONLY)
 file(GLOB_RECURSE WR_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.c)
-add_library(wheelrail ${WR_SOURCES})
-target_include_directories(wheelrail PUBLIC ${CMAKE_SOURCE_DIR}/include
-                                     PRIVATE ${CMAKE_SOURCE_DIR}/src)
-target_compile_options(wheelrail PRIVATE ${WR_WARNINGS} -fno-math-errno)
+add_library(wheelrail_objects OBJECT ${WR_SOURCES})
+set_target_properties(wheelrail_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(wheelrail_objects
+  PUBLIC ${CMAKE_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/include
+  PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_compile_options(wheelrail_objects PRIVATE ${WR_WARNINGS} -fno-math-errno)
+# -fPIC alone would stop the compiler inlining the library's own exported functions (they
+# could be interposed at load time); the library does not support interposing them.
+check_c_compiler_flag(-fno-semantic-interposition WR_HAVE_NO_SEMANTIC_INTERPOSITION)
+if(WR_HAVE_NO_SEMANTIC_INTERPOSITION)
+  target_compile_options(wheelrail_objects PRIVATE -fno-semantic-interposition)
+endif()
 string(TOUPPER "${CMAKE_BUILD_TYPE}" WR_BUILD_TYPE_UC)
 string(STRIP "${CMAKE_C_FLAGS} ${CMAKE_C_FLAGS_${WR_BUILD_TYPE_UC}} -fno-math-errno" WR_FLAGS_STR)
-target_compile_definitions(wheelrail PRIVATE _POSIX_C_SOURCE=200809L
+target_compile_definitions(wheelrail_objects PRIVATE _POSIX_C_SOURCE=200809L
   WR_COMPILER_ID="${CMAKE_C_COMPILER_ID} ${CMAKE_C_COMPILER_VERSION}"
   "WR_COMPILE_FLAGS=\"${WR_FLAGS_STR}, ${CMAKE_BUILD_TYPE} build\"")
-target_link_libraries(wheelrail PUBLIC PkgConfig::GSL PkgConfig::FFTW PkgConfig::FYAML m)
+target_link_libraries(wheelrail_objects PUBLIC PkgConfig::WR_DEPS m)
 # -fno-math-errno (above): the library never reads errno after a libm call, and
 # without it the square roots in the hot loops (geometry scan, Kik-Piotrowski's
 # elastic integral) vectorise (docs/normal.md).
+add_library(wheelrail STATIC)
+target_link_libraries(wheelrail PUBLIC wheelrail_objects)
+# The shared library's ABI version: the major version, or 0.MINOR while the major is 0
+# (every 0.x release may change the ABI).
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  set(WR_SOVERSION 0.${PROJECT_VERSION_MINOR})
+else()
+  set(WR_SOVERSION ${PROJECT_VERSION_MAJOR})
+endif()
+add_library(wheelrail_shared SHARED)
+target_link_libraries(wheelrail_shared PUBLIC wheelrail_objects)
+set_target_properties(wheelrail_shared PROPERTIES OUTPUT_NAME wheelrail
+                      VERSION ${PROJECT_VERSION} SOVERSION ${WR_SOVERSION})
 
 # The command-line tool: uses the public API only.
 file(GLOB WR_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cli/*.c)
 add_executable(wheelrail_cli ${WR_CLI_SOURCES})
 set_target_properties(wheelrail_cli PROPERTIES OUTPUT_NAME wheelrail)
 target_compile_options(wheelrail_cli PRIVATE ${WR_WARNINGS})
+# The plotting scripts: an installed command finds them at WR_TOOLS_RELDIR from its own
+# directory (<prefix>/bin/../share/wheelrail/tools), the build-tree one in the source tree.
+file(RELATIVE_PATH WR_TOOLS_RELDIR ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_DATADIR}/wheelrail/tools)
 target_compile_definitions(wheelrail_cli PRIVATE _POSIX_C_SOURCE=200809L
-  WR_TOOLS_DIR="${CMAKE_SOURCE_DIR}/tools")
+  WR_TOOLS_DIR="${CMAKE_SOURCE_DIR}/tools" WR_TOOLS_RELDIR="${WR_TOOLS_RELDIR}")
 target_link_libraries(wheelrail_cli PRIVATE wheelrail)
+
+# Installation (cmake --install BUILD [--prefix DIR]): both libraries, the public headers,
+# the command with its plotting scripts, and the pkg-config file wheelrail.pc.
+install(TARGETS wheelrail wheelrail_shared wheelrail_cli
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/include/wheelrail ${CMAKE_BINARY_DIR}/include/wheelrail
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+file(GLOB WR_TOOLS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tools/*.py)
+install(FILES ${WR_TOOLS} DESTINATION ${CMAKE_INSTALL_DATADIR}/wheelrail/tools)
+file(RELATIVE_PATH WR_PC_PREFIX_FROM_PCDIR ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig
+     ${CMAKE_INSTALL_PREFIX})
+string(REGEX REPLACE "/$" "" WR_PC_PREFIX_FROM_PCDIR "${WR_PC_PREFIX_FROM_PCDIR}")
+string(REPLACE ";" " " WR_DEPENDENCIES_PC "${WR_DEPENDENCIES}")
+configure_file(${CMAKE_SOURCE_DIR}/cmake/wheelrail.pc.in ${CMAKE_BINARY_DIR}/wheelrail.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/wheelrail.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 # Benchmarks (not tests): one program per file in bench/.
 file(GLOB WR_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.c)
@@ -92,6 +142,18 @@ foreach(src ${WR_TEST_SOURCES})
   set_tests_properties(${module}/${name} PROPERTIES LABELS ${module} TIMEOUT 900 SKIP_RETURN_CODE 77
     ENVIRONMENT "WHEELRAIL_BIN=$<TARGET_FILE:wheelrail_cli>")
 endforeach()
+
+# The installed package, as a user gets it: cmake --install into a temporary prefix, a
+# program built with pkg-config against the static and the shared library, the installed CLI
+# (tests/install/run.sh). The build's link options (e.g. the sanitizers) go to that program.
+get_directory_property(WR_LINK_OPTIONS LINK_OPTIONS)
+string(REPLACE ";" " " WR_LINK_OPTIONS_STR "${WR_LINK_OPTIONS}")
+add_test(NAME install/package
+         COMMAND sh ${CMAKE_SOURCE_DIR}/tests/install/run.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR}
+                 ${CMAKE_SOURCE_DIR} $<TARGET_FILE:wheelrail_cli> ${CMAKE_C_COMPILER}
+                 "${WR_LINK_OPTIONS_STR}")
+set_tests_properties(install/package PROPERTIES LABELS install TIMEOUT 900
+  ENVIRONMENT "WR_VERSION=${PROJECT_VERSION};WR_SOVERSION=${WR_SOVERSION};WR_BINDIR=${CMAKE_INSTALL_BINDIR};WR_LIBDIR=${CMAKE_INSTALL_LIBDIR};WR_INCLUDEDIR=${CMAKE_INSTALL_INCLUDEDIR};WR_DATADIR=${CMAKE_INSTALL_DATADIR}")
 
 # Examples are tests: each examples/<name>/run.sh is run and compared to its answer file.
 file(GLOB WR_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*/run.sh)

@@ -65,7 +65,12 @@ extern const char *const cli_geom_usage;
 int cli_progress(void *label, size_t done, size_t total);
 void cli_progress_end(void);
 
-/* Run tools/<script> with the Python that has matplotlib; args NULL-terminated.
+/* The directory of the plotting scripts, in buf: $WHEELRAIL_TOOLS when set; for an
+ * installed command <prefix>/share/wheelrail/tools, found from its own path; otherwise
+ * (the build tree) the source tree's tools/. */
+const char *cli_tools_dir(char *buf, size_t n);
+
+/* Run <tools dir>/<script> with the Python that has matplotlib; args NULL-terminated.
  * Returns 0 when the script succeeded. */
 int cli_run_python(const char *script, const char *const *args);
 

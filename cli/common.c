@@ -1,6 +1,7 @@
 /* common.c -- option parsing, profile loading, errors, progress, interrupts
  * and the plotting scripts for the wheelrail command (cli.h). */
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -295,6 +296,45 @@ void cli_progress_end(void) {
   }
 }
 
+/* Remove the last component of an absolute path ("/a/b" -> "/a", "/a" -> "/"). */
+static void path_up(char *path) {
+  char *slash = strrchr(path, '/');
+  if (slash != NULL) {
+    slash[slash == path] = '\0';
+  }
+}
+
+/* An installed command: <bindir>/WR_TOOLS_RELDIR from the executable's own path (Linux
+ * /proc/self/exe: absolute, symbolic links resolved, so each leading "../" of the relative
+ * path removes one component), when that directory exists. */
+static int tools_dir_installed(char *buf, size_t n) {
+  char dir[PATH_MAX];
+  ssize_t len = readlink("/proc/self/exe", dir, sizeof dir - 1);
+  if (len <= 0 || dir[0] != '/') {
+    return 0;
+  }
+  dir[len] = '\0';
+  path_up(dir); /* the executable's name */
+  const char *rel = WR_TOOLS_RELDIR;
+  while (strncmp(rel, "../", 3) == 0) {
+    path_up(dir);
+    rel += 3;
+  }
+  struct stat st;
+  int w = snprintf(buf, n, "%s/%s", strcmp(dir, "/") == 0 ? "" : dir, rel);
+  return w > 0 && (size_t)w < n && stat(buf, &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+const char *cli_tools_dir(char *buf, size_t n) {
+  const char *env = getenv("WHEELRAIL_TOOLS");
+  if (env && env[0]) {
+    snprintf(buf, n, "%s", env);
+  } else if (!tools_dir_installed(buf, n)) {
+    snprintf(buf, n, "%s", WR_TOOLS_DIR);
+  }
+  return buf;
+}
+
 static int python_ok(const char *py) {
   char cmd[1024];
   snprintf(cmd, sizeof cmd, "'%s' -c 'import matplotlib, numpy' >/dev/null 2>&1", py);
@@ -315,11 +355,9 @@ int cli_run_python(const char *script, const char *const *args) {
                     "(apt-get install python3-matplotlib, or set WHEELRAIL_PYTHON)\n");
     return -1;
   }
-  const char *dir = getenv("WHEELRAIL_TOOLS");
-  if (dir == NULL) {
-    dir = WR_TOOLS_DIR;
-  }
-  char path[1024];
+  char dir[PATH_MAX];
+  char path[PATH_MAX + 256];
+  cli_tools_dir(dir, sizeof dir);
   snprintf(path, sizeof path, "%s/%s", dir, script);
   const char *argv[64];
   int n = 0;

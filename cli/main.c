@@ -1,5 +1,6 @@
 /* main.c -- the wheelrail command: dispatch to the subcommands.
  * The CLI uses only the public API (include/wheelrail/). */
+#include <limits.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -20,7 +21,8 @@ static const char usage[] =
     "  hunting      hunting stability of a suspended wheelset: linear and nonlinear\n"
     "  profile      generate or check wheel and rail profiles\n"
     "\n"
-    "Run 'wheelrail <command> --help' for the options of a command.\n"
+    "Run 'wheelrail <command> --help' for the options of a command;\n"
+    "'wheelrail --version' prints the version and where the plot scripts are.\n"
     "Units on the command line: mm and mrad; in the library: SI.\n";
 
 int main(int argc, char **argv) {
@@ -33,7 +35,8 @@ int main(int argc, char **argv) {
   }
   const char *cmd = argv[1];
   if (strcmp(cmd, "--version") == 0) {
-    printf("wheelrail 0.1.0\n");
+    char tools[PATH_MAX];
+    printf("wheelrail %s\nplot scripts: %s\n", wr_version(), cli_tools_dir(tools, sizeof tools));
     return EXIT_OK;
   }
   if (strcmp(cmd, "profile") == 0) {

@@ -3,6 +3,7 @@
 #ifndef WHEELRAIL_H
 #define WHEELRAIL_H
 
+#include "wheelrail/version.h"
 #include "wheelrail/status.h"
 #include "wheelrail/io.h"
 #include "wheelrail/profile.h"
