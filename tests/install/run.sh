@@ -30,6 +30,7 @@ check() { # check WHAT COMMAND...
   if "$@"; then ok "$what"; else bad "$what"; fi
 }
 
+unset DESTDIR # the prefix below is the whole destination
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/wheelrail-install-XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 "$cmake" --install "$build" --prefix "$tmp/staged" > "$tmp/install.log" || {
