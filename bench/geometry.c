@@ -8,8 +8,10 @@
  * Cases: the Manchester sweeps A1.1 (y = 0 ... 10 mm in 0.5 mm steps, no yaw)
  * and A1.2 (with yaw 0 ... -24 mrad), each position solved after the previous
  * one as in a sweep or a time integration (warm start); and cold solves
- * (a fresh search at random positions, no warm start).  Prints the median over
- * the repetitions of the CPU time per position. */
+ * (a fresh search at random positions, no warm start); and the A1.1 sweep with
+ * the rails moved before every position as a time integration on irregular
+ * track does (wr_geom_set_rails: displaced only, and displaced and rolled).
+ * Prints the median over the repetitions of the CPU time per position. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -26,6 +28,26 @@ static double sweep(wr_geom *g, int yaw) {
       wr_geom_solve(g, k * 0.5e-3, yaw ? -k * 1.2e-3 : 0.0, &st);
     }
   }
+  return (bench_cpu_now() - t0) / (REP * 21);
+}
+
+/* The A1.1 sweep with the rails set before each position: displaced by up
+ * to 1 mm (rolled: and by up to 5 mrad), different per rail and step. */
+static double sweep_rails(wr_geom *g, int rolled) {
+  double t0 = bench_cpu_now();
+  enum { REP = 50 };
+  for (int r = 0; r < REP; ++r) {
+    for (int k = 0; k <= 20; ++k) {
+      double t = 0.1 * k;
+      double roll = rolled ? 5e-3 : 0.0;
+      wr_rail_pose p[2] = {{0.5e-3 * sin(t), 1e-3 * sin(1.3 * t), roll * sin(0.7 * t)},
+                           {0.4e-3 * cos(t), -1e-3 * cos(1.1 * t), -0.8 * roll * cos(0.9 * t)}};
+      wr_geom_set_rails(g, p);
+      wr_geom_state st;
+      wr_geom_solve(g, k * 0.5e-3, 0.0, &st);
+    }
+  }
+  wr_geom_set_rails(g, NULL);
   return (bench_cpu_now() - t0) / (REP * 21);
 }
 
@@ -55,6 +77,13 @@ int main(int argc, char **argv) {
       t[k] = sweep(g, c);
     }
     printf("%-32s %8.2f us per position\n", names[c], bench_median(t, (size_t)reps) * 1e6);
+  }
+  const char *rnames[2] = {"A1.1 sweep, rails moved", "A1.1 sweep, rails moved+rolled"};
+  for (int c = 0; c < 2; ++c) {
+    for (int k = 0; k < reps; ++k) {
+      t[k] = sweep_rails(g, c);
+    }
+    printf("%-32s %8.2f us per position\n", rnames[c], bench_median(t, (size_t)reps) * 1e6);
   }
   /* cold: a new wr_geom has no last solve; set-up cost excluded */
   unsigned seed = 1;

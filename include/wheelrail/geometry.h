@@ -1,6 +1,7 @@
 /* wheelrail/geometry.h -- rigid contact geometry of a wheelset on straight track.
  *
- * Given the wheelset's lateral displacement y and yaw angle psi, find the roll
+ * Given the wheelset's lateral displacement y and yaw angle psi (and each
+ * rail's pose, wr_geom_set_rails), find the roll
  * angle and height at which both wheels touch their rails without penetration,
  * and every contact point on each wheel (tread, flange, concave throat,
  * two-point contact), in the Manchester benchmark's coordinate systems
@@ -81,6 +82,26 @@ void wr_geom_options_default(wr_geom_options *o);
 
 typedef struct wr_geom wr_geom;
 
+/* The pose of one rail relative to its nominal placement by wr_geom_alloc
+ * (gauge, gauge depth, rail_rotation), in the track system: the rail's
+ * local origin (its nominal highest point) moves by (y, z) and the rail
+ * turns by roll about the x axis through that origin.  For irregular or
+ * flexible track: the track layer gives each rail's pose per time step.
+ * A rolled rail is handled exactly by expressing the wheel relative to the
+ * rail (the precomputed top envelope stays valid); gaps are then measured
+ * along the rail's own z axis (the track's vertical turned by roll), which
+ * changes no touching contact, only the size of a non-zero gap (by a
+ * factor 1 + O(roll * slope)). */
+typedef struct wr_rail_pose {
+  double y;    /* lateral displacement [m], > 0 to the right (|y| < WR_RAIL_MAX_SHIFT) */
+  double z;    /* vertical displacement [m], > 0 down (|z| < WR_RAIL_MAX_SHIFT) */
+  double roll; /* rotation about x [rad], > 0 clockwise looking forward (right side
+                  down) on either rail, as the wheelset's roll (|roll| < WR_RAIL_MAX_ROLL) */
+} wr_rail_pose;
+
+#define WR_RAIL_MAX_SHIFT 0.05 /* bound of a rail's displacement [m] */
+#define WR_RAIL_MAX_ROLL 0.3   /* bound of a rail's roll [rad] */
+
 /* Set up the wheelset on the track.  Profiles are in their local conventions
  * (wheelrail/profile.h); the same profile may be passed for both sides.  The
  * rails are moved so that their highest point is the local origin (the
@@ -95,10 +116,24 @@ wr_status wr_geom_alloc(const wr_profile *wheel_left, const wr_profile *wheel_ri
                         const wr_geom_options *opt, wr_geom **out, wr_error *err);
 void wr_geom_free(wr_geom *g); /* NULL is a no-op */
 
+/* Place the rails (index WR_LEFT, WR_RIGHT) for the solves that follow
+ * (wr_geom_solve, wr_geom_at_pose); rails == NULL puts both back at their
+ * nominal places (the state after wr_geom_alloc).  Cheap (a few cos/sin, no
+ * allocation): a time integration sets the rails under each wheelset before
+ * each step.  Each wr_geom_state records the rail poses it was computed for,
+ * and wr_geom_follow and wr_geom_strips use those, not the current ones.
+ * Errors: WR_EINVAL (g NULL), WR_EDOM (a pose not finite or out of range:
+ * then the rails are left as they were). */
+wr_status wr_geom_set_rails(wr_geom *g, const wr_rail_pose rails[2]);
+
+/* The current rail poses (as set by wr_geom_set_rails). */
+void wr_geom_get_rails(const wr_geom *g, wr_rail_pose rails[2]);
+
 #define WR_GEOM_MAX_CONTACTS 6
 
 typedef struct wr_contact_point {
-  double gap;            /* vertical gap at this point [m]: 0 at rigid contact, < 0 interpenetration */
+  double gap;            /* vertical gap at this point [m]: 0 at rigid contact, < 0 interpenetration
+                            (along the rail's own z axis when it is rolled: wr_rail_pose) */
   double gap_n;          /* the same, measured along the contact normal [m] */
   double x;              /* lead of the contact point relative to the wheel centre [m] */
   double x_track;        /* x in the track system (relative to the axle centre) [m] */
@@ -124,6 +159,7 @@ typedef struct wr_geom_state {
   int n[2];        /* contacts per side (index WR_LEFT, WR_RIGHT), primary first */
   wr_contact_point c[2][WR_GEOM_MAX_CONTACTS];
   int iterations;  /* roll iterations used */
+  wr_rail_pose rails[2]; /* the rail poses of this state (wr_geom_set_rails) */
 } wr_geom_state;
 
 /* Rigid contact at lateral displacement y [m] and yaw [rad].  Returns WR_OK;

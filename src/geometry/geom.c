@@ -56,6 +56,39 @@ void wr_geom_pose_init(pose *p, double sign, double y, double yaw, double zc, do
   p->ty = tan(sign * yaw);
 }
 
+void wr_geom_rail_tf(rail_tf *t, double sign, const wr_rail_pose *rp) {
+  t->dy = sign * rp->y;
+  t->dz = rp->z;
+  t->phi = sign * rp->roll;
+  t->rolled = t->phi != 0.0;
+  t->moved = t->rolled || t->dy != 0.0 || t->dz != 0.0;
+  t->c = t->rolled ? cos(t->phi) : 1.0;
+  t->s = t->rolled ? sin(t->phi) : 0.0;
+}
+
+/* The wheelset maps its points w to rot(rho) w + (yl, zc) (side-local), the
+ * rail its nominal points p to rot(phi) (p - o) + o + d; so relative to the
+ * rail's nominal frame the wheelset is at roll rho - phi and centre
+ * rot(-phi) ((yl, zc) - o - d) + o.  Without roll that is a shift by -d. */
+void wr_geom_pose_side(pose *p, const side_data *sd, const rail_tf *t, double y, double yaw,
+                       double zc, double roll) {
+  wr_geom_pose_init(p, sd->sign, y, yaw, zc, roll);
+  if (!t->moved) {
+    return;
+  }
+  if (!t->rolled) {
+    p->yl -= t->dy;
+    p->zc -= t->dz;
+    return;
+  }
+  double rl = sd->sign * roll - t->phi;
+  p->cr = cos(rl);
+  p->sr = sin(rl);
+  double vy = p->yl - sd->yr0 - t->dy, vz = zc - t->dz;
+  p->yl = t->c * vy + t->s * vz + sd->yr0;
+  p->zc = -t->s * vy + t->c * vz;
+}
+
 /* s clamped to the wheel profile's range and its segment (hint updated). */
 static inline size_t wheel_segment(const side_data *sd, double *s, size_t *hint) {
   const wr_profile *w = sd->wheel;
@@ -470,6 +503,9 @@ wr_status wr_geom_alloc(const wr_profile *wheel_left, const wr_profile *wheel_ri
                         const wr_profile *rail_left, const wr_profile *rail_right,
                         const wr_wheelset_params *ws, const wr_track_params *tr,
                         const wr_geom_options *opt, wr_geom **out, wr_error *err) {
+  if (out == NULL) {
+    return wr_error_set(err, WR_EINVAL, NULL, 0, "no place for the wheelset (out is NULL)");
+  }
   *out = NULL;
   if (!wheel_left || !wheel_right || !rail_left || !rail_right) {
     return wr_error_set(err, WR_EINVAL, NULL, 0, "a wheel or rail profile is missing");
@@ -588,6 +624,7 @@ wr_status wr_geom_alloc(const wr_profile *wheel_left, const wr_profile *wheel_ri
     wr_geom_free(g);
     return st;
   }
+  wr_geom_set_rails(g, NULL);
   wr_geom_state s0;
   st = wr_geom_solve(g, 0.0, 0.0, &s0);
   if (wr_is_error(st) || st == WR_NOCONTACT) {
@@ -598,6 +635,33 @@ wr_status wr_geom_alloc(const wr_profile *wheel_left, const wr_profile *wheel_ri
   g->zc0 = s0.zc;
   *out = g;
   return WR_OK;
+}
+
+wr_status wr_geom_set_rails(wr_geom *g, const wr_rail_pose rails[2]) {
+  if (g == NULL) {
+    return WR_EINVAL;
+  }
+  static const wr_rail_pose nominal[2] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+  if (rails == NULL) {
+    rails = nominal;
+  }
+  for (int k = 0; k < 2; ++k) {
+    const wr_rail_pose *r = &rails[k];
+    if (!(fabs(r->y) < WR_RAIL_MAX_SHIFT) || !(fabs(r->z) < WR_RAIL_MAX_SHIFT) ||
+        !(fabs(r->roll) < WR_RAIL_MAX_ROLL)) {
+      return WR_EDOM;
+    }
+  }
+  for (int k = 0; k < 2; ++k) {
+    g->rails[k] = rails[k];
+    wr_geom_rail_tf(&g->rt[k], g->sd[k].sign, &rails[k]);
+  }
+  return WR_OK;
+}
+
+void wr_geom_get_rails(const wr_geom *g, wr_rail_pose rails[2]) {
+  rails[0] = g->rails[0];
+  rails[1] = g->rails[1];
 }
 
 double wr_geom_zc0(const wr_geom *g) { return g->zc0; }

@@ -12,6 +12,11 @@
 #include "profile/profile_internal.h"
 #include "wheelrail/geometry.h"
 
+/* The pose range the solves accept (validated at the API) */
+#define WR_GEOM_MAX_ROLL 0.3 /* |roll| [rad] */
+#define WR_GEOM_MAX_YAW 0.3  /* |yaw| [rad] */
+#define WR_GEOM_MAX_Y 0.2    /* |y| of wr_geom_solve [m] */
+
 typedef struct side_data {
   wr_profile *wheel, *rail; /* owned local copies (rail re-origined at its top) */
   double sign;              /* +1 right, -1 left */
@@ -44,14 +49,34 @@ typedef struct side_data {
   size_t kc0, kc1; /* the knots [kc0, kc1) that hold them */
 } side_data;
 
+/* A rail's pose (wr_rail_pose) in its side-local frame: the rail's nominal
+ * points p map to rot(phi) (p - o) + o + (dy, dz), o = (yr0, 0) its nominal
+ * origin, rot(a)(y, z) = (y cos a - z sin a, y sin a + z cos a) (the roll of
+ * sil_to_track).  The search works in the rail's nominal frame, where its
+ * top envelope was built: the wheel's pose is expressed relative to the rail
+ * (wr_geom_pose_side), and the reported rail points and angles are turned
+ * back (rail_to_track in search.c). */
+typedef struct rail_tf {
+  int moved;        /* any displacement or roll (0: the nominal rail, bit for bit) */
+  int rolled;       /* phi != 0 */
+  double dy, dz;    /* side-local displacement of the origin [m] */
+  double phi;       /* side-local roll [rad] */
+  double c, s;      /* cos, sin of phi */
+} rail_tf;
+
+/* The side-local form of a rail pose (sign: +1 right, -1 left). */
+void wr_geom_rail_tf(rail_tf *t, double sign, const wr_rail_pose *rp);
+
 struct wr_geom {
   side_data sd[2];
+  wr_rail_pose rails[2]; /* current rail poses (wr_geom_set_rails) */
+  rail_tf rt[2];         /* their side-local forms */
   wr_wheelset_params ws;
   wr_track_params tr;
   wr_geom_options opt;
   double r0;
   double zc0;
-  double last_roll, last_y, last_yaw;
+  double last_roll, last_y, last_yaw, last_zc;
   int have_last;
   double last2_roll, last2_y, last2_yaw; /* the solve before the last */
   int have_last2;
@@ -87,6 +112,11 @@ typedef struct pose {
 } pose;
 
 void wr_geom_pose_init(pose *p, double sign, double y, double yaw, double zc, double roll);
+/* The wheelset pose (y, yaw, zc, roll in the track system) relative to the
+ * rail of side sd placed by t: the pose of wr_geom_pose_init for the nominal
+ * rail (the same numbers when t->moved is 0). */
+void wr_geom_pose_side(pose *p, const side_data *sd, const rail_tf *t, double y, double yaw,
+                       double zc, double roll);
 /* hint: segment index guess, updated (in/out) */
 void wr_geom_sil_eval(const struct wr_geom *g, const side_data *sd, const pose *p, double s,
                       size_t *hint, sil_point *o);

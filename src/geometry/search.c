@@ -24,6 +24,11 @@
  *  5. Check: a final scan at the converged roll; a local minimum not yet known
  *     and lower than the contact restarts 3-4 with it (the contact jumped, e.g.
  *     from the tread to the flange).
+ * Rail poses (wr_geom_set_rails; docs/geometry.md sec. 4): everything runs in
+ * each rail's nominal frame, with the wheelset's pose taken relative to the
+ * rail (wr_geom_pose_side); on a rolled rail the gap is not linear in the
+ * height, and eval_roll takes Newton's steps on each rolled side's height so
+ * that F in step 4 compares touching heights.
  * The functions do not allocate. */
 #include <math.h>
 #include <string.h>
@@ -32,6 +37,8 @@
 #include "geometry/geom_internal.h"
 
 enum { MAXC = 10 };
+enum { HEIGHT_ITER_MAX = 20 }; /* Newton's steps on a side's height (rolled rail) */
+static const double HEIGHT_TOL = 0.25; /* their gap tolerance, in units of opt.tol */
 
 typedef struct cand {
   size_t seg;       /* wheel segment containing s */
@@ -527,9 +534,22 @@ static void sort_cands(cand *c, int n) {
   }
 }
 
-/* Fill the output contact from a refined candidate. */
-static void fill_contact(const wr_geom *g, const side_data *sd, const pose *p, const cand *c,
-                         wr_contact_point *o) {
+/* The rail point, contact angle and normal of o from the rail's nominal
+ * frame to the track system, for a rail placed by t (moved). */
+static void rail_to_track(const side_data *sd, const rail_tf *t, const wr_profile_point *rp,
+                          wr_contact_point *o) {
+  double Y = t->c * rp->y - t->s * rp->z + sd->yr0 + t->dy;
+  double ty = t->c * rp->ty - t->s * rp->tz, tz = t->s * rp->ty + t->c * rp->tz;
+  o->y_track = sd->sign * Y;
+  o->z_track = t->s * rp->y + t->c * rp->z + t->dz;
+  o->angle -= t->phi;
+  o->ny = sd->sign * tz;
+  o->nz = -ty;
+}
+
+/* Fill the output contact from a refined candidate (rail placed by t). */
+static void fill_contact(const wr_geom *g, const side_data *sd, const rail_tf *t, const pose *p,
+                         const cand *c, wr_contact_point *o) {
   sil_point sp;
   size_t hint = c->seg;
   wr_geom_sil_eval(g, sd, p, c->s, &hint, &sp);
@@ -572,6 +592,9 @@ static void fill_contact(const wr_geom *g, const side_data *sd, const pose *p, c
   o->dgap_droll = c->droll;
   o->ny = sd->sign * rp.tz;
   o->nz = -rp.ty;
+  if (t->moved) {
+    rail_to_track(sd, t, &rp, o);
+  }
 }
 
 static int is_edge(const side_data *sd, const cand *c) {
@@ -614,6 +637,8 @@ static void finish(wr_geom *g, const pose pz[2], cand c[2][MAXC], const int nc[2
   out->roll = roll;
   out->zc = zc;
   out->dz = zc - g->zc0;
+  out->rails[0] = g->rails[0];
+  out->rails[1] = g->rails[1];
   for (int k = 0; k < 2; ++k) {
     sort_cands(c[k], nc[k]);
     double ref = rel && nc[k] > 0 ? c[k][0].g : 0.0;
@@ -634,7 +659,7 @@ static void finish(wr_geom *g, const pose pz[2], cand c[2][MAXC], const int nc[2
       if (dup) {
         continue;
       }
-      fill_contact(g, &g->sd[k], &pz[k], &c[k][j], &out->c[k][n]);
+      fill_contact(g, &g->sd[k], &g->rt[k], &pz[k], &c[k][j], &out->c[k][n]);
       if (is_edge(&g->sd[k], &c[k][j]) && *st == WR_OK) {
         *st = WR_EDGE;
       }
@@ -649,18 +674,23 @@ static void finish(wr_geom *g, const pose pz[2], cand c[2][MAXC], const int nc[2
   }
 }
 
-static void state_nan(wr_geom_state *out, double y, double yaw) {
+static void state_nan(wr_geom_state *out, const wr_rail_pose rails[2], double y, double yaw) {
   memset(out, 0, sizeof *out);
   out->y = y;
   out->yaw = yaw;
   out->roll = out->zc = out->dz = out->delta_r = NAN;
+  out->rails[0] = rails[0];
+  out->rails[1] = rails[1];
 }
 
 wr_status wr_geom_at_pose(wr_geom *g, double y, double yaw, double zc, double roll, double max_gap,
                           wr_geom_state *out) {
-  if (!isfinite(y) || !isfinite(yaw) || !isfinite(zc) || !isfinite(roll) || !(fabs(yaw) < 0.3) ||
-      !(fabs(roll) < 0.3) || isnan(max_gap)) {
-    state_nan(out, y, yaw);
+  if (g == NULL || out == NULL) {
+    return WR_EINVAL;
+  }
+  if (!isfinite(y) || !isfinite(yaw) || !isfinite(zc) || !isfinite(roll) ||
+      !(fabs(yaw) < WR_GEOM_MAX_YAW) || !(fabs(roll) < WR_GEOM_MAX_ROLL) || isnan(max_gap)) {
+    state_nan(out, g->rails, y, yaw);
     return WR_EDOM;
   }
   pose pz[2];
@@ -668,7 +698,7 @@ wr_status wr_geom_at_pose(wr_geom *g, double y, double yaw, double zc, double ro
   int nc[2];
   wr_status st = WR_OK;
   for (int k = 0; k < 2; ++k) {
-    wr_geom_pose_init(&pz[k], g->sd[k].sign, y, yaw, zc, roll);
+    wr_geom_pose_side(&pz[k], &g->sd[k], &g->rt[k], y, yaw, zc, roll);
     if (collect(g, k, &pz[k], c[k], &nc[k], INFINITY) == WR_NOCONTACT) {
       st = WR_NOCONTACT;
     }
@@ -679,23 +709,57 @@ wr_status wr_geom_at_pose(wr_geom *g, double y, double yaw, double zc, double ro
   return st;
 }
 
+/* The candidates of side k refined at pose p (lazy, droll: see refine_all);
+ * all vanished: a rescan.  Index of the lowest, or -1 when there is no contact. */
+static int side_refine(wr_geom *g, int k, const pose *p, int fresh, int lazy, double droll,
+                       double window, cand *c, int *nc) {
+  int best = -1;
+  if (!fresh) {
+    best = refine_all(g, &g->sd[k], p, c, nc, lazy, droll);
+  }
+  if (best < 0) {
+    collect(g, k, p, c, nc, window);
+    best = refine_all(g, &g->sd[k], p, c, nc, 0, 0.0);
+  }
+  return best;
+}
+
+/* -d gap / d zc at a candidate on a rolled rail (the wheelset's descent seen
+ * in the rail's frame: rot(-phi) (0, 1)); 1 on an unrolled one. */
+static double height_slope(const rail_tf *t, const cand *c) { return t->c - c->slope * t->s; }
+
 /* The lowest candidate of each side at roll, after refining (lazy: see
- * refine_all) or, with fresh set, after a new scan.  Returns 0, or -1 when a
- * side has no contact at this roll. */
+ * refine_all) or, with fresh set, after a new scan, at the wheelset heights
+ * zk[k].  On a rolled rail the gap is not linear in the height: Newton's
+ * steps on that side's height put its lowest candidate at zero gap (zk
+ * updated), so that the solve's F compares touching heights.  Returns 0, or
+ * -1 when a side has no contact at this roll. */
+/* The wheelset height at which the candidate c of side k touches, from its
+ * gap at the height zk[k]: exact on an unrolled rail (the gap is linear in
+ * the height), a Newton step on a rolled one. */
+static double touch_height(const wr_geom *g, int k, const double zk[2], const cand *c) {
+  return zk[k] + c->g / height_slope(&g->rt[k], c);
+}
+
+/* The roll of the line through the rails' origins (> 0 right rail lower). */
+static double rails_roll(const wr_geom *g) {
+  const side_data *l = &g->sd[WR_LEFT], *r = &g->sd[WR_RIGHT];
+  double yl = -(l->yr0 + g->rt[WR_LEFT].dy), yr = r->yr0 + g->rt[WR_RIGHT].dy;
+  return atan2(g->rt[WR_RIGHT].dz - g->rt[WR_LEFT].dz, yr - yl);
+}
+
 static int eval_roll(wr_geom *g, double y, double yaw, double roll, double prev_roll, int lazy,
-                     int fresh, double window, pose pz[2], cand c[2][MAXC], int nc[2],
+                     int fresh, double window, double zk[2], pose pz[2], cand c[2][MAXC], int nc[2],
                      int best[2]) {
   for (int k = 0; k < 2; ++k) {
-    wr_geom_pose_init(&pz[k], g->sd[k].sign, y, yaw, 0.0, roll);
-    if (fresh) {
-      collect(g, k, &pz[k], c[k], &nc[k], window);
-      best[k] = refine_all(g, &g->sd[k], &pz[k], c[k], &nc[k], 0, 0.0);
-    } else {
-      best[k] = refine_all(g, &g->sd[k], &pz[k], c[k], &nc[k], lazy, roll - prev_roll);
-      if (best[k] < 0) { /* all candidates vanished: rescan */
-        collect(g, k, &pz[k], c[k], &nc[k], window);
-        best[k] = refine_all(g, &g->sd[k], &pz[k], c[k], &nc[k], 0, 0.0);
-      }
+    wr_geom_pose_side(&pz[k], &g->sd[k], &g->rt[k], y, yaw, zk[k], roll);
+    best[k] = side_refine(g, k, &pz[k], fresh, lazy, roll - prev_roll, window, c[k], &nc[k]);
+    for (int it = 0; it < HEIGHT_ITER_MAX && best[k] >= 0 && g->rt[k].rolled &&
+                     !(fabs(c[k][best[k]].g) <= HEIGHT_TOL * g->opt.tol);
+         ++it) {
+      zk[k] += c[k][best[k]].g / height_slope(&g->rt[k], &c[k][best[k]]);
+      wr_geom_pose_side(&pz[k], &g->sd[k], &g->rt[k], y, yaw, zk[k], roll);
+      best[k] = side_refine(g, k, &pz[k], 0, 0, 0.0, window, c[k], &nc[k]);
     }
     if (best[k] < 0) {
       return -1;
@@ -705,18 +769,31 @@ static int eval_roll(wr_geom *g, double y, double yaw, double roll, double prev_
 }
 
 wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
-  if (!isfinite(y) || !isfinite(yaw) || !(fabs(yaw) < 0.3) || !(fabs(y) < 0.2)) {
-    state_nan(out, y, yaw);
+  if (g == NULL || out == NULL) {
+    return WR_EINVAL;
+  }
+  if (!isfinite(y) || !isfinite(yaw) || !(fabs(yaw) < WR_GEOM_MAX_YAW) ||
+      !(fabs(y) < WR_GEOM_MAX_Y)) {
+    state_nan(out, g->rails, y, yaw);
     return WR_EDOM;
   }
   /* Candidates: window wide enough for what a roll change can bring.  The roll
    * of a wheelset on rails stays within +-30 mrad (flange climbing at 10 mm
    * lateral displacement needs ~11 mrad): that is the bracket. */
   const double window = 3e-3, roll_max = 0.03;
+  /* displaced rails: the bracket centred on the roll of the line through the
+   * rails' origins (a cross level); rolled rails: Newton's steps on each
+   * side's height (eval_roll) from the last solve's height */
+  const int moved = g->rt[0].moved || g->rt[1].moved, rolled = g->rt[0].rolled || g->rt[1].rolled;
+  const double roll_c = moved ? rails_roll(g) : 0.0;
   /* warm from the last solve unless the position jumped (a new sweep: the
    * last contacts would be walked to across the profile; a scan is cheaper) */
   int warm = g->have_last && fabs(y - g->last_y) <= 2e-3 && fabs(yaw - g->last_yaw) <= 10e-3;
-  double roll = warm ? g->last_roll : 0.0;
+  double roll = warm ? g->last_roll : roll_c;
+  double zk[2] = {0.0, 0.0};
+  if (rolled) {
+    zk[0] = zk[1] = warm ? g->last_zc : g->zc0;
+  }
   int sweep = 0; /* a constant step: extrapolate from the last two solves */
   if (warm && g->have_last2) {
     /* a sweep with a constant step (y, yaw): start from the roll extrapolated
@@ -725,7 +802,7 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
     double dy0 = g->last_y - g->last2_y, dw0 = g->last_yaw - g->last2_yaw;
     double dy1 = y - g->last_y, dw1 = yaw - g->last_yaw, sc = fabs(dy0) + fabs(dw0);
     if (sc > 0.0 && fabs(dy1 - dy0) <= 1e-6 * sc && fabs(dw1 - dw0) <= 1e-6 * sc) {
-      roll = fmin(fmax(2.0 * g->last_roll - g->last2_roll, -roll_max), roll_max);
+      roll = fmin(fmax(2.0 * g->last_roll - g->last2_roll, roll_c - roll_max), roll_c + roll_max);
       sweep = 1;
     }
   }
@@ -733,7 +810,7 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
   cand c[2][MAXC];
   int nc[2];
   for (int k = 0; k < 2; ++k) {
-    wr_geom_pose_init(&pz[k], g->sd[k].sign, y, yaw, 0.0, roll);
+    wr_geom_pose_side(&pz[k], &g->sd[k], &g->rt[k], y, yaw, zk[k], roll);
     if (warm && g->prev_n[k] > 0) {
       /* warm start: the last solve's contacts; the final scan adds what's new */
       nc[k] = g->prev_n[k];
@@ -755,7 +832,7 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
         c[k][j].warm = 1;
       }
     } else if (collect(g, k, &pz[k], c[k], &nc[k], window) == WR_NOCONTACT) {
-      state_nan(out, y, yaw);
+      state_nan(out, g->rails, y, yaw);
       return WR_NOCONTACT;
     }
   }
@@ -768,7 +845,7 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
    * jumps again, the later passes rescan at every roll, where F is continuous. */
   int robust = 0;
   for (int pass = 0; pass < 5 && !converged; ++pass) {
-    double lo = -roll_max, hi = roll_max, prev_roll = roll;
+    double lo = roll_c - roll_max, hi = roll_c + roll_max, prev_roll = roll;
     int lazy = 0, pass_ok = 0;
     /* each pass has its own budget; a tracked pass that has not converged
      * after `tracked_max` iterations is chasing a discontinuity of the tracked
@@ -776,11 +853,13 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
     const int tracked_max = 16;
     for (int it = 0; it < g->opt.max_iter && (robust || it < tracked_max); ++it, ++iter) {
       int fresh = robust;
-      if (eval_roll(g, y, yaw, roll, prev_roll, lazy, fresh, robust ? INFINITY : window, pz, c,
-                    nc, best) != 0) {
+      if (eval_roll(g, y, yaw, roll, prev_roll, lazy, fresh, robust ? INFINITY : window, zk, pz,
+                    c, nc, best) != 0) {
         /* a wheel has no rail under it at this roll: treat its gap as +inf */
         int right_missing = best[1] < 0;
         F = right_missing ? INFINITY : -INFINITY;
+      } else if (rolled) {
+        F = touch_height(g, 1, zk, &c[1][best[1]]) - touch_height(g, 0, zk, &c[0][best[0]]);
       } else {
         F = c[1][best[1]].g - c[0][best[0]].g;
       }
@@ -802,6 +881,10 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
       double next = NAN;
       if (isfinite(F)) {
         double dF = c[1][best[1]].droll - c[0][best[0]].droll;
+        if (rolled) { /* d touching height / d roll = (d gap / d roll) / (-d gap / d zc) */
+          dF = c[1][best[1]].droll / height_slope(&g->rt[1], &c[1][best[1]]) -
+               c[0][best[0]].droll / height_slope(&g->rt[0], &c[0][best[0]]);
+        }
         next = dF < 0.0 ? roll - F / dF : NAN;
       }
       if (!(next > lo && next < hi)) {
@@ -812,7 +895,7 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
       }
       prev_roll = roll;
       roll = next;
-      lazy = 1;
+      lazy = !rolled; /* a prediction along the roll alone misses the height steps */
     }
     if (!pass_ok) {
       if (robust) {
@@ -852,17 +935,26 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
     }
   }
   if (!converged) {
-    state_nan(out, y, yaw);
+    state_nan(out, g->rails, y, yaw);
     g->have_last = g->have_last2 = 0;
     g->prev2_n[0] = g->prev2_n[1] = 0;
     return isfinite(F) ? WR_ENOCONV : WR_NOCONTACT;
   }
   /* height: both minima to zero gap (gap = z_rail - Z decreases as zc grows) */
-  double m = 0.5 * (c[0][best[0]].g + c[1][best[1]].g);
-  for (int k = 0; k < 2; ++k) {
-    pz[k].zc = m;
-    for (int j = 0; j < nc[k]; ++j) {
-      c[k][j].g -= m;
+  double m;
+  if (rolled) {
+    m = 0.5 * (touch_height(g, 0, zk, &c[0][best[0]]) + touch_height(g, 1, zk, &c[1][best[1]]));
+    for (int k = 0; k < 2; ++k) { /* the gaps at that height (not linear in it) */
+      wr_geom_pose_side(&pz[k], &g->sd[k], &g->rt[k], y, yaw, m, roll);
+      best[k] = side_refine(g, k, &pz[k], 0, 0, 0.0, window, c[k], &nc[k]);
+    }
+  } else {
+    m = 0.5 * (c[0][best[0]].g + c[1][best[1]].g);
+    for (int k = 0; k < 2; ++k) {
+      pz[k].zc = g->rt[k].moved ? m - g->rt[k].dz : m;
+      for (int j = 0; j < nc[k]; ++j) {
+        c[k][j].g -= m;
+      }
     }
   }
   wr_status st = WR_OK;
@@ -875,6 +967,7 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
   g->last_roll = roll;
   g->last_y = y;
   g->last_yaw = yaw;
+  g->last_zc = m;
   g->have_last = 1;
   for (int k = 0; k < 2; ++k) {
     g->prev2_n[k] = g->prev_n[k];
@@ -902,8 +995,11 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
 
 wr_status wr_geom_follow(wr_geom *g, const wr_geom_state *ref, double zc, double roll,
                          wr_geom_state *out) {
-  if (!isfinite(zc) || !isfinite(roll) || !(fabs(roll) < 0.3)) {
-    state_nan(out, ref->y, ref->yaw);
+  if (g == NULL || ref == NULL || out == NULL) {
+    return WR_EINVAL;
+  }
+  if (!isfinite(zc) || !isfinite(roll) || !(fabs(roll) < WR_GEOM_MAX_ROLL)) {
+    state_nan(out, ref->rails, ref->y, ref->yaw);
     return WR_EDOM;
   }
   wr_status st = WR_OK;
@@ -914,10 +1010,14 @@ wr_status wr_geom_follow(wr_geom *g, const wr_geom_state *ref, double zc, double
   out->zc = zc;
   out->dz = zc - g->zc0;
   out->iterations = 0;
+  out->rails[0] = tmp.rails[0];
+  out->rails[1] = tmp.rails[1];
   for (int k = 0; k < 2; ++k) {
     side_data *sd = &g->sd[k];
+    rail_tf rt;
+    wr_geom_rail_tf(&rt, sd->sign, &tmp.rails[k]);
     pose p;
-    wr_geom_pose_init(&p, sd->sign, tmp.y, tmp.yaw, zc, roll);
+    wr_geom_pose_side(&p, sd, &rt, tmp.y, tmp.yaw, zc, roll);
     out->n[k] = tmp.n[k];
     for (int j = 0; j < tmp.n[k]; ++j) {
       cand c;
@@ -939,7 +1039,7 @@ wr_status wr_geom_follow(wr_geom *g, const wr_geom_state *ref, double zc, double
         g->fol_s[k][j] = c.s;
         g->fol_fs[k][j] = c.fslope;
       }
-      fill_contact(g, sd, &p, &c, &out->c[k][j]);
+      fill_contact(g, sd, &rt, &p, &c, &out->c[k][j]);
       if (is_edge(sd, &c) && st == WR_OK) {
         st = WR_EDGE;
       }

@@ -104,6 +104,9 @@ static int wheel_cross(const wr_geom *g, const side_data *sd, const pose *p, dou
 
 wr_status wr_geom_strips(const wr_geom *g, const wr_geom_state *st, int side, int k, double du,
                          double h_stop, double half_width, wr_strips *out) {
+  if (g == NULL || st == NULL || out == NULL) {
+    return WR_EINVAL;
+  }
   out->n = 0;
   if ((side != WR_LEFT && side != WR_RIGHT) || k < 0 || k >= st->n[side] || !(du > 0.0) ||
       !(h_stop > 0.0) || !(half_width > 0.0)) {
@@ -111,8 +114,12 @@ wr_status wr_geom_strips(const wr_geom *g, const wr_geom_state *st, int side, in
   }
   const side_data *sd = &g->sd[side];
   const wr_contact_point *c = &st->c[side][k];
+  /* in the rail's nominal frame (geom_internal.h, rail_tf): the surface
+   * angles are turned back to the track's at the end */
+  rail_tf rt;
+  wr_geom_rail_tf(&rt, sd->sign, &st->rails[side]);
   pose p;
-  wr_geom_pose_init(&p, sd->sign, st->y, st->yaw, st->zc, st->roll);
+  wr_geom_pose_side(&p, sd, &rt, st->y, st->yaw, st->zc, st->roll);
   wr_profile_point rp;
   wr_profile_eval(sd->rail, c->s_rail, &rp);
   double Py = rp.y + sd->yr0, Pz = rp.z, ty = rp.ty, tz = rp.tz;
@@ -222,6 +229,11 @@ wr_status wr_geom_strips(const wr_geom *g, const wr_geom_state *st, int side, in
     out->r[n] = tr[1][m];
     out->ang[n] = ta[1][m];
     out->wslope[n] = tw[1][m];
+  }
+  if (rt.rolled) {
+    for (int m = 0; m < n; ++m) {
+      out->ang[m] -= rt.phi;
+    }
   }
   out->n = n;
   out->du = du;

@@ -63,6 +63,8 @@ typedef struct bf_ctx {
   const wr_profile *wheel;
   rail_table rail;
   double q0, r0, yr0[2];
+  double zc;                 /* wheelset centre height (0: the gap is the touching height) */
+  const wr_rail_pose *rails; /* NULL: the nominal rails */
 } bf_ctx;
 
 typedef struct bf_min {
@@ -78,7 +80,16 @@ static double bf_gap(const bf_ctx *c, int k, double y, double yaw, double roll, 
   double sign = k == 1 ? 1.0 : -1.0;
   double xb = r * sin(theta), yb = sign * q, zb = r * cos(theta);
   double x1 = xb * cos(yaw) - yb * sin(yaw), y1 = xb * sin(yaw) + yb * cos(yaw), z1 = zb;
-  double Y = y1 * cos(roll) - z1 * sin(roll) + y, Z = y1 * sin(roll) + z1 * cos(roll);
+  double Y = y1 * cos(roll) - z1 * sin(roll) + y, Z = y1 * sin(roll) + z1 * cos(roll) + c->zc;
+  if (c->rails != NULL) {
+    /* into the rail's nominal frame: undo its displacement, then its roll
+     * about its origin (track frame, no mirror trick) */
+    const wr_rail_pose *rp = &c->rails[k];
+    double oy = sign * c->yr0[k]; /* the rail origin's nominal track position */
+    double vy = Y - oy - rp->y, vz = Z - rp->z;
+    Y = vy * cos(rp->roll) + vz * sin(rp->roll) + oy;
+    Z = -vy * sin(rp->roll) + vz * cos(rp->roll);
+  }
   double yr = sign * Y - c->yr0[k];
   if (yw) {
     *yw = pt.y;
@@ -189,6 +200,8 @@ int main(void) {
   bc.r0 = 0.460;
   bc.yr0[1] = wr_geom_rail_origin(g, WR_RIGHT);
   bc.yr0[0] = -wr_geom_rail_origin(g, WR_LEFT);
+  bc.zc = 0.0;
+  bc.rails = NULL;
   unsigned seed = 12345u;
   int compared = 0;
   double worst_pos = 0.0, worst_roll = 0.0, worst_dz = 0.0, worst_x = 0.0, worst_dr = 0.0;
@@ -239,6 +252,49 @@ int main(void) {
   CHECK_NEAR("max |contact y on wheel - brute force| [mm] (grid resolution ~0.02 mm)", worst_pos * 1e3, 0.0, 0.05);
   CHECK_NEAR("max |lead x - brute force| [mm] (theta grid 1e-5 rad x r)", worst_x * 1e3, 0.0, 0.05);
   CHECK_NEAR("max |delta_r - brute force| / (position tolerance x slope)", worst_dr, 0.0, 1.0);
+
+  /* rail poses (wr_geom_set_rails): the brute force turns each wheel point
+   * into its rail's frame by the full rotation; at the solved pose both
+   * wheels must touch (minimum gap 0 on each side: a roll error d would open
+   * one side and close the other by ~0.75 m x d) at the same points */
+  {
+    wr_geom *gp;
+    wr_geom_alloc(w, w, r, r, NULL, NULL, &opt, &gp, &err);
+    int posed = 0;
+    double worst_gap = 0.0, worst_pp = 0.0, worst_px = 0.0;
+    for (int trial = 0; trial < 8; ++trial) {
+      wr_rail_pose rp[2];
+      for (int k = 0; k < 2; ++k) {
+        rp[k].y = (urand(&seed) * 4.0 - 2.0) * 1e-3;
+        rp[k].z = (urand(&seed) * 4.0 - 2.0) * 1e-3;
+        rp[k].roll = (urand(&seed) * 20.0 - 10.0) * 1e-3;
+      }
+      double y = (urand(&seed) * 16.0 - 8.0) * 1e-3, yaw = (urand(&seed) * 30.0 - 15.0) * 1e-3;
+      wr_geom_state st;
+      wr_geom_set_rails(gp, rp);
+      if (wr_geom_solve(gp, y, yaw, &st) != WR_OK || (st.n[0] > 1 && st.c[0][1].gap < 2e-6) ||
+          (st.n[1] > 1 && st.c[1][1].gap < 2e-6)) {
+        continue; /* near two-point contact: the minima tie within the grid's resolution */
+      }
+      bc.zc = st.zc;
+      bc.rails = rp;
+      for (int k = 0; k < 2; ++k) {
+        bf_min m = bf_side(&bc, k, y, yaw, st.roll);
+        worst_gap = fmax(worst_gap, fabs(m.g));
+        worst_pp = fmax(worst_pp, fabs(m.yw - st.c[k][0].y_wheel));
+        worst_px = fmax(worst_px, fabs(m.x - st.c[k][0].x));
+      }
+      posed++;
+    }
+    bc.zc = 0.0;
+    bc.rails = NULL;
+    CHECK("rail poses: brute force compared at >= 5 random poses", posed >= 5);
+    CHECK_NEAR("rail poses: brute-force minimum gap at the solved pose [m] (grid error 1e-10 m)",
+               worst_gap, 0.0, 1e-9);
+    CHECK_NEAR("rail poses: contact y on wheel - brute force [mm] (grid ~0.02 mm)", worst_pp * 1e3, 0.0, 0.05);
+    CHECK_NEAR("rail poses: lead x - brute force [mm]", worst_px * 1e3, 0.0, 0.05);
+    wr_geom_free(gp);
+  }
 
   /* mirror symmetry */
   double worst_mirror = 0.0;
