@@ -108,8 +108,12 @@ typedef struct wr_rail_pose {
  * benchmark's rail system), then placed so that the gauge points are `gauge`
  * apart.  The profiles are copied: the caller may free them afterwards.
  * NULL parameter structs take the defaults (the Manchester benchmark's).
- * Errors: WR_EINVAL (wrong profile kinds), WR_EDOM (parameters), WR_EPROFILE
- * (no gauge point at gauge_depth), WR_ENOMEM. */
+ * Accepted: flange_back_spacing and gauge in (0.5, 2.5) m, tape_radius in
+ * (0.1, 2) m, tape_offset in [0, 0.3) m, gauge_depth in [0, 0.05) m,
+ * |rail_rotation| < 0.3 rad, env_step in (0, 1e-3) m, tol > 0, max_iter >= 1,
+ * max_gap >= 0.
+ * Errors: WR_EINVAL (a NULL profile or out, wrong profile kinds), WR_EDOM
+ * (parameters), WR_EPROFILE (no gauge point at gauge_depth), WR_ENOMEM. */
 wr_status wr_geom_alloc(const wr_profile *wheel_left, const wr_profile *wheel_right,
                         const wr_profile *rail_left, const wr_profile *rail_right,
                         const wr_wheelset_params *ws, const wr_track_params *tr,
@@ -162,9 +166,12 @@ typedef struct wr_geom_state {
   wr_rail_pose rails[2]; /* the rail poses of this state (wr_geom_set_rails) */
 } wr_geom_state;
 
-/* Rigid contact at lateral displacement y [m] and yaw [rad].  Returns WR_OK;
+/* Rigid contact at lateral displacement y [m] (|y| < 0.2) and yaw [rad]
+ * (|yaw| < 0.3), on the rails as placed by wr_geom_set_rails.  Returns WR_OK;
  * WR_EDGE (signal) when a contact lies on the last segment of a profile's
- * data; WR_NOCONTACT when a wheel has no rail under it; WR_ENOCONV; WR_EDOM. */
+ * data; WR_NOCONTACT when a wheel has no rail under it; WR_ENOCONV; WR_EDOM;
+ * WR_EINVAL (g or out NULL; every function here returns it for a NULL
+ * handle or pointer argument). */
 wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out);
 
 /* Contacts at a prescribed pose (zc, roll): every local minimum of the vertical
@@ -210,7 +217,12 @@ const wr_profile *wr_geom_rail(const wr_geom *g, int side);
  *    through delta_r over [-amp, amp] (the standard's linear regression method).
  * Returns WR_ERANGE when the table does not reach an amplitude's turning
  * points, WR_ENOCONV when the motion is not oscillatory (delta_r restoring
- * the wrong way), WR_EDOM for bad input.  Outputs NaN on error. */
+ * the wrong way) or the integration fails, WR_EDOM for bad input, WR_EINVAL
+ * for a NULL array, WR_ENOMEM.  Outputs NaN on error.
+ * GSL: the library checks GSL's return codes and leaves GSL's process-wide
+ * error handler alone; the application turns GSL's default handler (which
+ * aborts the process on any GSL error) off once, with
+ * gsl_set_error_handler_off() at start-up, as the wheelrail CLI does. */
 typedef enum wr_conicity_method {
   WR_CONICITY_WAVELENGTH = 0,
   WR_CONICITY_REGRESSION = 1

@@ -34,6 +34,16 @@
 #include "core/internal.h"
 #include "wheelrail/geometry.h"
 
+/* GSL's error handler is the application's (geometry.h): this file checks
+ * GSL's return codes and never swaps the process-wide handler. */
+enum {
+  QAG_LIMIT = 1000, /* subintervals of the adaptive Gauss-Kronrod integration */
+  BISECT_MAX = 200  /* bisection steps for a turning point */
+};
+static const double QAG_EPSREL = 1e-10; /* relative accuracy of the half period */
+static const double BISECT_TOL = 1e-15; /* width of a turning point's bracket [m] */
+static const double AMP_TOL = 1e-9;     /* the amplitude reached by the turning points [m] */
+
 typedef struct table {
   const double *y, *f; /* f = -delta_r */
   double *V;           /* V at the knots, V(0) = 0 */
@@ -124,7 +134,7 @@ static int left_turn(const table *t, double V2, double *y1) {
   if (potential(t, a) < V2) {
     return -1;
   }
-  for (int it = 0; it < 200 && b - a > 1e-15; ++it) {
+  for (int it = 0; it < BISECT_MAX && b - a > BISECT_TOL; ++it) {
     double mid = 0.5 * (a + b);
     if (potential(t, mid) > V2) {
       a = mid;
@@ -165,6 +175,9 @@ static double moment(const table *t, double a, double b) {
 
 wr_status wr_conicity(wr_conicity_method method, const double *y, const double *dr, size_t n,
                       const double *amp, size_t namp, double *tan_gamma_e) {
+  if (y == NULL || dr == NULL || (namp > 0 && (amp == NULL || tan_gamma_e == NULL))) {
+    return WR_EINVAL;
+  }
   for (size_t k = 0; k < namp; ++k) {
     tan_gamma_e[k] = NAN;
   }
@@ -202,12 +215,11 @@ wr_status wr_conicity(wr_conicity_method method, const double *y, const double *
     V[i] = V[i + 1] - 0.5 * (f[i] + f[i + 1]) * (y[i + 1] - y[i]);
   }
   wr_status st = WR_OK;
-  gsl_integration_workspace *ws = gsl_integration_workspace_alloc(1000);
+  gsl_integration_workspace *ws = gsl_integration_workspace_alloc(QAG_LIMIT);
   if (ws == NULL) {
     free(f);
     return WR_ENOMEM;
   }
-  gsl_error_handler_t *old = gsl_set_error_handler_off();
   for (size_t k = 0; k < namp && st == WR_OK; ++k) {
     double a = amp[k];
     if (!(a > 0.0)) {
@@ -227,7 +239,7 @@ wr_status wr_conicity(wr_conicity_method method, const double *y, const double *
      * on y2 (the amplitude grows with y2 when f is restoring) */
     double lo = 0.0, hi = y[n - 1], y1 = 0.0, y2 = a;
     int ok = 1;
-    for (int it = 0; it < 200 && hi - lo > 1e-15; ++it) {
+    for (int it = 0; it < BISECT_MAX && hi - lo > BISECT_TOL; ++it) {
       y2 = 0.5 * (lo + hi);
       double V2 = potential(&t, y2);
       if (!(V2 > 0.0) || left_turn(&t, V2, &y1) != 0) {
@@ -246,7 +258,7 @@ wr_status wr_conicity(wr_conicity_method method, const double *y, const double *
       }
     }
     double V2 = potential(&t, y2);
-    if (!(V2 > 0.0) || left_turn(&t, V2, &y1) != 0 || fabs(0.5 * (y2 - y1) - a) > 1e-9) {
+    if (!(V2 > 0.0) || left_turn(&t, V2, &y1) != 0 || fabs(0.5 * (y2 - y1) - a) > AMP_TOL) {
       ok = 0;
     }
     if (!ok) {
@@ -258,8 +270,9 @@ wr_status wr_conicity(wr_conicity_method method, const double *y, const double *
     qctx q = {&t, y1, y2, 0.5 * (y1 + y2), 0.5 * (y2 - y1)};
     gsl_function F = {integrand, &q};
     double half, abserr;
-    int rc = gsl_integration_qag(&F, -0.5 * WR_PI, 0.5 * WR_PI, 0.0, 1e-10, 1000,
+    int rc = gsl_integration_qag(&F, -0.5 * WR_PI, 0.5 * WR_PI, 0.0, QAG_EPSREL, QAG_LIMIT,
                                  GSL_INTEG_GAUSS21, ws, &half, &abserr);
+    /* GSL_EROUND: the requested accuracy is beyond rounding, the value is good */
     if (rc != GSL_SUCCESS && rc != GSL_EROUND) {
       st = WR_ENOCONV;
       break;
@@ -268,7 +281,6 @@ wr_status wr_conicity(wr_conicity_method method, const double *y, const double *
     /* (C2) with r0 e0 = 1/2 as in (C1) */
     tan_gamma_e[k] = 4.0 * WR_PI * WR_PI * 0.5 / (lambda * lambda);
   }
-  gsl_set_error_handler(old);
   gsl_integration_workspace_free(ws);
   free(f);
   return st;

@@ -27,6 +27,29 @@
 #include "core/internal.h"
 #include "geometry/geom_internal.h"
 
+/* The rail's top envelope and the lookup of the rail at a lateral position */
+enum {
+  RAIL_NEWTON_MAX = 30, /* Newton's steps of wr_geom_rail_at */
+  ENV_NEWTON_MAX = 20,  /* Newton's steps for the envelope's exact parameters */
+  GAUGE_CROSS_MAX = 64  /* crossings of the gauge level looked at */
+};
+static const double RAIL_Y_TOL = 1e-13;  /* wr_geom_rail_at: |y(s) - yr| [m] */
+static const double ENV_Y_TOL = 1e-15;   /* the envelope's exact parameters: |y(s) - y_k| [m] */
+static const double ENV_DY_MIN = 1e-3;   /* |dy/ds| below which the rail is too steep for them */
+static const double ENV_JUMP = 4.0;      /* a parameter change over one envelope step of more
+                                            than this many steps: a jump between branches */
+static const double ENV_BRACKET = 2.0;   /* wr_geom_rail_at's bracket beyond the envelope's
+                                            parameters, in envelope steps */
+static const double ENV_SUBSTEP = 0.25;  /* spline sampling for the envelope, in envelope steps */
+
+/* The parameter ranges wr_geom_alloc accepts (geometry.h) */
+static const double SPACING_MIN = 0.5, SPACING_MAX = 2.5; /* flange-back spacing, gauge [m] */
+static const double RADIUS_MIN = 0.1, RADIUS_MAX = 2.0;   /* tape-circle radius [m] */
+static const double TAPE_OFFSET_MAX = 0.3;                /* [m] */
+static const double GAUGE_DEPTH_MAX = 0.05;               /* [m] */
+static const double RAIL_ROTATION_MAX = 0.3;              /* [rad] */
+static const double ENV_STEP_MAX = 1e-3;                  /* [m] */
+
 void wr_wheelset_params_default(wr_wheelset_params *w) {
   w->flange_back_spacing = 1.360;
   w->tape_radius = 0.460;
@@ -301,7 +324,7 @@ int wr_geom_rail_at(const side_data *sd, double yr, double *s, size_t *hint, dou
   const wr_profile *r = sd->rail;
   double sa = sd->e_s[k], sb = sd->e_s[k + 1], u = t - (double)k;
   double s0 = sa + u * (sb - sa);
-  if (fabs(sb - sa) > 4.0 * sd->e_h) { /* the envelope jumps between branches here */
+  if (fabs(sb - sa) > ENV_JUMP * sd->e_h) { /* the envelope jumps between branches here */
     s0 = u < 0.5 ? sa : sb;
   } else if (isfinite(sd->e_sp[k]) && isfinite(sd->e_sp[k + 1])) {
     /* cubic Hermite in u through the exact parameters and slopes */
@@ -312,7 +335,8 @@ int wr_geom_rail_at(const side_data *sd, double yr, double *s, size_t *hint, dou
   size_t i = *hint;
   /* Newton on y(s) = yr from the envelope's interpolated parameter (already
    * within ~1e-8 m), safeguarded by the bracket around it */
-  double lo = (sa < sb ? sa : sb) - 2.0 * sd->e_h, hi = (sa < sb ? sb : sa) + 2.0 * sd->e_h;
+  double lo = (sa < sb ? sa : sb) - ENV_BRACKET * sd->e_h;
+  double hi = (sa < sb ? sb : sa) + ENV_BRACKET * sd->e_h;
   double L = r->s[r->n - 1];
   if (lo < 0.0) {
     lo = 0.0;
@@ -323,9 +347,9 @@ int wr_geom_rail_at(const side_data *sd, double yr, double *s, size_t *hint, dou
   double ss = s0, yv, zv, y1, z1;
   i = wr_profile_segment_near(r, ss, i);
   wr_profile_eval_seg1(r, i, ss, &yv, &zv, &y1, &z1);
-  for (int it = 0; it < 30; ++it) {
+  for (int it = 0; it < RAIL_NEWTON_MAX; ++it) {
     double f = yv - yr;
-    if (fabs(f) < 1e-13) {
+    if (fabs(f) < RAIL_Y_TOL) {
       break;
     }
     double sn = ss - f / y1;
@@ -392,7 +416,7 @@ static wr_status build_envelope(side_data *sd, double h) {
   }
   for (size_t i = 0; i + 1 < r->n; ++i) {
     double seglen = r->s[i + 1] - r->s[i];
-    int sub = (int)ceil(seglen / (0.25 * h)) + 1;
+    int sub = (int)ceil(seglen / (ENV_SUBSTEP * h)) + 1;
     double y, z, y1, z1, y2, z2, py = 0, pz = 0, ps = 0;
     for (int k = 0; k <= sub; ++k) {
       double s = r->s[i] + seglen * k / sub;
@@ -438,17 +462,17 @@ static wr_status build_envelope(side_data *sd, double h) {
     double yk = sd->e_y0 + (double)k * h, ss = sd->e_s[k], y, z, y1, z1;
     size_t i = wr_profile_segment(r, ss);
     int ok = 0;
-    for (int it = 0; it < 20; ++it) {
+    for (int it = 0; it < ENV_NEWTON_MAX; ++it) {
       wr_profile_eval_seg1(r, i, ss, &y, &z, &y1, &z1);
-      if (!(fabs(y1) > 1e-3)) {
+      if (!(fabs(y1) > ENV_DY_MIN)) {
         break;
       }
-      if (fabs(y - yk) < 1e-15) {
+      if (fabs(y - yk) < ENV_Y_TOL) {
         ok = 1;
         break;
       }
       ss -= (y - yk) / y1;
-      if (!(ss >= 0.0 && ss <= L) || fabs(ss - sd->e_s[k]) > 4.0 * h) {
+      if (!(ss >= 0.0 && ss <= L) || fabs(ss - sd->e_s[k]) > ENV_JUMP * h) {
         break;
       }
       i = wr_profile_segment_near(r, ss, i);
@@ -464,9 +488,9 @@ static wr_status build_envelope(side_data *sd, double h) {
 /* Lateral position (local) of the gauge point: the gauge-side (smallest y)
  * crossing of z = depth. */
 static wr_status gauge_point(const wr_profile *rail, double depth, double *yg) {
-  double s[64];
+  double s[GAUGE_CROSS_MAX];
   size_t n;
-  wr_profile_cross_z(rail, depth, s, 64, &n);
+  wr_profile_cross_z(rail, depth, s, GAUGE_CROSS_MAX, &n);
   if (n == 0) {
     return WR_EPROFILE;
   }
@@ -541,13 +565,14 @@ wr_status wr_geom_alloc(const wr_profile *wheel_left, const wr_profile *wheel_ri
     wr_geom_options_default(&g->opt);
   }
   wr_status st = WR_OK;
-  if (!(g->ws.flange_back_spacing > 0.5 && g->ws.flange_back_spacing < 2.5) ||
-      !(g->ws.tape_radius > 0.1 && g->ws.tape_radius < 2.0) ||
-      !(g->ws.tape_offset >= 0.0 && g->ws.tape_offset < 0.3) ||
-      !(g->tr.gauge > 0.5 && g->tr.gauge < 2.5) ||
-      !(g->tr.gauge_depth >= 0.0 && g->tr.gauge_depth < 0.05) ||
-      !(fabs(g->tr.rail_rotation) < 0.3) || !(g->opt.env_step > 0.0 && g->opt.env_step < 1e-3) ||
-      !(g->opt.tol > 0.0) || g->opt.max_iter < 1 || !(g->opt.max_gap >= 0.0)) {
+  if (!(g->ws.flange_back_spacing > SPACING_MIN && g->ws.flange_back_spacing < SPACING_MAX) ||
+      !(g->ws.tape_radius > RADIUS_MIN && g->ws.tape_radius < RADIUS_MAX) ||
+      !(g->ws.tape_offset >= 0.0 && g->ws.tape_offset < TAPE_OFFSET_MAX) ||
+      !(g->tr.gauge > SPACING_MIN && g->tr.gauge < SPACING_MAX) ||
+      !(g->tr.gauge_depth >= 0.0 && g->tr.gauge_depth < GAUGE_DEPTH_MAX) ||
+      !(fabs(g->tr.rail_rotation) < RAIL_ROTATION_MAX) ||
+      !(g->opt.env_step > 0.0 && g->opt.env_step < ENV_STEP_MAX) || !(g->opt.tol > 0.0) ||
+      g->opt.max_iter < 1 || !(g->opt.max_gap >= 0.0)) {
     wr_geom_free(g);
     return wr_error_set(err, WR_EDOM, NULL, 0, "wheelset, track or search parameter out of range");
   }

@@ -16,6 +16,7 @@
 #define WR_GEOM_MAX_ROLL 0.3 /* |roll| [rad] */
 #define WR_GEOM_MAX_YAW 0.3  /* |yaw| [rad] */
 #define WR_GEOM_MAX_Y 0.2    /* |y| of wr_geom_solve [m] */
+#define WR_GEOM_PREV 8       /* contacts per side kept from the last solves (warm starts) */
 
 typedef struct side_data {
   wr_profile *wheel, *rail; /* owned local copies (rail re-origined at its top) */
@@ -81,11 +82,11 @@ struct wr_geom {
   double last2_roll, last2_y, last2_yaw; /* the solve before the last */
   int have_last2;
   int prev_n[2];      /* contacts of the last solve: warm start of the next */
-  double prev_s[2][8];
-  double prev_fs[2][8]; /* their d^2 gap / ds^2 (refine's secant slope) */
+  double prev_s[2][WR_GEOM_PREV];
+  double prev_fs[2][WR_GEOM_PREV]; /* their d^2 gap / ds^2 (refine's secant slope) */
   int prev2_n[2];       /* the contacts of the solve before (sweep extrapolation) */
-  double prev2_s[2][8];
-  double fol_s[2][8], fol_fs[2][8]; /* wr_geom_follow's last points and their slopes */
+  double prev2_s[2][WR_GEOM_PREV];
+  double fol_s[2][WR_GEOM_PREV], fol_fs[2][WR_GEOM_PREV]; /* wr_geom_follow's last points and their slopes */
 };
 
 /* A point of the silhouette, continuous in the wheel profile parameter s,

@@ -36,9 +36,41 @@
 #include "core/internal.h"
 #include "geometry/geom_internal.h"
 
-enum { MAXC = 10 };
-enum { HEIGHT_ITER_MAX = 20 }; /* Newton's steps on a side's height (rolled rail) */
-static const double HEIGHT_TOL = 0.25; /* their gap tolerance, in units of opt.tol */
+/* The search's limits and tolerances (lengths in metres: of the profiles'
+ * arc-length parameter s, or of a gap).  The values were set when the search
+ * was validated against the brute force (tests/geometry/test_search.c). */
+enum {
+  MAXC = 10,            /* candidate contacts per wheel */
+  NEWTON_MAX = 8,       /* Newton's steps of a warm refinement */
+  WALK_MAX = 64,        /* segments walked along the knots to bracket a minimum */
+  ILLINOIS_MAX = 60,    /* Illinois iterations on a bracket */
+  PASS_MAX = 5,         /* roll passes (tracked, then rescanning at every roll) */
+  TRACKED_MAX = 16,     /* roll iterations of a tracked pass before it goes robust */
+  HEIGHT_ITER_MAX = 20, /* Newton's steps on a side's height (rolled rail) */
+  KNOWN_KNOTS = 2       /* a scanned minimum within this many knots of a candidate is known */
+};
+static const double SLOPE_TOL = 1e-12;   /* |d gap / ds| at a refined minimum (s within
+                                            1e-12 m / relative curvature [1/m] of it) */
+static const double STEP_TOL = 1e-14;    /* a refinement's last step or bracket in s [m] */
+static const double NEWTON_REACH = 5e-3; /* a warm Newton step longer than this has left the
+                                            minimum's neighbourhood [m] */
+static const double SCAN_SLACK = 1e-4;   /* margin of the scan's knot range [m] */
+static const double LAZY_MARGIN = 1e-5;  /* a predicted gap this far above the lowest (plus
+                                            2 |d roll| m) is not refined (refine_all) [m] */
+static const double SAME_MIN = 1e-7;     /* two minima closer in s are one (s converges to
+                                            << 1e-7 m) [m] */
+static const double WINDOW = 3e-3;       /* candidates of a scan within this of the lowest
+                                            gap (what a roll change can bring) [m] */
+static const double ROLL_MAX = 0.03;     /* half width of the roll bracket [rad] */
+static const double WARM_DY = 2e-3;      /* the last solve starts the next one unless y ... [m] */
+static const double WARM_DYAW = 10e-3;   /* ... or the yaw jumped farther [rad] */
+static const double SWEEP_RTOL = 1e-6;   /* two steps equal to this (relative): a sweep */
+static const double EXTRAP_MAX = 5e-3;   /* a contact that moved farther between the last two
+                                            solves is not extrapolated [m] */
+static const double BRACKET_MIN = 1e-13; /* a narrower roll bracket has collapsed [rad] */
+static const double NEW_MIN_SLACK = 1e-9; /* the final scan refines minima up to max_gap + this
+                                             above the contact [m] */
+static const double HEIGHT_TOL = 0.25;   /* the height steps' gap tolerance, in units of opt.tol */
 
 typedef struct cand {
   size_t seg;       /* wheel segment containing s */
@@ -171,18 +203,18 @@ static int refine(wr_geom *g, const side_data *sd, const pose *p, cand *c) {
      * bracketing walk below takes over from where they got to */
     const double L = w->s[w->n - 1];
     double x1 = fmin(fmax(c->s, 0.0), L), sl, f1 = gap_slope2(x1, &ctx, &sl);
-    int conv = !isnan(f1) && fabs(f1) < 1e-12;
+    int conv = !isnan(f1) && fabs(f1) < SLOPE_TOL;
     /* Newton's steps with the exact d^2 gap / ds^2 */
-    for (int it = 0; it < 8 && !conv && !isnan(f1) && sl > 0.0; ++it) {
+    for (int it = 0; it < NEWTON_MAX && !conv && !isnan(f1) && sl > 0.0; ++it) {
       double x2 = x1 - f1 / sl;
-      if (!(x2 >= 0.0 && x2 <= L) || fabs(x2 - x1) > 5e-3) {
+      if (!(x2 >= 0.0 && x2 <= L) || fabs(x2 - x1) > NEWTON_REACH) {
         break;
       }
       double sl2, f2 = gap_slope2(x2, &ctx, &sl2);
       if (isnan(f2)) {
         break;
       }
-      conv = fabs(f2) < 1e-12 || fabs(x2 - x1) < 1e-14;
+      conv = fabs(f2) < SLOPE_TOL || fabs(x2 - x1) < STEP_TOL;
       x1 = x2;
       f1 = f2;
       sl = sl2;
@@ -203,7 +235,7 @@ static int refine(wr_geom *g, const side_data *sd, const pose *p, cand *c) {
   b = w->s[i + 1];
   fa = gap_slope(a, &ctx);
   fb = gap_slope(b, &ctx);
-  for (int walk = 0; walk < 64; ++walk) {
+  for (int walk = 0; walk < WALK_MAX; ++walk) {
     if (isnan(fa) && isnan(fb)) {
       return -1;
     }
@@ -267,7 +299,7 @@ static int refine(wr_geom *g, const side_data *sd, const pose *p, cand *c) {
     double xp = b, fpv = fb; /* the last true evaluation (Illinois halves f0, f1) */
     int side = 0;
     s = a - fa * (b - a) / (fb - fa);
-    for (int it = 0; it < 60; ++it) {
+    for (int it = 0; it < ILLINOIS_MAX; ++it) {
       double x = (f0 * x1 - f1 * x0) / (f0 - f1);
       double fx = gap_slope(x, &ctx);
       if (isnan(fx)) {
@@ -279,9 +311,9 @@ static int refine(wr_geom *g, const side_data *sd, const pose *p, cand *c) {
       }
       xp = x;
       fpv = fx;
-      /* |d gap/ds| < 1e-12 puts s within 1e-12 m / (relative curvature in
-       * 1/m) of the minimum, and the gap within ~1e-24 m of it */
-      if (fabs(fx) < 1e-12 || x1 - x0 < 1e-14) {
+      /* |d gap/ds| < SLOPE_TOL puts s within 1e-12 m / (relative curvature
+       * in 1/m) of the minimum, and the gap within ~1e-24 m of it */
+      if (fabs(fx) < SLOPE_TOL || x1 - x0 < STEP_TOL) {
         break;
       }
       if ((fx > 0.0) == (f1 > 0.0)) {
@@ -381,7 +413,7 @@ static int scan(side_data *sd, const pose *p, size_t *idx, double *gap, int max)
      * and r in [krmin, krmax] */
     double rs_lo = fmin(sd->krmin * p->sr, sd->krmax * p->sr);
     double rs_hi = fmax(sd->krmin * p->sr, sd->krmax * p->sr);
-    double slack = sd->krmax * fabs(p->sy) + 1e-4;
+    double slack = sd->krmax * fabs(p->sy) + SCAN_SLACK;
     double c = p->cr * p->cy;
     i0 = lower_knot(sd, (ymin - p->yl + rs_lo) / c - slack);
     i0 = i0 > 0 ? i0 - 1 : 0;
@@ -461,7 +493,7 @@ static void cand_init(const side_data *sd, size_t i, cand *c) {
 static int known(const cand *c, int nc, size_t knot) {
   for (int k = 0; k < nc; ++k) {
     long d = (long)c[k].seg - (long)knot;
-    if (d >= -2 && d <= 2) {
+    if (d >= -KNOWN_KNOTS && d <= KNOWN_KNOTS) {
       return 1;
     }
   }
@@ -484,7 +516,7 @@ static int refine_all(wr_geom *g, const side_data *sd, const pose *p, cand *c, i
       }
     }
   }
-  double margin = 1e-5 + 2.0 * fabs(droll);
+  double margin = LAZY_MARGIN + 2.0 * fabs(droll);
   int m = 0;
   for (int k = 0; k < *nc; ++k) {
     cand t = c[k];
@@ -503,7 +535,7 @@ static int refine_all(wr_geom *g, const side_data *sd, const pose *p, cand *c, i
     }
     int dup = 0;
     for (int j = 0; j < m; ++j) {
-      if (fabs(c[j].s - t.s) < 1e-7) { /* the same minimum (s converges to << 1e-7 m) */
+      if (fabs(c[j].s - t.s) < SAME_MIN) { /* the same minimum */
         dup = 1;
         break;
       }
@@ -654,7 +686,7 @@ static void finish(wr_geom *g, const pose pz[2], cand c[2][MAXC], const int nc[2
        * the lower gap was kept) */
       int dup = 0;
       for (int i = 0; i < j && !dup; ++i) {
-        dup = fabs(c[k][i].s - c[k][j].s) < 1e-7;
+        dup = fabs(c[k][i].s - c[k][j].s) < SAME_MIN;
       }
       if (dup) {
         continue;
@@ -780,7 +812,7 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
   /* Candidates: window wide enough for what a roll change can bring.  The roll
    * of a wheelset on rails stays within +-30 mrad (flange climbing at 10 mm
    * lateral displacement needs ~11 mrad): that is the bracket. */
-  const double window = 3e-3, roll_max = 0.03;
+  const double window = WINDOW, roll_max = ROLL_MAX;
   /* displaced rails: the bracket centred on the roll of the line through the
    * rails' origins (a cross level); rolled rails: Newton's steps on each
    * side's height (eval_roll) from the last solve's height */
@@ -788,7 +820,7 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
   const double roll_c = moved ? rails_roll(g) : 0.0;
   /* warm from the last solve unless the position jumped (a new sweep: the
    * last contacts would be walked to across the profile; a scan is cheaper) */
-  int warm = g->have_last && fabs(y - g->last_y) <= 2e-3 && fabs(yaw - g->last_yaw) <= 10e-3;
+  int warm = g->have_last && fabs(y - g->last_y) <= WARM_DY && fabs(yaw - g->last_yaw) <= WARM_DYAW;
   double roll = warm ? g->last_roll : roll_c;
   double zk[2] = {0.0, 0.0};
   if (rolled) {
@@ -801,7 +833,7 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
      * bracket, so a poor start costs iterations only) */
     double dy0 = g->last_y - g->last2_y, dw0 = g->last_yaw - g->last2_yaw;
     double dy1 = y - g->last_y, dw1 = yaw - g->last_yaw, sc = fabs(dy0) + fabs(dw0);
-    if (sc > 0.0 && fabs(dy1 - dy0) <= 1e-6 * sc && fabs(dw1 - dw0) <= 1e-6 * sc) {
+    if (sc > 0.0 && fabs(dy1 - dy0) <= SWEEP_RTOL * sc && fabs(dw1 - dw0) <= SWEEP_RTOL * sc) {
       roll = fmin(fmax(2.0 * g->last_roll - g->last2_roll, roll_c - roll_max), roll_c + roll_max);
       sweep = 1;
     }
@@ -818,7 +850,7 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
        * number of contacts, each within 5 mm of its place before) */
       int ext = sweep && g->prev2_n[k] == g->prev_n[k];
       for (int j = 0; j < nc[k] && ext; ++j) {
-        ext = fabs(g->prev_s[k][j] - g->prev2_s[k][j]) < 5e-3;
+        ext = fabs(g->prev_s[k][j] - g->prev2_s[k][j]) < EXTRAP_MAX;
       }
       const double Lw = g->sd[k].wheel->s[g->sd[k].wheel->n - 1];
       for (int j = 0; j < nc[k]; ++j) {
@@ -844,14 +876,13 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
    * F is discontinuous (the bracket collapses without a root) or the contact
    * jumps again, the later passes rescan at every roll, where F is continuous. */
   int robust = 0;
-  for (int pass = 0; pass < 5 && !converged; ++pass) {
+  for (int pass = 0; pass < PASS_MAX && !converged; ++pass) {
     double lo = roll_c - roll_max, hi = roll_c + roll_max, prev_roll = roll;
     int lazy = 0, pass_ok = 0;
     /* each pass has its own budget; a tracked pass that has not converged
-     * after `tracked_max` iterations is chasing a discontinuity of the tracked
+     * after TRACKED_MAX iterations is chasing a discontinuity of the tracked
      * F (a candidate jumping between minima): go robust */
-    const int tracked_max = 16;
-    for (int it = 0; it < g->opt.max_iter && (robust || it < tracked_max); ++it, ++iter) {
+    for (int it = 0; it < g->opt.max_iter && (robust || it < TRACKED_MAX); ++it, ++iter) {
       int fresh = robust;
       if (eval_roll(g, y, yaw, roll, prev_roll, lazy, fresh, robust ? INFINITY : window, zk, pz,
                     c, nc, best) != 0) {
@@ -890,7 +921,7 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
       if (!(next > lo && next < hi)) {
         next = 0.5 * (lo + hi);
       }
-      if (hi - lo < 1e-13) {
+      if (hi - lo < BRACKET_MIN) {
         break; /* the bracket collapsed without a root: F is discontinuous */
       }
       prev_roll = roll;
@@ -915,7 +946,7 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
         if (known(c[k], nc[k], idx[j])) {
           continue;
         }
-        if (gd[j] > gmin + g->opt.max_gap + 1e-9) {
+        if (gd[j] > gmin + g->opt.max_gap + NEW_MIN_SLACK) {
           break; /* sorted: the rest are higher */
         }
         if (nc[k] < MAXC) {
@@ -972,17 +1003,17 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
   for (int k = 0; k < 2; ++k) {
     g->prev2_n[k] = g->prev_n[k];
     memcpy(g->prev2_s[k], g->prev_s[k], sizeof g->prev2_s[k]);
-    g->prev_n[k] = nc[k] < 8 ? nc[k] : 8;
+    g->prev_n[k] = nc[k] < WR_GEOM_PREV ? nc[k] : WR_GEOM_PREV;
     for (int j = 0; j < g->prev_n[k]; ++j) {
       g->prev_s[k][j] = c[k][j].s;
       g->prev_fs[k][j] = c[k][j].fslope;
     }
     /* the contacts as reported (sorted, duplicates skipped as in finish())
      * are where a follow starts next */
-    for (int j = 0, n = 0; j < nc[k] && n < 8; ++j) {
+    for (int j = 0, n = 0; j < nc[k] && n < WR_GEOM_PREV; ++j) {
       int dup = 0;
       for (int i = 0; i < j && !dup; ++i) {
-        dup = fabs(c[k][i].s - c[k][j].s) < 1e-7;
+        dup = fabs(c[k][i].s - c[k][j].s) < SAME_MIN;
       }
       if (!dup) {
         g->fol_s[k][n] = c[k][j].s;
@@ -1029,13 +1060,13 @@ wr_status wr_geom_follow(wr_geom *g, const wr_geom_state *ref, double zc, double
       c.warm = 1;
       c.rseg = 0;
       /* following on from the last follow's point: its d^2 gap / ds^2 */
-      c.fslope = j < 8 && g->fol_s[k][j] == c.s ? g->fol_fs[k][j] : NAN;
+      c.fslope = j < WR_GEOM_PREV && g->fol_s[k][j] == c.s ? g->fol_fs[k][j] : NAN;
       if (refine(g, sd, &p, &c) != 0) {
         out->c[k][j] = tmp.c[k][j];
         out->c[k][j].gap = out->c[k][j].gap_n = INFINITY;
         continue;
       }
-      if (j < 8) {
+      if (j < WR_GEOM_PREV) {
         g->fol_s[k][j] = c.s;
         g->fol_fs[k][j] = c.fslope;
       }

@@ -15,6 +15,11 @@
 #include "core/internal.h"
 #include "geometry/geom_internal.h"
 
+enum { CROSS_ITER_MAX = 40 };             /* Newton's steps of a crossing */
+static const double CROSS_TOL = 1e-13;     /* a crossing's distance from the strip's line [m] */
+static const double CROSS_SLOPE_MIN = 1e-6; /* |d distance / ds| below which the line is (nearly)
+                                              tangent to the curve: no crossing */
+
 /* The next strip's starting parameter from the last nh (0..4) converged ones
  * of the march, latest first: their cubic (quadratic, linear) extrapolation,
  * which often meets the crossing's test at once and otherwise takes a
@@ -47,15 +52,15 @@ static int rail_cross(const side_data *sd, double Qy, double Qz, double ty, doub
   double L = r->s[r->n - 1], ss = *s;
   double y, z, y1, z1;
   size_t i = *hint;
-  for (int it = 0; it < 40; ++it) {
+  for (int it = 0; it < CROSS_ITER_MAX; ++it) {
     i = wr_profile_segment_near(r, ss, i);
     wr_profile_eval_seg1(r, i, ss, &y, &z, &y1, &z1); /* no second derivatives needed */
     double f = (y + sd->yr0 - Qy) * ty + (z - Qz) * tz;
-    if (fabs(f) < 1e-13) {
-      break; /* on the line to 1e-13 m */
+    if (fabs(f) < CROSS_TOL) {
+      break; /* on the line */
     }
     double fp = y1 * ty + z1 * tz;
-    if (!(fabs(fp) > 1e-6)) {
+    if (!(fabs(fp) > CROSS_SLOPE_MIN)) {
       return -1;
     }
     double sn = ss - f / fp;
@@ -78,17 +83,17 @@ static int wheel_cross(const wr_geom *g, const side_data *sd, const pose *p, dou
                        double ty, double tz, double *s, size_t *hint, double *zeta, sil_point *sp) {
   const wr_profile *w = sd->wheel;
   double L = w->s[w->n - 1], ss = *s;
-  for (int it = 0; it < 40; ++it) {
+  for (int it = 0; it < CROSS_ITER_MAX; ++it) {
     wr_geom_sil_cross(g, sd, p, ss, hint, sp);
     if (!sp->ok) {
       return -1;
     }
     double f = (sp->Y - Qy) * ty + (sp->Z - Qz) * tz;
-    if (fabs(f) < 1e-13) {
+    if (fabs(f) < CROSS_TOL) {
       break;
     }
     double fp = sp->dY * ty + sp->dZ * tz;
-    if (!(fabs(fp) > 1e-6)) {
+    if (!(fabs(fp) > CROSS_SLOPE_MIN)) {
       return -1;
     }
     double sn = ss - f / fp;

@@ -39,6 +39,8 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <gsl/gsl_errno.h>
+
 #include "testutil.h"
 #include "wheelrail/geometry.h"
 #include "wheelrail/profile.h"
@@ -132,6 +134,7 @@ static void write_file(const char *path, const char *text) {
 }
 
 int main(void) {
+  gsl_set_error_handler_off(); /* as the CLI does: wr_conicity below reports GSL's errors */
   bin = getenv("WHEELRAIL_BIN");
   if (bin == NULL || access(bin, X_OK) != 0) {
     printf("skip: WHEELRAIL_BIN not set or not executable (run through ctest)\n");

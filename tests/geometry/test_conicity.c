@@ -12,6 +12,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include <gsl/gsl_errno.h>
+
 #include "testutil.h"
 #include "wheelrail/geometry.h"
 
@@ -41,6 +43,9 @@ static double duffing_wavelength(double k, double c, double A) {
 }
 
 int main(void) {
+  /* the application's duty (geometry.h): wr_conicity reports GSL's errors
+   * through its status, GSL's default handler would abort instead */
+  gsl_set_error_handler_off();
   enum { N = 4001 };
   static double y[N], dr[N];
   for (int i = 0; i < N; ++i) {
@@ -138,5 +143,7 @@ int main(void) {
   CHECK_STATUS("y not increasing -> WR_EDOM", wr_conicity(WR_CONICITY_WAVELENGTH, yb, db, 3, amp, 1, tg), WR_EDOM);
   double z = 0.0;
   CHECK_STATUS("zero amplitude -> WR_EDOM", wr_conicity(WR_CONICITY_WAVELENGTH, y, dr, N, &z, 1, tg), WR_EDOM);
+  CHECK_STATUS("NULL table -> WR_EINVAL", wr_conicity(WR_CONICITY_WAVELENGTH, NULL, dr, N, amp, 1, tg), WR_EINVAL);
+  CHECK_STATUS("NULL output -> WR_EINVAL", wr_conicity(WR_CONICITY_REGRESSION, y, dr, N, amp, 1, NULL), WR_EINVAL);
   return wr_test_done();
 }
