@@ -130,7 +130,8 @@ void wr_geom_free(wr_geom *g); /* NULL is a no-op */
  * then the rails are left as they were). */
 wr_status wr_geom_set_rails(wr_geom *g, const wr_rail_pose rails[2]);
 
-/* The current rail poses (as set by wr_geom_set_rails). */
+/* The current rail poses (as set by wr_geom_set_rails); nothing when g or
+ * rails is NULL. */
 void wr_geom_get_rails(const wr_geom *g, wr_rail_pose rails[2]);
 
 #define WR_GEOM_MAX_CONTACTS 6
@@ -197,7 +198,9 @@ wr_status wr_geom_strips(const wr_geom *g, const wr_geom_state *st, int side, in
                          double h_stop, double half_width, wr_strips *out);
 
 /* The centre height of the centred wheelset (y = 0, yaw = 0) [m], and the
- * lateral position of each rail's local origin in the track system [m]. */
+ * lateral position of each rail's local origin in the track system [m] (at
+ * the nominal placement).  A NULL g or a side other than WR_LEFT, WR_RIGHT
+ * gives NaN here and NULL from the profile getters. */
 double wr_geom_zc0(const wr_geom *g);
 double wr_geom_rail_origin(const wr_geom *g, int side);
 double wr_geom_tape_radius(const wr_geom *g);

@@ -685,14 +685,25 @@ wr_status wr_geom_set_rails(wr_geom *g, const wr_rail_pose rails[2]) {
 }
 
 void wr_geom_get_rails(const wr_geom *g, wr_rail_pose rails[2]) {
+  if (g == NULL || rails == NULL) {
+    return;
+  }
   rails[0] = g->rails[0];
   rails[1] = g->rails[1];
 }
 
-double wr_geom_zc0(const wr_geom *g) { return g->zc0; }
-double wr_geom_rail_origin(const wr_geom *g, int side) {
-  return g->sd[side].sign * g->sd[side].yr0;
+static int bad_side(const wr_geom *g, int side) {
+  return g == NULL || (side != WR_LEFT && side != WR_RIGHT);
 }
-double wr_geom_tape_radius(const wr_geom *g) { return g->r0; }
-const wr_profile *wr_geom_wheel(const wr_geom *g, int side) { return g->sd[side].wheel; }
-const wr_profile *wr_geom_rail(const wr_geom *g, int side) { return g->sd[side].rail; }
+
+double wr_geom_zc0(const wr_geom *g) { return g != NULL ? g->zc0 : NAN; }
+double wr_geom_rail_origin(const wr_geom *g, int side) {
+  return bad_side(g, side) ? NAN : g->sd[side].sign * g->sd[side].yr0;
+}
+double wr_geom_tape_radius(const wr_geom *g) { return g != NULL ? g->r0 : NAN; }
+const wr_profile *wr_geom_wheel(const wr_geom *g, int side) {
+  return bad_side(g, side) ? NULL : g->sd[side].wheel;
+}
+const wr_profile *wr_geom_rail(const wr_geom *g, int side) {
+  return bad_side(g, side) ? NULL : g->sd[side].rail;
+}

@@ -461,6 +461,9 @@ static void errors(void) {
                wr_geom_alloc(w, w, r, r, NULL, NULL, NULL, NULL, &err), WR_EINVAL);
   CHECK_STATUS("alloc with a NULL profile -> WR_EINVAL",
                wr_geom_alloc(w, NULL, r, r, NULL, NULL, NULL, &out, &err), WR_EINVAL);
+  CHECK("getters of a NULL geometry: NaN and NULL",
+        isnan(wr_geom_zc0(NULL)) && isnan(wr_geom_rail_origin(g, 2)) &&
+            wr_geom_rail(NULL, WR_LEFT) == NULL && wr_geom_wheel(g, -1) == NULL);
   wr_geom_free(g);
 }
 
