@@ -156,6 +156,22 @@ typedef struct wr_contact_point {
   double ny, nz;         /* unit normal from rail into wheel in the track system */
 } wr_contact_point;
 
+/* Where a wheel's primary contact lies on its flange (wr_geom_state.flange),
+ * from the wheel profile's flank facing the rail: its steepest point (the
+ * maximum flange angle of Nadal's derailment limit), its tip and its apex
+ * (the largest radius).  The zones are ordered: a larger one is further up. */
+typedef enum wr_flange_zone {
+  WR_FLANGE_NONE = 0,  /* tread, throat, or the flank up to its steepest point */
+  WR_FLANGE_CLIMB = 1, /* past the steepest point: the contact angle falls as the wheel
+                          climbs further, beyond the geometric derailment limit (S1002 on
+                          UIC60 1:40 without yaw: from y = 7 mm, where the contact jumps
+                          over the flank's steepest part) */
+  WR_FLANGE_TIP = 2,   /* on the flange tip: the flange's top, inclined less than half its
+                          steepest angle (S1002 on UIC60 1:40: from y = 14 mm; a wheelset
+                          at y = 40 mm stands on it) */
+  WR_FLANGE_OVER = 3   /* beyond the apex: the flange is over the rail head */
+} wr_flange_zone;
+
 typedef struct wr_geom_state {
   double y, yaw;   /* prescribed [m], [rad] */
   double roll;     /* [rad] */
@@ -165,6 +181,9 @@ typedef struct wr_geom_state {
   wr_contact_point c[2][WR_GEOM_MAX_CONTACTS];
   int iterations;  /* roll iterations used */
   wr_rail_pose rails[2]; /* the rail poses of this state (wr_geom_set_rails) */
+  int flange[2];   /* wr_flange_zone of each side's primary contact (0 without contact):
+                      the status of a position beyond the derailment limit, while the
+                      returned wr_status says whether the geometry is valid (it is) */
 } wr_geom_state;
 
 /* Rigid contact at lateral displacement y [m] (|y| < 0.2) and yaw [rad]

@@ -41,6 +41,8 @@ static const double ENV_JUMP = 4.0;      /* a parameter change over one envelope
 static const double ENV_BRACKET = 2.0;   /* wr_geom_rail_at's bracket beyond the envelope's
                                             parameters, in envelope steps */
 static const double ENV_SUBSTEP = 0.25;  /* spline sampling for the envelope, in envelope steps */
+static const double TIP_ANGLE_FRAC = 0.5; /* the flange tip: inclined less than this fraction of
+                                             the flank's steepest angle (wr_flange_zone) */
 
 /* The parameter ranges wr_geom_alloc accepts (geometry.h) */
 static const double SPACING_MIN = 0.5, SPACING_MAX = 2.5; /* flange-back spacing, gauge [m] */
@@ -485,6 +487,64 @@ static wr_status build_envelope(side_data *sd, double h) {
   return WR_OK;
 }
 
+/* The flange's landmarks on the wheel profile (wr_flange_zone), at the
+ * knots: the apex is the largest z (radius); the flank facing the rail runs
+ * from it toward the tape circle (y from the apex's to 0), its inclination
+ * atan2(-dz, dy) with the tangent oriented to increasing y; the steepest
+ * knot there, and from it toward the apex the first knot inclined less than
+ * TIP_ANGLE_FRAC of that: the tip. */
+static void flange_landmarks(side_data *sd) {
+  const wr_profile *w = sd->wheel;
+  sd->fl_steep = sd->fl_tip = sd->fl_apex = -INFINITY;
+  size_t ia = 0;
+  for (size_t i = 1; i < w->n; ++i) {
+    if (w->z[i] > w->z[ia]) {
+      ia = i;
+    }
+  }
+  double ya = w->y[ia];
+  if (!(ya < 0.0)) {
+    return; /* no flange inboard of the tape circle */
+  }
+  double amax = -INFINITY, ys = NAN;
+  for (size_t i = 0; i < w->n; ++i) {
+    if (w->y[i] > ya && w->y[i] < 0.0) {
+      double o = w->dy[i] < 0.0 ? -1.0 : 1.0;
+      double a = atan2(-o * w->dz[i], o * w->dy[i]);
+      if (a > amax) {
+        amax = a;
+        ys = w->y[i];
+      }
+    }
+  }
+  if (!(amax > 0.0)) {
+    return;
+  }
+  double yt = ya; /* the knots between the steepest point and the apex, from the former */
+  for (size_t i = 0; i < w->n; ++i) {
+    if (w->y[i] > ya && w->y[i] < ys) {
+      double o = w->dy[i] < 0.0 ? -1.0 : 1.0;
+      double a = atan2(-o * w->dz[i], o * w->dy[i]);
+      if (a < TIP_ANGLE_FRAC * amax && w->y[i] > yt) {
+        yt = w->y[i];
+      }
+    }
+  }
+  sd->fl_steep = ys;
+  sd->fl_tip = yt;
+  sd->fl_apex = ya;
+}
+
+int wr_geom_flange_zone(const side_data *sd, double y_wheel) {
+  if (!(y_wheel < sd->fl_steep)) {
+    return WR_FLANGE_NONE;
+  }
+  if (y_wheel < sd->fl_apex) {
+    return WR_FLANGE_OVER;
+  }
+  return y_wheel <= sd->fl_tip ? WR_FLANGE_TIP : WR_FLANGE_CLIMB;
+}
+
 /* Lateral position (local) of the gauge point: the gauge-side (smallest y)
  * crossing of z = depth. */
 static wr_status gauge_point(const wr_profile *rail, double depth, double *yg) {
@@ -642,6 +702,7 @@ wr_status wr_geom_alloc(const wr_profile *wheel_left, const wr_profile *wheel_ri
       }
     }
     sd->kmono = mono;
+    flange_landmarks(sd);
     sd->kv0 = v0;
     sd->kv1 = v1 > v0 ? v1 - 1 : v0;
   }

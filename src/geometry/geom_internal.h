@@ -40,6 +40,9 @@ typedef struct side_data {
   int kmono;            /* q increases strictly over the knots [kv0, kv1] and u is finite there */
   size_t kv0, kv1;
   double krmin, krmax;  /* range of r over the knots */
+  /* the flange (wr_flange_zone): wheel-local y of the flank's steepest point,
+   * of the start of its tip and of its apex (-INFINITY: no flange found) */
+  double fl_steep, fl_tip, fl_apex;
   double *wt, *wz;      /* scan scratch: envelope coordinate and Z per knot */
   /* the silhouette at the knots before roll and translation (Yw, Zw of
    * wr_geom_sil_eval) for the side-local yaw whose cos, sin are kcy, ksy:
@@ -64,6 +67,9 @@ typedef struct rail_tf {
   double phi;       /* side-local roll [rad] */
   double c, s;      /* cos, sin of phi */
 } rail_tf;
+
+/* The flange zone (wr_flange_zone) of a contact at wheel-local y. */
+int wr_geom_flange_zone(const side_data *sd, double y_wheel);
 
 /* The side-local form of a rail pose (sign: +1 right, -1 left). */
 void wr_geom_rail_tf(rail_tf *t, double sign, const wr_rail_pose *rp);

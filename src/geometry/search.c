@@ -698,6 +698,7 @@ static void finish(wr_geom *g, const pose pz[2], cand c[2][MAXC], const int nc[2
       ++n;
     }
     out->n[k] = n;
+    out->flange[k] = n > 0 ? wr_geom_flange_zone(&g->sd[k], out->c[k][0].y_wheel) : 0;
   }
   if (out->n[0] > 0 && out->n[1] > 0) {
     out->delta_r = out->c[0][0].rolling_radius - out->c[1][0].rolling_radius;
@@ -1075,6 +1076,7 @@ wr_status wr_geom_follow(wr_geom *g, const wr_geom_state *ref, double zc, double
         st = WR_EDGE;
       }
     }
+    out->flange[k] = out->n[k] > 0 ? wr_geom_flange_zone(sd, out->c[k][0].y_wheel) : 0;
   }
   out->delta_r = out->n[0] > 0 && out->n[1] > 0
                      ? out->c[0][0].rolling_radius - out->c[1][0].rolling_radius
