@@ -1,6 +1,7 @@
 /* wheelrail/geometry.h -- rigid contact geometry of a wheelset on straight track.
  *
- * Given the wheelset's lateral displacement y and yaw angle psi, find the roll
+ * Given the wheelset's lateral displacement y and yaw angle psi (and each
+ * rail's pose, wr_geom_set_rails), find the roll
  * angle and height at which both wheels touch their rails without penetration,
  * and every contact point on each wheel (tread, flange, concave throat,
  * two-point contact), in the Manchester benchmark's coordinate systems
@@ -81,24 +82,63 @@ void wr_geom_options_default(wr_geom_options *o);
 
 typedef struct wr_geom wr_geom;
 
+/* The pose of one rail relative to its nominal placement by wr_geom_alloc
+ * (gauge, gauge depth, rail_rotation), in the track system: the rail's
+ * local origin (its nominal highest point) moves by (y, z) and the rail
+ * turns by roll about the x axis through that origin.  For irregular or
+ * flexible track: the track layer gives each rail's pose per time step.
+ * A rolled rail is handled exactly by expressing the wheel relative to the
+ * rail (the precomputed top envelope stays valid); gaps are then measured
+ * along the rail's own z axis (the track's vertical turned by roll), which
+ * changes no touching contact, only the size of a non-zero gap (by a
+ * factor 1 + O(roll * slope)). */
+typedef struct wr_rail_pose {
+  double y;    /* lateral displacement [m], > 0 to the right (|y| < WR_RAIL_MAX_SHIFT) */
+  double z;    /* vertical displacement [m], > 0 down (|z| < WR_RAIL_MAX_SHIFT) */
+  double roll; /* rotation about x [rad], > 0 clockwise looking forward (right side
+                  down) on either rail, as the wheelset's roll (|roll| < WR_RAIL_MAX_ROLL) */
+} wr_rail_pose;
+
+#define WR_RAIL_MAX_SHIFT 0.05 /* bound of a rail's displacement [m] */
+#define WR_RAIL_MAX_ROLL 0.3   /* bound of a rail's roll [rad] */
+
 /* Set up the wheelset on the track.  Profiles are in their local conventions
  * (wheelrail/profile.h); the same profile may be passed for both sides.  The
  * rails are moved so that their highest point is the local origin (the
  * benchmark's rail system), then placed so that the gauge points are `gauge`
  * apart.  The profiles are copied: the caller may free them afterwards.
  * NULL parameter structs take the defaults (the Manchester benchmark's).
- * Errors: WR_EINVAL (wrong profile kinds), WR_EDOM (parameters), WR_EPROFILE
- * (no gauge point at gauge_depth), WR_ENOMEM. */
+ * Accepted: flange_back_spacing and gauge in (0.5, 2.5) m, tape_radius in
+ * (0.1, 2) m, tape_offset in [0, 0.3) m, gauge_depth in [0, 0.05) m,
+ * |rail_rotation| < 0.3 rad, env_step in (0, 1e-3) m, tol > 0, max_iter >= 1,
+ * max_gap >= 0.
+ * Errors: WR_EINVAL (a NULL profile or out, wrong profile kinds), WR_EDOM
+ * (parameters), WR_EPROFILE (no gauge point at gauge_depth), WR_ENOMEM. */
 wr_status wr_geom_alloc(const wr_profile *wheel_left, const wr_profile *wheel_right,
                         const wr_profile *rail_left, const wr_profile *rail_right,
                         const wr_wheelset_params *ws, const wr_track_params *tr,
                         const wr_geom_options *opt, wr_geom **out, wr_error *err);
 void wr_geom_free(wr_geom *g); /* NULL is a no-op */
 
+/* Place the rails (index WR_LEFT, WR_RIGHT) for the solves that follow
+ * (wr_geom_solve, wr_geom_at_pose); rails == NULL puts both back at their
+ * nominal places (the state after wr_geom_alloc).  Cheap (a few cos/sin, no
+ * allocation): a time integration sets the rails under each wheelset before
+ * each step.  Each wr_geom_state records the rail poses it was computed for,
+ * and wr_geom_follow and wr_geom_strips use those, not the current ones.
+ * Errors: WR_EINVAL (g NULL), WR_EDOM (a pose not finite or out of range:
+ * then the rails are left as they were). */
+wr_status wr_geom_set_rails(wr_geom *g, const wr_rail_pose rails[2]);
+
+/* The current rail poses (as set by wr_geom_set_rails); nothing when g or
+ * rails is NULL. */
+void wr_geom_get_rails(const wr_geom *g, wr_rail_pose rails[2]);
+
 #define WR_GEOM_MAX_CONTACTS 6
 
 typedef struct wr_contact_point {
-  double gap;            /* vertical gap at this point [m]: 0 at rigid contact, < 0 interpenetration */
+  double gap;            /* vertical gap at this point [m]: 0 at rigid contact, < 0 interpenetration
+                            (along the rail's own z axis when it is rolled: wr_rail_pose) */
   double gap_n;          /* the same, measured along the contact normal [m] */
   double x;              /* lead of the contact point relative to the wheel centre [m] */
   double x_track;        /* x in the track system (relative to the axle centre) [m] */
@@ -116,6 +156,22 @@ typedef struct wr_contact_point {
   double ny, nz;         /* unit normal from rail into wheel in the track system */
 } wr_contact_point;
 
+/* Where a wheel's primary contact lies on its flange (wr_geom_state.flange),
+ * from the wheel profile's flank facing the rail: its steepest point (the
+ * maximum flange angle of Nadal's derailment limit), its tip and its apex
+ * (the largest radius).  The zones are ordered: a larger one is further up. */
+typedef enum wr_flange_zone {
+  WR_FLANGE_NONE = 0,  /* tread, throat, or the flank up to its steepest point */
+  WR_FLANGE_CLIMB = 1, /* past the steepest point: the contact angle falls as the wheel
+                          climbs further, beyond the geometric derailment limit (S1002 on
+                          UIC60 1:40 without yaw: from y = 7 mm, where the contact jumps
+                          over the flank's steepest part) */
+  WR_FLANGE_TIP = 2,   /* on the flange tip: the flange's top, inclined less than half its
+                          steepest angle (S1002 on UIC60 1:40: from y = 14 mm; a wheelset
+                          at y = 40 mm stands on it) */
+  WR_FLANGE_OVER = 3   /* beyond the apex: the flange is over the rail head */
+} wr_flange_zone;
+
 typedef struct wr_geom_state {
   double y, yaw;   /* prescribed [m], [rad] */
   double roll;     /* [rad] */
@@ -124,11 +180,18 @@ typedef struct wr_geom_state {
   int n[2];        /* contacts per side (index WR_LEFT, WR_RIGHT), primary first */
   wr_contact_point c[2][WR_GEOM_MAX_CONTACTS];
   int iterations;  /* roll iterations used */
+  wr_rail_pose rails[2]; /* the rail poses of this state (wr_geom_set_rails) */
+  int flange[2];   /* wr_flange_zone of each side's primary contact (0 without contact):
+                      the status of a position beyond the derailment limit, while the
+                      returned wr_status says whether the geometry is valid (it is) */
 } wr_geom_state;
 
-/* Rigid contact at lateral displacement y [m] and yaw [rad].  Returns WR_OK;
+/* Rigid contact at lateral displacement y [m] (|y| < 0.2) and yaw [rad]
+ * (|yaw| < 0.3), on the rails as placed by wr_geom_set_rails.  Returns WR_OK;
  * WR_EDGE (signal) when a contact lies on the last segment of a profile's
- * data; WR_NOCONTACT when a wheel has no rail under it; WR_ENOCONV; WR_EDOM. */
+ * data; WR_NOCONTACT when a wheel has no rail under it; WR_ENOCONV; WR_EDOM;
+ * WR_EINVAL (g or out NULL; every function here returns it for a NULL
+ * handle or pointer argument). */
 wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out);
 
 /* Contacts at a prescribed pose (zc, roll): every local minimum of the vertical
@@ -154,7 +217,9 @@ wr_status wr_geom_strips(const wr_geom *g, const wr_geom_state *st, int side, in
                          double h_stop, double half_width, wr_strips *out);
 
 /* The centre height of the centred wheelset (y = 0, yaw = 0) [m], and the
- * lateral position of each rail's local origin in the track system [m]. */
+ * lateral position of each rail's local origin in the track system [m] (at
+ * the nominal placement).  A NULL g or a side other than WR_LEFT, WR_RIGHT
+ * gives NaN here and NULL from the profile getters. */
 double wr_geom_zc0(const wr_geom *g);
 double wr_geom_rail_origin(const wr_geom *g, int side);
 double wr_geom_tape_radius(const wr_geom *g);
@@ -174,7 +239,12 @@ const wr_profile *wr_geom_rail(const wr_geom *g, int side);
  *    through delta_r over [-amp, amp] (the standard's linear regression method).
  * Returns WR_ERANGE when the table does not reach an amplitude's turning
  * points, WR_ENOCONV when the motion is not oscillatory (delta_r restoring
- * the wrong way), WR_EDOM for bad input.  Outputs NaN on error. */
+ * the wrong way) or the integration fails, WR_EDOM for bad input, WR_EINVAL
+ * for a NULL array, WR_ENOMEM.  Outputs NaN on error.
+ * GSL: the library checks GSL's return codes and leaves GSL's process-wide
+ * error handler alone; the application turns GSL's default handler (which
+ * aborts the process on any GSL error) off once, with
+ * gsl_set_error_handler_off() at start-up, as the wheelrail CLI does. */
 typedef enum wr_conicity_method {
   WR_CONICITY_WAVELENGTH = 0,
   WR_CONICITY_REGRESSION = 1

@@ -27,6 +27,31 @@
 #include "core/internal.h"
 #include "geometry/geom_internal.h"
 
+/* The rail's top envelope and the lookup of the rail at a lateral position */
+enum {
+  RAIL_NEWTON_MAX = 30, /* Newton's steps of wr_geom_rail_at */
+  ENV_NEWTON_MAX = 20,  /* Newton's steps for the envelope's exact parameters */
+  GAUGE_CROSS_MAX = 64  /* crossings of the gauge level looked at */
+};
+static const double RAIL_Y_TOL = 1e-13;  /* wr_geom_rail_at: |y(s) - yr| [m] */
+static const double ENV_Y_TOL = 1e-15;   /* the envelope's exact parameters: |y(s) - y_k| [m] */
+static const double ENV_DY_MIN = 1e-3;   /* |dy/ds| below which the rail is too steep for them */
+static const double ENV_JUMP = 4.0;      /* a parameter change over one envelope step of more
+                                            than this many steps: a jump between branches */
+static const double ENV_BRACKET = 2.0;   /* wr_geom_rail_at's bracket beyond the envelope's
+                                            parameters, in envelope steps */
+static const double ENV_SUBSTEP = 0.25;  /* spline sampling for the envelope, in envelope steps */
+static const double TIP_ANGLE_FRAC = 0.5; /* the flange tip: inclined less than this fraction of
+                                             the flank's steepest angle (wr_flange_zone) */
+
+/* The parameter ranges wr_geom_alloc accepts (geometry.h) */
+static const double SPACING_MIN = 0.5, SPACING_MAX = 2.5; /* flange-back spacing, gauge [m] */
+static const double RADIUS_MIN = 0.1, RADIUS_MAX = 2.0;   /* tape-circle radius [m] */
+static const double TAPE_OFFSET_MAX = 0.3;                /* [m] */
+static const double GAUGE_DEPTH_MAX = 0.05;               /* [m] */
+static const double RAIL_ROTATION_MAX = 0.3;              /* [rad] */
+static const double ENV_STEP_MAX = 1e-3;                  /* [m] */
+
 void wr_wheelset_params_default(wr_wheelset_params *w) {
   w->flange_back_spacing = 1.360;
   w->tape_radius = 0.460;
@@ -54,6 +79,39 @@ void wr_geom_pose_init(pose *p, double sign, double y, double yaw, double zc, do
   p->cy = cos(sign * yaw);
   p->sy = sin(sign * yaw);
   p->ty = tan(sign * yaw);
+}
+
+void wr_geom_rail_tf(rail_tf *t, double sign, const wr_rail_pose *rp) {
+  t->dy = sign * rp->y;
+  t->dz = rp->z;
+  t->phi = sign * rp->roll;
+  t->rolled = t->phi != 0.0;
+  t->moved = t->rolled || t->dy != 0.0 || t->dz != 0.0;
+  t->c = t->rolled ? cos(t->phi) : 1.0;
+  t->s = t->rolled ? sin(t->phi) : 0.0;
+}
+
+/* The wheelset maps its points w to rot(rho) w + (yl, zc) (side-local), the
+ * rail its nominal points p to rot(phi) (p - o) + o + d; so relative to the
+ * rail's nominal frame the wheelset is at roll rho - phi and centre
+ * rot(-phi) ((yl, zc) - o - d) + o.  Without roll that is a shift by -d. */
+void wr_geom_pose_side(pose *p, const side_data *sd, const rail_tf *t, double y, double yaw,
+                       double zc, double roll) {
+  wr_geom_pose_init(p, sd->sign, y, yaw, zc, roll);
+  if (!t->moved) {
+    return;
+  }
+  if (!t->rolled) {
+    p->yl -= t->dy;
+    p->zc -= t->dz;
+    return;
+  }
+  double rl = sd->sign * roll - t->phi;
+  p->cr = cos(rl);
+  p->sr = sin(rl);
+  double vy = p->yl - sd->yr0 - t->dy, vz = zc - t->dz;
+  p->yl = t->c * vy + t->s * vz + sd->yr0;
+  p->zc = -t->s * vy + t->c * vz;
 }
 
 /* s clamped to the wheel profile's range and its segment (hint updated). */
@@ -268,7 +326,7 @@ int wr_geom_rail_at(const side_data *sd, double yr, double *s, size_t *hint, dou
   const wr_profile *r = sd->rail;
   double sa = sd->e_s[k], sb = sd->e_s[k + 1], u = t - (double)k;
   double s0 = sa + u * (sb - sa);
-  if (fabs(sb - sa) > 4.0 * sd->e_h) { /* the envelope jumps between branches here */
+  if (fabs(sb - sa) > ENV_JUMP * sd->e_h) { /* the envelope jumps between branches here */
     s0 = u < 0.5 ? sa : sb;
   } else if (isfinite(sd->e_sp[k]) && isfinite(sd->e_sp[k + 1])) {
     /* cubic Hermite in u through the exact parameters and slopes */
@@ -279,7 +337,8 @@ int wr_geom_rail_at(const side_data *sd, double yr, double *s, size_t *hint, dou
   size_t i = *hint;
   /* Newton on y(s) = yr from the envelope's interpolated parameter (already
    * within ~1e-8 m), safeguarded by the bracket around it */
-  double lo = (sa < sb ? sa : sb) - 2.0 * sd->e_h, hi = (sa < sb ? sb : sa) + 2.0 * sd->e_h;
+  double lo = (sa < sb ? sa : sb) - ENV_BRACKET * sd->e_h;
+  double hi = (sa < sb ? sb : sa) + ENV_BRACKET * sd->e_h;
   double L = r->s[r->n - 1];
   if (lo < 0.0) {
     lo = 0.0;
@@ -290,9 +349,9 @@ int wr_geom_rail_at(const side_data *sd, double yr, double *s, size_t *hint, dou
   double ss = s0, yv, zv, y1, z1;
   i = wr_profile_segment_near(r, ss, i);
   wr_profile_eval_seg1(r, i, ss, &yv, &zv, &y1, &z1);
-  for (int it = 0; it < 30; ++it) {
+  for (int it = 0; it < RAIL_NEWTON_MAX; ++it) {
     double f = yv - yr;
-    if (fabs(f) < 1e-13) {
+    if (fabs(f) < RAIL_Y_TOL) {
       break;
     }
     double sn = ss - f / y1;
@@ -359,7 +418,7 @@ static wr_status build_envelope(side_data *sd, double h) {
   }
   for (size_t i = 0; i + 1 < r->n; ++i) {
     double seglen = r->s[i + 1] - r->s[i];
-    int sub = (int)ceil(seglen / (0.25 * h)) + 1;
+    int sub = (int)ceil(seglen / (ENV_SUBSTEP * h)) + 1;
     double y, z, y1, z1, y2, z2, py = 0, pz = 0, ps = 0;
     for (int k = 0; k <= sub; ++k) {
       double s = r->s[i] + seglen * k / sub;
@@ -405,17 +464,17 @@ static wr_status build_envelope(side_data *sd, double h) {
     double yk = sd->e_y0 + (double)k * h, ss = sd->e_s[k], y, z, y1, z1;
     size_t i = wr_profile_segment(r, ss);
     int ok = 0;
-    for (int it = 0; it < 20; ++it) {
+    for (int it = 0; it < ENV_NEWTON_MAX; ++it) {
       wr_profile_eval_seg1(r, i, ss, &y, &z, &y1, &z1);
-      if (!(fabs(y1) > 1e-3)) {
+      if (!(fabs(y1) > ENV_DY_MIN)) {
         break;
       }
-      if (fabs(y - yk) < 1e-15) {
+      if (fabs(y - yk) < ENV_Y_TOL) {
         ok = 1;
         break;
       }
       ss -= (y - yk) / y1;
-      if (!(ss >= 0.0 && ss <= L) || fabs(ss - sd->e_s[k]) > 4.0 * h) {
+      if (!(ss >= 0.0 && ss <= L) || fabs(ss - sd->e_s[k]) > ENV_JUMP * h) {
         break;
       }
       i = wr_profile_segment_near(r, ss, i);
@@ -428,12 +487,70 @@ static wr_status build_envelope(side_data *sd, double h) {
   return WR_OK;
 }
 
+/* The flange's landmarks on the wheel profile (wr_flange_zone), at the
+ * knots: the apex is the largest z (radius); the flank facing the rail runs
+ * from it toward the tape circle (y from the apex's to 0), its inclination
+ * atan2(-dz, dy) with the tangent oriented to increasing y; the steepest
+ * knot there, and from it toward the apex the first knot inclined less than
+ * TIP_ANGLE_FRAC of that: the tip. */
+static void flange_landmarks(side_data *sd) {
+  const wr_profile *w = sd->wheel;
+  sd->fl_steep = sd->fl_tip = sd->fl_apex = -INFINITY;
+  size_t ia = 0;
+  for (size_t i = 1; i < w->n; ++i) {
+    if (w->z[i] > w->z[ia]) {
+      ia = i;
+    }
+  }
+  double ya = w->y[ia];
+  if (!(ya < 0.0)) {
+    return; /* no flange inboard of the tape circle */
+  }
+  double amax = -INFINITY, ys = NAN;
+  for (size_t i = 0; i < w->n; ++i) {
+    if (w->y[i] > ya && w->y[i] < 0.0) {
+      double o = w->dy[i] < 0.0 ? -1.0 : 1.0;
+      double a = atan2(-o * w->dz[i], o * w->dy[i]);
+      if (a > amax) {
+        amax = a;
+        ys = w->y[i];
+      }
+    }
+  }
+  if (!(amax > 0.0)) {
+    return;
+  }
+  double yt = ya; /* the knots between the steepest point and the apex, from the former */
+  for (size_t i = 0; i < w->n; ++i) {
+    if (w->y[i] > ya && w->y[i] < ys) {
+      double o = w->dy[i] < 0.0 ? -1.0 : 1.0;
+      double a = atan2(-o * w->dz[i], o * w->dy[i]);
+      if (a < TIP_ANGLE_FRAC * amax && w->y[i] > yt) {
+        yt = w->y[i];
+      }
+    }
+  }
+  sd->fl_steep = ys;
+  sd->fl_tip = yt;
+  sd->fl_apex = ya;
+}
+
+int wr_geom_flange_zone(const side_data *sd, double y_wheel) {
+  if (!(y_wheel < sd->fl_steep)) {
+    return WR_FLANGE_NONE;
+  }
+  if (y_wheel < sd->fl_apex) {
+    return WR_FLANGE_OVER;
+  }
+  return y_wheel <= sd->fl_tip ? WR_FLANGE_TIP : WR_FLANGE_CLIMB;
+}
+
 /* Lateral position (local) of the gauge point: the gauge-side (smallest y)
  * crossing of z = depth. */
 static wr_status gauge_point(const wr_profile *rail, double depth, double *yg) {
-  double s[64];
+  double s[GAUGE_CROSS_MAX];
   size_t n;
-  wr_profile_cross_z(rail, depth, s, 64, &n);
+  wr_profile_cross_z(rail, depth, s, GAUGE_CROSS_MAX, &n);
   if (n == 0) {
     return WR_EPROFILE;
   }
@@ -470,6 +587,9 @@ wr_status wr_geom_alloc(const wr_profile *wheel_left, const wr_profile *wheel_ri
                         const wr_profile *rail_left, const wr_profile *rail_right,
                         const wr_wheelset_params *ws, const wr_track_params *tr,
                         const wr_geom_options *opt, wr_geom **out, wr_error *err) {
+  if (out == NULL) {
+    return wr_error_set(err, WR_EINVAL, NULL, 0, "no place for the wheelset (out is NULL)");
+  }
   *out = NULL;
   if (!wheel_left || !wheel_right || !rail_left || !rail_right) {
     return wr_error_set(err, WR_EINVAL, NULL, 0, "a wheel or rail profile is missing");
@@ -505,13 +625,14 @@ wr_status wr_geom_alloc(const wr_profile *wheel_left, const wr_profile *wheel_ri
     wr_geom_options_default(&g->opt);
   }
   wr_status st = WR_OK;
-  if (!(g->ws.flange_back_spacing > 0.5 && g->ws.flange_back_spacing < 2.5) ||
-      !(g->ws.tape_radius > 0.1 && g->ws.tape_radius < 2.0) ||
-      !(g->ws.tape_offset >= 0.0 && g->ws.tape_offset < 0.3) ||
-      !(g->tr.gauge > 0.5 && g->tr.gauge < 2.5) ||
-      !(g->tr.gauge_depth >= 0.0 && g->tr.gauge_depth < 0.05) ||
-      !(fabs(g->tr.rail_rotation) < 0.3) || !(g->opt.env_step > 0.0 && g->opt.env_step < 1e-3) ||
-      !(g->opt.tol > 0.0) || g->opt.max_iter < 1 || !(g->opt.max_gap >= 0.0)) {
+  if (!(g->ws.flange_back_spacing > SPACING_MIN && g->ws.flange_back_spacing < SPACING_MAX) ||
+      !(g->ws.tape_radius > RADIUS_MIN && g->ws.tape_radius < RADIUS_MAX) ||
+      !(g->ws.tape_offset >= 0.0 && g->ws.tape_offset < TAPE_OFFSET_MAX) ||
+      !(g->tr.gauge > SPACING_MIN && g->tr.gauge < SPACING_MAX) ||
+      !(g->tr.gauge_depth >= 0.0 && g->tr.gauge_depth < GAUGE_DEPTH_MAX) ||
+      !(fabs(g->tr.rail_rotation) < RAIL_ROTATION_MAX) ||
+      !(g->opt.env_step > 0.0 && g->opt.env_step < ENV_STEP_MAX) || !(g->opt.tol > 0.0) ||
+      g->opt.max_iter < 1 || !(g->opt.max_gap >= 0.0)) {
     wr_geom_free(g);
     return wr_error_set(err, WR_EDOM, NULL, 0, "wheelset, track or search parameter out of range");
   }
@@ -581,6 +702,7 @@ wr_status wr_geom_alloc(const wr_profile *wheel_left, const wr_profile *wheel_ri
       }
     }
     sd->kmono = mono;
+    flange_landmarks(sd);
     sd->kv0 = v0;
     sd->kv1 = v1 > v0 ? v1 - 1 : v0;
   }
@@ -588,6 +710,7 @@ wr_status wr_geom_alloc(const wr_profile *wheel_left, const wr_profile *wheel_ri
     wr_geom_free(g);
     return st;
   }
+  wr_geom_set_rails(g, NULL);
   wr_geom_state s0;
   st = wr_geom_solve(g, 0.0, 0.0, &s0);
   if (wr_is_error(st) || st == WR_NOCONTACT) {
@@ -600,10 +723,48 @@ wr_status wr_geom_alloc(const wr_profile *wheel_left, const wr_profile *wheel_ri
   return WR_OK;
 }
 
-double wr_geom_zc0(const wr_geom *g) { return g->zc0; }
-double wr_geom_rail_origin(const wr_geom *g, int side) {
-  return g->sd[side].sign * g->sd[side].yr0;
+wr_status wr_geom_set_rails(wr_geom *g, const wr_rail_pose rails[2]) {
+  if (g == NULL) {
+    return WR_EINVAL;
+  }
+  static const wr_rail_pose nominal[2] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+  if (rails == NULL) {
+    rails = nominal;
+  }
+  for (int k = 0; k < 2; ++k) {
+    const wr_rail_pose *r = &rails[k];
+    if (!(fabs(r->y) < WR_RAIL_MAX_SHIFT) || !(fabs(r->z) < WR_RAIL_MAX_SHIFT) ||
+        !(fabs(r->roll) < WR_RAIL_MAX_ROLL)) {
+      return WR_EDOM;
+    }
+  }
+  for (int k = 0; k < 2; ++k) {
+    g->rails[k] = rails[k];
+    wr_geom_rail_tf(&g->rt[k], g->sd[k].sign, &rails[k]);
+  }
+  return WR_OK;
 }
-double wr_geom_tape_radius(const wr_geom *g) { return g->r0; }
-const wr_profile *wr_geom_wheel(const wr_geom *g, int side) { return g->sd[side].wheel; }
-const wr_profile *wr_geom_rail(const wr_geom *g, int side) { return g->sd[side].rail; }
+
+void wr_geom_get_rails(const wr_geom *g, wr_rail_pose rails[2]) {
+  if (g == NULL || rails == NULL) {
+    return;
+  }
+  rails[0] = g->rails[0];
+  rails[1] = g->rails[1];
+}
+
+static int bad_side(const wr_geom *g, int side) {
+  return g == NULL || (side != WR_LEFT && side != WR_RIGHT);
+}
+
+double wr_geom_zc0(const wr_geom *g) { return g != NULL ? g->zc0 : NAN; }
+double wr_geom_rail_origin(const wr_geom *g, int side) {
+  return bad_side(g, side) ? NAN : g->sd[side].sign * g->sd[side].yr0;
+}
+double wr_geom_tape_radius(const wr_geom *g) { return g != NULL ? g->r0 : NAN; }
+const wr_profile *wr_geom_wheel(const wr_geom *g, int side) {
+  return bad_side(g, side) ? NULL : g->sd[side].wheel;
+}
+const wr_profile *wr_geom_rail(const wr_geom *g, int side) {
+  return bad_side(g, side) ? NULL : g->sd[side].rail;
+}
