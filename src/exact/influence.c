@@ -25,7 +25,7 @@
  * this way the coefficients are exact; the corner sum loses about
  * log10(r/d) digits far from the element, which is harmless for the grids
  * (<= 4096 elements per direction) a workspace allows. */
-#include "normal/influence.h"
+#include "exact/influence.h"
 
 #include <math.h>
 

@@ -31,8 +31,8 @@
 #include <string.h>
 
 #include "hertz_ref.h"
-#include "normal/exact_internal.h"
-#include "normal/influence.h"
+#include "exact/exact_internal.h"
+#include "exact/influence.h"
 #include "testutil.h"
 #include "wheelrail/exact.h"
 #include "wheelrail/hertz.h"

@@ -34,8 +34,8 @@
 #include <string.h>
 
 #include "core/internal.h"
-#include "normal/exact_internal.h"
-#include "normal/influence.h"
+#include "exact/exact_internal.h"
+#include "exact/influence.h"
 
 /* Smallest even l >= n whose prime factors are 2, 3, 5, 7 (fast FFTW sizes;
  * r2c transforms are markedly faster for an even last dimension). */

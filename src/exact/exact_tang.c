@@ -59,7 +59,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "normal/exact_internal.h"
+#include "exact/exact_internal.h"
 
 /* Model flexibility L of the preconditioner relative to the estimated largest
  * tangential compliance of the contact area.  Measured (Eurosprinter creep

@@ -35,8 +35,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "normal/exact_internal.h"
-#include "normal/influence.h"
+#include "exact/exact_internal.h"
+#include "exact/influence.h"
 #include "testutil.h"
 #include "wheelrail/exact.h"
 

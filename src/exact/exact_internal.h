@@ -1,7 +1,7 @@
-/* normal/exact_internal.h -- the wr_exact workspace (private; shared by
- * exact_norm.c and tangential/exact_tang.c) and its FFT convolutions. */
-#ifndef WR_NORMAL_EXACT_INTERNAL_H
-#define WR_NORMAL_EXACT_INTERNAL_H
+/* exact/exact_internal.h -- the wr_exact workspace (private; shared by
+ * exact_norm.c and exact_tang.c) and its FFT convolutions. */
+#ifndef WR_EXACT_EXACT_INTERNAL_H
+#define WR_EXACT_EXACT_INTERNAL_H
 
 #include <fftw3.h>
 

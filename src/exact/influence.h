@@ -1,8 +1,8 @@
-/* normal/influence.h -- influence coefficients of uniform traction on a
+/* exact/influence.h -- influence coefficients of uniform traction on a
  * rectangular element of the elastic half-space (private; shared by the exact
  * normal and tangential solvers).  See influence.c for the formulas. */
-#ifndef WR_NORMAL_INFLUENCE_H
-#define WR_NORMAL_INFLUENCE_H
+#ifndef WR_EXACT_INFLUENCE_H
+#define WR_EXACT_INFLUENCE_H
 
 #include "wheelrail/contact.h"
 
