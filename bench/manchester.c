@@ -30,7 +30,8 @@ static wr_status one_run(wr_load *L, const wr_material *m, wr_mb_case c, const w
     }
     if (ro != NULL) {
       wr_rolling_result rr;
-      st = wr_rolling_solve(L, m, ro, &rr);
+      st = ro->creep.model == WR_CREEP_EXACT ? wr_load_exact_prepare(L) : WR_OK;
+      st = wr_is_error(st) ? st : wr_rolling_solve(L, m, ro, &rr);
       if (wr_is_error(st)) {
         worst = st;
       }

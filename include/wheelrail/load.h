@@ -100,17 +100,33 @@ const wr_patch *wr_load_patch(const wr_load *L, int side, int k);
 /* The strips the non-Hertzian patch was computed from (NULL for Hertz). */
 const wr_strips *wr_load_strips(const wr_load *L, int side, int k);
 struct wr_exact;
-/* The boundary-element workspace (wheelrail/exact.h) of contact k on side for
- * the last solve, holding the contact's normal pressure on its grid: with the
- * exact model its own solution; with the other models the patch's pressure
- * distribution (wr_patch_pressure) sampled at the element centres of a grid of
- * exact_element from wr_exact_grid_for_patch (made on the first call after a
- * solve) and scaled to carry the patch's force exactly.  For the exact tangential problem (wr_exact_tang_solve); *warm is set
- * to 1 when a tangential solution of this position is already in the
- * workspace (a warm start), and marked for the next call.  Returns WR_OK;
- * WR_NOCONTACT (no loaded patch); WR_EDOM (out of range); WR_ENOMEM; the
- * exact module's errors.  The workspace belongs to L. */
-wr_status wr_load_exact(const wr_load *L, int side, int k, struct wr_exact **ws, int *warm);
+/* Exact creep (wheelrail/exact.h) on the patches of the last solve is set up
+ * in an explicit step, after wr_load_solve and before wr_rolling_solve with
+ * WR_CREEP_EXACT: wr_load_exact_prepare gives every loaded contact its
+ * boundary-element workspace holding the contact's normal pressure -- with the
+ * exact model its own solution (already there); with the other models the
+ * patch's pressure distribution (wr_patch_pressure) sampled at the element
+ * centres of a grid of exact_element from wr_exact_grid_for_patch and scaled
+ * to carry the patch's force exactly.  This is where the workspaces are
+ * allocated or resized and their FFT plans made (reused from solve to solve
+ * when the grid sizes repeat); with the exact model wr_load_solve itself
+ * grids each patch's workspace from its first-stage patch.  Returns WR_OK,
+ * or the worst error of a contact (WR_ENOMEM, the exact module's errors;
+ * that contact's wr_load_exact returns it); WR_EINVAL (L NULL). */
+wr_status wr_load_exact_prepare(wr_load *L);
+/* The prepared workspace of contact k on side, for the exact tangential
+ * problem (wr_exact_tang_solve): *warm is set to 1 when a tangential solution
+ * of this solve is already in the workspace (a warm start), and marked for
+ * the next call.  Does not allocate.  Returns WR_OK; WR_NOCONTACT (no loaded
+ * patch, or a patch narrower than the elements); WR_EDOM (out of range);
+ * WR_EINVAL (a loaded patch whose workspace wr_load_exact_prepare has not
+ * prepared for this solve); the preparation's error of that contact.  The
+ * workspace belongs to L. */
+wr_status wr_load_exact(wr_load *L, int side, int k, struct wr_exact **ws, int *warm);
+/* The workspace of contact k on side holding a tangential solution of the
+ * last solve (wr_rolling_solve with exact creep), for reading its tractions;
+ * NULL when there is none (or out of range). */
+const struct wr_exact *wr_load_exact_solution(const wr_load *L, int side, int k);
 
 /* Status of patch k (WR_OK, WR_NOCONTACT = not loaded, merged into another
  * patch or not touching, an error of the normal model). */

@@ -76,13 +76,16 @@ typedef struct wr_rolling_result {
  * o->speed; free rolling unless o->free_rolling == 0.  Returns WR_OK, the
  * worst status of a patch's creep law, WR_ENOCONV (free rolling not found),
  * WR_EDOM.  A FASTSIM traction map in o->creep.map is the last patch's; use
- * wr_rolling_patch_forces for the maps of each patch. */
-wr_status wr_rolling_solve(const wr_load *L, const wr_material *m, const wr_rolling_options *o,
+ * wr_rolling_patch_forces for the maps of each patch.  Exact creep
+ * (WR_CREEP_EXACT) solves in L's exact workspaces, which wr_load_exact_prepare
+ * must have set up for this solve (else the patches' WR_EINVAL): the solve does
+ * not allocate. */
+wr_status wr_rolling_solve(wr_load *L, const wr_material *m, const wr_rolling_options *o,
                            wr_rolling_result *out);
 
 /* Creep forces of one patch of L at angular velocity Omega (for traction maps
  * of single patches after the solve). */
-wr_status wr_rolling_patch_forces(const wr_load *L, const wr_material *m,
+wr_status wr_rolling_patch_forces(wr_load *L, const wr_material *m,
                                   const wr_rolling_options *o, int side, int k, double Omega,
                                   wr_rolling_contact *out);
 

@@ -179,7 +179,7 @@ static void csv_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, const 
 }
 
 /* FASTSIM's traction map of every loaded patch (case A-2, fastsim). */
-static void traction_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, const wr_load *L,
+static void traction_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, wr_load *L,
                           const wr_material *mat, const wr_rolling_options *ro,
                           const wr_rolling_result *rr) {
   static const char *const side_name[2] = {"left", "right"};
@@ -225,9 +225,8 @@ static void exact_traction_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int s
   static const char *const side_name[2] = {"left", "right"};
   for (int k = 0; k < 2; ++k) {
     for (int j = 0; j < wr_load_count(L, k); ++j) {
-      wr_exact *ws;
-      int warm;
-      if (wr_load_exact(L, k, j, &ws, &warm) != WR_OK || !warm) {
+      const wr_exact *ws = wr_load_exact_solution(L, k, j);
+      if (ws == NULL) {
         continue; /* no tangential solution of this position */
       }
       int nx, ny;
@@ -623,7 +622,9 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
           wr_status rs = WR_OK;
           memset(&rr, 0, sizeof rr);
           if (t >= 0 && !wr_is_error(ls)) {
-            rs = wr_rolling_solve(L, &mat, &ro, &rr);
+            /* exact creep: its workspaces set up first (wheelrail/load.h) */
+            rs = t == WR_CREEP_EXACT ? wr_load_exact_prepare(L) : WR_OK;
+            rs = wr_is_error(rs) ? rs : wr_rolling_solve(L, &mat, &ro, &rr);
           }
           failures += wr_is_error(ls) || wr_is_error(rs);
           csv_rows(cp, (wr_mb_case)c, lo.model, k, L, ls, t, &rr, rs);
@@ -662,7 +663,9 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
               wr_status ls = wr_load_solve(L, y, yaw);
               if (t >= 0 && !wr_is_error(ls)) {
                 wr_rolling_result rr;
-                wr_rolling_solve(L, &mat, &ro, &rr);
+                if (t != WR_CREEP_EXACT || !wr_is_error(wr_load_exact_prepare(L))) {
+                  wr_rolling_solve(L, &mat, &ro, &rr);
+                }
               }
             }
             if (tick(&rc, WR_MB_NPOS)) {

@@ -63,6 +63,9 @@ typedef struct exact_set {
   double sN[2][MC], sq[2][MC][2], sY[2][MC], sZ[2][MC], sk[2][MC];
   double Nsemi[2][MC], ksemi[2][MC]; /* the first stage's force and stiffness */
   int neval[2][MC];                  /* exact solves of the position so far */
+  /* wr_load_exact_prepare: the solve_id it prepared, and each contact's status */
+  unsigned long prep_id;
+  wr_status prep[2][MC];
 } exact_set;
 
 static int is_strips_model(wr_normal_model m) {
@@ -196,7 +199,7 @@ void wr_load_free(wr_load *L) {
 
 /* Grid the workspace of contact (k, j) for the approximate patch ap (dx the
  * element size), allocating or resizing it; the gap buffer grows with it. */
-static wr_status exact_grid(const wr_load *L, int k, int j, const wr_patch *ap) {
+static wr_status exact_grid(wr_load *L, int k, int j, const wr_patch *ap) {
   exact_set *ex = L->ex;
   double dx = L->opt.exact_element, xc, yc;
   int nx, ny;
@@ -1392,55 +1395,104 @@ wr_status wr_load_patch_status(const wr_load *L, int side, int k) {
 }
 void wr_load_get_info(const wr_load *L, wr_load_info *info) { *info = L->info; }
 
-wr_status wr_load_exact(const wr_load *L, int side, int k, wr_exact **ws, int *warm) {
-  *ws = NULL;
-  *warm = 0;
+/* Contact (side, k) of the last solve as an index into the loaded patches:
+ * WR_OK, WR_EDOM (out of range), WR_NOCONTACT (not loaded). */
+static wr_status loaded_contact(const wr_load *L, int side, int k) {
   if ((side != WR_LEFT && side != WR_RIGHT) || k < 0 || k >= L->state.n[side]) {
     return WR_EDOM;
   }
   const wr_patch *p = &L->patch[side][k];
-  if (!(p->fn > 0.0) || wr_is_error(L->pst[side][k])) {
-    return WR_NOCONTACT;
+  return !(p->fn > 0.0) || wr_is_error(L->pst[side][k]) ? WR_NOCONTACT : WR_OK;
+}
+
+/* The workspace of loaded contact (side, k) for its patch of the last solve:
+ * with the exact model its own solution; else the patch's pressure sampled
+ * on a grid made for it (the allocation and FFT planning of the set-up). */
+static wr_status exact_prepare_contact(wr_load *L, int side, int k) {
+  const wr_patch *p = &L->patch[side][k];
+  exact_set *ex = L->ex;
+  if (ex->normal[side][k] == L->solve_id) {
+    return WR_OK; /* prepared: the exact model's solution or an earlier call's */
+  }
+  ex->margin[side][k] = 0.05;
+  wr_status st = exact_grid(L, side, k, p);
+  if (st != WR_OK) {
+    return st;
+  }
+  wr_exact *w = ex->ws[side][k];
+  int nx, ny;
+  double dx, dy;
+  wr_exact_grid(w, &nx, &ny, &dx, &dy);
+  double f = 0.0;
+  for (int jj = 0; jj < ny; ++jj) {
+    double u = wr_exact_y(w, jj);
+    for (int ii = 0; ii < nx; ++ii) {
+      double pe = wr_patch_pressure(p, wr_exact_x(w, ii), u);
+      ex->h[(size_t)ii + (size_t)nx * (size_t)jj] = pe;
+      f += pe;
+    }
+  }
+  /* the samples carry the patch's force exactly (a narrow flange patch
+   * sampled at element centres is off by a few per cent otherwise) */
+  f *= dx * dy;
+  if (!(f > 0.0)) {
+    return WR_NOCONTACT; /* narrower than the elements: no centre inside */
+  }
+  for (size_t e = 0; e < (size_t)nx * (size_t)ny; ++e) {
+    ex->h[e] *= p->fn / f;
+  }
+  st = wr_exact_set_pressure(w, ex->h);
+  if (st != WR_OK) {
+    return st;
+  }
+  ex->normal[side][k] = L->solve_id;
+  ex->tang[side][k] = 0;
+  return WR_OK;
+}
+
+wr_status wr_load_exact_prepare(wr_load *L) {
+  if (L == NULL) {
+    return WR_EINVAL;
+  }
+  wr_status worst = WR_OK;
+  for (int side = 0; side < 2; ++side) {
+    for (int k = 0; k < L->state.n[side]; ++k) {
+      if (loaded_contact(L, side, k) != WR_OK) {
+        continue;
+      }
+      wr_status st = exact_prepare_contact(L, side, k);
+      L->ex->prep[side][k] = st;
+      if (wr_is_error(st)) {
+        worst = st;
+      }
+    }
+  }
+  L->ex->prep_id = L->solve_id;
+  return worst;
+}
+
+wr_status wr_load_exact(wr_load *L, int side, int k, wr_exact **ws, int *warm) {
+  *ws = NULL;
+  *warm = 0;
+  wr_status st = loaded_contact(L, side, k);
+  if (st != WR_OK) {
+    return st;
   }
   exact_set *ex = L->ex;
   if (ex->normal[side][k] != L->solve_id) {
-    /* not the exact model's own solution: the patch's pressure on a grid */
-    ex->margin[side][k] = 0.05;
-    wr_status st = exact_grid(L, side, k, p);
-    if (st != WR_OK) {
-      return st;
-    }
-    wr_exact *w = ex->ws[side][k];
-    int nx, ny;
-    double dx, dy;
-    wr_exact_grid(w, &nx, &ny, &dx, &dy);
-    double f = 0.0;
-    for (int jj = 0; jj < ny; ++jj) {
-      double u = wr_exact_y(w, jj);
-      for (int ii = 0; ii < nx; ++ii) {
-        double pe = wr_patch_pressure(p, wr_exact_x(w, ii), u);
-        ex->h[(size_t)ii + (size_t)nx * (size_t)jj] = pe;
-        f += pe;
-      }
-    }
-    /* the samples carry the patch's force exactly (a narrow flange patch
-     * sampled at element centres is off by a few per cent otherwise) */
-    f *= dx * dy;
-    if (!(f > 0.0)) {
-      return WR_NOCONTACT; /* narrower than the elements: no centre inside */
-    }
-    for (size_t e = 0; e < (size_t)nx * (size_t)ny; ++e) {
-      ex->h[e] *= p->fn / f;
-    }
-    st = wr_exact_set_pressure(w, ex->h);
-    if (st != WR_OK) {
-      return st;
-    }
-    ex->normal[side][k] = L->solve_id;
-    ex->tang[side][k] = 0;
+    /* not the exact model's own solution, and not prepared for this solve */
+    return ex->prep_id == L->solve_id ? ex->prep[side][k] : WR_EINVAL;
   }
   *ws = ex->ws[side][k];
   *warm = ex->tang[side][k] == L->solve_id;
   ex->tang[side][k] = L->solve_id;
   return WR_OK;
+}
+
+const wr_exact *wr_load_exact_solution(const wr_load *L, int side, int k) {
+  if (L == NULL || loaded_contact(L, side, k) != WR_OK ||
+      L->ex->normal[side][k] != L->solve_id || L->ex->tang[side][k] != L->solve_id) {
+    return NULL;
+  }
+  return L->ex->ws[side][k];
 }

@@ -23,11 +23,12 @@
  * |T| <= tol mu W r0.
  *
  * Exact creep (Kalker's TANG, wheelrail/exact.h) on the workspace of each
- * patch that wr_load_exact provides (the exact model's pressure, or the
- * patch's pressure on a grid): free rolling starts from FASTSIM's solution and
- * its torque slope, then secant steps on the exact torque (each solve
- * warm-started from the last), to |T| <= max(tol, 1e-6) mu W r0 -- two to
- * four exact solves per patch. */
+ * patch that wr_load_exact lends once wr_load_exact_prepare has set them up
+ * (the exact model's pressure, or the patch's pressure on a grid; no
+ * allocation here): free rolling starts from FASTSIM's solution and its torque
+ * slope, then secant steps on the exact torque (each solve warm-started from
+ * the last), to |T| <= max(tol, 1e-6) mu W r0 -- two to four exact solves per
+ * patch. */
 #include <math.h>
 #include <string.h>
 
@@ -126,7 +127,7 @@ wr_status wr_rolling_creepage_vel(const wr_geom_state *s, int side, int k, doubl
 }
 
 /* Kalker's exact steady rolling on the patch's boundary-element workspace. */
-static wr_status exact_forces(const wr_load *L, const wr_rolling_options *o, int side, int k,
+static wr_status exact_forces(wr_load *L, const wr_rolling_options *o, int side, int k,
                               const wr_creepage *c, wr_creep_force *f) {
   f->fx = f->fy = f->mz = NAN;
   wr_exact *ws;
@@ -156,7 +157,7 @@ static wr_status exact_forces(const wr_load *L, const wr_rolling_options *o, int
 
 /* pre: the contact's kinematics when known (the free-rolling iterations
  * compute them once), else NULL. */
-static wr_status patch_forces(const wr_load *L, const wr_material *m, const wr_rolling_options *o,
+static wr_status patch_forces(wr_load *L, const wr_material *m, const wr_rolling_options *o,
                               int side, int k, double Omega, const kin *pre, wr_rolling_contact *rc,
                               double *torque) {
   const wr_geom_state *s = wr_load_state(L);
@@ -200,7 +201,7 @@ static wr_status patch_forces(const wr_load *L, const wr_material *m, const wr_r
   return st;
 }
 
-wr_status wr_rolling_patch_forces(const wr_load *L, const wr_material *m,
+wr_status wr_rolling_patch_forces(wr_load *L, const wr_material *m,
                                   const wr_rolling_options *o, int side, int k, double Omega,
                                   wr_rolling_contact *out) {
   if (L == NULL || m == NULL || o == NULL || out == NULL || !isfinite(Omega)) {
@@ -210,7 +211,7 @@ wr_status wr_rolling_patch_forces(const wr_load *L, const wr_material *m,
 }
 
 typedef struct tctx {
-  const wr_load *L;
+  wr_load *L;
   const wr_material *m;
   const wr_rolling_options *o;
   wr_rolling_result *res;
@@ -220,7 +221,7 @@ typedef struct tctx {
   kin kq[2][WR_GEOM_MAX_CONTACTS];
 } tctx;
 
-static void tctx_init(tctx *t, const wr_load *L, const wr_material *m, const wr_rolling_options *o,
+static void tctx_init(tctx *t, wr_load *L, const wr_material *m, const wr_rolling_options *o,
                       wr_rolling_result *res) {
   memset(t, 0, sizeof *t);
   t->L = L;
@@ -260,7 +261,7 @@ static double torque_at(double Omega, void *vp) {
 /* Free rolling with exact creep: FASTSIM's root Omega_f and slope dT/dOmega
  * there, then secant steps on the exact torque.  WR_ENOCONV when the steps do
  * not converge (the caller then brackets). */
-static wr_status exact_free_rolling(const wr_load *L, const wr_material *m,
+static wr_status exact_free_rolling(wr_load *L, const wr_material *m,
                                     const wr_rolling_options *o, tctx *t, double W, double r0) {
   wr_rolling_options of = *o;
   wr_creep_opts_init(&of.creep, WR_CREEP_FASTSIM);
@@ -310,7 +311,7 @@ static wr_status exact_free_rolling(const wr_load *L, const wr_material *m,
   return t->worst;
 }
 
-wr_status wr_rolling_solve(const wr_load *L, const wr_material *m, const wr_rolling_options *o,
+wr_status wr_rolling_solve(wr_load *L, const wr_material *m, const wr_rolling_options *o,
                            wr_rolling_result *out) {
   memset(out, 0, sizeof *out);
   out->omega = out->torque = NAN;

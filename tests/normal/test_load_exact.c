@@ -16,7 +16,8 @@
  *    (differences shrink); area and p0 (the largest element pressure, not
  *    monotone in the element size) at 0.2 mm within 3 % of 0.1 mm;
  *  - mirror symmetry (y, yaw) -> (-y, -yaw): the wheels swap;
- *  - wr_load_exact on a non-exact model's patch: its pressure sampled on the
+ *  - wr_load_exact on a non-exact model's patch (after the explicit set-up
+ *    wr_load_exact_prepare; before it WR_EINVAL): its pressure sampled on the
  *    grid integrates to the patch force within 1 %. */
 #include <math.h>
 #include <stdio.h>
@@ -50,7 +51,7 @@ static double wheel_load(const wr_load *L, int side) {
 }
 
 /* sum of p dA over the exact workspace of contact (side, j) */
-static double grid_force(const wr_load *L, int side, int j) {
+static double grid_force(wr_load *L, int side, int j) {
   wr_exact *ws;
   int warm;
   if (wr_load_exact(L, side, j, &ws, &warm) != WR_OK) {
@@ -180,6 +181,16 @@ int main(void) {
   {
     wr_load *L = make(WR_NORMAL_MULTI_HERTZ, 0.2e-3);
     CHECK("multi-Hertz at y = 3 mm solved", L && !wr_is_error(wr_load_solve(L, 3e-3, 0.0)));
+    wr_exact *ws;
+    int warm;
+    /* set-up is an explicit step: before it the workspace is not there */
+    CHECK_STATUS("wr_load_exact before wr_load_exact_prepare -> WR_EINVAL",
+                 wr_load_exact(L, WR_RIGHT, 0, &ws, &warm), WR_EINVAL);
+    CHECK("wr_load_exact_solution before any tangential solve: NULL",
+          wr_load_exact_solution(L, WR_RIGHT, 0) == NULL);
+    CHECK_STATUS("wr_load_exact_prepare(NULL) -> WR_EINVAL", wr_load_exact_prepare(NULL),
+                 WR_EINVAL);
+    CHECK_STATUS("wr_load_exact_prepare", wr_load_exact_prepare(L), WR_OK);
     double d = 0.0;
     for (int k = 0; k < 2; ++k) {
       const wr_patch *p = wr_load_patch(L, k, 0);
@@ -187,10 +198,12 @@ int main(void) {
     }
     CHECK_NEAR("multi-Hertz patch sampled on the exact grid: sum p dA against fn (relative)", d,
                0.0, 0.01);
-    wr_exact *ws;
-    int warm;
     CHECK_STATUS("wr_load_exact: side out of range -> WR_EDOM", wr_load_exact(L, 2, 0, &ws, &warm),
                  WR_EDOM);
+    /* a new solve needs a new preparation */
+    CHECK("multi-Hertz at y = 2 mm solved", !wr_is_error(wr_load_solve(L, 2e-3, 0.0)));
+    CHECK_STATUS("wr_load_exact after a new solve, not prepared -> WR_EINVAL",
+                 wr_load_exact(L, WR_LEFT, 0, &ws, &warm), WR_EINVAL);
     wr_load_free(L);
   }
 

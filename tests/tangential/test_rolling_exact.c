@@ -121,6 +121,15 @@ int main(void) {
     const double ys[2] = {0.0, 3e-3};
     for (int i = 0; i < 2; ++i) {
       CHECK("multi-Hertz solved", L && !wr_is_error(wr_load_solve(L, ys[i], 0.0)));
+      if (i == 0) {
+        /* exact creep on a non-exact model's patches needs the set-up first */
+        wr_rolling_options ro;
+        opts(&ro, WR_CREEP_EXACT);
+        wr_rolling_result rr;
+        CHECK_STATUS("exact creep before wr_load_exact_prepare -> WR_EINVAL",
+                     wr_rolling_solve(L, &mat, &ro, &rr), WR_EINVAL);
+      }
+      CHECK_STATUS("wr_load_exact_prepare", wr_load_exact_prepare(L), WR_OK);
       for (int k = 0; k < 2; ++k) {
         const wr_patch *p = wr_load_patch(L, k, 0);
         wr_exact *ws;
