@@ -75,6 +75,14 @@ wr_status wr_normal_solve_force(const wr_strips *s, const wr_material *m,
                                 const wr_normal_options *opt, double fn, wr_patch *out,
                                 double *shift);
 
+/* wr_normal_solve without its checks of the strips and the options, for a
+ * caller that made the strips itself with wr_geom_strips (valid by
+ * construction; the check costs ~10 % of a solve) and checked the options
+ * once (the loaded wheelset, wheelrail/load.h).  Malformed strips or options
+ * are undefined behaviour here. */
+wr_status wr_normal_solve_trusted(const wr_strips *s, const wr_material *m,
+                                  const wr_normal_options *opt, wr_patch *out);
+
 /* The models one by one (what wr_normal_solve dispatches to); `shift` [m] is
  * subtracted from every h[j] (0 for the gap as given). */
 /* cache: as wr_normal_options.cache (may be NULL). */

@@ -36,16 +36,14 @@ void wr_patch_set_nan(wr_patch *p);
 
 /* ---- the models on strips the library made itself ---- */
 
-/* wr_normal_semi_hertz, wr_normal_kik_piotrowski and wr_normal_solve without
- * wr_strips_check (the strips of wr_geom_strips, moved by the load solver:
- * valid by construction; the check costs ~10 % of a solve) and, for the
- * last, without the option check (options validated once by the caller). */
+/* wr_normal_semi_hertz and wr_normal_kik_piotrowski without wr_strips_check
+ * (the strips of wr_geom_strips, moved by the load solver: valid by
+ * construction; the check costs ~10 % of a solve); wr_normal_solve_trusted
+ * (wheelrail/normal.h) dispatches to them. */
 wr_status wr_normal_semi_hertz_trusted(const wr_strips *s, double shift, double estar,
                                        wr_hertz_shape *cache, wr_patch *out);
 wr_status wr_normal_kik_piotrowski_trusted(const wr_strips *s, double shift, double estar,
                                            double eps, wr_patch *out);
-wr_status wr_normal_solve_trusted(const wr_strips *s, const wr_material *m,
-                                  const wr_normal_options *opt, wr_patch *out);
 
 /* ---- strip gap helpers (strips.c) ---- */
 

@@ -40,10 +40,10 @@
 #include <string.h>
 
 #include "core/internal.h"
-#include "normal/normal_internal.h"
 #include "wheelrail/exact.h"
 #include "wheelrail/hertz.h"
 #include "wheelrail/load.h"
+#include "wheelrail/normal.h"
 
 enum { MC = WR_GEOM_MAX_CONTACTS };
 

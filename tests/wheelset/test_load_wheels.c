@@ -1,5 +1,5 @@
 /* test_load_wheels.c -- the loaded wheelset with equal wheel loads
- * (wr_load_options.equal_wheel_loads; wheelrail/load.h, src/normal/load.c).
+ * (wr_load_options.equal_wheel_loads; wheelrail/load.h, src/wheelset/load.c).
  * S1002 / UIC60-MB generated, benchmark wheelset and track, axle load 99 kN
  * (model C of the hunting study).
  *
