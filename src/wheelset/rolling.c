@@ -1,18 +1,6 @@
-/* rolling.c -- creepages from the rigid-body kinematics of the rolling
- * wheelset, creep forces and free rolling (wheelrail/rolling.h).
- *
- * Kinematics: in a side's mirrored frame (the left side is computed as a
- * right side at (-y, -yaw, -roll), see geometry.h) the wheelset centre is
- * C = (0, y, zc), its outward axle u_a = R_x(roll) R_z(yaw) e_y, its angular
- * velocity omega = -Omega u_a (forward rolling: the wheel's bottom moves
- * backward relative to the centre), its translation V e_x.  The material
- * velocity of the wheel at the contact point P is v = V e_x + omega x (P - C)
- * (the rail is at rest).  In the patch frame (e_x along the rail; u the rail
- * tangent (0, cos d, -sin d) toward the field side, d the contact angle;
- * n = e_x x u = (0, sin d, cos d)):
- *     xi = v . e_x / V,  eta = v . u / V,  phi = omega . n / V.
- * (Kalker's creepages: Kalker 1990 sec. 1.3; the linearised forms are
- * Wickens' and seed 002 eqs (9)-(11).)
+/* rolling.c -- creep forces and free rolling of the loaded wheelset
+ * (wheelrail/rolling.h); the creepages from the rigid-body kinematics are in
+ * creepage.c.
  *
  * Free rolling: T(Omega) = sum over patches of u_a . ((P - C) x F) + mz n . u_a
  * with F = fx e_x + fy u the creep force on the wheel.  In every side's
@@ -29,13 +17,15 @@
  * slope, then secant steps on the exact torque (each solve warm-started from
  * the last), to |T| <= max(tol, 1e-6) mu W r0 -- two to four exact solves per
  * patch. */
+#include "wheelrail/rolling.h"
+
 #include <math.h>
 #include <string.h>
 
 #include "core/internal.h"
 #include "wheelrail/exact.h"
 #include "wheelrail/fastsim.h"
-#include "wheelrail/rolling.h"
+#include "wheelset/rolling_internal.h"
 
 void wr_rolling_options_default(wr_rolling_options *o) {
   o->speed = 2.0;
@@ -45,85 +35,6 @@ void wr_rolling_options_default(wr_rolling_options *o) {
   o->omega = NAN;
   o->tol = 1e-10;
   o->max_iter = 60;
-}
-
-/* the mirrored-frame geometry of a contact: P - C, u_a, e_u, n */
-typedef struct kin {
-  double r[3];  /* P - C */
-  double ua[3]; /* outward axle */
-  double eu[3]; /* patch lateral axis */
-  double en[3]; /* patch normal */
-} kin;
-
-static void kinematics(const wr_geom_state *s, int side, int k, kin *q) {
-  double sg = side == WR_RIGHT ? 1.0 : -1.0;
-  const wr_contact_point *c = &s->c[side][k];
-  double yaw = sg * s->yaw, roll = sg * s->roll;
-  q->r[0] = c->x_track;
-  q->r[1] = sg * c->y_track - sg * s->y;
-  q->r[2] = c->z_track - s->zc;
-  /* R_x(roll) R_z(yaw) e_y = R_x(roll) (-sin yaw, cos yaw, 0) */
-  q->ua[0] = -sin(yaw);
-  q->ua[1] = cos(yaw) * cos(roll);
-  q->ua[2] = cos(yaw) * sin(roll);
-  double cd = cos(c->angle), sd = sin(c->angle);
-  q->eu[0] = 0.0;
-  q->eu[1] = cd;
-  q->eu[2] = -sd;
-  q->en[0] = 0.0;
-  q->en[1] = sd;
-  q->en[2] = cd;
-}
-
-static void cross(const double a[3], const double b[3], double out[3]) {
-  out[0] = a[1] * b[2] - a[2] * b[1];
-  out[1] = a[2] * b[0] - a[0] * b[2];
-  out[2] = a[0] * b[1] - a[1] * b[0];
-}
-
-static double dot(const double a[3], const double b[3]) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-/* yd, psid: lateral and yaw velocity in the side's mirrored frame */
-static void creepage_of(const kin *q, double V, double Omega, double yd, double psid,
-                        wr_creepage *out) {
-  double w[3] = {-Omega * q->ua[0], -Omega * q->ua[1], -Omega * q->ua[2] + psid};
-  double wr[3];
-  cross(w, q->r, wr);
-  double v[3] = {V + wr[0], yd + wr[1], wr[2]};
-  out->xi = v[0] / V;
-  out->eta = dot(v, q->eu) / V;
-  out->phi = dot(w, q->en) / V;
-  out->v = V;
-}
-
-wr_status wr_rolling_creepage(const wr_geom_state *s, int side, int k, double V, double Omega,
-                              wr_creepage *out) {
-  out->xi = out->eta = out->phi = out->v = NAN;
-  if ((side != WR_LEFT && side != WR_RIGHT) || k < 0 || k >= s->n[side] || !(V > 0.0) ||
-      !isfinite(V) || !isfinite(Omega)) {
-    return WR_EDOM;
-  }
-  kin q;
-  kinematics(s, side, k, &q);
-  creepage_of(&q, V, Omega, 0.0, 0.0, out);
-  return WR_OK;
-}
-
-wr_status wr_rolling_creepage_vel(const wr_geom_state *s, int side, int k, double V, double Omega,
-                                  double yd, double psid, wr_creepage *out) {
-  out->xi = out->eta = out->phi = out->v = NAN;
-  if ((side != WR_LEFT && side != WR_RIGHT) || k < 0 || k >= s->n[side] || !(V > 0.0) ||
-      !isfinite(V) || !isfinite(Omega) || !isfinite(yd) || !isfinite(psid)) {
-    return WR_EDOM;
-  }
-  kin q;
-  kinematics(s, side, k, &q);
-  double sg = side == WR_RIGHT ? 1.0 : -1.0;
-  /* mirrored frame: the lateral velocity and the yaw rate change sign */
-  creepage_of(&q, V, Omega, sg * yd, sg * psid, out);
-  return WR_OK;
 }
 
 /* Kalker's exact steady rolling on the patch's boundary-element workspace. */
@@ -158,8 +69,8 @@ static wr_status exact_forces(wr_load *L, const wr_rolling_options *o, int side,
 /* pre: the contact's kinematics when known (the free-rolling iterations
  * compute them once), else NULL. */
 static wr_status patch_forces(wr_load *L, const wr_material *m, const wr_rolling_options *o,
-                              int side, int k, double Omega, const kin *pre, wr_rolling_contact *rc,
-                              double *torque) {
+                              int side, int k, double Omega, const wr_rolling_kin *pre,
+                              wr_rolling_contact *rc, double *torque) {
   const wr_geom_state *s = wr_load_state(L);
   const wr_patch *p = wr_load_patch(L, side, k);
   memset(rc, 0, sizeof *rc);
@@ -167,13 +78,13 @@ static wr_status patch_forces(wr_load *L, const wr_material *m, const wr_rolling
   if (p == NULL || !(p->fn > 0.0)) {
     return WR_NOCONTACT;
   }
-  kin q;
+  wr_rolling_kin q;
   if (pre != NULL) {
     q = *pre;
   } else {
-    kinematics(s, side, k, &q);
+    wr_rolling_kinematics(s, side, k, &q);
   }
-  creepage_of(&q, o->speed, Omega, 0.0, 0.0, &rc->creep);
+  wr_rolling_creepage_of(&q, o->speed, Omega, 0.0, 0.0, &rc->creep);
   wr_status st;
   if (o->creep.model == WR_CREEP_EXACT) {
     st = exact_forces(L, o, side, k, &rc->creep, &rc->f);
@@ -195,15 +106,14 @@ static wr_status patch_forces(wr_load *L, const wr_material *m, const wr_rolling
   rc->f_track[2] = F[2];
   if (torque) {
     double rxF[3];
-    cross(q.r, F, rxF);
-    *torque += dot(q.ua, rxF) + rc->f.mz * dot(q.en, q.ua);
+    wr_rolling_cross(q.r, F, rxF);
+    *torque += wr_rolling_dot(q.ua, rxF) + rc->f.mz * wr_rolling_dot(q.en, q.ua);
   }
   return st;
 }
 
-wr_status wr_rolling_patch_forces(wr_load *L, const wr_material *m,
-                                  const wr_rolling_options *o, int side, int k, double Omega,
-                                  wr_rolling_contact *out) {
+wr_status wr_rolling_patch_forces(wr_load *L, const wr_material *m, const wr_rolling_options *o,
+                                  int side, int k, double Omega, wr_rolling_contact *out) {
   if (L == NULL || m == NULL || o == NULL || out == NULL || !isfinite(Omega)) {
     return WR_EDOM;
   }
@@ -217,8 +127,8 @@ typedef struct tctx {
   wr_rolling_result *res;
   wr_status worst;
   int evals;
-  int have_kin;                         /* kq filled (the state is fixed during a solve) */
-  kin kq[2][WR_GEOM_MAX_CONTACTS];
+  int have_kin; /* kq filled (the state is fixed during a solve) */
+  wr_rolling_kin kq[2][WR_GEOM_MAX_CONTACTS];
 } tctx;
 
 static void tctx_init(tctx *t, wr_load *L, const wr_material *m, const wr_rolling_options *o,
@@ -239,7 +149,7 @@ static double torque_at(double Omega, void *vp) {
     const wr_geom_state *s = wr_load_state(t->L);
     for (int side = 0; side < 2; ++side) {
       for (int k = 0; k < wr_load_count(t->L, side) && k < WR_GEOM_MAX_CONTACTS; ++k) {
-        kinematics(s, side, k, &t->kq[side][k]);
+        wr_rolling_kinematics(s, side, k, &t->kq[side][k]);
       }
     }
     t->have_kin = 1;
@@ -261,8 +171,8 @@ static double torque_at(double Omega, void *vp) {
 /* Free rolling with exact creep: FASTSIM's root Omega_f and slope dT/dOmega
  * there, then secant steps on the exact torque.  WR_ENOCONV when the steps do
  * not converge (the caller then brackets). */
-static wr_status exact_free_rolling(wr_load *L, const wr_material *m,
-                                    const wr_rolling_options *o, tctx *t, double W, double r0) {
+static wr_status exact_free_rolling(wr_load *L, const wr_material *m, const wr_rolling_options *o,
+                                    tctx *t, double W, double r0) {
   wr_rolling_options of = *o;
   wr_creep_opts_init(&of.creep, WR_CREEP_FASTSIM);
   of.tol = 1e-9;
@@ -359,15 +269,15 @@ wr_status wr_rolling_solve(wr_load *L, const wr_material *m, const wr_rolling_op
     memset(out->c, 0, sizeof out->c);
     t.worst = WR_OK;
   }
-  double Ttol = (o->creep.model == WR_CREEP_EXACT ? fmax(o->tol, 1e-6) : o->tol) *
-                fmax(o->mu, 1e-3) * W * r0;
+  double Ttol =
+      (o->creep.model == WR_CREEP_EXACT ? fmax(o->tol, 1e-6) : o->tol) * fmax(o->mu, 1e-3) * W * r0;
   /* T increases with Omega.  Secant steps from V/r0 and a point 1e-4 beyond
    * it toward the root, safeguarded by the bracket that the evaluations build
    * up: until both signs are seen a step goes toward the root, at most 5 %
    * of V/r0 (creepages of a few per mille saturate any law: T flattens far
    * from the root, and the secant overshoots, which brackets the root); then
-   * a step out of the bracket, or after one that did not halve |T|, bisects.  The last evaluation is
-   * the root's: the contacts hold its forces. */
+   * a step out of the bracket, or after one that did not halve |T|, bisects.  The last evaluation
+   * is the root's: the contacts hold its forces. */
   double Om = out->ref_omega, x0 = Om;
   if (o->creep.model == WR_CREEP_FASTSIM) {
     /* FASTSIM (a torque evaluation is a FASTSIM solve per patch) starts from
