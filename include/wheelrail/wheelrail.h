@@ -17,6 +17,7 @@
 #include "wheelrail/load.h"
 #include "wheelrail/manchester.h"
 #include "wheelrail/rolling.h"
+#include "wheelrail/wrforce.h"
 #include "wheelrail/exact.h"
 #include "wheelrail/hunting.h"
 

@@ -87,3 +87,22 @@ wr_status wr_rolling_creepage_vel(const wr_geom_state *s, int side, int k, doubl
   wr_rolling_creepage_of(&q, V, Omega, sg * yd, sg * psid, out);
   return WR_OK;
 }
+
+void wr_rolling_creepage_motion(const wr_rolling_kin *q, int side, const double v[3],
+                                const double w[3], double spin, const double rv[3],
+                                const double rw[3], wr_creepage *out) {
+  double sg = side == WR_RIGHT ? 1.0 : -1.0;
+  /* in the side's mirrored frame the polar vectors' y components and the
+   * axial vectors' x and z components change sign */
+  double wm[3] = {-spin * q->ua[0] + sg * w[0], -spin * q->ua[1] + w[1],
+                  -spin * q->ua[2] + sg * w[2]};
+  double wr[3];
+  wr_rolling_cross(wm, q->r, wr);
+  double vrel[3] = {v[0] + wr[0] - rv[0], sg * v[1] + wr[1] - sg * rv[1], v[2] + wr[2] - rv[2]};
+  double wrel[3] = {wm[0] - sg * rw[0], wm[1] - rw[1], wm[2] - sg * rw[2]};
+  double V = v[0];
+  out->xi = vrel[0] / V;
+  out->eta = wr_rolling_dot(vrel, q->eu) / V;
+  out->phi = wr_rolling_dot(wrel, q->en) / V;
+  out->v = V;
+}

@@ -217,6 +217,12 @@ wr_status wr_load_solve_strips(wr_load *L, const wr_load_stage *sg);
 /* load_wheels.c: equal wheel loads where Newton's method fails. */
 wr_status wr_load_solve_wheels(wr_load *L, const wr_load_stage *sg);
 
+/* load_pose.c: the patches at the prescribed pose (y, yaw, zc, roll), no
+ * equilibrium (wheelrail/wrforce.h).  Returns the rigid search's status
+ * (WR_OK, WR_EDGE, WR_NOCONTACT: no rail under a wheel, no patches) or an
+ * error of the geometry or the normal model. */
+wr_status wr_load_at_pose(wr_load *L, double y, double yaw, double zc, double roll);
+
 /* load_exact.c */
 wr_status wr_load_solve_exact(wr_load *L);
 wr_status wr_load_exact_normal(wr_load *L, int k, int j, const wr_strips *sp, wr_patch *p);

@@ -1,0 +1,391 @@
+/* test_wrforce.c -- the wheel-rail force element (wheelrail/wrforce.h) on
+ * S1002 / UIC60-MB generated, benchmark wheelset and track, E = 2.1e11 Pa,
+ * nu = 0.28, mu = 0.3.
+ *
+ *  - errors: NULL arguments (WR_EINVAL), exact models (WR_EUNSUP), options and
+ *    inputs out of range (WR_EDOM), evaluation before a normal problem
+ *    (WR_EINVAL), rail poses other than a common offset (WR_EUNSUP);
+ *  - the loaded wheelset reproduced: at the equilibrium pose of wr_load_solve
+ *    (20 kN, multi-Hertz and semi-Hertz; tread, two-point and flange
+ *    positions) the element's normal forces are wr_load's and their vertical
+ *    components carry W (to 1e-5 W: the element samples the strips at the
+ *    pose itself, wr_load moves them from within 5 um of it, 2e-6 W), and
+ *    with the free-rolling spin of wr_rolling_solve (FASTSIM, 2 m/s) its creep
+ *    forces are wr_rolling's (1e-5 mu W); the loaded mode gives wr_load's
+ *    forces (1e-8 W: the equilibrium's warm start differs with the history);
+ *  - equilibrium of the element: the forces on the wheelset equal and
+ *    opposite to the sum over the rails, and the moments about the wheelset's
+ *    centre balanced with the rails' moments transferred to it (1e-9 W);
+ *  - mirror symmetry: (y, yaw, roll, lateral and yaw velocities) -> their
+ *    negatives gives the mirrored forces (Fx, -Fy, Fz) and moments
+ *    (-Mx, My, -Mz), the wheels swapped;
+ *  - rails: a common offset of both rails equals the opposite offset of the
+ *    wheelset (positions shifted); a rail moving laterally with the wheelset
+ *    gives the creepages of both at rest;
+ *  - the hunting profile provider (wr_hunting_contact_profile, 99 kN, equal
+ *    wheel loads, FASTSIM 12 x 12 midpoint, 30 m/s): its lateral force
+ *    reproduced to 1e-12, its yaw moment up to the right wheels' spin moments,
+ *    which the provider takes with the opposite sign (docs/wheelset.md). */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "testutil.h"
+#include "wheelrail/fastsim.h"
+#include "wheelrail/hunting.h"
+#include "wheelrail/load.h"
+#include "wheelrail/rolling.h"
+#include "wheelrail/wrforce.h"
+
+static wr_profile *wp, *rp;
+static wr_material mat;
+static const double W = 20e3, V = 2.0, MU = 0.3;
+
+static wr_wrforce *make(wr_normal_model nm, wr_creep_model cm) {
+  wr_wrforce_options o;
+  wr_wrforce_options_default(&o);
+  o.normal.model = nm;
+  o.normal.load = W;
+  o.mu = MU;
+  wr_creep_opts_init(&o.creep, cm);
+  wr_wrforce *F = NULL;
+  wr_error err;
+  wr_status st = wr_wrforce_alloc(wp, wp, rp, rp, NULL, NULL, &mat, &o, &F, &err);
+  CHECK_STATUS("alloc", st, WR_OK);
+  return F;
+}
+
+static double norm3(const double a[3]) {
+  return sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+}
+
+static void cross(const double a[3], const double b[3], double o[3]) {
+  o[0] = a[1] * b[2] - a[2] * b[1];
+  o[1] = a[2] * b[0] - a[0] * b[2];
+  o[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+/* |forces on wheelset + rails| and |moment balance about the centre| */
+static void balance(const wr_wrforce *F, const wr_wrforce_result *r, double *df, double *dm) {
+  const wr_ws_pose *p = wr_wrforce_pose(F);
+  double f[3], m[3];
+  for (int i = 0; i < 3; ++i) {
+    f[i] = r->force[i] + r->rail_force[0][i] + r->rail_force[1][i];
+    m[i] = r->moment[i];
+  }
+  for (int side = 0; side < 2; ++side) {
+    /* the rail's reference point relative to the centre (rails nominal) */
+    double d[3] = {0.0, wr_geom_rail_origin(wr_wrforce_geom((wr_wrforce *)F), side) - p->y, -p->z},
+           dxF[3];
+    cross(d, r->rail_force[side], dxF);
+    for (int i = 0; i < 3; ++i) {
+      m[i] += r->rail_moment[side][i] + dxF[i];
+    }
+  }
+  *df = norm3(f);
+  *dm = norm3(m);
+}
+
+static void test_errors(void) {
+  wr_wrforce_options o;
+  wr_wrforce_options_default(&o);
+  wr_wrforce *F = NULL;
+  wr_error err;
+  CHECK_STATUS("alloc: NULL profile",
+               wr_wrforce_alloc(NULL, wp, rp, rp, NULL, NULL, &mat, &o, &F, &err), WR_EINVAL);
+  CHECK_STATUS("alloc: NULL out",
+               wr_wrforce_alloc(wp, wp, rp, rp, NULL, NULL, &mat, &o, NULL, &err), WR_EINVAL);
+  o.mu = -0.1;
+  CHECK_STATUS("alloc: mu < 0", wr_wrforce_alloc(wp, wp, rp, rp, NULL, NULL, &mat, &o, &F, &err),
+               WR_EDOM);
+  wr_wrforce_options_default(&o);
+  o.max_gap = 0.0;
+  CHECK_STATUS("alloc: max_gap 0", wr_wrforce_alloc(wp, wp, rp, rp, NULL, NULL, &mat, &o, &F, &err),
+               WR_EDOM);
+  wr_wrforce_options_default(&o);
+  o.normal.model = WR_NORMAL_EXACT;
+  CHECK_STATUS("alloc: exact normal",
+               wr_wrforce_alloc(wp, wp, rp, rp, NULL, NULL, &mat, &o, &F, &err), WR_EUNSUP);
+  wr_wrforce_options_default(&o);
+  wr_creep_opts_init(&o.creep, WR_CREEP_EXACT);
+  CHECK_STATUS("alloc: exact creep",
+               wr_wrforce_alloc(wp, wp, rp, rp, NULL, NULL, &mat, &o, &F, &err), WR_EUNSUP);
+  wr_wrforce_options_default(&o);
+  o.normal.tol = 0.0;
+  CHECK_STATUS("alloc: a normal option out of range",
+               wr_wrforce_alloc(wp, wp, rp, rp, NULL, NULL, &mat, &o, &F, &err), WR_EDOM);
+  CHECK("alloc failures leave no handle", F == NULL);
+  wr_wrforce_free(NULL);
+
+  F = make(WR_NORMAL_MULTI_HERTZ, WR_CREEP_FASTSIM);
+  wr_wrforce_result r;
+  wr_ws_vel v = {{V, 0.0, 0.0}, {0.0, 0.0, 0.0}, V / 0.46};
+  CHECK_STATUS("eval before a normal problem", wr_wrforce_eval(F, &v, NULL, &r), WR_EINVAL);
+  CHECK_STATUS("eval: NULL handle", wr_wrforce_eval(NULL, &v, NULL, &r), WR_EINVAL);
+  CHECK("no pose before a normal problem",
+        wr_wrforce_pose(F) == NULL && wr_wrforce_state(F) == NULL);
+  double zc = wr_geom_zc0(wr_wrforce_geom(F));
+  wr_ws_pose p = {0.0, 0.0, zc + 50e-6, 0.0, 0.0, 0.0};
+  wr_ws_pose bad = p;
+  bad.roll = NAN;
+  CHECK_STATUS("set_pose: NaN roll", wr_wrforce_set_pose(F, &bad, NULL), WR_EDOM);
+  CHECK_STATUS("set_pose: NULL pose", wr_wrforce_set_pose(F, NULL, NULL), WR_EINVAL);
+  CHECK_STATUS("set_loaded: NaN y", wr_wrforce_set_loaded(F, NAN, 0.0, NULL), WR_EDOM);
+  wr_rail_pose rails[2] = {{1e-3, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+  CHECK_STATUS("set_pose: rails offset differently -> WR_EUNSUP (TODO geometry)",
+               wr_wrforce_set_pose(F, &p, rails), WR_EUNSUP);
+  rails[0].y = 0.0;
+  rails[1].roll = 1e-3;
+  CHECK_STATUS("set_pose: a rolled rail -> WR_EUNSUP", wr_wrforce_set_pose(F, &p, rails),
+               WR_EUNSUP);
+  rails[1].roll = NAN;
+  CHECK_STATUS("set_pose: NaN rail roll -> WR_EDOM", wr_wrforce_set_pose(F, &p, rails), WR_EDOM);
+  CHECK_STATUS("set_pose", wr_wrforce_set_pose(F, &p, NULL), WR_OK);
+  wr_ws_vel vb = v;
+  vb.v[0] = 0.0;
+  CHECK_STATUS("eval: no forward speed -> WR_EDOM", wr_wrforce_eval(F, &vb, NULL, &r), WR_EDOM);
+  vb = v;
+  vb.w[2] = INFINITY;
+  CHECK_STATUS("eval: infinite yaw rate -> WR_EDOM", wr_wrforce_eval(F, &vb, NULL, &r), WR_EDOM);
+  wr_rail_vel rvb[2] = {{0.0, 0.0, 0.0}, {NAN, 0.0, 0.0}};
+  CHECK_STATUS("eval: NaN rail velocity -> WR_EDOM", wr_wrforce_eval(F, &v, rvb, &r), WR_EDOM);
+  /* lifted: no load */
+  p.z = zc - 1e-4;
+  CHECK_STATUS("lifted 0.1 mm: solved", wr_wrforce_solve(F, &p, &v, NULL, NULL, &r), WR_OK);
+  CHECK("lifted: no loaded patch, no force",
+        r.loaded[0] == 0 && r.loaded[1] == 0 && norm3(r.force) == 0.0);
+  wr_wrforce_free(F);
+}
+
+/* The loaded wheelset and the rolling wheelset reproduced at their pose. */
+static void test_reproduce(wr_normal_model nm) {
+  wr_geom *g = wr_test_benchmark_geom(wp, rp);
+  wr_load_options lo;
+  wr_load_options_default(&lo);
+  lo.model = nm;
+  lo.load = W;
+  wr_load *L = NULL;
+  CHECK_STATUS("wr_load_alloc", wr_load_alloc(g, &mat, &lo, &L), WR_OK);
+  wr_wrforce *F = make(nm, WR_CREEP_FASTSIM);
+  const double ys[3] = {0.0, 3e-3, 6.5e-3}, yaws[3] = {0.0, -2e-3, 1e-3};
+  double dn = 0.0, dfz = 0.0, dcreep = 0.0, dexact = 0.0, dbf = 0.0, dbm = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    if (wr_is_error(wr_load_solve(L, ys[i], yaws[i]))) {
+      CHECK("wr_load_solve", 0);
+      continue;
+    }
+    wr_rolling_options ro;
+    wr_rolling_options_default(&ro);
+    ro.speed = V;
+    ro.mu = MU;
+    wr_rolling_result rr;
+    CHECK_STATUS("wr_rolling_solve", wr_rolling_solve(L, &mat, &ro, &rr), WR_OK);
+    const wr_geom_state *s = wr_load_state(L);
+    wr_ws_pose p = {0.0, ys[i], s->zc, s->roll, yaws[i], 0.0};
+    wr_ws_vel v = {{V, 0.0, 0.0}, {0.0, 0.0, 0.0}, rr.omega};
+    wr_wrforce_result r;
+    wr_status st = wr_wrforce_solve(F, &p, &v, NULL, NULL, &r);
+    CHECK("element at the equilibrium pose solved", !wr_is_error(st));
+    double fz = 0.0; /* the normal forces' vertical components (creep forces aside) */
+    for (int side = 0; side < 2; ++side) {
+      CHECK("the same contacts", r.n[side] == wr_load_count(L, side));
+      for (int k = 0; k < r.n[side] && k < wr_load_count(L, side); ++k) {
+        dn = fmax(dn, fabs(r.c[side][k].fn - wr_load_patch(L, side, k)->fn) / W);
+        fz += r.c[side][k].fn * r.c[side][k].normal[2];
+        if (r.c[side][k].fn > 0.0) {
+          dcreep = fmax(dcreep, (fabs(r.c[side][k].f.fx - rr.c[side][k].f.fx) +
+                                 fabs(r.c[side][k].f.fy - rr.c[side][k].f.fy)) /
+                                    (MU * W));
+        }
+      }
+    }
+    dfz = fmax(dfz, fabs(fz + W) / W);
+    double bf, bm;
+    balance(F, &r, &bf, &bm);
+    dbf = fmax(dbf, bf / W);
+    dbm = fmax(dbm, bm / W);
+    /* the loaded mode: wr_load's own solve */
+    st = wr_wrforce_solve_loaded(F, ys[i], yaws[i], &v, NULL, NULL, &r);
+    CHECK("loaded mode solved", !wr_is_error(st));
+    wr_load_solve(L, ys[i], yaws[i]);
+    for (int side = 0; side < 2; ++side) {
+      for (int k = 0; k < r.n[side]; ++k) {
+        dexact = fmax(dexact, fabs(r.c[side][k].fn - wr_load_patch(L, side, k)->fn) / W);
+      }
+    }
+    CHECK_REL("loaded mode: the pose's height is wr_load's", wr_wrforce_pose(F)->z,
+              wr_load_state(L)->zc, 1e-11);
+  }
+  char what[160];
+  snprintf(what, sizeof what, "%s: normal forces at wr_load's pose against wr_load's (/ W)",
+           wr_normal_model_name(nm));
+  CHECK_NEAR(what, dn, 0.0, 1e-5);
+  snprintf(what, sizeof what, "%s: vertical force at wr_load's pose carries W (/ W)",
+           wr_normal_model_name(nm));
+  CHECK_NEAR(what, dfz, 0.0, 1e-5);
+  snprintf(what, sizeof what, "%s: creep forces at wr_rolling's spin against wr_rolling's (/ mu W)",
+           wr_normal_model_name(nm));
+  CHECK_NEAR(what, dcreep, 0.0, 1e-5);
+  snprintf(what, sizeof what, "%s: loaded mode's normal forces are wr_load's",
+           wr_normal_model_name(nm));
+  CHECK_NEAR(what, dexact, 0.0, 1e-8);
+  CHECK_NEAR("forces on the wheelset + on the rails = 0 (/ W)", dbf, 0.0, 1e-12);
+  CHECK_NEAR("moments balanced about the centre (/ W m)", dbm, 0.0, 1e-12);
+  wr_wrforce_free(F);
+  wr_load_free(L);
+  wr_geom_free(g);
+}
+
+static void test_mirror(void) {
+  wr_wrforce *A = make(WR_NORMAL_MULTI_HERTZ, WR_CREEP_FASTSIM),
+             *B = make(WR_NORMAL_MULTI_HERTZ, WR_CREEP_FASTSIM);
+  /* a pose near the loaded one at y = 4 mm, pressed in a little further */
+  CHECK("loaded at 4 mm", !wr_is_error(wr_wrforce_set_loaded(A, 4e-3, 2e-3, NULL)));
+  wr_ws_pose p = *wr_wrforce_pose(A), m = p;
+  p.z += 2e-6;
+  p.x = 0.3;
+  m = p;
+  m.y = -p.y;
+  m.yaw = -p.yaw;
+  m.roll = -p.roll;
+  wr_ws_vel v = {{V, 0.01, 0.002}, {0.01, 0.003, 0.02}, V / 0.455}, vm = v;
+  vm.v[1] = -v.v[1];
+  vm.w[0] = -v.w[0];
+  vm.w[2] = -v.w[2];
+  wr_wrforce_result ra, rb;
+  wr_status sa = wr_wrforce_solve(A, &p, &v, NULL, NULL, &ra),
+            sb = wr_wrforce_solve(B, &m, &vm, NULL, NULL, &rb);
+  CHECK("mirror: both solved", !wr_is_error(sa) && !wr_is_error(sb));
+  double sf[3] = {1.0, -1.0, 1.0}, sm[3] = {-1.0, 1.0, -1.0}, d = 0.0, dc = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    d = fmax(d, fabs(ra.force[i] - sf[i] * rb.force[i]) / W);
+    d = fmax(d, fabs(ra.moment[i] - sm[i] * rb.moment[i]) / W);
+    for (int side = 0; side < 2; ++side) {
+      d = fmax(d, fabs(ra.rail_force[side][i] - sf[i] * rb.rail_force[1 - side][i]) / W);
+      d = fmax(d, fabs(ra.rail_moment[side][i] - sm[i] * rb.rail_moment[1 - side][i]) / W);
+    }
+  }
+  for (int side = 0; side < 2; ++side) {
+    CHECK("mirror: the wheels' contacts swap", ra.n[side] == rb.n[1 - side]);
+    for (int k = 0; k < ra.n[side] && k < rb.n[1 - side]; ++k) {
+      const wr_wrforce_contact *a = &ra.c[side][k], *b = &rb.c[1 - side][k];
+      dc = fmax(dc, fabs(a->creep.xi - b->creep.xi) + fabs(a->creep.eta - b->creep.eta) +
+                        fabs(a->creep.phi - b->creep.phi) * 0.46);
+    }
+  }
+  printf("     mirror: wheelset force (%.1f, %.1f, %.1f) N, moment (%.1f, %.1f, %.1f) N m\n",
+         ra.force[0], ra.force[1], ra.force[2], ra.moment[0], ra.moment[1], ra.moment[2]);
+  CHECK("mirror: creep forces are not all zero", fabs(ra.force[0]) > 1.0);
+  CHECK_NEAR("mirror: forces (Fx, -Fy, Fz) and moments (-Mx, My, -Mz), wheels swapped (/ W)", d,
+             0.0, 1e-6);
+  CHECK_NEAR("mirror: creepages in the wheels' own frames equal", dc, 0.0, 1e-9);
+  double bf, bm;
+  balance(A, &ra, &bf, &bm);
+  CHECK_NEAR("yawed, rolled, moving: forces on wheelset + rails = 0 (/ W)", bf / W, 0.0, 1e-12);
+  CHECK_NEAR("yawed, rolled, moving: moments balanced (/ W m)", bm / W, 0.0, 1e-12);
+
+  /* a common offset of both rails = the opposite offset of the wheelset */
+  wr_rail_pose rails[2] = {{1e-3, 0.2e-3, 0.0}, {1e-3, 0.2e-3, 0.0}};
+  wr_ws_pose q = p;
+  q.y += 1e-3;
+  q.z += 0.2e-3;
+  wr_wrforce_result rc;
+  CHECK("rails offset: solved", !wr_is_error(wr_wrforce_solve(B, &q, &v, rails, NULL, &rc)));
+  double dr = 0.0, dp = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    dr = fmax(dr, fabs(rc.force[i] - ra.force[i]) / W);
+  }
+  for (int k = 0; k < ra.n[WR_RIGHT] && k < rc.n[WR_RIGHT]; ++k) {
+    dp = fmax(dp, fabs(rc.c[WR_RIGHT][k].point[1] - ra.c[WR_RIGHT][k].point[1] - 1e-3));
+  }
+  CHECK_NEAR("rails offset by (1, 0.2) mm with the wheelset: the same forces (/ W)", dr, 0.0, 1e-6);
+  CHECK_NEAR("rails offset: contact points shifted with them [m]", dp, 0.0, 1e-9);
+
+  /* a rail moving laterally with the wheelset: the creepages of both at rest */
+  wr_ws_vel v0 = v, v1 = v;
+  v0.v[1] = 0.0;
+  v1.v[1] = 0.05;
+  wr_rail_vel rv[2] = {{0.05, 0.0, 0.0}, {0.05, 0.0, 0.0}};
+  wr_wrforce_result r0, r1;
+  CHECK("rail velocity: set", !wr_is_error(wr_wrforce_set_pose(A, &p, NULL)));
+  wr_wrforce_eval(A, &v0, NULL, &r0);
+  wr_wrforce_eval(A, &v1, rv, &r1);
+  double de = 0.0;
+  for (int side = 0; side < 2; ++side) {
+    for (int k = 0; k < r0.n[side]; ++k) {
+      de = fmax(de, fabs(r0.c[side][k].creep.eta - r1.c[side][k].creep.eta));
+    }
+  }
+  CHECK_NEAR("wheelset and rails moving laterally together: the creepages at rest", de, 0.0, 1e-12);
+  wr_wrforce_eval(A, &v1, NULL, &r1);
+  CHECK("a lateral velocity of the wheelset alone changes the lateral force",
+        fabs(r1.force[1] - r0.force[1]) > 100.0);
+  wr_wrforce_free(A);
+  wr_wrforce_free(B);
+}
+
+/* The hunting study's full-contact provider reproduced. */
+static void test_hunting(void) {
+  const double Wh = 99e3;
+  wr_hunting_profile_contact *pc = NULL;
+  wr_error err;
+  CHECK_STATUS("hunting provider",
+               wr_hunting_profile_contact_alloc(wp, rp, NULL, NULL, WR_NORMAL_MULTI_HERTZ,
+                                                WR_CREEP_FASTSIM, Wh, 2.1e11, 0.28, MU, &pc, &err),
+               WR_OK);
+  wr_fastsim_opts fo;
+  wr_fastsim_opts_init(&fo);
+  fo.nx = fo.ny = 12;
+  fo.scheme = WR_FASTSIM_MIDPOINT;
+  wr_wrforce_options o;
+  wr_wrforce_options_default(&o);
+  o.normal.load = Wh;
+  o.normal.tol = 1e-8;
+  o.normal.equal_wheel_loads = 1;
+  o.mu = MU;
+  o.creep.fastsim = &fo;
+  wr_wrforce *F = NULL;
+  CHECK_STATUS("element", wr_wrforce_alloc(wp, wp, rp, rp, NULL, NULL, &mat, &o, &F, &err), WR_OK);
+  wr_hunting_model model;
+  wr_hunting_model_builtin("C", &model);
+  double r_roll = wr_hunting_profile_contact_rolling_radius(pc);
+  const double ys[3] = {0.0, 3e-3, 7e-3};
+  double dfy = 0.0, dmz = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    wr_hunting_kin kin = {0.0, 30.0, 30.0 / 0.46, ys[i], 1e-3, 0.02, 0.01, 0};
+    wr_hunting_forces hf;
+    memset(&hf, 0, sizeof hf);
+    CHECK_STATUS("provider call", wr_hunting_contact_profile(&model, &kin, &hf, pc), 0);
+    wr_ws_vel v = {{kin.V, kin.yd, 0.0}, {0.0, 0.0, kin.psid}, kin.V / r_roll};
+    wr_wrforce_result r;
+    CHECK("element, loaded mode",
+          !wr_is_error(wr_wrforce_solve_loaded(F, kin.y, kin.psi, &v, NULL, NULL, &r)));
+    /* the provider's yaw moment takes the right wheels' spin moments with the
+     * sign of the left's: its -cos d against +cos d here */
+    double spin_r = 0.0;
+    for (int k = 0; k < r.n[WR_RIGHT]; ++k) {
+      spin_r += r.c[WR_RIGHT][k].f.mz * cos(r.c[WR_RIGHT][k].angle);
+    }
+    dfy = fmax(dfy, fabs(r.force[1] - hf.fy) / Wh);
+    dmz = fmax(dmz, fabs(r.moment[2] - 2.0 * spin_r - hf.mz) / Wh);
+  }
+  CHECK_NEAR("hunting provider's lateral force (/ W)", dfy, 0.0, 1e-12);
+  CHECK_NEAR("hunting provider's yaw moment, its spin sign aside (/ W m)", dmz, 0.0, 1e-12);
+  wr_wrforce_free(F);
+  wr_hunting_profile_contact_free(pc);
+}
+
+int main(void) {
+  if (!wr_test_benchmark_profiles(&wp, &rp)) {
+    return wr_test_done();
+  }
+  wr_material_init(&mat, 2.1e11, 0.28);
+  test_errors();
+  test_reproduce(WR_NORMAL_MULTI_HERTZ);
+  test_reproduce(WR_NORMAL_SEMI_HERTZ);
+  test_mirror();
+  test_hunting();
+  wr_profile_free(wp);
+  wr_profile_free(rp);
+  return wr_test_done();
+}
