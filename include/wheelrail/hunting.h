@@ -243,7 +243,7 @@ typedef struct wr_hunting_profile_contact wr_hunting_profile_contact;
 /* Wheel and rail profiles (the same on both sides), wheelset and track
  * parameters (NULL: the benchmark's), normal and tangential models (FASTSIM
  * and the closed-form laws), axle load W [N], E [Pa], nu, mu.  Errors:
- * WR_EDOM, WR_EUNSUP (table or exact tangential), the geometry's errors. */
+ * WR_EDOM, WR_EUNSUP (exact normal model, table or exact tangential), the geometry's errors. */
 wr_status wr_hunting_profile_contact_alloc(const wr_profile *wheel, const wr_profile *rail,
                                            const wr_wheelset_params *ws,
                                            const wr_track_params *tr, wr_normal_model normal,

@@ -333,6 +333,12 @@ static void test_hunting(void) {
                wr_hunting_profile_contact_alloc(wp, rp, NULL, NULL, WR_NORMAL_MULTI_HERTZ,
                                                 WR_CREEP_FASTSIM, Wh, 2.1e11, 0.28, MU, &pc, &err),
                WR_OK);
+  wr_hunting_profile_contact *px = NULL;
+  CHECK_STATUS("hunting provider: no exact normal model (set-up inside the solve)",
+               wr_hunting_profile_contact_alloc(wp, rp, NULL, NULL, WR_NORMAL_EXACT,
+                                                WR_CREEP_FASTSIM, Wh, 2.1e11, 0.28, MU, &px, &err),
+               WR_EUNSUP);
+  CHECK("no provider on error", px == NULL);
   wr_fastsim_opts fo;
   wr_fastsim_opts_init(&fo);
   fo.nx = fo.ny = 12;

@@ -1,14 +1,17 @@
 /* hunting_profile.c -- contact provider for the time-domain wheelset with the
- * library's full wheel-rail contact (wheelrail/hunting.h, provider (c)).
+ * library's full wheel-rail contact (wheelrail/hunting.h, provider (c)): the
+ * hunting case's adapter of the wheel-rail force element (wheelrail/wrforce.h)
+ * in its loaded mode.
  *
  * At each call: the rigid contact of the real profiles at (y, psi) with its
  * secondary points (flange, throat), the loaded wheelset under the axle load
- * (quasi-static, each wheel carrying half the axle load, any normal model:
- * load sharing between tread and flange by elasticity, wheelrail/load.h's
- * equal_wheel_loads), the creepages of
- * every patch from the wheelset's velocities (forward V, lateral yd, yaw rate
- * psid, spin Omega = V / r_roll: the 2-DOF model has no pitch degree of
- * freedom; wheelrail/rolling.h) and the creep forces of any tangential model.
+ * (quasi-static, each wheel carrying half the axle load, any normal model but
+ * the exact one: load sharing between tread and flange by elasticity,
+ * wheelrail/load.h's equal_wheel_loads), the creepages of every patch from the
+ * wheelset's velocities (forward V, lateral yd, yaw rate psid, spin
+ * Omega = V / r_roll: the 2-DOF model has no pitch degree of freedom) and the
+ * creep forces of any tangential model -- wr_wrforce_set_loaded and
+ * wr_wrforce_eval.
  *
  * The spin: r_roll is the radius at which the centred wheelset (y = psi = 0)
  * on these profiles rolls freely under the axle load (zero torque of its creep
@@ -35,14 +38,18 @@
  * ~11 mm up its flange: 13.5 mm for S1002 / UIC60-MB) or the rigid search
  * loses the contact: a call with |y| beyond it returns WR_EDERAIL (the
  * solver retries smaller steps and stops with it when the motion itself gets
- * there) instead of integrating a wheelset riding on its flange tip.  Between y_steep and the derailment limit the wheelset may
- * climb and come back (dynamic flange climb).
+ * there) instead of integrating a wheelset riding on its flange tip.  Between y_steep and the
+ * derailment limit the wheelset may climb and come back (dynamic flange climb).
  *
  * Reuse: the rigid contact and the loaded wheelset depend on the pose (y, psi)
  * only.  A call at exactly the pose of the last successful solve (bit for bit;
  * e.g. the split stepper's velocity iterations, or the output call at the end
- * of a step) skips wr_load_solve and recomputes only the creepages and creep
- * forces: no approximation. */
+ * of a step) skips the normal problem (wr_wrforce_set_loaded) and recomputes
+ * only the creepages and creep forces (wr_wrforce_eval): no approximation.
+ *
+ * The yaw moment takes each spin moment's vertical component as -mz cos d on
+ * both wheels, as this provider always has (the force element's resultant
+ * has +mz cos d on the right wheel: docs/wheelset.md, "Doubtful"). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -52,24 +59,27 @@
 #include "wheelrail/hunting.h"
 #include "wheelrail/load.h"
 #include "wheelrail/rolling.h"
+#include "wheelrail/wrforce.h"
 
 struct wr_hunting_profile_contact {
+  wr_wrforce *F; /* the force element; its geometry and loaded wheelset */
   wr_geom *g;
   wr_load *L;
   wr_material mat;
   wr_creep_opts creep;
   wr_fastsim_opts fastsim; /* FASTSIM's grid and scheme (creep.fastsim points here) */
   double mu;
-  double r_roll; /* the centred wheelset's free-rolling radius [m]: Omega = V / r_roll */
+  double r_roll;            /* the centred wheelset's free-rolling radius [m]: Omega = V / r_roll */
   double y_steep, y_derail; /* flange climb starts / derailment limit of |y| [m] (header) */
   long calls, failures;
-  long solves; /* wr_load_solve calls (the rest reused the last solve) */
+  long solves;    /* normal problems solved (the rest reused the last one) */
   long fallbacks; /* solves without equal wheel loads (the rigid roll's vertical balance) */
   /* the pose of the last successful wr_load_solve: a call at the same (y, psi),
    * bit for bit, reuses it (the normal problem depends on the pose only; the
    * velocities enter through the creepages) */
   int have_pose;
   double pose_y, pose_psi;
+  wr_wrforce_result res; /* the element's last evaluation (scratch) */
 };
 
 /* The free-rolling radius of the centred wheelset: the rigid contact at
@@ -167,10 +177,9 @@ static int flange_limits(wr_geom *g, double *y_steep, double *y_derail) {
 }
 
 wr_status wr_hunting_profile_contact_alloc(const wr_profile *wheel, const wr_profile *rail,
-                                           const wr_wheelset_params *ws,
-                                           const wr_track_params *tr, wr_normal_model normal,
-                                           wr_creep_model tangential, double load, double E,
-                                           double nu, double mu,
+                                           const wr_wheelset_params *ws, const wr_track_params *tr,
+                                           wr_normal_model normal, wr_creep_model tangential,
+                                           double load, double E, double nu, double mu,
                                            wr_hunting_profile_contact **out, wr_error *err) {
   *out = NULL;
   wr_hunting_profile_contact *c = calloc(1, sizeof *c);
@@ -182,19 +191,21 @@ wr_status wr_hunting_profile_contact_alloc(const wr_profile *wheel, const wr_pro
     free(c);
     return wr_error_set(err, WR_EDOM, NULL, 0, "material, friction or load out of range");
   }
-  wr_geom_options go;
-  wr_geom_options_default(&go);
-  go.max_gap = 1e-3;
-  st = wr_geom_alloc(wheel, wheel, rail, rail, ws, tr, &go, &c->g, err);
-  if (st != WR_OK) {
+  if (normal == WR_NORMAL_EXACT || tangential == WR_CREEP_TABLE || tangential == WR_CREEP_EXACT) {
     free(c);
-    return st;
+    return wr_error_set(err, WR_EUNSUP, NULL, 0,
+                        "the time-domain provider takes the closed-form "
+                        "laws and FASTSIM, and no exact normal model");
   }
-  wr_load_options lo;
-  wr_load_options_default(&lo);
-  lo.model = normal;
-  lo.load = load;
-  lo.tol = 1e-8;
+  provider_fastsim_default(&c->fastsim);
+  wr_creep_opts_init(&c->creep, tangential);
+  c->creep.fastsim = &c->fastsim;
+  wr_wrforce_options o;
+  wr_wrforce_options_default(&o);
+  o.max_gap = 1e-3;
+  o.normal.model = normal;
+  o.normal.load = load;
+  o.normal.tol = 1e-8;
   /* the 2-DOF wheelset: each wheel carries half the axle load (the model's
    * suspension takes the roll moment, as the flanged provider's N = W/2);
    * height and roll follow from it, the split between a wheel's tread and
@@ -203,21 +214,16 @@ wr_status wr_hunting_profile_contact_alloc(const wr_profile *wheel, const wr_pro
    * exists in steep flange contact), nor the rigid contact's roll, whose
    * vertical-only balance unloads the flanging wheel (5.6 kN vertical
    * against 93.4 kN on the other at y = 6.4 mm) */
-  lo.equal_wheel_loads = 1;
-  st = wr_load_alloc(c->g, &c->mat, &lo, &c->L);
+  o.normal.equal_wheel_loads = 1;
+  o.creep = c->creep;
+  o.mu = mu;
+  st = wr_wrforce_alloc(wheel, wheel, rail, rail, ws, tr, &c->mat, &o, &c->F, err);
   if (st != WR_OK) {
-    wr_geom_free(c->g);
     free(c);
-    return wr_error_set(err, st, NULL, 0, "cannot set up the normal model");
+    return st;
   }
-  wr_creep_opts_init(&c->creep, tangential);
-  provider_fastsim_default(&c->fastsim);
-  c->creep.fastsim = &c->fastsim;
-  if (tangential == WR_CREEP_TABLE || tangential == WR_CREEP_EXACT) {
-    wr_hunting_profile_contact_free(c);
-    return wr_error_set(err, WR_EUNSUP, NULL, 0, "the time-domain provider takes the closed-form "
-                                                 "laws and FASTSIM");
-  }
+  c->g = wr_wrforce_geom(c->F);
+  c->L = wr_wrforce_load(c->F);
   c->mu = mu;
   if (flange_limits(c->g, &c->y_steep, &c->y_derail) != 0) {
     wr_hunting_profile_contact_free(c);
@@ -251,8 +257,7 @@ void wr_hunting_profile_contact_free(wr_hunting_profile_contact *c) {
   if (c == NULL) {
     return;
   }
-  wr_load_free(c->L);
-  wr_geom_free(c->g);
+  wr_wrforce_free(c->F);
   free(c);
 }
 
@@ -301,7 +306,7 @@ int wr_hunting_contact_profile(const wr_hunting_model *model, const wr_hunting_k
   if (!(c->have_pose && kin->y == c->pose_y && kin->psi == c->pose_psi)) {
     c->have_pose = 0;
     c->solves++;
-    wr_status st = wr_load_solve(c->L, kin->y, kin->psi);
+    wr_status st = wr_wrforce_set_loaded(c->F, kin->y, kin->psi, NULL);
     if (wr_is_error(st) || st == WR_NOCONTACT) {
       c->failures++;
       /* a wheel lifting off or no contact at a trial state: let the integrator
@@ -315,53 +320,50 @@ int wr_hunting_contact_profile(const wr_hunting_model *model, const wr_hunting_k
     c->pose_y = kin->y;
     c->pose_psi = kin->psi;
   }
+  const wr_ws_vel v = {{kin->V, kin->yd, 0.0}, {0.0, 0.0, kin->psid}, kin->V / c->r_roll};
+  wr_wrforce_result *res = &c->res;
+  if (wr_is_error(wr_wrforce_eval(c->F, &v, NULL, res))) {
+    c->failures++;
+    return 1;
+  }
   const wr_geom_state *s = wr_load_state(c->L);
   double fy = 0.0, mz = 0.0;
   if (kin->detail) {
     memset(out->wheel, 0, sizeof out->wheel);
   }
   for (int side = 0; side < 2; ++side) {
-    double sg = side == WR_RIGHT ? 1.0 : -1.0;
     wr_hunting_wheel *wh = &out->wheel[side];
     double best_fn = -1.0;
-    for (int k = 0; k < wr_load_count(c->L, side); ++k) {
-      const wr_patch *p = wr_load_patch(c->L, side, k);
-      if (!(p->fn > 0.0)) {
+    for (int k = 0; k < res->n[side]; ++k) {
+      const wr_wrforce_contact *rc = &res->c[side][k];
+      if (!(rc->fn > 0.0)) {
         continue;
       }
       const wr_contact_point *cp = &s->c[side][k];
-      wr_creepage cr;
-      wr_rolling_creepage_vel(s, side, k, kin->V, kin->V / c->r_roll, kin->yd, kin->psid, &cr);
-      wr_creep_force f;
-      wr_status cs = wr_creep_forces(&c->creep, p, &c->mat, c->mu, &cr, &f);
-      if (wr_is_error(cs)) {
-        c->failures++;
-        return 1;
-      }
       /* track frame: normal N n + creep fx e_x + fy u (u = (sg cos d, -sin d)) */
       double cd = cos(cp->angle);
-      double Fx = f.fx, Fy = p->fn * cp->ny + f.fy * sg * cd;
+      double Fx = rc->force[0], Fy = rc->force[1];
       double rx = cp->x_track, ry = cp->y_track - s->y;
       fy += Fy;
       /* yaw moment (about +z, down): (r x F)_z = rx Fy - ry Fx, plus the spin
-       * moment's vertical component (the normal's z component is -cos d) */
-      mz += rx * Fy - ry * Fx + f.mz * (-cd);
+       * moment's vertical component (taken as -mz cos d: the file comment) */
+      mz += rx * Fy - ry * Fx + rc->f.mz * (-cd);
       if (kin->detail) {
         int flange = cp->angle > 0.5; /* beyond ~30 deg: the flange or its root */
         if (flange) {
           wh->fy_flange += Fy;
-          wh->fn_flange += p->fn;
+          wh->fn_flange += rc->fn;
           wh->flange = 1;
         }
-        if (!flange && p->fn > best_fn) {
-          best_fn = p->fn;
-          wh->fn = p->fn;
-          wh->fx = f.fx;
-          wh->fy = f.fy;
-          wh->mz = f.mz;
-          wh->xi = cr.xi;
-          wh->eta = cr.eta;
-          wh->phi = cr.phi;
+        if (!flange && rc->fn > best_fn) {
+          best_fn = rc->fn;
+          wh->fn = rc->fn;
+          wh->fx = rc->f.fx;
+          wh->fy = rc->f.fy;
+          wh->mz = rc->f.mz;
+          wh->xi = rc->creep.xi;
+          wh->eta = rc->creep.eta;
+          wh->phi = rc->creep.phi;
           wh->r = cp->rolling_radius;
         }
         wh->fy_total += Fy;
