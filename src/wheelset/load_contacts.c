@@ -60,6 +60,101 @@ static wr_status hertz_force(wr_load *L, int k, int j, double A, double delta, i
   return WR_OK;
 }
 
+/* The reference of Hertz contact (k, j) of the followed state: the shape of
+ * its curvatures; a point followed onto another's minimum is not active.  An
+ * error where a loaded point allows no Hertz ellipse. */
+static wr_status reference_hertz(wr_load *L, int k, int j) {
+  const wr_geom_state *s = &L->trial;
+  const wr_contact_point *c = &s->c[k][j];
+  double A, B;
+  wr_load_hertz_AB(c, &A, &B);
+  L->slot[k][j].d1 = 0.0; /* the curvatures of this reference */
+  /* a B/A within 1e-10 of the cached shape's: the shape is exact to
+   * ~1e-11 (its sensitivity to the ratio is below 1) */
+  wr_hertz_shape *sh = &L->slot[k][j].cache;
+  wr_status st = WR_OK;
+  if (!(fabs(B / (A * sh->ratio) - 1.0) < WR_LOAD_SHAPE_RTOL)) {
+    st = wr_hertz_shape_update(A, B, sh);
+  }
+  if (st != WR_OK) {
+    L->slot[k][j].pst = st;
+    if (-c->gap > 0.0) {
+      return st; /* a loaded point where Hertz does not apply */
+    }
+    return WR_OK;
+  }
+  /* two points followed onto the same minimum are one contact (not
+   * two Hertz forces from the same approach) */
+  int same = 0;
+  for (int i = 0; i < j && !same; ++i) {
+    same = L->slot[k][i].active && fabs(s->c[k][i].s_wheel - c->s_wheel) < WR_LOAD_SAME_POINT &&
+           fabs(s->c[k][i].s_rail - c->s_rail) < WR_LOAD_SAME_POINT;
+  }
+  L->slot[k][j].active = !same;
+  return WR_OK;
+}
+
+/* The reference of strip contact (k, j): its strips, sampled at the pose of
+ * the followed state; a point inside an earlier patch's strips is merged into
+ * it (not active).  An error of the strips' sampling. */
+static wr_status reference_strips(wr_load *L, int k, int j) {
+  const wr_geom_state *s = &L->trial;
+  const wr_contact_point *c = &s->c[k][j];
+  double sgn = k == WR_RIGHT ? 1.0 : -1.0;
+  /* a point inside an earlier patch's strips belongs to that patch */
+  int merged = 0;
+  for (int i = 0; i < j && !merged; ++i) {
+    if (!L->slot[k][i].active) {
+      continue;
+    }
+    const wr_contact_point *ci = &s->c[k][i];
+    const wr_strips *si = &L->slot[k][i].strips0;
+    double ty = cos(ci->angle), tz = -sin(ci->angle); /* side-local tangent */
+    double u = sgn * (c->y_track - ci->y_track) * ty + (c->z_track - ci->z_track) * tz;
+    merged = u >= si->u[0] - si->du && u <= si->u[si->n - 1] + si->du;
+  }
+  if (merged) {
+    return WR_OK;
+  }
+  wr_strips *sp = &L->slot[k][j].strips0;
+  /* strip width about a tenth of the Hertz half-width b of the point
+   * (narrow flange patches), within the option; strips as far as the
+   * gap stays below a few times the expected approach */
+  double du = L->opt.strip_width, stop = L->opt.strip_stop;
+  {
+    double A, B;
+    wr_load_hertz_AB(c, &A, &B);
+    wr_hertz h;
+    double cz = fmax(cos(c->angle), WR_LOAD_MIN_COS);
+    if (wr_hertz_shape_update(A, B, &L->slot[k][j].cache) == WR_OK &&
+        wr_hertz_solve_shape(&L->slot[k][j].cache, A, L->opt.load * 0.5 / cz, L->mat.estar, &h) ==
+            WR_OK &&
+        h.b > 0.0) {
+      du = fmin(du, fmax(h.b / WR_LOAD_STRIPS_PER_B, WR_LOAD_STRIP_MIN_WIDTH));
+      stop = fmin(stop, fmax(L->stop_factor * h.delta, WR_LOAD_STRIP_MIN_STOP));
+    }
+  }
+  wr_status st = wr_geom_strips(L->g, s, k, j, du, stop, L->opt.strip_half_width, sp);
+  for (int wider = 0; st == WR_ERANGE && wider < WR_LOAD_STRIP_COARSENINGS &&
+                      2.0 * floor(L->opt.strip_half_width / du) + 1.0 > WR_STRIPS_MAX;
+       ++wider) {
+    /* more than WR_STRIPS_MAX strips would be needed: coarser strips
+     * rather than a patch cut at the last one */
+    du *= WR_LOAD_STRIP_COARSEN;
+    st = wr_geom_strips(L->g, s, k, j, du, stop, L->opt.strip_half_width, sp);
+  }
+  /* WR_ERANGE left: the strips reach strip_half_width (a patch there
+   * reports WR_EDGE) */
+  if (wr_is_error(st) && st != WR_ERANGE) {
+    return st;
+  }
+  if (sp->n < 3) {
+    return WR_OK;
+  }
+  L->slot[k][j].active = 1;
+  return WR_OK;
+}
+
 /* Exact geometry at the pose q (the reference of the linear model below):
  * every contact followed to q; for the strip models its strips (resampled
  * when q is more than resample [m, rad] from their sampling pose); for Hertz
@@ -100,96 +195,18 @@ wr_status wr_load_reference(wr_load *L, const wr_load_stage *sg, const double q[
     L->strips_gen++;
   }
   for (int k = 0; k < 2; ++k) {
-    double sgn = k == WR_RIGHT ? 1.0 : -1.0;
     for (int j = 0; j < s->n[k]; ++j) {
-      const wr_contact_point *c = &s->c[k][j];
       if (!sample && strips_model) {
         continue; /* keep the strips and the merging decisions */
       }
       L->slot[k][j].active = 0;
-      if (!isfinite(c->gap)) {
+      if (!isfinite(s->c[k][j].gap)) {
         continue;
       }
-      if (!strips_model) {
-        double A, B;
-        wr_load_hertz_AB(c, &A, &B);
-        L->slot[k][j].d1 = 0.0; /* the curvatures of this reference */
-        /* a B/A within 1e-10 of the cached shape's: the shape is exact to
-         * ~1e-11 (its sensitivity to the ratio is below 1) */
-        wr_hertz_shape *sh = &L->slot[k][j].cache;
-        wr_status st = WR_OK;
-        if (!(fabs(B / (A * sh->ratio) - 1.0) < WR_LOAD_SHAPE_RTOL)) {
-          st = wr_hertz_shape_update(A, B, sh);
-        }
-        if (st != WR_OK) {
-          L->slot[k][j].pst = st;
-          if (-c->gap > 0.0) {
-            return st; /* a loaded point where Hertz does not apply */
-          }
-          continue;
-        }
-        /* two points followed onto the same minimum are one contact (not
-         * two Hertz forces from the same approach) */
-        int same = 0;
-        for (int i = 0; i < j && !same; ++i) {
-          same = L->slot[k][i].active &&
-                 fabs(s->c[k][i].s_wheel - c->s_wheel) < WR_LOAD_SAME_POINT &&
-                 fabs(s->c[k][i].s_rail - c->s_rail) < WR_LOAD_SAME_POINT;
-        }
-        L->slot[k][j].active = !same;
-        continue;
-      }
-      /* a point inside an earlier patch's strips belongs to that patch */
-      int merged = 0;
-      for (int i = 0; i < j && !merged; ++i) {
-        if (!L->slot[k][i].active) {
-          continue;
-        }
-        const wr_contact_point *ci = &s->c[k][i];
-        const wr_strips *si = &L->slot[k][i].strips0;
-        double ty = cos(ci->angle), tz = -sin(ci->angle); /* side-local tangent */
-        double u = sgn * (c->y_track - ci->y_track) * ty + (c->z_track - ci->z_track) * tz;
-        merged = u >= si->u[0] - si->du && u <= si->u[si->n - 1] + si->du;
-      }
-      if (merged) {
-        continue;
-      }
-      wr_strips *sp = &L->slot[k][j].strips0;
-      /* strip width about a tenth of the Hertz half-width b of the point
-       * (narrow flange patches), within the option; strips as far as the
-       * gap stays below a few times the expected approach */
-      double du = L->opt.strip_width, stop = L->opt.strip_stop;
-      {
-        double A, B;
-        wr_load_hertz_AB(c, &A, &B);
-        wr_hertz h;
-        double cz = fmax(cos(c->angle), WR_LOAD_MIN_COS);
-        if (wr_hertz_shape_update(A, B, &L->slot[k][j].cache) == WR_OK &&
-            wr_hertz_solve_shape(&L->slot[k][j].cache, A, L->opt.load * 0.5 / cz, L->mat.estar,
-                                 &h) == WR_OK &&
-            h.b > 0.0) {
-          du = fmin(du, fmax(h.b / WR_LOAD_STRIPS_PER_B, WR_LOAD_STRIP_MIN_WIDTH));
-          stop = fmin(stop, fmax(L->stop_factor * h.delta, WR_LOAD_STRIP_MIN_STOP));
-        }
-      }
-      wr_status st = wr_geom_strips(L->g, s, k, j, du, stop, L->opt.strip_half_width, sp);
-      for (int wider = 0; st == WR_ERANGE && wider < WR_LOAD_STRIP_COARSENINGS &&
-                          2.0 * floor(L->opt.strip_half_width / du) + 1.0 > WR_STRIPS_MAX;
-           ++wider) {
-        /* more than WR_STRIPS_MAX strips would be needed: coarser strips
-         * rather than a patch cut at the last one */
-        du *= WR_LOAD_STRIP_COARSEN;
-        st = wr_geom_strips(L->g, s, k, j, du, stop, L->opt.strip_half_width, sp);
-      }
-      /* WR_ERANGE left: the strips reach strip_half_width (a patch there
-       * reports WR_EDGE) */
-      if (wr_is_error(st) && st != WR_ERANGE) {
+      wr_status st = strips_model ? reference_strips(L, k, j) : reference_hertz(L, k, j);
+      if (st != WR_OK) {
         return st;
       }
-      if (sp->n < 3) {
-        continue;
-      }
-      L->slot[k][j].active = 1;
     }
   }
   return gst;
@@ -227,6 +244,71 @@ static void move_strips(wr_load *L, int k, int j, const double q[2], wr_strips *
   }
 }
 
+/* Hertz contact (k, j) at the pose q of the linear model about qref: the
+ * reference's gap moved by its rates.  WR_NOCONTACT when not touching. */
+static wr_status patch_hertz(wr_load *L, int k, int j, const double q[2], int fill) {
+  const wr_contact_point *c = &L->trial.c[k][j];
+  double dz = q[0] - L->qref[0], dr = q[1] - L->qref[1];
+  double gap = c->gap - dz + c->dgap_droll * dr;
+  double delta = -gap * L->slot[k][j].cang * L->dscale[k];
+  if (!(delta > 0.0)) {
+    return WR_NOCONTACT;
+  }
+  double A, B;
+  wr_load_hertz_AB(c, &A, &B);
+  return hertz_force(L, k, j, A, delta, fill);
+}
+
+/* Strip contact (k, j) at q: the strips moved there and solved by the
+ * stage's model; the surrogate's force, stiffness and centroid kept. */
+static wr_status patch_strips(wr_load *L, const wr_load_stage *sg, int k, int j,
+                              const double q[2]) {
+  const wr_contact_point *c = &L->trial.c[k][j];
+  wr_load_slot *sl = &L->slot[k][j];
+  wr_patch *p = &sl->patch;
+  double sgn = k == WR_RIGHT ? 1.0 : -1.0;
+  wr_strips *sp = &sl->strips;
+  move_strips(L, k, j, q, sp);
+  L->nopt.cache = &sl->scache; /* the patch's shape, warm */
+  /* the strips are wr_geom_strips', moved: valid by construction */
+  wr_status st = sg->model == WR_NORMAL_EXACT ? wr_load_exact_normal(L, k, j, sp, p)
+                                              : wr_normal_solve_trusted(sp, &L->mat, &L->nopt, p);
+  double ty = sl->cang, tz = -sl->sang;
+  if (sg->model == WR_NORMAL_EXACT && (st == WR_OK || st == WR_EDGE)) {
+    wr_load_exact_secant(L, k, j, q, c->y_track + sgn * p->u_c * ty, c->z_track + p->u_c * tz, p);
+  }
+  sl->N0 = st == WR_OK || st == WR_EDGE ? p->fn : 0.0;
+  sl->k0 = st == WR_OK || st == WR_EDGE ? p->stiffness : 0.0;
+  sl->cY = c->y_track + sgn * p->u_c * ty;
+  sl->cZ = c->z_track + p->u_c * tz;
+  sl->patch_uc = p->u_c;
+  return st;
+}
+
+/* The strip models' surrogate inside the inner iterations: N = N0 (1 + da /
+ * d)^1.5, d = 1.5 N0 / k0 (a power law with the patch's force and stiffness
+ * at qref), da the change of approach of the centroid point from qref.
+ * WR_NOCONTACT when not touching. */
+static wr_status patch_surrogate(wr_load *L, int k, int j, const double q[2]) {
+  const wr_contact_point *c = &L->trial.c[k][j];
+  wr_load_slot *sl = &L->slot[k][j];
+  double N0 = sl->N0, kk = sl->k0;
+  if (!(N0 > 0.0) || !(kk > 0.0)) {
+    return WR_NOCONTACT;
+  }
+  double Y = sl->cY, Z = sl->cZ;
+  double ddr = q[1] - L->qref[1], ddz = q[0] - L->qref[0];
+  double da = -(c->ny * (-(Z - L->qref[0]) * ddr) + c->nz * (ddz + (Y - L->trial.y) * ddr));
+  double d = 1.5 * N0 / kk, x = 1.0 + da / d;
+  if (!(x > 0.0)) {
+    return WR_NOCONTACT;
+  }
+  sl->patch.fn = N0 * pow(x, 1.5);
+  sl->patch.stiffness = kk * sqrt(x);
+  sl->patch.u_c = sl->patch_uc;
+  return WR_OK;
+}
+
 /* Contact forces at the pose q from the linear model about the reference:
  * Hertz points' gaps gap + (d gap/dzc) dzc + (d gap/droll) droll, strips'
  * gaps h + rates . dq; curvatures and shapes kept.  fill: complete patches. */
@@ -235,8 +317,6 @@ wr_status wr_load_forces(wr_load *L, const wr_load_stage *sg, const double q[2],
   const wr_geom_state *s = &L->trial;
   memset(e, 0, sizeof *e);
   e->R[0] = L->opt.load;
-  double dz = q[0] - L->qref[0], dr = q[1] - L->qref[1];
-  (void)dz;
   int strips_model = wr_load_strips_model(sg->model);
   for (int k = 0; k < 2; ++k) {
     double sgn = k == WR_RIGHT ? 1.0 : -1.0;
@@ -251,53 +331,9 @@ wr_status wr_load_forces(wr_load *L, const wr_load_stage *sg, const double q[2],
         continue;
       }
       L->slot[k][j].pst = WR_NOCONTACT;
-      wr_status st;
-      if (!strips_model) {
-        double gap = c->gap - dz + c->dgap_droll * dr;
-        double delta = -gap * L->slot[k][j].cang * L->dscale[k];
-        if (!(delta > 0.0)) {
-          continue;
-        }
-        double A, B;
-        wr_load_hertz_AB(c, &A, &B);
-        st = hertz_force(L, k, j, A, delta, fill);
-      } else if (!surrogate) {
-        wr_strips *sp = &L->slot[k][j].strips;
-        move_strips(L, k, j, q, sp);
-        L->nopt.cache = &L->slot[k][j].scache; /* the patch's shape, warm */
-        /* the strips are wr_geom_strips', moved: valid by construction */
-        st = sg->model == WR_NORMAL_EXACT ? wr_load_exact_normal(L, k, j, sp, p)
-                                          : wr_normal_solve_trusted(sp, &L->mat, &L->nopt, p);
-        double ty = L->slot[k][j].cang, tz = -L->slot[k][j].sang;
-        if (sg->model == WR_NORMAL_EXACT && (st == WR_OK || st == WR_EDGE)) {
-          wr_load_exact_secant(L, k, j, q, c->y_track + sgn * p->u_c * ty, c->z_track + p->u_c * tz,
-                               p);
-        }
-        L->slot[k][j].N0 = st == WR_OK || st == WR_EDGE ? p->fn : 0.0;
-        L->slot[k][j].k0 = st == WR_OK || st == WR_EDGE ? p->stiffness : 0.0;
-        L->slot[k][j].cY = c->y_track + sgn * p->u_c * ty;
-        L->slot[k][j].cZ = c->z_track + p->u_c * tz;
-        L->slot[k][j].patch_uc = p->u_c;
-      } else {
-        /* the surrogate: N = N0 (1 + da / d)^1.5, d = 1.5 N0 / k0 (a power
-         * law with the patch's force and stiffness at qref), da the change of
-         * approach of the centroid point from qref */
-        st = WR_OK;
-        double N0 = L->slot[k][j].N0, kk = L->slot[k][j].k0;
-        if (!(N0 > 0.0) || !(kk > 0.0)) {
-          continue;
-        }
-        double Y = L->slot[k][j].cY, Z = L->slot[k][j].cZ;
-        double ddr = q[1] - L->qref[1], ddz = q[0] - L->qref[0];
-        double da = -(c->ny * (-(Z - L->qref[0]) * ddr) + c->nz * (ddz + (Y - s->y) * ddr));
-        double d = 1.5 * N0 / kk, x = 1.0 + da / d;
-        if (!(x > 0.0)) {
-          continue;
-        }
-        p->fn = N0 * pow(x, 1.5);
-        p->stiffness = kk * sqrt(x);
-        p->u_c = L->slot[k][j].patch_uc;
-      }
+      wr_status st = !strips_model ? patch_hertz(L, k, j, q, fill)
+                     : !surrogate  ? patch_strips(L, sg, k, j, q)
+                                   : patch_surrogate(L, k, j, q);
       if (st == WR_NOCONTACT) {
         continue;
       }

@@ -157,6 +157,13 @@ static void test_errors(void) {
   wr_wrforce_free(F);
 }
 
+/* |got| <= tol, the check named after the model */
+static void check_model(const char *model, const char *what, double got, double tol) {
+  char name[160];
+  snprintf(name, sizeof name, "%s: %s", model, what);
+  CHECK_NEAR(name, got, 0.0, tol);
+}
+
 /* The loaded wheelset and the rolling wheelset reproduced at their pose. */
 static void test_reproduce(wr_normal_model nm) {
   wr_geom *g = wr_test_benchmark_geom(wp, rp);
@@ -216,19 +223,12 @@ static void test_reproduce(wr_normal_model nm) {
     CHECK_REL("loaded mode: the pose's height is wr_load's", wr_wrforce_pose(F)->z,
               wr_load_state(L)->zc, 1e-11);
   }
-  char what[160];
-  snprintf(what, sizeof what, "%s: normal forces at wr_load's pose against wr_load's (/ W)",
-           wr_normal_model_name(nm));
-  CHECK_NEAR(what, dn, 0.0, 1e-5);
-  snprintf(what, sizeof what, "%s: vertical force at wr_load's pose carries W (/ W)",
-           wr_normal_model_name(nm));
-  CHECK_NEAR(what, dfz, 0.0, 1e-5);
-  snprintf(what, sizeof what, "%s: creep forces at wr_rolling's spin against wr_rolling's (/ mu W)",
-           wr_normal_model_name(nm));
-  CHECK_NEAR(what, dcreep, 0.0, 1e-5);
-  snprintf(what, sizeof what, "%s: loaded mode's normal forces are wr_load's",
-           wr_normal_model_name(nm));
-  CHECK_NEAR(what, dexact, 0.0, 1e-8);
+  const char *name = wr_normal_model_name(nm);
+  check_model(name, "normal forces at wr_load's pose against wr_load's (/ W)", dn, 1e-5);
+  check_model(name, "vertical force at wr_load's pose carries W (/ W)", dfz, 1e-5);
+  check_model(name, "creep forces at wr_rolling's spin against wr_rolling's (/ mu W)", dcreep,
+              1e-5);
+  check_model(name, "loaded mode's normal forces are wr_load's (/ W)", dexact, 1e-8);
   CHECK_NEAR("forces on the wheelset + on the rails = 0 (/ W)", dbf, 0.0, 1e-12);
   CHECK_NEAR("moments balanced about the centre (/ W m)", dbm, 0.0, 1e-12);
   wr_wrforce_free(F);
