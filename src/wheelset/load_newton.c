@@ -129,20 +129,27 @@ static void broyden_update(wr_load *L, const double qp[2], const double q[2], co
   }
 }
 
-/* The equilibrium: Newton on the linear model about an exact reference,
- * re-linearised at the result until the exact geometry there is in
- * equilibrium.  The linear model keeps the contact points' positions,
- * normals and curvatures (and the strip models their patches' stiffness) of
- * the reference, so its Jacobian misses their change with the pose and the
- * re-linearisations converge linearly (error ratio ~1e-3); Broyden's rank-one
- * updates of a correction to it (broyden_update, model_forces) from the exact
- * residuals make that superlinear.  Not for the exact model (its secant
- * stiffness does the same).  Leaves the final state with complete patches. */
-wr_status wr_load_newton(wr_load *L, const wr_load_stage *sg, wr_load_balance bal) {
-  double q[2] = {L->rigid.zc, L->rigid.roll};
-  /* every attempt follows the contacts from the rigid points (a failed
-   * attempt's last reference may have lost some) */
-  L->trial_id = 0;
+/* One equilibrium search of wr_load_newton: the pose q, its linear model's
+ * last exact reference qp and residual rp (Broyden's updates), and whether
+ * the patches and e are the exact reference's at q (fresh: no step since;
+ * the semi-Hertzian and Kik-Piotrowski patches then need no second
+ * evaluation there, reuse -- the exact model's solves tighten their
+ * tolerance per call: it keeps its evaluations). */
+typedef struct newton_run {
+  const wr_load_stage *sg;
+  wr_load_balance bal;
+  int full, iters, outer;
+  double q[2], qp[2], rp;
+  int fresh, reuse;
+  wr_status gst; /* the last exact reference's geometry status (WR_OK, WR_EDGE) */
+  wr_load_eval e;
+} newton_run;
+
+/* The starting pose: the last solve's offsets from the rigid pose when they
+ * apply, else the rigid pose lowered by the starting approach. */
+static void newton_start(wr_load *L, const wr_load_stage *sg, wr_load_balance bal, double q[2]) {
+  q[0] = L->rigid.zc;
+  q[1] = L->rigid.roll;
   if (L->have_prev && bal == WR_LOAD_FULL) {
     q[0] = L->rigid.zc + L->prev_dz;
     q[1] = L->rigid.roll + L->prev_droll;
@@ -154,46 +161,42 @@ wr_status wr_load_newton(wr_load *L, const wr_load_stage *sg, wr_load_balance ba
   } else {
     q[0] = L->rigid.zc + wr_load_start_dz(L);
   }
-  int full = bal != WR_LOAD_VERTICAL, iters = 0, outer = 0;
-  wr_load_eval e;
-  wr_status st = WR_OK;
-  memset(L->bE, 0, sizeof L->bE);
-  L->bE_on = sg->model != WR_NORMAL_EXACT;
-  double qp[2] = {NAN, NAN}, rp = INFINITY; /* the last reference and its residual */
-  /* fresh: the patches and e are the exact reference's at q (no step since);
-   * the semi-Hertzian and Kik-Piotrowski patches need no second evaluation
-   * there (the exact model's solves tighten their tolerance per call: it
-   * keeps its evaluations) */
-  int fresh = 0, reuse = sg->model == WR_NORMAL_SEMI_HERTZ || sg->model == WR_NORMAL_KIK_PIOTROWSKI;
-  for (; outer < WR_LOAD_OUTER; ++outer) {
+}
+
+/* Re-linearisations until the exact reference is in equilibrium.  WR_OK,
+ * WR_NOCONTACT (a wheel stays unloaded), WR_ENOCONV, the geometry's errors. */
+static wr_status newton_outer(wr_load *L, newton_run *n) {
+  const wr_load_stage *sg = n->sg;
+  for (; n->outer < WR_LOAD_OUTER; ++n->outer) {
     double qs0 = L->qs[0], qs1 = L->qs[1];
     int had_strips = L->have_strips;
-    st = wr_load_reference(L, sg, q, WR_LOAD_RESAMPLE);
+    wr_status st = wr_load_reference(L, sg, n->q, WR_LOAD_RESAMPLE);
     if (wr_is_error(st)) {
       return st;
     }
-    if (wr_is_error(wr_load_forces(L, sg, q, 0, 0, &e))) {
+    n->gst = st;
+    if (wr_is_error(wr_load_forces(L, sg, n->q, 0, 0, &n->e))) {
       return WR_ENOCONV;
     }
-    double rr = wr_load_resid(L, &e, full);
-    if (!(rr > sg->tol) && e.loaded[0] > 0 && e.loaded[1] > 0) {
-      fresh = 1;
-      break; /* the exact reference itself is in equilibrium */
+    double rr = wr_load_resid(L, &n->e, n->full);
+    if (!(rr > sg->tol) && n->e.loaded[0] > 0 && n->e.loaded[1] > 0) {
+      n->fresh = 1;
+      return WR_OK; /* the exact reference itself is in equilibrium */
     }
     if (L->bE_on) {
       /* a resampling changes the strip model itself: no update from it */
       int resampled =
           wr_load_strips_model(sg->model) && (!had_strips || L->qs[0] != qs0 || L->qs[1] != qs1);
-      if (!(rr < rp)) {
+      if (!(rr < n->rp)) {
         memset(L->bE, 0, sizeof L->bE); /* no progress: drop the correction */
       } else if (!resampled) {
-        broyden_update(L, qp, q, &e, full);
+        broyden_update(L, n->qp, n->q, &n->e, n->full);
       }
-      qp[0] = q[0];
-      qp[1] = q[1];
-      rp = rr;
+      n->qp[0] = n->q[0];
+      n->qp[1] = n->q[1];
+      n->rp = rr;
     }
-    int r = inner(L, sg, q, bal, &e, &iters);
+    int r = inner(L, sg, n->q, n->bal, &n->e, &n->iters);
     if (r == -1) {
       return WR_NOCONTACT;
     }
@@ -201,73 +204,101 @@ wr_status wr_load_newton(wr_load *L, const wr_load_stage *sg, wr_load_balance ba
       return WR_ENOCONV;
     }
   }
-  if (outer >= WR_LOAD_OUTER) {
-    return WR_ENOCONV;
-  }
-  if (wr_load_strips_model(sg->model)) {
-    /* the strips sampled at (or within 5 um, 5 urad of) the solution itself,
-     * where moved strips are exact to 0.5 kappa d^2 < 1e-9 m; iterate on if
-     * that moves the solution */
-    int ok = 0;
-    for (int extra = 0; extra < WR_LOAD_FINAL_RESAMPLES && !ok; ++extra) {
-      int far = fabs(q[0] - L->qs[0]) > WR_LOAD_RESAMPLE_FINAL ||
-                fabs(q[1] - L->qs[1]) > WR_LOAD_RESAMPLE_FINAL;
-      if (!far && fresh && reuse) {
-        ok = 1; /* converged at this very reference: the same strips again */
-        break;
-      }
-      fresh = 0;
-      st = wr_load_reference(L, sg, q, far ? 0.0 : INFINITY);
-      if (wr_is_error(st)) {
-        return st;
-      }
-      if (wr_is_error(wr_load_forces(L, sg, q, 0, 0, &e))) {
-        return WR_ENOCONV;
-      }
-      double rr = wr_load_resid(L, &e, full);
-      if (!(rr > sg->tol)) {
-        ok = 1;
-        fresh = 1;
-        break;
-      }
-      if (L->bE_on) {
-        if (far || !(rr < rp)) {
-          rp = rr; /* resampled: the model changed; the next step updates */
-        } else {
-          broyden_update(L, qp, q, &e, full);
-          rp = rr;
-        }
-        qp[0] = q[0];
-        qp[1] = q[1];
-      }
-      if (inner(L, sg, q, bal, &e, &iters) != 0) {
-        return WR_ENOCONV;
-      }
+  return WR_ENOCONV;
+}
+
+/* The strips sampled at (or within 5 um, 5 urad of) the solution itself,
+ * where moved strips are exact to 0.5 kappa d^2 < 1e-9 m; iterate on if that
+ * moves the solution.  WR_OK, WR_ENOCONV, the geometry's errors. */
+static wr_status newton_resample(wr_load *L, newton_run *n) {
+  const wr_load_stage *sg = n->sg;
+  double *q = n->q;
+  for (int extra = 0; extra < WR_LOAD_FINAL_RESAMPLES; ++extra) {
+    int far = fabs(q[0] - L->qs[0]) > WR_LOAD_RESAMPLE_FINAL ||
+              fabs(q[1] - L->qs[1]) > WR_LOAD_RESAMPLE_FINAL;
+    if (!far && n->fresh && n->reuse) {
+      return WR_OK; /* converged at this very reference: the same strips again */
     }
-    if (!ok) {
+    n->fresh = 0;
+    wr_status st = wr_load_reference(L, sg, q, far ? 0.0 : INFINITY);
+    if (wr_is_error(st)) {
+      return st;
+    }
+    n->gst = st;
+    if (wr_is_error(wr_load_forces(L, sg, q, 0, 0, &n->e))) {
+      return WR_ENOCONV;
+    }
+    double rr = wr_load_resid(L, &n->e, n->full);
+    if (!(rr > sg->tol)) {
+      n->fresh = 1;
+      return WR_OK;
+    }
+    if (L->bE_on) {
+      if (far || !(rr < n->rp)) {
+        n->rp = rr; /* resampled: the model changed; the next step updates */
+      } else {
+        broyden_update(L, n->qp, q, &n->e, n->full);
+        n->rp = rr;
+      }
+      n->qp[0] = q[0];
+      n->qp[1] = q[1];
+    }
+    if (inner(L, sg, q, n->bal, &n->e, &n->iters) != 0) {
       return WR_ENOCONV;
     }
   }
-  if (!(fresh && reuse)) {
-    wr_load_forces(L, sg, q, 1, 0, &e); /* the complete patches (Hertz: fill) */
+  return WR_ENOCONV;
+}
+
+/* The equilibrium: Newton on the linear model about an exact reference,
+ * re-linearised at the result until the exact geometry there is in
+ * equilibrium.  The linear model keeps the contact points' positions,
+ * normals and curvatures (and the strip models their patches' stiffness) of
+ * the reference, so its Jacobian misses their change with the pose and the
+ * re-linearisations converge linearly (error ratio ~1e-3); Broyden's rank-one
+ * updates of a correction to it (broyden_update, model_forces) from the exact
+ * residuals make that superlinear.  Not for the exact model (its secant
+ * stiffness does the same).  Leaves the final state with complete patches. */
+wr_status wr_load_newton(wr_load *L, const wr_load_stage *sg, wr_load_balance bal) {
+  newton_run n;
+  memset(&n, 0, sizeof n);
+  n.sg = sg;
+  n.bal = bal;
+  n.full = bal != WR_LOAD_VERTICAL;
+  n.qp[0] = n.qp[1] = NAN;
+  n.rp = INFINITY;
+  n.gst = WR_OK;
+  n.reuse = sg->model == WR_NORMAL_SEMI_HERTZ || sg->model == WR_NORMAL_KIK_PIOTROWSKI;
+  newton_start(L, sg, bal, n.q);
+  /* every attempt follows the contacts from the rigid points (a failed
+   * attempt's last reference may have lost some) */
+  L->trial_id = 0;
+  memset(L->bE, 0, sizeof L->bE);
+  L->bE_on = sg->model != WR_NORMAL_EXACT;
+  wr_status st = newton_outer(L, &n);
+  if (st == WR_OK && wr_load_strips_model(sg->model)) {
+    st = newton_resample(L, &n);
   }
-  if (wr_load_resid(L, &e, full) > sg->tol) {
+  if (st != WR_OK) {
+    return st;
+  }
+  if (!(n.fresh && n.reuse)) {
+    wr_load_forces(L, sg, n.q, 1, 0, &n.e); /* the complete patches (Hertz: fill) */
+  }
+  if (wr_load_resid(L, &n.e, n.full) > sg->tol) {
     return WR_ENOCONV;
   }
   L->state = L->trial;
-  L->info.fz_residual = e.R[0];
-  L->info.mx_residual = e.R[1];
-  L->info.fy_total = e.fy;
-  L->info.iterations = iters;
-  L->info.outer = outer + 1;
+  L->info.fz_residual = n.e.R[0];
+  L->info.mx_residual = n.e.R[1];
+  L->info.fy_total = n.e.fy;
+  L->info.iterations = n.iters;
+  L->info.outer = n.outer + 1;
   L->info.balance = bal;
   L->have_prev = 1;
-  L->prev_dz = q[0] - L->rigid.zc;
-  L->prev_droll = q[1] - L->rigid.roll;
-  if (e.loaded[0] == 0 || e.loaded[1] == 0) {
-    return WR_NOCONTACT;
-  }
-  return st;
+  L->prev_dz = n.q[0] - L->rigid.zc;
+  L->prev_droll = n.q[1] - L->rigid.roll;
+  return n.e.loaded[0] == 0 || n.e.loaded[1] == 0 ? WR_NOCONTACT : n.gst;
 }
 
 /* The strip models (and Multi-Hertz): full balance, or vertical only where
