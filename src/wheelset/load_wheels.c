@@ -131,31 +131,18 @@ static int wheel_jump(wr_load *L, const wr_load_stage *sg, int k, double u[2], c
   return ok;
 }
 
-/* From the rigid contact (not the last solve's offsets): the same pose, the
- * same result. */
-wr_status wr_load_solve_wheels(wr_load *L, const wr_load_stage *sg) {
-  L->trial_id = 0;
-  L->info.blended = 0;
-  L->dscale[0] = L->dscale[1] = 1.0;
+/* Each wheel at W/2 (its root, the other wheel fixed; nearly independent),
+ * or -- at most one wheel -- on a jump of its load that straddles W/2: then
+ * the other wheel's root at that pose and the jump located again there,
+ * until neither moves.  u: the wheels' approaches (in: the start); jump[k]
+ * with its bracket (lo, hi).  WR_OK, WR_NOCONTACT (no approach carries the
+ * load), WR_ENOCONV. */
+static wr_status wheels_sweep(wr_load *L, const wr_load_stage *sg, const double a[2], double u[2],
+                              int jump[2], double lo[2], double hi[2]) {
   const double half = 0.5 * L->opt.load, tol = WR_LOAD_WHEELS_TOL * sg->tol * L->opt.load;
-  double a[2], u[2], q[2], Q[2];
-  for (int k = 0; k < 2; ++k) {
-    if (L->rigid.n[k] < 1) {
-      return WR_NOCONTACT;
-    }
-    a[k] = -L->rigid.c[k][0].dgap_droll;
-    u[k] = wr_load_start_dz(L);
-  }
-  if (!(fabs(a[1] - a[0]) > WR_LOAD_WHEELS_RATES)) {
-    return WR_ENOCONV;
-  }
+  double q[2], Q[2];
   wr_load_eval e;
-  int jump[2] = {0, 0}, done = 0;
-  double lo[2] = {NAN, NAN}, hi[2] = {NAN, NAN};
-  /* each wheel at W/2 (its root, the other wheel fixed; nearly independent),
-   * or -- at most one wheel -- on a jump of its load that straddles W/2:
-   * then the other wheel's root at that pose and the jump located again
-   * there, until neither moves */
+  int done = 0;
   for (int sweep = 0; sweep < WR_LOAD_WHEELS_SWEEPS && !done; ++sweep) {
     done = 1;
     for (int k = 0; k < 2; ++k) {
@@ -185,55 +172,92 @@ wr_status wr_load_solve_wheels(wr_load *L, const wr_load_stage *sg) {
       done = 0;
     }
   }
-  if (!done || (jump[0] && jump[1])) {
+  return !done || (jump[0] && jump[1]) ? WR_ENOCONV : WR_OK;
+}
+
+/* The bracket of wheel k closed on a jump of its load: the deepest point of
+ * a near-conformal contact (flange root against the gauge corner) jumping
+ * between the flange face and the root, two states at the same pose
+ * (|hi - lo| < 1e-9 m) carrying Q_lo < W/2 < Q_hi.  The wheel's patches are
+ * the two states' blended, weights w and 1 - w with w Q_lo + (1 - w) Q_hi =
+ * W/2 (Hertz: N ~ approach^1.5, the approaches scaled by w^(2/3)): the load
+ * moving continuously from one side of the jump to the other across the band
+ * of poses where it straddles W/2, as in a conformal patch covering both.
+ * The strip models have no such blend: not converged (their caller falls
+ * back).  The lo side's loaded patches go to (cl, pl, sl)[*nl]; u[k] and
+ * dscale[k] are left at the hi side's for the caller's final evaluation. */
+static wr_status blend_jump(wr_load *L, const wr_load_stage *sg, int k, const double a[2],
+                            double u[2], const double lo[2], const double hi[2],
+                            wr_contact_point *cl, wr_patch *pl, wr_status *sl, int *nl) {
+  const double half = 0.5 * L->opt.load;
+  double q[2], Q[2];
+  wr_load_eval e;
+  if (wr_load_strips_model(sg->model) || sg->model == WR_NORMAL_EXACT) {
     return WR_ENOCONV;
   }
-  int k = jump[0] ? 0 : 1, other = 1 - k;
+  double Qs[2];
+  const double us[2] = {lo[k], hi[k]};
+  for (int i = 0; i < 2; ++i) {
+    u[k] = us[i];
+    if (wheels_eval(L, sg, u, a, q, Q, &e) != 0) {
+      return WR_ENOCONV;
+    }
+    Qs[i] = Q[k];
+  }
+  double w = (Qs[1] - half) / (Qs[1] - Qs[0]);
+  u[k] = lo[k];
+  L->dscale[k] = pow(w, 2.0 / 3.0);
+  if (wheels_eval(L, sg, u, a, q, Q, &e) != 0) {
+    return WR_ENOCONV;
+  }
+  wr_load_forces(L, sg, q, 1, 0, &e);
+  for (int j = 0; j < L->trial.n[k]; ++j) {
+    if (L->slot[k][j].patch.fn > 0.0 && *nl < WR_GEOM_MAX_CONTACTS) {
+      cl[*nl] = L->trial.c[k][j];
+      pl[*nl] = L->slot[k][j].patch;
+      sl[(*nl)++] = L->slot[k][j].pst;
+    }
+  }
+  u[k] = hi[k];
+  L->dscale[k] = pow(1.0 - w, 2.0 / 3.0);
+  return WR_OK;
+}
+
+/* From the rigid contact (not the last solve's offsets): the same pose, the
+ * same result. */
+wr_status wr_load_solve_wheels(wr_load *L, const wr_load_stage *sg) {
+  L->trial_id = 0;
+  L->info.blended = 0;
+  L->dscale[0] = L->dscale[1] = 1.0;
+  double a[2], u[2], q[2], Q[2];
+  for (int k = 0; k < 2; ++k) {
+    if (L->rigid.n[k] < 1) {
+      return WR_NOCONTACT;
+    }
+    a[k] = -L->rigid.c[k][0].dgap_droll;
+    u[k] = wr_load_start_dz(L);
+  }
+  if (!(fabs(a[1] - a[0]) > WR_LOAD_WHEELS_RATES)) {
+    return WR_ENOCONV;
+  }
+  int jump[2] = {0, 0};
+  double lo[2] = {NAN, NAN}, hi[2] = {NAN, NAN};
+  wr_status st = wheels_sweep(L, sg, a, u, jump, lo, hi);
+  if (st != WR_OK) {
+    return st;
+  }
+  int k = jump[0] ? 0 : 1;
   wr_contact_point cl[WR_GEOM_MAX_CONTACTS];
   wr_patch pl[WR_GEOM_MAX_CONTACTS];
   wr_status sl[WR_GEOM_MAX_CONTACTS];
   int nl = 0;
   if (jump[k]) {
-    /* the bracket closed on a jump of the wheel's load: the deepest point
-     * of a near-conformal contact (flange root against the gauge corner)
-     * jumping between the flange face and the root, two states at the same
-     * pose (|hi - lo| < 1e-9 m) carrying Q_lo < W/2 < Q_hi.  The wheel's
-     * patches are the two states' blended, weights w and 1 - w with
-     * w Q_lo + (1 - w) Q_hi = W/2 (Hertz: N ~ approach^1.5, the approaches
-     * scaled by w^(2/3)): the load moving continuously from one side of the
-     * jump to the other across the band of poses where it straddles W/2,
-     * as in a conformal patch covering both.  The strip models have no such
-     * blend: not converged (their caller falls back). */
-    if (wr_load_strips_model(sg->model) || sg->model == WR_NORMAL_EXACT) {
-      return WR_ENOCONV;
+    st = blend_jump(L, sg, k, a, u, lo, hi, cl, pl, sl, &nl);
+    if (st != WR_OK) {
+      return st;
     }
-    double Qs[2];
-    const double us[2] = {lo[k], hi[k]};
-    for (int i = 0; i < 2; ++i) {
-      u[k] = us[i];
-      if (wheels_eval(L, sg, u, a, q, Q, &e) != 0) {
-        return WR_ENOCONV;
-      }
-      Qs[i] = Q[k];
-    }
-    double w = (Qs[1] - half) / (Qs[1] - Qs[0]);
-    u[k] = lo[k];
-    L->dscale[k] = pow(w, 2.0 / 3.0);
-    if (wheels_eval(L, sg, u, a, q, Q, &e) != 0) {
-      return WR_ENOCONV;
-    }
-    wr_load_forces(L, sg, q, 1, 0, &e);
-    for (int j = 0; j < L->trial.n[k]; ++j) {
-      if (L->slot[k][j].patch.fn > 0.0 && nl < WR_GEOM_MAX_CONTACTS) {
-        cl[nl] = L->trial.c[k][j];
-        pl[nl] = L->slot[k][j].patch;
-        sl[nl++] = L->slot[k][j].pst;
-      }
-    }
-    u[k] = hi[k];
-    L->dscale[k] = pow(1.0 - w, 2.0 / 3.0);
   }
-  (void)other;
+  wr_load_eval e;
   if (wheels_eval(L, sg, u, a, q, Q, &e) != 0) {
     return WR_ENOCONV;
   }

@@ -128,6 +128,12 @@ int main(void) {
         wr_rolling_result rr;
         CHECK_STATUS("exact creep before wr_load_exact_prepare -> WR_EINVAL",
                      wr_rolling_solve(L, &mat, &ro, &rr), WR_EINVAL);
+        CHECK_STATUS("wr_load_exact_prepare", wr_load_exact_prepare(L), WR_OK);
+        CHECK_STATUS("exact creep once prepared", wr_rolling_solve(L, &mat, &ro, &rr), WR_OK);
+        CHECK("wr_load_exact_solution: the tangential solution of each wheel's patch",
+              wr_load_exact_solution(L, WR_LEFT, 0) != NULL &&
+                  wr_load_exact_solution(L, WR_RIGHT, 0) != NULL);
+        CHECK("wr_load_exact_solution out of range: NULL", wr_load_exact_solution(L, 2, 0) == NULL);
       }
       CHECK_STATUS("wr_load_exact_prepare", wr_load_exact_prepare(L), WR_OK);
       for (int k = 0; k < 2; ++k) {
