@@ -74,14 +74,12 @@ typedef struct wr_ws_vel {
                   (free rolling at about v[0] / r0) */
 } wr_ws_vel;
 
-/* A rail's pose: offsets from its nominal position [m] and roll [rad] about
- * its reference point.  TODO(geometry): until the geometry layer takes rail
- * poses per solve, only a common lateral and vertical offset of both rails
- * (equal y and z, zero roll) is supported, applied as the equivalent offset of
- * the wheelset (exact); other poses return WR_EUNSUP. */
-typedef struct wr_rail_pose {
-  double y, z, roll;
-} wr_rail_pose;
+/* A rail's pose: wr_rail_pose of wheelrail/geometry.h (offsets from its
+ * nominal position [m] and roll [rad] about its reference point).
+ * TODO: only a common lateral and vertical offset of both rails (equal y and
+ * z, zero roll) is supported yet, applied as the equivalent offset of the
+ * wheelset (exact); other poses return WR_EUNSUP until the element places the
+ * rails through wr_geom_set_rails. */
 
 /* A rail's velocities: of its reference point [m/s] and its roll rate [rad/s]
  * (any values: the rail material's velocity enters the creepages). */
