@@ -18,6 +18,9 @@
 #include "wheelrail/manchester.h"
 #include "wheelrail/rolling.h"
 #include "wheelrail/exact.h"
+#include "wheelrail/mbs.h"
+#include "wheelrail/integrate.h"
+#include "wheelrail/analysis.h"
 #include "wheelrail/hunting.h"
 
 #endif
