@@ -27,6 +27,7 @@
  * Usage: hunting [repetitions]   (default 31) */
 #include "wheelrail/hunting.h"
 
+#include <gsl/gsl_errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -304,6 +305,7 @@ static void part3(const wr_hunting_model *m, int reps) {
 }
 
 int main(int argc, char **argv) {
+  gsl_set_error_handler_off(); /* the application's choice (wheelrail/integrate.h) */
   int reps = argc > 1 ? atoi(argv[1]) : 31;
   if (reps < 1) {
     reps = 1;

@@ -21,7 +21,7 @@
  *  - the linear model: state matrix, eigenvalues (GSL), damping ratio of each
  *    mode against speed, critical speed (real part of the least-damped
  *    eigenvalue crossing zero, bracketed root on speed);
- *  - a time-domain solver (GSL odeiv2) for the nonlinear wheelset, whose
+ *  - a time-domain solver (GSL odeiv2 and own steppers) for the nonlinear wheelset, whose
  *    wheel-rail forces come from a CONTACT PROVIDER callback, with two built-in
  *    providers (linear conical; conical tread + flange spring + saturated creep);
  *  - stability post-processing: logarithmic decrement of successive peaks of
@@ -44,7 +44,16 @@
  *
  * All allocation happens in _create (and _set_max_peaks); _init, _advance and
  * _run do not allocate.  A solver handle is used by one thread at a time; there
- * are no globals, so threads or MPI ranks can each own one. */
+ * are no globals, so threads or MPI ranks can each own one.
+ *
+ * Built on the dynamics layers (sources in src/cases/hunting_*.c): the
+ * wheelset is a body of wheelrail/mbs.h moving in y and yaw with its
+ * suspension as a spring-damper to the track, integrated by
+ * wheelrail/integrate.h (its steppers and peak events), analysed by
+ * wheelrail/analysis.h (eigenvalues, critical speed, logarithmic decrement).
+ * GSL's error handler is the application's: call gsl_set_error_handler_off()
+ * once at start (the CLI does), or GSL aborts on errors these functions
+ * report as a status. */
 #ifndef WHEELRAIL_HUNTING_H
 #define WHEELRAIL_HUNTING_H
 

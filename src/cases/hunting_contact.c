@@ -36,7 +36,7 @@
 #include <string.h>
 
 #include "core/internal.h"
-#include "dynamics/hunting_internal.h"
+#include "cases/hunting_internal.h"
 #include "wheelrail/hunting.h"
 
 /* Local stand-in of the Johnson-Vermeulen / Shen-Hedrick-Elkins saturation

@@ -11,26 +11,24 @@
  * (the 2 f23 psi term comes from -2 f23 (yd/V - psi) in the yaw equation).
  * State x = (y, psi, yd, psid):  A = [0 I; -M^-1 K, -M^-1 C].
  *
- * Eigenvalues and vectors: gsl_eigen_nonsymmv (Francis QR on the Hessenberg
- * form).  Critical speed: g(V) = max Re(eig A(V)) is scanned on a grid for the
- * first change from < 0 to >= 0 and refined by Brent's method
- * (gsl_root_fsolver_brent); g is continuous in V (eigenvalues are continuous
- * functions of the matrix entries) though not smooth where the maximising
- * eigenvalue changes, which Brent's bracketing tolerates.
+ * Eigenvalues, eigenvectors and modes: the analysis layer
+ * (wheelrail/analysis.h: gsl_eigen_nonsymmv, modes least damped first).
+ * Critical speed: g(V) = max Re(eig A(V)) by the analysis layer's scan and
+ * Brent refinement (wr_critical_speed) to a bracket of CRIT_VTOL_REL vmax.
  *
  * Closed form used by the tests: with no damping and no spin the characteristic
  * polynomial is a4 s^4 + a3 s^3 + a2 s^2 + a1 s + a0 with a3, a1 ~ 1/V and
  * a2 = g + d/V^2, and the Hurwitz condition a3 a2 a1 = a1^2 a4 + a3^2 a0 gives
  * V^2 = al be de / (be^2 a4 + al^2 a0 - al be ga) (see test_hunting_linear.c). */
-#include <gsl/gsl_eigen.h>
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_matrix.h>
-#include <gsl/gsl_roots.h>
 #include <math.h>
 #include <string.h>
 
 #include "core/internal.h"
+#include "wheelrail/analysis.h"
 #include "wheelrail/hunting.h"
+
+/* Bracket of the linear critical speed, relative to the scan's top speed. */
+#define CRIT_VTOL_REL 1e-9
 
 wr_status wr_hunting_linear_matrix(const wr_hunting_model *m, double V, double A[16]) {
   if (A == NULL) {
@@ -84,62 +82,38 @@ wr_status wr_hunting_linear_modes(const wr_hunting_model *m, double V, wr_huntin
     return st;
   }
   /* 4x4: the workspace is small; this is not a time-step routine. */
-  gsl_matrix_view Av = gsl_matrix_view_array(A, 4, 4);
-  gsl_vector_complex *eval = gsl_vector_complex_alloc(4);
-  gsl_matrix_complex *evec = gsl_matrix_complex_alloc(4, 4);
-  gsl_eigen_nonsymmv_workspace *w = gsl_eigen_nonsymmv_alloc(4);
-  if (eval == NULL || evec == NULL || w == NULL) {
-    gsl_vector_complex_free(eval);
-    gsl_matrix_complex_free(evec);
-    gsl_eigen_nonsymmv_free(w);
-    return WR_ENOMEM;
+  wr_eigen *w;
+  st = wr_eigen_alloc(4, &w);
+  if (st != WR_OK) {
+    return st;
   }
-  gsl_error_handler_t *old = gsl_set_error_handler_off();
-  int gs = gsl_eigen_nonsymmv(&Av.matrix, eval, evec, w);
-  gsl_set_error_handler(old);
-  if (gs != GSL_SUCCESS) {
-    st = WR_ENOCONV;
-  } else {
-    int n = 0;
-    int idx[4];
+  double vre[16], vim[16];
+  st = wr_eigen_solve(w, A, out->eig_re, out->eig_im, vre, vim);
+  wr_eigen_free(w);
+  if (st != WR_OK) {
     for (int i = 0; i < 4; ++i) {
-      gsl_complex z = gsl_vector_complex_get(eval, (size_t)i);
-      out->eig_re[i] = GSL_REAL(z);
-      out->eig_im[i] = GSL_IMAG(z);
-      if (GSL_IMAG(z) >= 0.0) {
-        idx[n++] = i;
-      }
+      out->eig_re[i] = out->eig_im[i] = NAN;
     }
-    /* Sort the modes least damped first (largest real part first). */
-    for (int i = 1; i < n; ++i) {
-      for (int j = i; j > 0 && out->eig_re[idx[j]] > out->eig_re[idx[j - 1]]; --j) {
-        int t = idx[j];
-        idx[j] = idx[j - 1];
-        idx[j - 1] = t;
-      }
-    }
-    out->n = n;
-    for (int k = 0; k < n; ++k) {
-      int i = idx[k];
-      double re = out->eig_re[i], im = out->eig_im[i];
-      double mag = hypot(re, im);
-      out->re[k] = re;
-      out->im[k] = im;
-      out->freq[k] = im / (2.0 * WR_PI);
-      out->zeta[k] = mag > 0.0 ? -re / mag : 0.0;
-      gsl_complex vy = gsl_matrix_complex_get(evec, 0, (size_t)i);
-      gsl_complex vp = gsl_matrix_complex_get(evec, 1, (size_t)i);
-      double ay = hypot(GSL_REAL(vy), GSL_IMAG(vy));
-      double ap = hypot(GSL_REAL(vp), GSL_IMAG(vp));
-      out->psi_y[k] = ay > 0.0 ? ap / ay : INFINITY;
-      out->phase[k] = atan2(GSL_IMAG(vp), GSL_REAL(vp)) - atan2(GSL_IMAG(vy), GSL_REAL(vy));
-      out->phase[k] = remainder(out->phase[k], 2.0 * WR_PI);
-    }
+    return st;
   }
-  gsl_vector_complex_free(eval);
-  gsl_matrix_complex_free(evec);
-  gsl_eigen_nonsymmv_free(w);
-  return st;
+  wr_mode md[4];
+  size_t n = 0;
+  wr_modes_sort(4, out->eig_re, out->eig_im, md, &n);
+  out->n = (int)n;
+  for (size_t k = 0; k < n; ++k) {
+    size_t i = md[k].k;
+    out->re[k] = md[k].re;
+    out->im[k] = md[k].im;
+    out->freq[k] = md[k].freq;
+    out->zeta[k] = md[k].zeta;
+    /* eigenvector components of y (row 0) and psi (row 1) */
+    double ay = hypot(vre[0 * 4 + i], vim[0 * 4 + i]);
+    double ap = hypot(vre[1 * 4 + i], vim[1 * 4 + i]);
+    out->psi_y[k] = ay > 0.0 ? ap / ay : INFINITY;
+    out->phase[k] = atan2(vim[1 * 4 + i], vre[1 * 4 + i]) - atan2(vim[0 * 4 + i], vre[0 * 4 + i]);
+    out->phase[k] = remainder(out->phase[k], 2.0 * WR_PI);
+  }
+  return WR_OK;
 }
 
 wr_status wr_hunting_damping_table(const wr_hunting_model *m, const double *V, size_t n,
@@ -190,56 +164,12 @@ wr_status wr_hunting_linear_critical(const wr_hunting_model *m, double vmin, dou
   if (!(vmin > 0.0) || !(vmax > vmin) || !isfinite(vmax) || nscan < 2) {
     return WR_EDOM;
   }
-  double v0 = vmin;
-  double g0 = wr_hunting_linear_growth(m, v0);
-  if (!isfinite(g0)) {
-    return WR_ENOCONV;
-  }
-  if (g0 >= 0.0) {
-    return WR_ERANGE; /* unstable already at vmin */
-  }
-  double v1 = NAN;
-  for (int i = 1; i < nscan; ++i) {
-    double v = vmin + (vmax - vmin) * i / (nscan - 1);
-    double g = wr_hunting_linear_growth(m, v);
-    if (!isfinite(g)) {
-      return WR_ENOCONV;
-    }
-    if (g >= 0.0) {
-      v1 = v;
-      break;
-    }
-    v0 = v;
-  }
-  if (!isfinite(v1)) {
-    return WR_ERANGE; /* stable up to vmax */
-  }
   growth_ctx ctx = {m};
-  gsl_function F = {growth_fn, &ctx};
-  gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-  if (s == NULL) {
-    return WR_ENOMEM;
+  st = wr_critical_speed(growth_fn, &ctx, vmin, vmax, nscan, CRIT_VTOL_REL * vmax, vc);
+  if (st != WR_OK) {
+    return st;
   }
-  gsl_error_handler_t *old = gsl_set_error_handler_off();
-  int gs = gsl_root_fsolver_set(s, &F, v0, v1);
-  double root = NAN;
-  for (int it = 0; gs == GSL_SUCCESS && it < 200; ++it) {
-    gs = gsl_root_fsolver_iterate(s);
-    if (gs != GSL_SUCCESS) {
-      break;
-    }
-    root = gsl_root_fsolver_root(s);
-    double lo = gsl_root_fsolver_x_lower(s), hi = gsl_root_fsolver_x_upper(s);
-    if (gsl_root_test_interval(lo, hi, 1e-9 * vmax, 0.0) == GSL_SUCCESS) {
-      break;
-    }
-  }
-  gsl_set_error_handler(old);
-  gsl_root_fsolver_free(s);
-  if (gs != GSL_SUCCESS || !isfinite(root)) {
-    return WR_ENOCONV;
-  }
-  *vc = root;
+  double root = *vc;
   if (freq != NULL) {
     wr_hunting_modes md;
     if (wr_hunting_linear_modes(m, root, &md) == WR_OK) {

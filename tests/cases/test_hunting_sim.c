@@ -14,6 +14,7 @@
  *  - the callback contract: recoverable failures (retry, same answer), fatal
  *    failures (code passed up), persistent failures (WR_ENOCONV);
  *  - bad arguments. */
+#include <gsl/gsl_errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -341,6 +342,7 @@ static void test_run_and_errors(void) {
 }
 
 int main(void) {
+  gsl_set_error_handler_off(); /* the application's choice (wheelrail/integrate.h) */
   test_steppers();
   test_logdec_vs_eigen();
   test_model_A_time_domain();

@@ -1,6 +1,6 @@
-/* dynamics/hunting_internal.h -- helpers shared by the hunting sources (not public). */
-#ifndef WR_DYNAMICS_HUNTING_INTERNAL_H
-#define WR_DYNAMICS_HUNTING_INTERNAL_H
+/* cases/hunting_internal.h -- helpers shared by the hunting case's sources (not public). */
+#ifndef WR_CASES_HUNTING_INTERNAL_H
+#define WR_CASES_HUNTING_INTERNAL_H
 
 #include "wheelrail/hunting.h"
 

@@ -3,18 +3,12 @@
  * crossing, and limit cycles above the critical speed (wheelrail/hunting.h).
  *
  * Logarithmic decrement (seed document 000 sec. 4.3.4: the critical speed of the
- * nonlinear model is where the decrement of the free response vanishes):
- * for successive positive maxima p_k of y(t), delta = ln(p_k / p_{k+1}); we take
- * minus the least-squares slope of ln p_k against k over the peaks used, which
- * is the same for an exact exponential and averages out small peak errors.  For
+ * nonlinear model is where the decrement of the free response vanishes) of
+ * the positive maxima of y(t), and its zero crossing against speed: the
+ * analysis layer (wheelrail/analysis.h: wr_logdec, wr_logdec_critical).  For
  * a linear mode with eigenvalue sigma +- i omega, delta = -2 pi sigma / omega =
  * 2 pi zeta / sqrt(1 - zeta^2): delta = 0 exactly where sigma = 0, so the zero
  * crossing of delta(V) is the linear critical speed when the provider is linear.
- *
- * Zero crossing: a sweep over the given speeds brackets the first change from
- * decaying (delta > 0) to growing; linear interpolation, then the Illinois
- * variant of regula falsi (Dowell & Jarratt 1971) with one simulation per
- * iteration until successive estimates differ by less than v_tol.
  *
  * Limit cycle: free response from x0 for t_settle, then the maxima of |y|,
  * |psi| and of the wheels' lateral forces over t_measure, sampled every
@@ -23,43 +17,33 @@
 #include <string.h>
 
 #include "core/internal.h"
+#include "wheelrail/analysis.h"
 #include "wheelrail/hunting.h"
+
+/* Defaults of wr_hunting_decay_opts (hunting.h). */
+#define DECAY_Y0 1e-3      /* [m] */
+#define DECAY_T_END 6.0    /* [s] */
+#define DECAY_SKIP 2
+#define DECAY_MAX_PEAKS 8
+#define DECAY_P_FLOOR 1e-6 /* [m]: 10 x the default absolute tolerance on y */
+#define DECAY_V_TOL 0.01   /* [m/s] */
+/* Initial lateral displacement of a limit cycle run without x0 [m]. */
+#define CYCLE_Y0 1e-3
 
 void wr_hunting_decay_opts_default(wr_hunting_decay_opts *o) {
   if (o == NULL) {
     return;
   }
-  o->y0 = 1e-3;
-  o->t_end = 6.0;
-  o->skip = 2;
-  o->max_peaks = 8;
-  o->p_floor = 1e-6; /* 10 x the default absolute tolerance on y */
-  o->v_tol = 0.01;
+  o->y0 = DECAY_Y0;
+  o->t_end = DECAY_T_END;
+  o->skip = DECAY_SKIP;
+  o->max_peaks = DECAY_MAX_PEAKS;
+  o->p_floor = DECAY_P_FLOOR;
+  o->v_tol = DECAY_V_TOL;
 }
 
 wr_status wr_hunting_logdec(const double *p, size_t n, size_t skip, double *delta) {
-  if (delta == NULL) {
-    return WR_EINVAL;
-  }
-  *delta = NAN;
-  if (p == NULL || n < skip + 2) {
-    return WR_EDOM;
-  }
-  double sk = 0.0, sl = 0.0, skk = 0.0, skl = 0.0;
-  double m = (double)(n - skip);
-  for (size_t i = skip; i < n; ++i) {
-    if (!(p[i] > 0.0) || !isfinite(p[i])) {
-      return WR_EDOM;
-    }
-    double k = (double)(i - skip), l = log(p[i]);
-    sk += k;
-    sl += l;
-    skk += k * k;
-    skl += k * l;
-  }
-  double den = m * skk - sk * sk;
-  *delta = -(m * skl - sk * sl) / den;
-  return WR_OK;
+  return wr_logdec(p, n, skip, delta);
 }
 
 static int opts_ok(const wr_hunting_decay_opts *o) {
@@ -94,7 +78,20 @@ wr_status wr_hunting_logdec_at(wr_hunting_sim *s, double V, const wr_hunting_dec
   if (end < o->skip + 2) {
     return WR_ERANGE; /* too few peaks: overdamped, or t_end too short */
   }
-  return wr_hunting_logdec(py, end, o->skip, delta);
+  return wr_logdec(py, end, o->skip, delta);
+}
+
+/* The decrement at one speed for the analysis layer: too few peaks (WR_ERANGE)
+ * is no result at that speed (NaN), other failures stop the search. */
+typedef struct {
+  wr_hunting_sim *s;
+  const wr_hunting_decay_opts *o;
+} decay_ctx;
+
+static wr_status decay_at(double V, double *delta, void *ud) {
+  const decay_ctx *c = ud;
+  wr_status st = wr_hunting_logdec_at(c->s, V, c->o, delta);
+  return st == WR_ERANGE ? WR_OK : st;
 }
 
 wr_status wr_hunting_logdec_critical(wr_hunting_sim *s, const double *V, size_t n,
@@ -106,69 +103,8 @@ wr_status wr_hunting_logdec_critical(wr_hunting_sim *s, const double *V, size_t 
   if (!opts_ok(o) || n < 2) {
     return WR_EDOM;
   }
-  for (size_t i = 1; i < n; ++i) {
-    if (!(V[i] > V[i - 1])) {
-      return WR_EDOM;
-    }
-  }
-  /* Sweep; a speed without enough peaks (NaN) is skipped in the bracketing. */
-  double va = NAN, da = NAN, vb = NAN, db = NAN;
-  for (size_t i = 0; i < n; ++i) {
-    double d;
-    wr_status st = wr_hunting_logdec_at(s, V[i], o, &d);
-    if (st != WR_OK && st != WR_ERANGE) {
-      return st;
-    }
-    if (delta != NULL) {
-      delta[i] = d;
-    }
-    if (!isfinite(d) || isfinite(vb)) {
-      continue;
-    }
-    if (d > 0.0) {
-      va = V[i];
-      da = d;
-    } else if (isfinite(va)) {
-      vb = V[i];
-      db = d;
-    }
-  }
-  if (!isfinite(va) || !isfinite(vb)) {
-    return WR_ERANGE;
-  }
-  /* Linear interpolation, then Illinois iterations. */
-  double c = va + da * (vb - va) / (da - db);
-  int side = 0;
-  for (int it = 0; it < 30 && o->v_tol > 0.0; ++it) {
-    double dc;
-    wr_status st = wr_hunting_logdec_at(s, c, o, &dc);
-    if (st != WR_OK) {
-      return st == WR_ERANGE ? WR_ENOCONV : st;
-    }
-    if (dc > 0.0) {
-      va = c;
-      da = dc;
-      if (side == -1) {
-        db *= 0.5;
-      }
-      side = -1;
-    } else {
-      vb = c;
-      db = dc;
-      if (side == 1) {
-        da *= 0.5;
-      }
-      side = 1;
-    }
-    double cn = va + da * (vb - va) / (da - db);
-    double dv = fabs(cn - c);
-    c = cn;
-    if (dv < o->v_tol || vb - va < o->v_tol) {
-      break;
-    }
-  }
-  *vc = c;
-  return WR_OK;
+  decay_ctx c = {s, o};
+  return wr_logdec_critical(decay_at, &c, V, n, o->v_tol, delta, vc);
 }
 
 wr_status wr_hunting_limit_cycle(wr_hunting_sim *s, double V, const double x0[4], double t_settle,
@@ -183,7 +119,7 @@ wr_status wr_hunting_limit_cycle(wr_hunting_sim *s, double V, const double x0[4]
       !isfinite(t_measure)) {
     return WR_EDOM;
   }
-  const double xdef[4] = {1e-3, 0.0, 0.0, 0.0};
+  const double xdef[4] = {CYCLE_Y0, 0.0, 0.0, 0.0};
   wr_status st = wr_hunting_sim_init(s, V, x0 != NULL ? x0 : xdef);
   double x[4];
   if (st == WR_OK) {
@@ -226,12 +162,9 @@ wr_status wr_hunting_limit_cycle(wr_hunting_sim *s, double V, const double x0[4]
     }
   }
   wr_hunting_sim_peaks(s, &pt, &py, &np);
-  for (size_t i = np0; i < np; ++i) {
-    out->y_amp = fmax(out->y_amp, py[i]);
-  }
-  if (np >= np0 + 2) {
-    out->freq = (double)(np - np0 - 1) / (pt[np - 1] - pt[np0]);
-  }
+  double amp;
+  wr_cycle_from_peaks(pt + np0, py + np0, np - np0, &amp, &out->freq);
+  out->y_amp = fmax(out->y_amp, amp);
   memcpy(out->x_end, x, sizeof x);
   return WR_OK;
 }

@@ -21,7 +21,7 @@
 #include <string.h>
 
 #include "core/internal.h"
-#include "dynamics/hunting_internal.h"
+#include "cases/hunting_internal.h"
 #include "wheelrail/hunting.h"
 
 static void model_base(wr_hunting_model *m) {

@@ -10,6 +10,7 @@
  * model A (no suspension) must be unstable at every speed.
  * Properties: the state matrix equals the linear contact provider plus the
  * suspension; the damping ratio of the least-damped mode changes sign at vc. */
+#include <gsl/gsl_errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -212,6 +213,7 @@ static void test_errors(void) {
 }
 
 int main(void) {
+  gsl_set_error_handler_off(); /* the application's choice (wheelrail/integrate.h) */
   test_coefficients();
   test_critical_B();
   test_model_A();

@@ -39,6 +39,7 @@
  *    steepest point with Q = W/2 (equal wheel loads);
  *  - names, and the callback contract: recoverable failures of the provider
  *    (every 11th call) are retried with a smaller step, same answer. */
+#include <gsl/gsl_errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -534,6 +535,7 @@ static void test_profile_cycle(void) {
 }
 
 int main(void) {
+  gsl_set_error_handler_off(); /* the application's choice (wheelrail/integrate.h) */
   test_linear();
   test_faults();
   test_limit_cycle();
