@@ -43,6 +43,30 @@ static int path_join(char *buf, size_t n, const char *dir, const char *name) {
   return snprintf(buf, n, "%s/%s", dir, name) >= (int)n ? -1 : 0;
 }
 
+/* The decrement at each speed of the sweep, for wr_logdec_critical: a speed
+ * that fails (derailment, no convergence, too few peaks) has no decrement
+ * (NaN, with a message for the first two); progress on a terminal; an
+ * interrupt stops the sweep (WR_EINTR). */
+typedef struct {
+  wr_hunting_sim *sim;
+  const wr_hunting_decay_opts *o;
+  size_t done, n;
+} sweep_ctx;
+
+static wr_status sweep_decay(double V, double *delta, void *ud) {
+  sweep_ctx *c = ud;
+  wr_status ls = wr_hunting_logdec_at(c->sim, V, c->o, delta);
+  if (ls != WR_OK) {
+    *delta = NAN;
+    if (ls == WR_EDERAIL || ls == WR_ENOCONV) {
+      fprintf(stderr, "wheelrail: hunting: decay at %.4g km/h: %s\n", V * 3.6,
+              wr_hunting_sim_last_error(c->sim)->msg);
+    }
+  }
+  c->done++;
+  return cli_progress((void *)"hunting", c->done, c->n) ? WR_EINTR : WR_OK;
+}
+
 int cmd_hunting(int argc, char **argv) {
   const char *model_arg = "B", *dir = "hunting", *contact = NULL;
   const char *wheel = "S1002", *rail = "UIC60-MB", *normal = "multi-hertz", *tang = "fastsim";
@@ -139,6 +163,9 @@ int cmd_hunting(int argc, char **argv) {
   }
   size_t nv = (size_t)floor((v1 - v0) / dv + 1e-9) + 1;
   double *V = malloc(nv * sizeof *V);
+  if (V == NULL) {
+    return cli_failf("hunting: out of memory");
+  }
   for (size_t k = 0; k < nv; ++k) {
     V[k] = (v0 + (double)k * dv) / 3.6;
   }
@@ -149,7 +176,9 @@ int cmd_hunting(int argc, char **argv) {
   double vc_lin = NAN, vc_nl = NAN;
   if (do_lin) {
     wr_hunting_modes *modes = malloc(nv * sizeof *modes);
-    if (wr_hunting_damping_table(&m, V, nv, modes) == WR_OK) {
+    if (modes == NULL) {
+      rc = cli_failf("hunting: out of memory");
+    } else if (wr_hunting_damping_table(&m, V, nv, modes) == WR_OK) {
       path_join(path, sizeof path, dir, "damping.csv");
       if (wr_hunting_damping_write(path, m.name, modes, nv, &err) != WR_OK) {
         rc = cli_fail("hunting", &err);
@@ -215,31 +244,24 @@ int cmd_hunting(int argc, char **argv) {
     dop.y0 = y0 * 1e-3;
     dop.t_end = tend;
     double *delta = malloc(nv * sizeof *delta);
-    size_t done = 0;
-    for (size_t k = 0; k < nv; ++k) {
-      wr_status ls = wr_hunting_logdec_at(sim, V[k], &dop, &delta[k]);
-      if (ls != WR_OK) {
-        delta[k] = NAN;
-        if (ls == WR_EDERAIL || ls == WR_ENOCONV) {
-          fprintf(stderr, "wheelrail: hunting: decay at %.4g km/h: %s\n", V[k] * 3.6,
-                  wr_hunting_sim_last_error(sim)->msg);
-        }
-      }
-      done++;
-      if (cli_progress((void *)"hunting", done, nv)) {
-        rc = EXIT_INTERRUPTED;
-        break;
-      }
+    if (delta == NULL) {
+      rc = cli_failf("hunting: out of memory");
+    }
+    /* the first change from decaying to growing, interpolated (no refining runs) */
+    sweep_ctx sw = {sim, &dop, 0, nv};
+    wr_status lc = WR_OK;
+    if (rc == EXIT_OK && nv >= 2) {
+      lc = wr_logdec_critical(sweep_decay, &sw, V, nv, 0.0, delta, &vc_nl);
+    } else if (rc == EXIT_OK) {
+      lc = sweep_decay(V[0], &delta[0], &sw); /* one speed: no crossing */
     }
     cli_progress_end();
-    /* the first change from decaying to growing, interpolated */
-    for (size_t k = 0; k + 1 < nv && rc == EXIT_OK; ++k) {
-      if (delta[k] > 0.0 && delta[k + 1] <= 0.0) {
-        vc_nl = V[k] + (V[k + 1] - V[k]) * delta[k] / (delta[k] - delta[k + 1]);
-        break;
-      }
+    if (lc == WR_EINTR) {
+      rc = EXIT_INTERRUPTED;
+    } else if (lc != WR_OK && lc != WR_ERANGE) {
+      rc = cli_failf("hunting: nonlinear critical speed: %s", wr_strerror(lc));
     }
-    if (rc == EXIT_OK && nv > 0 && !(delta[0] > 0.0) && isnan(vc_nl)) {
+    if (rc == EXIT_OK && !(delta[0] > 0.0) && isnan(vc_nl)) {
       fprintf(stderr, "wheelrail: hunting: the nonlinear wheelset does not decay at %.4g km/h\n", v0);
     }
     path_join(path, sizeof path, dir, "logdec.csv");
@@ -264,7 +286,10 @@ int cmd_hunting(int argc, char **argv) {
     const char *names[2] = {"response_below.csv", "response_above.csv"};
     double vs[2] = {vb, va};
     size_t cap = (size_t)(tend / 5e-3) + 2;
-    wr_hunting_sample *smp = malloc(cap * sizeof *smp);
+    wr_hunting_sample *smp = rc == EXIT_OK ? malloc(cap * sizeof *smp) : NULL;
+    if (rc == EXIT_OK && smp == NULL) {
+      rc = cli_failf("hunting: out of memory");
+    }
     for (int k = 0; k < 2 && rc == EXIT_OK; ++k) {
       double x0[4] = {y0 * 1e-3, 0, 0, 0};
       size_t n = 0;
