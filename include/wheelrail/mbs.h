@@ -29,9 +29,12 @@
  * body 1, ...; z lists the internal states of the force elements in the order
  * they were added (one per damper with series stiffness).
  *
- * Force elements act between a point of body a and the same point of body b
- * (a or b may be the ground); the relative motion is that of b's point minus
- * a's point; the element's force acts on b and its reaction on a:
+ * Force elements act between a point pa of body a and a point pb of body b
+ * (wr_mbs_link; a or b may be the ground; the points given in the frame at
+ * the nominal state, equal or not); the relative motion is that of b's point
+ * minus a's point; the element's force acts on b at pb and its reaction on a
+ * at pa (an axial element whose points differ should have its direction
+ * along pb - pa, else the two forces form a couple):
  *  - linear spring-damper ("bushing"): stiffness and damping in the three
  *    frame axes and about them, f = -k d - c dv on b, component by component;
  *  - damper with series stiffness (a Maxwell element along a unit direction
@@ -96,31 +99,41 @@ void wr_mbs_free(wr_mbs *m); /* NULL is a no-op */
  * _finalize. */
 wr_status wr_mbs_add_body(wr_mbs *m, const wr_mbs_body *b, int *id);
 
-/* Linear spring-damper between bodies a and b (indices or WR_MBS_GROUND, a !=
- * b) at the frame point p[3] [m]: k[0..2] [N/m] and c[0..2] [N s/m] along the
- * frame axes x, y, z; k[3..5] [N m/rad] and c[3..5] [N m s/rad] about them
- * (zero: none).  WR_EDOM (negative or non-finite values), WR_EINVAL. */
-wr_status wr_mbs_add_spring_damper(wr_mbs *m, int a, int b, const double p[3], const double k[6],
+/* Where an element attaches: bodies a and b (indices or WR_MBS_GROUND,
+ * a != b) at the frame points pa, pb [m] (nominal state). */
+typedef struct wr_mbs_link {
+  int a;
+  double pa[3];
+  int b;
+  double pb[3];
+} wr_mbs_link;
+
+/* Linear spring-damper on the link l: k[0..2] [N/m] and c[0..2] [N s/m]
+ * along the frame axes x, y, z; k[3..5] [N m/rad] and c[3..5] [N m s/rad]
+ * about them, on the relative rotation (zero: none).  *id (may be NULL): the
+ * element's index.  WR_EDOM (negative or non-finite values), WR_EINVAL (NULL,
+ * bad bodies, after _finalize), WR_ENOMEM. */
+wr_status wr_mbs_add_spring_damper(wr_mbs *m, const wr_mbs_link *l, const double k[6],
                                    const double c[6], int *id);
 
 /* Damper c [N s/m] (> 0) with series stiffness ks [N/m] (> 0) along the unit
- * vector n[3] (normalised here) at the frame point p[3].  One internal state
- * (the damper's elongation, 0 in a state from wr_mbs_state_zero).  Its
- * frequency response: force / elongation = ks i w c / (ks + i w c). */
-wr_status wr_mbs_add_series_damper(wr_mbs *m, int a, int b, const double p[3], const double n[3],
-                                   double ks, double c, int *id);
+ * vector n[3] (normalised here).  One internal state (the damper's
+ * elongation; 0 is the unloaded element).  Its frequency response: force /
+ * elongation = ks i w c / (ks + i w c). */
+wr_status wr_mbs_add_series_damper(wr_mbs *m, const wr_mbs_link *l, const double n[3], double ks,
+                                   double c, int *id);
 
-/* Piecewise-linear spring along n[3] at p[3]: force g(d) [N] against the
- * elongation d [m] along n given at np >= 2 breakpoints d[i] (strictly
- * increasing) with values g[i] (copied); the end segments are extended.  The
- * force on b is -g(d) n. */
-wr_status wr_mbs_add_pwl_spring(wr_mbs *m, int a, int b, const double p[3], const double n[3],
+/* Piecewise-linear spring along n[3]: force g(d) [N] against the elongation
+ * d [m] along n given at np >= 2 breakpoints d[i] (strictly increasing) with
+ * values g[i] (copied); the end segments are extended.  The force on b is
+ * -g(d) n. */
+wr_status wr_mbs_add_pwl_spring(wr_mbs *m, const wr_mbs_link *l, const double n[3],
                                 const double *d, const double *g, size_t np, int *id);
 
 /* Bump stop: a piecewise-linear spring with no force for |d| <= gap [m] (>= 0)
  * and stiffness k [N/m] (> 0) beyond. */
-wr_status wr_mbs_add_bump_stop(wr_mbs *m, int a, int b, const double p[3], const double n[3],
-                               double gap, double k, int *id);
+wr_status wr_mbs_add_bump_stop(wr_mbs *m, const wr_mbs_link *l, const double n[3], double gap,
+                               double k, int *id);
 
 /* Lay out the state and prepare the mass matrices.  WR_EINVAL (no body, or
  * twice), WR_EDOM (a reduced mass matrix not positive definite), WR_ENOMEM. */

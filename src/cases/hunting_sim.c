@@ -168,7 +168,6 @@ static wr_status build_mbs(wr_hunting_sim *s) {
   /* only the yaw inertia is used (the roll and pitch axes are not DOFs) */
   b.I[0] = b.I[4] = b.I[8] = s->m.iz;
   b.dofs = WR_MBS_Y | WR_MBS_RZ;
-  const double p[3] = {0.0, 0.0, 0.0};
   const double k[6] = {0.0, s->c.ky, 0.0, 0.0, 0.0, s->c.kpsi};
   const double c[6] = {0.0, s->c.cy, 0.0, 0.0, 0.0, s->c.cpsi};
   int id;
@@ -177,7 +176,8 @@ static wr_status build_mbs(wr_hunting_sim *s) {
     st = wr_mbs_add_body(s->mbs, &b, &id);
   }
   if (st == WR_OK) {
-    st = wr_mbs_add_spring_damper(s->mbs, WR_MBS_GROUND, id, p, k, c, NULL);
+    const wr_mbs_link l = {WR_MBS_GROUND, {0.0, 0.0, 0.0}, id, {0.0, 0.0, 0.0}};
+    st = wr_mbs_add_spring_damper(s->mbs, &l, k, c, NULL);
   }
   if (st == WR_OK) {
     st = wr_mbs_finalize(s->mbs);

@@ -26,6 +26,18 @@
  * inertias count as zero (symmetry check and coupling test). */
 #define MBS_SYM_RTOL 1e-12
 
+void *wr_mbs_grow(void *arr, size_t *cap, size_t n, size_t size) {
+  if (n < *cap) {
+    return arr;
+  }
+  size_t nc = *cap ? 2 * *cap : MBS_CAP0;
+  void *p = realloc(arr, nc * size);
+  if (p != NULL) {
+    *cap = nc;
+  }
+  return p;
+}
+
 wr_status wr_mbs_alloc(wr_mbs **out) {
   if (out == NULL) {
     return WR_EINVAL;
@@ -70,15 +82,11 @@ wr_status wr_mbs_add_body(wr_mbs *m, const wr_mbs_body *b, int *id) {
       }
     }
   }
-  if (m->nb == m->capb) {
-    size_t cap = m->capb ? 2 * m->capb : 4;
-    mbs_body *nb = realloc(m->body, cap * sizeof *nb);
-    if (nb == NULL) {
-      return WR_ENOMEM;
-    }
-    m->body = nb;
-    m->capb = cap;
+  mbs_body *nb = wr_mbs_grow(m->body, &m->capb, m->nb, sizeof *m->body);
+  if (nb == NULL) {
+    return WR_ENOMEM;
   }
+  m->body = nb;
   mbs_body *mb = &m->body[m->nb];
   memset(mb, 0, sizeof *mb);
   mb->p = *b;

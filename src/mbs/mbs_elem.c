@@ -2,9 +2,9 @@
  * linear spring-dampers in three axes ("bushings"), dampers with series
  * stiffness, piecewise-linear springs and bump stops with clearance.
  *
- * Each element acts between the same frame point on bodies a and b; d is the
- * relative displacement of b's point from a's (linear kinematics), dv its
- * rate.  The force on b is
+ * Each element acts between a point of body a and a point of body b; d is
+ * the relative displacement of b's point from a's (linear kinematics), dv
+ * its rate.  The force on b is
  *   bushing         f_i = -k_i d_i - c_i dv_i, moments -k_{3+i} dth_i - c_{3+i} dw_i
  *   series damper   -ks (e - s) n, e = n . d, ds/dt = ks (e - s) / c
  *                   (spring and dashpot in series: Maxwell; the internal
@@ -37,35 +37,33 @@ static int vec_ok(const double *v, int n) {
   return 1;
 }
 
-/* A new element between a and b at p (offsets from the centres of mass
- * filled), or NULL with *st set. */
-static mbs_elem *elem_new(wr_mbs *m, int a, int b, const double p[3], wr_status *st) {
+/* A new element on the link l (offsets from the centres of mass filled), or
+ * NULL with *st set. */
+static mbs_elem *elem_new(wr_mbs *m, const wr_mbs_link *l, wr_status *st) {
   *st = WR_EINVAL;
-  if (m == NULL || m->final || !body_ok(m, a) || !body_ok(m, b) || a == b) {
+  if (m == NULL || l == NULL || m->final || !body_ok(m, l->a) || !body_ok(m, l->b) ||
+      l->a == l->b) {
     return NULL;
   }
   *st = WR_EDOM;
-  if (!vec_ok(p, 3)) {
+  if (!vec_ok(l->pa, 3) || !vec_ok(l->pb, 3)) {
     return NULL;
   }
-  if (m->ne == m->cape) {
-    size_t cap = m->cape ? 2 * m->cape : 8;
-    mbs_elem *ne = realloc(m->el, cap * sizeof *ne);
-    if (ne == NULL) {
-      *st = WR_ENOMEM;
-      return NULL;
-    }
-    m->el = ne;
-    m->cape = cap;
+  int a = l->a, b = l->b;
+  mbs_elem *ne = wr_mbs_grow(m->el, &m->cape, m->ne, sizeof *m->el);
+  if (ne == NULL) {
+    *st = WR_ENOMEM;
+    return NULL;
   }
+  m->el = ne;
   mbs_elem *e = &m->el[m->ne];
   memset(e, 0, sizeof *e);
   e->a = a;
   e->b = b;
   e->z = -1;
   for (int i = 0; i < 3; ++i) {
-    e->ra[i] = a == WR_MBS_GROUND ? 0.0 : p[i] - m->body[a].p.pos[i];
-    e->rb[i] = b == WR_MBS_GROUND ? 0.0 : p[i] - m->body[b].p.pos[i];
+    e->ra[i] = a == WR_MBS_GROUND ? 0.0 : l->pa[i] - m->body[a].p.pos[i];
+    e->rb[i] = b == WR_MBS_GROUND ? 0.0 : l->pb[i] - m->body[b].p.pos[i];
   }
   *st = WR_OK;
   return e;
@@ -94,7 +92,7 @@ static int unit(const double n[3], double out[3]) {
   return 1;
 }
 
-wr_status wr_mbs_add_spring_damper(wr_mbs *m, int a, int b, const double p[3], const double k[6],
+wr_status wr_mbs_add_spring_damper(wr_mbs *m, const wr_mbs_link *l, const double k[6],
                                    const double c[6], int *id) {
   if (k == NULL || c == NULL) {
     return WR_EINVAL;
@@ -105,7 +103,7 @@ wr_status wr_mbs_add_spring_damper(wr_mbs *m, int a, int b, const double p[3], c
     }
   }
   wr_status st;
-  mbs_elem *e = elem_new(m, a, b, p, &st);
+  mbs_elem *e = elem_new(m, l, &st);
   if (e == NULL) {
     return st;
   }
@@ -115,8 +113,8 @@ wr_status wr_mbs_add_spring_damper(wr_mbs *m, int a, int b, const double p[3], c
   return elem_done(m, id);
 }
 
-wr_status wr_mbs_add_series_damper(wr_mbs *m, int a, int b, const double p[3], const double n[3],
-                                   double ks, double c, int *id) {
+wr_status wr_mbs_add_series_damper(wr_mbs *m, const wr_mbs_link *l, const double n[3], double ks,
+                                   double c, int *id) {
   double u[3];
   if (n == NULL) {
     return WR_EINVAL;
@@ -125,7 +123,7 @@ wr_status wr_mbs_add_series_damper(wr_mbs *m, int a, int b, const double p[3], c
     return WR_EDOM;
   }
   wr_status st;
-  mbs_elem *e = elem_new(m, a, b, p, &st);
+  mbs_elem *e = elem_new(m, l, &st);
   if (e == NULL) {
     return st;
   }
@@ -136,7 +134,7 @@ wr_status wr_mbs_add_series_damper(wr_mbs *m, int a, int b, const double p[3], c
   return elem_done(m, id);
 }
 
-wr_status wr_mbs_add_pwl_spring(wr_mbs *m, int a, int b, const double p[3], const double n[3],
+wr_status wr_mbs_add_pwl_spring(wr_mbs *m, const wr_mbs_link *l, const double n[3],
                                 const double *d, const double *g, size_t np, int *id) {
   double u[3];
   if (n == NULL || d == NULL || g == NULL) {
@@ -157,7 +155,7 @@ wr_status wr_mbs_add_pwl_spring(wr_mbs *m, int a, int b, const double p[3], cons
     return WR_ENOMEM;
   }
   wr_status st;
-  mbs_elem *e = elem_new(m, a, b, p, &st);
+  mbs_elem *e = elem_new(m, l, &st);
   if (e == NULL) {
     free(dc);
     free(gc);
@@ -173,8 +171,8 @@ wr_status wr_mbs_add_pwl_spring(wr_mbs *m, int a, int b, const double p[3], cons
   return elem_done(m, id);
 }
 
-wr_status wr_mbs_add_bump_stop(wr_mbs *m, int a, int b, const double p[3], const double n[3],
-                               double gap, double k, int *id) {
+wr_status wr_mbs_add_bump_stop(wr_mbs *m, const wr_mbs_link *l, const double n[3], double gap,
+                               double k, int *id) {
   if (!(gap >= 0.0) || !(k > 0.0) || !isfinite(gap) || !isfinite(k)) {
     return WR_EDOM;
   }
@@ -183,9 +181,9 @@ wr_status wr_mbs_add_bump_stop(wr_mbs *m, int a, int b, const double p[3], const
   const double g[4] = {-k, 0.0, 0.0, k};
   if (gap == 0.0) {
     const double d0[3] = {-1.0, 0.0, 1.0}, g0[3] = {-k, 0.0, k};
-    return wr_mbs_add_pwl_spring(m, a, b, p, n, d0, g0, 3, id);
+    return wr_mbs_add_pwl_spring(m, l, n, d0, g0, 3, id);
   }
-  return wr_mbs_add_pwl_spring(m, a, b, p, n, d, g, 4, id);
+  return wr_mbs_add_pwl_spring(m, l, n, d, g, 4, id);
 }
 
 /* g(e) of a pwl spring and, when G != NULL, its integral from 0 to e. */

@@ -40,6 +40,13 @@ struct wr_mbs {
   size_t nq, nz;
 };
 
+/* First capacity of the body and element arrays (doubled when full). */
+#define MBS_CAP0 8
+
+/* The array arr of *cap entries of size bytes with room for entry n (realloc,
+ * doubling; *cap updated); NULL when out of memory (arr still valid). */
+void *wr_mbs_grow(void *arr, size_t *cap, size_t n, size_t size);
+
 /* Displacement u_p[3] and velocity v_p[3] of the point at offset r of body b
  * in the state x (zero for the ground). */
 void wr_mbs_point_motion(const wr_mbs *m, int b, const double r[3], const double *x, double u_p[3],

@@ -25,6 +25,9 @@
 #include "wheelrail/integrate.h"
 #include "wheelrail/mbs.h"
 
+/* An element link at one point p on both bodies. */
+#define LINK(a, b, p) (&(wr_mbs_link){(a), {(p)[0], (p)[1], (p)[2]}, (b), {(p)[0], (p)[1], (p)[2]}})
+
 #define PI 3.14159265358979323846
 
 typedef struct {
@@ -156,9 +159,9 @@ static wr_mbs *linear_body(void) {
   b.dofs = WR_MBS_Y | WR_MBS_RZ;
   wr_mbs_add_body(mb, &b, NULL);
   const double p[3] = {0, 0, 0}, k[6] = {0, 5e5, 0, 0, 0, 2e5}, c[6] = {0, 2e5, 0, 0, 0, 5e4};
-  wr_mbs_add_spring_damper(mb, WR_MBS_GROUND, 0, p, k, c, NULL);
+  wr_mbs_add_spring_damper(mb, LINK(WR_MBS_GROUND, 0, p), k, c, NULL);
   const double ps[3] = {0.8, 0, 0}, n[3] = {0, 1, 0};
-  wr_mbs_add_series_damper(mb, WR_MBS_GROUND, 0, ps, n, 1e6, 2e4, NULL);
+  wr_mbs_add_series_damper(mb, LINK(WR_MBS_GROUND, 0, ps), n, 1e6, 2e4, NULL);
   wr_mbs_finalize(mb);
   return mb;
 }

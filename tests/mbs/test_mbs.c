@@ -7,7 +7,8 @@
  *    rtol 1e-10 to 1e-7; its eigenvalues (linearisation + eigen solver) give
  *    the damped frequency and the decay rate to 1e-6;
  *  - energy conservation of an undamped two-body system with 6-DOF bodies,
- *    springs at points off the centres of mass and a non-diagonal inertia
+ *    springs at points off the centres of mass (one between two different
+ *    points of the bodies), a bump stop, and a non-diagonal inertia
  *    tensor: kinetic + potential energy constant to 1e-8 over many periods;
  *  - a body's free 6-DOF motion under a constant force and moment: x0 + v0 t
  *    + a t^2 / 2 with a = F / m, alpha = I^-1 M (solved here by Cramer's rule);
@@ -25,6 +26,9 @@
 #include "wheelrail/analysis.h"
 #include "wheelrail/integrate.h"
 #include "wheelrail/mbs.h"
+
+/* An element link at one point p on both bodies. */
+#define LINK(a, b, p) (&(wr_mbs_link){(a), {(p)[0], (p)[1], (p)[2]}, (b), {(p)[0], (p)[1], (p)[2]}})
 
 static int mbs_fn(double t, const double *x, double *dxdt, void *ud) {
   (void)t;
@@ -49,7 +53,7 @@ static void test_sdof(void) {
   int id = -1;
   CHECK_STATUS("body", wr_mbs_add_body(mb, &b, &id), WR_OK);
   const double p[3] = {0, 0, 0}, kk[6] = {0, k, 0, 0, 0, 0}, cc[6] = {0, c, 0, 0, 0, 0};
-  CHECK_STATUS("spring-damper", wr_mbs_add_spring_damper(mb, WR_MBS_GROUND, id, p, kk, cc, NULL),
+  CHECK_STATUS("spring-damper", wr_mbs_add_spring_damper(mb, LINK(WR_MBS_GROUND, id, p), kk, cc, NULL),
                WR_OK);
   CHECK_STATUS("finalize", wr_mbs_finalize(mb), WR_OK);
   CHECK("dim 2", wr_mbs_dim(mb) == 2 && wr_mbs_nq(mb) == 1 && wr_mbs_nz(mb) == 0);
@@ -111,12 +115,14 @@ static void test_energy(void) {
   wr_mbs_add_body(mb, &b2, &i2);
   const double k[6] = {1e3, 2e3, 1.5e3, 50, 80, 60}, c0[6] = {0};
   const double pa[3] = {0.3, -0.4, 0.1}, pb[3] = {0.6, 0.25, -0.1}, pc[3] = {1.2, 0.1, 0.3};
-  CHECK_STATUS("spring ground-1", wr_mbs_add_spring_damper(mb, WR_MBS_GROUND, i1, pa, k, c0, NULL),
+  CHECK_STATUS("spring ground-1", wr_mbs_add_spring_damper(mb, LINK(WR_MBS_GROUND, i1, pa), k, c0, NULL),
                WR_OK);
-  wr_mbs_add_spring_damper(mb, i1, i2, pb, k, c0, NULL);
-  wr_mbs_add_spring_damper(mb, WR_MBS_GROUND, i2, pc, k, c0, NULL);
+  /* between two different points of the bodies */
+  const wr_mbs_link l12 = {i1, {0.6, 0.25, -0.1}, i2, {0.9, -0.3, 0.2}};
+  CHECK_STATUS("spring 1-2", wr_mbs_add_spring_damper(mb, &l12, k, c0, NULL), WR_OK);
+  wr_mbs_add_spring_damper(mb, LINK(WR_MBS_GROUND, i2, pc), k, c0, NULL);
   const double n[3] = {0.0, 1.0, 1.0};
-  wr_mbs_add_bump_stop(mb, i1, i2, pb, n, 0.01, 4e3, NULL);
+  wr_mbs_add_bump_stop(mb, LINK(i1, i2, pb), n, 0.01, 4e3, NULL);
   CHECK_STATUS("finalize", wr_mbs_finalize(mb), WR_OK);
   size_t dim = wr_mbs_dim(mb);
   CHECK("dim 24", dim == 24);
@@ -229,10 +235,10 @@ static void test_bump_stop(void) {
   wr_mbs_add_body(mb, &b, NULL);
   const double p[3] = {0, 0, 0}, n[3] = {2.0, 0, 0};
   const double gap = 0.02, k = 5e5;
-  CHECK_STATUS("bump stop", wr_mbs_add_bump_stop(mb, WR_MBS_GROUND, 0, p, n, gap, k, NULL), WR_OK);
-  CHECK_STATUS("bad gap", wr_mbs_add_bump_stop(mb, WR_MBS_GROUND, 0, p, n, -1.0, k, NULL), WR_EDOM);
+  CHECK_STATUS("bump stop", wr_mbs_add_bump_stop(mb, LINK(WR_MBS_GROUND, 0, p), n, gap, k, NULL), WR_OK);
+  CHECK_STATUS("bad gap", wr_mbs_add_bump_stop(mb, LINK(WR_MBS_GROUND, 0, p), n, -1.0, k, NULL), WR_EDOM);
   CHECK_STATUS("zero direction",
-               wr_mbs_add_bump_stop(mb, WR_MBS_GROUND, 0, p, (double[3]){0, 0, 0}, gap, k, NULL),
+               wr_mbs_add_bump_stop(mb, LINK(WR_MBS_GROUND, 0, p), (double[3]){0, 0, 0}, gap, k, NULL),
                WR_EDOM);
   wr_mbs_finalize(mb);
   CHECK_NEAR("no force inside the clearance", axial_force(mb, 0.5 * gap), 0.0, 0.0);
@@ -282,9 +288,9 @@ static void test_series(void) {
   wr_mbs_add_body(mb, &b, NULL);
   const double p[3] = {0, 0, 0}, n[3] = {1, 0, 0};
   int id;
-  CHECK_STATUS("series damper", wr_mbs_add_series_damper(mb, WR_MBS_GROUND, 0, p, n, ks, c, &id),
+  CHECK_STATUS("series damper", wr_mbs_add_series_damper(mb, LINK(WR_MBS_GROUND, 0, p), n, ks, c, &id),
                WR_OK);
-  CHECK_STATUS("bad ks", wr_mbs_add_series_damper(mb, WR_MBS_GROUND, 0, p, n, 0.0, c, NULL),
+  CHECK_STATUS("bad ks", wr_mbs_add_series_damper(mb, LINK(WR_MBS_GROUND, 0, p), n, 0.0, c, NULL),
                WR_EDOM);
   wr_mbs_finalize(mb);
   CHECK("one internal state at index 2", wr_mbs_nz(mb) == 1 && wr_mbs_zindex(mb, id) == 2);
@@ -335,14 +341,14 @@ static void test_errors(void) {
   b.I[0] = b.I[4] = 0.5; /* singular coupled block */
   wr_mbs_add_body(mb, &b, NULL);
   const double p[3] = {0, 0, 0}, k[6] = {1, 1, 1, 1, 1, 1}, kneg[6] = {-1, 0, 0, 0, 0, 0};
-  CHECK_STATUS("element to itself", wr_mbs_add_spring_damper(mb, 0, 0, p, k, k, NULL), WR_EINVAL);
-  CHECK_STATUS("element to a missing body", wr_mbs_add_spring_damper(mb, WR_MBS_GROUND, 3, p, k, k, NULL),
+  CHECK_STATUS("element to itself", wr_mbs_add_spring_damper(mb, LINK(0, 0, p), k, k, NULL), WR_EINVAL);
+  CHECK_STATUS("element to a missing body", wr_mbs_add_spring_damper(mb, LINK(WR_MBS_GROUND, 3, p), k, k, NULL),
                WR_EINVAL);
   CHECK_STATUS("negative stiffness",
-               wr_mbs_add_spring_damper(mb, WR_MBS_GROUND, 0, p, kneg, k, NULL), WR_EDOM);
+               wr_mbs_add_spring_damper(mb, LINK(WR_MBS_GROUND, 0, p), kneg, k, NULL), WR_EDOM);
   const double d[2] = {1.0, 0.0}, g[2] = {0.0, 1.0};
   CHECK_STATUS("pwl: decreasing breakpoints",
-               wr_mbs_add_pwl_spring(mb, WR_MBS_GROUND, 0, p, (double[3]){1, 0, 0}, d, g, 2, NULL),
+               wr_mbs_add_pwl_spring(mb, LINK(WR_MBS_GROUND, 0, p), (double[3]){1, 0, 0}, d, g, 2, NULL),
                WR_EDOM);
   CHECK_STATUS("singular inertia", wr_mbs_finalize(mb), WR_EDOM);
   double x[4] = {0}, f[4];
