@@ -256,16 +256,18 @@ wr_status wr_mbs_body_state(const wr_mbs *m, const double *x, int body, double u
   return WR_OK;
 }
 
-void wr_mbs_point_motion(const wr_mbs *m, int b, const double r[3], const double *x, double u_p[3],
-                         double v_p[3]) {
+void wr_mbs_body_uv(const wr_mbs *m, int b, const double *x, double u[6], double v[6]) {
   if (b == WR_MBS_GROUND) {
-    for (int i = 0; i < 3; ++i) {
-      u_p[i] = v_p[i] = 0.0;
+    for (int i = 0; i < WR_MBS_NCOORD; ++i) {
+      u[i] = v[i] = 0.0;
     }
     return;
   }
-  double u[6], v[6];
   body_uv(m, b, x, u, v);
+}
+
+void wr_mbs_point(const double u[6], const double v[6], const double r[3], double u_p[3],
+                  double v_p[3]) {
   /* u + theta x r, v + omega x r */
   u_p[0] = u[0] + (u[4] * r[2] - u[5] * r[1]);
   u_p[1] = u[1] + (u[5] * r[0] - u[3] * r[2]);

@@ -212,16 +212,28 @@ static double pwl_eval(const mbs_elem *el, double e, double *G) {
   return f;
 }
 
-/* Relative displacement and velocity of the element's point, b minus a. */
-static void rel_motion(const wr_mbs *m, const mbs_elem *e, const double *x, double d[3],
-                       double dv[3]) {
-  double ua[3], va[3], ub[3], vb[3];
-  wr_mbs_point_motion(m, e->a, e->ra, x, ua, va);
-  wr_mbs_point_motion(m, e->b, e->rb, x, ub, vb);
+/* The relative motion of an element: both bodies' coordinates and the
+ * displacement d and velocity dv of b's point relative to a's. */
+typedef struct rel_motion {
+  double ua[6], va[6], ub[6], vb[6];
+  double d[3], dv[3];
+} rel_motion;
+
+static void relative(const wr_mbs *m, const mbs_elem *e, const double *x, rel_motion *r) {
+  double pa[3], qa[3], pb[3], qb[3];
+  wr_mbs_body_uv(m, e->a, x, r->ua, r->va);
+  wr_mbs_body_uv(m, e->b, x, r->ub, r->vb);
+  wr_mbs_point(r->ua, r->va, e->ra, pa, qa);
+  wr_mbs_point(r->ub, r->vb, e->rb, pb, qb);
   for (int i = 0; i < 3; ++i) {
-    d[i] = ub[i] - ua[i];
-    dv[i] = vb[i] - va[i];
+    r->d[i] = pb[i] - pa[i];
+    r->dv[i] = qb[i] - qa[i];
   }
+}
+
+/* The elongation along the element's axis. */
+static double axial(const mbs_elem *e, const rel_motion *r) {
+  return e->n[0] * r->d[0] + e->n[1] * r->d[1] + e->n[2] * r->d[2];
 }
 
 /* The two bodies get f (and mom) on b and the reaction on a. */
@@ -233,29 +245,16 @@ static void apply_pair(const wr_mbs *m, const mbs_elem *e, const double f[3], co
 
 static void bushing(const wr_mbs *m, const mbs_elem *e, const double *x, double *Q, double *pot,
                     double ftot[3], double mtot[3]) {
-  double d[3], dv[3], th[3] = {0.0, 0.0, 0.0}, w[3] = {0.0, 0.0, 0.0};
-  rel_motion(m, e, x, d, dv);
-  double ua[6], va[6], ub[6], vb[6];
-  for (int i = 0; i < 6; ++i) {
-    ua[i] = va[i] = ub[i] = vb[i] = 0.0;
-  }
-  if (e->a != WR_MBS_GROUND) {
-    wr_mbs_body_state(m, x, e->a, ua, va);
-  }
-  if (e->b != WR_MBS_GROUND) {
-    wr_mbs_body_state(m, x, e->b, ub, vb);
-  }
-  for (int i = 0; i < 3; ++i) {
-    th[i] = ub[3 + i] - ua[3 + i];
-    w[i] = vb[3 + i] - va[3 + i];
-  }
+  rel_motion r;
+  relative(m, e, x, &r);
   /* spring, then damper (the order of the sums, see mbs.h) */
-  double fs[3], fd[3], ms[3], md[3];
+  double fs[3], fd[3], ms[3], md[3], th[3];
   for (int i = 0; i < 3; ++i) {
-    fs[i] = -(e->k[i] * d[i]);
-    fd[i] = -(e->c[i] * dv[i]);
+    th[i] = r.ub[3 + i] - r.ua[3 + i];
+    fs[i] = -(e->k[i] * r.d[i]);
+    fd[i] = -(e->c[i] * r.dv[i]);
     ms[i] = -(e->k[3 + i] * th[i]);
-    md[i] = -(e->c[3 + i] * w[i]);
+    md[i] = -(e->c[3 + i] * (r.vb[3 + i] - r.va[3 + i]));
   }
   if (Q != NULL) {
     apply_pair(m, e, fs, NULL, Q);
@@ -265,7 +264,7 @@ static void bushing(const wr_mbs *m, const mbs_elem *e, const double *x, double 
   }
   if (pot != NULL) {
     for (int i = 0; i < 3; ++i) {
-      *pot += 0.5 * e->k[i] * d[i] * d[i] + 0.5 * e->k[3 + i] * th[i] * th[i];
+      *pot += 0.5 * e->k[i] * r.d[i] * r.d[i] + 0.5 * e->k[3 + i] * th[i] * th[i];
     }
   }
   for (int i = 0; i < 3; ++i) {
@@ -281,9 +280,9 @@ void wr_mbs_elem_eval(const wr_mbs *m, const mbs_elem *e, const double *x, doubl
     bushing(m, e, x, Q, pot, f, mom);
     return;
   }
-  double d[3], dv[3];
-  rel_motion(m, e, x, d, dv);
-  double el = e->n[0] * d[0] + e->n[1] * d[1] + e->n[2] * d[2], g;
+  rel_motion r;
+  relative(m, e, x, &r);
+  double el = axial(e, &r), g;
   if (e->kind == MBS_SERIES) {
     double s = x[e->z];
     g = e->ks * (el - s);
@@ -318,9 +317,9 @@ wr_status wr_mbs_element_force(const wr_mbs *m, int ei, const double *x, double 
   if (e->kind == MBS_BUSHING) {
     bushing(m, e, x, NULL, NULL, ft, mt);
   } else {
-    double d[3], dv[3];
-    rel_motion(m, e, x, d, dv);
-    double el = e->n[0] * d[0] + e->n[1] * d[1] + e->n[2] * d[2];
+    rel_motion r;
+    relative(m, e, x, &r);
+    double el = axial(e, &r);
     double g = e->kind == MBS_SERIES ? e->ks * (el - x[e->z]) : pwl_eval(e, el, NULL);
     for (int i = 0; i < 3; ++i) {
       ft[i] = -g * e->n[i];

@@ -47,10 +47,14 @@ struct wr_mbs {
  * doubling; *cap updated); NULL when out of memory (arr still valid). */
 void *wr_mbs_grow(void *arr, size_t *cap, size_t n, size_t size);
 
-/* Displacement u_p[3] and velocity v_p[3] of the point at offset r of body b
- * in the state x (zero for the ground). */
-void wr_mbs_point_motion(const wr_mbs *m, int b, const double r[3], const double *x, double u_p[3],
-                         double v_p[3]);
+/* All six coordinates u and rates v of body b in the state x (the
+ * unselected ones, and all of the ground's, zero). */
+void wr_mbs_body_uv(const wr_mbs *m, int b, const double *x, double u[6], double v[6]);
+
+/* Displacement u_p[3] and velocity v_p[3] of the point at offset r of a body
+ * with coordinates u, rates v (linear kinematics). */
+void wr_mbs_point(const double u[6], const double v[6], const double r[3], double u_p[3],
+                  double v_p[3]);
 
 /* Add the force f[3] (and moment mom[3], may be NULL) at offset r of body b
  * to the generalised forces Q (indexed like the velocities, nq entries);

@@ -65,6 +65,14 @@ static int fn3(double t, const double *x, double *f, void *ud) {
   return 0;
 }
 
+static int failing(double t, const double *x, double *f, void *ud) {
+  (void)t;
+  (void)x;
+  (void)f;
+  (void)ud;
+  return 3;
+}
+
 static void test_linearise(void) {
   const double x[3] = {0.5, -0.3, 2.0};
   double J[9], w[9];
@@ -75,6 +83,7 @@ static void test_linearise(void) {
     err = fmax(err, fabs(J[i] - want[i]));
   }
   CHECK_NEAR("central differences against the analytic Jacobian", err, 0.0, 1e-9);
+  CHECK_STATUS("a failing function's code", wr_linearise(failing, NULL, 0.0, x, 3, NULL, J, w), 3);
 }
 
 static double growth(double V, void *ud) {
@@ -105,6 +114,7 @@ static void test_critical(void) {
   CHECK_STATUS("NaN growth", wr_critical_speed(nan_fn, NULL, 0.5, 5.0, 10, 1e-12, &vc),
                WR_ENOCONV);
   CHECK_STATUS("bad range", wr_critical_speed(growth, e, 5.0, 1.0, 10, 1e-12, &vc), WR_EDOM);
+  CHECK_STATUS("no function", wr_critical_speed(NULL, e, 0.5, 5.0, 10, 1e-12, &vc), WR_EINVAL);
   wr_eigen_free(e);
 }
 
@@ -182,6 +192,7 @@ static void test_cycle(void) {
   CHECK_NEAR("frequency 3 / 0.6 s", f, 5.0, 1e-12);
   wr_cycle_from_peaks(t, p, 1, &amp, &f);
   CHECK("one peak: no frequency", isnan(f));
+  CHECK_STATUS("no arrays", wr_cycle_from_peaks(NULL, NULL, 2, &amp, &f), WR_EINVAL);
 }
 
 int main(void) {

@@ -203,6 +203,9 @@ static void test_split(void) {
   wr_ode_alloc(5, mbs_fn, mb, &o);
   const double dw[3] = {1e-6, 1e-6, 1e-9};
   CHECK_STATUS("split: nq too large", wr_ode_set_split(o, 3, dw), WR_EDOM);
+  CHECK_STATUS("split: nq 0", wr_ode_set_split(o, 0, dw), WR_EDOM);
+  const double dw0[3] = {1e-6, 0.0, 1e-9};
+  CHECK_STATUS("split: a zero step", wr_ode_set_split(o, 2, dw0), WR_EDOM);
   wr_ode_set_stepper(o, WR_ODE_SPLIT);
   const double x0[5] = {0};
   CHECK_STATUS("split without structure", wr_ode_init(o, 0.0, x0), WR_EINVAL);

@@ -354,6 +354,12 @@ static void test_errors(void) {
   double x[4] = {0}, f[4];
   CHECK_STATUS("rhs before finalize", wr_mbs_rhs(mb, x, NULL, f), WR_EINVAL);
   CHECK("dim 0 before finalize", wr_mbs_dim(mb) == 0);
+  double u[6];
+  CHECK_STATUS("body state before finalize", wr_mbs_body_state(mb, x, 0, u, NULL), WR_EINVAL);
+  CHECK_STATUS("element force before finalize", wr_mbs_element_force(mb, 0, x, NULL, NULL),
+               WR_EINVAL);
+  CHECK_STATUS("energy before finalize", wr_mbs_energy(mb, x, NULL, NULL), WR_EINVAL);
+  CHECK("no index before finalize", wr_mbs_qindex(mb, 0, 3) == -1 && wr_mbs_zindex(mb, 0) == -1);
   wr_mbs_free(mb);
   wr_mbs_free(NULL);
 }
