@@ -39,6 +39,26 @@ static const char usage[] =
     "                      (model,method,critical_speed_kmh), damping.csv, logdec.csv,\n"
     "                      response_below.csv, response_above.csv, cycles.csv and the plots\n";
 
+/* The sweep's largest number of speeds. */
+#define MAX_SPEEDS 10000
+/* A speed count within this fraction of a step of an integer is that integer. */
+#define SPEED_COUNT_TOL 1e-9
+/* Absolute tolerances of the solver [m, rad] and [m/s, rad/s] (its defaults). */
+#define ATOL_POS 1e-7
+#define ATOL_VEL 1e-6
+/* The responses below and above the critical speed: at these fractions of
+ * it, sampled every RESPONSE_DT [s]. */
+#define RESPONSE_BELOW 0.8
+#define RESPONSE_ABOVE 1.2
+#define RESPONSE_DT 5e-3
+/* Limit cycles: at most MAX_CYCLES speeds; settle for CYCLE_SETTLE of the
+ * time, measure over the rest, forces checked every CYCLE_DT [s] (the flange
+ * force's peak in a 5 Hz cycle). */
+#define MAX_CYCLES 64
+#define CYCLE_SETTLE 0.6
+#define CYCLE_MEASURE 0.4
+#define CYCLE_DT 2e-3
+
 static int path_join(char *buf, size_t n, const char *dir, const char *name) {
   return snprintf(buf, n, "%s/%s", dir, name) >= (int)n ? -1 : 0;
 }
@@ -120,7 +140,7 @@ int cmd_hunting(int argc, char **argv) {
       return cli_usage_error("hunting", "unknown option or argument \"%s\"", argv[i]);
     }
   }
-  if (!(v0 > 0.0) || !(v1 > v0) || !(dv > 0.0) || (v1 - v0) / dv > 10000) {
+  if (!(v0 > 0.0) || !(v1 > v0) || !(dv > 0.0) || (v1 - v0) / dv > MAX_SPEEDS) {
     return cli_usage_error("hunting", "need 0 < --speed-from < --speed-to and --step > 0");
   }
   if (!(y0 > 0.0) || !(tend > 0.5)) {
@@ -161,7 +181,7 @@ int cmd_hunting(int argc, char **argv) {
   if (wr_mkdir_p(dir, &err) != WR_OK) {
     return cli_fail("hunting", &err);
   }
-  size_t nv = (size_t)floor((v1 - v0) / dv + 1e-9) + 1;
+  size_t nv = (size_t)floor((v1 - v0) / dv + SPEED_COUNT_TOL) + 1;
   double *V = malloc(nv * sizeof *V);
   if (V == NULL) {
     return cli_failf("hunting: out of memory");
@@ -232,7 +252,7 @@ int cmd_hunting(int argc, char **argv) {
       st = wr_hunting_sim_set_stepper(sim, stp);
     }
     if (st == WR_OK) {
-      st = wr_hunting_sim_set_tolerances(sim, rtol, 1e-7, 1e-6);
+      st = wr_hunting_sim_set_tolerances(sim, rtol, ATOL_POS, ATOL_VEL);
     }
     if (st != WR_OK) {
       rc = cli_failf("hunting: %s", wr_strerror(st));
@@ -282,10 +302,11 @@ int cmd_hunting(int argc, char **argv) {
     rows[nrows++].vc = vc_nl;
     /* responses below and above the critical speed */
     double vc = isfinite(vc_nl) ? vc_nl : vc_lin;
-    double vb = isfinite(vc) ? 0.8 * vc : V[0], va = isfinite(vc) ? 1.2 * vc : V[nv - 1];
+    double vb = isfinite(vc) ? RESPONSE_BELOW * vc : V[0];
+    double va = isfinite(vc) ? RESPONSE_ABOVE * vc : V[nv - 1];
     const char *names[2] = {"response_below.csv", "response_above.csv"};
     double vs[2] = {vb, va};
-    size_t cap = (size_t)(tend / 5e-3) + 2;
+    size_t cap = (size_t)(tend / RESPONSE_DT) + 2;
     wr_hunting_sample *smp = rc == EXIT_OK ? malloc(cap * sizeof *smp) : NULL;
     if (rc == EXIT_OK && smp == NULL) {
       rc = cli_failf("hunting: out of memory");
@@ -294,7 +315,7 @@ int cmd_hunting(int argc, char **argv) {
       double x0[4] = {y0 * 1e-3, 0, 0, 0};
       size_t n = 0;
       if (wr_hunting_sim_init(sim, vs[k], x0) != WR_OK ||
-          wr_hunting_sim_run(sim, tend, 5e-3, smp, cap, &n) != WR_OK) {
+          wr_hunting_sim_run(sim, tend, RESPONSE_DT, smp, cap, &n) != WR_OK) {
         fprintf(stderr, "wheelrail: hunting: response at %.4g km/h: %s\n", vs[k] * 3.6,
                 wr_hunting_sim_last_error(sim)->msg);
       }
@@ -306,15 +327,15 @@ int cmd_hunting(int argc, char **argv) {
     free(smp);
     /* limit cycles above the critical speed */
     if (rc == EXIT_OK && isfinite(vc)) {
-      wr_hunting_cycle cyc[64];
+      wr_hunting_cycle cyc[MAX_CYCLES];
       size_t nc = 0;
       double x0[4] = {y0 * 1e-3, 0, 0, 0};
-      for (size_t k = 0; k < nv && nc < 64; ++k) {
+      for (size_t k = 0; k < nv && nc < MAX_CYCLES; ++k) {
         if (V[k] <= vc) {
           continue;
         }
-        /* forces checked every 2 ms: the flange force's peak in a 5 Hz cycle */
-        wr_status cs = wr_hunting_limit_cycle(sim, V[k], x0, 0.6 * tend, 0.4 * tend, 2e-3, &cyc[nc]);
+        wr_status cs = wr_hunting_limit_cycle(sim, V[k], x0, CYCLE_SETTLE * tend,
+                                              CYCLE_MEASURE * tend, CYCLE_DT, &cyc[nc]);
         if (cs == WR_OK) {
           nc++;
         } else {
