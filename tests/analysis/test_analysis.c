@@ -52,8 +52,10 @@ static void test_eigen(void) {
   }
   CHECK_NEAR("A v = lambda v", res, 0.0, 1e-12);
   CHECK_STATUS("solve NULL", wr_eigen_solve(e, NULL, re, im, NULL, NULL), WR_EINVAL);
-  CHECK_STATUS("alloc n 0", wr_eigen_alloc(0, &e), WR_EINVAL);
   wr_eigen_free(e);
+  wr_eigen *e0;
+  CHECK_STATUS("alloc n 0", wr_eigen_alloc(0, &e0), WR_EINVAL);
+  CHECK("  no workspace", e0 == NULL);
   wr_eigen_free(NULL);
 }
 
