@@ -56,6 +56,8 @@ void wr_mbs_free(wr_mbs *m) {
   }
   free(m->el);
   free(m->body);
+  free(m->qext);
+  free(m->qdiv);
   free(m);
 }
 
@@ -202,9 +204,32 @@ wr_status wr_mbs_finalize(wr_mbs *m) {
       return st;
     }
   }
+  m->qext = malloc((nq ? nq : 1) * sizeof *m->qext);
+  m->qdiv = malloc((nq ? nq : 1) * sizeof *m->qdiv);
+  if (m->qext == NULL || m->qdiv == NULL) {
+    return WR_ENOMEM;
+  }
+  for (size_t i = 0; i < m->nb; ++i) {
+    const mbs_body *b = &m->body[i];
+    for (int c = 0; c < WR_MBS_NCOORD; ++c) {
+      if (b->q[c] >= 0) {
+        m->qext[b->q[c]] = i * WR_MBS_NCOORD + (size_t)c;
+        m->qdiv[b->q[c]] = c < 3 ? b->p.m : (b->nrc == 0 ? b->p.I[(c - 3) * 4] : 0.0);
+      }
+    }
+  }
   size_t nz = 0;
   for (size_t e = 0; e < m->ne; ++e) {
-    m->el[e].z = m->el[e].kind == MBS_SERIES ? (long)(2 * nq + nz++) : -1;
+    mbs_elem *el = &m->el[e];
+    el->z = el->kind == MBS_SERIES ? (long)(2 * nq + nz++) : -1;
+    el->centred = 1;
+    for (int c = 0; c < WR_MBS_NCOORD; ++c) {
+      el->qa[c] = el->a == WR_MBS_GROUND ? -1 : m->body[el->a].q[c];
+      el->qb[c] = el->b == WR_MBS_GROUND ? -1 : m->body[el->b].q[c];
+    }
+    for (int i = 0; i < 3; ++i) {
+      el->centred &= el->ra[i] == 0.0 && el->rb[i] == 0.0;
+    }
   }
   m->nz = nz;
   m->final = 1;
@@ -308,21 +333,18 @@ void wr_mbs_apply(const wr_mbs *m, int b, const double r[3], const double f[3],
   }
 }
 
-/* Accelerations from the generalised forces (in place, the velocity half). */
+/* Accelerations from the generalised forces (in place, the velocity half):
+ * divided by the mass or principal inertia, or (coupled rotations) times the
+ * inverse of the inertia block. */
 static void accelerations(const wr_mbs *m, double *Q) {
+  for (size_t i = 0; i < m->nq; ++i) {
+    if (m->qdiv[i] > 0.0) {
+      Q[i] /= m->qdiv[i];
+    }
+  }
   for (size_t i = 0; i < m->nb; ++i) {
     const mbs_body *b = &m->body[i];
-    for (int c = 0; c < 3; ++c) {
-      if (b->q[c] >= 0) {
-        Q[b->q[c]] /= b->p.m;
-      }
-    }
     if (b->nrc == 0) {
-      for (int c = 3; c < WR_MBS_NCOORD; ++c) {
-        if (b->q[c] >= 0) {
-          Q[b->q[c]] /= b->p.I[(c - 3) * 4];
-        }
-      }
       continue;
     }
     double f[MBS_NROT];
@@ -347,17 +369,7 @@ wr_status wr_mbs_rhs(const wr_mbs *m, const double *x, const double *ext, double
   memcpy(dxdt, x + nq, nq * sizeof *dxdt);
   double *Q = dxdt + nq;
   for (size_t i = 0; i < nq; ++i) {
-    Q[i] = 0.0;
-  }
-  if (ext != NULL) {
-    for (size_t i = 0; i < m->nb; ++i) {
-      const long *q = m->body[i].q;
-      for (int c = 0; c < WR_MBS_NCOORD; ++c) {
-        if (q[c] >= 0) {
-          Q[q[c]] = ext[i * WR_MBS_NCOORD + (size_t)c];
-        }
-      }
-    }
+    Q[i] = ext != NULL ? ext[m->qext[i]] : 0.0;
   }
   for (size_t e = 0; e < m->ne; ++e) {
     wr_mbs_elem_eval(m, &m->el[e], x, Q, dxdt, NULL);

@@ -273,9 +273,50 @@ static void bushing(const wr_mbs *m, const mbs_elem *e, const double *x, double 
   }
 }
 
+/* Coordinate c of the body whose indices are q (0 when not a DOF). */
+static double coord(const long *q, int c, const double *x) { return q[c] >= 0 ? x[q[c]] : 0.0; }
+
+/* Q[qb] += t, Q[qa] -= t for the coordinates c0 .. c0 + 2. */
+static void add_pair(const mbs_elem *e, int c0, const double t[3], double *Q) {
+  for (int i = 0; i < 3; ++i) {
+    if (e->qb[c0 + i] >= 0) {
+      Q[e->qb[c0 + i]] += t[i];
+    }
+    if (e->qa[c0 + i] >= 0) {
+      Q[e->qa[c0 + i]] -= t[i];
+    }
+  }
+}
+
+/* A bushing whose points are the centres of mass (the hunting wheelset's
+ * suspension): no moment arms, d = u_b - u_a; the same sums as bushing()
+ * term by term (a - b is a + (-b) in IEEE arithmetic). */
+static void bushing_centred(const wr_mbs *m, const mbs_elem *e, const double *x, double *Q) {
+  size_t nq = m->nq;
+  double fs[3], fd[3], ms[3], md[3];
+  for (int i = 0; i < 3; ++i) {
+    double d = coord(e->qb, i, x) - coord(e->qa, i, x);
+    double dv = coord(e->qb, i, x + nq) - coord(e->qa, i, x + nq);
+    double th = coord(e->qb, 3 + i, x) - coord(e->qa, 3 + i, x);
+    double w = coord(e->qb, 3 + i, x + nq) - coord(e->qa, 3 + i, x + nq);
+    fs[i] = -(e->k[i] * d);
+    fd[i] = -(e->c[i] * dv);
+    ms[i] = -(e->k[3 + i] * th);
+    md[i] = -(e->c[3 + i] * w);
+  }
+  add_pair(e, 0, fs, Q);
+  add_pair(e, 0, fd, Q);
+  add_pair(e, 3, ms, Q);
+  add_pair(e, 3, md, Q);
+}
+
 void wr_mbs_elem_eval(const wr_mbs *m, const mbs_elem *e, const double *x, double *Q, double *zdot,
                       double *pot) {
   double f[3], mom[3] = {0.0, 0.0, 0.0};
+  if (e->kind == MBS_BUSHING && e->centred && Q != NULL && pot == NULL) {
+    bushing_centred(m, e, x, Q);
+    return;
+  }
   if (e->kind == MBS_BUSHING) {
     bushing(m, e, x, Q, pot, f, mom);
     return;

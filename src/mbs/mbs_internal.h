@@ -27,6 +27,8 @@ typedef struct mbs_elem {
   double n[3];           /* unit direction (series damper, pwl spring) */
   double ks, cd;         /* series damper */
   long z;                /* internal state index in x, -1: none */
+  long qa[6], qb[6];     /* the bodies' coordinate indices in q (-1: none), at _finalize */
+  int centred;           /* both points at the centres of mass (no moment arms) */
   double *d, *g;         /* pwl breakpoints (owned) */
   size_t np;
 } mbs_elem;
@@ -38,6 +40,11 @@ struct wr_mbs {
   size_t ne, cape;
   int final;
   size_t nq, nz;
+  /* at _finalize: for each position index, its entry in the external
+   * forces (body * 6 + coordinate) and the divisor of its acceleration (the
+   * mass or principal inertia; 0 for a coupled rotation) */
+  size_t *qext;
+  double *qdiv;
 };
 
 /* First capacity of the body and element arrays (doubled when full). */
