@@ -14,9 +14,11 @@
  *  - Equations of motion (Newton-Euler, linearised about the nominal state):
  *    m a = F, I alpha = M, with the inertia tensor I about the centre of mass
  *    in frame axes, forces F and moments M about the centre of mass.  No
- *    gyroscopic or centrifugal terms (second order in the small motions; a
- *    rotating wheelset's gyroscopic coupling and the inertial forces of a
- *    curved, accelerating frame are the caller's external forces).
+ *    quadratic velocity terms (second order in the small motions); a body
+ *    may have a nominal spin about its y axis (a wheelset's rolling,
+ *    wr_mbs_set_spin), whose linearised gyroscopic moments are included; the
+ *    inertial forces of a curved, accelerating frame are the caller's
+ *    external forces.
  *  - Selected degrees of freedom: each body moves only in the DOFs of its
  *    mask (the hunting wheelset: y and rz); the other coordinates stay zero
  *    (ideal constraints to the reference frame).  The reduced mass matrix of
@@ -47,9 +49,10 @@
  * Operation order (relied on by the hunting case to keep its results
  * bit-identical): the generalised forces of a body start from the external
  * forces passed to wr_mbs_rhs, then each element adds its terms in the order
- * the elements were added (a spring-damper: the spring's term, then the
- * damper's, translations then rotations, then the moments of its forces about
- * the centre of mass); the acceleration of a DOF whose reduced mass matrix is
+ * the elements were added (a spring-damper: its preload if set, the spring's
+ * term, then the damper's, translations then rotations, then the moments of
+ * its forces about the centre of mass), then the gyroscopic moments of a
+ * spinning body; the acceleration of a DOF whose reduced mass matrix is
  * diagonal is the force divided by its mass.
  *
  * Lifecycle: _alloc, _add_body / _add_* elements, _finalize (lays out the
@@ -134,6 +137,21 @@ wr_status wr_mbs_add_pwl_spring(wr_mbs *m, const wr_mbs_link *l, const double n[
  * and stiffness k [N/m] (> 0) beyond. */
 wr_status wr_mbs_add_bump_stop(wr_mbs *m, const wr_mbs_link *l, const double n[3], double gap,
                                double k, int *id);
+
+/* Preload f0[6] of spring-damper e: its force and moment on b at zero
+ * deflection and rate (f = f0 - k d - c dv; e.g. a suspension carrying the
+ * static weight); potential -f0 . d.  Allowed after _finalize (the model is
+ * then not to be shared while it changes).  WR_EINVAL (not a spring-damper),
+ * WR_EDOM (not finite). */
+wr_status wr_mbs_set_preload(wr_mbs *m, int e, const double f0[6]);
+
+/* Nominal spin omega0 [rad/s] of body about the frame's y axis, for an
+ * axisymmetric rotor about y (a wheelset: rolling forward at V in the track
+ * axes of DESIGN.md is omega0 = -V / r0): the linearised gyroscopic moments
+ * Iyy omega0 (wz, 0, -wx) (angular momentum Iyy omega0 along the tilted
+ * axis; they do no work) join the body's moments.  The spin itself is not a
+ * state.  0 by default; allowed after _finalize.  WR_EINVAL, WR_EDOM. */
+wr_status wr_mbs_set_spin(wr_mbs *m, int body, double omega0);
 
 /* Lay out the state and prepare the mass matrices.  WR_EINVAL (no body, or
  * twice), WR_EDOM (a reduced mass matrix not positive definite), WR_ENOMEM. */

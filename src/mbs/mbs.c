@@ -333,6 +333,37 @@ void wr_mbs_apply(const wr_mbs *m, int b, const double r[3], const double f[3],
   }
 }
 
+/* The linearised gyroscopic moments Iyy omega0 (wz, 0, -wx) of spinning
+ * bodies (mbs.h). */
+static void gyroscopic(const wr_mbs *m, const double *x, double *Q) {
+  for (size_t i = 0; i < m->nb; ++i) {
+    const mbs_body *b = &m->body[i];
+    if (b->spin == 0.0) {
+      continue;
+    }
+    double h = b->p.I[4] * b->spin;
+    double wx = b->q[3] >= 0 ? x[(size_t)b->q[3] + m->nq] : 0.0;
+    double wz = b->q[5] >= 0 ? x[(size_t)b->q[5] + m->nq] : 0.0;
+    if (b->q[3] >= 0) {
+      Q[b->q[3]] += h * wz;
+    }
+    if (b->q[5] >= 0) {
+      Q[b->q[5]] -= h * wx;
+    }
+  }
+}
+
+wr_status wr_mbs_set_spin(wr_mbs *m, int body, double omega0) {
+  if (m == NULL || body < 0 || (size_t)body >= m->nb) {
+    return WR_EINVAL;
+  }
+  if (!isfinite(omega0)) {
+    return WR_EDOM;
+  }
+  m->body[body].spin = omega0;
+  return WR_OK;
+}
+
 /* Accelerations from the generalised forces (in place, the velocity half):
  * divided by the mass or principal inertia, or (coupled rotations) times the
  * inverse of the inertia block. */
@@ -374,6 +405,7 @@ wr_status wr_mbs_rhs(const wr_mbs *m, const double *x, const double *ext, double
   for (size_t e = 0; e < m->ne; ++e) {
     wr_mbs_elem_eval(m, &m->el[e], x, Q, dxdt, NULL);
   }
+  gyroscopic(m, x, Q);
   accelerations(m, Q);
   return WR_OK;
 }

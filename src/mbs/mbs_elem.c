@@ -113,6 +113,18 @@ wr_status wr_mbs_add_spring_damper(wr_mbs *m, const wr_mbs_link *l, const double
   return elem_done(m, id);
 }
 
+wr_status wr_mbs_set_preload(wr_mbs *m, int ei, const double f0[6]) {
+  if (m == NULL || f0 == NULL || ei < 0 || (size_t)ei >= m->ne || m->el[ei].kind != MBS_BUSHING) {
+    return WR_EINVAL;
+  }
+  if (!vec_ok(f0, 6)) {
+    return WR_EDOM;
+  }
+  memcpy(m->el[ei].f0, f0, sizeof m->el[ei].f0);
+  m->el[ei].preload = 1;
+  return WR_OK;
+}
+
 wr_status wr_mbs_add_series_damper(wr_mbs *m, const wr_mbs_link *l, const double n[3], double ks,
                                    double c, int *id) {
   double u[3];
@@ -257,6 +269,9 @@ static void bushing(const wr_mbs *m, const mbs_elem *e, const double *x, double 
     md[i] = -(e->c[3 + i] * (r.vb[3 + i] - r.va[3 + i]));
   }
   if (Q != NULL) {
+    if (e->preload) {
+      apply_pair(m, e, e->f0, e->f0 + 3, Q);
+    }
     apply_pair(m, e, fs, NULL, Q);
     apply_pair(m, e, fd, NULL, Q);
     apply_pair(m, e, NULL, ms, Q);
@@ -265,11 +280,12 @@ static void bushing(const wr_mbs *m, const mbs_elem *e, const double *x, double 
   if (pot != NULL) {
     for (int i = 0; i < 3; ++i) {
       *pot += 0.5 * e->k[i] * r.d[i] * r.d[i] + 0.5 * e->k[3 + i] * th[i] * th[i];
+      *pot -= e->f0[i] * r.d[i] + e->f0[3 + i] * th[i];
     }
   }
   for (int i = 0; i < 3; ++i) {
-    ftot[i] = fs[i] + fd[i];
-    mtot[i] = ms[i] + md[i];
+    ftot[i] = e->f0[i] + fs[i] + fd[i];
+    mtot[i] = e->f0[3 + i] + ms[i] + md[i];
   }
 }
 
@@ -303,6 +319,10 @@ static void bushing_centred(const wr_mbs *m, const mbs_elem *e, const double *x,
     fd[i] = -(e->c[i] * dv);
     ms[i] = -(e->k[3 + i] * th);
     md[i] = -(e->c[3 + i] * w);
+  }
+  if (e->preload) {
+    add_pair(e, 0, e->f0, Q);
+    add_pair(e, 3, e->f0 + 3, Q);
   }
   add_pair(e, 0, fs, Q);
   add_pair(e, 0, fd, Q);

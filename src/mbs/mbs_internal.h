@@ -9,6 +9,7 @@
 
 typedef struct mbs_body {
   wr_mbs_body p;
+  double spin; /* nominal spin about y [rad/s] (wr_mbs_set_spin) */
   long q[WR_MBS_NCOORD]; /* index of each coordinate in q, -1: not selected */
   /* selected rotations whose inertia block has off-diagonal terms: their
    * coordinates (3 .. 5) and the inverse of that block (row-major) */
@@ -24,6 +25,8 @@ typedef struct mbs_elem {
   int a, b;              /* bodies (WR_MBS_GROUND allowed) */
   double ra[3], rb[3];   /* the point's offset from a's and b's centre of mass [m] */
   double k[6], c[6];     /* bushing */
+  double f0[6];          /* bushing preload (wr_mbs_set_preload) */
+  int preload;           /* 1 when f0 is set */
   double n[3];           /* unit direction (series damper, pwl spring) */
   double ks, cd;         /* series damper */
   long z;                /* internal state index in x, -1: none */

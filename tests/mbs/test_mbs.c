@@ -17,6 +17,9 @@
  *  - a damper with series stiffness driven by d = D sin(w t): the steady
  *    force against the closed-form dynamic stiffness ks i w c / (ks + i w c)
  *    to 1e-6 of its amplitude;
+ *  - a spinning rotor's gyroscopic whirl frequencies against the closed
+ *    form to 1e-7 and its energy conserved to 1e-9;
+ *  - a preloaded spring carrying a static weight;
  *  - the state layout (indices), the error paths. */
 #include <gsl/gsl_errno.h>
 #include <math.h>
@@ -325,6 +328,90 @@ static void test_series(void) {
   wr_mbs_free(mb);
 }
 
+/* A rotor on roll and yaw springs k, spinning at W about y: whirl frequencies
+ * (sqrt((Iy W)^2 + 4 Ix k) +- Iy W) / (2 Ix) from Ix w^2 +- Iy W w - k = 0
+ * (e.g. Genta, Dynamics of Rotating Systems, 2005, sec. 3.4); kinetic +
+ * potential energy constant (gyroscopic moments do no work). */
+static void test_spin(void) {
+  const double Ix = 80.0, Iy = 120.0, k = 4e5, W = -60.0;
+  wr_mbs *mb;
+  wr_mbs_alloc(&mb);
+  wr_mbs_body b = point_body(1500.0, WR_MBS_RX | WR_MBS_RZ);
+  b.I[0] = b.I[8] = Ix;
+  b.I[4] = Iy;
+  int id;
+  wr_mbs_add_body(mb, &b, &id);
+  const double p[3] = {0, 0, 0}, kk[6] = {0, 0, 0, k, 0, k}, c0[6] = {0};
+  wr_mbs_add_spring_damper(mb, LINK(WR_MBS_GROUND, id, p), kk, c0, NULL);
+  wr_mbs_finalize(mb);
+  CHECK_STATUS("spin", wr_mbs_set_spin(mb, id, W), WR_OK);
+  CHECK_STATUS("spin: bad body", wr_mbs_set_spin(mb, 4, W), WR_EINVAL);
+  CHECK_STATUS("spin: NaN", wr_mbs_set_spin(mb, id, NAN), WR_EDOM);
+  double x[4] = {0.0, 0.0, 0.01, 0.0}, f[4];
+  wr_mbs_rhs(mb, x, NULL, f);
+  CHECK_NEAR("yaw moment -Iy W wx / Iz", f[3], -Iy * W * 0.01 / Ix, 1e-15);
+  double J[16], w[12];
+  const double xz[4] = {0};
+  wr_linearise(mbs_fn, mb, 0.0, xz, 4, NULL, J, w);
+  wr_eigen *e;
+  wr_eigen_alloc(4, &e);
+  double re[4], im[4];
+  wr_eigen_solve(e, J, re, im, NULL, NULL);
+  double lo = INFINITY, hi = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    if (im[i] > 0.0) {
+      lo = fmin(lo, im[i]);
+      hi = fmax(hi, im[i]);
+    }
+  }
+  double D = sqrt(Iy * W * Iy * W + 4.0 * Ix * k);
+  CHECK_REL("backward whirl (D - |Iy W|) / (2 Ix)", lo, (D - fabs(Iy * W)) / (2.0 * Ix), 1e-7);
+  CHECK_REL("forward whirl (D + |Iy W|) / (2 Ix)", hi, (D + fabs(Iy * W)) / (2.0 * Ix), 1e-7);
+  wr_eigen_free(e);
+  wr_ode *o;
+  wr_ode_alloc(4, mbs_fn, mb, &o);
+  const double atol[4] = {1e-13, 1e-13, 1e-13, 1e-13};
+  wr_ode_set_stepper(o, WR_ODE_RK8PD);
+  wr_ode_set_tolerances(o, 1e-12, atol);
+  double x0[4] = {0.01, -0.02, 0.3, 0.1}, ek0, ep0, ek, ep;
+  wr_mbs_energy(mb, x0, &ek0, &ep0);
+  wr_ode_init(o, 0.0, x0);
+  wr_ode_advance(o, 2.0, x);
+  wr_mbs_energy(mb, x, &ek, &ep);
+  CHECK_NEAR("spinning: energy conserved (relative)", fabs(ek + ep - ek0 - ep0) / (ek0 + ep0), 0.0,
+             1e-9);
+  wr_ode_free(o);
+  wr_mbs_free(mb);
+}
+
+/* A preloaded spring carries a static force: a = f0 / m at zero deflection,
+ * equilibrium at d = f0 / k, potential -f0 d + k d^2 / 2. */
+static void test_preload(void) {
+  wr_mbs *mb;
+  wr_mbs_alloc(&mb);
+  wr_mbs_body b = point_body(500.0, WR_MBS_Z);
+  b.pos[2] = -0.5;
+  wr_mbs_add_body(mb, &b, NULL);
+  const double p[3] = {0, 0, 0}, k[6] = {0, 0, 1e6, 0, 0, 0}, c[6] = {0, 0, 1e3, 0, 0, 0};
+  int id;
+  wr_mbs_add_spring_damper(mb, LINK(WR_MBS_GROUND, 0, p), k, c, &id);
+  const double f0[6] = {0, 0, -500.0 * 9.81, 0, 0, 0};
+  CHECK_STATUS("preload", wr_mbs_set_preload(mb, id, f0), WR_OK);
+  CHECK_STATUS("preload: not a bushing", wr_mbs_set_preload(mb, 5, f0), WR_EINVAL);
+  wr_mbs_finalize(mb);
+  double x[2] = {0.0, 0.0}, f[2];
+  const double ext[6] = {0, 0, 500.0 * 9.81, 0, 0, 0};
+  wr_mbs_rhs(mb, x, NULL, f);
+  CHECK_NEAR("a = f0 / m at zero deflection (point off the centre of mass)", f[1], -9.81, 1e-12);
+  wr_mbs_rhs(mb, x, ext, f);
+  CHECK_NEAR("weight carried: no acceleration", f[1], 0.0, 1e-12);
+  x[0] = 1e-3;
+  double ep;
+  wr_mbs_energy(mb, x, NULL, &ep);
+  CHECK_REL("potential -f0 d + k d^2 / 2", ep, 500.0 * 9.81 * 1e-3 + 0.5 * 1e6 * 1e-6, 1e-12);
+  wr_mbs_free(mb);
+}
+
 static void test_errors(void) {
   wr_mbs *mb;
   CHECK_STATUS("alloc NULL", wr_mbs_alloc(NULL), WR_EINVAL);
@@ -371,6 +458,8 @@ int main(void) {
   test_free_body();
   test_bump_stop();
   test_series();
+  test_spin();
+  test_preload();
   test_errors();
   return wr_test_done();
 }
