@@ -169,4 +169,18 @@ const wr_error *wr_ode_last_error(const wr_ode *o);
 int wr_ode_jacobian(wr_ode_fn f, void *user_data, double t, const double *x, size_t n,
                     const double *scale, double *f0, double *J, double *work);
 
+/* A bracket [a, b] of a sign change of a scalar function f (fa = f(a), fb =
+ * f(b) of opposite signs) for the Illinois variant of regula falsi (Dowell &
+ * Jarratt, BIT 11 (1971) 168-174); side 0 to start.  Used by the events and
+ * by wheelrail/analysis.h. */
+typedef struct wr_illinois {
+  double a, fa, b, fb;
+  int side; /* which end moved last: -1 a, +1 b, 0 none */
+} wr_illinois;
+/* The next estimate a + fa (b - a) / (fa - fb). */
+double wr_illinois_point(const wr_illinois *s);
+/* The end on fc's side (the sign of fa or not) moves to (c, fc); the other
+ * end's value is halved when the same end moved twice in a row. */
+void wr_illinois_update(wr_illinois *s, double c, double fc);
+
 #endif

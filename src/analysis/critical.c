@@ -146,9 +146,10 @@ wr_status wr_logdec_critical(wr_decay_fn fn, void *user_data, const double *V, s
   if (!isfinite(va) || !isfinite(vb)) {
     return WR_ERANGE;
   }
-  /* Linear interpolation, then Illinois iterations. */
-  double c = va + da * (vb - va) / (da - db);
-  int side = 0;
+  /* Linear interpolation, then Illinois iterations (da > 0 >= db: the a end
+   * is the decaying one). */
+  wr_illinois il = {va, da, vb, db, 0};
+  double c = wr_illinois_point(&il);
   for (int it = 0; it < LOGDEC_MAX_ITERS && v_tol > 0.0; ++it) {
     double dc = NAN;
     wr_status st = fn(c, &dc, user_data);
@@ -158,25 +159,11 @@ wr_status wr_logdec_critical(wr_decay_fn fn, void *user_data, const double *V, s
     if (!isfinite(dc)) {
       return WR_ENOCONV;
     }
-    if (dc > 0.0) {
-      va = c;
-      da = dc;
-      if (side == -1) {
-        db *= 0.5;
-      }
-      side = -1;
-    } else {
-      vb = c;
-      db = dc;
-      if (side == 1) {
-        da *= 0.5;
-      }
-      side = 1;
-    }
-    double cn = va + da * (vb - va) / (da - db);
+    wr_illinois_update(&il, c, dc);
+    double cn = wr_illinois_point(&il);
     double dv = fabs(cn - c);
     c = cn;
-    if (dv < v_tol || vb - va < v_tol) {
+    if (dv < v_tol || il.b - il.a < v_tol) {
       break;
     }
   }

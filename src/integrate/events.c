@@ -171,30 +171,16 @@ static void locate_zero(wr_ode *o, ode_event *e, double t0, const double *x0, do
   double *f0 = o->work + 9 * n, *f1 = f0 + n, *xs = f1 + n;
   o->nrhs += 2;
   int have = o->f(t0, x0, f0, o->ud) == 0 && o->f(t1, o->x, f1, o->ud) == 0;
-  double a = 0.0, b = 1.0, ga = g0, gb = g1, c = 0.0;
-  int side = 0;
-  for (int it = 0; it < EVENT_MAX_ITERS && b - a > EVENT_THETA_TOL; ++it) {
-    c = a + ga * (b - a) / (ga - gb);
+  wr_illinois il = {0.0, g0, 1.0, g1, 0};
+  double c = 0.0;
+  for (int it = 0; it < EVENT_MAX_ITERS && il.b - il.a > EVENT_THETA_TOL; ++it) {
+    c = wr_illinois_point(&il);
     interp(n, c, h, x0, o->x, have ? f0 : NULL, have ? f1 : NULL, xs);
     double gc = e->g(t0 + c * h, xs, e->ud);
     if (gc == 0.0 || !isfinite(gc)) {
       break;
     }
-    if ((gc > 0.0) == (ga > 0.0)) {
-      a = c;
-      ga = gc;
-      if (side == -1) {
-        gb *= 0.5;
-      }
-      side = -1;
-    } else {
-      b = c;
-      gb = gc;
-      if (side == 1) {
-        ga *= 0.5;
-      }
-      side = 1;
-    }
+    wr_illinois_update(&il, c, gc);
   }
   record(e, t0 + c * h, g1 > g0 ? 1.0 : -1.0);
 }
