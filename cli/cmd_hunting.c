@@ -39,8 +39,52 @@ static const char usage[] =
     "                      (model,method,critical_speed_kmh), damping.csv, logdec.csv,\n"
     "                      response_below.csv, response_above.csv, cycles.csv and the plots\n";
 
+/* The sweep's largest number of speeds. */
+#define MAX_SPEEDS 10000
+/* A speed count within this fraction of a step of an integer is that integer. */
+#define SPEED_COUNT_TOL 1e-9
+/* Absolute tolerances of the solver [m, rad] and [m/s, rad/s] (its defaults). */
+#define ATOL_POS 1e-7
+#define ATOL_VEL 1e-6
+/* The responses below and above the critical speed: at these fractions of
+ * it, sampled every RESPONSE_DT [s]. */
+#define RESPONSE_BELOW 0.8
+#define RESPONSE_ABOVE 1.2
+#define RESPONSE_DT 5e-3
+/* Limit cycles: at most MAX_CYCLES speeds; settle for CYCLE_SETTLE of the
+ * time, measure over the rest, forces checked every CYCLE_DT [s] (the flange
+ * force's peak in a 5 Hz cycle). */
+#define MAX_CYCLES 64
+#define CYCLE_SETTLE 0.6
+#define CYCLE_MEASURE 0.4
+#define CYCLE_DT 2e-3
+
 static int path_join(char *buf, size_t n, const char *dir, const char *name) {
   return snprintf(buf, n, "%s/%s", dir, name) >= (int)n ? -1 : 0;
+}
+
+/* The decrement at each speed of the sweep, for wr_logdec_critical: a speed
+ * that fails (derailment, no convergence, too few peaks) has no decrement
+ * (NaN, with a message for the first two); progress on a terminal; an
+ * interrupt stops the sweep (WR_EINTR). */
+typedef struct {
+  wr_hunting_sim *sim;
+  const wr_hunting_decay_opts *o;
+  size_t done, n;
+} sweep_ctx;
+
+static wr_status sweep_decay(double V, double *delta, void *ud) {
+  sweep_ctx *c = ud;
+  wr_status ls = wr_hunting_logdec_at(c->sim, V, c->o, delta);
+  if (ls != WR_OK) {
+    *delta = NAN;
+    if (ls == WR_EDERAIL || ls == WR_ENOCONV) {
+      fprintf(stderr, "wheelrail: hunting: decay at %.4g km/h: %s\n", V * 3.6,
+              wr_hunting_sim_last_error(c->sim)->msg);
+    }
+  }
+  c->done++;
+  return cli_progress((void *)"hunting", c->done, c->n) ? WR_EINTR : WR_OK;
 }
 
 int cmd_hunting(int argc, char **argv) {
@@ -96,7 +140,7 @@ int cmd_hunting(int argc, char **argv) {
       return cli_usage_error("hunting", "unknown option or argument \"%s\"", argv[i]);
     }
   }
-  if (!(v0 > 0.0) || !(v1 > v0) || !(dv > 0.0) || (v1 - v0) / dv > 10000) {
+  if (!(v0 > 0.0) || !(v1 > v0) || !(dv > 0.0) || (v1 - v0) / dv > MAX_SPEEDS) {
     return cli_usage_error("hunting", "need 0 < --speed-from < --speed-to and --step > 0");
   }
   if (!(y0 > 0.0) || !(tend > 0.5)) {
@@ -137,8 +181,11 @@ int cmd_hunting(int argc, char **argv) {
   if (wr_mkdir_p(dir, &err) != WR_OK) {
     return cli_fail("hunting", &err);
   }
-  size_t nv = (size_t)floor((v1 - v0) / dv + 1e-9) + 1;
+  size_t nv = (size_t)floor((v1 - v0) / dv + SPEED_COUNT_TOL) + 1;
   double *V = malloc(nv * sizeof *V);
+  if (V == NULL) {
+    return cli_failf("hunting: out of memory");
+  }
   for (size_t k = 0; k < nv; ++k) {
     V[k] = (v0 + (double)k * dv) / 3.6;
   }
@@ -149,7 +196,9 @@ int cmd_hunting(int argc, char **argv) {
   double vc_lin = NAN, vc_nl = NAN;
   if (do_lin) {
     wr_hunting_modes *modes = malloc(nv * sizeof *modes);
-    if (wr_hunting_damping_table(&m, V, nv, modes) == WR_OK) {
+    if (modes == NULL) {
+      rc = cli_failf("hunting: out of memory");
+    } else if (wr_hunting_damping_table(&m, V, nv, modes) == WR_OK) {
       path_join(path, sizeof path, dir, "damping.csv");
       if (wr_hunting_damping_write(path, m.name, modes, nv, &err) != WR_OK) {
         rc = cli_fail("hunting", &err);
@@ -203,7 +252,7 @@ int cmd_hunting(int argc, char **argv) {
       st = wr_hunting_sim_set_stepper(sim, stp);
     }
     if (st == WR_OK) {
-      st = wr_hunting_sim_set_tolerances(sim, rtol, 1e-7, 1e-6);
+      st = wr_hunting_sim_set_tolerances(sim, rtol, ATOL_POS, ATOL_VEL);
     }
     if (st != WR_OK) {
       rc = cli_failf("hunting: %s", wr_strerror(st));
@@ -215,31 +264,24 @@ int cmd_hunting(int argc, char **argv) {
     dop.y0 = y0 * 1e-3;
     dop.t_end = tend;
     double *delta = malloc(nv * sizeof *delta);
-    size_t done = 0;
-    for (size_t k = 0; k < nv; ++k) {
-      wr_status ls = wr_hunting_logdec_at(sim, V[k], &dop, &delta[k]);
-      if (ls != WR_OK) {
-        delta[k] = NAN;
-        if (ls == WR_EDERAIL || ls == WR_ENOCONV) {
-          fprintf(stderr, "wheelrail: hunting: decay at %.4g km/h: %s\n", V[k] * 3.6,
-                  wr_hunting_sim_last_error(sim)->msg);
-        }
-      }
-      done++;
-      if (cli_progress((void *)"hunting", done, nv)) {
-        rc = EXIT_INTERRUPTED;
-        break;
-      }
+    if (delta == NULL) {
+      rc = cli_failf("hunting: out of memory");
+    }
+    /* the first change from decaying to growing, interpolated (no refining runs) */
+    sweep_ctx sw = {sim, &dop, 0, nv};
+    wr_status lc = WR_OK;
+    if (rc == EXIT_OK && nv >= 2) {
+      lc = wr_logdec_critical(sweep_decay, &sw, V, nv, 0.0, delta, &vc_nl);
+    } else if (rc == EXIT_OK) {
+      lc = sweep_decay(V[0], &delta[0], &sw); /* one speed: no crossing */
     }
     cli_progress_end();
-    /* the first change from decaying to growing, interpolated */
-    for (size_t k = 0; k + 1 < nv && rc == EXIT_OK; ++k) {
-      if (delta[k] > 0.0 && delta[k + 1] <= 0.0) {
-        vc_nl = V[k] + (V[k + 1] - V[k]) * delta[k] / (delta[k] - delta[k + 1]);
-        break;
-      }
+    if (lc == WR_EINTR) {
+      rc = EXIT_INTERRUPTED;
+    } else if (lc != WR_OK && lc != WR_ERANGE) {
+      rc = cli_failf("hunting: nonlinear critical speed: %s", wr_strerror(lc));
     }
-    if (rc == EXIT_OK && nv > 0 && !(delta[0] > 0.0) && isnan(vc_nl)) {
+    if (rc == EXIT_OK && !(delta[0] > 0.0) && isnan(vc_nl)) {
       fprintf(stderr, "wheelrail: hunting: the nonlinear wheelset does not decay at %.4g km/h\n", v0);
     }
     path_join(path, sizeof path, dir, "logdec.csv");
@@ -260,16 +302,20 @@ int cmd_hunting(int argc, char **argv) {
     rows[nrows++].vc = vc_nl;
     /* responses below and above the critical speed */
     double vc = isfinite(vc_nl) ? vc_nl : vc_lin;
-    double vb = isfinite(vc) ? 0.8 * vc : V[0], va = isfinite(vc) ? 1.2 * vc : V[nv - 1];
+    double vb = isfinite(vc) ? RESPONSE_BELOW * vc : V[0];
+    double va = isfinite(vc) ? RESPONSE_ABOVE * vc : V[nv - 1];
     const char *names[2] = {"response_below.csv", "response_above.csv"};
     double vs[2] = {vb, va};
-    size_t cap = (size_t)(tend / 5e-3) + 2;
-    wr_hunting_sample *smp = malloc(cap * sizeof *smp);
+    size_t cap = (size_t)(tend / RESPONSE_DT) + 2;
+    wr_hunting_sample *smp = rc == EXIT_OK ? malloc(cap * sizeof *smp) : NULL;
+    if (rc == EXIT_OK && smp == NULL) {
+      rc = cli_failf("hunting: out of memory");
+    }
     for (int k = 0; k < 2 && rc == EXIT_OK; ++k) {
       double x0[4] = {y0 * 1e-3, 0, 0, 0};
       size_t n = 0;
       if (wr_hunting_sim_init(sim, vs[k], x0) != WR_OK ||
-          wr_hunting_sim_run(sim, tend, 5e-3, smp, cap, &n) != WR_OK) {
+          wr_hunting_sim_run(sim, tend, RESPONSE_DT, smp, cap, &n) != WR_OK) {
         fprintf(stderr, "wheelrail: hunting: response at %.4g km/h: %s\n", vs[k] * 3.6,
                 wr_hunting_sim_last_error(sim)->msg);
       }
@@ -281,15 +327,15 @@ int cmd_hunting(int argc, char **argv) {
     free(smp);
     /* limit cycles above the critical speed */
     if (rc == EXIT_OK && isfinite(vc)) {
-      wr_hunting_cycle cyc[64];
+      wr_hunting_cycle cyc[MAX_CYCLES];
       size_t nc = 0;
       double x0[4] = {y0 * 1e-3, 0, 0, 0};
-      for (size_t k = 0; k < nv && nc < 64; ++k) {
+      for (size_t k = 0; k < nv && nc < MAX_CYCLES; ++k) {
         if (V[k] <= vc) {
           continue;
         }
-        /* forces checked every 2 ms: the flange force's peak in a 5 Hz cycle */
-        wr_status cs = wr_hunting_limit_cycle(sim, V[k], x0, 0.6 * tend, 0.4 * tend, 2e-3, &cyc[nc]);
+        wr_status cs = wr_hunting_limit_cycle(sim, V[k], x0, CYCLE_SETTLE * tend,
+                                              CYCLE_MEASURE * tend, CYCLE_DT, &cyc[nc]);
         if (cs == WR_OK) {
           nc++;
         } else {

@@ -20,6 +20,9 @@
 #include "wheelrail/rolling.h"
 #include "wheelrail/wrforce.h"
 #include "wheelrail/exact.h"
+#include "wheelrail/mbs.h"
+#include "wheelrail/integrate.h"
+#include "wheelrail/analysis.h"
 #include "wheelrail/hunting.h"
 
 #endif
