@@ -22,11 +22,19 @@
 typedef struct wr_afile wr_afile;
 
 /* Open a temporary file for `path`.  On success *fp is the stream to write.
- * Returns WR_EIO (with err naming the path) when the directory is not writable. */
+ * Only a regular file is ever replaced: when `path` is a symbolic link (or a
+ * chain of them) the write goes to the file the link names -- the temporary
+ * is made in that file's directory and the link stays a link -- and when the
+ * path (or the link's target) exists but is not a regular file (a device such
+ * as /dev/null, a FIFO, a directory, a socket) the call refuses with WR_EIO
+ * and a message saying what the path is; nothing is created.  Returns WR_EIO
+ * (with err naming the path) also when the directory is not writable or a
+ * link cannot be followed (a loop), WR_ENOMEM. */
 wr_status wr_afile_open(const char *path, wr_afile **out, FILE **fp, wr_error *err);
 
 /* Flush, close and rename the temporary over the target.  Frees af.  A write
- * error detected here (disk full) removes the temporary and returns WR_EIO. */
+ * error detected here (disk full), or a target that has become a non-regular
+ * file since wr_afile_open, removes the temporary and returns WR_EIO. */
 wr_status wr_afile_commit(wr_afile *af, wr_error *err);
 
 /* Close and remove the temporary; the target is untouched.  Frees af.  NULL is a no-op. */

@@ -16,13 +16,28 @@ wr_status wr_error_set(wr_error *err, wr_status s, const char *file, long line,
 #endif
     ;
 
+/* Longest input line the readers accept [bytes]: far beyond any profile,
+ * table or model line, so that an endless line (/dev/zero, a binary file)
+ * is refused before it fills the memory. */
+#define WR_LINE_MAX ((size_t)1 << 20)
+
+/* Read one line (with its '\n', if any) from fp into *buf (grown, *cap its
+ * size), NUL-terminated, its length in *len (it may contain NUL bytes).
+ * WR_OK (*len = 0 at the end of the file: a line has at least one byte);
+ * WR_ERANGE when the line is longer than max bytes; WR_ENOMEM; WR_EIO on a
+ * read error. */
+wr_status wr_read_line(FILE *fp, char **buf, size_t *cap, size_t max, size_t *len);
+
 /* A line reader that counts lines and strips the newline and a trailing '\r'.
- * Returns the line (owned by the reader) or NULL at end of file. */
+ * Returns the line (owned by the reader) or NULL at end of file or on an
+ * error; status is then WR_OK (end of file) or the error of wr_read_line
+ * (lines longer than WR_LINE_MAX, out of memory, read error). */
 typedef struct wr_linereader {
   FILE *fp;
   char *buf;
   size_t cap;
   long lineno;
+  wr_status status;
 } wr_linereader;
 void wr_linereader_init(wr_linereader *lr, FILE *fp);
 char *wr_linereader_next(wr_linereader *lr);

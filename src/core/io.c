@@ -13,9 +13,91 @@
 
 struct wr_afile {
   FILE *fp;
-  char *path;
+  char *path; /* the file the rename replaces: the target of a symbolic link */
   char *tmp;
+  char *user; /* the path as given, for messages */
 };
+
+/* Largest number of symbolic links followed from an output path (Linux's
+ * MAXSYMLINKS). */
+#define WR_AFILE_MAX_LINKS 40
+
+/* A malloc'd copy of s (NULL when out of memory). */
+static char *dup_str(const char *s) {
+  size_t n = strlen(s) + 1;
+  char *d = malloc(n);
+  return d ? memcpy(d, s, n) : NULL;
+}
+
+/* The file a write to `path` must replace: path itself, or, when path is a
+ * symbolic link (a chain of them), the file the last link names -- which may
+ * not exist yet (a dangling link creates it).  A relative link target is
+ * taken relative to the link's directory.  *out is malloc'd; returns 0, or
+ * -1 with errno set (ELOOP for too many links, ENOMEM). */
+static int resolve_links(const char *path, char **out) {
+  char *cur = dup_str(path);
+  if (cur == NULL) {
+    errno = ENOMEM;
+    return -1;
+  }
+  for (int k = 0; k <= WR_AFILE_MAX_LINKS; ++k) {
+    struct stat ls;
+    if (lstat(cur, &ls) != 0 || !S_ISLNK(ls.st_mode)) {
+      *out = cur; /* not a link (or not there): the target */
+      return 0;
+    }
+    size_t cap = (size_t)(ls.st_size > 0 ? ls.st_size : 255) + 1;
+    char *link = malloc(cap);
+    ssize_t len = link ? readlink(cur, link, cap) : -1;
+    if (len < 0 || (size_t)len >= cap) { /* no memory, or the link changed under us */
+      int e = link == NULL ? ENOMEM : len < 0 ? errno : ELOOP;
+      free(link);
+      free(cur);
+      errno = e;
+      return -1;
+    }
+    link[len] = '\0';
+    const char *slash = strrchr(cur, '/');
+    char *next;
+    if (link[0] == '/' || slash == NULL) {
+      next = link;
+    } else { /* relative to the link's directory */
+      size_t dn = (size_t)(slash - cur) + 1;
+      next = malloc(dn + (size_t)len + 1);
+      if (next != NULL) {
+        memcpy(next, cur, dn);
+        memcpy(next + dn, link, (size_t)len + 1);
+      }
+      free(link);
+    }
+    free(cur);
+    if (next == NULL) {
+      errno = ENOMEM;
+      return -1;
+    }
+    cur = next;
+  }
+  free(cur);
+  errno = ELOOP;
+  return -1;
+}
+
+static void afile_free(wr_afile *af) {
+  free(af->path);
+  free(af->tmp);
+  free(af->user);
+  free(af);
+}
+
+/* Kind of a non-regular file, for the message. */
+static const char *file_type_name(mode_t m) {
+  return S_ISDIR(m)    ? "a directory"
+         : S_ISCHR(m)  ? "a character device"
+         : S_ISBLK(m)  ? "a block device"
+         : S_ISFIFO(m) ? "a FIFO (named pipe)"
+         : S_ISSOCK(m) ? "a socket"
+                       : "not a regular file";
+}
 
 wr_status wr_afile_open(const char *path, wr_afile **out, FILE **fp, wr_error *err) {
   *out = NULL;
@@ -24,22 +106,37 @@ wr_status wr_afile_open(const char *path, wr_afile **out, FILE **fp, wr_error *e
     return wr_error_set(err, WR_EINVAL, NULL, 0, "empty output file name");
   }
   wr_afile *af = calloc(1, sizeof *af);
-  size_t n = strlen(path);
-  if (af == NULL || (af->path = malloc(n + 1)) == NULL || (af->tmp = malloc(n + 16)) == NULL) {
-    if (af != NULL) {
-      free(af->path);
-    }
+  if (af == NULL || (af->user = dup_str(path)) == NULL) {
     free(af);
     return wr_error_set(err, WR_ENOMEM, path, 0, "out of memory");
   }
-  memcpy(af->path, path, n + 1);
-  snprintf(af->tmp, n + 16, "%s.tmp.XXXXXX", path);
+  if (resolve_links(path, &af->path) != 0) {
+    int e = errno;
+    afile_free(af);
+    return wr_error_set(err, e == ENOMEM ? WR_ENOMEM : WR_EIO, path, 0,
+                        "cannot follow the symbolic link: %s", strerror(e));
+  }
+  /* Only a regular file (or nothing) is replaced: renaming over a device
+   * node, a FIFO or a directory would destroy it (as root: /dev/null). */
+  struct stat ts;
+  if (stat(af->path, &ts) == 0 && !S_ISREG(ts.st_mode)) {
+    wr_status s = wr_error_set(err, WR_EIO, path, 0,
+                               "is %s, not a regular file: refusing to replace it "
+                               "(give the path of a file)",
+                               file_type_name(ts.st_mode));
+    afile_free(af);
+    return s;
+  }
+  size_t n = strlen(af->path);
+  if ((af->tmp = malloc(n + 16)) == NULL) {
+    afile_free(af);
+    return wr_error_set(err, WR_ENOMEM, path, 0, "out of memory");
+  }
+  snprintf(af->tmp, n + 16, "%s.tmp.XXXXXX", af->path);
   int fd = mkstemp(af->tmp);
   if (fd < 0) {
     int e = errno;
-    free(af->path);
-    free(af->tmp);
-    free(af);
+    afile_free(af);
     return wr_error_set(err, WR_EIO, path, 0, "cannot create output file: %s", strerror(e));
   }
   /* mkstemp creates 0600; results are ordinary files. */
@@ -50,20 +147,12 @@ wr_status wr_afile_open(const char *path, wr_afile **out, FILE **fp, wr_error *e
   if (af->fp == NULL) {
     close(fd);
     unlink(af->tmp);
-    free(af->path);
-    free(af->tmp);
-    free(af);
+    afile_free(af);
     return wr_error_set(err, WR_EIO, path, 0, "cannot open output file");
   }
   *out = af;
   *fp = af->fp;
   return WR_OK;
-}
-
-static void afile_free(wr_afile *af) {
-  free(af->path);
-  free(af->tmp);
-  free(af);
 }
 
 wr_status wr_afile_commit(wr_afile *af, wr_error *err) {
@@ -79,14 +168,23 @@ wr_status wr_afile_commit(wr_afile *af, wr_error *err) {
   }
   if (bad) {
     unlink(af->tmp);
-    wr_status s = wr_error_set(err, WR_EIO, af->path, 0, "write error (disk full?)");
+    wr_status s = wr_error_set(err, WR_EIO, af->user, 0, "write error (disk full?)");
+    afile_free(af);
+    return s;
+  }
+  struct stat ts; /* the target may have changed since wr_afile_open */
+  if (stat(af->path, &ts) == 0 && !S_ISREG(ts.st_mode)) {
+    unlink(af->tmp);
+    wr_status s = wr_error_set(err, WR_EIO, af->user, 0,
+                               "is %s, not a regular file: refusing to replace it",
+                               file_type_name(ts.st_mode));
     afile_free(af);
     return s;
   }
   if (rename(af->tmp, af->path) != 0) {
     int e = errno;
     unlink(af->tmp);
-    wr_status s = wr_error_set(err, WR_EIO, af->path, 0, "cannot rename output: %s", strerror(e));
+    wr_status s = wr_error_set(err, WR_EIO, af->user, 0, "cannot rename output: %s", strerror(e));
     afile_free(af);
     return s;
   }
@@ -134,16 +232,55 @@ wr_status wr_mkdir_p(const char *path, wr_error *err) {
   return s;
 }
 
+wr_status wr_read_line(FILE *fp, char **buf, size_t *cap, size_t max, size_t *len) {
+  size_t n = 0;
+  int c;
+  *len = 0;
+  while ((c = getc(fp)) != EOF) {
+    if (n + 2 > *cap) {
+      if (n >= max) {
+        return WR_ERANGE; /* the line is longer than max bytes */
+      }
+      size_t ncap = *cap ? 2 * *cap : 256;
+      if (ncap > max + 2) {
+        ncap = max + 2;
+      }
+      char *nb = realloc(*buf, ncap);
+      if (nb == NULL) {
+        return WR_ENOMEM;
+      }
+      *buf = nb;
+      *cap = ncap;
+    }
+    (*buf)[n++] = (char)c;
+    if (c == '\n') {
+      break;
+    }
+  }
+  if (ferror(fp)) {
+    return WR_EIO;
+  }
+  if (n == 0) {
+    return WR_OK; /* end of file: *len = 0 */
+  }
+  (*buf)[n] = '\0';
+  *len = n;
+  return WR_OK;
+}
+
 void wr_linereader_init(wr_linereader *lr, FILE *fp) {
   lr->fp = fp;
   lr->buf = NULL;
   lr->cap = 0;
   lr->lineno = 0;
+  lr->status = WR_OK;
 }
 
 char *wr_linereader_next(wr_linereader *lr) {
-  ssize_t len = getline(&lr->buf, &lr->cap, lr->fp);
-  if (len < 0) {
+  size_t len;
+  wr_status st = wr_read_line(lr->fp, &lr->buf, &lr->cap, WR_LINE_MAX, &len);
+  lr->status = st;
+  if (st != WR_OK || len == 0) {
     return NULL;
   }
   lr->lineno++;

@@ -37,7 +37,8 @@
  *
  * Every file is read line by line with the checks that matter for files from
  * other tools: CRLF endings are accepted, a UTF-8 byte-order mark at the start
- * is skipped, lines of any length are handled (getline), and a NUL byte or a
+ * is skipped, lines up to WR_LINE_MAX bytes are read (a longer one, e.g.
+ * from /dev/zero, is refused before it fills the memory), and a NUL byte or a
  * bare carriage return inside a line is an error.  Every error names the file
  * and, where one applies, the line (wr_error.file, wr_error.line).
  *
@@ -59,6 +60,11 @@
 
 #define WR_PROFILE_DIGITS 10
 
+/* Most points a profile file may hold: measured profiles have hundreds to a
+ * few thousand; a file beyond this is not a profile (or not meant to be
+ * read whole) and is refused before it fills the memory (24 bytes a point). */
+#define WR_PROFILE_MAX_POINTS 1000000
+
 /* ---- growing point list ------------------------------------------------ */
 
 typedef struct pts {
@@ -67,7 +73,11 @@ typedef struct pts {
   size_t n, cap;
 } pts;
 
+/* 0, -1 out of memory, -2 more than WR_PROFILE_MAX_POINTS points */
 static int pts_push(pts *p, double y, double z, long line) {
+  if (p->n >= WR_PROFILE_MAX_POINTS) {
+    return -2;
+  }
   if (p->n == p->cap) {
     size_t cap = p->cap ? 2 * p->cap : 512;
     double *ny = realloc(p->y, cap * sizeof *ny);
@@ -92,6 +102,16 @@ static int pts_push(pts *p, double y, double z, long line) {
   p->line[p->n] = line;
   p->n++;
   return 0;
+}
+
+/* The error of a failed pts_push at line `line`. */
+static wr_status push_error(wr_error *err, const char *path, long line, int r) {
+  if (r == -2) {
+    return wr_error_set(err, WR_ERANGE, path, line,
+                        "more than %d points: not a profile (the readers' limit)",
+                        WR_PROFILE_MAX_POINTS);
+  }
+  return wr_error_set(err, WR_ENOMEM, path, line, "out of memory");
 }
 
 static void pts_free(pts *p) {
@@ -150,18 +170,27 @@ typedef struct rd {
 static wr_status rd_next(rd *r, char **line, wr_error *err) {
   *line = NULL;
   errno = 0;
-  ssize_t len = getline(&r->buf, &r->cap, r->fp);
-  if (len < 0) {
-    if (ferror(r->fp)) {
-      int e = errno;
-      return wr_error_set(err, WR_EIO, r->path, r->lineno + 1, "read error: %s",
-                          e ? strerror(e) : "unknown");
-    }
-    return WR_OK;
+  size_t len;
+  wr_status st = wr_read_line(r->fp, &r->buf, &r->cap, WR_LINE_MAX, &len);
+  if (st == WR_OK && len == 0) {
+    return WR_OK; /* end of file */
+  }
+  if (st == WR_EIO) {
+    int e = errno;
+    return wr_error_set(err, WR_EIO, r->path, r->lineno + 1, "read error: %s",
+                        e ? strerror(e) : "unknown");
+  }
+  if (st == WR_ENOMEM) {
+    return wr_error_set(err, WR_ENOMEM, r->path, r->lineno + 1, "out of memory reading the line");
+  }
+  if (st == WR_ERANGE) {
+    return wr_error_set(err, WR_EPARSE, r->path, r->lineno + 1,
+                        "line longer than %zu bytes: not a profile file (binary data?)",
+                        (size_t)WR_LINE_MAX);
   }
   r->lineno++;
   char *s = r->buf;
-  if (memchr(s, '\0', (size_t)len) != NULL) {
+  if (memchr(s, '\0', len) != NULL) {
     return wr_error_set(err, WR_EPARSE, r->path, r->lineno,
                         "NUL byte in the line: not a text file (binary, or UTF-16?)");
   }
@@ -300,8 +329,9 @@ static wr_status read_plain(rd *r, pts *out, wr_profile_kind *kind, wr_error *er
     if (e != ROW_OK) {
       return row_error(err, r->path, r->lineno, e, t, "two numbers \"y_mm z_mm\"");
     }
-    if (pts_push(out, v[0] * 1e-3, v[1] * 1e-3, r->lineno)) {
-      return wr_error_set(err, WR_ENOMEM, r->path, r->lineno, "out of memory");
+    int pr = pts_push(out, v[0] * 1e-3, v[1] * 1e-3, r->lineno);
+    if (pr != 0) {
+      return push_error(err, r->path, r->lineno, pr);
     }
   }
   return st;
@@ -411,8 +441,9 @@ static wr_status read_simpack(rd *r, pts *out, simpack_flags *f, wr_error *err) 
       if (e != ROW_OK) {
         return row_error(err, r->path, r->lineno, e, t, "\"y z\" or \"y z weight\"");
       }
-      if (pts_push(out, v[0], v[1], r->lineno)) {
-        return wr_error_set(err, WR_ENOMEM, r->path, r->lineno, "out of memory");
+      int pr = pts_push(out, v[0], v[1], r->lineno);
+      if (pr != 0) {
+        return push_error(err, r->path, r->lineno, pr);
       }
       continue;
     }
@@ -599,6 +630,12 @@ static wr_status read_miniprof(rd *r, pts *out, wr_error *err) {
             return wr_error_set(err, WR_EPARSE, r->path, r->lineno,
                                 "bad XYPoints value \"%.60s\" (expected a point count)", v);
           }
+          /* range first: converting a double beyond long is undefined */
+          if (x > WR_PROFILE_MAX_POINTS) {
+            return wr_error_set(err, WR_EPARSE, r->path, r->lineno,
+                                "XYPoints value \"%.60s\" beyond the readers' limit of %d points",
+                                v, WR_PROFILE_MAX_POINTS);
+          }
           xy_points = (long)x;
           xy_line = r->lineno;
         }
@@ -633,8 +670,9 @@ static wr_status read_miniprof(rd *r, pts *out, wr_error *err) {
     if (e != ROW_OK) {
       return row_error(err, r->path, r->lineno, e, t, "two numbers \"X Y\" [mm]");
     }
-    if (pts_push(out, -v[0] * 1e-3, v[1] * 1e-3, r->lineno)) {
-      return wr_error_set(err, WR_ENOMEM, r->path, r->lineno, "out of memory");
+    int pr = pts_push(out, -v[0] * 1e-3, v[1] * 1e-3, r->lineno);
+    if (pr != 0) {
+      return push_error(err, r->path, r->lineno, pr);
     }
   }
   if (st != WR_OK) {

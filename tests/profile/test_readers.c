@@ -479,6 +479,33 @@ static void test_parse_errors(void) {
   read_fails("MiniProf text after the data", write_text("after.ban", buf), WR_EPARSE, 24);
   read_fails("MiniProf bad XYPoints", write_text("xyp.ban", "XYPoints=many\nColumnDef=X,Y\n"),
              WR_EPARSE, 1);
+  /* issue 19 item 3: a count beyond long was converted with (long)x (undefined,
+   * on x86 LONG_MIN, i.e. "no count given") and accepted */
+  strcpy(buf, "XYPoints=1e300\nColumnDef=X,Y\n");
+  arc_lines(buf, sizeof buf, 21, "%.7E\t%.7E\n");
+  read_fails("MiniProf XYPoints=1e300", write_text("xyp300.ban", buf), WR_EPARSE, 1);
+  strcpy(buf, "XYPoints=1e19\nColumnDef=X,Y\n");
+  arc_lines(buf, sizeof buf, 21, "%.7E\t%.7E\n");
+  read_fails("MiniProf XYPoints=1e19 (beyond long)", write_text("xyp19.ban", buf), WR_EPARSE, 1);
+  strcpy(buf, "XYPoints=2e6\nColumnDef=X,Y\n");
+  arc_lines(buf, sizeof buf, 21, "%.7E\t%.7E\n");
+  read_fails("MiniProf XYPoints=2e6 (beyond the readers' point limit)", write_text("xyp2e6.ban", buf),
+             WR_EPARSE, 1);
+  /* issue 19 item 7: an endless line grew memory without bound (then "empty
+   * file"); a file of more points than the readers take */
+  read_fails("/dev/zero (an endless line of NUL bytes)", "/dev/zero", WR_EPARSE, 1);
+  {
+    const char *big = tmp_path("million.txt");
+    FILE *fp = fopen(big, "w");
+    for (long i = 0; fp && i <= 1000000; ++i) {
+      fputs("0 0\n", fp);
+    }
+    if (fp) {
+      fclose(fp);
+    }
+    read_fails("a plain table of 1000001 points (beyond the readers' limit)", big, WR_ERANGE,
+               1000001);
+  }
   read_fails("MiniProf non-zero XOffset", write_text("xoff.ban", "XOffset=1.5\nColumnDef=X,Y\n"),
              WR_EUNSUP, 1);
   read_fails("MiniProf non-zero Tilt", write_text("tilt.ban", "Tilt=0.025\nColumnDef=X,Y\n"),
