@@ -38,8 +38,11 @@ int cli_flag(char **argv, int i, const char *name);
 int cli_number(const char *cmd, const char *opt, const char *s, double *out);
 /* Inclination "1:40", "1/40" or a slope "0.025". */
 int cli_inclination(const char *cmd, const char *s, double *out);
-/* List "1:6" (step 1), "1:0.5:6" or "1,2,3.5". Up to max values. */
-int cli_list(const char *cmd, const char *opt, const char *s, double *out, size_t max, size_t *n);
+/* List "1:6" (step 1), "1:0.5:6" or "1,2,3.5" of any length, into *out
+ * (malloc'd, *n values; the caller frees it).  More than max values is a
+ * usage error naming the option (nothing is cut off); 0 ok, -1 (message
+ * printed) otherwise. */
+int cli_list(const char *cmd, const char *opt, const char *s, double **out, size_t max, size_t *n);
 
 /* A wheel or rail given as a file or a standard name; generated rails get
  * the inclination. */
@@ -65,9 +68,20 @@ extern const char *const cli_geom_usage;
 int cli_progress(void *label, size_t done, size_t total);
 void cli_progress_end(void);
 
-/* Run tools/<script> with the Python that has matplotlib; args NULL-terminated.
- * Returns 0 when the script succeeded. */
+/* Run tools/<script> with the Python that has matplotlib (checked and run
+ * with fork/execvp: no shell); args NULL-terminated.  Returns 0 when the
+ * script succeeded, CLI_PYTHON_INTERRUPTED when SIGINT/SIGTERM came (the
+ * script is stopped: no traceback), -1 otherwise. */
+enum { CLI_PYTHON_INTERRUPTED = -130 };
 int cli_run_python(const char *script, const char *const *args);
+/* Message for an interrupt while plotting ("<done> is complete") and EXIT_INTERRUPTED. */
+int cli_interrupted_plot(const char *done);
+
+/* "dir/name", malloc'd (NULL when out of memory): paths of any length. */
+char *cli_path_join(const char *dir, const char *name);
+/* A new private directory $TMPDIR/<prefix>-XXXXXX (default /tmp), malloc'd;
+ * NULL on failure. */
+char *cli_temp_dir(const char *prefix);
 
 /* Directory of the file path (for temporary side files), in buf. */
 void cli_dirname(const char *path, char *buf, size_t n);

@@ -7,6 +7,56 @@
 
 #include "cli.h"
 
+/* Most amplitudes of one run (a list or from:step:to beyond is refused). */
+#define CONICITY_MAX_AMPLITUDES 100000
+/* Most positions of the delta_r table (2 (amax + margin) / dy). */
+#define CONICITY_MAX_POSITIONS 1000000.0
+/* The table reaches this far beyond the largest amplitude [mm]: room for
+ * asymmetric turning points. */
+#define CONICITY_MARGIN_MM 3.0
+/* The contact search's domain of y [mm] (wheelrail/geometry.h). */
+#define CONICITY_MAX_Y_MM 200.0
+/* Amplitudes per call of wr_conicity between two looks at an interrupt. */
+#define CONICITY_CHUNK 64
+
+/* wr_conicity over the amplitudes in chunks, so that Ctrl-C is seen; the
+ * amplitudes are independent, so the results are those of one call. */
+static wr_status conicity_chunked(wr_conicity_method method, const double *y, const double *dr,
+                                  size_t n, const double *amp, size_t namp, double *tg) {
+  wr_status st = WR_OK;
+  for (size_t k = 0; k < namp && st == WR_OK; k += CONICITY_CHUNK) {
+    size_t m = namp - k < CONICITY_CHUNK ? namp - k : CONICITY_CHUNK;
+    st = wr_conicity(method, y, dr, n, amp + k, m, tg + k);
+    if (st == WR_OK && cli_interrupted) {
+      st = WR_EINTR;
+    }
+  }
+  return st;
+}
+
+/* Write the two-column table (x, y) with the given formats, atomically. */
+static int write_pairs(const char *path, const char *header, const double *x, double xs,
+                       const char *xfmt, const double *y, double ys, const char *yfmt, size_t n) {
+  wr_error err;
+  wr_error_clear(&err);
+  wr_afile *af;
+  FILE *fp;
+  if (wr_afile_open(path, &af, &fp, &err) != WR_OK) {
+    return cli_fail("conicity", &err);
+  }
+  fprintf(fp, "%s\n", header);
+  for (size_t k = 0; k < n; ++k) {
+    fprintf(fp, xfmt, x[k] * xs);
+    fputc(',', fp);
+    fprintf(fp, yfmt, y[k] * ys);
+    fputc('\n', fp);
+  }
+  if (wr_afile_commit(af, &err) != WR_OK) {
+    return cli_fail("conicity", &err);
+  }
+  return EXIT_OK;
+}
+
 static const char usage[] =
     "usage: wheelrail conicity [options] -o FILE.csv\n"
     "\n"
@@ -22,64 +72,75 @@ static const char usage[] =
     "  -o FILE.csv           columns amplitude_mm,tan_gamma_e\n"
     "%s";
 
+static int conicity_run(const cli_geom_args *ga, wr_conicity_method method, double dy,
+                        const double *amp, size_t namp, const char *out, const char *table);
+
 int cmd_conicity(int argc, char **argv) {
   cli_geom_args ga;
   cli_geom_args_default(&ga);
-  double amp[256];
+  static const double amp_default[] = {1, 2, 3, 4, 5, 6};
+  double *amp = NULL;
   size_t namp = 0;
-  for (int k = 1; k <= 6; ++k) {
-    amp[namp++] = k;
-  }
   double dy = 0.01;
   const char *out = NULL, *table = NULL;
   wr_conicity_method method = WR_CONICITY_WAVELENGTH;
-  for (int i = 1; i < argc; ++i) {
+  int rc = -1;
+  for (int i = 1; i < argc && rc < 0; ++i) {
     const char *v;
     int r;
     if (cli_flag(argv, i, "--help") || cli_flag(argv, i, "-h")) {
       printf(usage, cli_geom_usage);
-      return EXIT_OK;
-    }
-    if ((r = cli_geom_option("conicity", argc, argv, &i, &ga))) {
+      rc = EXIT_OK;
+    } else if ((r = cli_geom_option("conicity", argc, argv, &i, &ga))) {
       if (r < 0) {
-        return EXIT_USAGE;
+        rc = EXIT_USAGE;
       }
     } else if ((r = cli_opt(argc, argv, &i, "--amplitudes", &v))) {
-      if (r < 0 || cli_list("conicity", "--amplitudes", v, amp, 256, &namp)) {
-        return EXIT_USAGE;
+      free(amp);
+      if (r < 0 || cli_list("conicity", "--amplitudes", v, &amp, CONICITY_MAX_AMPLITUDES, &namp)) {
+        rc = EXIT_USAGE;
       }
     } else if ((r = cli_opt(argc, argv, &i, "--method", &v))) {
       if (r < 0) {
-        return EXIT_USAGE;
-      }
-      if (strcmp(v, "wavelength") == 0) {
+        rc = EXIT_USAGE;
+      } else if (strcmp(v, "wavelength") == 0) {
         method = WR_CONICITY_WAVELENGTH;
       } else if (strcmp(v, "regression") == 0) {
         method = WR_CONICITY_REGRESSION;
       } else {
-        return cli_usage_error("conicity", "--method: wavelength or regression, not \"%s\"", v);
+        rc = cli_usage_error("conicity", "--method: wavelength or regression, not \"%s\"", v);
       }
     } else if ((r = cli_opt(argc, argv, &i, "--dy", &v))) {
       if (r < 0 || cli_number("conicity", "--dy", v, &dy)) {
-        return EXIT_USAGE;
+        rc = EXIT_USAGE;
       }
     } else if ((r = cli_opt(argc, argv, &i, "--table", &v))) {
       if (r < 0) {
-        return EXIT_USAGE;
+        rc = EXIT_USAGE;
       }
       table = v;
     } else if ((r = cli_opt(argc, argv, &i, "-o", &v)) || (r = cli_opt(argc, argv, &i, "--output", &v))) {
       if (r < 0) {
-        return EXIT_USAGE;
+        rc = EXIT_USAGE;
       }
       out = v;
     } else {
-      return cli_usage_error("conicity", "unknown option or argument \"%s\"", argv[i]);
+      rc = cli_usage_error("conicity", "unknown option or argument \"%s\"", argv[i]);
     }
   }
-  if (out == NULL) {
-    return cli_usage_error("conicity", "missing -o FILE.csv");
+  if (rc < 0 && out == NULL) {
+    rc = cli_usage_error("conicity", "missing -o FILE.csv");
   }
+  if (rc < 0) {
+    rc = conicity_run(&ga, method, dy, amp ? amp : amp_default,
+                      amp ? namp : sizeof amp_default / sizeof amp_default[0], out, table);
+  }
+  free(amp);
+  return rc;
+}
+
+static int conicity_run(const cli_geom_args *ga, wr_conicity_method method, double dy,
+                        const double *amp, size_t namp, const char *out, const char *table) {
   double amax = 0.0;
   for (size_t k = 0; k < namp; ++k) {
     if (!(amp[k] > 0.0)) {
@@ -90,12 +151,23 @@ int cmd_conicity(int argc, char **argv) {
   if (!(dy > 0.0 && dy <= 0.5)) {
     return cli_usage_error("conicity", "--dy must be in (0, 0.5] mm");
   }
-  wr_geom *g = cli_geom_build(&ga);
+  if (!(amax + CONICITY_MARGIN_MM < CONICITY_MAX_Y_MM)) {
+    return cli_usage_error("conicity", "--amplitudes: %g mm is beyond the contact search's "
+                           "domain (|y| < %g mm, less %g mm margin)", amax, CONICITY_MAX_Y_MM,
+                           CONICITY_MARGIN_MM);
+  }
+  double npos = 2.0 * (amax + CONICITY_MARGIN_MM) / dy;
+  if (!(npos <= CONICITY_MAX_POSITIONS)) {
+    return cli_usage_error("conicity", "--dy: %.4g positions of the delta_r table over +-%g mm, "
+                           "at most %.0f (use a larger --dy or smaller --amplitudes)",
+                           npos, amax + CONICITY_MARGIN_MM, CONICITY_MAX_POSITIONS);
+  }
+  wr_geom *g = cli_geom_build(ga);
   if (g == NULL) {
     return EXIT_FAIL;
   }
   /* delta_r table over +-(amax + 3 mm): room for asymmetric turning points */
-  double ymax = (amax + 3.0) * 1e-3;
+  double ymax = (amax + CONICITY_MARGIN_MM) * 1e-3;
   wr_geom_table t;
   wr_status st = wr_geom_table_compute(g, -ymax, ymax, dy * 1e-3, 0.0, cli_progress,
                                        (void *)"conicity", &t);
@@ -103,61 +175,48 @@ int cmd_conicity(int argc, char **argv) {
   wr_geom_free(g);
   if (st != WR_OK) {
     wr_geom_table_free(&t);
-    return st == WR_EINTR ? EXIT_INTERRUPTED : cli_failf("conicity: %s", wr_strerror(st));
-  }
-  double *y = malloc(t.n * sizeof *y), *dr = malloc(t.n * sizeof *dr), *tg = malloc(namp * sizeof *tg);
-  size_t n = 0;
-  for (size_t k = 0; k < t.n; ++k) {
-    if (t.status[k] == WR_OK || t.status[k] == WR_EDGE) {
-      y[n] = t.st[k].y;
-      dr[n] = t.st[k].delta_r;
-      ++n;
+    if (st == WR_EINTR) {
+      fprintf(stderr, "wheelrail: interrupted; nothing written\n");
+      return EXIT_INTERRUPTED;
     }
+    return st == WR_ENOMEM ? cli_failf("conicity: out of memory for the delta_r table (--dy)")
+                           : cli_failf("conicity: %s", wr_strerror(st));
   }
-  double *ampm = malloc(namp * sizeof *ampm);
-  for (size_t k = 0; k < namp; ++k) {
-    ampm[k] = amp[k] * 1e-3;
-  }
+  double *y = malloc(t.n * sizeof *y), *dr = malloc(t.n * sizeof *dr);
+  double *tg = malloc(namp * sizeof *tg), *ampm = malloc(namp * sizeof *ampm);
   int rc = EXIT_OK;
-  wr_error err;
-  wr_error_clear(&err);
-  if (n < t.n) {
-    fprintf(stderr, "wheelrail: conicity: %zu of %zu positions had no valid contact\n", t.n - n, t.n);
-  }
-  st = wr_conicity(method, y, dr, n, ampm, namp, tg);
-  if (st != WR_OK) {
-    rc = cli_failf("conicity: %s%s", wr_strerror(st),
-                   st == WR_ERANGE ? " (amplitude beyond the delta_r table: flange climbing?)" : "");
+  size_t n = 0;
+  if (y == NULL || dr == NULL || tg == NULL || ampm == NULL) {
+    rc = cli_failf("conicity: out of memory");
+  } else {
+    for (size_t k = 0; k < t.n; ++k) {
+      if (t.status[k] == WR_OK || t.status[k] == WR_EDGE) {
+        y[n] = t.st[k].y;
+        dr[n] = t.st[k].delta_r;
+        ++n;
+      }
+    }
+    for (size_t k = 0; k < namp; ++k) {
+      ampm[k] = amp[k] * 1e-3;
+    }
+    if (n < t.n) {
+      fprintf(stderr, "wheelrail: conicity: %zu of %zu positions had no valid contact\n", t.n - n,
+              t.n);
+    }
+    st = conicity_chunked(method, y, dr, n, ampm, namp, tg);
+    if (st == WR_EINTR) {
+      fprintf(stderr, "wheelrail: interrupted; nothing written\n");
+      rc = EXIT_INTERRUPTED;
+    } else if (st != WR_OK) {
+      rc = cli_failf("conicity: %s%s", wr_strerror(st),
+                     st == WR_ERANGE ? " (amplitude beyond the delta_r table: flange climbing?)" : "");
+    }
   }
   if (rc == EXIT_OK && table) {
-    wr_afile *af;
-    FILE *fp;
-    if (wr_afile_open(table, &af, &fp, &err) != WR_OK) {
-      rc = cli_fail("conicity", &err);
-    } else {
-      fprintf(fp, "y_mm,delta_r_mm\n");
-      for (size_t k = 0; k < n; ++k) {
-        fprintf(fp, "%.9g,%.9g\n", y[k] * 1e3, dr[k] * 1e3);
-      }
-      if (wr_afile_commit(af, &err) != WR_OK) {
-        rc = cli_fail("conicity", &err);
-      }
-    }
+    rc = write_pairs(table, "y_mm,delta_r_mm", y, 1e3, "%.9g", dr, 1e3, "%.9g", n);
   }
   if (rc == EXIT_OK) {
-    wr_afile *af;
-    FILE *fp;
-    if (wr_afile_open(out, &af, &fp, &err) != WR_OK) {
-      rc = cli_fail("conicity", &err);
-    } else {
-      fprintf(fp, "amplitude_mm,tan_gamma_e\n");
-      for (size_t k = 0; k < namp; ++k) {
-        fprintf(fp, "%.9g,%.6f\n", amp[k], tg[k]);
-      }
-      if (wr_afile_commit(af, &err) != WR_OK) {
-        rc = cli_fail("conicity", &err);
-      }
-    }
+    rc = write_pairs(out, "amplitude_mm,tan_gamma_e", amp, 1.0, "%.9g", tg, 1.0, "%.6f", namp);
   }
   free(y);
   free(dr);

@@ -8,6 +8,16 @@
 
 #include "cli.h"
 
+/* The domain of wr_geom_solve (wheelrail/geometry.h: WR_EDOM outside it). */
+#define GEOM_MAX_Y_MM 200.0
+#define GEOM_MAX_YAW_MRAD 300.0
+/* Most positions of one table: the CSV is streamed, but 1e6 positions are
+ * already ~0.5 GB of rows and minutes of solving; beyond is a mistake of
+ * --step (1e7 positions used to ask for 20 GB of memory). */
+#define GEOM_MAX_POSITIONS 1000000.0
+/* Failed positions named one by one on stderr before the count. */
+#define GEOM_FAILURES_SHOWN 5
+
 static const char usage[] =
     "usage: wheelrail geometry [options] --y-from MM --y-to MM --step MM -o FILE.csv\n"
     "\n"
@@ -20,6 +30,102 @@ static const char usage[] =
     "  --plot FILE.png       the plot (default: FILE.png next to the table)\n"
     "  --no-plot             no plot\n"
     "%s";
+
+/* Solve the n positions y_from + i step at yaw [m, rad] and stream their
+ * rows into the table `out` (atomic; nothing is kept in memory), counting
+ * the positions without a valid contact (*bad, the first status in
+ * *first_bad; the first few named on stderr).  EXIT_OK, EXIT_FAIL (message
+ * printed) or EXIT_INTERRUPTED (nothing written). */
+static int cli_geom_stream(wr_geom *g, double y_from, double step, double yaw, size_t n,
+                           const char *out, size_t *bad, wr_status *first_bad, wr_error *err) {
+  wr_afile *af;
+  FILE *fp;
+  if (wr_afile_open(out, &af, &fp, err) != WR_OK) {
+    return cli_fail("geometry", err);
+  }
+  wr_geom_csv_header(fp);
+  fputc('\n', fp);
+  for (size_t i = 0; i < n; ++i) {
+    double y = y_from + (double)i * step; /* as wr_geom_table_compute */
+    wr_geom_state st;
+    wr_status s = wr_geom_solve(g, y, yaw, &st);
+    wr_geom_csv_rows(fp, &st, s);
+    if (s != WR_OK) {
+      if ((*bad)++ == 0) {
+        *first_bad = s;
+      }
+      if (*bad <= GEOM_FAILURES_SHOWN) {
+        fprintf(stderr, "wheelrail: geometry: y = %.4g mm: %s\n", y * 1e3, wr_strerror(s));
+      }
+    }
+    if (cli_progress((void *)"geometry", i + 1, n)) {
+      cli_progress_end();
+      wr_afile_abort(af);
+      fprintf(stderr, "wheelrail: interrupted; nothing written\n");
+      return EXIT_INTERRUPTED;
+    }
+  }
+  cli_progress_end();
+  if (wr_afile_commit(af, err) != WR_OK) {
+    return cli_fail("geometry", err);
+  }
+  return EXIT_OK;
+}
+
+/* The PNG of the table `out` (default: out with .png), from the placed
+ * profiles written into a temporary directory that is removed afterwards. */
+static int geometry_plot(wr_geom *g, const char *out, const char *plot) {
+  char *png = NULL;
+  if (plot == NULL) {
+    size_t n = strlen(out);
+    const char *dot = strrchr(out, '.'), *slash = strrchr(out, '/');
+    if (dot != NULL && (slash == NULL || dot > slash)) {
+      n = (size_t)(dot - out);
+    }
+    png = malloc(n + 5);
+    if (png == NULL) {
+      return cli_failf("geometry: out of memory");
+    }
+    memcpy(png, out, n);
+    memcpy(png + n, ".png", 5);
+    plot = png;
+  }
+  int rc = EXIT_OK;
+  char *dir = cli_temp_dir("wheelrail-plot");
+  if (dir == NULL) {
+    rc = cli_failf("geometry: cannot create a temporary directory for the plot");
+  } else {
+    char *wf = cli_path_join(dir, "wheel.txt"), *rf = cli_path_join(dir, "rail.txt");
+    wr_error err;
+    wr_error_clear(&err);
+    if (wf == NULL || rf == NULL) {
+      rc = cli_failf("geometry: out of memory");
+    } else if (wr_profile_write(wr_geom_wheel(g, WR_RIGHT), wf, &err) != WR_OK ||
+               wr_profile_write(wr_geom_rail(g, WR_RIGHT), rf, &err) != WR_OK) {
+      rc = cli_fail("geometry plot", &err);
+    } else {
+      const char *args[] = {out, wf, rf, plot, NULL};
+      int pr = cli_run_python("plot_geometry.py", args);
+      if (pr == CLI_PYTHON_INTERRUPTED) {
+        rc = cli_interrupted_plot("the table");
+      } else if (pr != 0) {
+        rc = cli_failf("geometry: the plot %s was not made (the table %s is complete)", plot, out);
+      }
+    }
+    if (wf) {
+      unlink(wf);
+    }
+    if (rf) {
+      unlink(rf);
+    }
+    rmdir(dir);
+    free(wf);
+    free(rf);
+    free(dir);
+  }
+  free(png);
+  return rc;
+}
 
 int cmd_geometry(int argc, char **argv) {
   cli_geom_args ga;
@@ -76,6 +182,20 @@ int cmd_geometry(int argc, char **argv) {
   if (!(step > 0.0) || y_to < y_from) {
     return cli_usage_error("geometry", "need --step > 0 and --y-to >= --y-from");
   }
+  if (!(fabs(y_from) < GEOM_MAX_Y_MM && fabs(y_to) < GEOM_MAX_Y_MM)) {
+    return cli_usage_error("geometry", "--y-from, --y-to: |y| must be below %g mm (the contact "
+                           "search's domain; the flanges touch within about 10 mm)", GEOM_MAX_Y_MM);
+  }
+  if (!(fabs(yaw) < GEOM_MAX_YAW_MRAD)) {
+    return cli_usage_error("geometry", "--yaw: |yaw| must be below %g mrad (the contact search's "
+                           "domain)", GEOM_MAX_YAW_MRAD);
+  }
+  /* the count of wr_geom_table_compute, in metres like it */
+  double count = floor((y_to * 1e-3 - y_from * 1e-3) / (step * 1e-3) * (1.0 + 1e-12) + 1e-6) + 1.0;
+  if (!(count <= GEOM_MAX_POSITIONS)) {
+    return cli_usage_error("geometry", "--step: %.4g positions from --y-from to --y-to, at most "
+                           "%.0f (use a larger --step)", count, GEOM_MAX_POSITIONS);
+  }
   if (out == NULL) {
     return cli_usage_error("geometry", "missing -o FILE.csv");
   }
@@ -83,72 +203,28 @@ int cmd_geometry(int argc, char **argv) {
   if (g == NULL) {
     return EXIT_FAIL;
   }
-  wr_geom_table t;
-  wr_status st = wr_geom_table_compute(g, y_from * 1e-3, y_to * 1e-3, step * 1e-3, yaw * 1e-3,
-                                       cli_progress, (void *)"geometry", &t);
-  cli_progress_end();
+  size_t n = (size_t)count, bad = 0;
+  wr_status first_bad = WR_OK;
   wr_error err;
   wr_error_clear(&err);
-  if (st != WR_OK) {
-    wr_geom_table_free(&t);
+  int rc = cli_geom_stream(g, y_from * 1e-3, step * 1e-3, yaw * 1e-3, n, out, &bad, &first_bad,
+                           &err);
+  if (rc != EXIT_OK) {
     wr_geom_free(g);
-    if (st == WR_EINTR) {
-      fprintf(stderr, "wheelrail: interrupted; nothing written\n");
-      return EXIT_INTERRUPTED;
-    }
-    return cli_failf("geometry: %s", wr_strerror(st));
+    return rc;
   }
-  size_t bad = 0;
-  for (size_t k = 0; k < t.n; ++k) {
-    if (t.status[k] != WR_OK) {
-      if (bad++ < 5) {
-        fprintf(stderr, "wheelrail: geometry: y = %.4g mm: %s\n", t.st[k].y * 1e3,
-                wr_strerror(t.status[k]));
-      }
-    }
+  if (bad == n) {
+    wr_geom_free(g);
+    return cli_failf("geometry: none of the %zu position(s) has a valid contact (first: %s); "
+                     "the table %s has their status", n, wr_strerror(first_bad), out);
   }
-  st = wr_geom_table_write_csv(&t, out, &err);
-  wr_geom_table_free(&t);
-  int rc = EXIT_OK;
-  if (st != WR_OK) {
-    rc = cli_fail("geometry", &err);
-  } else if (!no_plot) {
-    char png[1024], dir[1024];
-    if (plot == NULL) {
-      snprintf(png, sizeof png, "%s", out);
-      char *dot = strrchr(png, '.');
-      char *slash = strrchr(png, '/');
-      if (dot && (!slash || dot > slash)) {
-        *dot = '\0';
-      }
-      strncat(png, ".png", sizeof png - strlen(png) - 1);
-      plot = png;
-    }
-    /* the placed profiles for the plot, in a temporary directory */
-    snprintf(dir, sizeof dir, "%s/wheelrail-plot-XXXXXX", getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp");
-    if (mkdtemp(dir) == NULL) {
-      rc = cli_failf("geometry: cannot create a temporary directory for the plot");
-    } else {
-      char wf[1100], rf[1100];
-      snprintf(wf, sizeof wf, "%s/wheel.txt", dir);
-      snprintf(rf, sizeof rf, "%s/rail.txt", dir);
-      if (wr_profile_write(wr_geom_wheel(g, WR_RIGHT), wf, &err) != WR_OK ||
-          wr_profile_write(wr_geom_rail(g, WR_RIGHT), rf, &err) != WR_OK) {
-        rc = cli_fail("geometry plot", &err);
-      } else {
-        const char *args[] = {out, wf, rf, plot, NULL};
-        if (cli_run_python("plot_geometry.py", args) != 0) {
-          rc = cli_failf("geometry: the plot %s was not made (the table %s is complete)", plot, out);
-        }
-      }
-      unlink(wf);
-      unlink(rf);
-      rmdir(dir);
-    }
+  if (!no_plot) {
+    rc = geometry_plot(g, out, plot);
   }
   wr_geom_free(g);
   if (rc == EXIT_OK && bad) {
-    fprintf(stderr, "wheelrail: geometry: %zu position(s) without a valid contact (status column)\n", bad);
+    fprintf(stderr, "wheelrail: geometry: %zu of %zu position(s) without a valid contact (status "
+                    "column)\n", bad, n);
   }
   return rc;
 }

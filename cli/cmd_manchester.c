@@ -36,6 +36,17 @@ static const char usage[] =
     "  -o DIR             output directory (default ./manchester): <case>_<model>.csv,\n"
     "                     <case>_<model>_patches.csv, report.md and the plots\n";
 
+/* A copy of a list option to cut into tokens (any length); NULL with a message. */
+static char *strdup_or_fail(const char *v) {
+  size_t n = strlen(v) + 1;
+  char *b = malloc(n);
+  if (b == NULL) {
+    cli_failf("manchester: out of memory");
+    return NULL;
+  }
+  return memcpy(b, v, n);
+}
+
 static int parse_models(const char *v, unsigned *mask) {
   if (strcmp(v, "all") == 0) {
     *mask = (1u << WR_NORMAL_HERTZ) | (1u << WR_NORMAL_MULTI_HERTZ) |
@@ -43,18 +54,22 @@ static int parse_models(const char *v, unsigned *mask) {
             (1u << WR_NORMAL_EXACT);
     return 0;
   }
-  char buf[256];
-  snprintf(buf, sizeof buf, "%s", v);
+  char *buf = strdup_or_fail(v);
+  if (buf == NULL) {
+    return -1;
+  }
   *mask = 0;
   for (char *t = strtok(buf, ","); t; t = strtok(NULL, ",")) {
     wr_normal_model m;
     if (wr_normal_model_parse(t, &m) != WR_OK) {
       cli_usage_error("manchester", "--normal: unknown model \"%s\" (hertz, multi-hertz, "
                                     "semi-hertz, kik-piotrowski, exact, all)", t);
+      free(buf);
       return -1;
     }
     *mask |= 1u << m;
   }
+  free(buf);
   return 0;
 }
 
@@ -66,18 +81,22 @@ static int parse_tangential(const char *v, unsigned *mask) {
     }
     return 0;
   }
-  char buf[256];
-  snprintf(buf, sizeof buf, "%s", v);
+  char *buf = strdup_or_fail(v);
+  if (buf == NULL) {
+    return -1;
+  }
   *mask = 0;
   for (char *t = strtok(buf, ","); t; t = strtok(NULL, ",")) {
     wr_creep_model m;
     if (wr_creep_model_parse(t, &m) != WR_OK) {
       cli_usage_error("manchester", "--tangential: unknown model \"%s\" (linear, johnson-vermeulen, "
                                     "shen-hedrick-elkins, polach, fastsim, table, exact, all)", t);
+      free(buf);
       return -1;
     }
     *mask |= 1u << m;
   }
+  free(buf);
   return 0;
 }
 
@@ -93,6 +112,19 @@ static int parse_count(const char *opt, const char *v, int *out) {
   }
   *out = (int)x;
   return 0;
+}
+
+/* The combinations with failed positions, one line each on stderr; returns
+ * how many solved no position at all. */
+static int report_failures(const wr_mb_summary *sum) {
+  int empty = 0;
+  for (int i = 0; i < sum->nfailed; ++i) {
+    const wr_mb_failure *f = &sum->failed[i];
+    fprintf(stderr, "wheelrail: manchester: %s: %d of %d positions failed (first: %s)\n", f->name,
+            f->failed, WR_MB_NPOS, wr_strerror(f->status));
+    empty += f->failed == WR_MB_NPOS;
+  }
+  return empty;
 }
 
 int cmd_manchester(int argc, char **argv) {
@@ -212,23 +244,36 @@ int cmd_manchester(int argc, char **argv) {
   mo.tr = ga.tr;
   mo.wheel_name = ga.wheel;
   mo.rail_name = ga.rail;
+  static wr_mb_summary sum; /* large: not on the stack */
+  mo.summary = &sum;
   wr_status st = wr_mb_run(w, r, &mo, dir, cli_progress, (void *)"manchester", &err);
   cli_progress_end();
   wr_profile_free(w);
   wr_profile_free(r);
   if (st != WR_OK) {
     if (st == WR_EINTR) {
-      fprintf(stderr, "wheelrail: interrupted; the unfinished outputs were not written\n");
+      fprintf(stderr, "wheelrail: interrupted; the finished combinations are in %s/, the "
+                      "unfinished outputs and report.md were not written\n", dir);
       return EXIT_INTERRUPTED;
     }
     return cli_fail("manchester", &err);
   }
+  int empty = report_failures(&sum);
   if (!no_plot) {
     const char *args[] = {dir, NULL};
-    if (cli_run_python("plot_manchester.py", args) != 0) {
-      return cli_failf("manchester: the plots were not made (the tables and report in %s are complete)", dir);
+    int pr = cli_run_python("plot_manchester.py", args);
+    if (pr != 0) {
+      return pr == CLI_PYTHON_INTERRUPTED
+                 ? cli_interrupted_plot(dir)
+                 : cli_failf("manchester: the plots were not made (the tables and report in %s "
+                             "are complete)", dir);
     }
   }
   printf("wheelrail: Manchester benchmark written to %s/ (report.md)\n", dir);
+  if (empty) {
+    return cli_failf("manchester: %d of %d combination(s) solved no position (see above and "
+                     "the status columns): nothing of them is a result",
+                     empty, sum.combinations);
+  }
   return EXIT_OK;
 }

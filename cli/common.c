@@ -1,6 +1,7 @@
 /* common.c -- option parsing, profile loading, errors, progress, interrupts
  * and the plotting scripts for the wheelrail command (cli.h). */
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -123,10 +124,17 @@ int cli_inclination(const char *cmd, const char *s, double *out) {
   return cli_number(cmd, "--inclination", s, out);
 }
 
-int cli_list(const char *cmd, const char *opt, const char *s, double *out, size_t max, size_t *n) {
+int cli_list(const char *cmd, const char *opt, const char *s, double **out, size_t max, size_t *n) {
   *n = 0;
-  char buf[512];
-  snprintf(buf, sizeof buf, "%s", s);
+  *out = NULL;
+  size_t len = strlen(s);
+  char *buf = malloc(len + 1);
+  if (buf == NULL) {
+    cli_failf("%s: out of memory", cmd);
+    return -1;
+  }
+  memcpy(buf, s, len + 1);
+  int rc = -1;
   if (strchr(buf, ':')) {
     double v[3];
     int k = 0;
@@ -135,31 +143,63 @@ int cli_list(const char *cmd, const char *opt, const char *s, double *out, size_
         if (k >= 3) {
           cli_usage_error(cmd, "%s: \"%s\" is not from:to or from:step:to", opt, s);
         }
-        return -1;
+        goto done;
       }
       ++k;
     }
     double a = v[0], step = k == 3 ? v[1] : 1.0, b = k == 3 ? v[2] : v[1];
     if (k < 2 || !(step > 0.0) || b < a) {
       cli_usage_error(cmd, "%s: \"%s\" is not from:to or from:step:to", opt, s);
-      return -1;
+      goto done;
     }
-    for (double x = a; x <= b + 1e-9 * step && *n < max; x += step) {
-      out[(*n)++] = x;
+    double count = floor((b - a) / step + 1e-9) + 1.0;
+    if (!(count <= (double)max)) {
+      cli_usage_error(cmd, "%s: \"%s\" gives %.4g values, at most %zu", opt, s, count, max);
+      goto done;
     }
-    return 0;
+    *out = malloc(((size_t)count + 1) * sizeof **out);
+    if (*out == NULL) {
+      cli_failf("%s: out of memory", cmd);
+      goto done;
+    }
+    for (double x = a; x <= b + 1e-9 * step && *n < (size_t)count + 1; x += step) {
+      (*out)[(*n)++] = x;
+    }
+    rc = 0;
+    goto done;
+  }
+  size_t cap = 1;
+  for (const char *c = s; *c; ++c) {
+    cap += *c == ',';
+  }
+  if (cap > max) {
+    cli_usage_error(cmd, "%s: %zu values, at most %zu", opt, cap, max);
+    goto done;
+  }
+  *out = malloc(cap * sizeof **out);
+  if (*out == NULL) {
+    cli_failf("%s: out of memory", cmd);
+    goto done;
   }
   for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
-    if (*n >= max) {
-      cli_usage_error(cmd, "%s: more than %zu values", opt, max);
-      return -1;
-    }
-    if (cli_number(cmd, opt, tok, &out[*n])) {
-      return -1;
+    if (cli_number(cmd, opt, tok, &(*out)[*n])) {
+      goto done;
     }
     (*n)++;
   }
-  return *n ? 0 : (cli_usage_error(cmd, "%s: empty list", opt), -1);
+  if (*n == 0) {
+    cli_usage_error(cmd, "%s: empty list", opt);
+    goto done;
+  }
+  rc = 0;
+done:
+  free(buf);
+  if (rc != 0) {
+    free(*out);
+    *out = NULL;
+    *n = 0;
+  }
+  return rc;
 }
 
 wr_status cli_load_profile(const char *spec, wr_profile_kind kind, double inclination,
@@ -279,9 +319,13 @@ done:
 }
 
 static int progress_shown = 0;
+static int progress_tty = -1; /* stderr is a terminal: asked once (the timing loops call often) */
 
 int cli_progress(void *label, size_t done, size_t total) {
-  if (isatty(STDERR_FILENO) && (done == total || done % 16 == 0)) {
+  if (progress_tty < 0) {
+    progress_tty = isatty(STDERR_FILENO);
+  }
+  if (progress_tty && (done == total || done % 16 == 0)) {
     fprintf(stderr, "\r%s %zu/%zu", (const char *)label, done, total);
     progress_shown = 1;
   }
@@ -295,19 +339,97 @@ void cli_progress_end(void) {
   }
 }
 
+/* Most arguments a plotting script is given (callers pass a handful). */
+#define CLI_PYTHON_MAX_ARGS 60
+
+/* Run argv[0] (searched on PATH, no shell) with argv; stdout and stderr to
+ * /dev/null when quiet.  When SIGINT or SIGTERM reaches this process while
+ * it waits, the child gets SIGTERM (a Ctrl-C at the terminal reaches it
+ * too); a child that then exits with EXIT_INTERRUPTED or by the signal gives
+ * CLI_PYTHON_INTERRUPTED.  Else 0 when it exited 0, -1 otherwise. */
+static int run_child(const char *const *argv, int quiet) {
+  if (cli_interrupted) {
+    return CLI_PYTHON_INTERRUPTED;
+  }
+  fflush(NULL);
+  pid_t pid = fork();
+  if (pid < 0) {
+    return -1;
+  }
+  if (pid == 0) {
+    if (quiet) {
+      int fd = open("/dev/null", O_WRONLY);
+      if (fd >= 0) {
+        dup2(fd, STDOUT_FILENO);
+        dup2(fd, STDERR_FILENO);
+        close(fd);
+      }
+    }
+    execvp(argv[0], (char *const *)argv);
+    _exit(127);
+  }
+  int status = 0, stopped = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) {
+      return -1;
+    }
+    if (cli_interrupted && !stopped) {
+      kill(pid, SIGTERM); /* our own child, by its id */
+      stopped = 1;
+    }
+  }
+  int by_signal = WIFSIGNALED(status) && (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM);
+  if (cli_interrupted || by_signal || (WIFEXITED(status) && WEXITSTATUS(status) == EXIT_INTERRUPTED)) {
+    return CLI_PYTHON_INTERRUPTED;
+  }
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? 0 : -1;
+}
+
+/* How the scripts are started: python3 -c BOOT script args.  BOOT runs the
+ * script as __main__ with its own directory first on sys.path (as
+ * "python3 script" does; not the current directory, which -c would put
+ * there), turns SIGTERM into KeyboardInterrupt and ends a KeyboardInterrupt
+ * (Ctrl-C) with exit code 130 and no traceback, after the script's own
+ * clean-up (tools/wrplot.py removes its temporary PNG). */
+static const char py_boot[] =
+    "import os, runpy, signal, sys\n"
+    "def _term(signum, frame):\n"
+    "    raise KeyboardInterrupt\n"
+    "signal.signal(signal.SIGTERM, _term)\n"
+    "sys.argv = sys.argv[1:]\n"
+    "sys.path[0] = os.path.dirname(os.path.abspath(sys.argv[0]))\n"
+    "try:\n"
+    "    runpy.run_path(sys.argv[0], run_name='__main__')\n"
+    "except KeyboardInterrupt:\n"
+    "    sys.exit(130)\n";
+
 static int python_ok(const char *py) {
-  char cmd[1024];
-  snprintf(cmd, sizeof cmd, "'%s' -c 'import matplotlib, numpy' >/dev/null 2>&1", py);
-  return system(cmd) == 0;
+  const char *argv[] = {py, "-c", "import matplotlib, numpy", NULL};
+  return run_child(argv, 1);
+}
+
+char *cli_path_join(const char *dir, const char *name) {
+  size_t n = strlen(dir) + strlen(name) + 2;
+  char *p = malloc(n);
+  if (p != NULL) {
+    snprintf(p, n, "%s/%s", dir, name);
+  }
+  return p;
 }
 
 int cli_run_python(const char *script, const char *const *args) {
   const char *py = getenv("WHEELRAIL_PYTHON");
-  const char *cands[] = {py, "/usr/bin/python3", "python3"};
+  const char *cands[] = {py && py[0] ? py : NULL, "/usr/bin/python3", "python3"};
   const char *use = NULL;
   for (size_t k = 0; k < 3 && !use; ++k) {
-    if (cands[k] && python_ok(cands[k])) {
-      use = cands[k];
+    if (cands[k]) {
+      int r = python_ok(cands[k]);
+      if (r == CLI_PYTHON_INTERRUPTED) {
+        return r;
+      }
+      if (r == 0) {
+        use = cands[k];
+      }
     }
   }
   if (use == NULL) {
@@ -319,31 +441,52 @@ int cli_run_python(const char *script, const char *const *args) {
   if (dir == NULL) {
     dir = WR_TOOLS_DIR;
   }
-  char path[1024];
-  snprintf(path, sizeof path, "%s/%s", dir, script);
-  const char *argv[64];
+  const char *argv[CLI_PYTHON_MAX_ARGS + 5];
   int n = 0;
   argv[n++] = use;
+  argv[n++] = "-c";
+  argv[n++] = py_boot;
+  char *path = cli_path_join(dir, script);
+  if (path == NULL) {
+    return -1;
+  }
   argv[n++] = path;
-  for (int k = 0; args[k] && n < 63; ++k) {
+  for (int k = 0; args[k]; ++k) {
+    if (k >= CLI_PYTHON_MAX_ARGS) {
+      fprintf(stderr, "wheelrail: too many arguments for %s\n", script);
+      free(path);
+      return -1;
+    }
     argv[n++] = args[k];
   }
   argv[n] = NULL;
-  pid_t pid = fork();
-  if (pid < 0) {
-    return -1;
+  int r = run_child(argv, 0);
+  free(path);
+  return r;
+}
+
+char *cli_temp_dir(const char *prefix) {
+  const char *tmp = getenv("TMPDIR");
+  if (tmp == NULL || tmp[0] == '\0') {
+    tmp = "/tmp";
   }
-  if (pid == 0) {
-    execvp(use, (char *const *)argv);
-    _exit(127);
+  size_t n = strlen(tmp) + strlen(prefix) + 9;
+  char *dir = malloc(n);
+  if (dir == NULL) {
+    return NULL;
   }
-  int status;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) {
-      return -1;
-    }
+  snprintf(dir, n, "%s/%s-XXXXXX", tmp, prefix);
+  if (mkdtemp(dir) == NULL) {
+    free(dir);
+    return NULL;
   }
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? 0 : -1;
+  return dir;
+}
+
+int cli_interrupted_plot(const char *done) {
+  fprintf(stderr, "wheelrail: interrupted while plotting; %s %s complete, the plots are not\n",
+          done, strchr(done, ' ') ? "are" : "is");
+  return EXIT_INTERRUPTED;
 }
 
 void cli_dirname(const char *path, char *buf, size_t n) {

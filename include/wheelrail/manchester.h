@@ -45,6 +45,26 @@ wr_status wr_mb_case_parse(const char *name, wr_mb_case *c);
 void wr_mb_position(wr_mb_case c, int k, double *y, double *yaw);
 #define WR_MB_NPOS 21
 
+/* Most combinations of a run: A-1 x 5 normal models + A-2 x 5 x 7 tangential
+ * (two sub-cases each). */
+#define WR_MB_MAX_COMBINATIONS (2 * 5 + 2 * 5 * 7)
+
+/* A combination in which positions failed (their load or creep solve
+ * returned an error: see the status columns of its CSV). */
+typedef struct wr_mb_failure {
+  char name[160];   /* the file name base, e.g. "A1.1_exact", "A2.1_hertz_fastsim" */
+  int failed;       /* positions that failed, of WR_MB_NPOS */
+  wr_status status; /* the first failure's status */
+} wr_mb_failure;
+
+/* What a run could not solve (filled by wr_mb_run when wr_mb_options.summary
+ * is set; also on WR_EINTR, for what was done). */
+typedef struct wr_mb_summary {
+  int combinations;                              /* combinations solved */
+  int nfailed;                                   /* entries of failed[] */
+  wr_mb_failure failed[WR_MB_MAX_COMBINATIONS];  /* in the order of the run */
+} wr_mb_summary;
+
 typedef struct wr_mb_options {
   unsigned cases;        /* bit (1 << wr_mb_case) per sub-case; default all four */
   unsigned normal;       /* bit (1 << wr_normal_model) per model; default all: hertz,
@@ -65,6 +85,7 @@ typedef struct wr_mb_options {
   wr_wheelset_params ws;              /* default: the benchmark's */
   wr_track_params tr;                 /* default: the benchmark's */
   const char *wheel_name, *rail_name; /* for the report */
+  wr_mb_summary *summary;             /* optional output (default NULL): failed positions */
 } wr_mb_options;
 
 void wr_mb_options_default(wr_mb_options *o);

@@ -42,7 +42,8 @@ const char *wr_strerror(wr_status s);
 static inline int wr_is_error(wr_status s) { return s < 0; }
 
 /* Where and why: filled by readers and validators.  file may be "" when the
- * data did not come from a file, line is 0 when no line applies. */
+ * data did not come from a file, line is 0 when no line applies.  A file
+ * name or message longer than its field is cut and ends in "...". */
 typedef struct wr_error {
   wr_status status;
   char file[512];

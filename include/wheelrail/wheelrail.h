@@ -5,6 +5,7 @@
 
 #include "wheelrail/status.h"
 #include "wheelrail/io.h"
+#include "wheelrail/csv.h"
 #include "wheelrail/profile.h"
 #include "wheelrail/contact.h"
 #include "wheelrail/hertz.h"

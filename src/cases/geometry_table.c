@@ -1,11 +1,12 @@
 /* geometry_table.c -- contact geometry over a range of wheelset positions, and
- * its CSV form (wheelrail/tables.h).  The sweep runs in order of y so that each
+ * its CSV form (wheelrail/tables.h; text fields through wheelrail/csv.h).  The sweep runs in order of y so that each
  * solve starts from the previous one (the geometry's warm start). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 
 #include "core/internal.h"
+#include "wheelrail/csv.h"
 #include "wheelrail/io.h"
 #include "wheelrail/tables.h"
 
@@ -81,10 +82,12 @@ void wr_geom_csv_rows(FILE *fp, const wr_geom_state *st, wr_status status) {
   for (int k = 0; k < 2; ++k) {
     for (int j = 0; j < st->n[k]; ++j) {
       const wr_contact_point *c = &st->c[k][j];
+      fprintf(fp, "%.9g,%.9g,", st->y * 1e3, st->yaw * 1e3);
+      wr_csv_field(fp, 0, side_name[k]);
       fprintf(fp,
-              "%.9g,%.9g,%s,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
+              ",%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
               "%.9g,%.9g,%.9g,%.9g,%.9g,%d\n",
-              st->y * 1e3, st->yaw * 1e3, side_name[k], j + 1, st->roll * 1e3, st->dz * 1e3,
+              j + 1, st->roll * 1e3, st->dz * 1e3,
               c->x * 1e3 + 0.0, c->y_wheel * 1e3, c->z_wheel * 1e3, c->y_rail * 1e3, c->z_rail * 1e3,
               c->angle * 1e3, c->rolling_radius * 1e3, st->delta_r * 1e3, c->gap * 1e3,
               c->x_track * 1e3 + 0.0, c->y_track * 1e3, c->z_track * 1e3, c->theta * 1e3 + 0.0,

@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "core/internal.h"
+#include "wheelrail/csv.h"
 #include "wheelrail/io.h"
 #include "wheelrail/creeptable.h"
 #include "wheelrail/exact.h"
@@ -63,6 +64,21 @@ void wr_mb_options_default(wr_mb_options *o) {
   wr_track_params_default(&o->tr);
   o->wheel_name = "S1002";
   o->rail_name = "UIC60-MB";
+  o->summary = NULL;
+}
+
+/* Note the failed positions of the combination `base` in the summary (may be NULL). */
+static void summary_add(wr_mb_summary *sum, const char *base, int failed, wr_status first) {
+  if (sum == NULL) {
+    return;
+  }
+  sum->combinations++;
+  if (failed > 0 && sum->nfailed < WR_MB_MAX_COMBINATIONS) {
+    wr_mb_failure *f = &sum->failed[sum->nfailed++];
+    snprintf(f->name, sizeof f->name, "%s", base);
+    f->failed = failed;
+    f->status = first;
+  }
 }
 
 static double cpu_seconds(void) {
@@ -71,12 +87,22 @@ static double cpu_seconds(void) {
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-/* "%.9g" or empty for NaN */
-static void num(FILE *fp, double v) {
-  if (isfinite(v)) {
-    fprintf(fp, ",%.9g", v);
-  } else {
-    fputc(',', fp);
+/* ",%.9g" or "," for NaN (wheelrail/csv.h) */
+static void num(FILE *fp, double v) { wr_csv_number(fp, 1, v, 9); }
+
+/* The leading key fields of a row: case, model[, tangential], step[, side,
+ * contact], through the CSV writer (RFC 4180 text fields). */
+static void row_keys(FILE *fp, wr_mb_case c, wr_normal_model m, const char *tang, int step,
+                     const char *side, int contact) {
+  wr_csv_field(fp, 0, wr_mb_case_name(c));
+  wr_csv_field(fp, 1, wr_normal_model_name(m));
+  if (tang != NULL) {
+    wr_csv_field(fp, 1, tang);
+  }
+  fprintf(fp, ",%d", step);
+  if (side != NULL) {
+    wr_csv_field(fp, 1, side);
+    fprintf(fp, ",%d", contact);
   }
 }
 
@@ -119,10 +145,11 @@ static void csv_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, const 
         continue;
       }
       const wr_contact_point *cp = &s->c[k][j];
-      fprintf(fp, "%s,%s,%d", wr_mb_case_name(c), wr_normal_model_name(m), step);
+      row_keys(fp, c, m, NULL, step, NULL, 0);
       num(fp, s->y * 1e3);
       num(fp, s->yaw * 1e3);
-      fprintf(fp, ",%s,%d", side_name[k], j + 1);
+      wr_csv_field(fp, 1, side_name[k]);
+      fprintf(fp, ",%d", j + 1);
       num(fp, s->roll * 1e3);
       num(fp, s->dz * 1e3);
       num(fp, cp->x * 1e3 + 0.0);
@@ -143,13 +170,13 @@ static void csv_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, const 
       num(fp, p->delta * 1e3);
       num(fp, p->x_p0 * 1e3 + 0.0);
       num(fp, p->u_p0 * 1e3 + 0.0);
-      fprintf(fp, ",%s,%d", info.balance == WR_LOAD_FULL ? (m == WR_NORMAL_HERTZ ? "statics" : "full")
-                                                           : "vertical",
-              (int)(wr_is_error(st) ? st : wr_load_patch_status(L, k, j)));
+      wr_csv_field(fp, 1, info.balance == WR_LOAD_FULL ? (m == WR_NORMAL_HERTZ ? "statics" : "full")
+                                                        : "vertical");
+      fprintf(fp, ",%d", (int)(wr_is_error(st) ? st : wr_load_patch_status(L, k, j)));
       if (tang >= 0) {
         const wr_rolling_contact *rc = &rr->c[k][j];
         int ok = !wr_is_error(rst) && !wr_is_error(rc->status) && rc->status != WR_NOCONTACT;
-        fprintf(fp, ",%s", wr_creep_model_name((wr_creep_model)tang));
+        wr_csv_field(fp, 1, wr_creep_model_name((wr_creep_model)tang));
         num(fp, ok ? rr->omega : NAN);
         num(fp, ok ? rc->creep.xi : NAN);
         num(fp, ok ? rc->creep.eta : NAN);
@@ -167,12 +194,13 @@ static void csv_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, const 
     }
   }
   if (rows == 0) {
-    fprintf(fp, "%s,%s,%d", wr_mb_case_name(c), wr_normal_model_name(m), step);
+    row_keys(fp, c, m, NULL, step, NULL, 0);
     num(fp, s->y * 1e3);
     num(fp, s->yaw * 1e3);
     fprintf(fp, ",,0,,,,,,,,,,,,,,,,,,,,,,,%d", (int)st);
     if (tang >= 0) {
-      fprintf(fp, ",%s,,,,,,,,,,,%d", wr_creep_model_name((wr_creep_model)tang), (int)rst);
+      wr_csv_field(fp, 1, wr_creep_model_name((wr_creep_model)tang));
+      fprintf(fp, ",,,,,,,,,,,%d", (int)rst);
     }
     fputc('\n', fp);
   }
@@ -207,10 +235,11 @@ static void traction_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, c
           if (map->state[e] == WR_FASTSIM_EXTERIOR || !(map->da[e] > 0.0)) {
             continue;
           }
-          fprintf(fp, "%s,%s,fastsim,%d,%s,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%s\n", wr_mb_case_name(c),
-                  wr_normal_model_name(m), step, side_name[k], j + 1, map->x[e] * 1e3,
-                  map->u[e] * 1e3, map->pn[e] * 1e-6, map->px[e] * 1e-6, map->py[e] * 1e-6,
-                  map->state[e] == WR_FASTSIM_ADHESION ? "adhesion" : "slip");
+          row_keys(fp, c, m, "fastsim", step, side_name[k], j + 1);
+          fprintf(fp, ",%.6g,%.6g,%.6g,%.6g,%.6g", map->x[e] * 1e3, map->u[e] * 1e3,
+                  map->pn[e] * 1e-6, map->px[e] * 1e-6, map->py[e] * 1e-6);
+          wr_csv_field(fp, 1, map->state[e] == WR_FASTSIM_ADHESION ? "adhesion" : "slip");
+          fputc('\n', fp);
         }
       }
       wr_fastsim_map_free(map);
@@ -242,10 +271,11 @@ static void exact_traction_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int s
           if (es[e] == WR_EXACT_EXTERIOR || !(p[e] > 0.0)) {
             continue;
           }
-          fprintf(fp, "%s,%s,exact,%d,%s,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%s\n", wr_mb_case_name(c),
-                  wr_normal_model_name(m), step, side_name[k], j + 1, wr_exact_x(ws, ii) * 1e3,
-                  wr_exact_y(ws, jj) * 1e3, p[e] * 1e-6, qx[e] * 1e-6, qy[e] * 1e-6,
-                  es[e] == WR_EXACT_ADHESION ? "adhesion" : "slip");
+          row_keys(fp, c, m, "exact", step, side_name[k], j + 1);
+          fprintf(fp, ",%.6g,%.6g,%.6g,%.6g,%.6g", wr_exact_x(ws, ii) * 1e3,
+                  wr_exact_y(ws, jj) * 1e3, p[e] * 1e-6, qx[e] * 1e-6, qy[e] * 1e-6);
+          wr_csv_field(fp, 1, es[e] == WR_EXACT_ADHESION ? "adhesion" : "slip");
+          fputc('\n', fp);
         }
       }
     }
@@ -264,9 +294,9 @@ static void patch_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, cons
         if (!(p->pm[i] > 0.0) || !(p->xr[i] > p->xl[i])) {
           continue;
         }
-        fprintf(fp, "%s,%s,%d,%s,%d,%.6g,%.6g,%.6g,%.6g,%.6g\n", wr_mb_case_name(c),
-                wr_normal_model_name(m), step, side_name[k], j + 1, p->u[i] * 1e3, p->du * 1e3,
-                p->xl[i] * 1e3, p->xr[i] * 1e3, p->pm[i] * 1e-6);
+        row_keys(fp, c, m, NULL, step, side_name[k], j + 1);
+        fprintf(fp, ",%.6g,%.6g,%.6g,%.6g,%.6g\n", p->u[i] * 1e3, p->du * 1e3, p->xl[i] * 1e3,
+                p->xr[i] * 1e3, p->pm[i] * 1e-6);
       }
     }
   }
@@ -384,11 +414,37 @@ static void computer(FILE *rp) {
               "(CLOCK_PROCESS_CPUTIME_ID)), profiles and set-up excluded\n\n");
 }
 
+/* "dir/name", malloc'd (a directory of any length: no fixed buffer). */
+static char *join_path(const char *dir, const char *name) {
+  size_t n = strlen(dir) + strlen(name) + 2;
+  char *path = malloc(n);
+  if (path != NULL) {
+    snprintf(path, n, "%s/%s", dir, name);
+  }
+  return path;
+}
+
 static wr_status open_in(const char *dir, const char *name, wr_afile **af, FILE **fp,
                          wr_error *err) {
-  char path[2048];
-  snprintf(path, sizeof path, "%s/%s", dir, name);
-  return wr_afile_open(path, af, fp, err);
+  *af = NULL;
+  char *path = join_path(dir, name);
+  if (path == NULL) {
+    return wr_error_set(err, WR_ENOMEM, dir, 0, "out of memory");
+  }
+  wr_status st = wr_afile_open(path, af, fp, err);
+  free(path);
+  return st;
+}
+
+/* Write profile p as dir/name (plain table). */
+static wr_status write_in(const wr_profile *p, const char *dir, const char *name, wr_error *err) {
+  char *path = join_path(dir, name);
+  if (path == NULL) {
+    return wr_error_set(err, WR_ENOMEM, dir, 0, "out of memory");
+  }
+  wr_status st = wr_profile_write(p, path, err);
+  free(path);
+  return st;
 }
 
 /* Timing repetitions of a combination: fewer for the exact models. */
@@ -420,6 +476,9 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
                         "of the element size %g m up to the element size)",
                         o->exact_rolling_step, o->exact_element);
   }
+  if (o->summary != NULL) {
+    memset(o->summary, 0, sizeof *o->summary);
+  }
   wr_status st = wr_mkdir_p(dir, err);
   if (st != WR_OK) {
     return st;
@@ -433,12 +492,9 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
     return st;
   }
   /* the placed profiles, for the plots */
-  char path[2048];
-  snprintf(path, sizeof path, "%s/wheel.txt", dir);
-  st = wr_profile_write(wr_geom_wheel(g, WR_RIGHT), path, err);
+  st = write_in(wr_geom_wheel(g, WR_RIGHT), dir, "wheel.txt", err);
   if (st == WR_OK) {
-    snprintf(path, sizeof path, "%s/rail.txt", dir);
-    st = wr_profile_write(wr_geom_rail(g, WR_RIGHT), path, err);
+    st = write_in(wr_geom_rail(g, WR_RIGHT), dir, "rail.txt", err);
   }
   if (st != WR_OK) {
     wr_geom_free(g);
@@ -615,6 +671,7 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
           fprintf(rp, "|---|---|---|---|---|---|\n");
         }
         int failures = 0;
+        wr_status first_failure = WR_OK;
         for (int k = 0; k < WR_MB_NPOS; ++k) {
           double y, yaw;
           wr_mb_position((wr_mb_case)c, k, &y, &yaw);
@@ -625,7 +682,9 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
           if (t >= 0 && !wr_is_error(ls)) {
             rs = wr_rolling_solve(L, &mat, &ro, &rr);
           }
-          failures += wr_is_error(ls) || wr_is_error(rs);
+          if ((wr_is_error(ls) || wr_is_error(rs)) && failures++ == 0) {
+            first_failure = wr_is_error(ls) ? ls : rs;
+          }
           csv_rows(cp, (wr_mb_case)c, lo.model, k, L, ls, t, &rr, rs);
           if (pp) {
             patch_rows(pp, (wr_mb_case)c, lo.model, k, L);
@@ -651,12 +710,15 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
         if (failures) {
           fprintf(rp, "%d position(s) failed (status columns of the CSV).\n\n", failures);
         }
+        if (st == WR_OK) {
+          summary_add(o->summary, base, failures, first_failure);
+        }
         /* timing: the whole sub-case, repeated */
         int nruns = runs_of(o, m, t);
         if (st == WR_OK && nruns > 0) {
           double t0 = cpu_seconds();
           for (int r = 0; r < nruns && st == WR_OK; ++r) {
-            for (int k = 0; k < WR_MB_NPOS; ++k) {
+            for (int k = 0; k < WR_MB_NPOS && st == WR_OK; ++k) {
               double y, yaw;
               wr_mb_position((wr_mb_case)c, k, &y, &yaw);
               wr_status ls = wr_load_solve(L, y, yaw);
@@ -664,9 +726,9 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
                 wr_rolling_result rr;
                 wr_rolling_solve(L, &mat, &ro, &rr);
               }
-            }
-            if (tick(&rc, WR_MB_NPOS)) {
-              st = WR_EINTR;
+              if (tick(&rc, 1)) { /* each position: an interrupt is seen within one solve */
+                st = WR_EINTR;
+              }
             }
           }
           double dt = cpu_seconds() - t0;

@@ -56,6 +56,15 @@ void wr_error_format(const wr_error *err, char *buf, size_t n) {
   }
 }
 
+/* A text cut to the buffer (snprintf wanted `len` bytes) ends in "..." so
+ * that the cut shows: never a silently shortened path or message. */
+static void mark_cut(char *buf, size_t size, int len) {
+  static const char dots[] = "...";
+  if (len >= 0 && (size_t)len >= size && size > sizeof dots) {
+    memcpy(buf + size - sizeof dots, dots, sizeof dots);
+  }
+}
+
 wr_status wr_error_set(wr_error *err, wr_status s, const char *file, long line,
                        const char *fmt, ...) {
   if (err == NULL) {
@@ -63,14 +72,14 @@ wr_status wr_error_set(wr_error *err, wr_status s, const char *file, long line,
   }
   err->status = s;
   if (file != NULL) {
-    snprintf(err->file, sizeof err->file, "%s", file);
+    mark_cut(err->file, sizeof err->file, snprintf(err->file, sizeof err->file, "%s", file));
   } else {
     err->file[0] = '\0';
   }
   err->line = line;
   va_list ap;
   va_start(ap, fmt);
-  vsnprintf(err->msg, sizeof err->msg, fmt, ap);
+  mark_cut(err->msg, sizeof err->msg, vsnprintf(err->msg, sizeof err->msg, fmt, ap));
   va_end(ap);
   return s;
 }

@@ -1,0 +1,355 @@
+/* test_cli_reliability.c -- the wheelrail command against the inputs of
+ * issue 19 ("nothing a user feeds in crashes, hangs, lies or destroys"), run
+ * as a program ($WHEELRAIL_BIN, set by CTest), each with the issue's command:
+ *
+ *  item 2  -o a FIFO or a directory is refused with a message and left as it
+ *          was; -o a symbolic link writes the file it names, the link stays;
+ *  item 4  conicity --amplitudes 1:0.001:6 writes all 5001 rows (was 256); a
+ *          514-character list is read whole (was cut at 511 characters); a
+ *          manchester --normal list longer than 256 characters likewise;
+ *  item 6  SIGINT / SIGTERM during geometry, conicity and manchester's
+ *          timing loop, and while a plotting script runs (to wheelrail alone
+ *          and to the whole process group, as Ctrl-C does): exit 130 within
+ *          a second, no Python traceback, no output or temporary left;
+ *  item 7  geometry with 1e7 positions is refused naming --step (it asked
+ *          for 20 GB); a /dev/zero profile is refused as such, not "empty";
+ *  item 8  geometry --y-from 1000 --y-to 1001 --step 1 and --yaw -300 are
+ *          refused naming the option; a range where no position touches
+ *          exits 1 saying so; manchester --element 0.001 exits 1 and counts
+ *          the failed positions on stderr;
+ *  item 10 the plotting Python is checked without a shell: a
+ *          WHEELRAIL_PYTHON with shell syntax runs nothing. */
+#include <errno.h>
+#include <signal.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+#include <dirent.h>
+#include <fcntl.h>
+
+#include "testutil.h"
+
+static const char *bin;
+static char out[1 << 16]; /* output of the last run (stdout and stderr) */
+
+/* Run "$WHEELRAIL_BIN <args> 2>&1"; returns the exit code (-1 if it did not exit). */
+static int run(const char *fmt, ...) {
+  static char args[8192], cmd[9000];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(args, sizeof args, fmt, ap);
+  va_end(ap);
+  snprintf(cmd, sizeof cmd, "'%s' %s 2>&1", bin, args);
+  out[0] = '\0';
+  FILE *p = popen(cmd, "r");
+  if (p == NULL) {
+    return -1;
+  }
+  size_t n = fread(out, 1, sizeof out - 1, p);
+  out[n] = '\0';
+  int st = pclose(p);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+static int exists(const char *path) { return access(path, F_OK) == 0; }
+
+static int count_lines(const char *path) {
+  FILE *fp = fopen(path, "r");
+  int n = 0, c;
+  while (fp && (c = fgetc(fp)) != EOF) {
+    n += c == '\n';
+  }
+  if (fp) {
+    fclose(fp);
+  }
+  return n;
+}
+
+static int lstat_is(const char *path, char type) {
+  struct stat st;
+  if (lstat(path, &st) != 0) {
+    return 0;
+  }
+  return type == 'l' ? S_ISLNK(st.st_mode) : type == 'p' ? S_ISFIFO(st.st_mode)
+         : type == 'd' ? S_ISDIR(st.st_mode) : S_ISREG(st.st_mode);
+}
+
+/* Entries of dir other than . and .. */
+static int dir_entries(const char *dir) {
+  DIR *d = opendir(dir);
+  int n = 0;
+  struct dirent *e;
+  while (d && (e = readdir(d)) != NULL) {
+    n += strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0;
+  }
+  if (d) {
+    closedir(d);
+  }
+  return n;
+}
+
+static double now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void nap(double s) {
+  struct timespec ts = {(time_t)s, (long)((s - (double)(time_t)s) * 1e9)};
+  nanosleep(&ts, NULL);
+}
+
+static int file_has(const char *path, const char *text) {
+  static char buf[1 << 16];
+  FILE *fp = fopen(path, "r");
+  if (fp == NULL) {
+    return 0;
+  }
+  size_t n = fread(buf, 1, sizeof buf - 1, fp);
+  buf[n] = '\0';
+  fclose(fp);
+  return strstr(buf, text) != NULL;
+}
+
+/* Start wheelrail with argv (NULL-terminated, argv[0] = the subcommand) in a
+ * process group of its own, stdout and stderr into log; wait until `ready`
+ * appears in the log (NULL: wait `delay` s), send sig to the process (group
+ * when to_group), and wait for the exit.  Returns the exit code (-1 when it
+ * did not exit by itself within 20 s) and the seconds from the signal to the
+ * exit in *dt. */
+static int interrupt(const char *const *argv, const char *log, const char *ready, double delay,
+                     int sig, int to_group, double *dt) {
+  fflush(stdout);
+  pid_t pid = fork();
+  if (pid == 0) {
+    setpgid(0, 0);
+    int fd = open(log, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd < 0) {
+      _exit(126);
+    }
+    dup2(fd, STDOUT_FILENO);
+    dup2(fd, STDERR_FILENO);
+    const char *av[32];
+    int n = 0;
+    av[n++] = bin;
+    for (int i = 0; argv[i] && n < 31; ++i) {
+      av[n++] = argv[i];
+    }
+    av[n] = NULL;
+    execv(bin, (char *const *)av);
+    _exit(127);
+  }
+  *dt = -1.0;
+  if (pid < 0) {
+    return -1;
+  }
+  setpgid(pid, pid);
+  int status = 0;
+  double t0 = now();
+  if (ready) {
+    while (!file_has(log, ready) && now() - t0 < 60.0 && waitpid(pid, &status, WNOHANG) == 0) {
+      nap(0.05);
+    }
+  } else {
+    nap(delay);
+  }
+  if (waitpid(pid, &status, WNOHANG) != 0) {
+    printf("     the run ended before the signal\n");
+    return -2;
+  }
+  double ts = now();
+  kill(to_group ? -pid : pid, sig);
+  int done = 0;
+  while (now() - ts < 20.0) {
+    if (waitpid(pid, &status, WNOHANG) == pid) {
+      done = 1;
+      break;
+    }
+    nap(0.01);
+  }
+  *dt = now() - ts;
+  if (!done) {
+    kill(-pid, SIGKILL); /* the group started above */
+    waitpid(pid, &status, 0);
+    return -1;
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+static void write_file(const char *path, const char *text) {
+  FILE *fp = fopen(path, "w");
+  if (fp) {
+    fputs(text, fp);
+    fclose(fp);
+  }
+}
+
+int main(void) {
+  bin = getenv("WHEELRAIL_BIN");
+  if (bin == NULL || access(bin, X_OK) != 0) {
+    printf("skip: WHEELRAIL_BIN not set or not executable (run through ctest)\n");
+    return 77;
+  }
+  const char *tmp = wr_test_tmpdir();
+  static char p1[1200], p2[2600], p3[2600], what[4096];
+
+  /* ---- item 2: what -o may replace ---- */
+  {
+    snprintf(p1, sizeof p1, "%s/out.fifo", tmp);
+    mkfifo(p1, 0600);
+    int rc = run("geometry --y-from 0 --y-to 1 --step 0.5 --no-plot -o '%s'", p1);
+    snprintf(what, sizeof what, "geometry -o FIFO: exit 1, \"FIFO ... refusing\", the FIFO stays [%.300s]", out);
+    CHECK(what, rc == 1 && strstr(out, "FIFO") && strstr(out, "refusing") && lstat_is(p1, 'p'));
+    snprintf(p2, sizeof p2, "%s/outdir", tmp);
+    mkdir(p2, 0777);
+    rc = run("conicity -o '%s'", p2);
+    snprintf(what, sizeof what, "conicity -o DIRECTORY: exit 1, \"a directory\", it stays [%.300s]", out);
+    CHECK(what, rc == 1 && strstr(out, "a directory") && lstat_is(p2, 'd') && dir_entries(p2) == 0);
+    snprintf(p2, sizeof p2, "%s/profile.fifo", tmp);
+    mkfifo(p2, 0600);
+    rc = run("profile generate S1002 -o '%s'", p2);
+    CHECK("profile generate -o FIFO: exit 1, the FIFO stays", rc == 1 && lstat_is(p2, 'p'));
+    snprintf(p1, sizeof p1, "%s/real.csv", tmp);
+    write_file(p1, "old\n");
+    snprintf(p2, sizeof p2, "%s/link.csv", tmp);
+    symlink("real.csv", p2);
+    rc = run("geometry --y-from 0 --y-to 1 --step 0.5 --no-plot -o '%s'", p2);
+    CHECK("geometry -o SYMLINK: exit 0, the link stays a link, the file it names has the table",
+          rc == 0 && lstat_is(p2, 'l') && lstat_is(p1, 'f') && file_has(p1, "y_mm,yaw_mrad") &&
+              wr_test_count_tmp(tmp) == 0);
+  }
+
+  /* ---- item 4: no silent truncation ---- */
+  {
+    snprintf(p1, sizeof p1, "%s/c5001.csv", tmp);
+    int rc = run("conicity --amplitudes 1:0.001:6 -o '%s'", p1);
+    snprintf(what, sizeof what, "conicity --amplitudes 1:0.001:6: exit 0, 5001 rows + header (got %d lines)",
+             count_lines(p1));
+    CHECK(what, rc == 0 && count_lines(p1) == 5002);
+    /* 514 characters: "1,2,...": 257 values */
+    char list[1024] = "";
+    for (int k = 0; strlen(list) < 512; ++k) {
+      strcat(list, k ? ",1" : "1");
+    }
+    strcat(list, ",2");
+    snprintf(p1, sizeof p1, "%s/c514.csv", tmp);
+    rc = run("conicity --method regression --amplitudes %s -o '%s'", list, p1);
+    snprintf(what, sizeof what, "conicity --amplitudes <%zu characters>: exit 0, every value, the last "
+             "(2) too (%d lines)", strlen(list), count_lines(p1));
+    CHECK(what, rc == 0 && count_lines(p1) == (int)(strlen(list) + 1) / 2 + 1 && file_has(p1, "\n2,"));
+    char models[1024] = "";
+    while (strlen(models) < 300) {
+      strcat(models, "hertz,");
+    }
+    strcat(models, "bogus");
+    rc = run("manchester --normal %s --runs 0 --no-plot -o '%s/mlong'", models, tmp);
+    CHECK("manchester --normal <300+ characters ending in bogus>: the end is read (exit 2 naming bogus)",
+          rc == 2 && strstr(out, "bogus") != NULL);
+  }
+
+  /* ---- items 7, 8: bounds and failures ---- */
+  {
+    snprintf(p1, sizeof p1, "%s/g.csv", tmp);
+    int rc = run("geometry --y-from -100 --y-to 100 --step 0.00002 --no-plot -o '%s'", p1);
+    snprintf(what, sizeof what, "geometry with 1e7 positions: exit 2 naming --step, nothing written [%.200s]", out);
+    CHECK(what, rc == 2 && strstr(out, "--step") && !exists(p1));
+    rc = run("geometry --y-from 1000 --y-to 1001 --step 1 --no-plot -o '%s'", p1);
+    snprintf(what, sizeof what, "geometry --y-from 1000 --y-to 1001 --step 1: exit 2 naming --y-from [%.200s]", out);
+    CHECK(what, rc == 2 && strstr(out, "--y-from") && !exists(p1));
+    rc = run("geometry --y-from -2 --y-to 2 --step 1 --yaw -300 --no-plot -o '%s'", p1);
+    snprintf(what, sizeof what, "geometry --yaw -300: exit 2 naming --yaw [%.200s]", out);
+    CHECK(what, rc == 2 && strstr(out, "--yaw") && !exists(p1));
+    rc = run("geometry --y-from 100 --y-to 101 --step 1 --no-plot -o '%s'", p1);
+    snprintf(what, sizeof what, "geometry where no position touches: exit 1, \"none of the 2\" [%.300s]", out);
+    CHECK(what, rc == 1 && strstr(out, "none of the 2") != NULL);
+    snprintf(p2, sizeof p2, "%s/mb_elem", tmp);
+    rc = run("manchester --case A1.1 --normal exact --element 0.001 --runs 0 --no-plot -o '%s'", p2);
+    snprintf(what, sizeof what, "manchester --element 0.001: exit 1, \"A1.1_exact: 21 of 21 positions "
+             "failed\" on stderr [%.300s]", out);
+    CHECK(what, rc == 1 && strstr(out, "A1.1_exact: 21 of 21 positions failed") != NULL);
+    rc = run("profile check /dev/zero");
+    snprintf(what, sizeof what, "profile check /dev/zero: exit 1, a long line, not \"empty\" [%.200s]", out);
+    CHECK(what, rc == 1 && strstr(out, "line longer than") != NULL && strstr(out, "empty") == NULL);
+  }
+
+  /* ---- item 6: interrupts within a second ---- */
+  {
+    double dt;
+    snprintf(p1, sizeof p1, "%s/int_geom.csv", tmp);
+    snprintf(p2, sizeof p2, "%s/int.log", tmp);
+    const char *ga[] = {"geometry", "--y-from", "-20", "--y-to", "20", "--step", "0.00005",
+                        "--no-plot", "-o", p1, NULL};
+    int rc = interrupt(ga, p2, NULL, 1.0, SIGINT, 0, &dt);
+    snprintf(what, sizeof what, "SIGINT during geometry (8e5 positions): exit 130 in %.2f s, nothing "
+             "written, no temporary", dt);
+    CHECK(what, rc == 130 && dt < 1.0 && !exists(p1) && wr_test_count_tmp(tmp) == 0);
+    snprintf(p1, sizeof p1, "%s/int_con.csv", tmp);
+    const char *ca[] = {"conicity", "--amplitudes", "1:0.001:6", "-o", p1, NULL};
+    rc = interrupt(ca, p2, NULL, 1.0, SIGTERM, 0, &dt);
+    snprintf(what, sizeof what, "SIGTERM during conicity: exit 130 in %.2f s, nothing written", dt);
+    CHECK(what, rc == 130 && dt < 1.0 && !exists(p1) && wr_test_count_tmp(tmp) == 0);
+    snprintf(p1, sizeof p1, "%s/int_mb", tmp);
+    const char *ma[] = {"manchester", "--case", "A2.1", "--normal", "exact", "--tangential", "exact",
+                        "--runs", "1000", "--exact-runs", "1000", "--no-plot", "-o", p1, NULL};
+    rc = interrupt(ma, p2, NULL, 2.0, SIGTERM, 0, &dt);
+    snprintf(p3, sizeof p3, "%s/report.md", p1);
+    snprintf(what, sizeof what, "SIGTERM in manchester's exact timing loop: exit 130 in %.2f s, no "
+             "report.md, no temporary", dt);
+    CHECK(what, rc == 130 && dt < 1.0 && !exists(p3) && wr_test_count_tmp(p1) == 0);
+  }
+
+  /* ---- items 6, 10: the plotting Python ---- */
+  {
+    int have_py = system("/usr/bin/python3 -c 'import matplotlib, numpy' >/dev/null 2>&1") == 0;
+    if (!have_py) {
+      printf("skip: no /usr/bin/python3 with matplotlib: the plotting checks\n");
+    } else {
+      /* a plotting script that takes its time, cleaning up like tools/wrplot.py */
+      snprintf(p1, sizeof p1, "%s/tools", tmp);
+      mkdir(p1, 0777);
+      snprintf(p2, sizeof p2, "%s/plot_geometry.py", p1);
+      write_file(p2,
+                 "import os, sys, tempfile, time\n"
+                 "out = sys.argv[4]\n"
+                 "fd, tmp = tempfile.mkstemp(suffix='.png', dir=os.path.dirname(os.path.abspath(out)))\n"
+                 "os.close(fd)\n"
+                 "try:\n"
+                 "    print('plotting', flush=True)\n"
+                 "    time.sleep(30)\n"
+                 "    os.replace(tmp, out)\n"
+                 "except BaseException:\n"
+                 "    os.unlink(tmp)\n"
+                 "    raise\n");
+      setenv("WHEELRAIL_TOOLS", p1, 1);
+      for (int group = 0; group <= 1; ++group) {
+        snprintf(p3, sizeof p3, "%s/plot%d", tmp, group);
+        mkdir(p3, 0777);
+        char csv[2700], log[2700];
+        snprintf(csv, sizeof csv, "%s/g.csv", p3);
+        snprintf(log, sizeof log, "%s/plot%d.log", tmp, group);
+        const char *pa[] = {"geometry", "--y-from", "0", "--y-to", "1", "--step", "0.5", "-o", csv, NULL};
+        double dt;
+        int rc = interrupt(pa, log, "plotting", 0.0, SIGINT, group, &dt);
+        snprintf(what, sizeof what, "SIGINT while plotting (%s): exit 130 in %.2f s, no traceback, the "
+                 "table kept, no temporary PNG", group ? "to the process group, as Ctrl-C" : "to wheelrail", dt);
+        CHECK(what, rc == 130 && dt < 1.0 && !file_has(log, "Traceback") && exists(csv) &&
+                        dir_entries(p3) == 1);
+      }
+      unsetenv("WHEELRAIL_TOOLS");
+      /* item 10: no shell around the Python check */
+      snprintf(p1, sizeof p1, "%s/injected", tmp);
+      snprintf(p2, sizeof p2, "x'; touch '%s'; echo '", p1);
+      setenv("WHEELRAIL_PYTHON", p2, 1);
+      snprintf(p3, sizeof p3, "%s/inj.csv", tmp);
+      run("geometry --y-from 0 --y-to 1 --step 0.5 -o '%s'", p3);
+      unsetenv("WHEELRAIL_PYTHON");
+      CHECK("WHEELRAIL_PYTHON with shell syntax: nothing of it is run (no file \"injected\")", !exists(p1));
+    }
+  }
+  return wr_test_done();
+}
