@@ -45,9 +45,15 @@ int cli_inclination(const char *cmd, const char *s, double *out);
 int cli_list(const char *cmd, const char *opt, const char *s, double **out, size_t max, size_t *n);
 
 /* A wheel or rail given as a file or a standard name; generated rails get
- * the inclination. */
+ * the inclination.  A file's reader warnings are printed on stderr, and,
+ * unless cli_profile_unchecked (--no-profile-check), the profile must pass
+ * wr_profile_check_plausible (else WR_EPROFILE, the message saying what
+ * looks wrong and naming the option). */
+extern int cli_profile_unchecked;
 wr_status cli_load_profile(const char *spec, wr_profile_kind kind, double inclination,
                            wr_profile **out, wr_error *err);
+/* The same for a file only (profile check). */
+wr_status cli_load_file(const char *path, wr_profile_kind kind, wr_profile **out, wr_error *err);
 
 /* The geometry options shared by geometry/conicity/manchester. */
 typedef struct cli_geom_args {

@@ -7,7 +7,7 @@
 
 static const char usage[] =
     "usage: wheelrail profile generate NAME [options] -o FILE\n"
-    "       wheelrail profile check FILE [--kind wheel|rail]\n"
+    "       wheelrail profile check FILE [--kind wheel|rail] [--no-profile-check]\n"
     "\n"
     "generate: a standard profile from its published definition\n"
     "  NAME   S1002 (EN 13715 wheel), UIC60 = 60E1 (EN 13674-1 rail), UIC60-MB\n"
@@ -19,7 +19,10 @@ static const char usage[] =
     "  -o FILE                 output; the format follows the extension: .prw/.prr\n"
     "                          SIMPACK, .ban/.whl MiniProf, else a plain y_mm z_mm table\n"
     "check: read and validate a profile file (plain, SIMPACK, MiniProf) and print\n"
-    "  its points, extent, highest point and, for rails, the width 14 mm below the top\n";
+    "  its points, extent, highest point and, for rails, the width 14 mm below the top;\n"
+    "  a file that does not look like a wheel or rail (extent, flange side, highest\n"
+    "  point: docs/profiles.md) fails unless --no-profile-check; reader warnings\n"
+    "  (e.g. unknown SIMPACK keys) are printed\n";
 
 static int generate(int argc, char **argv) {
   const char *name = NULL, *out = NULL;
@@ -102,6 +105,8 @@ static int check(int argc, char **argv) {
       } else {
         return cli_usage_error("profile check", "--kind: wheel or rail, not \"%s\"", v);
       }
+    } else if (cli_flag(argv, i, "--no-profile-check")) {
+      cli_profile_unchecked = 1;
     } else if (argv[i][0] == '-') {
       return cli_usage_error("profile check", "unknown option %s", argv[i]);
     } else {
@@ -114,7 +119,7 @@ static int check(int argc, char **argv) {
   wr_error err;
   wr_error_clear(&err);
   wr_profile *p;
-  if (wr_profile_read(file, kind, NULL, &p, &err) != WR_OK) {
+  if (cli_load_file(file, kind, &p, &err) != WR_OK) {
     return cli_fail("profile check", &err);
   }
   size_t n = wr_profile_npoints(p);

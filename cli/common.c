@@ -218,8 +218,31 @@ wr_status cli_load_profile(const char *spec, wr_profile_kind kind, double inclin
     g.inclination = inclination;
     return wr_profile_generate(spec, &g, out, err);
   }
-  return wr_profile_read(spec, kind, NULL, out, err);
+  return cli_load_file(spec, kind, out, err);
 }
+
+wr_status cli_load_file(const char *path, wr_profile_kind kind, wr_profile **out, wr_error *err) {
+  wr_status st = wr_profile_read(path, kind, NULL, out, err);
+  if (st != WR_OK) {
+    return st;
+  }
+  for (size_t i = 0; i < wr_profile_warning_count(*out); ++i) {
+    fprintf(stderr, "wheelrail: warning: %s\n", wr_profile_warning(*out, i)); /* escaped */
+  }
+  if (!cli_profile_unchecked) {
+    st = wr_profile_check_plausible(*out, kind, path, err);
+    if (st != WR_OK) {
+      wr_profile_free(*out);
+      *out = NULL;
+      size_t len = strlen(err->msg);
+      snprintf(err->msg + len, sizeof err->msg - len, " (--no-profile-check: use it anyway)");
+    }
+  }
+  return st;
+}
+
+int cli_profile_unchecked = 0;
+
 
 const char *const cli_geom_usage =
     "  --wheel FILE|NAME     wheel profile (both sides); default S1002 (generated)\n"
@@ -236,7 +259,9 @@ const char *const cli_geom_usage =
     "  --tape-radius MM      rolling radius at the tape circle (default 460)\n"
     "  --tape-offset MM      tape circle distance from the flange back (default 70)\n"
     "  --max-gap MM          also report secondary contacts whose gap is below this\n"
-    "                        (default 0: only touching points)\n";
+    "                        (default 0: only touching points)\n"
+    "  --no-profile-check    use profile files that do not look like a wheel or a rail\n"
+    "                        (extent, flange side, highest point: docs/profiles.md)\n";
 
 void cli_geom_args_default(cli_geom_args *a) {
   a->wheel = "S1002";
@@ -252,6 +277,10 @@ void cli_geom_args_default(cli_geom_args *a) {
 int cli_geom_option(const char *cmd, int argc, char **argv, int *i, cli_geom_args *a) {
   const char *v;
   int r;
+  if (cli_flag(argv, *i, "--no-profile-check")) {
+    cli_profile_unchecked = 1;
+    return 1;
+  }
   if ((r = cli_opt(argc, argv, i, "--wheel-left", &v))) {
     return r < 0 ? -1 : (a->wheel_left = v, 1);
   }

@@ -91,6 +91,19 @@ wr_status wr_profile_from_points(wr_profile_kind kind, const double *y, const do
 wr_status wr_profile_read(const char *path, wr_profile_kind kind, const wr_profile_options *opt,
                           wr_profile **out, wr_error *err);
 
+/* Does p look like a `kind` profile (WR_PROFILE_UNKNOWN: p's own kind; only
+ * the extent is checked when that is unknown too) in the local convention?
+ * Extent 20 ... 400 mm in y (a file in metres, or SIMPACK units.len.f = 1
+ * with mm data, fails); a wheel's flange tip (largest z) inside the data and
+ * at y < 0 (an upside-down or mirrored wheel, or a rail, fails); a rail's
+ * highest point (smallest z) inside the data and within 25 mm of the origin
+ * (a wheel given as a rail, an upside-down rail fails).  WR_OK, or
+ * WR_EPROFILE with err (file = `file`, may be NULL) saying what looks wrong;
+ * WR_EINVAL for NULL.  Readers do not call it: programs decide (the CLI
+ * checks every profile file and has an option to skip it). */
+wr_status wr_profile_check_plausible(const wr_profile *p, wr_profile_kind kind, const char *file,
+                                     wr_error *err);
+
 /* Write the points as a plain table (columns y_mm z_mm, 10 significant
  * digits, '#' header naming the kind and the profile), atomically (temporary
  * file, then rename): on failure (WR_EIO) the previous file is untouched and
@@ -106,6 +119,16 @@ wr_status wr_profile_write(const wr_profile *p, const char *path, wr_error *err)
 wr_status wr_profile_write_as(const wr_profile *p, const char *path, wr_error *err);
 
 void wr_profile_free(wr_profile *p); /* NULL is a no-op */
+
+/* What the reader noticed but accepted, e.g. a SIMPACK key it does not know
+ * (ignored): each warning is "file:line: text", i < wr_profile_warning_count
+ * (at most WR_PROFILE_MAX_WARNINGS, the last one then says how many more).
+ * The library never prints: a program shows them.  Profiles that were not
+ * read from a file (generated, transformed) have none; NULL for i out of
+ * range. */
+#define WR_PROFILE_MAX_WARNINGS 20
+size_t wr_profile_warning_count(const wr_profile *p);
+const char *wr_profile_warning(const wr_profile *p, size_t i);
 
 /* A rigidly transformed copy: rotate the points by `angle` [rad] about the
  * origin (y' = y cos a + z sin a, z' = -y sin a + z cos a: a > 0 turns the

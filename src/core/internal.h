@@ -47,6 +47,15 @@ void wr_linereader_free(wr_linereader *lr);
  * on success, -1 when there is no number, -2 when it is not finite. */
 int wr_parse_double(const char **p, double *out);
 
+/* Bytes of a buffer that holds wr_escape's result for `max` input bytes. */
+#define WR_ESCAPED_SIZE(max) (4 * (max) + 4)
+
+/* s for a message: at most max bytes of it, each control byte (< 0x20 but
+ * TAB, and 0x7f) written as \xNN so that a bad line cannot move the cursor
+ * or recolour the terminal, "..." when s was longer.  Writes into buf (n
+ * bytes, WR_ESCAPED_SIZE(max) is enough) and returns it. */
+const char *wr_escape(const char *s, size_t max, char *buf, size_t n);
+
 /* Skip spaces and tabs. */
 const char *wr_skip_blanks(const char *p);
 

@@ -296,6 +296,31 @@ void wr_linereader_free(wr_linereader *lr) {
   lr->cap = 0;
 }
 
+const char *wr_escape(const char *s, size_t max, char *buf, size_t n) {
+  static const char hex[] = "0123456789abcdef";
+  size_t k = 0, i = 0;
+  if (n == 0) {
+    return buf;
+  }
+  for (; s[i] != '\0' && i < max && k + 5 < n; ++i) {
+    unsigned char c = (unsigned char)s[i];
+    if ((c < 0x20 && c != '\t') || c == 0x7f) {
+      buf[k++] = '\\';
+      buf[k++] = 'x';
+      buf[k++] = hex[c >> 4];
+      buf[k++] = hex[c & 15];
+    } else {
+      buf[k++] = (char)c;
+    }
+  }
+  if (s[i] != '\0' && k + 4 <= n) {
+    memcpy(buf + k, "...", 3);
+    k += 3;
+  }
+  buf[k < n ? k : n - 1] = '\0';
+  return buf;
+}
+
 const char *wr_skip_blanks(const char *p) {
   while (*p == ' ' || *p == '\t') {
     ++p;

@@ -39,17 +39,28 @@ void wr_profile_gen_default(wr_profile_gen *g) {
 
 /* --- sampling of pieces (all lengths in mm here, converted at the end) ---- */
 
+/* The first point of a piece closer than this to the end of the previous one
+ * is the shared end point [mm] ... */
+#define WR_GEN_JOIN_TOL 2e-3
+/* ... but never more than this fraction of the sampling step, so that a fine
+ * step keeps its points (--step 0.002 gave 0.004 mm spacing) */
+#define WR_GEN_JOIN_FRAC 0.25
+/* Smallest sampling step [m]: a quarter of it (the join tolerance) stays
+ * above the 1.2e-4 mm mismatch of Netter's sections */
+#define WR_GEN_MIN_STEP 1e-6
+
 typedef struct sampler {
   double *y, *z;
   size_t n, cap;
   int oom;
+  double join; /* join tolerance [mm] */
 } sampler;
 
 static void put(sampler *s, double y, double z) {
   if (s->oom) {
     return;
   }
-  if (s->n > 0 && hypot(y - s->y[s->n - 1], z - s->z[s->n - 1]) < 2e-3) {
+  if (s->n > 0 && hypot(y - s->y[s->n - 1], z - s->z[s->n - 1]) < s->join) {
     /* the shared end point of two pieces (mm).  Netter's sections meet to
      * ~1e-4 mm (D/C at y = -35: 1.2e-4 mm); keeping both points would make a
      * micro-segment and a spline wiggle, so the first point of a piece is
@@ -256,6 +267,7 @@ static void rail_half(sampler *s, const rail_def *r, double ds, int gauge_side) 
   /* R300/R80 join */
   double jy = -r->y300, jz = 300.0 - sqrt(300.0 * 300.0 - r->y300 * r->y300);
   sampler tmp = {0};
+  tmp.join = s->join;
   line(&tmp, by, bz, t13y, t13z, ds);
   double a0 = atan2(t13z - r->c13z, t13y - r->c13y), a1 = atan2(j13z - r->c13z, j13y - r->c13y);
   arc(&tmp, r->c13y, r->c13z, 13.0, a0, a1, ds);
@@ -337,11 +349,13 @@ wr_status wr_profile_generate(const char *name, const wr_profile_gen *g, wr_prof
     wr_profile_gen_default(&def);
     g = &def;
   }
-  if (!(g->ds > 0.0 && g->ds <= 5e-3)) {
-    return wr_error_set(err, WR_EDOM, NULL, 0, "sampling step must be in (0, 5] mm");
+  if (!(g->ds >= WR_GEN_MIN_STEP && g->ds <= 5e-3)) {
+    return wr_error_set(err, WR_EDOM, NULL, 0, "sampling step must be in [%g, 5] mm",
+                        WR_GEN_MIN_STEP * 1e3);
   }
   double ds = g->ds * 1e3;
   sampler s = {0};
+  s.join = fmin(WR_GEN_JOIN_TOL, WR_GEN_JOIN_FRAC * ds);
   wr_profile_kind kind = wr_profile_standard_kind(name);
   char label[128];
   if (kind == WR_PROFILE_WHEEL) {

@@ -64,7 +64,17 @@ void wr_profile_free(wr_profile *p) {
     return;
   }
   free(p->y); /* one block holds all arrays */
+  for (size_t i = 0; i < p->nwarnings; ++i) {
+    free(p->warnings[i]);
+  }
+  free(p->warnings);
   free(p);
+}
+
+size_t wr_profile_warning_count(const wr_profile *p) { return p ? p->nwarnings : 0; }
+
+const char *wr_profile_warning(const wr_profile *p, size_t i) {
+  return p && i < p->nwarnings ? p->warnings[i] : NULL;
 }
 
 static long line_of(const long *lines, size_t i) {

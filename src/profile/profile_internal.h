@@ -12,6 +12,8 @@ struct wr_profile {
   double *s;       /* chord-length parameter at the knots, s[0] = 0 [m] */
   double *dy, *dz; /* spline derivatives d/ds at the knots (Hermite form) */
   char name[128];
+  char **warnings;  /* the reader's warnings (malloc'd strings), NULL when none */
+  size_t nwarnings;
 };
 
 /* Allocate the arrays for n points (fields zeroed). NULL on failure. */

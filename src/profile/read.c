@@ -50,6 +50,7 @@
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
@@ -59,6 +60,10 @@
 #include "wheelrail/io.h"
 
 #define WR_PROFILE_DIGITS 10
+
+/* Bytes of a file's text quoted in a message (control bytes escaped). */
+#define WR_SHOWN 60
+#define SHOWN(s, buf) wr_escape((s), WR_SHOWN, (buf), sizeof(buf))
 
 /* Most points a profile file may hold: measured profiles have hundreds to a
  * few thousand; a file beyond this is not a profile (or not meant to be
@@ -156,13 +161,79 @@ static wr_profile_kind kind_of_ext(const char *path) {
 
 /* ---- line reader -------------------------------------------------------- */
 
+/* The reader's warnings: WR_PROFILE_MAX_WARNINGS - 1 kept, then a count. */
+typedef struct warns {
+  char **msg;
+  size_t n;
+  long more; /* warnings beyond the kept ones */
+} warns;
+
 typedef struct rd {
   FILE *fp;
   const char *path;
   char *buf;
   size_t cap;
   long lineno;
+  warns w;
 } rd;
+
+/* Note a warning "path:line: text" (dropped silently only when out of memory:
+ * a warning must not make a readable file fail). */
+static void rd_warn(rd *r, const char *format, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+static void rd_warn(rd *r, const char *format, ...) {
+  if (r->w.n + 1 >= WR_PROFILE_MAX_WARNINGS) {
+    r->w.more++;
+    return;
+  }
+  char text[600];
+  va_list ap;
+  va_start(ap, format);
+  vsnprintf(text, sizeof text, format, ap);
+  va_end(ap);
+  size_t n = strlen(r->path) + strlen(text) + 32;
+  char *m = malloc(n);
+  char **list = m ? realloc(r->w.msg, (r->w.n + 2) * sizeof *list) : NULL;
+  if (list == NULL) {
+    free(m);
+    return;
+  }
+  r->w.msg = list;
+  snprintf(m, n, "%s:%ld: %s", r->path, r->lineno, text);
+  list[r->w.n++] = m;
+}
+
+/* Hand the warnings to the profile p (or free them when p is NULL). */
+static void rd_give_warnings(rd *r, wr_profile *p) {
+  if (r->w.more > 0) {
+    char text[80];
+    snprintf(text, sizeof text, "%ld more warning(s) not shown", r->w.more);
+    size_t n = strlen(r->path) + strlen(text) + 4;
+    char *m = malloc(n);
+    char **list = m ? realloc(r->w.msg, (r->w.n + 1) * sizeof *list) : NULL;
+    if (list != NULL) {
+      snprintf(m, n, "%s: %s", r->path, text);
+      r->w.msg = list;
+      list[r->w.n++] = m;
+    } else {
+      free(m);
+    }
+  }
+  if (p != NULL) {
+    p->warnings = r->w.msg;
+    p->nwarnings = r->w.n;
+  } else {
+    for (size_t i = 0; i < r->w.n; ++i) {
+      free(r->w.msg[i]);
+    }
+    free(r->w.msg);
+  }
+  r->w.msg = NULL;
+  r->w.n = 0;
+}
 
 /* Next line without its line ending in *line (owned by r), or *line = NULL at
  * the end of the file.  Errors: WR_EIO (read error, e.g. a directory),
@@ -278,19 +349,21 @@ static int parse_row(const char *s, double *v, int min, int max, const char *com
   return at_end(p, comment) ? ROW_OK : ROW_GARBAGE;
 }
 
-static wr_status row_error(wr_error *err, const char *path, long line, int r, const char *txt,
+static wr_status row_error(wr_error *err, const char *path, long line, int r, const char *raw,
                            const char *want) {
+  char e[WR_ESCAPED_SIZE(WR_SHOWN)];
+  const char *txt = SHOWN(raw, e);
   switch (r) {
     case ROW_NONFINITE:
-      return wr_error_set(err, WR_EDOM, path, line, "not a finite number in \"%.60s\"", txt);
+      return wr_error_set(err, WR_EDOM, path, line, "not a finite number in \"%s\"", txt);
     case ROW_GARBAGE:
-      return wr_error_set(err, WR_EPARSE, path, line, "unexpected text in \"%.60s\" (expected %s)",
+      return wr_error_set(err, WR_EPARSE, path, line, "unexpected text in \"%s\" (expected %s)",
                           txt, want);
     case ROW_ONE:
-      return wr_error_set(err, WR_EPARSE, path, line, "only one number in \"%.60s\" (expected %s)",
+      return wr_error_set(err, WR_EPARSE, path, line, "only one number in \"%s\" (expected %s)",
                           txt, want);
     default:
-      return wr_error_set(err, WR_EPARSE, path, line, "expected %s, got \"%.60s\"", want, txt);
+      return wr_error_set(err, WR_EPARSE, path, line, "expected %s, got \"%s\"", want, txt);
   }
 }
 
@@ -383,8 +456,10 @@ static wr_status simpack_number(const char *path, long line, const char *key, co
   const char *p = val;
   int r = parse_num(&p, out);
   if (r != NUM_OK || !at_end(p, NULL)) {
+    char e[WR_ESCAPED_SIZE(WR_SHOWN)], f[WR_ESCAPED_SIZE(WR_SHOWN)];
     return wr_error_set(err, WR_EPARSE, path, line,
-                        "bad value \"%.60s\" for %s (expected a finite number)", val, key);
+                        "bad value \"%s\" for %s (expected a finite number)", SHOWN(val, e),
+                        SHOWN(key, f));
   }
   return WR_OK;
 }
@@ -397,14 +472,29 @@ static wr_status simpack_flag(const char *path, long line, const char *key, cons
     return st;
   }
   if (v != 0.0 && v != 1.0) {
-    return wr_error_set(err, WR_EPARSE, path, line, "bad value \"%.60s\" for %s (expected 0 or 1)",
-                        val, key);
+    char e[WR_ESCAPED_SIZE(WR_SHOWN)];
+    return wr_error_set(err, WR_EPARSE, path, line, "bad value \"%s\" for %s (expected 0 or 1)",
+                        SHOWN(val, e), key);
   }
   *out = (int)v;
   return WR_OK;
 }
 
 typedef enum sp_block { SP_NONE, SP_HEADER, SP_SPLINE, SP_POINTS } sp_block;
+
+/* Keys of SIMPACK profile files that do not change the points (SIMPACK's own
+ * files have them; approx.smooth is SIMPACK's smoothing, not applied): read
+ * without a word.  Any other key not handled is warned about. */
+static int simpack_known_key(const char *key) {
+  static const char *const known[] = {"version", "approx.smooth", "comment",  "file",
+                                      "file.mtime", "units.len",  "units.ang"};
+  for (size_t i = 0; i < sizeof known / sizeof known[0]; ++i) {
+    if (strcmp(key, known[i]) == 0) {
+      return 1;
+    }
+  }
+  return 0;
+}
 
 static int is_marker(const char *t, const char *word) {
   size_t n = strlen(word);
@@ -475,8 +565,9 @@ static wr_status read_simpack(rd *r, pts *out, simpack_flags *f, wr_error *err) 
       if (*wr_skip_blanks(t) == '\0') {
         continue; /* only a comment after all */
       }
+      char e[WR_ESCAPED_SIZE(WR_SHOWN)];
       return wr_error_set(err, WR_EPARSE, r->path, r->lineno,
-                          "unexpected line in a SIMPACK profile: \"%.60s\"", t);
+                          "unexpected line in a SIMPACK profile: \"%s\"", SHOWN(t, e));
     }
     if (strcmp(key, "type") == 0) {
       /* "type" is the profile type in the header but the original data file
@@ -500,7 +591,8 @@ static wr_status read_simpack(rd *r, pts *out, simpack_flags *f, wr_error *err) 
                    {"bound.y.min", &f->by_min, NULL},      {"bound.y.max", &f->by_max, NULL},
                    {"bound.z.min", &f->bz_min, NULL},      {"bound.z.max", &f->bz_max, NULL},
                    {"units.len.f", &f->len_f, &lenf_line}, {"units.ang.f", &f->ang_f, &angf_line}};
-      for (size_t i = 0; i < sizeof dkeys / sizeof dkeys[0]; ++i) {
+      size_t i = 0;
+      for (; i < sizeof dkeys / sizeof dkeys[0]; ++i) {
         if (strcmp(key, dkeys[i].name) == 0) {
           st = simpack_number(r->path, r->lineno, key, val, dkeys[i].dst, err);
           if (dkeys[i].line != NULL) {
@@ -509,7 +601,11 @@ static wr_status read_simpack(rd *r, pts *out, simpack_flags *f, wr_error *err) 
           break;
         }
       }
-      /* other keys (version, approx.smooth, file, comment, ...) do not change the points */
+      if (i == sizeof dkeys / sizeof dkeys[0] && !simpack_known_key(key)) {
+        char e[WR_ESCAPED_SIZE(WR_SHOWN)];
+        rd_warn(r, "unknown SIMPACK key \"%s\" ignored (it does not change the points here)",
+                SHOWN(key, e));
+      }
     }
     if (st != WR_OK) {
       return st;
@@ -604,8 +700,10 @@ static wr_status read_miniprof(rd *r, pts *out, wr_error *err) {
         continue;
       }
       if (strchr(t, '=') == NULL) {
+        char e[WR_ESCAPED_SIZE(WR_SHOWN)];
         return wr_error_set(err, WR_EPARSE, r->path, r->lineno,
-                            "expected \"Key=Value\" in the MiniProf header, got \"%.60s\"", t);
+                            "expected \"Key=Value\" in the MiniProf header, got \"%s\"",
+                            SHOWN(t, e));
       }
       if (mp_key_is(t, "ColumnDef")) {
         char *cd = mp_value(t), canon[16];
@@ -617,24 +715,27 @@ static wr_status read_miniprof(rd *r, pts *out, wr_error *err) {
         }
         canon[m] = '\0';
         if (strcmp(canon, "X,Y") != 0) {
+          char e[WR_ESCAPED_SIZE(WR_SHOWN)];
           return wr_error_set(err, WR_EUNSUP, r->path, r->lineno,
-                              "unsupported MiniProf ColumnDef \"%.60s\" (only X,Y is read)", cd);
+                              "unsupported MiniProf ColumnDef \"%s\" (only X,Y is read)",
+                              SHOWN(cd, e));
         }
         in_data = 1;
       } else if (mp_key_is(t, "XYPoints")) {
         const char *v = mp_value(t);
         double x;
         const char *p = v;
+        char e[WR_ESCAPED_SIZE(WR_SHOWN)];
         if (*v != '\0') {
           if (parse_num(&p, &x) != NUM_OK || !at_end(p, NULL) || x < 0 || x != floor(x)) {
             return wr_error_set(err, WR_EPARSE, r->path, r->lineno,
-                                "bad XYPoints value \"%.60s\" (expected a point count)", v);
+                                "bad XYPoints value \"%s\" (expected a point count)", SHOWN(v, e));
           }
           /* range first: converting a double beyond long is undefined */
           if (x > WR_PROFILE_MAX_POINTS) {
             return wr_error_set(err, WR_EPARSE, r->path, r->lineno,
-                                "XYPoints value \"%.60s\" beyond the readers' limit of %d points",
-                                v, WR_PROFILE_MAX_POINTS);
+                                "XYPoints value \"%s\" beyond the readers' limit of %d points",
+                                SHOWN(v, e), WR_PROFILE_MAX_POINTS);
           }
           xy_points = (long)x;
           xy_line = r->lineno;
@@ -646,15 +747,17 @@ static wr_status read_miniprof(rd *r, pts *out, wr_error *err) {
         const char *v = mp_value(t);
         double x = 0.0;
         const char *p = v;
+        char e[WR_ESCAPED_SIZE(WR_SHOWN)];
         if (*v != '\0' && (parse_num(&p, &x) != NUM_OK || !at_end(p, NULL))) {
-          return wr_error_set(err, WR_EPARSE, r->path, r->lineno, "bad %s value \"%.60s\"", key, v);
+          return wr_error_set(err, WR_EPARSE, r->path, r->lineno, "bad %s value \"%s\"", key,
+                              SHOWN(v, e));
         }
         if (x != 0.0) {
           return wr_error_set(
               err, WR_EUNSUP, r->path, r->lineno,
-              "MiniProf %s=%.60s is not supported (only 0 or empty): it is not known "
+              "MiniProf %s=%s is not supported (only 0 or empty): it is not known "
               "whether the points already include it",
-              key, v);
+              key, SHOWN(v, e));
         }
       }
       continue;
@@ -728,7 +831,7 @@ wr_status wr_profile_read(const char *path, wr_profile_kind kind, const wr_profi
   if (fp == NULL) {
     return wr_error_set(err, WR_EIO, path, 0, "cannot open: %s", strerror(errno));
   }
-  rd r = {fp, path, NULL, 0, 0};
+  rd r = {fp, path, NULL, 0, 0, {NULL, 0, 0}};
   pts p = {0};
   wr_status st;
   fmt f = format_of(path);
@@ -774,6 +877,7 @@ wr_status wr_profile_read(const char *path, wr_profile_kind kind, const wr_profi
   if (st == WR_OK) {
     st = wr_profile_from_points(kind, p.y, p.z, p.n, opt, path, p.line, out, err);
   }
+  rd_give_warnings(&r, st == WR_OK ? *out : NULL);
   pts_free(&p);
   return st;
 }

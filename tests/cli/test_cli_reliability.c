@@ -17,9 +17,16 @@
  *          refused naming the option; a range where no position touches
  *          exits 1 saying so; manchester --element 0.001 exits 1 and counts
  *          the failed positions on stderr;
+ *  item 9  a wheel in metres, an upside-down wheel, a SIMPACK wheel with
+ *          units.len.f = 1 and a wheel file given as --rail are refused
+ *          (exit 1) saying what looks wrong and naming --no-profile-check,
+ *          which lets them through;
  *  item 10 the plotting Python is checked without a shell: a
- *          WHEELRAIL_PYTHON with shell syntax runs nothing. */
+ *          WHEELRAIL_PYTHON with shell syntax runs nothing; profile check
+ *          warns about an unknown SIMPACK key; profile generate --step 0.002
+ *          writes points 0.002 mm apart (not 0.004). */
 #include <errno.h>
+#include <math.h>
 #include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -196,7 +203,7 @@ int main(void) {
     return 77;
   }
   const char *tmp = wr_test_tmpdir();
-  static char p1[1200], p2[2600], p3[2600], what[4096];
+  static char p1[1200], p2[1300], p3[4000], what[4096];
 
   /* ---- item 2: what -o may replace ---- */
   {
@@ -277,6 +284,77 @@ int main(void) {
     CHECK(what, rc == 1 && strstr(out, "line longer than") != NULL && strstr(out, "empty") == NULL);
   }
 
+  /* ---- item 9: implausible profiles ---- */
+  {
+    snprintf(p1, sizeof p1, "%s/w.txt", tmp);
+    run("profile generate S1002 -o '%s'", p1);
+    snprintf(p2, sizeof p2, "%s/w_m.txt", tmp);
+    snprintf(p3, sizeof p3, "awk '!/^#/{printf \"%%.12g %%.12g\\n\", $1/1000, $2/1000}' '%s' > '%s'", p1, p2);
+    CHECK("a wheel in metres made (awk)", system(p3) == 0);
+    int rc = run("conicity --wheel '%s' -o '%s/c_m.csv'", p2, tmp);
+    snprintf(what, sizeof what, "conicity with a wheel in metres: exit 1, \"metres\" and "
+             "\"--no-profile-check\" [%.300s]", out);
+    CHECK(what, rc == 1 && strstr(out, "metres") && strstr(out, "--no-profile-check"));
+    snprintf(p2, sizeof p2, "%s/w_ud.txt", tmp);
+    snprintf(p3, sizeof p3, "awk '!/^#/{print $1, -$2}' '%s' > '%s'", p1, p2);
+    system(p3);
+    rc = run("geometry --wheel '%s' --y-from 0 --y-to 0 --step 1 --no-plot -o '%s/g_ud.csv'", p2, tmp);
+    snprintf(what, sizeof what, "geometry with an upside-down wheel: exit 1, \"upside down\" [%.300s]", out);
+    CHECK(what, rc == 1 && strstr(out, "upside down"));
+    rc = run("geometry --wheel '%s' --no-profile-check --y-from 0 --y-to 0 --step 1 --no-plot -o "
+             "'%s/g_ud.csv'", p2, tmp);
+    CHECK("  with --no-profile-check it is used (no plausibility message)",
+          strstr(out, "implausible") == NULL && rc != 2);
+    rc = run("geometry --rail '%s' --y-from 0 --y-to 0 --step 1 --no-plot -o '%s/g_wr.csv'", p1, tmp);
+    snprintf(what, sizeof what, "geometry --rail WHEEL-FILE: exit 1, \"a wheel profile\" [%.300s]", out);
+    CHECK(what, rc == 1 && strstr(out, "a wheel profile"));
+    snprintf(p2, sizeof p2, "%s/w_lenf1.prw", tmp);
+    snprintf(p3, sizeof p3, "(printf 'header.begin\\n type = 1\\nheader.end\\nspline.begin\\n units.len.f = 1\\n"
+             " point.begin\\n'; grep -v '^#' '%s'; printf ' point.end\\nspline.end\\n') > '%s'", p1, p2);
+    system(p3);
+    rc = run("profile check '%s'", p2);
+    snprintf(what, sizeof what, "profile check of a SIMPACK wheel with units.len.f = 1: exit 1, "
+             "\"units.len.f = 1\" [%.300s]", out);
+    CHECK(what, rc == 1 && strstr(out, "units.len.f = 1"));
+    rc = run("profile check --no-profile-check '%s'", p2);
+    CHECK("  profile check --no-profile-check: exit 0", rc == 0);
+  }
+
+  /* ---- item 10: warnings, generate step ---- */
+  {
+    snprintf(p1, sizeof p1, "%s/w.txt", tmp);
+    snprintf(p2, sizeof p2, "%s/w_key.prw", tmp);
+    snprintf(p3, sizeof p3, "(printf 'header.begin\\n type = 1\\nheader.end\\nspline.begin\\n mirror.q = 1\\n"
+             " point.begin\\n'; grep -v '^#' '%s'; printf ' point.end\\nspline.end\\n') > '%s'", p1, p2);
+    system(p3);
+    int rc = run("profile check '%s'", p2);
+    snprintf(what, sizeof what, "profile check with an unknown SIMPACK key: exit 0, a warning naming "
+             "it and its line [%.300s]", out);
+    CHECK(what, rc == 0 && strstr(out, "warning:") && strstr(out, ":5: unknown SIMPACK key \"mirror.q\""));
+    snprintf(p2, sizeof p2, "%s/fine.txt", tmp);
+    rc = run("profile generate S1002 --step 0.002 -o '%s'", p2);
+    FILE *fp = fopen(p2, "r");
+    char line[256];
+    double y0 = NAN, z0 = NAN, dmax = 0.0;
+    int n = 0;
+    while (fp && fgets(line, sizeof line, fp)) {
+      double y, z;
+      if (line[0] != '#' && sscanf(line, "%lf %lf", &y, &z) == 2) {
+        if (n++ > 0) {
+          dmax = fmax(dmax, hypot(y - y0, z - z0));
+        }
+        y0 = y;
+        z0 = z;
+      }
+    }
+    if (fp) {
+      fclose(fp);
+    }
+    snprintf(what, sizeof what, "profile generate S1002 --step 0.002: exit 0, points at most 0.0021 mm "
+             "apart (got %.6g mm, %d points)", dmax, n);
+    CHECK(what, rc == 0 && n > 50000 && dmax < 0.0021);
+  }
+
   /* ---- item 6: interrupts within a second ---- */
   {
     double dt;
@@ -329,7 +407,7 @@ int main(void) {
       for (int group = 0; group <= 1; ++group) {
         snprintf(p3, sizeof p3, "%s/plot%d", tmp, group);
         mkdir(p3, 0777);
-        char csv[2700], log[2700];
+        char csv[4100], log[4100];
         snprintf(csv, sizeof csv, "%s/g.csv", p3);
         snprintf(log, sizeof log, "%s/plot%d.log", tmp, group);
         const char *pa[] = {"geometry", "--y-from", "0", "--y-to", "1", "--step", "0.5", "-o", csv, NULL};

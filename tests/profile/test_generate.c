@@ -9,7 +9,11 @@
  *  - S1002 flange height 28 mm (tip z - z at the tape circle), thickness 32.5 mm
  *    at 10 mm above the tape circle (EN 13715 definition of e).
  *  - EN 13715 parametric flange: G1, Fm and F1 against the standard's tabulated
- *    values at h = 30 and 32 mm (3 decimals: tolerance 2e-3 mm). */
+ *    values at h = 30 and 32 mm (3 decimals: tolerance 2e-3 mm).
+ *  - A fine step keeps its points (issue 19 item 10: --step 0.002 gave
+ *    0.004 mm spacing, every other point dropped as a "join"): S1002 and
+ *    UIC60-MB at 0.002 mm have consecutive points 0.5 ... 1.05 steps apart and
+ *    as many as length / step; a step below 0.001 mm is WR_EDOM. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -140,6 +144,42 @@ int main(void) {
       CHECK_NEAR("generated 60E1 1:40 vs 60E1_head_analytic_cant1in40.txt [mm]", d * 1e3, 0.0, 1e-3);
       wr_profile_free(file);
     }
+  }
+  /* a fine step keeps its points */
+  const char *fine[] = {"S1002", "UIC60-MB"};
+  for (int k = 0; k < 2; ++k) {
+    wr_profile_gen gf;
+    wr_profile_gen_default(&gf);
+    gf.ds = 0.002e-3;
+    wr_profile *pf = NULL;
+    char what[256];
+    snprintf(what, sizeof what, "generate %s with a 0.002 mm step", fine[k]);
+    if (CHECK_STATUS(what, wr_profile_generate(fine[k], &gf, &pf, &err), WR_OK)) {
+      size_t n = wr_profile_npoints(pf);
+      const double *py = wr_profile_ydata(pf), *pz = wr_profile_zdata(pf);
+      double dmin = INFINITY, dmax = 0.0, len = 0.0;
+      for (size_t i = 1; i < n; ++i) {
+        double d = hypot(py[i] - py[i - 1], pz[i] - pz[i - 1]);
+        dmin = fmin(dmin, d);
+        dmax = fmax(dmax, d);
+        len += d;
+      }
+      snprintf(what, sizeof what, "  %s: spacing %.6g ... %.6g mm within 0.5 ... 1.05 steps", fine[k],
+               dmin * 1e3, dmax * 1e3);
+      CHECK(what, dmin >= 0.5 * gf.ds && dmax <= 1.05 * gf.ds);
+      snprintf(what, sizeof what, "  %s: %zu points for %.3f mm of curve (one a step)", fine[k], n,
+               len * 1e3);
+      CHECK_NEAR(what, (double)n / (len / gf.ds), 1.0, 0.01);
+      wr_profile_free(pf);
+    }
+  }
+  {
+    wr_profile_gen gf;
+    wr_profile_gen_default(&gf);
+    gf.ds = 0.5e-6;
+    wr_profile *pf = NULL;
+    CHECK_STATUS("generate S1002 with a 0.0005 mm step: WR_EDOM (below the smallest step)",
+                 wr_profile_generate("S1002", &gf, &pf, &err), WR_EDOM);
   }
   wr_profile_free(s1002);
   wr_profile_free(mb);

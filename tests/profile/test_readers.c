@@ -692,8 +692,68 @@ static void test_writers(void) {
   wr_profile_free(r);
 }
 
+/* Issue 19 item 10: unknown SIMPACK keys are warned about (through the
+ * profile's warnings: the library does not print), the keys of SIMPACK's own
+ * files are not; control bytes of a bad line are escaped in the message. */
+static void test_warnings_and_escapes(void) {
+  const int n = 21;
+  wr_profile *p = read_ok("SIMPACK with SIMPACK's own unapplied keys (approx.smooth, comment, file)",
+                          simpack_file("known.prr",
+                                       "  approx.smooth = 0.0\n  comment = 'x'\n  file = 'a.txt'\n",
+                                       n),
+                          WR_PROFILE_UNKNOWN);
+  if (p) {
+    CHECK("  no warning", wr_profile_warning_count(p) == 0 && wr_profile_warning(p, 0) == NULL);
+    wr_profile_free(p);
+  }
+  const char *f = simpack_file("unknown.prr", "  units.len.g = 1\n  smoth = 3\n", n);
+  p = read_ok("SIMPACK with the unknown keys units.len.g (typo) and smoth", f, WR_PROFILE_UNKNOWN);
+  if (p) {
+    const char *w0 = wr_profile_warning(p, 0), *w1 = wr_profile_warning(p, 1);
+    char head[1100], what[2400];
+    snprintf(head, sizeof head, "%s:6: unknown SIMPACK key \"units.len.g\"", f);
+    snprintf(what, sizeof what, "  two warnings, the first \"%s ...\" [%s]", head, w0 ? w0 : "none");
+    CHECK(what, wr_profile_warning_count(p) == 2 && w0 && strncmp(w0, head, strlen(head)) == 0 &&
+                    w1 && strstr(w1, "\"smoth\"") != NULL);
+    wr_profile_free(p);
+  }
+  /* many unknown keys: at most WR_PROFILE_MAX_WARNINGS, the last one a count */
+  {
+    static char flags[8192];
+    flags[0] = '\0';
+    for (int k = 0; k < 30; ++k) {
+      char l[64];
+      snprintf(l, sizeof l, "  key%d = 1\n", k);
+      strcat(flags, l);
+    }
+    p = read_ok("SIMPACK with 30 unknown keys", simpack_file("many.prr", flags, n), WR_PROFILE_UNKNOWN);
+    if (p) {
+      size_t c = wr_profile_warning_count(p);
+      const char *last = wr_profile_warning(p, c ? c - 1 : 0);
+      CHECK("  WR_PROFILE_MAX_WARNINGS warnings, the last \"11 more warning(s)\"",
+            c == WR_PROFILE_MAX_WARNINGS && last && strstr(last, "11 more warning(s)") != NULL);
+      wr_profile_free(p);
+    }
+  }
+  /* a bad line with ESC [ 3 1 m (a terminal colour) and a BEL */
+  const char *bad = write_text("ctrl.txt", "-10 1\n-5 \x1b[31mred\x07\n");
+  wr_profile *q = NULL;
+  wr_error err;
+  wr_error_clear(&err);
+  wr_status st = wr_profile_read(bad, WR_PROFILE_UNKNOWN, NULL, &q, &err);
+  char what[1200];
+  snprintf(what, sizeof what, "a line with ESC and BEL: WR_EPARSE, the message has \\x1b and \\x07, no "
+           "raw control byte [%s]", err.msg);
+  int raw = 0;
+  for (const char *c = err.msg; *c; ++c) {
+    raw |= (unsigned char)*c < 0x20 && *c != '\t';
+  }
+  CHECK(what, st == WR_EPARSE && strstr(err.msg, "\\x1b[31mred\\x07") != NULL && !raw);
+}
+
 int main(void) {
   test_shared();
+  test_warnings_and_escapes();
   test_simpack_flags();
   test_text_robustness();
   test_parse_errors();
