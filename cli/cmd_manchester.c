@@ -10,7 +10,7 @@ static const char usage[] =
     "usage: wheelrail manchester [--case A1.1|A1.2|A1|A2.1|A2.2|A2|all] [--normal LIST|all]\n"
     "                            [--tangential LIST|all] [--wheel FILE|NAME --rail FILE|NAME]\n"
     "                            [--element MM] [--rolling-step MM] [--runs N] [--exact-runs N]\n"
-    "                            [--no-plot] [-o DIR]\n"
+    "                            [--no-profile-check] [--no-plot] [-o DIR]\n"
     "\n"
     "The Manchester contact benchmark, case A.  A-1 (normal contact): lateral\n"
     "displacement 0 ... 10 mm in 0.5 mm steps (A1.1), with yaw 0 ... -24 mrad (A1.2);\n"
@@ -32,6 +32,7 @@ static const char usage[] =
     "                     --inclination 1:N applies to generated rails\n"
     "  --runs N           repetitions for the timing of each sub-case (default 1000; 0: none)\n"
     "  --exact-runs N     the same for combinations with an exact model (default 20, at most N)\n"
+    "  --no-profile-check use profile files that do not look like a wheel or a rail\n"
     "  --no-plot          no PNG plots\n"
     "  -o DIR             output directory (default ./manchester): <case>_<model>.csv,\n"
     "                     <case>_<model>_patches.csv, report.md and the plots\n";

@@ -39,31 +39,10 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "cli_run.h"
 #include "testutil.h"
 #include "wheelrail/geometry.h"
 #include "wheelrail/profile.h"
-
-static const char *bin;
-static char out[1 << 16]; /* output of the last run (stdout and stderr) */
-
-/* Run "$WHEELRAIL_BIN <args> 2>&1"; returns the exit code (-1 if it did not exit). */
-static int run(const char *fmt, ...) {
-  char args[4096], cmd[5000];
-  va_list ap;
-  va_start(ap, fmt);
-  vsnprintf(args, sizeof args, fmt, ap);
-  va_end(ap);
-  snprintf(cmd, sizeof cmd, "'%s' %s 2>&1", bin, args);
-  out[0] = '\0';
-  FILE *p = popen(cmd, "r");
-  if (p == NULL) {
-    return -1;
-  }
-  size_t n = fread(out, 1, sizeof out - 1, p);
-  out[n] = '\0';
-  int st = pclose(p);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
 
 static int lines(const char *s) {
   int n = 0;
@@ -72,8 +51,6 @@ static int lines(const char *s) {
   }
   return n;
 }
-
-static int exists(const char *path) { return access(path, F_OK) == 0; }
 
 static long file_size(const char *path) {
   struct stat st;
@@ -123,18 +100,8 @@ static void check_help(const char *args, const char *const *opts) {
   CHECK(what, rc == 0 && missing[0] == '\0');
 }
 
-static void write_file(const char *path, const char *text) {
-  FILE *fp = fopen(path, "w");
-  if (fp) {
-    fputs(text, fp);
-    fclose(fp);
-  }
-}
-
 int main(void) {
-  bin = getenv("WHEELRAIL_BIN");
-  if (bin == NULL || access(bin, X_OK) != 0) {
-    printf("skip: WHEELRAIL_BIN not set or not executable (run through ctest)\n");
+  if (!find_bin()) {
     return 77;
   }
   const char *tmp = wr_test_tmpdir();

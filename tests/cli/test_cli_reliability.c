@@ -39,31 +39,8 @@
 #include <dirent.h>
 #include <fcntl.h>
 
+#include "cli_run.h"
 #include "testutil.h"
-
-static const char *bin;
-static char out[1 << 16]; /* output of the last run (stdout and stderr) */
-
-/* Run "$WHEELRAIL_BIN <args> 2>&1"; returns the exit code (-1 if it did not exit). */
-static int run(const char *fmt, ...) {
-  static char args[8192], cmd[9000];
-  va_list ap;
-  va_start(ap, fmt);
-  vsnprintf(args, sizeof args, fmt, ap);
-  va_end(ap);
-  snprintf(cmd, sizeof cmd, "'%s' %s 2>&1", bin, args);
-  out[0] = '\0';
-  FILE *p = popen(cmd, "r");
-  if (p == NULL) {
-    return -1;
-  }
-  size_t n = fread(out, 1, sizeof out - 1, p);
-  out[n] = '\0';
-  int st = pclose(p);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
-
-static int exists(const char *path) { return access(path, F_OK) == 0; }
 
 static int count_lines(const char *path) {
   FILE *fp = fopen(path, "r");
@@ -188,18 +165,8 @@ static int interrupt(const char *const *argv, const char *log, const char *ready
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-static void write_file(const char *path, const char *text) {
-  FILE *fp = fopen(path, "w");
-  if (fp) {
-    fputs(text, fp);
-    fclose(fp);
-  }
-}
-
 int main(void) {
-  bin = getenv("WHEELRAIL_BIN");
-  if (bin == NULL || access(bin, X_OK) != 0) {
-    printf("skip: WHEELRAIL_BIN not set or not executable (run through ctest)\n");
+  if (!find_bin()) {
     return 77;
   }
   const char *tmp = wr_test_tmpdir();
