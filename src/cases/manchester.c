@@ -130,6 +130,26 @@ static int tick(run_ctx *r, size_t n) {
   return r->progress ? r->progress(r->user, r->done, r->total) : 0;
 }
 
+/* Samples of the creep table's source between two looks at the progress
+ * callback (its cancel request): the table build takes ~0.6 s of FASTSIM. */
+#define MB_TABLE_TICK 64
+
+typedef struct table_src {
+  run_ctx *rc;
+  long calls;
+} table_src;
+
+/* FASTSIM as the creep table's source, stopping with WR_EINTR when the
+ * progress callback asks to (the build and the check pass it on). */
+static wr_status table_source(const wr_patch *patch, const wr_material *m, double mu,
+                              const wr_creepage *c, wr_creep_force *out, void *user) {
+  table_src *ts = user;
+  if (++ts->calls % MB_TABLE_TICK == 0 && tick(ts->rc, 0)) {
+    return WR_EINTR;
+  }
+  return wr_creeptable_fastsim_source(patch, m, mu, c, out, NULL);
+}
+
 /* One row per loaded patch of the current solution. */
 static void csv_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, const wr_load *L,
                      wr_status st, int tang, const wr_rolling_result *rr, wr_status rst) {
@@ -536,15 +556,18 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
     spec.ratio_min = 0.04;
     spec.ratio_max = 25.0;
     snprintf(spec.source, sizeof spec.source, "fastsim 20x20");
-    st = wr_creeptable_build(&spec, wr_creeptable_fastsim_source, NULL, &table, err);
+    table_src ts = {&rc, 0};
+    st = wr_creeptable_build(&spec, table_source, &ts, &table, err);
     if (st == WR_OK) {
-      st = wr_creeptable_check(table, wr_creeptable_fastsim_source, NULL, 2000, 12345ul, &terr);
+      st = wr_creeptable_check(table, table_source, &ts, 2000, 12345ul, &terr);
     }
     if (st != WR_OK) {
       wr_afile_abort(raf);
       wr_geom_free(g);
       wr_creeptable_free(table);
-      return wr_error_set(err, st, NULL, 0, "cannot build the creep table: %s", wr_strerror(st));
+      return st == WR_EINTR ? wr_error_set(err, st, NULL, 0, "interrupted")
+                            : wr_error_set(err, st, NULL, 0, "cannot build the creep table: %s",
+                                           wr_strerror(st));
     }
   }
   fprintf(rp, "# Manchester contact benchmark, case A\n\n");
