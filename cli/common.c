@@ -9,6 +9,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "cli.h"
@@ -368,6 +369,9 @@ void cli_progress_end(void) {
   }
 }
 
+/* How often a running child is looked at [ns]. */
+#define CLI_CHILD_POLL_NS 10000000L
+
 /* Most arguments a plotting script is given (callers pass a handful). */
 #define CLI_PYTHON_MAX_ARGS 60
 
@@ -397,15 +401,23 @@ static int run_child(const char *const *argv, int quiet) {
     execvp(argv[0], (char *const *)argv);
     _exit(127);
   }
+  /* polled, so that a signal that comes just before a blocking wait is not
+   * missed */
   int status = 0, stopped = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) {
+  for (;;) {
+    pid_t r = waitpid(pid, &status, WNOHANG);
+    if (r == pid) {
+      break;
+    }
+    if (r < 0 && errno != EINTR) {
       return -1;
     }
     if (cli_interrupted && !stopped) {
       kill(pid, SIGTERM); /* our own child, by its id */
       stopped = 1;
     }
+    struct timespec poll = {0, CLI_CHILD_POLL_NS};
+    nanosleep(&poll, NULL);
   }
   int by_signal = WIFSIGNALED(status) && (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM);
   if (cli_interrupted || by_signal || (WIFEXITED(status) && WEXITSTATUS(status) == EXIT_INTERRUPTED)) {
