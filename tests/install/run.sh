@@ -101,10 +101,12 @@ check "build-tree wheelrail uses the source tree's tools/" \
   test "$("$tree_cli" --version | sed -n 2p)" = "plot scripts: $src/tools"
 
 # which script the installed command runs, seen by a stand-in for Python (works without
-# matplotlib): it accepts the CLI's matplotlib probe and records the script's path
+# matplotlib): it accepts the CLI's matplotlib probe (python -c CODE) and records the
+# script's path (the CLI runs python -c BOOT SCRIPT ARGS: cli/common.c)
 cat > fakepy <<FAKE
 #!/bin/sh
-[ "\$1" = -c ] && exit 0
+[ "\$1" = -c ] && [ \$# -le 2 ] && exit 0
+[ "\$1" = -c ] && shift 2
 echo "\$1" >> "$tmp/fakepy.log"
 test -f "\$1"
 FAKE
@@ -115,7 +117,7 @@ check "installed wheelrail geometry --plot runs an installed script" \
 check "... namely $tools/plot_geometry.py" \
   test "$(cat fakepy.log 2> /dev/null)" = "$tools/plot_geometry.py"
 
-py=${WHEELRAIL_PYTHON:-python3}
+py=${WHEELRAIL_PYTHON:-/usr/bin/python3}  # the CLI's default (cli/common.c)
 if "$py" -c 'import matplotlib, numpy' > /dev/null 2>&1; then
   check "installed wheelrail geometry with a PNG plot" \
     "$cli" geometry --y-from 0 --y-to 2 --step 1 --plot geometry.png -o geometry.csv
