@@ -38,6 +38,7 @@
  *    pays the planning of each new size, the later ones reuse the wisdom).
  *    Per position: the median over the sweeps of the CPU time from the
  *    contact search to the tangential solution of every patch. */
+#include <gsl/gsl_errno.h>
 #include <gsl/gsl_sf_ellint.h>
 #include <math.h>
 #include <stdio.h>
@@ -491,6 +492,7 @@ static void manchester(int reps, const wr_material *mat, int verbose) {
 }
 
 int main(int argc, char **argv) {
+  gsl_set_error_handler_off(); /* the application's choice (wheelrail/status.h) */
   int reps = 21, verbose = 0;
   for (int k = 1; k < argc; ++k) {
     if (strcmp(argv[k], "-v") == 0) {

@@ -6,6 +6,7 @@
  * calls cycling through 16 creepage states (adhesion-dominated to full
  * slip, with and without spin), divided by the batch size.  Single thread.
  * Prints the CPU model from /proc/cpuinfo.  Usage: fastsim [nrep] */
+#include <gsl/gsl_errno.h>
 #include "wheelrail/fastsim.h"
 
 #include <math.h>
@@ -141,6 +142,7 @@ static void cpu_model(char *buf, size_t n) {
 }
 
 int main(int argc, char **argv) {
+  gsl_set_error_handler_off(); /* the application's choice (wheelrail/status.h) */
   int nrep = argc > 1 ? atoi(argv[1]) : 201;
   if (nrep < 1 || nrep > MAXREP) {
     fprintf(stderr, "usage: fastsim [nrep 1..%d]\n", MAXREP);

@@ -12,6 +12,7 @@
  * the rails moved before every position as a time integration on irregular
  * track does (wr_geom_set_rails: displaced only, and displaced and rolled).
  * Prints the median over the repetitions of the CPU time per position. */
+#include <gsl/gsl_errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -52,6 +53,7 @@ static double sweep_rails(wr_geom *g, int rolled) {
 }
 
 int main(int argc, char **argv) {
+  gsl_set_error_handler_off(); /* the application's choice (wheelrail/status.h) */
   int reps = argc > 1 ? atoi(argv[1]) : 21;
   if (reps < 1) {
     reps = 1;

@@ -9,6 +9,7 @@
  * batch for the exact models); the median time per run is scaled to 1000 runs.
  *
  * usage: manchester [reps]   (default 11) */
+#include <gsl/gsl_errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -79,6 +80,7 @@ static void combo(wr_geom *g, const wr_material *m, wr_mb_case c, wr_normal_mode
 }
 
 int main(int argc, char **argv) {
+  gsl_set_error_handler_off(); /* the application's choice (wheelrail/status.h) */
   int reps = argc > 1 ? atoi(argv[1]) : 11;
   if (reps < 1) {
     reps = 1;

@@ -12,6 +12,7 @@
  * well under 5 us per STRIPES/KP evaluation and under 0.5 us per Hertz solve.
  *
  * Usage: build/bench/normal [repetition factor, default 1] */
+#include <gsl/gsl_errno.h>
 #include "wheelrail/normal.h"
 
 #include <gsl/gsl_sf_ellint.h>
@@ -127,6 +128,7 @@ static void make_gap(int n, double ab) {
 }
 
 int main(int argc, char **argv) {
+  gsl_set_error_handler_off(); /* the application's choice (wheelrail/status.h) */
   int rep = argc > 1 ? atoi(argv[1]) : 1;
   if (rep < 1) {
     rep = 1;

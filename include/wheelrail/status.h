@@ -9,7 +9,14 @@
  *
  * Routines that read files or validate user data also fill a wr_error, which
  * names the file and line and says what is wrong, so that the message can be
- * shown to the user verbatim.  Passing NULL for the wr_error is allowed. */
+ * shown to the user verbatim.  Passing NULL for the wr_error is allowed.
+ *
+ * GSL: the library checks the return code of every GSL routine that can fail
+ * on valid input (spline and smoothing fits, the ODE steppers, eigenvalues,
+ * root finders) and turns it into a wr_status; it never switches GSL's
+ * process-wide error handler.  GSL's default handler aborts the program on
+ * such an error, so an application calls gsl_set_error_handler_off() once at
+ * start-up (the wheelrail command, the tests and the benchmarks do). */
 #ifndef WHEELRAIL_STATUS_H
 #define WHEELRAIL_STATUS_H
 

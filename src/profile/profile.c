@@ -295,7 +295,6 @@ wr_status wr_profile_build_spline(wr_profile *p) {
   for (size_t i = 1; i < n; ++i) {
     p->s[i] = p->s[i - 1] + hypot(p->y[i] - p->y[i - 1], p->z[i] - p->z[i - 1]);
   }
-  gsl_error_handler_t *old = gsl_set_error_handler_off();
   gsl_interp *iy = gsl_interp_alloc(gsl_interp_cspline, n);
   gsl_interp *iz = gsl_interp_alloc(gsl_interp_cspline, n);
   wr_status st = WR_OK;
@@ -318,7 +317,6 @@ wr_status wr_profile_build_spline(wr_profile *p) {
   }
   gsl_interp_free(iy);
   gsl_interp_free(iz);
-  gsl_set_error_handler(old);
   return st;
 }
 

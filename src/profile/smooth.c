@@ -163,7 +163,6 @@ wr_status wr_profile_smooth_points(const double *y, const double *z, size_t n, d
   gsl_matrix *M = NULL;
   gsl_vector *ry = NULL, *rz = NULL;
   wr_status st = WR_OK;
-  gsl_error_handler_t *old = gsl_set_error_handler_off();
   if (s == NULL || yo == NULL || zo == NULL) {
     st = WR_ENOMEM;
     goto done;
@@ -194,7 +193,6 @@ wr_status wr_profile_smooth_points(const double *y, const double *z, size_t n, d
     yo = zo = NULL;
   }
 done:
-  gsl_set_error_handler(old);
   free(yo);
   free(zo);
   gsl_vector_free(rz);

@@ -24,6 +24,7 @@
  *  - Errors: lambda < 0 or NaN, knot spacing 0, lambda = 0 with more knots
  *    than the data determine (singular) -> WR_EDOM; through
  *    wr_profile_options.smooth on a measured file the count and order are kept. */
+#include <gsl/gsl_errno.h>
 #include <gsl/gsl_linalg.h>
 #include <gsl/gsl_matrix.h>
 #include <gsl/gsl_vector.h>
@@ -538,6 +539,7 @@ static void test_errors(void) {
 }
 
 int main(void) {
+  gsl_set_error_handler_off(); /* as an application does (wheelrail/profile.h): a singular fit is a status */
   test_vs_dense();
   test_reproduce();
   test_noise();
