@@ -68,6 +68,13 @@ enum {
   POLL_US = 5000             /* how often the worker looks at its command */
 };
 static const double DEFAULT_SIGNAL_WITHIN_S = 1.0; /* issue 19 item 6: within a second */
+static const double SANITIZER_SLOWDOWN = 3.0;      /* a sanitizer build's signal delays scale */
+
+#if defined(__GNUC__)
+#define PRINTF_LIKE __attribute__((format(printf, 2, 3)))
+#else
+#define PRINTF_LIKE
+#endif
 
 /* ---- small growable buffers ---------------------------------------------- */
 
@@ -77,6 +84,10 @@ typedef struct buf {
 } buf;
 
 static void buf_add(buf *b, const void *s, size_t n) {
+  if (n > (size_t)PTRDIFF_MAX / 2 || b->n > (size_t)PTRDIFF_MAX / 2) {
+    fprintf(stderr, "test_catalogue: buffer too large\n");
+    exit(1);
+  }
   if (b->n + n + 1 > b->cap) {
     size_t cap = b->cap ? b->cap : 64;
     while (cap < b->n + n + 1) {
@@ -97,18 +108,17 @@ static void buf_add(buf *b, const void *s, size_t n) {
 
 static void buf_adds(buf *b, const char *s) { buf_add(b, s, strlen(s)); }
 
-static void buf_printf(buf *b, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 2, 3)))
-#endif
-    ;
-static void buf_printf(buf *b, const char *fmt, ...) {
+static void buf_vprintf(buf *b, const char *fmt, va_list ap) {
   char tmp[4096];
+  vsnprintf(tmp, sizeof tmp, fmt, ap);
+  buf_adds(b, tmp);
+}
+
+static void PRINTF_LIKE buf_printf(buf *b, const char *fmt, ...) {
   va_list ap;
   va_start(ap, fmt);
-  vsnprintf(tmp, sizeof tmp, fmt, ap);
+  buf_vprintf(b, fmt, ap);
   va_end(ap);
-  buf_adds(b, tmp);
 }
 
 static char *xstrdup(const char *s) {
@@ -837,21 +847,14 @@ typedef struct outcome {
   buf why; /* what failed (or why skipped) */
 } outcome;
 
-static void failf(outcome *o, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 2, 3)))
-#endif
-    ;
-static void failf(outcome *o, const char *fmt, ...) {
-  char tmp[4096];
+static void PRINTF_LIKE failf(outcome *o, const char *fmt, ...) {
   va_list ap;
   va_start(ap, fmt);
-  vsnprintf(tmp, sizeof tmp, fmt, ap);
-  va_end(ap);
   o->failed = 1;
   buf_adds(&o->why, "    ");
-  buf_adds(&o->why, tmp);
+  buf_vprintf(&o->why, fmt, ap);
   buf_adds(&o->why, "\n");
+  va_end(ap);
 }
 
 static int parse_codes(const char *s, unsigned char set[256]) {
@@ -881,14 +884,75 @@ static const char *sig_name(int s) {
          : s == SIGPIPE ? "PIPE" : "?";
 }
 
-/* Apply an "edit NAME OP ARGS" to the file's lines. */
+/* The line-wise edits (affine, lines, swap, delete, insert) of text into out. */
+static int edit_lines(const buf *text, char **w, buf *out, char *err, size_t errn) {
+  const char *op = w[0];
+  double a[6] = {1, 0, 0, 0, 1, 0};
+  long l1 = w[1] ? strtol(w[1], NULL, 10) : 0, l2 = w[1] && w[2] ? strtol(w[2], NULL, 10) : 0;
+  int affine = strcmp(op, "affine") == 0;
+  for (int k = 0; affine && k < 6; ++k) {
+    if (!w[k + 1]) {
+      snprintf(err, errn, "edit affine needs 6 numbers");
+      return -1;
+    }
+    a[k] = strtod(w[k + 1], NULL);
+  }
+  /* the lines, each NUL-terminated in a copy */
+  buf copy = {0};
+  buf_add(&copy, text->p, text->n);
+  char **ln = NULL;
+  size_t nl = 0;
+  for (char *p = copy.p; p && *p;) {
+    char *e = strchr(p, '\n');
+    char **nn = realloc(ln, (nl + 1) * sizeof *ln);
+    if (nn == NULL) {
+      exit(1);
+    }
+    ln = nn;
+    ln[nl++] = p;
+    if (e) {
+      *e = '\0';
+    }
+    p = e ? e + 1 : NULL;
+  }
+  for (size_t i = 0; i < nl; ++i) {
+    long no = (long)i + 1;
+    if ((strcmp(op, "lines") == 0 && (no < l1 || no > l2)) || (strcmp(op, "delete") == 0 && no == l1)) {
+      continue;
+    }
+    if (strcmp(op, "insert") == 0 && no == l1) {
+      for (int k = 2; w[k]; ++k) {
+        buf_adds(out, w[k]);
+        buf_adds(out, w[k + 1] ? " " : "");
+      }
+      buf_adds(out, "\n");
+    }
+    const char *src = ln[i];
+    if (strcmp(op, "swap") == 0 && (no == l1 || no == l2) && l1 >= 1 && l2 >= 1 &&
+        (size_t)l1 <= nl && (size_t)l2 <= nl) {
+      src = ln[(no == l1 ? l2 : l1) - 1];
+    }
+    double y, z;
+    char tail[8];
+    if (affine && sscanf(src, "%lf %lf%7s", &y, &z, tail) == 2) {
+      buf_printf(out, "%.10g %.10g\n", a[0] * y + a[1] * z + a[2], a[3] * y + a[4] * z + a[5]);
+    } else {
+      buf_adds(out, src);
+      buf_adds(out, "\n");
+    }
+  }
+  free(ln);
+  free(copy.p);
+  return 0;
+}
+
+/* Apply an "edit NAME OP ARGS" to a text file (no NUL bytes). */
 static int edit_file(const char *path, char **w, char *err, size_t errn) {
-  buf text = {0};
+  buf text = {0}, out = {0};
   if (read_file(path, &text) != 0) {
     snprintf(err, errn, "edit: cannot read %s", path);
     return -1;
   }
-  buf out = {0};
   buf_add(&out, "", 0);
   const char *op = w[0];
   int rc = 0;
@@ -912,70 +976,7 @@ static int edit_file(const char *path, char **w, char *err, size_t errn) {
     }
   } else if (strcmp(op, "affine") == 0 || strcmp(op, "lines") == 0 || strcmp(op, "swap") == 0 ||
              strcmp(op, "delete") == 0 || strcmp(op, "insert") == 0) {
-    /* line-wise operations; data lines are those starting with a number */
-    double a[6] = {1, 0, 0, 0, 1, 0};
-    long l1 = w[1] ? strtol(w[1], NULL, 10) : 0, l2 = w[1] && w[2] ? strtol(w[2], NULL, 10) : 0;
-    if (strcmp(op, "affine") == 0) {
-      for (int k = 0; k < 6; ++k) {
-        if (!w[k + 1]) {
-          snprintf(err, errn, "edit affine needs 6 numbers");
-          free(text.p);
-          free(out.p);
-          return -1;
-        }
-        a[k] = strtod(w[k + 1], NULL);
-      }
-    }
-    /* split into lines */
-    char **ln = NULL;
-    size_t nl = 0;
-    char *p = text.p;
-    while (p && *p) {
-      char *e = strchr(p, '\n');
-      size_t l = e ? (size_t)(e - p) : strlen(p);
-      char **nn = realloc(ln, (nl + 1) * sizeof *ln);
-      if (nn == NULL) {
-        exit(1);
-      }
-      ln = nn;
-      ln[nl] = malloc(l + 1);
-      memcpy(ln[nl], p, l);
-      ln[nl][l] = '\0';
-      nl++;
-      p = e ? e + 1 : NULL;
-    }
-    for (size_t i = 0; i < nl; ++i) {
-      long no = (long)i + 1;
-      if (strcmp(op, "lines") == 0 && (no < l1 || no > l2)) {
-        continue;
-      }
-      if (strcmp(op, "delete") == 0 && no == l1) {
-        continue;
-      }
-      if (strcmp(op, "insert") == 0 && no == l1) {
-        for (int k = 2; w[k]; ++k) {
-          buf_adds(&out, w[k]);
-          buf_adds(&out, w[k + 1] ? " " : "");
-        }
-        buf_adds(&out, "\n");
-      }
-      const char *src = ln[i];
-      if (strcmp(op, "swap") == 0 && (no == l1 || no == l2)) {
-        src = ln[(no == l1 ? l2 : l1) - 1];
-      }
-      double y, z;
-      char tail[8];
-      if (strcmp(op, "affine") == 0 && sscanf(src, "%lf %lf%7s", &y, &z, tail) == 2) {
-        buf_printf(&out, "%.10g %.10g\n", a[0] * y + a[1] * z + a[2], a[3] * y + a[4] * z + a[5]);
-      } else {
-        buf_adds(&out, src);
-        buf_adds(&out, "\n");
-      }
-    }
-    for (size_t i = 0; i < nl; ++i) {
-      free(ln[i]);
-    }
-    free(ln);
+    rc = edit_lines(&text, w, &out, err, errn);
   } else {
     snprintf(err, errn, "edit: unknown operation \"%s\"", op);
     rc = -1;
@@ -991,6 +992,124 @@ static int edit_file(const char *path, char **w, char *err, size_t errn) {
 
 static int is_root(void) { return geteuid() == 0; }
 
+/* "setup ARGS": wheelrail ARGS in the case directory, which must exit 0. */
+static int setup_command(const char *arg, const char *logbase, char *err, size_t errn) {
+  char **w;
+  if (split_words(arg, &w, err, errn) < 0) {
+    return -1;
+  }
+  char o1[2100], e1[2100];
+  snprintf(o1, sizeof o1, "%s.setup.out", logbase);
+  snprintf(e1, sizeof e1, "%s.setup.err", logbase);
+  run_spec rs;
+  memset(&rs, 0, sizeof rs);
+  rs.argv = w ? w : calloc(1, sizeof *w);
+  rs.out = o1;
+  rs.err = e1;
+  rs.timeout = DEFAULT_TIMEOUT_S;
+  run_result rr;
+  run_command(&rs, &rr);
+  free_words(rs.argv);
+  if (!rr.exited || rr.code != 0) {
+    snprintf(err, errn, "setup \"%s\" did not exit 0", arg);
+    return -1;
+  }
+  return 0;
+}
+
+/* "fill NAME SIZE TEXT": SIZE bytes of TEXT repeated. */
+static int setup_fill(const char *name, const char *rest, char *err, size_t errn) {
+  char *end;
+  unsigned long size = strtoul(rest, &end, 10);
+  buf text = {0};
+  if (decode(end, &text, err, errn) != 0) {
+    free(text.p);
+    return -1;
+  }
+  const char *t = text.p;
+  size_t tn = text.n;
+  while (tn && *t == ' ') { /* the blank after the size */
+    ++t;
+    --tn;
+  }
+  int r = 0;
+  if (tn == 0 || size > (unsigned long)FILE_SIZE_LIMIT_MB << 20) {
+    snprintf(err, errn, "fill NAME SIZE TEXT (SIZE at most %d MB)", FILE_SIZE_LIMIT_MB);
+    r = -1;
+  } else {
+    char chunk[65536];
+    size_t cn = 0;
+    while (cn + tn <= sizeof chunk) {
+      memcpy(chunk + cn, t, tn);
+      cn += tn;
+    }
+    int fd = open(name, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    for (size_t left = size; fd >= 0 && left > 0 && r == 0;) {
+      size_t k = left < cn ? left : cn;
+      r = write(fd, chunk, k) == (ssize_t)k ? 0 : -1;
+      left -= k;
+    }
+    if (fd < 0 || close(fd) != 0) {
+      r = -1;
+    }
+  }
+  free(text.p);
+  return r;
+}
+
+/* One setup item on NAME (already decoded) with the rest of its line.
+ * 0 ok, 1 skip, -1 error (message in err, else errno). */
+static int setup_item(const item *x, const char *name, const char *rest, char *err, size_t errn) {
+  const char *k = x->key;
+  if (strcmp(k, "mkdir") == 0) {
+    return mkdir_p(name);
+  }
+  if (strcmp(k, "fifo") == 0) {
+    return mkfifo(name, 0644);
+  }
+  if (strcmp(k, "chmod") == 0) {
+    return chmod(name, (mode_t)strtoul(rest, NULL, 8));
+  }
+  if (strcmp(k, "chardev") == 0) {
+    unsigned ma = 0, mi = 0;
+    if (sscanf(rest, "%u %u", &ma, &mi) != 2) {
+      snprintf(err, errn, "chardev NAME MAJOR MINOR");
+      return -1;
+    }
+    return mknod(name, S_IFCHR | 0666, makedev(ma, mi)) == 0 ? 0 : 1;
+  }
+  if (strcmp(k, "fill") == 0) {
+    return setup_fill(name, rest, err, errn);
+  }
+  if (strcmp(k, "edit") == 0) {
+    char **w;
+    int n = split_words(rest, &w, err, errn), r = -1;
+    if (n <= 0) {
+      snprintf(err, errn, "edit NAME OP ...");
+    } else {
+      r = edit_file(name, w, err, errn);
+    }
+    free_words(n >= 0 ? w : NULL);
+    return r;
+  }
+  buf text = {0};
+  int r = decode(rest, &text, err, errn);
+  if (r == 0 && strcmp(k, "symlink") == 0) {
+    r = symlink(text.p, name);
+  } else if (r == 0 && strcmp(k, "copy") == 0) {
+    buf data = {0};
+    r = read_file(text.p, &data) == 0 ? write_bytes(name, data.p, data.n, 0) : -1;
+    free(data.p);
+  } else if (r == 0) { /* file, append, exec */
+    r = write_bytes(name, text.p, text.n, strcmp(k, "append") == 0);
+    if (r == 0 && strcmp(k, "exec") == 0) {
+      r = chmod(name, 0755);
+    }
+  }
+  free(text.p);
+  return r;
+}
+
 /* The setup keys, in order.  0 ok, 1 skip (message in o), -1 error. */
 static int do_setup(const wcase *c, outcome *o, const char *logbase) {
   char err[512];
@@ -999,127 +1118,24 @@ static int do_setup(const wcase *c, outcome *o, const char *logbase) {
     if (!key_in(x->key, setup_keys)) {
       continue;
     }
-    buf name = {0}, text = {0};
+    buf name = {0};
     const char *rest;
     err[0] = '\0';
-    int r = 0;
-    if (strcmp(x->key, "setup") == 0) {
-      char **w;
-      if (split_words(x->arg, &w, err, sizeof err) < 0) {
-        r = -1;
-      } else {
-        char o1[2100], e1[2100];
-        snprintf(o1, sizeof o1, "%s.setup.out", logbase);
-        snprintf(e1, sizeof e1, "%s.setup.err", logbase);
-        run_spec rs;
-        memset(&rs, 0, sizeof rs);
-        rs.argv = w;
-        rs.out = o1;
-        rs.err = e1;
-        rs.timeout = DEFAULT_TIMEOUT_S;
-        run_result rr;
-        run_command(&rs, &rr);
-        if (!rr.exited || rr.code != 0) {
-          snprintf(err, sizeof err, "setup \"%s\" did not exit 0", x->arg);
-          r = -1;
-        }
-        free_words(w);
-      }
-    } else if (name_and_rest(x->arg, &name, &rest, err, sizeof err) != 0) {
-      r = -1;
-    } else if (strcmp(x->key, "mkdir") == 0) {
-      r = mkdir_p(name.p);
-    } else if (strcmp(x->key, "fifo") == 0) {
-      r = mkfifo(name.p, 0644);
-    } else if (strcmp(x->key, "chmod") == 0) {
-      r = chmod(name.p, (mode_t)strtoul(rest, NULL, 8));
-    } else if (strcmp(x->key, "chardev") == 0) {
-      unsigned ma = 0, mi = 0;
-      if (sscanf(rest, "%u %u", &ma, &mi) != 2) {
-        snprintf(err, sizeof err, "chardev NAME MAJOR MINOR");
-        r = -1;
-      } else if (mknod(name.p, S_IFCHR | 0666, makedev(ma, mi)) != 0) {
-        buf_printf(&o->why, "    skipped: cannot make a character device (not root?)\n");
-        free(name.p);
-        return 1;
-      }
-    } else if (strcmp(x->key, "symlink") == 0 || strcmp(x->key, "copy") == 0) {
-      if (decode(rest, &text, err, sizeof err) != 0) {
-        r = -1;
-      } else if (strcmp(x->key, "symlink") == 0) {
-        r = symlink(text.p, name.p);
-      } else {
-        buf data = {0};
-        r = read_file(text.p, &data) == 0 ? write_bytes(name.p, data.p, data.n, 0) : -1;
-        free(data.p);
-      }
-    } else if (strcmp(x->key, "edit") == 0) {
-      char **w;
-      if (split_words(rest, &w, err, sizeof err) <= 0) {
-        if (!err[0]) {
-          snprintf(err, sizeof err, "edit NAME OP ...");
-        }
-        r = -1;
-      } else {
-        r = edit_file(name.p, w, err, sizeof err);
-        free_words(w);
-      }
-    } else if (strcmp(x->key, "fill") == 0) {
-      char *end;
-      unsigned long size = strtoul(rest, &end, 10);
-      if (decode(end, &text, err, sizeof err) != 0) {
-        r = -1;
-      } else {
-        const char *t = text.p;
-        size_t tn = text.n;
-        while (tn && *t == ' ') { /* the blank after the size */
-          ++t;
-          --tn;
-        }
-        if (tn == 0 || size > (unsigned long)FILE_SIZE_LIMIT_MB << 20) {
-          snprintf(err, sizeof err, "fill NAME SIZE TEXT (SIZE at most %d MB)", FILE_SIZE_LIMIT_MB);
-          r = -1;
-        } else {
-          int fd = open(name.p, O_WRONLY | O_CREAT | O_TRUNC, 0644);
-          char chunk[65536];
-          size_t cn = 0;
-          while (cn + tn <= sizeof chunk) {
-            memcpy(chunk + cn, t, tn);
-            cn += tn;
-          }
-          size_t left = size;
-          while (fd >= 0 && left > 0) {
-            size_t k = left < cn ? left : cn;
-            if (write(fd, chunk, k) != (ssize_t)k) {
-              r = -1;
-              break;
-            }
-            left -= k;
-          }
-          if (fd < 0 || close(fd) != 0) {
-            r = -1;
-          }
-        }
-      }
-    } else { /* file, append, exec */
-      if (decode(rest, &text, err, sizeof err) != 0) {
-        r = -1;
-      } else {
-        r = write_bytes(name.p, text.p, text.n, strcmp(x->key, "append") == 0);
-        if (r == 0 && strcmp(x->key, "exec") == 0) {
-          r = chmod(name.p, 0755);
-        }
-      }
+    errno = 0;
+    int r = strcmp(x->key, "setup") == 0 ? setup_command(x->arg, logbase, err, sizeof err)
+            : name_and_rest(x->arg, &name, &rest, err, sizeof err) != 0
+                ? -1
+                : setup_item(x, name.p, rest, err, sizeof err);
+    free(name.p);
+    if (r > 0) {
+      buf_printf(&o->why, "    skipped: cannot make a character device (not root?)\n");
+      return 1;
     }
     if (r != 0) {
       failf(o, "setup failed at %s:%d (%s %s): %s", c->file, x->line, x->key, x->arg,
             err[0] ? err : strerror(errno));
-      free(name.p);
-      free(text.p);
       return -1;
     }
-    free(name.p);
-    free(text.p);
   }
   return 0;
 }
@@ -1250,8 +1266,197 @@ static int contains_any(const buf *hay, const char *alts) {
   }
 }
 
+/* What a case expects of the run, besides its items. */
+typedef struct expect {
+  unsigned char codes[256]; /* the allowed exit codes */
+  double within;            /* seconds from the signal to the exit */
+} expect;
+
+/* The "signal INT|TERM AT [WITHIN] [group] [after PATH]" item into rs and ex. */
+static int read_signal(const char *arg, run_spec *rs, expect *ex) {
+  char err[256], **w;
+  int k = split_words(arg, &w, err, sizeof err), bad = k < 2;
+  if (!bad) {
+    rs->sig = strcmp(w[0], "INT") == 0 ? SIGINT : strcmp(w[0], "TERM") == 0 ? SIGTERM : 0;
+    rs->sig_at = strtod(w[1], NULL);
+    bad = rs->sig == 0;
+    for (int j = 2; j < k; ++j) {
+      if (strcmp(w[j], "group") == 0) {
+        rs->sig_group = 1;
+      } else if (strcmp(w[j], "after") == 0 && j + 1 < k) {
+        rs->sig_after = xstrdup(w[++j]);
+      } else {
+        char *end;
+        ex->within = strtod(w[j], &end);
+        bad |= *end != '\0';
+      }
+    }
+  }
+  free_words(k >= 0 ? w : NULL);
+  return bad ? -1 : 0;
+}
+
+/* The run's parameters and expectations from the case's items; -1 (a failure
+ * in o) when the case is malformed. */
+static int read_spec(const wcase *c, run_spec *rs, expect *ex, outcome *o) {
+  char err[512];
+  int have_run = 0, have_exit = 0;
+  size_t nenv = 0;
+  char **env = calloc(c->nit + 1, sizeof *env);
+  rs->env = env;
+  ex->within = DEFAULT_SIGNAL_WITHIN_S;
+  rs->timeout = DEFAULT_TIMEOUT_S;
+  for (size_t i = 0; i < c->nit; ++i) {
+    const item *x = &c->it[i];
+    const char *bad = NULL;
+    err[0] = '\0';
+    if (strcmp(x->key, "run") == 0) {
+      if (split_words(x->arg, &rs->argv, err, sizeof err) < 0) {
+        bad = "run ARGS";
+      } else if (rs->argv == NULL) { /* "run" alone: the command without arguments */
+        rs->argv = calloc(1, sizeof *rs->argv);
+      }
+      have_run = 1;
+    } else if (strcmp(x->key, "exit") == 0) {
+      bad = parse_codes(x->arg, ex->codes) != 0 ? "exit CODE|CODE..." : NULL;
+      have_exit = 1;
+    } else if (strcmp(x->key, "timeout") == 0) {
+      rs->timeout = strtod(x->arg, NULL);
+    } else if (strcmp(x->key, "limit-mem") == 0) {
+      rs->limit_mb = strtol(x->arg, NULL, 10);
+    } else if (strcmp(x->key, "env") == 0) {
+      buf e = {0};
+      if (decode(x->arg, &e, err, sizeof err) != 0 || strchr(e.p, '=') == NULL) {
+        bad = "env NAME=VALUE";
+      }
+      env[nenv++] = e.p;
+    } else if (strcmp(x->key, "feed") == 0) {
+      buf name = {0}, feed = {0};
+      const char *rest;
+      if (name_and_rest(x->arg, &name, &rest, err, sizeof err) != 0 ||
+          decode(rest, &feed, err, sizeof err) != 0) {
+        bad = "feed FIFO TEXT";
+      }
+      rs->feed_path = name.p;
+      rs->feed_data = feed.p;
+      rs->feed_len = feed.n;
+    } else if (strcmp(x->key, "signal") == 0 && read_signal(x->arg, rs, ex) != 0) {
+      bad = "signal INT|TERM AT [WITHIN] [group] [after PATH]";
+    }
+    if (bad) {
+      failf(o, "catalogue %s:%d: %s %s", c->file, x->line, bad, err);
+      return -1;
+    }
+  }
+  if (!have_run || !have_exit) {
+    failf(o, "catalogue %s:%d: a case needs run and exit", c->file, c->line);
+    return -1;
+  }
+  return 0;
+}
+
+/* The checks every case makes: exit code, hang, crash, signal timing, no
+ * sanitizer report or traceback. */
+static void check_run(const run_spec *rs, const run_result *rr, const expect *ex, const buf *so,
+                      const buf *se, outcome *o) {
+  buf exp = {0};
+  for (int k = 0; k < 256; ++k) {
+    if (ex->codes[k]) {
+      buf_printf(&exp, "%s%d", exp.n ? "|" : "", k);
+    }
+  }
+  if (rr->timed_out) {
+    failf(o, "exit: expected %s, got a hang (killed after %.0f s)", exp.p, rs->timeout);
+  } else if (rr->signaled) {
+    failf(o, "exit: expected %s, got killed by signal %d (SIG%s)", exp.p, rr->termsig,
+          sig_name(rr->termsig));
+  } else if (!ex->codes[rr->code]) {
+    failf(o, "exit: expected %s, got %d", exp.p, rr->code);
+  }
+  free(exp.p);
+  /* A command that ended before the signal is judged by its exit code alone. */
+  double within = ex->within * (sanitized ? SANITIZER_SLOWDOWN : 1.0);
+  if (rs->sig && !rr->timed_out && rr->after_signal > within) {
+    failf(o, "took %.2f s after SIG%s (at most %.2f s)", rr->after_signal, sig_name(rs->sig),
+          within);
+  }
+  static const char *const never[] = {"AddressSanitizer", "LeakSanitizer", "runtime error:",
+                                      "Traceback (most recent call last)", NULL};
+  for (size_t k = 0; never[k]; ++k) {
+    if (contains_any(se, never[k]) || contains_any(so, never[k])) {
+      failf(o, "the output has \"%s\"", never[k]);
+    }
+  }
+}
+
+/* "has/lacks TEXT" of a failed text check. */
+static void fail_text(outcome *o, const char *where, int has, const buf *t) {
+  buf q = {0};
+  quote_bytes(&q, t->p, t->n, 200);
+  failf(o, "%s %s \"%s\"", where, has ? "has" : "lacks", q.p);
+  free(q.p);
+}
+
+/* grep, nogrep, lines PATH TEXT */
+static void check_file_item(const wcase *c, const item *x, outcome *o) {
+  char err[512];
+  buf name = {0}, content = {0}, t = {0};
+  const char *rest;
+  if (name_and_rest(x->arg, &name, &rest, err, sizeof err) != 0 ||
+      decode(rest, &t, err, sizeof err) != 0) {
+    failf(o, "catalogue %s:%d: %s", c->file, x->line, err);
+  } else if (read_file(name.p, &content) != 0) {
+    failf(o, "%s: cannot read %s", x->key, name.p);
+  } else if (strcmp(x->key, "lines") == 0) {
+    int want = atoi(t.p), got = file_lines(&content);
+    if (got < want) {
+      failf(o, "%s has %d lines, expected at least %d", name.p, got, want);
+    }
+  } else {
+    int has = contains_any(&content, t.p);
+    if (strcmp(x->key, "grep") == 0 ? !has : has) {
+      fail_text(o, name.p, has, &t);
+    }
+  }
+  free(name.p);
+  free(content.p);
+  free(t.p);
+}
+
+/* The case's own checks: msg, nomsg, out, creates, grep, nogrep, lines. */
+static void check_items(const wcase *c, const run_result *rr, const buf *so, const buf *se,
+                        outcome *o) {
+  char err[512], sp[160];
+  for (size_t i = 0; i < c->nit; ++i) {
+    const item *x = &c->it[i];
+    if (!applies(x, rr) || rr->timed_out || rr->signaled) {
+      continue;
+    }
+    buf t = {0};
+    int text = strcmp(x->key, "msg") == 0 || strcmp(x->key, "nomsg") == 0 ||
+               strcmp(x->key, "out") == 0;
+    if ((text || strcmp(x->key, "creates") == 0) && decode(x->arg, &t, err, sizeof err) != 0) {
+      failf(o, "catalogue %s:%d: %s", c->file, x->line, err);
+    } else if (text) {
+      int has = contains_any(strcmp(x->key, "out") == 0 ? so : se, t.p);
+      if (strcmp(x->key, "nomsg") == 0 ? has : !has) {
+        fail_text(o, strcmp(x->key, "out") == 0 ? "stdout" : "stderr", has, &t);
+      }
+    } else if (strcmp(x->key, "creates") == 0) {
+      struct stat st;
+      if (lstat(t.p, &st) != 0) {
+        failf(o, "missing output %s", short_path(t.p, sp, sizeof sp));
+      }
+    } else if (strcmp(x->key, "grep") == 0 || strcmp(x->key, "nogrep") == 0 ||
+               strcmp(x->key, "lines") == 0) {
+      check_file_item(c, x, o);
+    }
+    free(t.p);
+  }
+}
+
 static void run_case(const wcase *c, const char *root, outcome *o) {
-  char dir[2048], logbase[2048], outp[2100], errp[2100], err[512];
+  char dir[2048], logbase[2048], outp[2100], errp[2100];
   snprintf(dir, sizeof dir, "%s/c/%s", root, c->id);
   snprintf(logbase, sizeof logbase, "%s/log/%s", root, c->id);
   snprintf(outp, sizeof outp, "%s.out", logbase);
@@ -1265,91 +1470,13 @@ static void run_case(const wcase *c, const char *root, outcome *o) {
     failf(o, "cannot make the case directory %s", dir);
     return;
   }
-  /* the run's parameters */
   run_spec rs;
+  expect ex;
   memset(&rs, 0, sizeof rs);
+  memset(&ex, 0, sizeof ex);
   rs.out = outp;
   rs.err = errp;
-  rs.timeout = DEFAULT_TIMEOUT_S;
-  double within = DEFAULT_SIGNAL_WITHIN_S;
-  unsigned char codes[256];
-  int have_run = 0, have_exit = 0;
-  size_t nenv = 0;
-  char **env = calloc(c->nit + 1, sizeof *env);
-  buf feed = {0};
-  char *feed_path = NULL;
-  for (size_t i = 0; i < c->nit; ++i) {
-    const item *x = &c->it[i];
-    if (strcmp(x->key, "run") == 0) {
-      if (split_words(x->arg, &rs.argv, err, sizeof err) < 0) {
-        failf(o, "catalogue %s:%d: %s", c->file, x->line, err);
-        return;
-      }
-      if (rs.argv == NULL) { /* "run" alone: the command without arguments */
-        rs.argv = calloc(1, sizeof *rs.argv);
-      }
-      have_run = 1;
-    } else if (strcmp(x->key, "exit") == 0) {
-      if (parse_codes(x->arg, codes) != 0) {
-        failf(o, "catalogue %s:%d: exit CODE|CODE...", c->file, x->line);
-        return;
-      }
-      have_exit = 1;
-    } else if (strcmp(x->key, "timeout") == 0) {
-      rs.timeout = strtod(x->arg, NULL);
-    } else if (strcmp(x->key, "limit-mem") == 0) {
-      rs.limit_mb = strtol(x->arg, NULL, 10);
-    } else if (strcmp(x->key, "env") == 0) {
-      buf e = {0};
-      if (decode(x->arg, &e, err, sizeof err) != 0 || strchr(e.p, '=') == NULL) {
-        failf(o, "catalogue %s:%d: env NAME=VALUE", c->file, x->line);
-        return;
-      }
-      env[nenv++] = e.p;
-    } else if (strcmp(x->key, "feed") == 0) {
-      buf name = {0};
-      const char *rest;
-      if (name_and_rest(x->arg, &name, &rest, err, sizeof err) != 0 ||
-          decode(rest, &feed, err, sizeof err) != 0) {
-        failf(o, "catalogue %s:%d: feed FIFO TEXT: %s", c->file, x->line, err);
-        return;
-      }
-      feed_path = name.p;
-    } else if (strcmp(x->key, "signal") == 0) {
-      char **w;
-      int k = split_words(x->arg, &w, err, sizeof err), bad = k < 2;
-      if (!bad) {
-        rs.sig = strcmp(w[0], "INT") == 0 ? SIGINT : strcmp(w[0], "TERM") == 0 ? SIGTERM : 0;
-        rs.sig_at = strtod(w[1], NULL);
-        bad = rs.sig == 0;
-        for (int j = 2; j < k; ++j) {
-          if (strcmp(w[j], "group") == 0) {
-            rs.sig_group = 1;
-          } else if (strcmp(w[j], "after") == 0 && j + 1 < k) {
-            rs.sig_after = xstrdup(w[++j]);
-          } else {
-            char *end;
-            within = strtod(w[j], &end);
-            bad |= *end != '\0';
-          }
-        }
-      }
-      free_words(k >= 0 ? w : NULL);
-      if (bad) {
-        failf(o, "catalogue %s:%d: signal INT|TERM AT [WITHIN] [group] [after PATH]", c->file,
-              x->line);
-        return;
-      }
-    }
-  }
-  rs.env = env;
-  if (feed_path) {
-    rs.feed_path = feed_path;
-    rs.feed_data = feed.p;
-    rs.feed_len = feed.n;
-  }
-  if (!have_run || !have_exit) {
-    failf(o, "catalogue %s:%d: a case needs run and exit", c->file, c->line);
+  if (read_spec(c, &rs, &ex, o) != 0) {
     return;
   }
   int s = do_setup(c, o, logbase);
@@ -1365,95 +1492,14 @@ static void run_case(const wcase *c, const char *root, outcome *o) {
   buf so = {0}, se = {0};
   read_file(outp, &so);
   read_file(errp, &se);
-  /* the verdict */
-  buf exp = {0};
-  for (int k = 0; k < 256; ++k) {
-    if (codes[k]) {
-      buf_printf(&exp, "%s%d", exp.n ? "|" : "", k);
-    }
-  }
-  if (rr.timed_out) {
-    failf(o, "exit: expected %s, got a hang (killed after %.0f s)", exp.p, rs.timeout);
-  } else if (rr.signaled) {
-    failf(o, "exit: expected %s, got killed by signal %d (SIG%s)", exp.p, rr.termsig,
-          sig_name(rr.termsig));
-  } else if (!codes[rr.code]) {
-    failf(o, "exit: expected %s, got %d", exp.p, rr.code);
-  }
-  free(exp.p);
-  /* A command that ended before the signal is judged by its exit code alone. */
-  if (rs.sig && !rr.timed_out && rr.after_signal > within) {
-    failf(o, "took %.2f s after SIG%s (at most %.2f s)", rr.after_signal, sig_name(rs.sig), within);
-  }
-  static const char *const never[] = {"AddressSanitizer", "LeakSanitizer", "runtime error:",
-                                      "Traceback (most recent call last)", NULL};
-  for (size_t k = 0; never[k]; ++k) {
-    if (contains_any(&se, never[k]) || contains_any(&so, never[k])) {
-      failf(o, "the output has \"%s\"", never[k]);
-    }
-  }
-  for (size_t i = 0; i < c->nit; ++i) {
-    const item *x = &c->it[i];
-    if (!applies(x, &rr) || rr.timed_out || rr.signaled) {
-      continue;
-    }
-    buf t = {0};
-    if (strcmp(x->key, "msg") == 0 || strcmp(x->key, "nomsg") == 0 || strcmp(x->key, "out") == 0) {
-      if (decode(x->arg, &t, err, sizeof err) != 0) {
-        failf(o, "catalogue %s:%d: %s", c->file, x->line, err);
-      } else {
-        const buf *hay = strcmp(x->key, "out") == 0 ? &so : &se;
-        int has = contains_any(hay, t.p);
-        if (strcmp(x->key, "nomsg") == 0 ? has : !has) {
-          buf q = {0};
-          quote_bytes(&q, t.p, t.n, 200);
-          failf(o, "%s %s \"%s\"", strcmp(x->key, "out") == 0 ? "stdout" : "stderr",
-                strcmp(x->key, "nomsg") == 0 ? "has" : "lacks", q.p);
-          free(q.p);
-        }
-      }
-    } else if (strcmp(x->key, "creates") == 0) {
-      if (decode(x->arg, &t, err, sizeof err) == 0) {
-        struct stat st;
-        char sp[160];
-        if (lstat(t.p, &st) != 0) {
-          failf(o, "missing output %s", short_path(t.p, sp, sizeof sp));
-        }
-      }
-    } else if (strcmp(x->key, "grep") == 0 || strcmp(x->key, "nogrep") == 0 ||
-               strcmp(x->key, "lines") == 0) {
-      buf name = {0}, content = {0};
-      const char *rest;
-      if (name_and_rest(x->arg, &name, &rest, err, sizeof err) != 0 ||
-          decode(rest, &t, err, sizeof err) != 0) {
-        failf(o, "catalogue %s:%d: %s", c->file, x->line, err);
-      } else if (read_file(name.p, &content) != 0) {
-        failf(o, "%s: cannot read %s", x->key, name.p);
-      } else if (strcmp(x->key, "lines") == 0) {
-        int want = atoi(t.p), got = file_lines(&content);
-        if (got < want) {
-          failf(o, "%s has %d lines, expected at least %d", name.p, got, want);
-        }
-      } else {
-        int has = contains_any(&content, t.p);
-        if (strcmp(x->key, "grep") == 0 ? !has : has) {
-          buf q = {0};
-          quote_bytes(&q, t.p, t.n, 200);
-          failf(o, "%s %s \"%s\"", name.p, has ? "has" : "lacks", q.p);
-          free(q.p);
-        }
-      }
-      free(name.p);
-      free(content.p);
-    }
-    free(t.p);
-  }
+  check_run(&rs, &rr, &ex, &so, &se, o);
+  check_items(c, &rr, &so, &se, o);
   if (!rr.timed_out) {
     check_files(c, &rr, &before, &after, o);
   }
   if (o->failed) {
     buf m = {0};
-    quote_bytes(&m, se.p ? se.p : "", se.n, REPORT_CHARS);
+    quote_bytes(&m, se.p, se.n, REPORT_CHARS);
     buf_printf(&o->why, "    stderr: \"%s\"\n", m.p);
     if (so.n) {
       m.n = 0;
@@ -1464,6 +1510,7 @@ static void run_case(const wcase *c, const char *root, outcome *o) {
   }
   free(so.p);
   free(se.p);
+  /* the worker exits after one case: what the case allocated goes with it */
 }
 
 /* ---- the driver ------------------------------------------------------------------ */
@@ -1501,40 +1548,19 @@ static int binary_is_sanitized(const char *path) {
 
 enum { R_PASS, R_FAIL, R_PENDING, R_PENDING_PASS, R_SKIP };
 
+enum { MAX_GROUPS = 32 }; /* catalogue files */
+
 typedef struct group {
   char name[64];
   int n[5];
 } group;
 
-int main(void) {
-  bin = getenv("WHEELRAIL_BIN");
-  if (bin == NULL || access(bin, X_OK) != 0) {
-    printf("skip: WHEELRAIL_BIN not set or not executable (run through ctest)\n");
-    return 77;
-  }
-  sanitized = binary_is_sanitized(bin);
-  load_catalogue(WR_SOURCE_DIR "/tests/catalogue");
-  const char *only = getenv("WR_CATALOGUE_ONLY");
-  const char *jobs_env = getenv("WR_CATALOGUE_JOBS");
-  int jobs = jobs_env ? atoi(jobs_env) : DEFAULT_JOBS;
-  if (jobs < 1) {
-    jobs = 1;
-  }
-  char root[1024];
-  snprintf(root, sizeof root, "%s/catalogue", wr_test_tmpdir());
-  char sub[1100];
-  snprintf(sub, sizeof sub, "%s/log", root);
-  mkdir_p(sub);
-  snprintf(sub, sizeof sub, "%s/res", root);
-  mkdir_p(sub);
-  signal(SIGPIPE, SIG_IGN);
-  printf("catalogue: %zu cases, binary %s%s, %d at a time%s\n", ncases, bin,
-         sanitized ? " (sanitizer build)" : "", jobs, is_root() ? ", as root" : "");
-  double t0 = now_s();
-  int *result = calloc(ncases + 1, sizeof *result);
+/* One worker per case, at most jobs at a time; result[k] and took[k] filled
+ * (result -1: not run, filtered out by only). */
+static void run_all(const char *root, int jobs, const char *only, int *result, double *took) {
   pid_t *worker = calloc((size_t)jobs, sizeof *worker);
   size_t *slot_case = calloc((size_t)jobs, sizeof *slot_case);
-  double *slot_t0 = calloc((size_t)jobs, sizeof *slot_t0), *took = calloc(ncases + 1, sizeof *took);
+  double *slot_t0 = calloc((size_t)jobs, sizeof *slot_t0);
   size_t next = 0, running = 0;
   for (;;) {
     while (running < (size_t)jobs && next < ncases) {
@@ -1564,11 +1590,8 @@ int main(void) {
       slot_t0[slot] = now_s();
       running++;
     }
-    if (running == 0) {
-      break;
-    }
     int status;
-    pid_t w = wait(&status);
+    pid_t w = running ? wait(&status) : -1;
     if (w < 0) {
       break;
     }
@@ -1586,16 +1609,18 @@ int main(void) {
       }
     }
   }
-  /* the report */
-  group groups[32];
-  size_t ng = 0;
-  int total[5] = {0};
-  size_t ran = 0;
+  free(worker);
+  free(slot_case);
+  free(slot_t0);
+}
+
+/* One line per case (with what failed); counts per file into groups. */
+static void print_cases(const char *root, const int *result, group *groups, size_t *ng,
+                        int total[5]) {
   for (size_t k = 0; k < ncases; ++k) {
     if (result[k] < 0) {
       continue;
     }
-    ran++;
     const wcase *c = &cases[k];
     char rp[1200];
     snprintf(rp, sizeof rp, "%s/res/%s", root, c->id);
@@ -1605,15 +1630,15 @@ int main(void) {
     int r = result[k];
     total[r]++;
     size_t g = 0;
-    while (g < ng && strcmp(groups[g].name, c->file) != 0) {
+    while (g < *ng && strcmp(groups[g].name, c->file) != 0) {
       ++g;
     }
-    if (g == ng && ng < 32) {
-      snprintf(groups[ng].name, sizeof groups[ng].name, "%s", c->file);
-      memset(groups[ng].n, 0, sizeof groups[ng].n);
-      ng++;
+    if (g == *ng && *ng < MAX_GROUPS) {
+      snprintf(groups[g].name, sizeof groups[g].name, "%s", c->file);
+      memset(groups[g].n, 0, sizeof groups[g].n);
+      ++*ng;
     }
-    if (g < ng) {
+    if (g < *ng) {
       groups[g].n[r]++;
     }
     if (r == R_PASS) {
@@ -1624,37 +1649,32 @@ int main(void) {
     } else {
       printf("%s %s [%s:%d]%s%s%s\n%s", r == R_FAIL ? "FAIL" : r == R_PENDING ? "pend" : "skip",
              c->id, c->file, c->line, pend ? " (pending " : "", pend ? pend : "", pend ? ")" : "",
-             why.p ? why.p : "");
+             why.p);
     }
     free(why.p);
   }
+}
+
+/* The table per file, the pending cases by branch, the slowest cases. */
+static void print_summary(const int *result, double *took, const group *groups, size_t ng) {
   printf("\n%-20s %6s %6s %6s %8s %8s %6s\n", "file", "cases", "pass", "FAIL", "pending",
          "pend-ok", "skip");
   for (size_t g = 0; g < ng; ++g) {
-    int n = 0;
-    for (int r = 0; r < 5; ++r) {
-      n += groups[g].n[r];
-    }
-    printf("%-20s %6d %6d %6d %8d %8d %6d\n", groups[g].name, n, groups[g].n[R_PASS],
-           groups[g].n[R_FAIL], groups[g].n[R_PENDING], groups[g].n[R_PENDING_PASS],
-           groups[g].n[R_SKIP]);
+    const int *n = groups[g].n;
+    printf("%-20s %6d %6d %6d %8d %8d %6d\n", groups[g].name,
+           n[R_PASS] + n[R_FAIL] + n[R_PENDING] + n[R_PENDING_PASS] + n[R_SKIP], n[R_PASS],
+           n[R_FAIL], n[R_PENDING], n[R_PENDING_PASS], n[R_SKIP]);
   }
-  /* pending cases by branch */
-  char seen[16][32];
-  size_t nseen = 0;
   for (size_t k = 0; k < ncases; ++k) {
     const char *p = case_pending(&cases[k]);
-    if (p == NULL || result[k] != R_PENDING) {
+    int first = p != NULL && result[k] == R_PENDING;
+    for (size_t j = 0; j < k && first; ++j) { /* the branch's first pending case */
+      const char *q = case_pending(&cases[j]);
+      first = !(q && strcmp(q, p) == 0 && result[j] == R_PENDING);
+    }
+    if (!first) {
       continue;
     }
-    size_t s = 0;
-    while (s < nseen && strcmp(seen[s], p) != 0) {
-      ++s;
-    }
-    if (s < nseen || nseen >= 16) {
-      continue;
-    }
-    snprintf(seen[nseen++], sizeof seen[0], "%s", p);
     printf("pending, to be fixed by %s:", p);
     for (size_t j = k; j < ncases; ++j) {
       const char *q = case_pending(&cases[j]);
@@ -1664,10 +1684,6 @@ int main(void) {
     }
     printf("\n");
   }
-  printf("%zu cases run in %.1f s: %d pass, %d FAIL, %d pending, %d pending but passing, %d "
-         "skipped\n",
-         ran, now_s() - t0, total[R_PASS], total[R_FAIL], total[R_PENDING], total[R_PENDING_PASS],
-         total[R_SKIP]);
   printf("slowest:");
   for (int s = 0; s < 5; ++s) {
     size_t best = ncases;
@@ -1682,6 +1698,45 @@ int main(void) {
     }
   }
   printf("\n");
+}
+
+int main(void) {
+  bin = getenv("WHEELRAIL_BIN");
+  if (bin == NULL || access(bin, X_OK) != 0) {
+    printf("skip: WHEELRAIL_BIN not set or not executable (run through ctest)\n");
+    return 77;
+  }
+  sanitized = binary_is_sanitized(bin);
+  load_catalogue(WR_SOURCE_DIR "/tests/catalogue");
+  const char *only = getenv("WR_CATALOGUE_ONLY");
+  const char *jobs_env = getenv("WR_CATALOGUE_JOBS");
+  int jobs = jobs_env ? atoi(jobs_env) : DEFAULT_JOBS;
+  if (jobs < 1) {
+    jobs = 1;
+  }
+  char root[1024], sub[1100];
+  snprintf(root, sizeof root, "%s/catalogue", wr_test_tmpdir());
+  snprintf(sub, sizeof sub, "%s/log", root);
+  mkdir_p(sub);
+  snprintf(sub, sizeof sub, "%s/res", root);
+  mkdir_p(sub);
+  signal(SIGPIPE, SIG_IGN);
+  printf("catalogue: %zu cases, binary %s%s, %d at a time%s\n", ncases, bin,
+         sanitized ? " (sanitizer build)" : "", jobs, is_root() ? ", as root" : "");
+  double t0 = now_s();
+  int *result = calloc(ncases + 1, sizeof *result);
+  double *took = calloc(ncases + 1, sizeof *took);
+  run_all(root, jobs, only, result, took);
+  group groups[MAX_GROUPS];
+  size_t ng = 0;
+  int total[5] = {0};
+  print_cases(root, result, groups, &ng, total);
+  print_summary(result, took, groups, ng);
+  printf("%d cases run in %.1f s: %d pass, %d FAIL, %d pending, %d pending but passing, %d "
+         "skipped\n",
+         total[R_PASS] + total[R_FAIL] + total[R_PENDING] + total[R_PENDING_PASS] + total[R_SKIP],
+         now_s() - t0, total[R_PASS], total[R_FAIL], total[R_PENDING], total[R_PENDING_PASS],
+         total[R_SKIP]);
   if (getenv("WR_CATALOGUE_KEEP") == NULL) {
     remove_tree(root);
     rmdir(wr_test_tmpdir());
@@ -1696,9 +1751,6 @@ int main(void) {
   }
   CHECK("every case without a pending tag passes", total[R_FAIL] == 0);
   free(result);
-  free(worker);
-  free(slot_case);
-  free(slot_t0);
   free(took);
   return wr_test_done();
 }
