@@ -68,7 +68,8 @@ enum {
   POLL_US = 5000             /* how often the worker looks at its command */
 };
 static const double DEFAULT_SIGNAL_WITHIN_S = 1.0; /* issue 19 item 6: within a second */
-static const double SANITIZER_SLOWDOWN = 3.0;      /* a sanitizer build's signal delays scale */
+static const double SANITIZER_SLOWDOWN = 10.0;     /* a -O0 sanitizer build's delays scale */
+static const double HANDLER_WAIT_S = 5.0; /* a signal's countdown starts at the latest then */
 
 #if defined(__GNUC__)
 #define PRINTF_LIKE __attribute__((format(printf, 2, 3)))
@@ -722,6 +723,24 @@ typedef struct run_result {
   double elapsed, after_signal; /* seconds; after_signal: from the signal to the exit */
 } run_result;
 
+/* Has process pid installed a handler for sig (Linux: SigCgt in /proc/PID/status)? */
+static int catches(pid_t pid, int sig) {
+  char path[64], line[256];
+  snprintf(path, sizeof path, "/proc/%ld/status", (long)pid);
+  FILE *fp = fopen(path, "r");
+  int yes = 0;
+  while (fp && fgets(line, sizeof line, fp)) {
+    if (strncmp(line, "SigCgt:", 7) == 0) {
+      unsigned long long mask = strtoull(line + 7, NULL, 16);
+      yes = (int)((mask >> (sig - 1)) & 1ull);
+    }
+  }
+  if (fp) {
+    fclose(fp);
+  }
+  return yes;
+}
+
 static pid_t start_feeder(const run_spec *rs) {
   pid_t f = fork();
   if (f == 0) {
@@ -796,7 +815,7 @@ static void run_command(const run_spec *rs, run_result *rr) {
     return;
   }
   setpgid(pid, pid); /* both sides, so that the group exists before any kill */
-  double t_sig = -1.0, t_ref = rs->sig_after ? -1.0 : t0;
+  double t_sig = -1.0, t_ref = -1.0;
   siginfo_t si;
   for (;;) {
     memset(&si, 0, sizeof si);
@@ -804,7 +823,12 @@ static void run_command(const run_spec *rs, run_result *rr) {
       break;
     }
     double t = now_s() - t0;
-    if (rs->sig && t_ref < 0.0 && access(rs->sig_after, F_OK) == 0) {
+    /* The countdown starts when the path appears, or else when the command
+     * catches the signal (not before: a slow start, e.g. under a sanitizer,
+     * would be killed by the default action), at the latest after a while. */
+    if (rs->sig && t_ref < 0.0 &&
+        (rs->sig_after ? access(rs->sig_after, F_OK) == 0
+                       : catches(pid, rs->sig) || t > HANDLER_WAIT_S)) {
       t_ref = now_s();
     }
     if (rs->sig && t_sig < 0.0 && t_ref >= 0.0 && now_s() - t_ref >= rs->sig_at) {
