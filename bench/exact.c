@@ -23,7 +23,7 @@
  *    iterations, and the time per element and iteration.
  * 2. A Manchester A-2.2-like sweep: S1002 wheels on UIC60 rails (the default
  *    profiles of bench/geometry), y = 0 ... 10 mm in 0.5 mm steps, no yaw,
- *    54.5 kN per wheel (REFERENCES sec. 6 vehicle: 44.5 t on 8 wheels), both
+ *    54.5 kN per wheel ([Iwnicki1999] vehicle 1: 44.5 t on 8 wheels), both
  *    wheels, every contact: rigid contact search, strips (0.2 mm), vertical
  *    load shared between the contacts of a wheel with the semi-Hertzian model,
  *    then per patch the grid from the semi-Hertzian patch and the exact normal

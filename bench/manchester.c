@@ -1,6 +1,6 @@
 /* manchester.c -- the Manchester benchmark's "computational time for 1000
- * runs" (seed 001 tables 6.3, 6.4) per sub-case and model combination, as the
- * issues set the aims: A1.1 with every normal model, A2.2 with multi-Hertz +
+ * runs" ([MCB-Spec] tables 6.3, 6.4) per sub-case and model combination, for the
+ * project's aims: A1.1 with every normal model, A2.2 with multi-Hertz +
  * FASTSIM, and A2.2 with exact normal + exact tangential (0.2 mm elements).
  *
  * One run = the sub-case's 21 positions in order on one wr_load (rigid search,
@@ -110,7 +110,8 @@ int main(int argc, char **argv) {
   combo(g, &m, WR_MB_A11, WR_NORMAL_SEMI_HERTZ, -1, 3, reps, 3.0);
   combo(g, &m, WR_MB_A11, WR_NORMAL_KIK_PIOTROWSKI, -1, 3, reps, 3.0);
   combo(g, &m, WR_MB_A22, WR_NORMAL_MULTI_HERTZ, WR_CREEP_FASTSIM, 5, reps, 1.0);
-  /* CONTACT: ~70 ms per position for exact normal + tangential (issue 5);
+  /* CONTACT: ~70 ms per position for exact normal + tangential (as timed when
+   * the aim was set);
    * the aim is 3x faster: 21 x 70 ms / 3 per run */
   combo(g, &m, WR_MB_A22, WR_NORMAL_EXACT, WR_CREEP_EXACT, 1, reps, 21 * 0.070 / 3 * 1000.0);
   wr_geom_free(g);

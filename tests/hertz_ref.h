@@ -2,7 +2,7 @@
  * the elliptic integrals (GSL, Carlson forms), independently of the library.
  *
  * Pressure p = p0 sqrt(1 - x^2/a^2 - y^2/b^2) on the ellipse produces the
- * combined displacement (Johnson 1985, sec. 3.6, with 1/E* = 2(1-nu^2)/E)
+ * combined displacement ([Johnson1985] sec. 3.6, with 1/E* = 2(1-nu^2)/E)
  *   u_z = (p0 a b / (2 E*)) int_0^inf [1 - x^2/(a^2+w) - y^2/(b^2+w)]
  *                                    dw / sqrt(w (a^2+w) (b^2+w)),
  * so the gap h = A x^2 + B y^2 is closed by an approach delta when

@@ -2,7 +2,7 @@
 # Example: the Manchester contact benchmark, case A1.1 (lateral displacement
 # 0 ... 10 mm in 0.5 mm steps, no yaw), Hertz model on the rigid contact
 # points: S1002 on UIC60-MB (generated), benchmark wheelset and track, axle
-# load 20 kN, E = 2.1e11 Pa, nu = 0.28 (options.txt; seed 001 sec. 6.1).
+# load 20 kN, E = 2.1e11 Pa, nu = 0.28 (options.txt; [MCB-Spec] sec. 6.1).
 #
 # usage (CTest runs it from this folder): sh run.sh <wheelrail binary> <scratch dir>
 #

@@ -2,13 +2,11 @@
  * linear theory, the heuristic saturation laws and the common model dispatch.
  *
  * Refs:
- *   J.J. Kalker, Three-dimensional elastic bodies in rolling contact (Kluwer
- *     1990), Table E.3 and sec. 1.4 (linear theory), as embedded in CONTACT
- *     (routine linrol); asymptotic expressions of Kalker (1967 thesis).
- *   K.L. Johnson, A.D. Vermeulen, J. Appl. Mech. 31 (1964) 338-340.
- *   Z.Y. Shen, J.K. Hedrick, J.A. Elkins, VSD 12 Suppl. (1983) 591-605;
- *     as quoted in Iwnicki (2003), seed 002, eqs (12)-(13).
- *   O. Polach, VSD 33 Suppl. (1999) 728-739; Wear 258 (2005) 992-1000.
+ *   [Kalker1990] Table E.3 and sec. 1.4 (linear theory), as embedded in
+ *     [CONTACT] (routine linrol); asymptotic expressions of [Kalker1967].
+ *   [VermeulenJohnson1964] (P.J. Vermeulen, K.L. Johnson).
+ *   [Shen1983], as quoted in [Iwnicki2003] eqs (12)-(13).
+ *   [Polach1999]; [Polach2005].
  * Theory, equations and sign conventions: docs/tangential.md.
  *
  * Conventions (all functions of the tangential layer):
@@ -96,8 +94,8 @@ wr_status wr_creep_jv(double a, double b, double fn, const wr_material *m, doubl
 
 /* Shen, Hedrick & Elkins (1983): Kalker's linear forces INCLUDING the spin
  * term of fy, F = |(fx, fy)|, F' = mu N [F/muN - (F/muN)^2/3 + (F/muN)^3/27]
- * for F <= 3 mu N, else mu N; fx, fy and mz scaled by F'/F (seed 002 eq 13;
- * scaling mz by the same factor is the usual practice, the seed states
+ * for F <= 3 mu N, else mu N; fx, fy and mz scaled by F'/F ([Iwnicki2003] eq. (13);
+ * scaling mz by the same factor is the usual practice, the paper states
  * only fx, fy). */
 wr_status wr_creep_she(double a, double b, double fn, const wr_material *m, double mu,
                        const wr_creepage *c, wr_creep_force *out);
@@ -118,7 +116,7 @@ typedef struct wr_polach_params {
 } wr_polach_params;
 
 /* Presets: Polach 1999 (kA = kS = 1, constant friction), and the Polach 2005
- * dry / wet parameters as commonly quoted (REFERENCES.md sec. 4):
+ * dry / wet parameters as commonly quoted (not checked against [Polach2005]):
  * dry kA 1.00, kS 0.40, mu0 0.55, A 0.40, B 0.60 s/m; wet kA 0.30, kS 0.10,
  * mu0 0.30, A 0.40, B 0.20 s/m. */
 wr_polach_params wr_polach_params_1999(void);

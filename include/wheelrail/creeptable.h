@@ -1,9 +1,9 @@
 /* wheelrail/creeptable.h -- precomputed creep-force tables (the idea of
  * Kalker's USETAB / DUVOROL tables: sample a slow model once, interpolate).
  *
- * Ref: J.J. Kalker, "Book of tables for the Hertzian creep-force law", in
- * Rolling Contact Phenomena, CISM (2000), and the USETAB program; the
- * normalisation below is Kalker's (REFERENCES.md sec. 1).
+ * Ref: J.J. Kalker, "Book of tables for the Hertzian creep-force law" ([Kalker1996])
+ * and the USETAB program; the normalisation below is Kalker's ([Kalker1990]
+ * Table E.3 coefficients).
  *
  * What is tabulated.  For an ellipse a x b, normal force N, friction mu, the
  * creepages are normalised with Kalker's coefficients C11, C22, C23(a/b, nu):

@@ -3,15 +3,13 @@
  * does, maintained by Vollebregt): the normal problem (NORM) and the
  * steady-state rolling tangential problem (TANG) on one uniform grid.
  *
- * Refs: J.J. Kalker, Three-dimensional elastic bodies in rolling contact,
- *       Kluwer 1990, ch. 5 (discretisation, steady rolling);
- *       A.E.H. Love, Phil. Trans. R. Soc. A 228 (1929) 377-420 (uniform pressure
- *       on a rectangle); K.L. Johnson, Contact Mechanics (1985) sec. 3.2, 3.6;
- *       I.A. Polonsky, L.M. Keer, Wear 231 (1999) 206-219 (FFT-accelerated
- *       constrained conjugate gradients for the normal problem);
- *       E.A.H. Vollebregt, J. Optim. Theory Appl. (2014) (Gauss-Seidel for the
- *       frictional problem, ConvexGS); H.F. Walker, P. Ni, SIAM J. Numer. Anal.
- *       49 (2011) 1715 (Anderson acceleration).
+ * Refs: [Kalker1990] ch. 5 (discretisation, steady rolling);
+ *       [Love1929] (uniform pressure on a rectangle); [Johnson1985] sec. 3.2, 3.6;
+ *       [PolonskyKeer1999] sec. 2 (constrained conjugate gradients for the normal
+ *       problem); [LiuWangLiu2000] (the zero-padded FFT convolution);
+ *       Vollebregt's ConvexGS (element-wise Gauss-Seidel for the frictional
+ *       problem: [CONTACT]; [Vollebregt2014] is cited for it, to check);
+ *       [WalkerNi2011] (Anderson acceleration).
  *       See docs/exact.md for the theory, algorithms and convergence study.
  *
  * Grid.  nx x ny rectangular elements of size dx x dy in the contact-patch plane

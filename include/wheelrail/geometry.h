@@ -5,14 +5,14 @@
  * angle and height at which both wheels touch their rails without penetration,
  * and every contact point on each wheel (tread, flange, concave throat,
  * two-point contact), in the Manchester benchmark's coordinate systems
- * (seed 001 sec. 6.3; docs/conventions.md).
+ * ([MCB-Spec] sec. 6.3; docs/conventions.md).
  *
  * Method (docs/geometry.md): the wheel is a body of revolution and the rail a
  * prism along x, so at a contact point the wheel's surface normal has no x
  * component.  For each meridian point of the wheel profile that condition
  * fixes the angle theta on the wheel circle (sin theta = tan psi * N_q / N_r),
  * giving the wheel's "silhouette" seen along x: a plane curve with the lead or
- * lag x of each point (the contact locus; cf. seed 000 sec. 2.1).  The yaw is
+ * lag x of each point (the contact locus; cf. [MontenegroCalcada2023] sec. 2.1).  The yaw is
  * exact in 3-D; the roll is a rotation about x, under which the silhouette is
  * rigid.  The rigid contact is the minimum of the vertical gap between the
  * silhouette and the rail's top envelope: a discrete scan at the profile knots

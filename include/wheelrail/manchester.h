@@ -1,5 +1,5 @@
 /* wheelrail/manchester.h -- the Manchester contact benchmark, case A
- * (seed 001 sec. 6; Shackleton & Iwnicki, VSD 46 (2008) 129-149).
+ * ([MCB-Spec] sec. 6; [ShackletonIwnicki2008]).
  *
  * Case A-1 (normal contact, static wheelset): A1.1 lateral displacement
  * y = 0 ... 10 mm in 0.5 mm steps; A1.2 the same with yaw 0 ... -24 mrad in

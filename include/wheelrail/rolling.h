@@ -1,7 +1,7 @@
 /* wheelrail/rolling.h -- the rolling wheelset: creepages of every contact
  * patch from the exact rigid-body velocities of wheel and rail, creep forces
  * by a tangential model, and free rolling (Manchester benchmark case A-2,
- * seed 001 sec. 6.2).
+ * [MCB-Spec] sec. 6.2).
  *
  * Kinematics (docs/rolling.md): the wheelset centre moves along the track at
  * the speed V; lateral and yaw velocities are zero; it turns about its axle a
@@ -13,8 +13,8 @@
  *     xi = v . e_x / V,   eta = v . u / V,   phi = omega . n / V .
  * Each side is computed in its mirrored frame (the benchmark's left-handed
  * left systems): the same formulas give the left wheel's creepages in its own
- * patch system.  To first order in the angles this is Wickens' / seed 002
- * eqs (9)-(11): xi = 1 - Omega r / V, eta = -yaw cos(delta), phi = -sin(delta) / r.
+ * patch system.  To first order in the angles this is Wickens' ([Wickens2003]) /
+ * [Iwnicki2003] eqs (9)-(11): xi = 1 - Omega r / V, eta = -yaw cos(delta), phi = -sin(delta) / r.
  *
  * Free rolling: Omega such that the moment about the axle of all creep forces
  * and spin moments vanishes (secant steps from V/r0 safeguarded by a bracket;

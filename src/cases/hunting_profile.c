@@ -32,7 +32,8 @@
  * reaches the flange's steepest angle delta_max (S1002 / UIC60-MB: 6.4 mm,
  * 1.18 rad); beyond it the contact climbs the flange at falling angle, the
  * flange's lateral reaction ~ Q tan(delta) falls with y and the quasi-static
- * climb no longer restores itself (Nadal's argument; seed 004).  The wheel is
+ * climb no longer restores itself (Nadal's argument, [Nadal1896]; Y/Q as the
+ * indicator of derailment, [IwnickiAllenStow2004] sec. 2).  The wheel is
  * taken as derailed where the climbing contact's angle has fallen to
  * delta_max / 2 (tan(delta) at 28 % of its steepest value, the wheel risen
  * ~11 mm up its flange: 13.5 mm for S1002 / UIC60-MB) or the rigid search

@@ -6,12 +6,12 @@
  * element I is u_I = sum_J A(x_I - x_J) p_J with Love's coefficients
  * (influence.c).  A depends only on the index offset, so u = A p is a 2-D
  * linear (Toeplitz) convolution, evaluated exactly with FFTs after zero padding
- * to an lx x ly grid, lx >= 2 nx - 1 (Polonsky & Keer 1999, sec. 3; Liu, Wang &
- * Liu, Wear 243 (2000) 101, "DC-FFT"): one r2c transform, a pointwise product
+ * to an lx x ly grid, lx >= 2 nx - 1 ([LiuWangLiu2000], "DC-FFT"; not
+ * [PolonskyKeer1999], which accelerates by multi-level multi-summation): one r2c transform, a pointwise product
  * with the precomputed kernel spectrum, one c2r transform.  No aliasing occurs
  * because all offsets -(n-1) .. n-1 have distinct residues modulo l.
  *
- * Solver: Polonsky & Keer, Wear 231 (1999) 206-219, sec. 2, the constrained
+ * Solver: [PolonskyKeer1999] sec. 2, the constrained
  * conjugate-gradient method for min 1/2 p'Ap + (h - delta)'p, p >= 0:
  * CG on the current contact set I_c = {p > 0}, negative pressures set to 0,
  * elements outside I_c with negative gap (overlap) re-entered with a steepest-

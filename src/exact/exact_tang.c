@@ -22,8 +22,8 @@
  *     |q_I| <= g_I,  s_I = 0 if |q_I| < g_I,  q_I = -g_I s_I / |s_I| if s_I != 0,
  * and q_I = 0 where p_I = 0.
  *
- * Solver.  Plain Gauss-Seidel over the elements (Vollebregt's ConvexGS,
- * J. Optim. Theory Appl. 2014) converges for the *transient* problem, whose
+ * Solver.  Plain Gauss-Seidel over the elements (Vollebregt's ConvexGS, [CONTACT];
+ * cf. [Vollebregt2014], to check) converges for the *transient* problem, whose
  * matrix A/dt is symmetric positive definite, but not for steady rolling: B is
  * antisymmetric about k = -1/2 (B(-1-k) = -B(k)), the coupling of an element
  * with its upstream neighbour is as strong as its own diagonal, and a sweep in

@@ -1,6 +1,6 @@
 /* influence.c -- influence coefficients of the half-space for piecewise
- * constant tractions on rectangular elements (Kalker 1990, sec. 5.1; Love 1929;
- * Johnson 1985, eqs (3.22)-(3.25) and (3.86)).
+ * constant tractions on rectangular elements ([Kalker1990] sec. 5.1; [Love1929];
+ * [Johnson1985] eqs (3.22)-(3.25) and (3.86)).
  *
  * A point force on the surface of the half-space (Boussinesq-Cerruti) moves the
  * surface point at offset (x, y), r = sqrt(x^2 + y^2), by

@@ -1,9 +1,9 @@
 /* conicity.c -- equivalent conicity from a rolling-radius-difference table,
- * by the definition of EN 15302:2008+A1:2010 (sec. 3 and 6): the conicity of
+ * by the definition of EN 15302:2008+A1:2010 ([EN15302] sec. 3 and 6): the conicity of
  * the coned wheelset whose kinematic (Klingel) oscillation has the same
  * wavelength as that of the real wheelset at the same amplitude.
  *
- * The kinematic oscillation of a free wheelset (Klingel 1883; seed 002 eq 3)
+ * The kinematic oscillation of a free wheelset ([Klingel1883]; [Iwnicki2003] eq. (3))
  * with the lateral position y as a function of the distance x travelled obeys
  *     y'' = -f(y) / (2 r0 e0),     f = r_right - r_left = -delta_r     (C1)
  * (e0 half the distance between the contact points).  For a cone

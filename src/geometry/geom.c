@@ -1,7 +1,7 @@
 /* geom.c -- the wheelset on the track: placing wheels and rails, the rails'
  * top envelopes, and the wheel silhouette (the contact locus under yaw).
  *
- * Placement (Manchester benchmark, seed 001 sec. 6.1, figs 6.1-6.2): the wheel's
+ * Placement (Manchester benchmark, [MCB-Spec] sec. 6.1, figs 6.1-6.2): the wheel's
  * local origin (tape circle) lies tape_offset from the flange back, the flange
  * backs flange_back_spacing apart, so in the wheelset frame the right wheel's
  * profile point (y_w, z_w) is the circle of axial position q = B/2 + d + y_w and

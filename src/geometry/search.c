@@ -7,7 +7,7 @@
  *     silhouette point and the rail's top envelope; every local minimum of the
  *     gap along the wheel is a candidate contact: tread, flange, and the
  *     concave throat between them (a concave region has a wide, flat gap whose
- *     minimum the scan finds like any other; seed 000 sec. 2.1.2 needs a
+ *     minimum the scan finds like any other; [MontenegroCalcada2023] sec. 2.1.2 needs a
  *     separate concave search only because it works with convex surface
  *     normals).
  *  3. Refinement: each candidate's gap is minimised on the splines, i.e. the

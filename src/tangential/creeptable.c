@@ -2,8 +2,8 @@
  * model (a callback), save / load a versioned text file, interpolate, and
  * measure the interpolation error against the source.
  *
- * Ref: Kalker's USETAB / DUVOROL idea (tables of the exact theory, Kalker
- * 1990 and "Book of tables for the Hertzian creep-force law", 2000).  The
+ * Ref: Kalker's USETAB / DUVOROL idea (tables of the exact theory, [Kalker1990]
+ * and "Book of tables for the Hertzian creep-force law", [Kalker1996]).  The
  * normalisation, axes, symmetries and file format are described in
  * wheelrail/creeptable.h; docs/tangential.md explains the choice of
  * T = F/w(r), w = 1 - (1 - r)^3, r = rho/(1 + rho): w ~ 3 r = 3 rho at small

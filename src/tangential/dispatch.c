@@ -2,7 +2,7 @@
  * model names and wr_creep_forces(), which takes a patch from any normal model
  * and hands it to the chosen law, FASTSIM (elliptic or strip-wise) or a table.
  * Non-elliptic patches go to the closed-form laws and tables through their
- * equivalent ellipse (same area, bounding-box ratio; Kik & Piotrowski 2008). */
+ * equivalent ellipse (same area, bounding-box ratio; [Piotrowski2008]). */
 #include <math.h>
 #include <stddef.h>
 #include <string.h>

@@ -1,10 +1,9 @@
 /* kalker.c -- Kalker's linear theory of rolling contact: the creep
  * coefficients C11, C22, C23, C33 and the linear creep-force law.
  *
- * Ref: J.J. Kalker, Three-dimensional elastic bodies in rolling contact
- * (Kluwer 1990), Table E.3 (values as embedded in CONTACT's routine linrol,
- * REFERENCES.md sec. 1), and for g < 0.1 the asymptotic expressions of
- * Kalker's thesis (Delft 1967), with Lambda = ln(16/g^2):
+ * Ref: [Kalker1990] Table E.3 (values as embedded in CONTACT's routine linrol:
+ * [CONTACT]), and for g < 0.1 the asymptotic expressions of
+ * Kalker's thesis ([Kalker1967]), with Lambda = ln(16/g^2):
  *
  *   a << b (g = a/b):  C11 = pi^2/(4(1-nu)),  C22 = pi^2/4,
  *                      C23 = pi sqrt(g)/(3(1-nu)) [1 + nu(Lambda/2 + ln 4 - 5)],

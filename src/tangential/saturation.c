@@ -1,11 +1,11 @@
-/* saturation.c -- the cubic saturation laws of Johnson & Vermeulen (1964) and
- * Shen, Hedrick & Elkins (1983) on Kalker's linear creep forces.
+/* saturation.c -- the cubic saturation laws of Johnson & Vermeulen ([VermeulenJohnson1964])
+ * and Shen, Hedrick & Elkins ([Shen1983]) on Kalker's linear creep forces.
  *
- * Refs: K.L. Johnson, A.D. Vermeulen, "Contact of nonspherical elastic bodies
- * transmitting tangential forces", J. Appl. Mech. 31 (1964) 338-340;
+ * Refs: P.J. Vermeulen, K.L. Johnson, "Contact of nonspherical elastic bodies
+ * transmitting tangential forces", J. Appl. Mech. 31 (1964) 338-340 ([VermeulenJohnson1964]);
  * Z.Y. Shen, J.K. Hedrick, J.A. Elkins, "A comparison of alternative creep
- * force models for rail vehicle dynamic analysis", VSD 12 Suppl. (1983)
- * 591-605; S. Iwnicki (2003), seed 002 eqs (12)-(13).
+ * force models for rail vehicle dynamic analysis", 8th IAVSD Symposium (1983), VSD 12
+ * Suppl. (1984) 591-605 ([Shen1983]); [Iwnicki2003] eqs (12)-(13).
  *
  * Both use the same cubic.  JV's theory (an elliptic adhesion area touching
  * the leading edge) gives F/(mu N) = 1 - (1 - tau)^3 for a normalised combined

@@ -11,8 +11,8 @@
  * tangent (0, cos d, -sin d) toward the field side, d the contact angle;
  * n = e_x x u = (0, sin d, cos d)):
  *     xi = v . e_x / V,  eta = v . u / V,  phi = omega . n / V.
- * (Kalker's creepages: Kalker 1990 sec. 1.3; the linearised forms are
- * Wickens' and seed 002 eqs (9)-(11).) */
+ * (Kalker's creepages: [Kalker1990] sec. 1.3; the linearised forms are
+ * Wickens' ([Wickens2003]), as in [Iwnicki2003] eqs (9)-(11).) */
 #include <math.h>
 
 #include "wheelrail/rolling.h"

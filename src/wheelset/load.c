@@ -9,10 +9,10 @@
  *     N_L n_zL + N_R n_zR = -W,   N_L m_L + N_R m_R = 0,
  * with n the unit normal from rail into wheel (z down) and m the roll-moment
  * arm (Y - y) n_z - (Z - zc) n_y about the axle centre; then Hertz's ellipse
- * at each (Johnson 1985, sec. 4.2).
+ * at each ([Johnson1985] sec. 4.2).
  *
- * Elastic load sharing (multi-Hertz: Pascal & Sauvage, VSD 22 (1993) 263-275;
- * Piotrowski & Chollet, VSD 43 (2005) 455-483; semi-Hertzian and
+ * Elastic load sharing (multi-Hertz: [PascalSauvage1993];
+ * [PiotrowskiChollet2005]; semi-Hertzian and
  * Kik-Piotrowski the same with their patches): the wheelset is lowered and
  * rolled, (zc, roll), beyond its rigid contact; every contact point of the
  * rigid search is followed to that pose (wr_geom_follow) and its
@@ -29,13 +29,13 @@
  * halving the step while the residual does not decrease.  Converged when
  * |W + sum N n_z| <= tol W and the roll moment <= tol W x 1 m.  The linear
  * model is re-made at the result (an exact reference: the contacts followed
- * to that pose) until the reference itself is in equilibrium; Broyden's
+ * to that pose) until the reference itself is in equilibrium; Broyden's ([Broyden1965])
  * rank-one corrections of the model from the references' residuals make
  * those outer iterations superlinear (wr_load_newton).
  *
  * Equal wheel loads (option equal_wheel_loads, the wheelset of a vehicle
  * model whose suspension takes the roll moment, e.g. the 2-DOF dynamics
- * wheelset, seed 002 eq. 16 with N = W/2 per wheel): the second equation is
+ * wheelset, [Iwnicki2003] eq. (16) with N = W/2 per wheel): the second equation is
  * sum_left N n_z - sum_right N n_z = 0 instead of the roll moment -- each
  * wheel carries W/2 vertically, the split between its tread and flange by
  * elasticity; the same Newton iterations on (zc, roll), and where they fail

@@ -4,7 +4,8 @@
  *     table against element-wise evaluation (rounding, 1e-14).
  *  2. FFT convolution (wr_exact_displacement) against the brute-force O(N^2)
  *     direct sum of the influence matrix, to 1e-12 relative.
- *  3. Hertz: the REFERENCES sec. 2 worked example (a = 6.304 mm, b = 12.61 mm,
+ *  3. Hertz: the Eurosprinter worked example ([Polach2005], [CONTACT] tractcurv)
+ *     (a = 6.304 mm, b = 12.61 mm,
  *     p0 = 640.7 MPa, N = 106.7 kN, G = 82 GPa, nu = 0.28), Hertz computed here
  *     from the elliptic integrals (tests/hertz_ref.h): p0, a, b and the approach
  *     within 1 % on a 65 x 65 grid over 1.1 x the ellipse.
@@ -192,7 +193,8 @@ static void test_bruteforce(void) {
 }
 
 /* ---- helpers ---- */
-static const double A_H = 0.8, B_H = 0.2814, N_H = 106.7e3; /* REFERENCES sec. 2 */
+/* Eurosprinter case, [CONTACT] tractcurv */
+static const double A_H = 0.8, B_H = 0.2814, N_H = 106.7e3;
 
 /* Semi-axis from a line of pressures through the centre: Hertz has p^2 linear
  * in x^2, so fit p^2 = c0 + c1 x^2 by least squares over the inner 80 % of the
@@ -217,10 +219,10 @@ static double fit_semiaxis(const double *p, const double *x, int n, double a_gue
 /* ---- 3. Hertz ---- */
 static void test_hertz(void) {
   hertz_ref hz = hertz_solve(A_H, B_H, N_H, mat.estar);
-  CHECK_REL("Hertz reference a vs REFERENCES 6.304 mm", hz.a, 6.304e-3, 1e-3);
-  CHECK_REL("Hertz reference b vs REFERENCES 12.61 mm", hz.b, 12.61e-3, 1e-3);
-  CHECK_REL("Hertz reference p0 vs REFERENCES 640.7 MPa", hz.p0, 640.7e6, 1e-3);
-  CHECK_REL("Hertz reference approach vs REFERENCES 0.0765 mm", hz.delta, 0.0765e-3, 1e-3);
+  CHECK_REL("Hertz reference a vs published 6.304 mm", hz.a, 6.304e-3, 1e-3);
+  CHECK_REL("Hertz reference b vs published 12.61 mm", hz.b, 12.61e-3, 1e-3);
+  CHECK_REL("Hertz reference p0 vs published 640.7 MPa", hz.p0, 640.7e6, 1e-3);
+  CHECK_REL("Hertz reference approach vs published 0.0765 mm", hz.delta, 0.0765e-3, 1e-3);
   const int nx = 65, ny = 65;
   double dx = 2.2 * hz.a / nx, dy = 2.2 * hz.b / ny;
   wr_exact *ws;
@@ -568,7 +570,7 @@ static void test_errors(void) {
 
 /* ---- 11. grid from an approximate patch; contact on the grid boundary ---- */
 static void test_grid_for_patch(void) {
-  /* Hertz patch of REFERENCES sec. 2 (library Hertz), placed off the origin */
+  /* the Eurosprinter Hertz patch (library Hertz), placed off the origin */
   wr_hertz hz;
   CHECK_STATUS("Hertz patch", wr_hertz_solve(A_H, B_H, N_H, mat.estar, &hz), WR_OK);
   const double x0 = 0.7e-3, u0 = -1.3e-3, dx = 0.4e-3, dy = 0.5e-3;

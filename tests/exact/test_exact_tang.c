@@ -2,16 +2,16 @@
  * half-space.
  *  1. The steady-rolling slip operator s = w + B q by FFT against the brute-
  *     force O(N^2) sum of (A(x_I - x_J) - A(x_I + dx - x_J))/dx (1e-12).
- *  2. REFERENCES sec. 3: the exact creep curve of CONTACT for the Eurosprinter
+ *  2. [CONTACT] example tractcurv: the exact creep curve of CONTACT for the Eurosprinter
  *     patch (a = 6.304 mm, b = 12.61 mm, N = 106.7 kN, mu = 0.33, 48 x 44
  *     elements over 1.1 x the patch): every Fx/(mu N) within 0.5 %.
- *  3. REFERENCES sec. 3: combined eta + phi (a = 8 mm, b = 4 mm, N = 82 kN,
+ *  3. [CONTACT] example fastsim: combined eta + phi (a = 8 mm, b = 4 mm, N = 82 kN,
  *     mu = 0.3, eta = -6.25e-4, phi = 0.625 1/m, 40 x 40): Fy/(mu N) = -0.6074.
  *     We obtain -0.593 (2.4 % smaller in magnitude); see the note at the check.
  *     Grid refinement 40 -> 80 -> 160 of Kalker's scheme and of the variant
  *     with the rigid slip at the midpoint of the displacement difference: both
  *     first order, from opposite sides, to the same limit -0.625.
- *  4. Small creepage: Kalker's C11, C22, C23 (REFERENCES sec. 1, Table E.3,
+ *  4. Small creepage: Kalker's C11, C22, C23 ([Kalker1990] Table E.3,
  *     nu = 0.28 by CONTACT's parabola in nu through 1/C) within 2 % for
  *     a/b = 1, a/b = 0.5 and a/b = 2 on 80 x 80 grids; C23 from Fy(phi) equals
  *     C23 from Mz(eta) (reciprocity) to 1e-3.
@@ -280,7 +280,7 @@ static void test_spin(void) {
     printf("  variant %d: successive differences %.5f, %.5f; first-order extrapolation %.5f\n", v,
            F[v][1] - F[v][0], F[v][2] - F[v][1], R[v]);
   }
-  /* REFERENCES sec. 3 gives -0.6074 for 40x40 (CONTACT).  Kalker's scheme with
+  /* CONTACT's example fastsim gives -0.6074 for 40x40 ([CONTACT]).  Kalker's scheme with
    * dq = dx gives -0.593 here (the same scheme reproduces CONTACT's creep curve
    * to 1e-4 above); with dq = dx/2 = 0.2 mm it gives -0.6059.  Which rolling
    * step CONTACT's example used is not known to us: the dq = dx/2 match is a

@@ -17,7 +17,7 @@
  * S_I != 0.  For every step this is the minimisation of the convex quadratic
  * 1/2 q.A q + c.q over the product of the discs |q_I| <= mu p_I (A symmetric
  * positive definite), solved here by plain element-by-element Gauss-Seidel
- * (Vollebregt's ConvexGS, J. Optim. Theory Appl. 2014): each element problem
+ * (Vollebregt's ConvexGS, [CONTACT]; see [Vollebregt2014]): each element problem
  * with the others fixed is a 2-D trust-region problem (A_II is diagonal),
  * solved exactly by Newton on the secular equation.  Dense O(N^2) sums with
  * the element influence coefficients wr_infl_eval, no FFT.  Starting from

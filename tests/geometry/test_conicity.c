@@ -6,7 +6,7 @@
  *    wavelength method's value;
  *  - case E1 of EN 15302 (wheel A on rail A, gauge 1435.16 mm, shared files)
  *    within the standard's tolerance +-min(0.05, 0.5 tan g) with both methods
- *    (REFERENCES.md sec. 7);
+ *    ([EN15302] Annex E);
  *  - errors: table too short (WR_ERANGE), wrong sign (WR_ENOCONV), bad input. */
 #include <math.h>
 #include <stdio.h>

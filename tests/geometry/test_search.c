@@ -9,7 +9,7 @@
  * bisection.  The roll solves min gap right = min gap left by bisection.  Grid:
  * 0.5 mm x 2 mrad coarse, then 2 um x 10 urad around the coarse minimum, so
  * the gap is exact to ~1e-10 m and the contact position to ~0.02 mm (the gap
- * is flat at its minimum).  Checks (issue 2, sec. 3.6):
+ * is flat at its minimum).  Checks (docs/geometry.md sec. 5):
  *  - fast vs brute force at random (y, yaw): roll, height, contact points, x, delta_r;
  *  - mirror symmetry: (y, yaw) -> (-y, -yaw) swaps the wheels;
  *  - the gauge points lie `gauge` apart, the centred wheelset is symmetric;

@@ -1,11 +1,11 @@
 /* test_hertz.c -- Hertz theory (wheelrail/hertz.h) against published values,
  * closed forms, a brute-force Boussinesq integration and its own properties.
- *  - REFERENCES.md sec. 2 worked example (Polach's Eurosprinter case, CONTACT
+ *  - the worked example of Polach's Eurosprinter case ([Polach2005], [CONTACT]
  *    `tractcurv`): A = 0.8 1/m, a/b = 0.5 -> B = 0.2814 1/m, N = 106.7 kN,
  *    G = 82 GPa, nu = 0.28 -> a = 6.304 mm, b = 12.61 mm, p0 = 640.7 MPa,
  *    approach 0.0765 mm.  Published to 4 digits: tolerance half a unit of the
  *    last digit plus the effect of B's own rounding (rel 1e-4 -> a, b ~7e-5).
- *  - REFERENCES.md sec. 2 table of m, n (3 decimals: tolerance 6e-4), with the
+ *  - the classical table of m, n (3 decimals: tolerance 6e-4), with the
  *    classical rounding at 20 deg (exact 3.816/0.412, table 3.778/0.408); the
  *    table is also off at 10 deg (n 0.319, exact 0.3110) and 70 deg (1.284/0.802,
  *    exact 1.2851/0.7999): all angles are checked to 1e-9 against an independent
@@ -92,9 +92,9 @@ int main(void) {
     double A = 0.8, g = 2.0; /* b/a = 2 */
     double Bimp = A * gsl_sf_ellint_RD(0, 1, g * g, GSL_PREC_DOUBLE) /
                   gsl_sf_ellint_RD(0, g * g, 1, GSL_PREC_DOUBLE);
-    CHECK_NEAR("B for a/b = 0.5 [1/m] vs REFERENCES.md 0.2814 (4 digits)", Bimp, 0.2814, 0.5e-4);
+    CHECK_NEAR("B for a/b = 0.5 [1/m] vs published 0.2814 (4 digits)", Bimp, 0.2814, 0.5e-4);
     CHECK_STATUS("solve worked example", wr_hertz_solve(A, 0.2814, 106.7e3, mat.estar, &h), WR_OK);
-    CHECK_NEAR("a [mm] vs 6.304 (REFERENCES.md 2)", h.a * 1e3, 6.304, 0.0007);
+    CHECK_NEAR("a [mm] vs published 6.304", h.a * 1e3, 6.304, 0.0007);
     CHECK_NEAR("b [mm] vs 12.61", h.b * 1e3, 12.61, 0.006);
     /* 640.7 MPa is CONTACT's grid peak; the analytic 3N/(2 pi a b) with the published
      * a, b is 640.9 MPa and ours 641.05: allow 0.06 % (a grid maximum lies below the peak) */
@@ -117,7 +117,8 @@ int main(void) {
     const double mt[9] = {6.612, 3.778, 2.731, 2.136, 1.754, 1.486, 1.284, 1.128, 1.0};
     const double nt[9] = {0.319, 0.408, 0.493, 0.567, 0.641, 0.717, 0.802, 0.893, 1.0};
     /* Tolerances: 3 decimals -> 6e-4, except the entries where the classical table
-     * itself is off: 20 deg (REFERENCES.md note), n(10 deg) = 0.319 (exact 0.3110)
+     * itself is off: 20 deg (a known rounding of the classical table),
+     * n(10 deg) = 0.319 (exact 0.3110)
      * and 70 deg (exact 1.2851/0.7999).  Those are checked against the exact values
      * from an independent Legendre-form solve (legendre_mn below) instead. */
     for (int i = 0; i < 9; ++i) {
@@ -140,8 +141,8 @@ int main(void) {
     }
     double m, n;
     wr_hertz_mn(20.0 * PI / 180.0, &m, &n);
-    CHECK_NEAR("m(20 deg) vs exact 3.816 (REFERENCES.md note)", m, 3.816, 6e-4);
-    CHECK_NEAR("n(20 deg) vs exact 0.412 (REFERENCES.md note)", n, 0.412, 6e-4);
+    CHECK_NEAR("m(20 deg) vs exact 3.816 (classical table's rounding)", m, 3.816, 6e-4);
+    CHECK_NEAR("n(20 deg) vs exact 0.412 (classical table's rounding)", n, 0.412, 6e-4);
   }
 
   /* --- circle closed form --- */

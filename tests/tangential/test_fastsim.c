@@ -1,10 +1,11 @@
 /* test_fastsim.c -- FASTSIM on ellipses and strip-wise on patches.
- *  - REFERENCES.md sec. 3, pure xi (Eurosprinter patch, mu = 0.33): CONTACT's
+ *  - [CONTACT] example tractcurv, pure xi (Eurosprinter patch, mu = 0.33): CONTACT's
  *    "original FASTSIM" column on its 48 x 44 grid over 1.1x the patch
  *    (our WR_FASTSIM_RECT, pot = 1.1, parabolic bound): within 2 % of every
- *    figure (the brief's tolerance; the gap is printed), gap to the exact
+ *    figure (the acceptance tolerance against CONTACT's figures; the gap is
+ *    printed), gap to the exact
  *    figures printed.
- *  - REFERENCES.md sec. 3, eta + phi (a = 8, b = 4 mm): Fy/(mu N) = -0.6118
+ *  - [CONTACT] example fastsim, eta + phi (a = 8, b = 4 mm): Fy/(mu N) = -0.6118
  *    (parabolic) and -0.6016 (elliptic) at 40 x 40: within 2 % (CONTACT's grid
  *    for this example is not documented; we use Kalker's strips); gap to the
  *    exact -0.6074 and the convergence to 640 x 640 printed.
@@ -138,7 +139,7 @@ int main(void) {
   wr_fastsim_opts o;
   wr_creep_force f, f2;
 
-  /* ---- REFERENCES sec. 3: pure longitudinal creepage ---- */
+  /* ---- [CONTACT] tractcurv: pure longitudinal creepage ---- */
   {
     const double a = 6.304e-3, b = 12.61e-3, N = 106.7e3, mu = 0.33;
     const double xi[10] = {1e-5, 4e-4, 8e-4, 1.2e-3, 1.6e-3, 2.0e-3, 2.4e-3, 2.8e-3, 3.2e-3, 4e-3};
@@ -167,7 +168,7 @@ int main(void) {
     printf("info: largest gap to CONTACT's original FASTSIM: %.2e (relative)\n", worst);
   }
 
-  /* ---- REFERENCES sec. 3: lateral creepage + spin ---- */
+  /* ---- [CONTACT] example fastsim: lateral creepage + spin ---- */
   {
     const double a = 8e-3, b = 4e-3, N = 82e3, mu = 0.3;
     wr_creepage c = {0, -6.25e-4, 0.625, 0};

@@ -1,5 +1,5 @@
 /* test_kalker.c -- Kalker's creep coefficients and the linear law.
- *  - Table E.3 (REFERENCES.md sec. 1) reproduced at every table point
+ *  - [Kalker1990] Table E.3 reproduced at every table point
  *    (19 g values x 3 nu x 4 coefficients): exact up to rounding, 1e-12.
  *  - Linear in g between table points; the nu parabola through 1/C against an
  *    independent evaluation (1e-12).
@@ -9,9 +9,9 @@
  *    differs from 1 by (r - 1) g/0.1 <= 6e-5), and the gap between
  *    asymptote and table at g = 0.1 (printed; <= 7 %).
  *  - a = b from both sides of the table agree.
- *  - Linear law: the equations of REFERENCES.md sec. 1 with their signs, odd
+ *  - Linear law: the equations of [Kalker1990] sec. 1.4 with their signs, odd
  *    symmetry, C23 coupling reciprocal (fy per phi = -mz per eta), and a
- *    hand value for the Eurosprinter patch (REFERENCES sec. 2-3).
+ *    hand value for the Eurosprinter patch ([Polach2005], [CONTACT] tractcurv).
  *  - Every status: WR_EINVAL, WR_EDOM, WR_ERANGE. */
 #include <math.h>
 #include <stdio.h>
@@ -20,7 +20,7 @@
 #include "wheelrail/creep.h"
 
 static const double gtab[10] = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0};
-/* C11 / C22 / C23 / C33 at nu = 0, .25, .5 (REFERENCES.md sec. 1), a <= b */
+/* C11 / C22 / C23 / C33 at nu = 0, .25, .5 ([Kalker1990] Table E.3), a <= b */
 /* clang-format off */
 static const double ta[10][4][3] = {
     {{2.51, 3.31, 4.85}, {2.51, 2.52, 2.53}, {.334, .473, .731}, {6.42, 8.28, 11.7}},
@@ -102,7 +102,8 @@ int main(void) {
       snprintf(what, sizeof what, "%s(a/b = 0.5, nu = 0.28): parabola in nu through 1/C", nm[i]);
       CHECK_NEAR(what, coef(0.5, 1.0, nu, i), want, 1e-12 * want);
     }
-    /* hand value used below: C11(0.5, 0.28) = 3.7336 (REFERENCES sec. 3 patch) */
+    /* hand value used below: C11(0.5, 0.28) = 3.7336 (the Eurosprinter patch,
+     * [CONTACT] tractcurv) */
     CHECK_NEAR("C11(a/b = 0.5, nu = 0.28) by hand (4 digits)", coef(0.5, 1.0, 0.28, 0), 3.7336,
                1e-4);
   }

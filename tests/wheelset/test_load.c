@@ -1,7 +1,7 @@
 /* test_load.c -- the loaded wheelset (wheelrail/load.h) on the Manchester
  * benchmark wheelset: S1002 / UIC60-MB generated, benchmark placement (tape
  * circle 460 mm at 70 mm, flange backs 1360 mm, gauge 1435 mm at 14 mm), axle
- * load W = 20 kN, E = 2.1e11 Pa, nu = 0.28 (seed 001 sec. 6.1, 6.4), at the
+ * load W = 20 kN, E = 2.1e11 Pa, nu = 0.28 ([MCB-Spec] sec. 6.1, 6.4), at the
  * 42 positions of cases A1.1 and A1.2 (tables 6.2).
  *
  * Checks (what against what):

@@ -1,6 +1,6 @@
 /* test_rolling.c -- creepages of the rolling wheelset and free rolling.
  *  - small angles: the exact creepages reduce to the linearised forms of
- *    Wickens / seed 002 eqs (9)-(11) with zero lateral and yaw velocity:
+ *    Wickens ([Wickens2003]) / [Iwnicki2003] eqs (9)-(11) with zero lateral and yaw velocity:
  *    xi = 1 - Omega r / V, eta = -yaw cos(delta), phi = -sin(delta) / r
  *    (differences of second order in the angles and in the lead x / r);
  *  - a brute-force check of the kinematics: the creepage from a finite
@@ -180,7 +180,7 @@ int main(void) {
     CHECK_NEAR(what, worst_mirror, 0.0, 1e-7);
     if (models[mi] != WR_CREEP_LINEAR) {
       /* exact for SHE; Polach's spin term adds to the saturated creep force
-       * (Polach 1999 eq (12)), here by 1.7e-4; FASTSIM's bound mu p summed
+       * ([Polach1999] eq. (12)), here by 1.7e-4; FASTSIM's bound mu p summed
        * over the 20 x 20 elements differs from mu N by the discretisation
        * of the pressure (~1e-3) */
       double allow = models[mi] == WR_CREEP_SHEN_HEDRICK_ELKINS ? 1e-12
