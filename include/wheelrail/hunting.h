@@ -115,6 +115,11 @@ wr_status wr_hunting_model_coef(const wr_hunting_model *m, wr_hunting_coef *c);
  * cannot be opened gives WR_EIO. */
 wr_status wr_hunting_model_read(const char *path, wr_hunting_model *m, wr_error *err);
 
+/* The same for n bytes of YAML text at buf (need not be NUL-terminated);
+ * name (may be NULL) stands for the file name in err. */
+wr_status wr_hunting_model_read_mem(const char *name, const char *buf, size_t n,
+                                    wr_hunting_model *m, wr_error *err);
+
 /* ------------------------------------------------------------------------- */
 /* Linear model                                                               */
 

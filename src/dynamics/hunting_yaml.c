@@ -2,32 +2,28 @@
  *
  * The format is documented in docs/hunting.md: a mapping with an optional
  * `name` and the sections wheelset, contact, suspension, flange, options; SI
- * units throughout.  Reading is strict, as the CLI shows the message verbatim:
- *   - a YAML syntax error            -> WR_EPARSE, line of the error
+ * units throughout.  The file goes through the library's one YAML path
+ * (core/yaml_internal.h: size, UTF-8 and character checks, libyaml, exactly
+ * one document, bounded nesting, unique keys), which refuses a malformed file
+ * with WR_EPARSE and its line.  On the tree it gives, reading is strict, as
+ * the CLI shows the message verbatim:
  *   - an unknown section or key      -> WR_EPARSE, line of the key
  *   - a section that is not a mapping or a value that is not a scalar
  *                                    -> WR_EPARSE, line of the value
- *   - a value that is not a number (or a boolean where one is expected)
+ *   - a value that is not a decimal number (hexadecimal, `.inf`, quoted,
+ *     trailing text) or not true/false where a boolean is expected
  *                                    -> WR_EPARSE, line of the value
  *   - a missing required key         -> WR_EPARSE, line of its section (or 1)
- *   - a duplicate key                -> WR_EPARSE (libfyaml refuses it as a syntax error)
- *   - a value out of range           -> WR_EDOM, line of the value
- * Lines are 1-based (libfyaml's node marks are 0-based, its collected
- * diagnostics 1-based).  libfyaml's diagnostics are
- * collected (FYPCF_COLLECT_DIAG) instead of printed: the library never prints.
- *
- * Uses fy_document_build_from_file, fy_node_mapping_iterate and the scalar
- * tokens' start marks (fy_node_get_scalar_token + fy_token_start_mark; this
- * libfyaml has no fy_node_get_start_mark). */
-#include <errno.h>
-#include <libfyaml.h>
+ *   - a value out of range or overflowing (1e999)
+ *                                    -> WR_EDOM, line of the value
+ * Texts quoted in messages are escaped and cut (wr_yaml_show). */
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "core/internal.h"
+#include "core/yaml_internal.h"
 #include "wheelrail/hunting.h"
 
 /* One key: where it goes and its range (value must be > lo, or >= lo when
@@ -83,36 +79,7 @@ static size_t rule_index(const char *section, const char *key) {
   return NRULES;
 }
 
-static long node_line(struct fy_node *n) {
-  if (n == NULL) {
-    return 0;
-  }
-  struct fy_token *t = fy_node_get_scalar_token(n);
-  if (t == NULL && fy_node_is_mapping(n)) {
-    void *it = NULL;
-    struct fy_node_pair *p = fy_node_mapping_iterate(n, &it);
-    if (p != NULL) {
-      t = fy_node_get_scalar_token(fy_node_pair_key(p));
-    }
-  }
-  if (t == NULL) {
-    return 0;
-  }
-  const struct fy_mark *mk = fy_token_start_mark(t);
-  return mk != NULL ? (long)mk->line + 1 : 0;
-}
-
-/* NUL-terminated copy of a scalar into buf; 0 on success. */
-static int scalar_text(struct fy_node *n, char *buf, size_t cap) {
-  size_t len = 0;
-  const char *s = fy_node_is_scalar(n) ? fy_node_get_scalar(n, &len) : NULL;
-  if (s == NULL || len + 1 > cap) {
-    return -1;
-  }
-  memcpy(buf, s, len);
-  buf[len] = '\0';
-  return 0;
-}
+#define SHOW_MAX 72 /* bytes of a bad value or key quoted in a message */
 
 typedef struct reader {
   const char *path;
@@ -123,76 +90,64 @@ typedef struct reader {
   long section_line[NSECTIONS];
 } reader;
 
-static wr_status set_value(reader *r, size_t k, struct fy_node *val, long key_line) {
+static long node_line(const wr_yaml_node *n) { return n != NULL ? n->line : 0; }
+
+static wr_status set_value(reader *r, size_t k, const wr_yaml_node *val) {
   const key_rule *ru = &rules[k];
   long line = node_line(val);
-  if (line == 0) {
-    line = key_line; /* sequences and empty values have no scalar mark */
-  }
-  char buf[128];
-  if (!fy_node_is_scalar(val) || scalar_text(val, buf, sizeof buf) != 0) {
+  char show[SHOW_MAX];
+  if (val->kind != WR_YAML_SCALAR) {
     return wr_error_set(r->err, WR_EPARSE, r->path, line, "%s.%s: expected a %s", ru->section,
                         ru->key, ru->kind ? "boolean" : "number");
   }
   if (ru->kind == 1) {
     int v;
-    if (strcmp(buf, "true") == 0) {
-      v = 1;
-    } else if (strcmp(buf, "false") == 0) {
-      v = 0;
-    } else {
+    if (wr_yaml_bool(val, &v) != 0) {
       return wr_error_set(r->err, WR_EPARSE, r->path, line,
-                          "%s.%s: expected true or false, got '%s'", ru->section, ru->key, buf);
+                          "%s.%s: expected true or false, got '%s'", ru->section, ru->key,
+                          wr_yaml_show(val, show, sizeof show));
     }
     *(int *)((char *)r->m + ru->off) = v;
     return WR_OK;
   }
-  char *end = NULL;
-  errno = 0;
-  double v = strtod(buf, &end);
-  if (end == buf || *end != '\0') {
-    return wr_error_set(r->err, WR_EPARSE, r->path, line, "%s.%s: expected a number, got '%s'",
-                        ru->section, ru->key, buf);
+  double v = NAN;
+  int e = wr_yaml_number(val, &v);
+  if (e == WR_YAML_NUM_NONE) {
+    return wr_error_set(r->err, WR_EPARSE, r->path, line,
+                        "%s.%s: expected a decimal number, got '%s'", ru->section, ru->key,
+                        wr_yaml_show(val, show, sizeof show));
   }
   int bad = !isfinite(v) || (ru->closed ? !(v >= ru->lo) : !(v > ru->lo)) || !(v < ru->hi);
   if (bad) {
+    wr_yaml_show(val, show, sizeof show);
     if (isinf(ru->hi)) {
       return wr_error_set(r->err, WR_EDOM, r->path, line, "%s.%s = %s out of range (must be %s %g)",
-                          ru->section, ru->key, buf, ru->closed ? ">=" : ">", ru->lo);
+                          ru->section, ru->key, show, ru->closed ? ">=" : ">", ru->lo);
     }
     return wr_error_set(r->err, WR_EDOM, r->path, line,
-                        "%s.%s = %s out of range (must be in %s%g, %g))", ru->section, ru->key, buf,
+                        "%s.%s = %s out of range (must be in %s%g, %g))", ru->section, ru->key, show,
                         ru->closed ? "[" : "(", ru->lo, ru->hi);
   }
   *(double *)((char *)r->m + ru->off) = v;
   return WR_OK;
 }
 
-static wr_status read_section(reader *r, size_t si, struct fy_node *sec, long key_line) {
-  if (!fy_node_is_mapping(sec)) {
+static wr_status read_section(reader *r, size_t si, const wr_yaml_node *sec, long key_line) {
+  if (sec->kind != WR_YAML_MAPPING) {
     return wr_error_set(r->err, WR_EPARSE, r->path, key_line, "section '%s' must be a mapping",
                         sections[si]);
   }
-  void *it = NULL;
-  struct fy_node_pair *p;
-  while ((p = fy_node_mapping_iterate(sec, &it)) != NULL) {
-    struct fy_node *kn = fy_node_pair_key(p);
-    char key[64];
-    if (scalar_text(kn, key, sizeof key) != 0) {
-      return wr_error_set(r->err, WR_EPARSE, r->path, node_line(kn), "bad key in section '%s'",
+  for (size_t i = 0; i < sec->n; ++i) {
+    const wr_yaml_node *kn = sec->items[2 * i]; /* a scalar, unique (core/yaml.c) */
+    size_t k = rule_index(sections[si], kn->text);
+    if (k == NRULES) {
+      char show[SHOW_MAX];
+      return wr_error_set(r->err, WR_EPARSE, r->path, kn->line,
+                          "unknown key '%s' in section '%s'", wr_yaml_show(kn, show, sizeof show),
                           sections[si]);
     }
-    size_t k = rule_index(sections[si], key);
-    if (k == NRULES) {
-      return wr_error_set(r->err, WR_EPARSE, r->path, node_line(kn),
-                          "unknown key '%s' in section '%s'", key, sections[si]);
-    }
-    if (r->seen[k]) {
-      return wr_error_set(r->err, WR_EPARSE, r->path, node_line(kn), "duplicate key '%s.%s'",
-                          sections[si], key);
-    }
     r->seen[k] = 1;
-    wr_status st = set_value(r, k, fy_node_pair_value(p), node_line(kn));
+    wr_status st = set_value(r, k, sec->items[2 * i + 1]);
     if (st != WR_OK) {
       return st;
     }
@@ -200,39 +155,41 @@ static wr_status read_section(reader *r, size_t si, struct fy_node *sec, long ke
   return WR_OK;
 }
 
-static wr_status read_root(reader *r, struct fy_node *root) {
-  if (root == NULL || !fy_node_is_mapping(root)) {
+/* The optional name: one line, not empty, fits the model's name field. */
+static wr_status read_name(reader *r, const wr_yaml_node *vn) {
+  if (vn->kind != WR_YAML_SCALAR || vn->len == 0 || vn->len >= WR_HUNTING_NAME_MAX ||
+      strpbrk(vn->text, "\n\t") != NULL) {
+    return wr_error_set(r->err, WR_EPARSE, r->path, node_line(vn),
+                        "name: expected a one-line text of at most %d characters",
+                        WR_HUNTING_NAME_MAX - 1);
+  }
+  snprintf(r->m->name, sizeof r->m->name, "%s", vn->text);
+  return WR_OK;
+}
+
+static wr_status read_root(reader *r, const wr_yaml_node *root) {
+  if (root->kind != WR_YAML_MAPPING) {
     return wr_error_set(r->err, WR_EPARSE, r->path, node_line(root),
                         "a hunting model file must be a YAML mapping");
   }
-  void *it = NULL;
-  struct fy_node_pair *p;
-  while ((p = fy_node_mapping_iterate(root, &it)) != NULL) {
-    struct fy_node *kn = fy_node_pair_key(p), *vn = fy_node_pair_value(p);
-    char key[64];
-    long line = node_line(kn);
-    if (scalar_text(kn, key, sizeof key) != 0) {
-      return wr_error_set(r->err, WR_EPARSE, r->path, line, "bad top-level key");
-    }
-    if (strcmp(key, "name") == 0) {
-      char buf[WR_HUNTING_NAME_MAX];
-      if (scalar_text(vn, buf, sizeof buf) != 0 || buf[0] == '\0') {
-        return wr_error_set(r->err, WR_EPARSE, r->path, node_line(vn),
-                            "name: expected a text of at most %d characters",
-                            WR_HUNTING_NAME_MAX - 1);
+  for (size_t i = 0; i < root->n; ++i) {
+    const wr_yaml_node *kn = root->items[2 * i], *vn = root->items[2 * i + 1];
+    long line = kn->line;
+    if (strcmp(kn->text, "name") == 0) {
+      wr_status st = read_name(r, vn);
+      if (st != WR_OK) {
+        return st;
       }
-      snprintf(r->m->name, sizeof r->m->name, "%s", buf);
       continue;
     }
     size_t si = 0;
-    while (si < NSECTIONS && strcmp(sections[si], key) != 0) {
+    while (si < NSECTIONS && strcmp(sections[si], kn->text) != 0) {
       ++si;
     }
     if (si == NSECTIONS) {
-      return wr_error_set(r->err, WR_EPARSE, r->path, line, "unknown section '%s'", key);
-    }
-    if (r->section_seen[si]) {
-      return wr_error_set(r->err, WR_EPARSE, r->path, line, "duplicate section '%s'", key);
+      char show[SHOW_MAX];
+      return wr_error_set(r->err, WR_EPARSE, r->path, line, "unknown section '%s'",
+                          wr_yaml_show(kn, show, sizeof show));
     }
     r->section_seen[si] = 1;
     r->section_line[si] = line;
@@ -267,16 +224,10 @@ static wr_status read_root(reader *r, struct fy_node *root) {
   return WR_OK;
 }
 
-wr_status wr_hunting_model_read(const char *path, wr_hunting_model *m, wr_error *err) {
-  wr_error_clear(err);
-  if (path == NULL || m == NULL) {
-    return wr_error_set(err, WR_EINVAL, NULL, 0, "no file or model");
-  }
-  FILE *fp = fopen(path, "r");
-  if (fp == NULL) {
-    return wr_error_set(err, WR_EIO, path, 0, "cannot open: %s", strerror(errno));
-  }
-  fclose(fp);
+/* The model of a document that wr_yaml_read_* gave with status st (doc is
+ * freed here); on any error every number of m is NaN. */
+static wr_status model_from(const char *path, wr_status st, wr_yaml_doc *doc, wr_hunting_model *m,
+                            wr_error *err) {
   /* Defaults for the optional keys (docs/hunting.md). */
   memset(m, 0, sizeof *m);
   snprintf(m->name, sizeof m->name, "model");
@@ -285,38 +236,13 @@ wr_status wr_hunting_model_read(const char *path, wr_hunting_model *m, wr_error 
   m->mu = 0.3;
   m->flange_gap = 7.0e-3;
   m->flange_k = 14.6e6;
-
-  struct fy_diag_cfg dc;
-  fy_diag_cfg_default(&dc);
-  dc.fp = NULL;
-  dc.output_fn = NULL;
-  dc.level = FYET_ERROR;
-  struct fy_diag *diag = fy_diag_create(&dc);
-  if (diag != NULL) {
-    fy_diag_set_collect_errors(diag, true);
-  }
-  struct fy_parse_cfg pc = {NULL, FYPCF_QUIET | FYPCF_COLLECT_DIAG, NULL, diag};
-  struct fy_document *doc = fy_document_build_from_file(&pc, path);
-  wr_status st;
-  if (doc == NULL) {
-    long line = 0;
-    char msg[256] = "YAML syntax error";
-    void *it = NULL;
-    struct fy_diag_error *de = diag != NULL ? fy_diag_errors_iterate(diag, &it) : NULL;
-    if (de != NULL) {
-      line = de->line; /* diagnostics count lines from 1, marks from 0 */
-      if (de->msg != NULL) {
-        snprintf(msg, sizeof msg, "YAML syntax error: %s", de->msg);
-      }
-    }
-    st = wr_error_set(err, WR_EPARSE, path, line, "%s", msg);
-  } else {
+  if (st == WR_OK) {
     reader r;
     memset(&r, 0, sizeof r);
     r.path = path;
     r.err = err;
     r.m = m;
-    st = read_root(&r, fy_document_root(doc));
+    st = read_root(&r, wr_yaml_root(doc));
     if (st == WR_OK) {
       wr_error e2;
       st = wr_hunting_model_check(m, &e2);
@@ -324,11 +250,8 @@ wr_status wr_hunting_model_read(const char *path, wr_hunting_model *m, wr_error 
         wr_error_set(err, st, path, 0, "%s", e2.msg);
       }
     }
-    fy_document_destroy(doc);
   }
-  if (diag != NULL) {
-    fy_diag_destroy(diag);
-  }
+  wr_yaml_free(doc);
   if (st != WR_OK) {
     /* No half-read model: every number NaN, so that a use fails the model check. */
     for (size_t k = 0; k < NRULES; ++k) {
@@ -336,7 +259,27 @@ wr_status wr_hunting_model_read(const char *path, wr_hunting_model *m, wr_error 
         *(double *)((char *)m + rules[k].off) = NAN;
       }
     }
-    return st;
   }
-  return WR_OK;
+  return st;
+}
+
+wr_status wr_hunting_model_read(const char *path, wr_hunting_model *m, wr_error *err) {
+  wr_error_clear(err);
+  if (path == NULL || m == NULL) {
+    return wr_error_set(err, WR_EINVAL, NULL, 0, "no file or model");
+  }
+  wr_yaml_doc *doc = NULL;
+  wr_status st = wr_yaml_read_file(path, &doc, err);
+  return model_from(path, st, doc, m, err);
+}
+
+wr_status wr_hunting_model_read_mem(const char *name, const char *buf, size_t n,
+                                    wr_hunting_model *m, wr_error *err) {
+  wr_error_clear(err);
+  if ((buf == NULL && n > 0) || m == NULL) {
+    return wr_error_set(err, WR_EINVAL, name, 0, "no text or model");
+  }
+  wr_yaml_doc *doc = NULL;
+  wr_status st = wr_yaml_read_mem(name, buf, n, &doc, err);
+  return model_from(name, st, doc, m, err);
 }

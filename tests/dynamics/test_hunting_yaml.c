@@ -141,7 +141,7 @@ static void test_read_errors(void) {
   expect_error("nu out of range", variant("e7.yaml", 18, "  nu: 0.6\n"), WR_EDOM, 18, "nu");
   expect_error("not finite", variant("e8.yaml", 13, "  c11: .inf\n"), WR_EPARSE, 13, "c11");
   expect_error("bad boolean", variant("e9.yaml", 28, "  spin: maybe\n"), WR_EPARSE, 28, "true");
-  /* libfyaml itself refuses duplicate keys, as a syntax error at the second one. */
+  /* The YAML layer refuses duplicate keys, at the second one. */
   expect_error("duplicate key", variant("e10.yaml", 23, "  k1x: 1\n"), WR_EPARSE, 23, "uplicate");
   expect_error("section not a mapping",
                write_file("e11.yaml",
@@ -158,11 +158,88 @@ static void test_read_errors(void) {
                           "contact: {conicity: 0.1, a: 1, b: 1, c11: 1, c22: 1}\n"
                           "options: {spin: true}\n"),
                WR_EPARSE, 2, "c23");
-  /* An unclosed flow sequence on line 12: the parser notices at line 14, the
-   * next token that cannot continue it; the line is libfyaml's. */
-  expect_error("YAML syntax error", variant("e14.yaml", 12, "  b: [4.284e-3\n"), WR_EPARSE, 14,
+  /* An unclosed flow sequence on line 12: libyaml notices at line 13, where
+   * "c11: 4.523" cannot continue it, and names line 12 as the context. */
+  expect_error("YAML syntax error", variant("e14.yaml", 12, "  b: [4.284e-3\n"), WR_EPARSE, 13,
                "syntax");
-  expect_error("not a mapping", write_file("e15.yaml", "- 1\n- 2\n"), WR_EPARSE, 0, "mapping");
+  expect_error("not a mapping", write_file("e15.yaml", "- 1\n- 2\n"), WR_EPARSE, 1, "mapping");
+  /* Numbers are decimal only (issue 19, item 10): the profile readers refuse
+   * hexadecimal too; overflow is out of range, not infinity. */
+  expect_error("hexadecimal number", variant("e16.yaml", 4, "  mass: 0x620\n"), WR_EPARSE, 4,
+               "decimal");
+  expect_error("hexadecimal float", variant("e17.yaml", 6, "  r0: 0x1.d3p-2\n"), WR_EPARSE, 6,
+               "decimal");
+  expect_error("inf without the dot", variant("e18.yaml", 6, "  r0: inf\n"), WR_EPARSE, 6,
+               "decimal");
+  expect_error("quoted number", variant("e19.yaml", 6, "  r0: \"0.4566\"\n"), WR_EPARSE, 6,
+               "decimal");
+  expect_error("overflowing number", variant("e20.yaml", 6, "  r0: 1e999\n"), WR_EDOM, 6, "r0");
+  expect_error("name on two lines", variant("e21.yaml", 2, "name: \"B\\nC\"\n"), WR_EPARSE, 2,
+               "one-line");
+  expect_error("name too long",
+               variant("e22.yaml", 2,
+                       "name: xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx"
+                       "xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx\n"),
+               WR_EPARSE, 2, "one-line");
+  expect_error("value a mapping", variant("e23.yaml", 28, "  spin: {a: 1}\n"), WR_EPARSE, 28,
+               "boolean");
+  /* Exactly one document: a second one is refused, not ignored. */
+  char two[4096];
+  snprintf(two, sizeof two, "%s---\nname: C\n", model_b);
+  expect_error("second document", write_file("e24.yaml", two), WR_EPARSE, 29, "second");
+  snprintf(two, sizeof two, "%s...\n", model_b);
+  wr_hunting_model m2;
+  CHECK_STATUS("one document with an end marker is fine",
+               wr_hunting_model_read(write_file("ok1.yaml", two), &m2, &err), WR_OK);
+}
+
+/* The defects of issue 19 item 1 under libfyaml 0.7.12: each must now be a
+ * prompt WR_EPARSE naming the file and line (a hang would time the test out;
+ * the leak shows under the sanitizer build). */
+static void test_defects(void) {
+  static const char hang[] = "%\xff";
+  static const char segv[] = "? y: \t\0";
+  char quotes[80];
+  memset(quotes, '\'', 72);
+  strcpy(quotes + 72, "\n");
+  struct {
+    const char *what, *text;
+    size_t n;
+    long line;
+    const char *word;
+  } cases[] = {{"'%\\xff' (hung libfyaml)", hang, sizeof hang - 1, 1, "UTF-8"},
+               {"'? y: \\t\\0' (crashed libfyaml)", segv, sizeof segv - 1, 1, "NUL"},
+               {"a key of 72 single quotes (leaked in libfyaml)", quotes, strlen(quotes), 1,
+                "mapping"},
+               /* the same without the bytes the front checks refuse: libyaml's turn */
+               {"'%' alone", "%", 1, 1, "directive"},
+               {"'? y: \\t'", "? y: \t", 6, 1, "key must be a text"}};
+  for (size_t i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
+    char name[64];
+    snprintf(name, sizeof name, "defect%zu.yaml", i);
+    char path[1200];
+    snprintf(path, sizeof path, "%s/%s", wr_test_tmpdir(), name);
+    FILE *fp = fopen(path, "wb");
+    if (fp != NULL) {
+      fwrite(cases[i].text, 1, cases[i].n, fp);
+      fclose(fp);
+    }
+    expect_error(cases[i].what, path, WR_EPARSE, cases[i].line, cases[i].word);
+    wr_hunting_model m;
+    wr_error err;
+    CHECK_STATUS("the same from memory",
+                 wr_hunting_model_read_mem("mem.yaml", cases[i].text, cases[i].n, &m, &err),
+                 WR_EPARSE);
+    CHECK("from memory: the name given is the file", strcmp(err.file, "mem.yaml") == 0);
+  }
+  wr_hunting_model m;
+  wr_error err;
+  CHECK_STATUS("model B from memory",
+               wr_hunting_model_read_mem(NULL, model_b, strlen(model_b), &m, &err), WR_OK);
+  CHECK_NEAR("model B from memory: mass", m.m, 1568.0, 0.0);
+  CHECK_STATUS("from memory: NULL text", wr_hunting_model_read_mem("x", NULL, 1, &m, &err),
+               WR_EINVAL);
+  CHECK_STATUS("a directory", wr_hunting_model_read(wr_test_tmpdir(), &m, &err), WR_EIO);
 }
 
 static void test_writers(void) {
@@ -218,6 +295,7 @@ static void test_writers(void) {
 int main(void) {
   test_read_ok();
   test_read_errors();
+  test_defects();
   test_writers();
   return wr_test_done();
 }
