@@ -103,3 +103,8 @@ foreach(script ${WR_EXAMPLES})
            ${CMAKE_BINARY_DIR}/examples/${name} WORKING_DIRECTORY ${dir})
   set_tests_properties(examples/${name} PROPERTIES LABELS examples TIMEOUT 900)
 endforeach()
+
+# Fuzzing (fuzz/, docs/fuzzing.md): the saved reproducers and seeds are CTest
+# tests in every build; -DWR_FUZZ=ON (clang) also builds the libFuzzer harnesses.
+option(WR_FUZZ "Build the libFuzzer harnesses in fuzz/ (needs clang)" OFF)
+add_subdirectory(fuzz)

@@ -91,6 +91,12 @@ wr_status wr_profile_from_points(wr_profile_kind kind, const double *y, const do
 wr_status wr_profile_read(const char *path, wr_profile_kind kind, const wr_profile_options *opt,
                           wr_profile **out, wr_error *err);
 
+/* The same for n bytes of file content at buf (need not be NUL-terminated;
+ * not modified): name (not NULL) stands for the path, its extension choosing
+ * the format and the kind, and names the text in err. */
+wr_status wr_profile_read_mem(const char *name, const void *buf, size_t n, wr_profile_kind kind,
+                              const wr_profile_options *opt, wr_profile **out, wr_error *err);
+
 /* Write the points as a plain table (columns y_mm z_mm, 10 significant
  * digits, '#' header naming the kind and the profile), atomically (temporary
  * file, then rename): on failure (WR_EIO) the previous file is untouched and

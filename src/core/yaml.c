@@ -123,6 +123,9 @@ static int text_check(const unsigned char *s, size_t n, int in_file, size_t *off
 /* 1-based line of byte offset off. */
 static long line_of(const char *buf, size_t off) {
   long line = 1;
+  if (off == 0) {
+    return line; /* buf may be NULL */
+  }
   for (const char *p = buf; (p = memchr(p, '\n', off - (size_t)(p - buf))) != NULL; ++p) {
     ++line;
   }
@@ -137,7 +140,16 @@ typedef struct builder {
   wr_yaml_doc *doc;
   slot *open[WR_YAML_MAX_DEPTH]; /* the open mappings and sequences */
   int depth;
+  long last_line; /* lines of the text as an editor shows them (1 + its LFs) */
 } builder;
+
+/* 1-based line of a libyaml mark.  libyaml ends the text with a line break
+ * of its own, so an empty value at the very end can be one past the last
+ * line: it is put on the last line. */
+static long mark_line(const builder *b, const yaml_mark_t *mk) {
+  long line = (long)mk->line + 1;
+  return line < b->last_line ? line : b->last_line;
+}
 
 static wr_status nomem(builder *b, long line) {
   return wr_error_set(b->err, WR_ENOMEM, b->name, line, "out of memory");
@@ -297,7 +309,7 @@ static void anchor_tag(const yaml_event_t *ev, const unsigned char **anchor,
 
 /* One event into the tree; *done at the end of the stream. */
 static wr_status on_event(builder *b, const yaml_event_t *ev, int *docs, int *done) {
-  long line = (long)ev->start_mark.line + 1;
+  long line = mark_line(b, &ev->start_mark);
   const unsigned char *anchor, *tag;
   anchor_tag(ev, &anchor, &tag);
   if (anchor != NULL || tag != NULL) {
@@ -335,11 +347,11 @@ static wr_status syntax_error(builder *b, const yaml_parser_t *p) {
   if (p->error == YAML_MEMORY_ERROR) {
     return nomem(b, 0);
   }
-  long line = (long)p->problem_mark.line + 1;
+  long line = mark_line(b, &p->problem_mark);
   if (p->context != NULL) {
     return wr_error_set(b->err, WR_EPARSE, b->name, line, "YAML syntax error: %s (%s at line %ld)",
                         p->problem ? p->problem : "unknown", p->context,
-                        (long)p->context_mark.line + 1);
+                        mark_line(b, &p->context_mark));
   }
   return wr_error_set(b->err, WR_EPARSE, b->name, line, "YAML syntax error: %s",
                       p->problem ? p->problem : "unknown");
@@ -403,7 +415,7 @@ wr_status wr_yaml_read_mem(const char *name, const char *buf, size_t n, wr_yaml_
   if (text_check((const unsigned char *)buf, n, 1, &off, why, sizeof why) != 0) {
     return wr_error_set(err, WR_EPARSE, name, line_of(buf, off), "%s", why);
   }
-  builder b = {name, err, calloc(1, sizeof(wr_yaml_doc)), {NULL}, 0};
+  builder b = {name, err, calloc(1, sizeof(wr_yaml_doc)), {NULL}, 0, line_of(buf, n)};
   if (b.doc == NULL) {
     return nomem(&b, 0);
   }

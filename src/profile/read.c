@@ -677,6 +677,9 @@ static wr_status miniprof_wheel_check(const char *path, const pts *p, wr_error *
 
 /* ---- entry points ------------------------------------------------------ */
 
+static wr_status read_stream(FILE *fp, const char *path, wr_profile_kind kind,
+                             const wr_profile_options *opt, wr_profile **out, wr_error *err);
+
 wr_status wr_profile_read(const char *path, wr_profile_kind kind, const wr_profile_options *opt,
                           wr_profile **out, wr_error *err) {
   if (out == NULL || path == NULL) {
@@ -690,6 +693,12 @@ wr_status wr_profile_read(const char *path, wr_profile_kind kind, const wr_profi
   if (fp == NULL) {
     return wr_error_set(err, WR_EIO, path, 0, "cannot open: %s", strerror(errno));
   }
+  return read_stream(fp, path, kind, opt, out, err);
+}
+
+/* The reading of wr_profile_read from an open stream (closed here). */
+static wr_status read_stream(FILE *fp, const char *path, wr_profile_kind kind,
+                             const wr_profile_options *opt, wr_profile **out, wr_error *err) {
   rd r = {fp, path, NULL, 0, 0};
   pts p = {0};
   wr_status st;
@@ -738,6 +747,25 @@ wr_status wr_profile_read(const char *path, wr_profile_kind kind, const wr_profi
   }
   pts_free(&p);
   return st;
+}
+
+wr_status wr_profile_read_mem(const char *name, const void *buf, size_t n, wr_profile_kind kind,
+                              const wr_profile_options *opt, wr_profile **out, wr_error *err) {
+  if (out == NULL || name == NULL || (buf == NULL && n > 0)) {
+    return wr_error_set(err, WR_EINVAL, name, 0, "NULL argument");
+  }
+  *out = NULL;
+  if (kind != WR_PROFILE_UNKNOWN && kind != WR_PROFILE_WHEEL && kind != WR_PROFILE_RAIL) {
+    return wr_error_set(err, WR_EINVAL, name, 0, "invalid profile kind %d", (int)kind);
+  }
+  static char empty[1];
+  /* A read-only stream: fmemopen does not write to buf in mode "r". */
+  FILE *fp = fmemopen(n > 0 ? (void *)buf : empty, n, "r");
+  if (fp == NULL) {
+    return wr_error_set(err, WR_ENOMEM, name, 0, "cannot open the text as a stream: %s",
+                        strerror(errno));
+  }
+  return read_stream(fp, name, kind, opt, out, err);
 }
 
 /* The name as one safe header line: control characters become blanks. */
