@@ -12,10 +12,14 @@ if(WR_FUZZ)
   if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "WR_FUZZ needs clang (libFuzzer): CC=clang cmake -S . -B build-fuzz -DWR_FUZZ=ON")
   endif()
-  set(WR_FUZZ_SAN -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # The sanitizers: ASan + UBSan by default; "undefined" alone (no shadow
+  # memory, no leak check) runs 4-5 times faster for long runs, whose corpus
+  # is then replayed under ASan (docs/fuzzing.md).
+  set(WR_FUZZ_SANITIZERS "address,undefined" CACHE STRING "sanitizers of the WR_FUZZ build")
+  set(WR_FUZZ_SAN -fsanitize=${WR_FUZZ_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_compile_options(wheelrail PRIVATE -fsanitize=fuzzer-no-link ${WR_FUZZ_SAN})
   # Everything that links the instrumented library needs the sanitizer runtimes.
-  target_link_options(wheelrail INTERFACE -fsanitize=address,undefined)
+  target_link_options(wheelrail INTERFACE -fsanitize=${WR_FUZZ_SANITIZERS})
 endif()
 
 foreach(h ${WR_FUZZ_HARNESSES})
@@ -30,7 +34,7 @@ foreach(h ${WR_FUZZ_HARNESSES})
   if(WR_FUZZ)
     add_executable(fuzz_${h} fuzz_${h}.c)
     target_compile_options(fuzz_${h} PRIVATE -fsanitize=fuzzer ${WR_FUZZ_SAN})
-    target_link_options(fuzz_${h} PRIVATE -fsanitize=fuzzer)
+    target_link_options(fuzz_${h} PRIVATE -fsanitize=fuzzer,${WR_FUZZ_SANITIZERS})
     target_compile_definitions(fuzz_${h} PRIVATE _POSIX_C_SOURCE=200809L)
     target_include_directories(fuzz_${h} PRIVATE ${CMAKE_SOURCE_DIR}/src)
     target_link_libraries(fuzz_${h} PRIVATE wheelrail)

@@ -48,6 +48,7 @@
  * that precision. */
 #include <ctype.h>
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -595,7 +596,8 @@ static wr_status read_miniprof(rd *r, pts *out, wr_error *err) {
         double x;
         const char *p = v;
         if (*v != '\0') {
-          if (parse_num(&p, &x) != NUM_OK || !at_end(p, NULL) || x < 0 || x != floor(x)) {
+          if (parse_num(&p, &x) != NUM_OK || !at_end(p, NULL) || x < 0 || x != floor(x) ||
+              x >= (double)LONG_MAX) { /* (long)x is undefined past LONG_MAX */
             return wr_error_set(err, WR_EPARSE, r->path, r->lineno,
                                 "bad XYPoints value \"%.60s\" (expected a point count)", v);
           }
