@@ -109,10 +109,13 @@ wr_status wr_hunting_model_check(const wr_hunting_model *m, wr_error *err);
 /* Derived coefficients of a checked model.  WR_EDOM when the model is invalid. */
 wr_status wr_hunting_model_coef(const wr_hunting_model *m, wr_hunting_coef *c);
 
-/* Read a model from a YAML file (format in docs/hunting.md).  Unknown keys,
- * missing required keys, non-numeric values and out-of-range values give
- * WR_EPARSE or WR_EDOM with err naming the file and the line; a file that
- * cannot be opened gives WR_EIO. */
+/* Read a model from a YAML file (format in docs/hunting.md).  The file goes
+ * through the library's checked YAML path (at most 1 MiB of UTF-8 text, one
+ * document, no anchors or tags; numbers decimal only).  Malformed YAML,
+ * unknown keys, missing required keys, non-numeric values and out-of-range
+ * values give WR_EPARSE or WR_EDOM with err naming the file and the line; a
+ * file that cannot be opened or read gives WR_EIO.  On error every number of
+ * *m is NaN. */
 wr_status wr_hunting_model_read(const char *path, wr_hunting_model *m, wr_error *err);
 
 /* The same for n bytes of YAML text at buf (need not be NUL-terminated);

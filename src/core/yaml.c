@@ -155,32 +155,31 @@ static wr_status nomem(builder *b, long line) {
   return wr_error_set(b->err, WR_ENOMEM, b->name, line, "out of memory");
 }
 
-static slot *new_node(builder *b, wr_yaml_kind kind, long line) {
+/* A new node in *out (owned by the document from now on). */
+static wr_status new_node(builder *b, wr_yaml_kind kind, long line, slot **out) {
   wr_yaml_doc *d = b->doc;
   if (d->nall == WR_YAML_MAX_NODES) {
-    wr_error_set(b->err, WR_EPARSE, b->name, line, "more than %d YAML nodes: not a model file",
-                 WR_YAML_MAX_NODES);
-    return NULL;
+    return wr_error_set(b->err, WR_EPARSE, b->name, line,
+                        "more than %d YAML nodes: not a model file", WR_YAML_MAX_NODES);
   }
   if (d->nall == d->capall) {
     size_t cap = d->capall ? 2 * d->capall : 64;
     slot **all = realloc(d->all, cap * sizeof *all);
     if (all == NULL) {
-      nomem(b, line);
-      return NULL;
+      return nomem(b, line);
     }
     d->all = all;
     d->capall = cap;
   }
   slot *s = calloc(1, sizeof *s);
   if (s == NULL) {
-    nomem(b, line);
-    return NULL;
+    return nomem(b, line);
   }
   s->node.kind = kind;
   s->node.line = line;
   d->all[d->nall++] = s;
-  return s;
+  *out = s;
+  return WR_OK;
 }
 
 /* Put s into the innermost open container (or make it the root). */
@@ -253,9 +252,10 @@ static wr_status add_scalar(builder *b, const yaml_event_t *ev, long line) {
   if (text_check((const unsigned char *)v, len, 0, &off, why, sizeof why) != 0) {
     return wr_error_set(b->err, WR_EPARSE, b->name, line, "%s", why);
   }
-  slot *s = new_node(b, WR_YAML_SCALAR, line);
-  if (s == NULL) {
-    return b->err != NULL ? b->err->status : WR_EPARSE;
+  slot *s = NULL;
+  wr_status st = new_node(b, WR_YAML_SCALAR, line, &s);
+  if (st != WR_OK) {
+    return st;
   }
   char *t = malloc(len + 1);
   if (t == NULL) {
@@ -274,11 +274,11 @@ static wr_status open_container(builder *b, wr_yaml_kind kind, long line) {
     return wr_error_set(b->err, WR_EPARSE, b->name, line,
                         "mappings and sequences nested more than %d deep", WR_YAML_MAX_DEPTH);
   }
-  slot *s = new_node(b, kind, line);
-  if (s == NULL) {
-    return b->err != NULL ? b->err->status : WR_EPARSE;
+  slot *s = NULL;
+  wr_status st = new_node(b, kind, line, &s);
+  if (st == WR_OK) {
+    st = attach(b, s);
   }
-  wr_status st = attach(b, s);
   if (st == WR_OK) {
     b->open[b->depth++] = s;
   }
