@@ -38,13 +38,22 @@ int cli_flag(char **argv, int i, const char *name);
 int cli_number(const char *cmd, const char *opt, const char *s, double *out);
 /* Inclination "1:40", "1/40" or a slope "0.025". */
 int cli_inclination(const char *cmd, const char *s, double *out);
-/* List "1:6" (step 1), "1:0.5:6" or "1,2,3.5". Up to max values. */
-int cli_list(const char *cmd, const char *opt, const char *s, double *out, size_t max, size_t *n);
+/* List "1:6" (step 1), "1:0.5:6" or "1,2,3.5" of any length, into *out
+ * (malloc'd, *n values; the caller frees it).  More than max values is a
+ * usage error naming the option (nothing is cut off); 0 ok, -1 (message
+ * printed) otherwise. */
+int cli_list(const char *cmd, const char *opt, const char *s, double **out, size_t max, size_t *n);
 
 /* A wheel or rail given as a file or a standard name; generated rails get
- * the inclination. */
+ * the inclination.  A file's reader warnings are printed on stderr, and,
+ * unless cli_profile_unchecked (--no-profile-check), the profile must pass
+ * wr_profile_check_plausible (else WR_EPROFILE, the message saying what
+ * looks wrong and naming the option). */
+extern int cli_profile_unchecked;
 wr_status cli_load_profile(const char *spec, wr_profile_kind kind, double inclination,
                            wr_profile **out, wr_error *err);
+/* The same for a file only (profile check). */
+wr_status cli_load_file(const char *path, wr_profile_kind kind, wr_profile **out, wr_error *err);
 
 /* The geometry options shared by geometry/conicity/manchester. */
 typedef struct cli_geom_args {
@@ -65,9 +74,25 @@ extern const char *const cli_geom_usage;
 int cli_progress(void *label, size_t done, size_t total);
 void cli_progress_end(void);
 
-/* Run tools/<script> with the Python that has matplotlib; args NULL-terminated.
- * Returns 0 when the script succeeded. */
+/* The directory of the plotting scripts, in buf: $WHEELRAIL_TOOLS when set; for an
+ * installed command <prefix>/share/wheelrail/tools, found from its own path; otherwise
+ * (the build tree) the source tree's tools/. */
+const char *cli_tools_dir(char *buf, size_t n);
+
+/* Run <tools dir>/<script> with the Python that has matplotlib (checked and run
+ * with fork/execvp: no shell); args NULL-terminated.  Returns 0 when the
+ * script succeeded, CLI_PYTHON_INTERRUPTED when SIGINT/SIGTERM came (the
+ * script is stopped: no traceback), -1 otherwise. */
+enum { CLI_PYTHON_INTERRUPTED = -130 };
 int cli_run_python(const char *script, const char *const *args);
+/* Message for an interrupt while plotting ("<done> is complete") and EXIT_INTERRUPTED. */
+int cli_interrupted_plot(const char *done);
+
+/* "dir/name", malloc'd (NULL when out of memory): paths of any length. */
+char *cli_path_join(const char *dir, const char *name);
+/* A new private directory $TMPDIR/<prefix>-XXXXXX (default /tmp), malloc'd;
+ * NULL on failure. */
+char *cli_temp_dir(const char *prefix);
 
 /* Directory of the file path (for temporary side files), in buf. */
 void cli_dirname(const char *path, char *buf, size_t n);

@@ -17,9 +17,9 @@ if(WR_FUZZ)
   # is then replayed under ASan (docs/fuzzing.md).
   set(WR_FUZZ_SANITIZERS "address,undefined" CACHE STRING "sanitizers of the WR_FUZZ build")
   set(WR_FUZZ_SAN -fsanitize=${WR_FUZZ_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  target_compile_options(wheelrail PRIVATE -fsanitize=fuzzer-no-link ${WR_FUZZ_SAN})
+  target_compile_options(wheelrail_objects PRIVATE -fsanitize=fuzzer-no-link ${WR_FUZZ_SAN})
   # Everything that links the instrumented library needs the sanitizer runtimes.
-  target_link_options(wheelrail INTERFACE -fsanitize=${WR_FUZZ_SANITIZERS})
+  target_link_options(wheelrail_objects INTERFACE -fsanitize=${WR_FUZZ_SANITIZERS})
 endif()
 
 foreach(h ${WR_FUZZ_HARNESSES})

@@ -9,7 +9,14 @@
  *
  * Routines that read files or validate user data also fill a wr_error, which
  * names the file and line and says what is wrong, so that the message can be
- * shown to the user verbatim.  Passing NULL for the wr_error is allowed. */
+ * shown to the user verbatim.  Passing NULL for the wr_error is allowed.
+ *
+ * GSL: the library checks the return code of every GSL routine that can fail
+ * on valid input (spline and smoothing fits, the ODE steppers, eigenvalues,
+ * root finders) and turns it into a wr_status; it never switches GSL's
+ * process-wide error handler.  GSL's default handler aborts the program on
+ * such an error, so an application calls gsl_set_error_handler_off() once at
+ * start-up (the wheelrail command, the tests and the benchmarks do). */
 #ifndef WHEELRAIL_STATUS_H
 #define WHEELRAIL_STATUS_H
 
@@ -42,7 +49,8 @@ const char *wr_strerror(wr_status s);
 static inline int wr_is_error(wr_status s) { return s < 0; }
 
 /* Where and why: filled by readers and validators.  file may be "" when the
- * data did not come from a file, line is 0 when no line applies. */
+ * data did not come from a file, line is 0 when no line applies.  A file
+ * name or message longer than its field is cut and ends in "...". */
 typedef struct wr_error {
   wr_status status;
   char file[512];

@@ -3,8 +3,10 @@
 #ifndef WHEELRAIL_H
 #define WHEELRAIL_H
 
+#include "wheelrail/version.h"
 #include "wheelrail/status.h"
 #include "wheelrail/io.h"
+#include "wheelrail/csv.h"
 #include "wheelrail/profile.h"
 #include "wheelrail/contact.h"
 #include "wheelrail/hertz.h"
@@ -17,7 +19,11 @@
 #include "wheelrail/load.h"
 #include "wheelrail/manchester.h"
 #include "wheelrail/rolling.h"
+#include "wheelrail/wrforce.h"
 #include "wheelrail/exact.h"
+#include "wheelrail/mbs.h"
+#include "wheelrail/integrate.h"
+#include "wheelrail/analysis.h"
 #include "wheelrail/hunting.h"
 
 #endif
