@@ -28,7 +28,7 @@ endif()
 
 # The library's dependencies as pkg-config modules: found here, linked below and listed in
 # wheelrail.pc's Requires.private (changing a dependency is this one line).
-set(WR_DEPENDENCIES gsl fftw3 libfyaml)
+set(WR_DEPENDENCIES gsl fftw3 yaml-0.1)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(WR_DEPS REQUIRED IMPORTED_TARGET ${WR_DEPENDENCIES})
 
@@ -164,3 +164,8 @@ foreach(script ${WR_EXAMPLES})
            ${CMAKE_BINARY_DIR}/examples/${name} WORKING_DIRECTORY ${dir})
   set_tests_properties(examples/${name} PROPERTIES LABELS examples TIMEOUT 900)
 endforeach()
+
+# Fuzzing (fuzz/, docs/fuzzing.md): the saved reproducers and seeds are CTest
+# tests in every build; -DWR_FUZZ=ON (clang) also builds the libFuzzer harnesses.
+option(WR_FUZZ "Build the libFuzzer harnesses in fuzz/ (needs clang)" OFF)
+add_subdirectory(fuzz)

@@ -91,6 +91,12 @@ wr_status wr_profile_from_points(wr_profile_kind kind, const double *y, const do
 wr_status wr_profile_read(const char *path, wr_profile_kind kind, const wr_profile_options *opt,
                           wr_profile **out, wr_error *err);
 
+/* The same for n bytes of file content at buf (need not be NUL-terminated;
+ * not modified): name (not NULL) stands for the path, its extension choosing
+ * the format and the kind, and names the text in err. */
+wr_status wr_profile_read_mem(const char *name, const void *buf, size_t n, wr_profile_kind kind,
+                              const wr_profile_options *opt, wr_profile **out, wr_error *err);
+
 /* Does p look like a `kind` profile (WR_PROFILE_UNKNOWN: p's own kind; only
  * the extent is checked when that is unknown too) in the local convention?
  * Extent 20 ... 400 mm in y (a file in metres, or SIMPACK units.len.f = 1

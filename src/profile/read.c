@@ -49,6 +49,7 @@
  * that precision. */
 #include <ctype.h>
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -727,7 +728,8 @@ static wr_status read_miniprof(rd *r, pts *out, wr_error *err) {
         const char *p = v;
         char e[WR_ESCAPED_SIZE(WR_SHOWN)];
         if (*v != '\0') {
-          if (parse_num(&p, &x) != NUM_OK || !at_end(p, NULL) || x < 0 || x != floor(x)) {
+          if (parse_num(&p, &x) != NUM_OK || !at_end(p, NULL) || x < 0 || x != floor(x) ||
+              x >= (double)LONG_MAX) { /* (long)x is undefined past LONG_MAX */
             return wr_error_set(err, WR_EPARSE, r->path, r->lineno,
                                 "bad XYPoints value \"%s\" (expected a point count)", SHOWN(v, e));
           }
@@ -818,6 +820,9 @@ static wr_status miniprof_wheel_check(const char *path, const pts *p, wr_error *
 
 /* ---- entry points ------------------------------------------------------ */
 
+static wr_status read_stream(FILE *fp, const char *path, wr_profile_kind kind,
+                             const wr_profile_options *opt, wr_profile **out, wr_error *err);
+
 wr_status wr_profile_read(const char *path, wr_profile_kind kind, const wr_profile_options *opt,
                           wr_profile **out, wr_error *err) {
   if (out == NULL || path == NULL) {
@@ -831,6 +836,12 @@ wr_status wr_profile_read(const char *path, wr_profile_kind kind, const wr_profi
   if (fp == NULL) {
     return wr_error_set(err, WR_EIO, path, 0, "cannot open: %s", strerror(errno));
   }
+  return read_stream(fp, path, kind, opt, out, err);
+}
+
+/* The reading of wr_profile_read from an open stream (closed here). */
+static wr_status read_stream(FILE *fp, const char *path, wr_profile_kind kind,
+                             const wr_profile_options *opt, wr_profile **out, wr_error *err) {
   rd r = {fp, path, NULL, 0, 0, {NULL, 0, 0}};
   pts p = {0};
   wr_status st;
@@ -880,6 +891,25 @@ wr_status wr_profile_read(const char *path, wr_profile_kind kind, const wr_profi
   rd_give_warnings(&r, st == WR_OK ? *out : NULL);
   pts_free(&p);
   return st;
+}
+
+wr_status wr_profile_read_mem(const char *name, const void *buf, size_t n, wr_profile_kind kind,
+                              const wr_profile_options *opt, wr_profile **out, wr_error *err) {
+  if (out == NULL || name == NULL || (buf == NULL && n > 0)) {
+    return wr_error_set(err, WR_EINVAL, name, 0, "NULL argument");
+  }
+  *out = NULL;
+  if (kind != WR_PROFILE_UNKNOWN && kind != WR_PROFILE_WHEEL && kind != WR_PROFILE_RAIL) {
+    return wr_error_set(err, WR_EINVAL, name, 0, "invalid profile kind %d", (int)kind);
+  }
+  static char empty[1];
+  /* A read-only stream: fmemopen does not write to buf in mode "r". */
+  FILE *fp = fmemopen(n > 0 ? (void *)buf : empty, n, "r");
+  if (fp == NULL) {
+    return wr_error_set(err, WR_ENOMEM, name, 0, "cannot open the text as a stream: %s",
+                        strerror(errno));
+  }
+  return read_stream(fp, name, kind, opt, out, err);
 }
 
 /* The name as one safe header line: control characters become blanks. */
