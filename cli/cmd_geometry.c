@@ -29,15 +29,28 @@ static const char usage[] =
     "  -o FILE.csv           the table: one row per contact point\n"
     "  --plot FILE.png       the plot (default: FILE.png next to the table)\n"
     "  --no-plot             no plot\n"
+    "The status column is the solve's status (0 = valid geometry); the flange column\n"
+    "says where each wheel's primary contact lies on its flange: none, climb (past\n"
+    "the flank's steepest point: beyond the geometric derailment limit), tip (on the\n"
+    "flange tip) or over (beyond its apex).  Such positions are kept in the table and\n"
+    "counted on stderr; exit 1 when every position is on a flange tip (or beyond) or\n"
+    "has no valid contact.\n"
     "%s";
+
+/* What a sweep found: the positions without a valid contact (the first
+ * status), and the valid ones by the higher flange zone of their wheels. */
+typedef struct geom_counts {
+  size_t bad;
+  wr_status first_bad;
+  size_t zone[WR_FLANGE_OVER + 1];
+} geom_counts;
 
 /* Solve the n positions y_from + i step at yaw [m, rad] and stream their
  * rows into the table `out` (atomic; nothing is kept in memory), counting
- * the positions without a valid contact (*bad, the first status in
- * *first_bad; the first few named on stderr).  EXIT_OK, EXIT_FAIL (message
- * printed) or EXIT_INTERRUPTED (nothing written). */
+ * them in *cnt (the first few failures named on stderr).  EXIT_OK,
+ * EXIT_FAIL (message printed) or EXIT_INTERRUPTED (nothing written). */
 static int cli_geom_stream(wr_geom *g, double y_from, double step, double yaw, size_t n,
-                           const char *out, size_t *bad, wr_status *first_bad, wr_error *err) {
+                           const char *out, geom_counts *cnt, wr_error *err) {
   wr_afile *af;
   FILE *fp;
   if (wr_afile_open(out, &af, &fp, err) != WR_OK) {
@@ -51,12 +64,14 @@ static int cli_geom_stream(wr_geom *g, double y_from, double step, double yaw, s
     wr_status s = wr_geom_solve(g, y, yaw, &st);
     wr_geom_csv_rows(fp, &st, s);
     if (s != WR_OK) {
-      if ((*bad)++ == 0) {
-        *first_bad = s;
+      if (cnt->bad++ == 0) {
+        cnt->first_bad = s;
       }
-      if (*bad <= GEOM_FAILURES_SHOWN) {
+      if (cnt->bad <= GEOM_FAILURES_SHOWN) {
         fprintf(stderr, "wheelrail: geometry: y = %.4g mm: %s\n", y * 1e3, wr_strerror(s));
       }
+    } else {
+      cnt->zone[wr_geom_flange_worst(&st)]++;
     }
     if (cli_progress((void *)"geometry", i + 1, n)) {
       cli_progress_end();
@@ -70,6 +85,22 @@ static int cli_geom_stream(wr_geom *g, double y_from, double step, double yaw, s
     return cli_fail("geometry", err);
   }
   return EXIT_OK;
+}
+
+/* The flange zones of a sweep on stderr (nothing when no wheel is past its
+ * flank's steepest point): the rows are all in the table, marked. */
+static void geometry_report_flange(const geom_counts *cnt, size_t n) {
+  const size_t *z = cnt->zone;
+  if (z[WR_FLANGE_CLIMB] + z[WR_FLANGE_TIP] + z[WR_FLANGE_OVER] == 0) {
+    return;
+  }
+  fprintf(stderr, "wheelrail: geometry: of %zu position(s), %zu beyond the derailment limit "
+                  "(flange climb), %zu on the flange tip", n, z[WR_FLANGE_CLIMB], z[WR_FLANGE_TIP]);
+  if (z[WR_FLANGE_OVER]) {
+    fprintf(stderr, ", %zu beyond the flange apex", z[WR_FLANGE_OVER]);
+  }
+  fputs(" (flange column: climb, tip, over; their rows are kept, status 0: the geometry is "
+        "valid)\n", stderr);
 }
 
 /* The PNG of the table `out` (default: out with .png), from the placed
@@ -203,20 +234,27 @@ int cmd_geometry(int argc, char **argv) {
   if (g == NULL) {
     return EXIT_FAIL;
   }
-  size_t n = (size_t)count, bad = 0;
-  wr_status first_bad = WR_OK;
+  size_t n = (size_t)count;
+  geom_counts cnt = {0, WR_OK, {0}};
   wr_error err;
   wr_error_clear(&err);
-  int rc = cli_geom_stream(g, y_from * 1e-3, step * 1e-3, yaw * 1e-3, n, out, &bad, &first_bad,
-                           &err);
+  int rc = cli_geom_stream(g, y_from * 1e-3, step * 1e-3, yaw * 1e-3, n, out, &cnt, &err);
   if (rc != EXIT_OK) {
     wr_geom_free(g);
     return rc;
   }
+  size_t bad = cnt.bad;
   if (bad == n) {
     wr_geom_free(g);
     return cli_failf("geometry: none of the %zu position(s) has a valid contact (first: %s); "
-                     "the table %s has their status", n, wr_strerror(first_bad), out);
+                     "the table %s has their status", n, wr_strerror(cnt.first_bad), out);
+  }
+  geometry_report_flange(&cnt, n);
+  if (bad + cnt.zone[WR_FLANGE_TIP] + cnt.zone[WR_FLANGE_OVER] == n) {
+    /* a wheelset standing on its flange tip is derailed: no position is a running one */
+    wr_geom_free(g);
+    return cli_failf("geometry: every position has a wheel on its flange tip or beyond (derailed) "
+                     "or no valid contact; the table %s has them (flange column)", out);
   }
   if (!no_plot) {
     rc = geometry_plot(g, out, plot);

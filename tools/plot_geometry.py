@@ -7,7 +7,10 @@ TABLE.csv is the output of `wheelrail geometry` (one row per contact point);
 WHEEL.txt and RAIL.txt are the placed profiles in their local coordinates
 (plain y_mm z_mm tables).  Draws the contact points on the two profiles
 (right side, coloured by the lateral displacement) and delta_r, the contact
-angles and the roll angle against y.  Writes OUT.png atomically.
+angles and the roll angle against y; positions where a wheel's primary
+contact is past its flank's steepest point (flange column: climb, beyond the
+derailment limit; tip; over) are ringed on the delta_r curve.  Writes OUT.png
+atomically.
 """
 import os
 import sys
@@ -80,6 +83,14 @@ def main(argv):
     ax.set_ylabel("delta r = r_left - r_right [mm]")
     ax.set_title("rolling radius difference")
     ax.grid(True, alpha=0.3)
+    if "flange" in (prim.dtype.names or ()):
+        for zone, col in (("climb", "orange"), ("tip", "red"), ("over", "purple")):
+            z = prim[prim["flange"] == zone]
+            if len(z):
+                ax.plot(z["y_mm"], z["delta_r_mm"], "o", mfc="none", color=col, ms=6,
+                        label=f"flange {zone}")
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=8)
 
     ax = axes[1, 1]
     for side, s, col in (("right", t[t["side"] == "right"], "b"), ("left", t[t["side"] == "left"], "r")):

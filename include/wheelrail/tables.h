@@ -42,13 +42,25 @@ void wr_geom_table_free(wr_geom_table *t);
  * roll_mrad, dz_mm, x_mm, y_wheel_mm, z_wheel_mm, y_rail_mm, z_rail_mm,
  * angle_mrad, rolling_radius_mm, delta_r_mm, then gap_mm, x_track_mm,
  * y_track_mm, z_track_mm, theta_mrad, k_wheel_lat_1pm, k_wheel_roll_1pm,
- * k_rail_lat_1pm, status.  A position that failed has one row with side and
- * the numbers empty and its status.  Written atomically. */
+ * k_rail_lat_1pm, status, flange.  status is the position's wr_status (0 =
+ * WR_OK, also on a flange tip: the geometry is valid); flange is where that
+ * wheel's primary contact lies on its flange (wr_flange_zone_name: none,
+ * climb = beyond the derailment limit, tip, over).  A position that failed
+ * has one row with side, the numbers and flange empty and its status.
+ * Written atomically. */
 wr_status wr_geom_table_write_csv(const wr_geom_table *t, const char *path, wr_error *err);
 
 /* Write the CSV header / the rows of one state to an open stream (for drivers
  * that add columns of their own; see wr_geom_table_write_csv for the columns). */
 void wr_geom_csv_header(FILE *fp);
 void wr_geom_csv_rows(FILE *fp, const wr_geom_state *st, wr_status status);
+
+/* The name of a wr_flange_zone in the tables: "none", "climb", "tip", "over";
+ * "?" for a value that is none of them. */
+const char *wr_flange_zone_name(int zone);
+
+/* The higher of the two wheels' flange zones of a state (WR_FLANGE_NONE when
+ * neither wheel is on its flange past the steepest point). */
+wr_flange_zone wr_geom_flange_worst(const wr_geom_state *st);
 
 #endif

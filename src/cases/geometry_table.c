@@ -66,17 +66,27 @@ wr_status wr_geom_table_compute(wr_geom *g, double y_from, double y_to, double s
   return st;
 }
 
+const char *wr_flange_zone_name(int zone) {
+  static const char *const name[] = {"none", "climb", "tip", "over"};
+  return zone >= WR_FLANGE_NONE && zone <= WR_FLANGE_OVER ? name[zone] : "?";
+}
+
+wr_flange_zone wr_geom_flange_worst(const wr_geom_state *st) {
+  int z = st->flange[WR_LEFT] > st->flange[WR_RIGHT] ? st->flange[WR_LEFT] : st->flange[WR_RIGHT];
+  return (wr_flange_zone)z;
+}
+
 void wr_geom_csv_header(FILE *fp) {
   fputs("y_mm,yaw_mrad,side,contact,roll_mrad,dz_mm,x_mm,y_wheel_mm,z_wheel_mm,y_rail_mm,"
         "z_rail_mm,angle_mrad,rolling_radius_mm,delta_r_mm,gap_mm,x_track_mm,y_track_mm,"
-        "z_track_mm,theta_mrad,k_wheel_lat_1pm,k_wheel_roll_1pm,k_rail_lat_1pm,status",
+        "z_track_mm,theta_mrad,k_wheel_lat_1pm,k_wheel_roll_1pm,k_rail_lat_1pm,status,flange",
         fp);
 }
 
 void wr_geom_csv_rows(FILE *fp, const wr_geom_state *st, wr_status status) {
   static const char *const side_name[2] = {"left", "right"};
   if (wr_is_error(status) || status == WR_NOCONTACT || st->n[0] + st->n[1] == 0) {
-    fprintf(fp, "%.9g,%.9g,,0,,,,,,,,,,,,,,,,,,,%d\n", st->y * 1e3, st->yaw * 1e3, (int)status);
+    fprintf(fp, "%.9g,%.9g,,0,,,,,,,,,,,,,,,,,,,%d,\n", st->y * 1e3, st->yaw * 1e3, (int)status);
     return;
   }
   for (int k = 0; k < 2; ++k) {
@@ -86,12 +96,14 @@ void wr_geom_csv_rows(FILE *fp, const wr_geom_state *st, wr_status status) {
       wr_csv_field(fp, 0, side_name[k]);
       fprintf(fp,
               ",%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
-              "%.9g,%.9g,%.9g,%.9g,%.9g,%d\n",
+              "%.9g,%.9g,%.9g,%.9g,%.9g,%d",
               j + 1, st->roll * 1e3, st->dz * 1e3,
               c->x * 1e3 + 0.0, c->y_wheel * 1e3, c->z_wheel * 1e3, c->y_rail * 1e3, c->z_rail * 1e3,
               c->angle * 1e3, c->rolling_radius * 1e3, st->delta_r * 1e3, c->gap * 1e3,
               c->x_track * 1e3 + 0.0, c->y_track * 1e3, c->z_track * 1e3, c->theta * 1e3 + 0.0,
               c->k_wheel_lat, c->k_wheel_roll, c->k_rail_lat, (int)status);
+      wr_csv_field(fp, 1, wr_flange_zone_name(st->flange[k]));
+      fputc('\n', fp);
     }
   }
 }

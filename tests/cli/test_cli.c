@@ -241,7 +241,7 @@ int main(void) {
           strcmp(hdr, "y_mm,yaw_mrad,side,contact,roll_mrad,dz_mm,x_mm,y_wheel_mm,z_wheel_mm,"
                       "y_rail_mm,z_rail_mm,angle_mrad,rolling_radius_mm,delta_r_mm,gap_mm,"
                       "x_track_mm,y_track_mm,z_track_mm,theta_mrad,k_wheel_lat_1pm,"
-                      "k_wheel_roll_1pm,k_rail_lat_1pm,status") == 0);
+                      "k_wheel_roll_1pm,k_rail_lat_1pm,status,flange") == 0);
     /* the library at y = 1.5 mm, yaw = -3 mrad (defaults: S1002, UIC60-MB 1:40) */
     wr_error err;
     wr_profile *w = NULL, *r = NULL;
@@ -309,7 +309,7 @@ int main(void) {
       first_line(p1, hdr, sizeof hdr);
       CHECK("conicity CSV header amplitude_mm,tan_gamma_e", strcmp(hdr, "amplitude_mm,tan_gamma_e") == 0);
       first_line(p2, hdr, sizeof hdr);
-      CHECK("--table CSV header y_mm,delta_r_mm", strcmp(hdr, "y_mm,delta_r_mm") == 0);
+      CHECK("--table CSV header y_mm,delta_r_mm,flange", strcmp(hdr, "y_mm,delta_r_mm,flange") == 0);
       /* the library on the same table: delta_r every 0.01 mm over +-9 mm */
       wr_error err;
       wr_profile *w = NULL, *r = NULL;
