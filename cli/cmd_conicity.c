@@ -183,11 +183,11 @@ static const char usage[] =
     "  --table FILE.csv      also write the delta_r table (y_mm,delta_r_mm,flange;\n"
     "                        flange: none, climb, tip or over, as in wheelrail geometry)\n"
     "  -o FILE.csv           columns amplitude_mm,tan_gamma_e\n"
+    "%s"
     "An amplitude whose oscillation reaches beyond the running range, past the\n"
     "flank's steepest point (flange climb: the geometric derailment limit), onto the\n"
     "flange tip or over it, has tan_gamma_e = nan and is named on stderr; exit 1\n"
-    "when every amplitude does.\n"
-    "%s";
+    "when every amplitude does.\n";
 
 static int conicity_run(const cli_geom_args *ga, wr_conicity_method method, double dy,
                         const double *amp, size_t namp, const char *out, const char *table);

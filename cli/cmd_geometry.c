@@ -29,13 +29,13 @@ static const char usage[] =
     "  -o FILE.csv           the table: one row per contact point\n"
     "  --plot FILE.png       the plot (default: FILE.png next to the table)\n"
     "  --no-plot             no plot\n"
+    "%s"
     "The status column is the solve's status (0 = valid geometry); the flange column\n"
     "says where each wheel's primary contact lies on its flange: none, climb (past\n"
     "the flank's steepest point: beyond the geometric derailment limit), tip (on the\n"
     "flange tip) or over (beyond its apex).  Such positions are kept in the table and\n"
     "counted on stderr; exit 1 when every position is on a flange tip (or beyond) or\n"
-    "has no valid contact.\n"
-    "%s";
+    "has no valid contact.\n";
 
 /* What a sweep found: the positions without a valid contact (the first
  * status), and the valid ones by the higher flange zone of their wheels. */
