@@ -186,8 +186,8 @@ static const char usage[] =
     "%s"
     "An amplitude whose oscillation reaches beyond the running range, past the\n"
     "flank's steepest point (flange climb: the geometric derailment limit), onto the\n"
-    "flange tip or over it, has tan_gamma_e = nan and is named on stderr; exit 1\n"
-    "when every amplitude does.\n";
+    "flange tip or over it, has tan_gamma_e = nan and is named on stderr; when\n"
+    "every amplitude does, nothing is written and the exit code is 1.\n";
 
 static int conicity_run(const cli_geom_args *ga, wr_conicity_method method, double dy,
                         const double *amp, size_t namp, const char *out, const char *table);
@@ -352,16 +352,18 @@ static int conicity_solve(const wr_geom_table *t, wr_conicity_method method, con
       conicity_report_flange(amp, namp, reach, tg, y, zone, n, &n_flange);
     }
   }
+  /* a failure writes nothing: when every amplitude reaches into the flange there is no
+   * conicity to report, and an all-nan table would pass for a result */
+  if (rc == EXIT_OK && n_flange == namp) {
+    rc = cli_failf("conicity: every amplitude reaches into the flange: nothing written "
+                   "(use smaller --amplitudes)");
+  }
   if (rc == EXIT_OK && table) {
     rc = write_pairs(table, "y_mm,delta_r_mm,flange", y, 1e3, "%.9g", dr, 1e3, "%.9g", zone, n);
   }
   if (rc == EXIT_OK) {
     rc = write_pairs(out, "amplitude_mm,tan_gamma_e", amp, 1.0, "%.9g", tg, 1.0, "%.6f", NULL,
                      namp);
-  }
-  if (rc == EXIT_OK && n_flange == namp) {
-    rc = cli_failf("conicity: every amplitude reaches into the flange; %s has nan for all of "
-                   "them (use smaller --amplitudes)", out);
   }
   free(y);
   free(dr);

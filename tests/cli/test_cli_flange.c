@@ -174,12 +174,12 @@ static void check_conicity(wr_geom *g, const char *tmp) {
   CHECK(what, rc == 0 && n == 2 && isfinite(tg[0]) && isnan(tg[1]) &&
                   strstr(out, "amplitude(s) 7 mm"));
 
+  remove(p);
   rc = run("conicity --amplitudes 20,30 -o '%s'", p);
-  n = read_conicity(p, tg, 8);
-  snprintf(what, sizeof what, "conicity 20, 30 mm: exit 1, both nan, \"onto the flange tip\", "
-           "\"every amplitude\" [%.300s]", out);
-  CHECK(what, rc == 1 && n == 2 && isnan(tg[0]) && isnan(tg[1]) &&
-                  strstr(out, "onto the flange tip") && strstr(out, "every amplitude"));
+  snprintf(what, sizeof what, "conicity 20, 30 mm: exit 1, \"onto the flange tip\", "
+           "\"every amplitude\", nothing written [%.300s]", out);
+  CHECK(what, rc == 1 && access(p, F_OK) != 0 && strstr(out, "onto the flange tip") &&
+                  strstr(out, "every amplitude"));
 }
 
 int main(void) {
