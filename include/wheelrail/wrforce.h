@@ -74,15 +74,15 @@ typedef struct wr_ws_vel {
                   (free rolling at about v[0] / r0) */
 } wr_ws_vel;
 
-/* A rail's pose: wr_rail_pose of wheelrail/geometry.h (offsets from its
- * nominal position [m] and roll [rad] about its reference point).
- * TODO: only a common lateral and vertical offset of both rails (equal y and
- * z, zero roll) is supported yet, applied as the equivalent offset of the
- * wheelset (exact); other poses return WR_EUNSUP until the element places the
- * rails through wr_geom_set_rails. */
+/* A rail's pose: wr_rail_pose of wheelrail/geometry.h (offsets of its
+ * reference point from its nominal position [m] and roll [rad] about it; any
+ * pose within WR_RAIL_MAX_SHIFT, WR_RAIL_MAX_ROLL).  The element places the
+ * rails on its geometry (wr_geom_set_rails) before each normal problem; the
+ * contact points, normals and angles of the result are in the track system,
+ * the rail's reference point moves with its pose. */
 
 /* A rail's velocities: of its reference point [m/s] and its roll rate [rad/s]
- * (any values: the rail material's velocity enters the creepages). */
+ * about it (any values: the rail material's velocity enters the creepages). */
 typedef struct wr_rail_vel {
   double vy, vz, roll_rate;
 } wr_rail_vel;
@@ -119,8 +119,8 @@ void wr_wrforce_free(wr_wrforce *F); /* NULL is a no-op */
 /* The normal problem at the wheelset's pose p with the rails at rp[WR_LEFT],
  * rp[WR_RIGHT] (NULL: both at their nominal position).  Returns WR_OK; WR_EDGE
  * (signal: a contact at the end of a profile's data); WR_NOCONTACT (signal: no
- * rail under a wheel: no patches); WR_EUNSUP (a rail pose not supported yet,
- * see wr_rail_pose); WR_EDOM (non-finite input); the normal model's errors.
+ * rail under a wheel: no patches); WR_EDOM (non-finite input, a rail pose out
+ * of range: wr_geom_set_rails); the normal model's errors.
  * A wheel above its rail simply has no loaded patch. */
 wr_status wr_wrforce_set_pose(wr_wrforce *F, const wr_ws_pose *p, const wr_rail_pose *rp);
 
@@ -173,9 +173,10 @@ wr_status wr_wrforce_solve_loaded(wr_wrforce *F, double y, double yaw, const wr_
                                   wr_wrforce_result *out);
 
 /* The wheelset's pose of the last normal problem (the loaded mode's height and
- * roll), its contact points (the loaded wheelset's state, in the rails' frame:
- * offset by a common rail offset) and full patches; the loaded wheelset and
- * the geometry the element solves with (owned by F). */
+ * roll), its contact points (the loaded wheelset's state, track system; its
+ * rails field holds the rail poses) and full patches; the loaded wheelset and
+ * the geometry the element solves with (owned by F: the geometry's rails are
+ * the last normal problem's). */
 const wr_ws_pose *wr_wrforce_pose(const wr_wrforce *F);
 const wr_geom_state *wr_wrforce_state(const wr_wrforce *F);
 const wr_patch *wr_wrforce_patch(const wr_wrforce *F, int side, int k);

@@ -244,13 +244,25 @@ static void move_strips(wr_load *L, int k, int j, const double q[2], wr_strips *
   }
 }
 
+/* The cosine of contact (k, j)'s angle to the direction its gap is measured
+ * in: the track's vertical (the contact angle's cosine), or a rolled rail's
+ * own z axis (the geometry's track angle is the rail's minus its side-local
+ * roll: docs/geometry.md, sec. 4). */
+static double gap_cos(const wr_load *L, int k, int j) {
+  double roll = L->trial.rails[k].roll;
+  if (roll == 0.0) {
+    return L->slot[k][j].cang;
+  }
+  return cos(L->trial.c[k][j].angle + (k == WR_RIGHT ? roll : -roll));
+}
+
 /* Hertz contact (k, j) at the pose q of the linear model about qref: the
  * reference's gap moved by its rates.  WR_NOCONTACT when not touching. */
 static wr_status patch_hertz(wr_load *L, int k, int j, const double q[2], int fill) {
   const wr_contact_point *c = &L->trial.c[k][j];
   double dz = q[0] - L->qref[0], dr = q[1] - L->qref[1];
   double gap = c->gap - dz + c->dgap_droll * dr;
-  double delta = -gap * L->slot[k][j].cang * L->dscale[k];
+  double delta = -gap * gap_cos(L, k, j) * L->dscale[k];
   if (!(delta > 0.0)) {
     return WR_NOCONTACT;
   }

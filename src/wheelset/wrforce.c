@@ -3,14 +3,17 @@
  *
  * Normal problem: the loaded wheelset's patches at the given pose
  * (wr_load_at_pose, load_pose.c) or at its equilibrium under the axle load
- * (wr_load_solve).  A common offset (dy, dz) of both rails is the opposite
- * offset of the wheelset (the profiles do not change along the track): the
- * geometry is solved at (y - dy, z - dz) and every position shifted back.
+ * (wr_load_solve), with the rails placed on the element's geometry first
+ * (wr_geom_set_rails: any lateral and vertical offset and roll of each rail).
+ * The geometry reports contact points, normals and angles in the track
+ * system, rolled rails included (docs/geometry.md, sec. 4), so everything
+ * below is in the track system.
  *
  * Creepages (creepage.c, wr_rolling_creepage_motion): the wheel material's
  * velocity at the contact point P, v + (w - spin u_a) x (P - C), minus the
  * rail material's, v_r + w_r x (P - R) with w_r = roll_rate e_x about the
- * rail's reference point R, over the rolling speed v[0]; the spin creepage
+ * rail's reference point R (its profile origin moved by the rail's pose),
+ * over the rolling speed v[0]; the spin creepage
  * from the relative angular velocity along the patch normal (Kalker 1990,
  * sec. 1.3).
  *
@@ -41,7 +44,6 @@ struct wr_wrforce {
   int have;        /* a normal problem is set */
   wr_status nst;   /* its status (a signal: WR_OK, WR_EDGE, WR_NOCONTACT) */
   wr_ws_pose pose; /* of the normal problem */
-  double dy, dz;   /* the rails' common offset */
 };
 
 void wr_wrforce_options_default(wr_wrforce_options *o) {
@@ -112,26 +114,6 @@ void wr_wrforce_free(wr_wrforce *F) {
   free(F);
 }
 
-/* The rails' common offset; WR_EUNSUP for any other rail pose (wrforce.h). */
-static wr_status rail_offset(const wr_rail_pose *rp, double *dy, double *dz) {
-  *dy = *dz = 0.0;
-  if (rp == NULL) {
-    return WR_OK;
-  }
-  for (int k = 0; k < 2; ++k) {
-    if (!isfinite(rp[k].y) || !isfinite(rp[k].z) || !isfinite(rp[k].roll)) {
-      return WR_EDOM;
-    }
-  }
-  /* TODO(geometry): rail poses per solve in wr_geom (the geometry branch) */
-  if (rp[0].y != rp[1].y || rp[0].z != rp[1].z || rp[0].roll != 0.0 || rp[1].roll != 0.0) {
-    return WR_EUNSUP;
-  }
-  *dy = rp[0].y;
-  *dz = rp[0].z;
-  return WR_OK;
-}
-
 wr_status wr_wrforce_set_pose(wr_wrforce *F, const wr_ws_pose *p, const wr_rail_pose *rp) {
   if (F == NULL || p == NULL) {
     return WR_EINVAL;
@@ -141,11 +123,11 @@ wr_status wr_wrforce_set_pose(wr_wrforce *F, const wr_ws_pose *p, const wr_rail_
       !isfinite(p->yaw) || !isfinite(p->pitch)) {
     return WR_EDOM;
   }
-  wr_status st = rail_offset(rp, &F->dy, &F->dz);
+  wr_status st = wr_geom_set_rails(F->g, rp); /* WR_EDOM: not finite, out of range */
   if (st != WR_OK) {
     return st;
   }
-  st = wr_load_at_pose(F->L, p->y - F->dy, p->yaw, p->z - F->dz, p->roll);
+  st = wr_load_at_pose(F->L, p->y, p->yaw, p->z, p->roll);
   if (wr_is_error(st)) {
     return st;
   }
@@ -163,18 +145,18 @@ wr_status wr_wrforce_set_loaded(wr_wrforce *F, double y, double yaw, const wr_ra
   if (!isfinite(y) || !isfinite(yaw)) {
     return WR_EDOM;
   }
-  wr_status st = rail_offset(rp, &F->dy, &F->dz);
+  wr_status st = wr_geom_set_rails(F->g, rp); /* WR_EDOM: not finite, out of range */
   if (st != WR_OK) {
     return st;
   }
-  st = wr_load_solve(F->L, y - F->dy, yaw);
+  st = wr_load_solve(F->L, y, yaw);
   if (wr_is_error(st)) {
     return st;
   }
   const wr_geom_state *s = wr_load_state(F->L);
   F->pose.x = 0.0;
   F->pose.y = y;
-  F->pose.z = s->zc + F->dz;
+  F->pose.z = s->zc;
   F->pose.roll = s->roll;
   F->pose.yaw = yaw;
   F->pose.pitch = 0.0;
@@ -197,8 +179,8 @@ static void add3(double acc[3], const double a[3], double s) {
 static void contact_geometry(const wr_wrforce *F, const wr_contact_point *cp,
                              wr_wrforce_contact *c) {
   c->point[0] = F->pose.x + cp->x_track;
-  c->point[1] = cp->y_track + F->dy;
-  c->point[2] = cp->z_track + F->dz;
+  c->point[1] = cp->y_track;
+  c->point[2] = cp->z_track;
   c->normal[0] = 0.0;
   c->normal[1] = cp->ny;
   c->normal[2] = cp->nz;
@@ -206,6 +188,14 @@ static void contact_geometry(const wr_wrforce *F, const wr_contact_point *cp,
   c->rolling_radius = cp->rolling_radius;
   c->y_wheel = cp->y_wheel;
   c->y_rail = cp->y_rail;
+}
+
+/* The reference point of the rail of side in the track system, at x = 0:
+ * its profile origin moved by the rail pose of the state s. */
+static void rail_point(const wr_wrforce *F, const wr_geom_state *s, int side, double R[3]) {
+  R[0] = 0.0;
+  R[1] = wr_geom_rail_origin(F->g, side) + s->rails[side].y;
+  R[2] = s->rails[side].z;
 }
 
 /* Creepages and creep forces of loaded contact k on side; its force and the
@@ -218,8 +208,10 @@ static wr_status contact_forces(wr_wrforce *F, int side, int k, const wr_ws_vel 
   wr_rolling_kin q;
   wr_rolling_kinematics(s, side, k, &q);
   /* the rail material at P: its reference point's velocity and roll rate
-   * about it (in the solved frame the rail is at its nominal place) */
-  double dY = cp->y_track - wr_geom_rail_origin(F->g, side), dZ = cp->z_track;
+   * about it */
+  double R[3];
+  rail_point(F, s, side, R);
+  double dY = cp->y_track - R[1], dZ = cp->z_track - R[2];
   double vr[3] = {0.0, rv->vy - rv->roll_rate * dZ, rv->vz + rv->roll_rate * dY};
   double wrl[3] = {rv->roll_rate, 0.0, 0.0};
   wr_rolling_creepage_motion(&q, side, v->v, v->w, v->spin, vr, wrl, &c->creep);
@@ -268,7 +260,10 @@ wr_status wr_wrforce_eval(wr_wrforce *F, const wr_ws_vel *v, const wr_rail_vel *
   for (int side = 0; side < 2; ++side) {
     out->n[side] = wr_load_count(F->L, side);
     /* the rail's reference point relative to the wheelset's centre */
-    double rc[3] = {0.0, wr_geom_rail_origin(F->g, side) - s->y, -s->zc};
+    double rc[3];
+    rail_point(F, s, side, rc);
+    rc[1] -= s->y;
+    rc[2] -= s->zc;
     for (int k = 0; k < out->n[side]; ++k) {
       wr_wrforce_contact *c = &out->c[side][k];
       const wr_contact_point *cp = &s->c[side][k];

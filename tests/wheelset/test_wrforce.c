@@ -4,7 +4,7 @@
  *
  *  - errors: NULL arguments (WR_EINVAL), exact models (WR_EUNSUP), options and
  *    inputs out of range (WR_EDOM), evaluation before a normal problem
- *    (WR_EINVAL), rail poses other than a common offset (WR_EUNSUP);
+ *    (WR_EINVAL), rail poses out of range (WR_EDOM);
  *  - the loaded wheelset reproduced: at the equilibrium pose of wr_load_solve
  *    (20 kN, multi-Hertz and semi-Hertz; tread, two-point and flange
  *    positions) the element's normal forces are wr_load's and their vertical
@@ -22,6 +22,14 @@
  *  - rails: a common offset of both rails equals the opposite offset of the
  *    wheelset (positions shifted); a rail moving laterally with the wheelset
  *    gives the creepages of both at rest;
+ *  - any rail poses (multi-Hertz and semi-Hertz): both rails turned by 8 mrad
+ *    about the track centre equal the wheelset turned back, every force,
+ *    moment, point and normal turned (to 5e-12 W, 4e-15 m); the right rail
+ *    moved out by e equals a track of gauge + e (the wheelset e / 2 to the
+ *    left there); mirrored rail poses and velocities give the mirrored
+ *    forces; the forces and moments on wheelset and rails balance with the
+ *    rails moved and rolled; both rails moving down at vz give the creepages
+ *    of the wheelset moving up at vz;
  *  - the hunting profile provider (wr_hunting_contact_profile, 99 kN, equal
  *    wheel loads, FASTSIM 12 x 12 midpoint, 30 m/s): its lateral force
  *    reproduced to 1e-12, its yaw moment up to the right wheels' spin moments,
@@ -65,8 +73,10 @@ static void cross(const double a[3], const double b[3], double o[3]) {
   o[2] = a[0] * b[1] - a[1] * b[0];
 }
 
-/* |forces on wheelset + rails| and |moment balance about the centre| */
-static void balance(const wr_wrforce *F, const wr_wrforce_result *r, double *df, double *dm) {
+/* |forces on wheelset + rails| and |moment balance about the centre|, the
+ * rails' reference points moved by their poses rails (NULL: nominal) */
+static void balance(const wr_wrforce *F, const wr_rail_pose *rails, const wr_wrforce_result *r,
+                    double *df, double *dm) {
   const wr_ws_pose *p = wr_wrforce_pose(F);
   double f[3], m[3];
   for (int i = 0; i < 3; ++i) {
@@ -74,8 +84,10 @@ static void balance(const wr_wrforce *F, const wr_wrforce_result *r, double *df,
     m[i] = r->moment[i];
   }
   for (int side = 0; side < 2; ++side) {
-    /* the rail's reference point relative to the centre (rails nominal) */
-    double d[3] = {0.0, wr_geom_rail_origin(wr_wrforce_geom((wr_wrforce *)F), side) - p->y, -p->z},
+    /* the rail's reference point relative to the centre */
+    double ry = rails != NULL ? rails[side].y : 0.0, rz = rails != NULL ? rails[side].z : 0.0;
+    double d[3] = {0.0, wr_geom_rail_origin(wr_wrforce_geom((wr_wrforce *)F), side) + ry - p->y,
+                   rz - p->z},
            dxF[3];
     cross(d, r->rail_force[side], dxF);
     for (int i = 0; i < 3; ++i) {
@@ -84,6 +96,42 @@ static void balance(const wr_wrforce *F, const wr_wrforce_result *r, double *df,
   }
   *df = norm3(f);
   *dm = norm3(m);
+}
+
+/* (y, z) of a turned by phi about x: the track's rotation of a roll phi */
+static void rot_x(double phi, const double a[3], double out[3]) {
+  double c = cos(phi), s = sin(phi), y = a[1], z = a[2];
+  out[0] = a[0];
+  out[1] = c * y - s * z;
+  out[2] = s * y + c * z;
+}
+
+/* max of |a - rot(phi) b| / W over the resultants (on the wheelset and on
+ * each rail), of the normal forces' differences / W and of the creepages'
+ * (spin times 0.46 m); the contact counts checked */
+static double rot_diff(const wr_wrforce_result *a, const wr_wrforce_result *b, double phi) {
+  const double *va[6] = {a->force,         a->moment,         a->rail_force[0],
+                         a->rail_force[1], a->rail_moment[0], a->rail_moment[1]};
+  const double *vb[6] = {b->force,         b->moment,         b->rail_force[0],
+                         b->rail_force[1], b->rail_moment[0], b->rail_moment[1]};
+  double d = 0.0;
+  for (int i = 0; i < 6; ++i) {
+    double r[3];
+    rot_x(phi, vb[i], r);
+    for (int m = 0; m < 3; ++m) {
+      d = fmax(d, fabs(va[i][m] - r[m]) / W);
+    }
+  }
+  for (int side = 0; side < 2; ++side) {
+    CHECK("the same contacts", a->n[side] == b->n[side] && a->loaded[side] == b->loaded[side]);
+    for (int k = 0; k < a->n[side] && k < b->n[side]; ++k) {
+      const wr_wrforce_contact *x = &a->c[side][k], *y = &b->c[side][k];
+      d = fmax(d, fabs(x->fn - y->fn) / W);
+      d = fmax(d, fabs(x->creep.xi - y->creep.xi) + fabs(x->creep.eta - y->creep.eta) +
+                      fabs(x->creep.phi - y->creep.phi) * 0.46);
+    }
+  }
+  return d;
 }
 
 static void test_errors(void) {
@@ -131,15 +179,16 @@ static void test_errors(void) {
   CHECK_STATUS("set_pose: NaN roll", wr_wrforce_set_pose(F, &bad, NULL), WR_EDOM);
   CHECK_STATUS("set_pose: NULL pose", wr_wrforce_set_pose(F, NULL, NULL), WR_EINVAL);
   CHECK_STATUS("set_loaded: NaN y", wr_wrforce_set_loaded(F, NAN, 0.0, NULL), WR_EDOM);
-  wr_rail_pose rails[2] = {{1e-3, 0.0, 0.0}, {0.0, 0.0, 0.0}};
-  CHECK_STATUS("set_pose: rails offset differently -> WR_EUNSUP (TODO geometry)",
-               wr_wrforce_set_pose(F, &p, rails), WR_EUNSUP);
-  rails[0].y = 0.0;
-  rails[1].roll = 1e-3;
-  CHECK_STATUS("set_pose: a rolled rail -> WR_EUNSUP", wr_wrforce_set_pose(F, &p, rails),
-               WR_EUNSUP);
+  wr_rail_pose rails[2] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 1.01 * WR_RAIL_MAX_ROLL}};
+  CHECK_STATUS("set_pose: a rail rolled beyond WR_RAIL_MAX_ROLL -> WR_EDOM",
+               wr_wrforce_set_pose(F, &p, rails), WR_EDOM);
   rails[1].roll = NAN;
   CHECK_STATUS("set_pose: NaN rail roll -> WR_EDOM", wr_wrforce_set_pose(F, &p, rails), WR_EDOM);
+  rails[1].roll = 0.0;
+  rails[0].z = 2.0 * WR_RAIL_MAX_SHIFT;
+  CHECK_STATUS("set_loaded: a rail shifted beyond WR_RAIL_MAX_SHIFT -> WR_EDOM",
+               wr_wrforce_set_loaded(F, 0.0, 0.0, rails), WR_EDOM);
+  CHECK("no normal problem after a refused rail pose", wr_wrforce_pose(F) == NULL);
   CHECK_STATUS("set_pose", wr_wrforce_set_pose(F, &p, NULL), WR_OK);
   wr_ws_vel vb = v;
   vb.v[0] = 0.0;
@@ -208,7 +257,7 @@ static void test_reproduce(wr_normal_model nm) {
     }
     dfz = fmax(dfz, fabs(fz + W) / W);
     double bf, bm;
-    balance(F, &r, &bf, &bm);
+    balance(F, NULL, &r, &bf, &bm);
     dbf = fmax(dbf, bf / W);
     dbm = fmax(dbm, bm / W);
     /* the loaded mode: wr_load's own solve */
@@ -236,6 +285,31 @@ static void test_reproduce(wr_normal_model nm) {
   wr_geom_free(g);
 }
 
+/* The mirror image: ra against rb with the wheels swapped, forces
+ * (Fx, -Fy, Fz) and moments (-Mx, My, -Mz) (/ W, into *d); the creepages in
+ * the wheels' own frames (*dc); the contact counts checked. */
+static void mirror_diff(const wr_wrforce_result *ra, const wr_wrforce_result *rb, double *d,
+                        double *dc) {
+  const double sf[3] = {1.0, -1.0, 1.0}, sm[3] = {-1.0, 1.0, -1.0};
+  *d = *dc = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    *d = fmax(*d, fabs(ra->force[i] - sf[i] * rb->force[i]) / W);
+    *d = fmax(*d, fabs(ra->moment[i] - sm[i] * rb->moment[i]) / W);
+    for (int side = 0; side < 2; ++side) {
+      *d = fmax(*d, fabs(ra->rail_force[side][i] - sf[i] * rb->rail_force[1 - side][i]) / W);
+      *d = fmax(*d, fabs(ra->rail_moment[side][i] - sm[i] * rb->rail_moment[1 - side][i]) / W);
+    }
+  }
+  for (int side = 0; side < 2; ++side) {
+    CHECK("mirror: the wheels' contacts swap", ra->n[side] == rb->n[1 - side]);
+    for (int k = 0; k < ra->n[side] && k < rb->n[1 - side]; ++k) {
+      const wr_wrforce_contact *a = &ra->c[side][k], *b = &rb->c[1 - side][k];
+      *dc = fmax(*dc, fabs(a->creep.xi - b->creep.xi) + fabs(a->creep.eta - b->creep.eta) +
+                          fabs(a->creep.phi - b->creep.phi) * 0.46);
+    }
+  }
+}
+
 static void test_mirror(void) {
   wr_wrforce *A = make(WR_NORMAL_MULTI_HERTZ, WR_CREEP_FASTSIM),
              *B = make(WR_NORMAL_MULTI_HERTZ, WR_CREEP_FASTSIM);
@@ -256,23 +330,8 @@ static void test_mirror(void) {
   wr_status sa = wr_wrforce_solve(A, &p, &v, NULL, NULL, &ra),
             sb = wr_wrforce_solve(B, &m, &vm, NULL, NULL, &rb);
   CHECK("mirror: both solved", !wr_is_error(sa) && !wr_is_error(sb));
-  double sf[3] = {1.0, -1.0, 1.0}, sm[3] = {-1.0, 1.0, -1.0}, d = 0.0, dc = 0.0;
-  for (int i = 0; i < 3; ++i) {
-    d = fmax(d, fabs(ra.force[i] - sf[i] * rb.force[i]) / W);
-    d = fmax(d, fabs(ra.moment[i] - sm[i] * rb.moment[i]) / W);
-    for (int side = 0; side < 2; ++side) {
-      d = fmax(d, fabs(ra.rail_force[side][i] - sf[i] * rb.rail_force[1 - side][i]) / W);
-      d = fmax(d, fabs(ra.rail_moment[side][i] - sm[i] * rb.rail_moment[1 - side][i]) / W);
-    }
-  }
-  for (int side = 0; side < 2; ++side) {
-    CHECK("mirror: the wheels' contacts swap", ra.n[side] == rb.n[1 - side]);
-    for (int k = 0; k < ra.n[side] && k < rb.n[1 - side]; ++k) {
-      const wr_wrforce_contact *a = &ra.c[side][k], *b = &rb.c[1 - side][k];
-      dc = fmax(dc, fabs(a->creep.xi - b->creep.xi) + fabs(a->creep.eta - b->creep.eta) +
-                        fabs(a->creep.phi - b->creep.phi) * 0.46);
-    }
-  }
+  double d, dc;
+  mirror_diff(&ra, &rb, &d, &dc);
   printf("     mirror: wheelset force (%.1f, %.1f, %.1f) N, moment (%.1f, %.1f, %.1f) N m\n",
          ra.force[0], ra.force[1], ra.force[2], ra.moment[0], ra.moment[1], ra.moment[2]);
   CHECK("mirror: creep forces are not all zero", fabs(ra.force[0]) > 1.0);
@@ -280,7 +339,7 @@ static void test_mirror(void) {
              0.0, 1e-6);
   CHECK_NEAR("mirror: creepages in the wheels' own frames equal", dc, 0.0, 1e-9);
   double bf, bm;
-  balance(A, &ra, &bf, &bm);
+  balance(A, NULL, &ra, &bf, &bm);
   CHECK_NEAR("yawed, rolled, moving: forces on wheelset + rails = 0 (/ W)", bf / W, 0.0, 1e-12);
   CHECK_NEAR("yawed, rolled, moving: moments balanced (/ W m)", bm / W, 0.0, 1e-12);
 
@@ -291,14 +350,15 @@ static void test_mirror(void) {
   q.z += 0.2e-3;
   wr_wrforce_result rc;
   CHECK("rails offset: solved", !wr_is_error(wr_wrforce_solve(B, &q, &v, rails, NULL, &rc)));
-  double dr = 0.0, dp = 0.0;
-  for (int i = 0; i < 3; ++i) {
-    dr = fmax(dr, fabs(rc.force[i] - ra.force[i]) / W);
-  }
+  double dr = rot_diff(&rc, &ra, 0.0), dp = 0.0;
   for (int k = 0; k < ra.n[WR_RIGHT] && k < rc.n[WR_RIGHT]; ++k) {
     dp = fmax(dp, fabs(rc.c[WR_RIGHT][k].point[1] - ra.c[WR_RIGHT][k].point[1] - 1e-3));
   }
-  CHECK_NEAR("rails offset by (1, 0.2) mm with the wheelset: the same forces (/ W)", dr, 0.0, 1e-6);
+  printf("     common rail offset: forces and moments to %.1e W\n", dr);
+  CHECK_NEAR(
+      "rails offset by (1, 0.2) mm with the wheelset: the same forces, moments, creepages "
+      "(/ W)",
+      dr, 0.0, 1e-6);
   CHECK_NEAR("rails offset: contact points shifted with them [m]", dp, 0.0, 1e-9);
 
   /* a rail moving laterally with the wheelset: the creepages of both at rest */
@@ -322,6 +382,174 @@ static void test_mirror(void) {
         fabs(r1.force[1] - r0.force[1]) > 100.0);
   wr_wrforce_free(A);
   wr_wrforce_free(B);
+}
+
+/* An element on a track of gauge (NULL: the benchmark's). */
+static wr_wrforce *make_track(wr_normal_model nm, const wr_track_params *tr) {
+  wr_wrforce_options o;
+  wr_wrforce_options_default(&o);
+  o.normal.model = nm;
+  o.normal.load = W;
+  o.mu = MU;
+  wr_wrforce *F = NULL;
+  wr_error err;
+  CHECK_STATUS("alloc", wr_wrforce_alloc(wp, wp, rp, rp, NULL, tr, &mat, &o, &F, &err), WR_OK);
+  return F;
+}
+
+/* max |point and normal of a - rot(phi) (those of b + (0, dy, 0))| [m] */
+static double point_diff(const wr_wrforce_result *a, const wr_wrforce_result *b, double phi,
+                         double dy) {
+  double d = 0.0;
+  for (int side = 0; side < 2; ++side) {
+    for (int k = 0; k < a->n[side] && k < b->n[side]; ++k) {
+      const wr_wrforce_contact *x = &a->c[side][k], *y = &b->c[side][k];
+      double pb[3] = {y->point[0], y->point[1] + dy, y->point[2]}, pr[3], nr[3];
+      rot_x(phi, pb, pr);
+      rot_x(phi, y->normal, nr);
+      for (int m = 0; m < 3; ++m) {
+        d = fmax(d, fmax(fabs(x->point[m] - pr[m]), fabs(x->normal[m] - nr[m])));
+      }
+    }
+  }
+  return d;
+}
+
+/* Any rail poses: both rails turned by phi about the track centre against
+ * the wheelset turned back (every vector turned by phi), one rail moved out
+ * against a wider gauge, the mirror image with mirrored rails, equilibrium,
+ * and a rail's vertical velocity against the wheelset's. */
+static void test_rails(wr_normal_model nm) {
+  const char *name = wr_normal_model_name(nm);
+  wr_wrforce *A = make_track(nm, NULL), *B = make_track(nm, NULL);
+  CHECK("loaded at 3 mm", !wr_is_error(wr_wrforce_set_loaded(B, 3e-3, 1e-3, NULL)));
+  wr_ws_pose p = *wr_wrforce_pose(B);
+  p.z += 2e-6;
+  p.x = 0.1;
+  wr_ws_vel v = {{V, 0.01, 0.002}, {0.01, 0.003, 0.02}, V / 0.457};
+  wr_rail_vel rv[2] = {{0.01, -0.02, 0.03}, {-0.01, 0.005, -0.02}};
+  wr_wrforce_result ra, rb;
+  char what[200];
+
+  /* (1) both rails turned by phi about the track centre: each rolled by phi
+   * about its reference point, which moves to rot(phi) of its place */
+  const double phi = 8e-3;
+  wr_rail_pose turned[2];
+  wr_rail_vel rvt[2];
+  for (int side = 0; side < 2; ++side) {
+    double yo = wr_geom_rail_origin(wr_wrforce_geom(A), side);
+    turned[side].y = yo * (cos(phi) - 1.0);
+    turned[side].z = yo * sin(phi);
+    turned[side].roll = phi;
+    double a[3] = {0.0, rv[side].vy, rv[side].vz}, b[3];
+    rot_x(phi, a, b);
+    rvt[side].vy = b[1];
+    rvt[side].vz = b[2];
+    rvt[side].roll_rate = rv[side].roll_rate;
+  }
+  wr_ws_pose pa = p;
+  {
+    double c[3] = {p.x, p.y, p.z}, d[3];
+    rot_x(phi, c, d);
+    pa.y = d[1];
+    pa.z = d[2];
+    pa.roll = p.roll + phi;
+  }
+  wr_ws_vel va = v;
+  rot_x(phi, v.v, va.v);
+  rot_x(phi, v.w, va.w);
+  wr_status sa = wr_wrforce_solve(A, &pa, &va, turned, rvt, &ra),
+            sb = wr_wrforce_solve(B, &p, &v, NULL, rv, &rb);
+  CHECK("turned rails: both solved", !wr_is_error(sa) && !wr_is_error(sb));
+  CHECK("turned rails: loaded", ra.loaded[0] > 0 && ra.loaded[1] > 0 && fabs(ra.force[1]) > 10.0);
+  double d = rot_diff(&ra, &rb, phi), dp = point_diff(&ra, &rb, phi, 0.0);
+  printf("     %s: rails turned by %g rad: forces, moments, creepages to %.1e W, points %.1e m\n",
+         name, phi, d, dp);
+  snprintf(what, sizeof what,
+           "%s: rails turned by phi == the wheelset turned by -phi, "
+           "every vector turned (/ W)",
+           name);
+  CHECK_NEAR(what, d, 0.0, 1e-9);
+  snprintf(what, sizeof what, "%s: turned rails: contact points and normals turned [m]", name);
+  CHECK_NEAR(what, dp, 0.0, 1e-10);
+  double bf, bm;
+  balance(A, turned, &ra, &bf, &bm);
+  snprintf(what, sizeof what, "%s: rolled rails: forces on wheelset + rails = 0 (/ W)", name);
+  CHECK_NEAR(what, bf / W, 0.0, 1e-12);
+  snprintf(what, sizeof what, "%s: rolled rails: moments balanced (/ W m)", name);
+  CHECK_NEAR(what, bm / W, 0.0, 1e-12);
+
+  /* (2) the right rail moved out by e: a track of gauge + e, the wheelset
+   * e / 2 further left on it */
+  const double e = 1.5e-3;
+  wr_track_params tr;
+  wr_track_params_default(&tr);
+  tr.gauge += e;
+  wr_wrforce *G = make_track(nm, &tr);
+  wr_rail_pose out[2] = {{0.0, 0.0, 0.0}, {e, 0.0, 0.0}};
+  wr_ws_pose pg = p;
+  pg.y -= 0.5 * e;
+  sa = wr_wrforce_solve(A, &p, &v, out, rv, &ra);
+  sb = wr_wrforce_solve(G, &pg, &v, NULL, rv, &rb);
+  CHECK("one rail out: both solved", !wr_is_error(sa) && !wr_is_error(sb));
+  d = rot_diff(&ra, &rb, 0.0);
+  dp = point_diff(&ra, &rb, 0.0, 0.5 * e);
+  printf("     %s: right rail out by %g m: to %.1e W, points %.1e m\n", name, e, d, dp);
+  snprintf(what, sizeof what, "%s: one rail out by e == gauge + e (/ W)", name);
+  CHECK_NEAR(what, d, 0.0, 1e-9);
+  snprintf(what, sizeof what, "%s: one rail out: contact points shifted by e / 2 [m]", name);
+  CHECK_NEAR(what, dp, 0.0, 1e-10);
+
+  /* (3) the mirror image with mirrored rail poses and velocities */
+  wr_rail_pose ar[2] = {{0.4e-3, -0.1e-3, 3e-3}, {-0.2e-3, 0.3e-3, -5e-3}}, mr[2];
+  wr_rail_vel mrv[2];
+  for (int side = 0; side < 2; ++side) {
+    mr[1 - side].y = -ar[side].y;
+    mr[1 - side].z = ar[side].z;
+    mr[1 - side].roll = -ar[side].roll;
+    mrv[1 - side].vy = -rv[side].vy;
+    mrv[1 - side].vz = rv[side].vz;
+    mrv[1 - side].roll_rate = -rv[side].roll_rate;
+  }
+  wr_ws_pose m = p;
+  m.y = -p.y;
+  m.yaw = -p.yaw;
+  m.roll = -p.roll;
+  wr_ws_vel vm = v;
+  vm.v[1] = -v.v[1];
+  vm.w[0] = -v.w[0];
+  vm.w[2] = -v.w[2];
+  sa = wr_wrforce_solve(A, &p, &v, ar, rv, &ra);
+  sb = wr_wrforce_solve(B, &m, &vm, mr, mrv, &rb);
+  CHECK("mirrored rails: both solved", !wr_is_error(sa) && !wr_is_error(sb));
+  double dc;
+  mirror_diff(&ra, &rb, &d, &dc);
+  printf("     %s: mirrored rail poses: to %.1e W, creepages %.1e\n", name, d, dc);
+  snprintf(what, sizeof what, "%s: mirrored rail poses: the mirrored forces and moments (/ W)",
+           name);
+  CHECK_NEAR(what, d, 0.0, 1e-9);
+  snprintf(what, sizeof what, "%s: mirrored rail poses: the creepages", name);
+  CHECK_NEAR(what, dc, 0.0, 1e-12);
+  balance(A, ar, &ra, &bf, &bm);
+  snprintf(what, sizeof what, "%s: rails moved and rolled apart: equilibrium (/ W, / W m)", name);
+  CHECK_NEAR(what, fmax(bf, bm) / W, 0.0, 1e-12);
+
+  /* (4) both rails moving down at vz: the creepages of the wheelset moving
+   * up at vz (on the same normal problem) */
+  const double vz = 0.03;
+  wr_rail_vel down[2] = {{0.0, vz, 0.0}, {0.0, vz, 0.0}};
+  wr_ws_vel vu = v;
+  vu.v[2] -= vz;
+  wr_wrforce_eval(A, &v, down, &ra);
+  wr_wrforce_eval(A, &vu, NULL, &rb);
+  d = rot_diff(&ra, &rb, 0.0);
+  wr_wrforce_eval(A, &v, NULL, &rb);
+  snprintf(what, sizeof what, "%s: rails moving at vz == the wheelset at -vz (/ W)", name);
+  CHECK_NEAR(what, d, 0.0, 1e-13);
+  CHECK("the rails' vertical velocity changes the creep forces", rot_diff(&ra, &rb, 0.0) > 1e-6);
+  wr_wrforce_free(A);
+  wr_wrforce_free(B);
+  wr_wrforce_free(G);
 }
 
 /* The hunting study's full-contact provider reproduced. */
@@ -390,6 +618,8 @@ int main(void) {
   test_reproduce(WR_NORMAL_MULTI_HERTZ);
   test_reproduce(WR_NORMAL_SEMI_HERTZ);
   test_mirror();
+  test_rails(WR_NORMAL_MULTI_HERTZ);
+  test_rails(WR_NORMAL_SEMI_HERTZ);
   test_hunting();
   wr_profile_free(wp);
   wr_profile_free(rp);
