@@ -29,7 +29,8 @@
  *    left there); mirrored rail poses and velocities give the mirrored
  *    forces; the forces and moments on wheelset and rails balance with the
  *    rails moved and rolled; both rails moving down at vz give the creepages
- *    of the wheelset moving up at vz;
+ *    of the wheelset moving up at vz; the loaded mode on a rail moved out
+ *    equals the wider gauge (height and roll to 1e-12);
  *  - the hunting profile provider (wr_hunting_contact_profile, 99 kN, equal
  *    wheel loads, FASTSIM 12 x 12 midpoint, 30 m/s): its lateral force
  *    reproduced to 1e-12, its yaw moment up to the right wheels' spin moments,
@@ -499,6 +500,22 @@ static void test_rails(wr_normal_model nm) {
   CHECK_NEAR(what, d, 0.0, 1e-9);
   snprintf(what, sizeof what, "%s: one rail out: contact points shifted by e / 2 [m]", name);
   CHECK_NEAR(what, dp, 0.0, 1e-10);
+
+  /* the same in the loaded mode (the loaded wheelset solves on the rails) */
+  sa = wr_wrforce_solve_loaded(A, 2e-3, 1e-3, &v, out, rv, &ra);
+  sb = wr_wrforce_solve_loaded(G, 2e-3 - 0.5 * e, 1e-3, &v, NULL, rv, &rb);
+  CHECK("one rail out, loaded mode: both solved", !wr_is_error(sa) && !wr_is_error(sb));
+  d = rot_diff(&ra, &rb, 0.0);
+  printf("     %s: loaded mode, right rail out: to %.1e W, height %.1e m\n", name, d,
+         wr_wrforce_pose(A)->z - wr_wrforce_pose(G)->z);
+  snprintf(what, sizeof what, "%s: loaded mode: one rail out by e == gauge + e (/ W)", name);
+  CHECK_NEAR(what, d, 0.0, 1e-8);
+  snprintf(what, sizeof what, "%s: loaded mode: the same height and roll [m, rad]", name);
+  CHECK_NEAR(what,
+             fmax(fabs(wr_wrforce_pose(A)->z - wr_wrforce_pose(G)->z),
+                  fabs(wr_wrforce_pose(A)->roll - wr_wrforce_pose(G)->roll)),
+             0.0, 1e-12);
+  CHECK("loaded mode: the state records the rails", wr_wrforce_state(A)->rails[WR_RIGHT].y == e);
 
   /* (3) the mirror image with mirrored rail poses and velocities */
   wr_rail_pose ar[2] = {{0.4e-3, -0.1e-3, 3e-3}, {-0.2e-3, 0.3e-3, -5e-3}}, mr[2];
