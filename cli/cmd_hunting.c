@@ -10,14 +10,15 @@
 static const char usage[] =
     "usage: wheelrail hunting [--model A|B|C|FILE.yaml] [--speed-from KMH --speed-to KMH --step KMH]\n"
     "                         [--linear|--nonlinear] [--contact linear|flange|profile]\n"
-    "                         [--stepper NAME] [--rtol X] [-o DIR]\n"
+    "                         [--stepper NAME] [--rtol X] [--no-profile-check] [--no-plot] [-o DIR]\n"
     "\n"
     "Hunting of the suspended wheelset: the linear 2-DOF model (eigenvalues, damping\n"
     "against speed, critical speed) and the nonlinear wheelset in the time domain\n"
     "(critical speed from the logarithmic decrement; limit cycles bounded by the flange).\n"
     "  --model NAME|FILE   built-in A (no suspension), B, C (B with a flange) or a YAML\n"
     "                      model file (docs/hunting.md); default B\n"
-    "  --speed-from, --speed-to, --step KMH   the speed sweep; default 50 ... 400 step 10\n"
+    "  --speed-from, --speed-to, --step KMH   the speed sweep, at least two speeds\n"
+    "                      (at most 10000); default 50 ... 400 step 10\n"
     "  --linear, --nonlinear   only one of the two (default both)\n"
     "  --contact NAME      nonlinear contact: linear (eq. 16), flange (conical tread, flange\n"
     "                      spring, saturated creep), profile (the library's full contact of\n"
@@ -26,21 +27,32 @@ static const char usage[] =
     "                      derailment limit stops that run with a message); default\n"
     "                      flange for a model with a flange, else linear\n"
     "  --wheel, --rail     profiles for --contact profile (default S1002, UIC60-MB)\n"
+    "  --no-profile-check  use profile files that do not look like a wheel or a rail\n"
     "  --normal NAME       normal model for --contact profile (default multi-hertz)\n"
     "  --tangential NAME   creep law for --contact profile (default fastsim)\n"
     "  --y0 MM             initial lateral disturbance (default 1)\n"
-    "  --time S            simulated time per speed (default 6)\n"
+    "  --time S            simulated time per speed, 0.5 < S <= 10000 (default 6); the\n"
+    "                      responses are written as they are computed (a row every 5 ms)\n"
     "  --stepper NAME      rkf45, rkck, rk8pd, rk4, rk4imp, msbdf or split (docs/hunting.md);\n"
     "                      default rkf45, and split for --contact profile (one contact\n"
     "                      solve per step; within 0.6 % of rkf45 1e-6, 1.4-3x faster)\n"
-    "  --rtol X            relative tolerance of the adaptive stepper (default 1e-4)\n"
+    "  --rtol X            relative tolerance of the adaptive stepper, 1e-12 ... 0.1\n"
+    "                      (default 1e-4)\n"
     "  --no-plot           no PNG plots\n"
     "  -o DIR              output directory (default ./hunting): critical.csv\n"
     "                      (model,method,critical_speed_kmh), damping.csv, logdec.csv,\n"
-    "                      response_below.csv, response_above.csv, cycles.csv and the plots\n";
+    "                      response_below.csv, response_above.csv, cycles.csv and the plots\n"
+    "Every option is checked before anything is written.  Speeds whose run fails are\n"
+    "counted on stderr (exit 1 when none gives a decrement).  Ctrl-C or SIGTERM stops\n"
+    "the run within a second (exit 130): the tables finished before it are kept,\n"
+    "nothing half-written is left.\n";
 
 /* The sweep's largest number of speeds. */
 #define MAX_SPEEDS 10000
+/* The simulated time per speed [s]: more than MIN_TIME (a few hunting
+ * periods), at most MAX_TIME (each response table then has 2e6 rows). */
+#define MIN_TIME 0.5
+#define MAX_TIME 1e4
 /* A speed count within this fraction of a step of an integer is that integer. */
 #define SPEED_COUNT_TOL 1e-9
 /* Absolute tolerances of the solver [m, rad] and [m/s, rad/s] (its defaults). */
@@ -59,40 +71,61 @@ static const char usage[] =
 #define CYCLE_MEASURE 0.4
 #define CYCLE_DT 2e-3
 
+/* The command line, checked as a whole before anything is written. */
+typedef struct {
+  const char *model_arg, *dir, *contact, *wheel, *rail, *normal, *tang, *stepper;
+  double v0, v1, dv, y0, tend, rtol;
+  int do_lin, do_nl, no_plot;
+  wr_hunting_stepper stp;
+  wr_normal_model nm;
+  wr_creep_model cm;
+  size_t nv; /* speeds of the sweep */
+} hunt_args;
+
+/* A run: the model, its contact and solver, the sweep and what is done. */
+typedef struct {
+  const hunt_args *a;
+  wr_hunting_model m;
+  const char *contact;
+  wr_hunting_contact_fn fn;
+  wr_hunting_profile_contact *pc;
+  wr_hunting_sim *sim;
+  double *V;
+  wr_hunting_critical_row rows[4];
+  size_t nrows;
+  double vc_lin, vc_nl;
+  char done[160]; /* the tables written so far, for an interrupt's message */
+  wr_error err;
+} hunt_run;
+
 static int path_join(char *buf, size_t n, const char *dir, const char *name) {
   return snprintf(buf, n, "%s/%s", dir, name) >= (int)n ? -1 : 0;
 }
 
-/* The decrement at each speed of the sweep, for wr_logdec_critical: a speed
- * that fails (derailment, no convergence, too few peaks) has no decrement
- * (NaN, with a message for the first two); progress on a terminal; an
- * interrupt stops the sweep (WR_EINTR). */
-typedef struct {
-  wr_hunting_sim *sim;
-  const wr_hunting_decay_opts *o;
-  size_t done, n;
-} sweep_ctx;
-
-static wr_status sweep_decay(double V, double *delta, void *ud) {
-  sweep_ctx *c = ud;
-  wr_status ls = wr_hunting_logdec_at(c->sim, V, c->o, delta);
-  if (ls != WR_OK) {
-    *delta = NAN;
-    if (ls == WR_EDERAIL || ls == WR_ENOCONV) {
-      fprintf(stderr, "wheelrail: hunting: decay at %.4g km/h: %s\n", V * 3.6,
-              wr_hunting_sim_last_error(c->sim)->msg);
-    }
-  }
-  c->done++;
-  return cli_progress((void *)"hunting", c->done, c->n) ? WR_EINTR : WR_OK;
+/* The solver's cancel request: SIGINT or SIGTERM came (checked every step). */
+static int cancel_requested(void *ud) {
+  (void)ud;
+  return cli_interrupted != 0;
 }
 
-int cmd_hunting(int argc, char **argv) {
-  const char *model_arg = "B", *dir = "hunting", *contact = NULL;
-  const char *wheel = "S1002", *rail = "UIC60-MB", *normal = "multi-hertz", *tang = "fastsim";
-  const char *stepper = NULL;
-  double v0 = 50, v1 = 400, dv = 10, y0 = 1.0, tend = 6.0, rtol = 1e-4;
-  int do_lin = 1, do_nl = 1, no_plot = 0;
+static void mark_done(hunt_run *h, const char *name) {
+  size_t len = strlen(h->done);
+  snprintf(h->done + len, sizeof h->done - len, "%s%s", len ? ", " : "", name);
+}
+
+/* An interrupt: say which tables are complete; EXIT_INTERRUPTED. */
+static int interrupted(const hunt_run *h) {
+  if (h->done[0]) {
+    fprintf(stderr, "wheelrail: hunting: interrupted; %s in %s %s complete\n", h->done, h->a->dir,
+            strchr(h->done, ',') ? "are" : "is");
+  } else {
+    fprintf(stderr, "wheelrail: hunting: interrupted; nothing written\n");
+  }
+  return EXIT_INTERRUPTED;
+}
+
+/* Options into *a: -1 to go on, else the exit code (--help, usage error). */
+static int parse_args(int argc, char **argv, hunt_args *a) {
   for (int i = 1; i < argc; ++i) {
     const char *v;
     int r;
@@ -101,12 +134,12 @@ int cmd_hunting(int argc, char **argv) {
       return EXIT_OK;
     }
     struct { const char *name; const char **dst; } str[] = {
-        {"--model", &model_arg}, {"--contact", &contact}, {"--wheel", &wheel}, {"--rail", &rail},
-        {"--normal", &normal},   {"--tangential", &tang}, {"-o", &dir},       {"--output", &dir},
-        {"--stepper", &stepper}};
+        {"--model", &a->model_arg}, {"--contact", &a->contact}, {"--wheel", &a->wheel},
+        {"--rail", &a->rail},       {"--normal", &a->normal},   {"--tangential", &a->tang},
+        {"-o", &a->dir},            {"--output", &a->dir},      {"--stepper", &a->stepper}};
     struct { const char *name; double *dst; } num[] = {
-        {"--speed-from", &v0}, {"--speed-to", &v1}, {"--step", &dv}, {"--y0", &y0}, {"--time", &tend},
-        {"--rtol", &rtol}};
+        {"--speed-from", &a->v0}, {"--speed-to", &a->v1}, {"--step", &a->dv}, {"--y0", &a->y0},
+        {"--time", &a->tend},     {"--rtol", &a->rtol}};
     int done = 0;
     for (size_t k = 0; k < sizeof str / sizeof str[0] && !done; ++k) {
       if ((r = cli_opt(argc, argv, &i, str[k].name, &v))) {
@@ -129,259 +162,427 @@ int cmd_hunting(int argc, char **argv) {
       continue;
     }
     if (cli_flag(argv, i, "--linear")) {
-      do_nl = 0;
-      do_lin = 1;
+      a->do_nl = 0;
+      a->do_lin = 1;
     } else if (cli_flag(argv, i, "--nonlinear")) {
-      do_lin = 0;
-      do_nl = 1;
+      a->do_lin = 0;
+      a->do_nl = 1;
     } else if (cli_flag(argv, i, "--no-plot")) {
-      no_plot = 1;
+      a->no_plot = 1;
+    } else if (cli_flag(argv, i, "--no-profile-check")) {
+      cli_profile_unchecked = 1;
     } else {
       return cli_usage_error("hunting", "unknown option or argument \"%s\"", argv[i]);
     }
   }
-  if (!(v0 > 0.0) || !(v1 > v0) || !(dv > 0.0) || (v1 - v0) / dv > MAX_SPEEDS) {
-    return cli_usage_error("hunting", "need 0 < --speed-from < --speed-to and --step > 0");
+  return -1;
+}
+
+/* Every option's range and name (EXIT_OK or a usage error). */
+static int check_args(hunt_args *a) {
+  if (!(a->v0 > 0.0) || !(a->v1 > a->v0) || !(a->dv > 0.0) || (a->v1 - a->v0) / a->dv > MAX_SPEEDS) {
+    return cli_usage_error("hunting", "need 0 < --speed-from < --speed-to and --step > 0, "
+                                      "at most %d speeds", MAX_SPEEDS);
   }
-  if (!(y0 > 0.0) || !(tend > 0.5)) {
-    return cli_usage_error("hunting", "need --y0 > 0 and --time > 0.5");
+  a->nv = (size_t)floor((a->v1 - a->v0) / a->dv + SPEED_COUNT_TOL) + 1;
+  if (a->nv < 2) {
+    return cli_usage_error("hunting", "--speed-from %g --speed-to %g --step %g is one speed; a "
+                           "critical speed needs two or more (--step at most %g)",
+                           a->v0, a->v1, a->dv, a->v1 - a->v0);
   }
-  if (!(rtol > 0.0 && rtol <= 0.1)) {
-    return cli_usage_error("hunting", "--rtol: a tolerance in (0, 0.1]");
+  if (!(a->y0 > 0.0)) {
+    return cli_usage_error("hunting", "--y0: need > 0 mm");
   }
-  wr_hunting_stepper stp = WR_HUNTING_RKF45;
-  if (stepper != NULL && (wr_hunting_stepper_parse(stepper, &stp) != WR_OK ||
-                          stp == WR_HUNTING_RK4_FIXED || stp == WR_HUNTING_SPLIT_FIXED)) {
+  if (!(a->tend > MIN_TIME && a->tend <= MAX_TIME)) {
+    return cli_usage_error("hunting", "--time: need %g < S <= %g s", MIN_TIME, MAX_TIME);
+  }
+  if (!(a->rtol >= WR_HUNTING_RTOL_MIN && a->rtol <= WR_HUNTING_RTOL_MAX)) {
+    return cli_usage_error("hunting", "--rtol: a tolerance in [%g, %g] (a smaller one is below "
+                           "the round-off of a step and cannot converge)",
+                           WR_HUNTING_RTOL_MIN, WR_HUNTING_RTOL_MAX);
+  }
+  if (a->stepper != NULL && (wr_hunting_stepper_parse(a->stepper, &a->stp) != WR_OK ||
+                             a->stp == WR_HUNTING_RK4_FIXED || a->stp == WR_HUNTING_SPLIT_FIXED)) {
     return cli_usage_error("hunting", "--stepper: rkf45, rkck, rk8pd, rk4, rk4imp, msbdf or split, "
-                                      "not \"%s\"", stepper);
+                                      "not \"%s\"", a->stepper);
   }
-  wr_error err;
-  wr_error_clear(&err);
-  wr_hunting_model m;
-  if (wr_hunting_model_builtin(model_arg, &m) != WR_OK) {
-    if (wr_hunting_model_read(model_arg, &m, &err) != WR_OK) {
-      return cli_fail("hunting model", &err);
+  if (a->contact != NULL && strcmp(a->contact, "linear") != 0 &&
+      strcmp(a->contact, "flange") != 0 && strcmp(a->contact, "profile") != 0) {
+    return cli_usage_error("hunting", "--contact: linear, flange or profile, not \"%s\"", a->contact);
+  }
+  if (wr_normal_model_parse(a->normal, &a->nm) != WR_OK || a->nm == WR_NORMAL_EXACT) {
+    return cli_usage_error("hunting", "--normal: hertz, multi-hertz, semi-hertz or kik-piotrowski");
+  }
+  if (wr_creep_model_parse(a->tang, &a->cm) != WR_OK) {
+    return cli_usage_error("hunting", "--tangential: linear, johnson-vermeulen, shen-hedrick-elkins, "
+                                      "polach or fastsim");
+  }
+  return EXIT_OK;
+}
+
+/* The profile contact of --contact profile (its profiles loaded and checked). */
+static int setup_profile(hunt_run *h) {
+  const hunt_args *a = h->a;
+  wr_profile *w = NULL, *r = NULL;
+  wr_status st = cli_load_profile(a->wheel, WR_PROFILE_WHEEL, 1.0 / 40.0, &w, &h->err);
+  if (st == WR_OK) {
+    st = cli_load_profile(a->rail, WR_PROFILE_RAIL, 1.0 / 40.0, &r, &h->err);
+  }
+  if (st == WR_OK) {
+    st = wr_hunting_profile_contact_alloc(w, r, NULL, NULL, a->nm, a->cm, h->m.W, h->m.E, h->m.nu,
+                                          h->m.mu, &h->pc, &h->err);
+  }
+  wr_profile_free(w);
+  wr_profile_free(r);
+  return st == WR_OK ? EXIT_OK : cli_fail("hunting contact", &h->err);
+}
+
+/* Model, contact provider and solver: everything that can fail on the
+ * inputs, before any output. */
+static int setup(hunt_run *h) {
+  const hunt_args *a = h->a;
+  if (wr_hunting_model_builtin(a->model_arg, &h->m) != WR_OK &&
+      wr_hunting_model_read(a->model_arg, &h->m, &h->err) != WR_OK) {
+    return cli_fail("hunting model", &h->err);
+  }
+  h->contact = a->contact != NULL ? a->contact : h->m.flange ? "flange" : "linear";
+  h->fn = strcmp(h->contact, "linear") == 0   ? wr_hunting_contact_linear
+          : strcmp(h->contact, "flange") == 0 ? wr_hunting_contact_flange
+                                               : wr_hunting_contact_profile;
+  if (!a->do_nl) {
+    return EXIT_OK;
+  }
+  int rc = h->fn == wr_hunting_contact_profile ? setup_profile(h) : EXIT_OK;
+  if (rc != EXIT_OK) {
+    return rc;
+  }
+  wr_status st = wr_hunting_sim_create(&h->m, h->fn, h->pc, &h->sim);
+  wr_hunting_stepper stp = a->stp;
+  if (a->stepper == NULL && h->fn == wr_hunting_contact_profile) {
+    stp = WR_HUNTING_SPLIT; /* one loaded-wheelset solve per step */
+  }
+  if (st == WR_OK) {
+    st = wr_hunting_sim_set_stepper(h->sim, stp);
+  }
+  if (st == WR_OK) {
+    st = wr_hunting_sim_set_tolerances(h->sim, a->rtol, ATOL_POS, ATOL_VEL);
+  }
+  if (st == WR_OK) {
+    st = wr_hunting_sim_set_cancel(h->sim, cancel_requested, NULL);
+  }
+  return st == WR_OK ? EXIT_OK : cli_failf("hunting: %s", wr_strerror(st));
+}
+
+/* The linear model: damping.csv and the linear critical speed. */
+static int run_linear(hunt_run *h) {
+  const hunt_args *a = h->a;
+  char path[2048];
+  size_t nv = a->nv;
+  int rc = EXIT_OK;
+  wr_hunting_modes *modes = malloc(nv * sizeof *modes);
+  if (modes == NULL) {
+    return cli_failf("hunting: out of memory");
+  }
+  wr_status st = wr_hunting_damping_table(&h->m, h->V, nv, modes);
+  if (st != WR_OK) {
+    rc = cli_failf("hunting: damping table of model %s: %s", h->m.name, wr_strerror(st));
+  } else {
+    path_join(path, sizeof path, a->dir, "damping.csv");
+    if (wr_hunting_damping_write(path, h->m.name, modes, nv, &h->err) != WR_OK) {
+      rc = cli_fail("hunting", &h->err);
+    } else {
+      mark_done(h, "damping.csv");
     }
   }
-  if (contact == NULL) {
-    contact = m.flange ? "flange" : "linear";
+  free(modes);
+  if (rc != EXIT_OK) {
+    return rc;
   }
-  wr_hunting_contact_fn fn = NULL;
-  void *ud = NULL;
-  wr_hunting_profile_contact *pc = NULL;
-  if (strcmp(contact, "linear") == 0) {
-    fn = wr_hunting_contact_linear;
-  } else if (strcmp(contact, "flange") == 0) {
-    fn = wr_hunting_contact_flange;
-  } else if (strcmp(contact, "profile") == 0) {
-    fn = wr_hunting_contact_profile;
-  } else {
-    return cli_usage_error("hunting", "--contact: linear, flange or profile, not \"%s\"", contact);
+  double freq;
+  st = wr_hunting_linear_critical(&h->m, h->V[0], h->V[nv - 1], (int)nv, &h->vc_lin, &freq);
+  if (st != WR_OK && st != WR_ERANGE) {
+    return cli_failf("hunting: linear critical speed: %s", wr_strerror(st));
   }
-  if (wr_mkdir_p(dir, &err) != WR_OK) {
-    return cli_fail("hunting", &err);
+  snprintf(h->rows[h->nrows].model, sizeof h->rows[h->nrows].model, "%s", h->m.name);
+  snprintf(h->rows[h->nrows].method, sizeof h->rows[h->nrows].method, "linear-eigenvalue");
+  h->rows[h->nrows++].vc = h->vc_lin;
+  if (st == WR_ERANGE) {
+    fprintf(stderr, "wheelrail: hunting: model %s has no linear critical speed in %.4g ... %.4g km/h%s\n",
+            h->m.name, a->v0, a->v1,
+            isnan(h->vc_lin) && wr_hunting_linear_growth(&h->m, h->V[0]) > 0.0
+                ? " (unstable at every speed)" : "");
   }
-  size_t nv = (size_t)floor((v1 - v0) / dv + SPEED_COUNT_TOL) + 1;
-  double *V = malloc(nv * sizeof *V);
-  if (V == NULL) {
+  return EXIT_OK;
+}
+
+/* The decrement at each speed of the sweep, for wr_logdec_critical: a speed
+ * that fails (derailment, no convergence) has no decrement (NaN, with a
+ * message, counted), nor one with too few peaks (counted); progress on a
+ * terminal; an interrupt stops the sweep (WR_EINTR). */
+typedef struct {
+  wr_hunting_sim *sim;
+  const wr_hunting_decay_opts *o;
+  size_t done, n, failed, few;
+} sweep_ctx;
+
+static wr_status sweep_decay(double V, double *delta, void *ud) {
+  sweep_ctx *c = ud;
+  wr_status ls = wr_hunting_logdec_at(c->sim, V, c->o, delta);
+  if (ls == WR_EINTR) {
+    return WR_EINTR;
+  }
+  if (ls != WR_OK) {
+    *delta = NAN;
+    if (ls == WR_ERANGE) {
+      c->few++;
+    } else {
+      c->failed++;
+      fprintf(stderr, "wheelrail: hunting: decay at %.4g km/h: %s\n", V * 3.6,
+              ls == WR_EDERAIL || ls == WR_ENOCONV ? wr_hunting_sim_last_error(c->sim)->msg
+                                                   : wr_strerror(ls));
+    }
+  }
+  c->done++;
+  return cli_progress((void *)"hunting", c->done, c->n) ? WR_EINTR : WR_OK;
+}
+
+/* The nonlinear sweep: logdec.csv and the critical speed from the decrement. */
+static int run_sweep(hunt_run *h) {
+  const hunt_args *a = h->a;
+  size_t nv = a->nv;
+  wr_hunting_decay_opts dop;
+  wr_hunting_decay_opts_default(&dop);
+  dop.y0 = a->y0 * 1e-3;
+  dop.t_end = a->tend;
+  double *delta = malloc(nv * sizeof *delta);
+  if (delta == NULL) {
+    return cli_failf("hunting: out of memory");
+  }
+  /* the first change from decaying to growing, interpolated (no refining runs) */
+  sweep_ctx sw = {h->sim, &dop, 0, nv, 0, 0};
+  wr_status lc = wr_logdec_critical(sweep_decay, &sw, h->V, nv, 0.0, delta, &h->vc_nl);
+  cli_progress_end();
+  int rc = EXIT_OK;
+  if (lc == WR_EINTR) {
+    rc = interrupted(h);
+  } else if (lc != WR_OK && lc != WR_ERANGE) {
+    rc = cli_failf("hunting: nonlinear critical speed: %s", wr_strerror(lc));
+  }
+  if (rc == EXIT_OK && sw.failed > 0) {
+    fprintf(stderr, "wheelrail: hunting: %zu of %zu speeds failed (nan in logdec.csv)\n",
+            sw.failed, nv);
+  }
+  size_t first = 0; /* the first speed with a decrement */
+  while (first < nv && isnan(delta[first])) {
+    ++first;
+  }
+  if (rc == EXIT_OK && first < nv && !(delta[first] > 0.0) && isnan(h->vc_nl)) {
+    fprintf(stderr, "wheelrail: hunting: the nonlinear wheelset does not decay at %.4g km/h\n",
+            h->V[first] * 3.6);
+  }
+  char path[2048];
+  path_join(path, sizeof path, a->dir, "logdec.csv");
+  if (rc == EXIT_OK) {
+    if (wr_hunting_logdec_write(path, h->m.name, h->contact, h->V, delta, nv, &h->err) != WR_OK) {
+      rc = cli_fail("hunting", &h->err);
+    } else {
+      mark_done(h, "logdec.csv");
+    }
+  }
+  free(delta);
+  if (rc == EXIT_OK && first == nv) {
+    return cli_failf("hunting: no speed gave a decrement (%zu failed, %zu with fewer than %zu "
+                     "peaks above %g mm within --time %g s)",
+                     sw.failed, sw.few, dop.skip + 2, dop.p_floor * 1e3, a->tend);
+  }
+  snprintf(h->rows[h->nrows].model, sizeof h->rows[h->nrows].model, "%s", h->m.name);
+  snprintf(h->rows[h->nrows].method, sizeof h->rows[h->nrows].method, "logdec-%s", h->contact);
+  h->rows[h->nrows++].vc = h->vc_nl;
+  return rc;
+}
+
+static int write_critical(hunt_run *h) {
+  char path[2048];
+  path_join(path, sizeof path, h->a->dir, "critical.csv");
+  if (wr_hunting_critical_write(path, h->rows, h->nrows, &h->err) != WR_OK) {
+    return cli_fail("hunting", &h->err);
+  }
+  mark_done(h, "critical.csv");
+  return EXIT_OK;
+}
+
+/* wr_hunting_sim_stream's sink: one row of the series file. */
+static wr_status write_sample(const wr_hunting_sample *smp, void *fp) {
+  wr_hunting_series_row(fp, smp);
+  return ferror((FILE *)fp) ? WR_EIO : WR_OK;
+}
+
+/* One response, streamed into its file (kept when it has rows, even if the
+ * run stopped early; removed on an interrupt). */
+static int run_response(hunt_run *h, double V, const char *name) {
+  char path[2048];
+  path_join(path, sizeof path, h->a->dir, name);
+  wr_afile *af;
+  FILE *fp;
+  if (wr_afile_open(path, &af, &fp, &h->err) != WR_OK) {
+    return cli_fail("hunting", &h->err);
+  }
+  wr_hunting_series_header(fp);
+  double x0[4] = {h->a->y0 * 1e-3, 0, 0, 0};
+  size_t n = 0;
+  wr_status st = wr_hunting_sim_init(h->sim, V, x0);
+  if (st == WR_OK) {
+    st = wr_hunting_sim_stream(h->sim, h->a->tend, RESPONSE_DT, write_sample, fp, &n);
+  }
+  if (st == WR_EINTR) {
+    wr_afile_abort(af);
+    return interrupted(h);
+  }
+  if (st != WR_OK && st != WR_EIO) {
+    fprintf(stderr, "wheelrail: hunting: response at %.4g km/h: %s\n", V * 3.6,
+            wr_hunting_sim_last_error(h->sim)->msg);
+  }
+  if (n == 0 && st != WR_EIO) {
+    wr_afile_abort(af);
+    return EXIT_OK;
+  }
+  if (wr_afile_commit(af, &h->err) != WR_OK) {
+    return cli_fail("hunting", &h->err);
+  }
+  mark_done(h, name);
+  return EXIT_OK;
+}
+
+/* Limit cycles above the critical speed vc: cycles.csv. */
+static int run_cycles(hunt_run *h, double vc) {
+  wr_hunting_cycle cyc[MAX_CYCLES];
+  size_t nc = 0;
+  double x0[4] = {h->a->y0 * 1e-3, 0, 0, 0};
+  double tend = h->a->tend;
+  for (size_t k = 0; k < h->a->nv && nc < MAX_CYCLES; ++k) {
+    if (h->V[k] <= vc) {
+      continue;
+    }
+    wr_status cs = wr_hunting_limit_cycle(h->sim, h->V[k], x0, CYCLE_SETTLE * tend,
+                                          CYCLE_MEASURE * tend, CYCLE_DT, &cyc[nc]);
+    if (cs == WR_EINTR) {
+      return interrupted(h);
+    }
+    if (cs == WR_OK) {
+      nc++;
+    } else {
+      fprintf(stderr, "wheelrail: hunting: limit cycle at %.4g km/h: %s\n", h->V[k] * 3.6,
+              wr_hunting_sim_last_error(h->sim)->msg);
+    }
+  }
+  char path[2048];
+  path_join(path, sizeof path, h->a->dir, "cycles.csv");
+  if (wr_hunting_cycles_write(path, h->m.name, cyc, nc, &h->err) != WR_OK) {
+    return cli_fail("hunting", &h->err);
+  }
+  mark_done(h, "cycles.csv");
+  return EXIT_OK;
+}
+
+/* The nonlinear part: the sweep, critical.csv, the responses below and above
+ * the critical speed, the limit cycles. */
+static int run_nonlinear(hunt_run *h) {
+  int rc = run_sweep(h);
+  if (rc == EXIT_OK) {
+    rc = write_critical(h);
+  }
+  double vc = isfinite(h->vc_nl) ? h->vc_nl : h->vc_lin;
+  double vs[2] = {isfinite(vc) ? RESPONSE_BELOW * vc : h->V[0],
+                  isfinite(vc) ? RESPONSE_ABOVE * vc : h->V[h->a->nv - 1]};
+  const char *names[2] = {"response_below.csv", "response_above.csv"};
+  for (int k = 0; k < 2 && rc == EXIT_OK; ++k) {
+    rc = run_response(h, vs[k], names[k]);
+  }
+  if (rc == EXIT_OK && isfinite(vc)) {
+    rc = run_cycles(h, vc);
+  }
+  return rc;
+}
+
+/* The summary line and the plots. */
+static int finish(hunt_run *h) {
+  const hunt_args *a = h->a;
+  printf("model %s: critical speed", h->m.name);
+  if (a->do_lin) {
+    printf(" linear %.1f km/h%s", h->vc_lin * 3.6, a->do_nl ? "," : "");
+  }
+  if (a->do_nl) {
+    printf(" nonlinear (%s) %.1f km/h", h->contact, h->vc_nl * 3.6);
+  }
+  int none = (a->do_lin && isnan(h->vc_lin)) || (a->do_nl && isnan(h->vc_nl));
+  printf(" -> %s/critical.csv%s\n", a->dir, none ? " (nan: none in the sweep)" : "");
+  if (a->no_plot) {
+    return EXIT_OK;
+  }
+  const char *args[] = {a->dir, NULL};
+  int pr = cli_run_python("plot_hunting.py", args);
+  if (pr == CLI_PYTHON_INTERRUPTED) {
+    char what[2100];
+    snprintf(what, sizeof what, "the tables in %s", a->dir);
+    return cli_interrupted_plot(what);
+  }
+  if (pr != 0) {
+    return cli_failf("hunting: the plots were not made (the tables in %s are complete)", a->dir);
+  }
+  return EXIT_OK;
+}
+
+static int run(hunt_run *h) {
+  int rc = setup(h);
+  if (rc != EXIT_OK) {
+    return rc;
+  }
+  if (wr_mkdir_p(h->a->dir, &h->err) != WR_OK) {
+    return cli_fail("hunting", &h->err);
+  }
+  size_t nv = h->a->nv;
+  h->V = malloc(nv * sizeof *h->V);
+  if (h->V == NULL) {
     return cli_failf("hunting: out of memory");
   }
   for (size_t k = 0; k < nv; ++k) {
-    V[k] = (v0 + (double)k * dv) / 3.6;
+    h->V[k] = (h->a->v0 + (double)k * h->a->dv) / 3.6;
   }
-  wr_hunting_critical_row rows[4];
-  size_t nrows = 0;
-  char path[2048];
-  int rc = EXIT_OK;
-  double vc_lin = NAN, vc_nl = NAN;
-  if (do_lin) {
-    wr_hunting_modes *modes = malloc(nv * sizeof *modes);
-    if (modes == NULL) {
-      rc = cli_failf("hunting: out of memory");
-    } else if (wr_hunting_damping_table(&m, V, nv, modes) == WR_OK) {
-      path_join(path, sizeof path, dir, "damping.csv");
-      if (wr_hunting_damping_write(path, m.name, modes, nv, &err) != WR_OK) {
-        rc = cli_fail("hunting", &err);
-      }
-    }
-    free(modes);
-    double freq;
-    wr_status st = wr_hunting_linear_critical(&m, V[0], V[nv - 1], (int)nv, &vc_lin, &freq);
-    if (st != WR_OK && st != WR_ERANGE) {
-      rc = cli_failf("hunting: linear critical speed: %s", wr_strerror(st));
-    }
-    snprintf(rows[nrows].model, sizeof rows[nrows].model, "%s", m.name);
-    snprintf(rows[nrows].method, sizeof rows[nrows].method, "linear-eigenvalue");
-    rows[nrows++].vc = vc_lin;
-    if (st == WR_ERANGE) {
-      fprintf(stderr, "wheelrail: hunting: model %s has no linear critical speed in %.4g ... %.4g km/h%s\n",
-              m.name, v0, v1, isnan(vc_lin) && wr_hunting_linear_growth(&m, V[0]) > 0.0 ? " (unstable at every speed)" : "");
-    }
-  }
-  wr_hunting_sim *sim = NULL;
-  if (do_nl && rc == EXIT_OK) {
-    if (fn == wr_hunting_contact_profile) {
-      wr_profile *w = NULL, *r = NULL;
-      wr_normal_model nm;
-      wr_creep_model cm;
-      if (wr_normal_model_parse(normal, &nm) != WR_OK || nm == WR_NORMAL_EXACT) {
-        free(V);
-        return cli_usage_error("hunting", "--normal: hertz, multi-hertz, semi-hertz or kik-piotrowski");
-      }
-      if (wr_creep_model_parse(tang, &cm) != WR_OK) {
-        free(V);
-        return cli_usage_error("hunting", "--tangential: linear, johnson-vermeulen, shen-hedrick-elkins, polach or fastsim");
-      }
-      if (cli_load_profile(wheel, WR_PROFILE_WHEEL, 1.0 / 40.0, &w, &err) != WR_OK ||
-          cli_load_profile(rail, WR_PROFILE_RAIL, 1.0 / 40.0, &r, &err) != WR_OK ||
-          wr_hunting_profile_contact_alloc(w, r, NULL, NULL, nm, cm, m.W, m.E, m.nu, m.mu, &pc, &err) != WR_OK) {
-        wr_profile_free(w);
-        wr_profile_free(r);
-        free(V);
-        return cli_fail("hunting contact", &err);
-      }
-      wr_profile_free(w);
-      wr_profile_free(r);
-      ud = pc;
-    }
-    wr_status st = wr_hunting_sim_create(&m, fn, ud, &sim);
-    if (st == WR_OK) {
-      if (stepper == NULL && fn == wr_hunting_contact_profile) {
-        stp = WR_HUNTING_SPLIT; /* one loaded-wheelset solve per step */
-      }
-      st = wr_hunting_sim_set_stepper(sim, stp);
-    }
-    if (st == WR_OK) {
-      st = wr_hunting_sim_set_tolerances(sim, rtol, ATOL_POS, ATOL_VEL);
-    }
-    if (st != WR_OK) {
-      rc = cli_failf("hunting: %s", wr_strerror(st));
-    }
-  }
-  if (sim && rc == EXIT_OK) {
-    wr_hunting_decay_opts dop;
-    wr_hunting_decay_opts_default(&dop);
-    dop.y0 = y0 * 1e-3;
-    dop.t_end = tend;
-    double *delta = malloc(nv * sizeof *delta);
-    if (delta == NULL) {
-      rc = cli_failf("hunting: out of memory");
-    }
-    /* the first change from decaying to growing, interpolated (no refining runs) */
-    sweep_ctx sw = {sim, &dop, 0, nv};
-    wr_status lc = WR_OK;
-    if (rc == EXIT_OK && nv >= 2) {
-      lc = wr_logdec_critical(sweep_decay, &sw, V, nv, 0.0, delta, &vc_nl);
-    } else if (rc == EXIT_OK) {
-      lc = sweep_decay(V[0], &delta[0], &sw); /* one speed: no crossing */
-    }
-    cli_progress_end();
-    if (lc == WR_EINTR) {
-      rc = EXIT_INTERRUPTED;
-    } else if (lc != WR_OK && lc != WR_ERANGE) {
-      rc = cli_failf("hunting: nonlinear critical speed: %s", wr_strerror(lc));
-    }
-    if (rc == EXIT_OK && !(delta[0] > 0.0) && isnan(vc_nl)) {
-      fprintf(stderr, "wheelrail: hunting: the nonlinear wheelset does not decay at %.4g km/h\n", v0);
-    }
-    path_join(path, sizeof path, dir, "logdec.csv");
-    wr_afile *af;
-    FILE *fp;
-    if (rc == EXIT_OK && wr_afile_open(path, &af, &fp, &err) == WR_OK) {
-      fprintf(fp, "model,contact,speed_kmh,logdec\n");
-      for (size_t k = 0; k < nv; ++k) {
-        fprintf(fp, "%s,%s,%.6g,%.9g\n", m.name, contact, V[k] * 3.6, delta[k]);
-      }
-      if (wr_afile_commit(af, &err) != WR_OK) {
-        rc = cli_fail("hunting", &err);
-      }
-    }
-    free(delta);
-    snprintf(rows[nrows].model, sizeof rows[nrows].model, "%s", m.name);
-    snprintf(rows[nrows].method, sizeof rows[nrows].method, "logdec-%s", contact);
-    rows[nrows++].vc = vc_nl;
-    /* responses below and above the critical speed */
-    double vc = isfinite(vc_nl) ? vc_nl : vc_lin;
-    double vb = isfinite(vc) ? RESPONSE_BELOW * vc : V[0];
-    double va = isfinite(vc) ? RESPONSE_ABOVE * vc : V[nv - 1];
-    const char *names[2] = {"response_below.csv", "response_above.csv"};
-    double vs[2] = {vb, va};
-    size_t cap = (size_t)(tend / RESPONSE_DT) + 2;
-    wr_hunting_sample *smp = rc == EXIT_OK ? malloc(cap * sizeof *smp) : NULL;
-    if (rc == EXIT_OK && smp == NULL) {
-      rc = cli_failf("hunting: out of memory");
-    }
-    for (int k = 0; k < 2 && rc == EXIT_OK; ++k) {
-      double x0[4] = {y0 * 1e-3, 0, 0, 0};
-      size_t n = 0;
-      if (wr_hunting_sim_init(sim, vs[k], x0) != WR_OK ||
-          wr_hunting_sim_run(sim, tend, RESPONSE_DT, smp, cap, &n) != WR_OK) {
-        fprintf(stderr, "wheelrail: hunting: response at %.4g km/h: %s\n", vs[k] * 3.6,
-                wr_hunting_sim_last_error(sim)->msg);
-      }
-      path_join(path, sizeof path, dir, names[k]);
-      if (n > 0 && wr_hunting_series_write(path, smp, n, &err) != WR_OK) {
-        rc = cli_fail("hunting", &err);
-      }
-    }
-    free(smp);
-    /* limit cycles above the critical speed */
-    if (rc == EXIT_OK && isfinite(vc)) {
-      wr_hunting_cycle cyc[MAX_CYCLES];
-      size_t nc = 0;
-      double x0[4] = {y0 * 1e-3, 0, 0, 0};
-      for (size_t k = 0; k < nv && nc < MAX_CYCLES; ++k) {
-        if (V[k] <= vc) {
-          continue;
-        }
-        wr_status cs = wr_hunting_limit_cycle(sim, V[k], x0, CYCLE_SETTLE * tend,
-                                              CYCLE_MEASURE * tend, CYCLE_DT, &cyc[nc]);
-        if (cs == WR_OK) {
-          nc++;
-        } else {
-          fprintf(stderr, "wheelrail: hunting: limit cycle at %.4g km/h: %s\n", V[k] * 3.6,
-                  wr_hunting_sim_last_error(sim)->msg);
-        }
-      }
-      path_join(path, sizeof path, dir, "cycles.csv");
-      if (wr_hunting_cycles_write(path, m.name, cyc, nc, &err) != WR_OK) {
-        rc = cli_fail("hunting", &err);
-      }
-    }
-  }
+  rc = h->a->do_lin ? run_linear(h) : EXIT_OK;
   if (rc == EXIT_OK) {
-    path_join(path, sizeof path, dir, "critical.csv");
-    if (wr_hunting_critical_write(path, rows, nrows, &err) != WR_OK) {
-      rc = cli_fail("hunting", &err);
-    }
+    rc = h->a->do_nl ? run_nonlinear(h) : write_critical(h);
   }
-  if (pc != NULL && wr_hunting_profile_contact_fallbacks(pc) > 0) {
+  if (h->pc != NULL && wr_hunting_profile_contact_fallbacks(h->pc) > 0) {
     fprintf(stderr,
             "wheelrail: hunting: %ld of %ld loaded-wheelset solves could not give each wheel W/2 "
             "and balanced the vertical force at the rigid roll (a jump of the %s patch; "
             "docs/hunting.md section 6.5)\n",
-            wr_hunting_profile_contact_fallbacks(pc), wr_hunting_profile_contact_solves(pc),
-            normal);
+            wr_hunting_profile_contact_fallbacks(h->pc), wr_hunting_profile_contact_solves(h->pc),
+            h->a->normal);
   }
-  wr_hunting_sim_free(sim);
-  wr_hunting_profile_contact_free(pc);
-  free(V);
-  if (rc == EXIT_OK) {
-    printf("model %s: critical speed", m.name);
-    if (do_lin) {
-      printf(" linear %.1f km/h%s", vc_lin * 3.6, do_nl ? "," : "");
-    }
-    if (do_nl) {
-      printf(" nonlinear (%s) %.1f km/h", contact, vc_nl * 3.6);
-    }
-    int none = (do_lin && isnan(vc_lin)) || (do_nl && isnan(vc_nl));
-    printf(" -> %s/critical.csv%s\n", dir, none ? " (nan: none in the sweep)" : "");
-    if (!no_plot) {
-      const char *args[] = {dir, NULL};
-      if (cli_run_python("plot_hunting.py", args) != 0) {
-        rc = cli_failf("hunting: the plots were not made (the tables in %s are complete)", dir);
-      }
-    }
+  return rc == EXIT_OK ? finish(h) : rc;
+}
+
+int cmd_hunting(int argc, char **argv) {
+  hunt_args a = {"B", "hunting", NULL, "S1002", "UIC60-MB", "multi-hertz", "fastsim", NULL,
+                 50, 400, 10, 1.0, 6.0, 1e-4, 1, 1, 0, WR_HUNTING_RKF45, WR_NORMAL_HERTZ,
+                 WR_CREEP_FASTSIM, 0};
+  int rc = parse_args(argc, argv, &a);
+  if (rc >= 0) {
+    return rc;
   }
+  rc = check_args(&a);
+  if (rc != EXIT_OK) {
+    return rc;
+  }
+  hunt_run h;
+  memset(&h, 0, sizeof h);
+  h.a = &a;
+  h.vc_lin = h.vc_nl = NAN;
+  wr_error_clear(&h.err);
+  rc = run(&h);
+  wr_hunting_sim_free(h.sim);
+  wr_hunting_profile_contact_free(h.pc);
+  free(h.V);
   return rc;
 }

@@ -58,6 +58,7 @@
 #define WHEELRAIL_HUNTING_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "wheelrail/creep.h"
 #include "wheelrail/geometry.h"
@@ -341,12 +342,24 @@ void wr_hunting_sim_free(wr_hunting_sim *s); /* NULL is a no-op */
 
 /* Options; each takes effect at the next _init.  WR_EDOM / WR_EINVAL on bad values. */
 wr_status wr_hunting_sim_set_stepper(wr_hunting_sim *s, wr_hunting_stepper st);
-/* rtol in (0, 0.1]; atol_pos [m or rad] > 0; atol_vel [m/s or rad/s] > 0. */
+/* rtol in [WR_HUNTING_RTOL_MIN, WR_HUNTING_RTOL_MAX] (below the minimum the
+ * relative error asked for is within the round-off of a step: the step
+ * control cannot meet it); atol_pos [m or rad] > 0; atol_vel [m/s or rad/s] > 0. */
+#define WR_HUNTING_RTOL_MIN 1e-12
+#define WR_HUNTING_RTOL_MAX 0.1
 wr_status wr_hunting_sim_set_tolerances(wr_hunting_sim *s, double rtol, double atol_pos,
                                         double atol_vel);
 /* Initial step (adaptive steppers) or the step (WR_HUNTING_RK4_FIXED,
  * WR_HUNTING_SPLIT_FIXED) [s], > 0. */
 wr_status wr_hunting_sim_set_step(wr_hunting_sim *s, double h);
+/* A cancel request (e.g. a flag set by a SIGINT handler): asked before each
+ * integration step; a non-zero return stops _advance, _run, _stream,
+ * wr_hunting_logdec_at and wr_hunting_limit_cycle with WR_EINTR
+ * ("interrupted at t = ..." in _last_error; _init to go on).  It must be
+ * cheap and must not allocate.  fn NULL: none (the default).  Takes effect
+ * at once.  WR_EINVAL for s NULL. */
+typedef int (*wr_hunting_cancel_fn)(void *user_data);
+wr_status wr_hunting_sim_set_cancel(wr_hunting_sim *s, wr_hunting_cancel_fn fn, void *user_data);
 /* Capacity of the peak record (allocates; >= 2). */
 wr_status wr_hunting_sim_set_max_peaks(wr_hunting_sim *s, size_t n);
 
@@ -373,6 +386,15 @@ typedef struct wr_hunting_sample {
  * natural step (~5 ms here) costs extra steps. */
 wr_status wr_hunting_sim_run(wr_hunting_sim *s, double t_end, double dt_out, wr_hunting_sample *out,
                              size_t cap, size_t *n);
+
+/* The same, each sample handed to sink (with user_data) as it is made instead
+ * of stored, so a run of any length needs no buffer (e.g. written to a file
+ * row by row, wr_hunting_series_row); *n is the number handed over.  A sink
+ * returning other than WR_OK stops the run with that status.  Same sample
+ * times as _run; does not allocate. */
+typedef wr_status (*wr_hunting_sample_fn)(const wr_hunting_sample *sample, void *user_data);
+wr_status wr_hunting_sim_stream(wr_hunting_sim *s, double t_end, double dt_out,
+                                wr_hunting_sample_fn sink, void *user_data, size_t *n);
 
 /* Forces at an arbitrary state (calls the provider with detail = 1). */
 wr_status wr_hunting_sim_forces(wr_hunting_sim *s, double t, const double x[4],
@@ -452,6 +474,11 @@ wr_status wr_hunting_limit_cycle(wr_hunting_sim *s, double V, const double x0[4]
 /* ------------------------------------------------------------------------- */
 /* Writers (atomic, through wheelrail/io.h)                                   */
 
+/* Text fields (model and method names, the contact's name) are written as
+ * RFC 4180 fields (wheelrail/csv.h: quoted when they hold a comma, a quote
+ * or a line break); a name with another control byte is refused (WR_EINVAL,
+ * nothing written). */
+
 /* One row of critical.csv. */
 typedef struct wr_hunting_critical_row {
   char model[WR_HUNTING_NAME_MAX]; /* model name */
@@ -467,10 +494,21 @@ wr_status wr_hunting_critical_write(const char *path, const wr_hunting_critical_
 wr_status wr_hunting_damping_write(const char *path, const char *model,
                                    const wr_hunting_modes *modes, size_t n, wr_error *err);
 
+/* Decrement against speed (logdec.csv): model,contact,speed_kmh,logdec, the
+ * speeds V[i] [m/s] with 6 significant digits, the decrements with 9
+ * (NaN: "nan", no decrement at that speed). */
+wr_status wr_hunting_logdec_write(const char *path, const char *model, const char *contact,
+                                  const double *V, const double *delta, size_t n, wr_error *err);
+
 /* Time series: t_s,y_mm,psi_mrad,yd_mps,psid_radps,fy_N,mz_Nm, then per wheel
  * (left, right) fy_total_N, fy_creep_N, fx_creep_N, fn_N, fy_flange_N, flange. */
 wr_status wr_hunting_series_write(const char *path, const wr_hunting_sample *s, size_t n,
                                   wr_error *err);
+/* The same table written as it is made (a run of any length through
+ * wr_hunting_sim_stream into a wr_afile): its header line, then one line
+ * per sample. */
+void wr_hunting_series_header(FILE *fp);
+void wr_hunting_series_row(FILE *fp, const wr_hunting_sample *s);
 
 /* Limit cycles: model,speed_kmh,y_amp_mm,psi_amp_mrad,freq_Hz,fy_max_kN,fy_flange_max_kN,flange. */
 wr_status wr_hunting_cycles_write(const char *path, const char *model, const wr_hunting_cycle *c,

@@ -103,6 +103,13 @@ wr_status wr_ode_set_tolerances(wr_ode *o, double rtol, const double *atol);
 wr_status wr_ode_set_step(wr_ode *o, double h);
 /* Largest step of the adaptive split stepper (> 0, may be INFINITY). */
 wr_status wr_ode_set_max_step(wr_ode *o, double hmax);
+/* A cancel request: asked before each step of _advance; a non-zero return
+ * stops the integration there (WR_EINTR, "interrupted at t = ..." in
+ * _last_error; the state is the last accepted step's, _init to go on).  It
+ * must be cheap and must not allocate (e.g. it reads a flag set by a signal
+ * handler).  fn NULL: none (the default).  Takes effect at once. */
+typedef int (*wr_ode_cancel_fn)(void *user_data);
+wr_status wr_ode_set_cancel(wr_ode *o, wr_ode_cancel_fn fn, void *user_data);
 /* Recoverable failures in a row before giving up (>= 0). */
 wr_status wr_ode_set_max_retries(wr_ode *o, int n);
 /* 1: f does not depend on t (the implicit steppers' df/dt = 0, no call). */
@@ -139,7 +146,8 @@ wr_status wr_ode_init(wr_ode *o, double t0, const double *x0);
 /* Integrate to tout (>= the current time; steps are clipped to it); x (may
  * be NULL) receives the state.  WR_OK; WR_ENOCONV (step size underflow, or
  * max_retries recoverable failures in a row; see _last_error and
- * _last_retry); WR_EINTR (the right-hand side returned < 0); WR_EINVAL (not
+ * _last_retry); WR_EINTR (the right-hand side returned < 0, or the cancel
+ * request of _set_cancel); WR_EINVAL (not
  * initialised, or after a failure: _init again).  Does not allocate. */
 wr_status wr_ode_advance(wr_ode *o, double tout, double *x);
 

@@ -84,43 +84,44 @@ wr_status wr_hunting_model_check(const wr_hunting_model *m, wr_error *err) {
   if (m == NULL) {
     return wr_error_set(err, WR_EINVAL, NULL, 0, "no model");
   }
+  /* Physically meaningful ranges, wide enough for any railway wheelset from a
+   * scale model on a roller rig to a heavy-haul axle, narrow enough that the
+   * eigenvalues and the integration stay within double precision (a mass of
+   * 1e-300 kg gave no damping table at all; docs/hunting.md sec. 4). */
   const struct {
-    const char *name;
+    const char *name, *unit;
     double v, lo;
     int closed;
     double hi;
   } r[] = {
-      {"mass", m->m, 0.0, 0, INFINITY},
-      {"yaw_inertia", m->iz, 0.0, 0, INFINITY},
-      {"r0", m->r0, 0.0, 0, INFINITY},
-      {"l0", m->l0, 0.0, 0, INFINITY},
-      {"axle_load", m->W, 0.0, 1, INFINITY},
-      {"conicity", m->lambda, 0.0, 1, 1.0},
-      {"a", m->a, 0.0, 0, INFINITY},
-      {"b", m->b, 0.0, 0, INFINITY},
-      {"c11", m->c11, 0.0, 0, INFINITY},
-      {"c22", m->c22, 0.0, 0, INFINITY},
-      {"c23", m->c23, 0.0, 1, INFINITY},
-      {"c33", m->c33, 0.0, 1, INFINITY},
-      {"E", m->E, 0.0, 0, INFINITY},
-      {"nu", m->nu, -1.0, 0, 0.5},
-      {"mu", m->mu, 0.0, 0, INFINITY},
-      {"spacing", m->l, 0.0, 1, INFINITY},
-      {"k1x", m->k1x, 0.0, 1, INFINITY},
-      {"c1x", m->c1x, 0.0, 1, INFINITY},
-      {"k1y", m->k1y, 0.0, 1, INFINITY},
-      {"c1y", m->c1y, 0.0, 1, INFINITY},
-      {"gap", m->flange_gap, 0.0, 0, INFINITY},
-      {"stiffness", m->flange_k, 0.0, 0, INFINITY},
+      {"mass", "kg", m->m, 1.0, 1, 1e5},
+      {"yaw_inertia", "kg m^2", m->iz, 1e-3, 1, 1e5},
+      {"r0", "m", m->r0, 0.01, 1, 2.0},
+      {"l0", "m", m->l0, 0.01, 1, 2.0},
+      {"axle_load", "N", m->W, 0.0, 1, 1e7},
+      {"conicity", "", m->lambda, 0.0, 1, 1.0},
+      {"a", "m", m->a, 1e-5, 1, 0.1},
+      {"b", "m", m->b, 1e-5, 1, 0.1},
+      {"c11", "", m->c11, 1e-3, 1, 1e3},
+      {"c22", "", m->c22, 1e-3, 1, 1e3},
+      {"c23", "", m->c23, 0.0, 1, 1e3},
+      {"c33", "", m->c33, 0.0, 1, 1e3},
+      {"E", "Pa", m->E, 1e6, 1, 1e13},
+      {"nu", "", m->nu, -1.0, 0, 0.5},
+      {"mu", "", m->mu, 1e-6, 1, 10.0},
+      {"spacing", "m", m->l, 0.0, 1, 10.0},
+      {"k1x", "N/m", m->k1x, 0.0, 1, 1e12},
+      {"c1x", "N s/m", m->c1x, 0.0, 1, 1e10},
+      {"k1y", "N/m", m->k1y, 0.0, 1, 1e12},
+      {"c1y", "N s/m", m->c1y, 0.0, 1, 1e10},
+      {"gap", "m", m->flange_gap, 1e-6, 1, 0.1},
+      {"stiffness", "N/m", m->flange_k, 1.0, 1, 1e12},
   };
   for (size_t i = 0; i < sizeof r / sizeof r[0]; ++i) {
     if (bad(r[i].v, r[i].lo, r[i].closed, r[i].hi)) {
-      if (isinf(r[i].hi)) {
-        return wr_error_set(err, WR_EDOM, NULL, 0, "%s = %g out of range (must be %s %g)",
-                            r[i].name, r[i].v, r[i].closed ? ">=" : ">", r[i].lo);
-      }
-      return wr_error_set(err, WR_EDOM, NULL, 0, "%s = %g out of range (must be in %s%g, %g))",
-                          r[i].name, r[i].v, r[i].closed ? "[" : "(", r[i].lo, r[i].hi);
+      return wr_error_set(err, WR_EDOM, NULL, 0, "%s = %g out of range (must be in %s%g, %g)%s%s)",
+                          r[i].name, r[i].v, r[i].closed ? "[" : "(", r[i].lo, r[i].hi,
+                          r[i].unit[0] ? " " : "", r[i].unit);
     }
   }
   if ((m->flange != 0 && m->flange != 1) || (m->gravity != 0 && m->gravity != 1) ||

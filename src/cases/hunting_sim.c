@@ -84,6 +84,8 @@ struct wr_hunting_sim {
   long nforces; /* provider calls of _forces since _init */
   int last_rc;  /* the provider's last recoverable code */
   wr_status fatal; /* the provider's fatal code */
+  wr_hunting_cancel_fn cancel; /* the caller's cancel request (NULL: none) */
+  void *cancel_ud;
   /* the last refused call said WR_EDERAIL, at (derail_t, derail_x) */
   double derail_t, derail_x[2];
   wr_error err;
@@ -195,6 +197,9 @@ static wr_status build_ode(wr_hunting_sim *s) {
   wr_ode_stepper os = WR_ODE_RKF45;
   ode_stepper(s->stepper, &os);
   wr_status st = wr_ode_alloc(4, rhs, s, &s->ode);
+  if (st == WR_OK) {
+    st = wr_ode_set_cancel(s->ode, s->cancel, s->cancel_ud);
+  }
   const double atol[4] = {s->atol_pos, s->atol_pos, s->atol_vel, s->atol_vel};
   if (st == WR_OK) {
     st = wr_ode_set_tolerances(s->ode, s->rtol, atol);
@@ -290,7 +295,7 @@ wr_status wr_hunting_sim_set_tolerances(wr_hunting_sim *s, double rtol, double a
   if (s == NULL) {
     return WR_EINVAL;
   }
-  if (!(rtol > 0.0 && rtol <= 0.1) || !(atol_pos > 0.0) || !(atol_vel > 0.0) ||
+  if (!(rtol >= WR_HUNTING_RTOL_MIN && rtol <= WR_HUNTING_RTOL_MAX) || !(atol_pos > 0.0) || !(atol_vel > 0.0) ||
       !isfinite(atol_pos) || !isfinite(atol_vel)) {
     return WR_EDOM;
   }
@@ -300,6 +305,15 @@ wr_status wr_hunting_sim_set_tolerances(wr_hunting_sim *s, double rtol, double a
   s->ready = 0;
   const double atol[4] = {atol_pos, atol_pos, atol_vel, atol_vel};
   return wr_ode_set_tolerances(s->ode, rtol, atol);
+}
+
+wr_status wr_hunting_sim_set_cancel(wr_hunting_sim *s, wr_hunting_cancel_fn fn, void *user_data) {
+  if (s == NULL) {
+    return WR_EINVAL;
+  }
+  s->cancel = fn;
+  s->cancel_ud = user_data;
+  return wr_ode_set_cancel(s->ode, fn, user_data);
 }
 
 wr_status wr_hunting_sim_set_step(wr_hunting_sim *s, double h) {
@@ -428,12 +442,12 @@ wr_status wr_hunting_sim_forces(wr_hunting_sim *s, double t, const double x[4],
   return WR_OK;
 }
 
-wr_status wr_hunting_sim_run(wr_hunting_sim *s, double t_end, double dt_out, wr_hunting_sample *out,
-                             size_t cap, size_t *n) {
+wr_status wr_hunting_sim_stream(wr_hunting_sim *s, double t_end, double dt_out,
+                                wr_hunting_sample_fn sink, void *user_data, size_t *n) {
   if (n != NULL) {
     *n = 0;
   }
-  if (s == NULL || !s->ready || (out == NULL && cap > 0) || n == NULL) {
+  if (s == NULL || !s->ready || sink == NULL || n == NULL) {
     return WR_EINVAL;
   }
   double tstart = wr_ode_time(s->ode);
@@ -448,22 +462,49 @@ wr_status wr_hunting_sim_run(wr_hunting_sim *s, double t_end, double dt_out, wr_
     if (tk > t_end) {
       tk = t_end;
     }
-    if (*n >= cap) {
-      return WR_ERANGE;
-    }
-    wr_hunting_sample *o = &out[*n];
-    wr_status st = wr_hunting_sim_advance(s, tk, o->x);
+    wr_hunting_sample o;
+    wr_status st = wr_hunting_sim_advance(s, tk, o.x);
     if (st != WR_OK) {
       return st;
     }
-    o->t = wr_ode_time(s->ode);
-    st = wr_hunting_sim_forces(s, o->t, o->x, &o->f);
+    o.t = wr_ode_time(s->ode);
+    st = wr_hunting_sim_forces(s, o.t, o.x, &o.f);
+    if (st == WR_OK) {
+      st = sink(&o, user_data);
+    }
     if (st != WR_OK) {
       return st;
     }
     (*n)++;
   }
   return WR_OK;
+}
+
+/* wr_hunting_sim_run's sink: the samples into the caller's array. */
+typedef struct {
+  wr_hunting_sample *out;
+  size_t cap, n;
+} sample_buf;
+
+static wr_status buffer_sample(const wr_hunting_sample *smp, void *ud) {
+  sample_buf *b = ud;
+  if (b->n >= b->cap) {
+    return WR_ERANGE;
+  }
+  b->out[b->n++] = *smp;
+  return WR_OK;
+}
+
+wr_status wr_hunting_sim_run(wr_hunting_sim *s, double t_end, double dt_out, wr_hunting_sample *out,
+                             size_t cap, size_t *n) {
+  if (n != NULL) {
+    *n = 0;
+  }
+  if (out == NULL && cap > 0) {
+    return WR_EINVAL;
+  }
+  sample_buf b = {out, cap, 0};
+  return wr_hunting_sim_stream(s, t_end, dt_out, buffer_sample, &b, n);
 }
 
 wr_status wr_hunting_sim_peaks(const wr_hunting_sim *s, const double **t, const double **y,

@@ -4,11 +4,15 @@
  * Every writer goes through wr_afile_open/wr_afile_commit (wheelrail/io.h), so
  * a failed write leaves the previous file (or none), never a partial one.
  * Units in files as DESIGN.md asks: the column name carries the unit (km/h,
- * mm, mrad, kN); numbers with %.10g, NaN written "nan". */
+ * mm, mrad, kN); numbers with %.10g, NaN written "nan".  Text fields (model,
+ * method, contact names) through wr_csv_field (wheelrail/csv.h, RFC 4180:
+ * quoted when they hold a comma, a quote or a line break), each checked
+ * before the file is opened (another control byte: WR_EINVAL, no file). */
 #include <math.h>
 #include <stdio.h>
 
 #include "core/internal.h"
+#include "wheelrail/csv.h"
 #include "wheelrail/hunting.h"
 #include "wheelrail/io.h"
 
@@ -20,14 +24,23 @@ static void num(FILE *fp, double v) {
   }
 }
 
-/* Names go unquoted into the CSV: refuse the characters that would break it. */
-static int csv_safe(const char *s) {
-  for (; *s; ++s) {
-    if (*s == ',' || *s == '"' || *s == '\n' || *s == '\r') {
-      return 0;
-    }
+/* A text field that wr_csv_field can write (WR_EINVAL naming it otherwise). */
+static wr_status text_ok(const char *path, const char *what, const char *s, wr_error *err) {
+  if (wr_csv_check_text(s) != WR_OK) {
+    return wr_error_set(err, WR_EINVAL, path, 0, "%s: %s with a control character", what,
+                        s == NULL ? "no name" : "a name");
   }
-  return 1;
+  return WR_OK;
+}
+
+/* The table's temporary file (wheelrail/io.h) with its header line (NULL: none). */
+static wr_status open_table(const char *path, const char *header, wr_afile **af, FILE **fp,
+                            wr_error *err) {
+  wr_status st = wr_afile_open(path, af, fp, err);
+  if (st == WR_OK && header != NULL) {
+    fputs(header, *fp);
+  }
+  return st;
 }
 
 wr_status wr_hunting_critical_write(const char *path, const wr_hunting_critical_row *rows, size_t n,
@@ -36,19 +49,21 @@ wr_status wr_hunting_critical_write(const char *path, const wr_hunting_critical_
     return wr_error_set(err, WR_EINVAL, path, 0, "no rows");
   }
   for (size_t i = 0; i < n; ++i) {
-    if (!csv_safe(rows[i].model) || !csv_safe(rows[i].method)) {
-      return wr_error_set(err, WR_EINVAL, path, 0, "row %zu: name with a comma or quote", i + 1);
+    if (text_ok(path, "model", rows[i].model, err) != WR_OK ||
+        text_ok(path, "method", rows[i].method, err) != WR_OK) {
+      return WR_EINVAL;
     }
   }
   wr_afile *af;
   FILE *fp;
-  wr_status st = wr_afile_open(path, &af, &fp, err);
+  wr_status st = open_table(path, "model,method,critical_speed_kmh\n", &af, &fp, err);
   if (st != WR_OK) {
     return st;
   }
-  fputs("model,method,critical_speed_kmh\n", fp);
   for (size_t i = 0; i < n; ++i) {
-    fprintf(fp, "%s,%s,", rows[i].model, rows[i].method);
+    wr_csv_field(fp, 0, rows[i].model);
+    wr_csv_field(fp, 1, rows[i].method);
+    fputc(',', fp);
     num(fp, rows[i].vc * 3.6);
     fputc('\n', fp);
   }
@@ -60,19 +75,19 @@ wr_status wr_hunting_damping_write(const char *path, const char *model,
   if ((modes == NULL && n > 0) || model == NULL) {
     return wr_error_set(err, WR_EINVAL, path, 0, "no modes or model name");
   }
-  if (!csv_safe(model)) {
-    return wr_error_set(err, WR_EINVAL, path, 0, "model name with a comma or quote");
+  if (text_ok(path, "model", model, err) != WR_OK) {
+    return WR_EINVAL;
   }
   wr_afile *af;
   FILE *fp;
-  wr_status st = wr_afile_open(path, &af, &fp, err);
+  wr_status st = open_table(path, "model,speed_kmh,mode,re_1ps,im_radps,freq_Hz,zeta\n", &af, &fp, err);
   if (st != WR_OK) {
     return st;
   }
-  fputs("model,speed_kmh,mode,re_1ps,im_radps,freq_Hz,zeta\n", fp);
   for (size_t i = 0; i < n; ++i) {
     for (int k = 0; k < modes[i].n; ++k) {
-      fprintf(fp, "%s,", model);
+      wr_csv_field(fp, 0, model);
+      fputc(',', fp);
       num(fp, modes[i].V * 3.6);
       fprintf(fp, ",%d,", k + 1);
       num(fp, modes[i].re[k]);
@@ -88,17 +103,7 @@ wr_status wr_hunting_damping_write(const char *path, const char *model,
   return wr_afile_commit(af, err);
 }
 
-wr_status wr_hunting_series_write(const char *path, const wr_hunting_sample *s, size_t n,
-                                  wr_error *err) {
-  if (s == NULL && n > 0) {
-    return wr_error_set(err, WR_EINVAL, path, 0, "no samples");
-  }
-  wr_afile *af;
-  FILE *fp;
-  wr_status st = wr_afile_open(path, &af, &fp, err);
-  if (st != WR_OK) {
-    return st;
-  }
+void wr_hunting_series_header(FILE *fp) {
   fputs("t_s,y_mm,psi_mrad,yd_mps,psid_radps,fy_N,mz_Nm", fp);
   static const char *const side[2] = {"left", "right"};
   for (int w = 0; w < 2; ++w) {
@@ -106,25 +111,65 @@ wr_status wr_hunting_series_write(const char *path, const wr_hunting_sample *s, 
             side[w], side[w], side[w], side[w], side[w], side[w]);
   }
   fputc('\n', fp);
+}
+
+void wr_hunting_series_row(FILE *fp, const wr_hunting_sample *p) {
+  double v[7] = {p->t, p->x[0] * 1e3, p->x[1] * 1e3, p->x[2], p->x[3], p->f.fy, p->f.mz};
+  for (int j = 0; j < 7; ++j) {
+    if (j) {
+      fputc(',', fp);
+    }
+    num(fp, v[j]);
+  }
+  for (int w = 0; w < 2; ++w) {
+    const wr_hunting_wheel *q = &p->f.wheel[w];
+    double u[5] = {q->fy_total, q->fy, q->fx, q->fn, q->fy_flange};
+    for (int j = 0; j < 5; ++j) {
+      fputc(',', fp);
+      num(fp, u[j]);
+    }
+    fprintf(fp, ",%d", q->flange);
+  }
+  fputc('\n', fp);
+}
+
+wr_status wr_hunting_series_write(const char *path, const wr_hunting_sample *s, size_t n,
+                                  wr_error *err) {
+  if (s == NULL && n > 0) {
+    return wr_error_set(err, WR_EINVAL, path, 0, "no samples");
+  }
+  wr_afile *af;
+  FILE *fp;
+  wr_status st = open_table(path, NULL, &af, &fp, err);
+  if (st != WR_OK) {
+    return st;
+  }
+  wr_hunting_series_header(fp);
   for (size_t i = 0; i < n; ++i) {
-    const wr_hunting_sample *p = &s[i];
-    double v[7] = {p->t, p->x[0] * 1e3, p->x[1] * 1e3, p->x[2], p->x[3], p->f.fy, p->f.mz};
-    for (int j = 0; j < 7; ++j) {
-      if (j) {
-        fputc(',', fp);
-      }
-      num(fp, v[j]);
-    }
-    for (int w = 0; w < 2; ++w) {
-      const wr_hunting_wheel *q = &p->f.wheel[w];
-      double u[5] = {q->fy_total, q->fy, q->fx, q->fn, q->fy_flange};
-      for (int j = 0; j < 5; ++j) {
-        fputc(',', fp);
-        num(fp, u[j]);
-      }
-      fprintf(fp, ",%d", q->flange);
-    }
-    fputc('\n', fp);
+    wr_hunting_series_row(fp, &s[i]);
+  }
+  return wr_afile_commit(af, err);
+}
+
+wr_status wr_hunting_logdec_write(const char *path, const char *model, const char *contact,
+                                  const double *V, const double *delta, size_t n, wr_error *err) {
+  if (((V == NULL || delta == NULL) && n > 0)) {
+    return wr_error_set(err, WR_EINVAL, path, 0, "no speeds or decrements");
+  }
+  if (text_ok(path, "model", model, err) != WR_OK ||
+      text_ok(path, "contact", contact, err) != WR_OK) {
+    return WR_EINVAL;
+  }
+  wr_afile *af;
+  FILE *fp;
+  wr_status st = open_table(path, "model,contact,speed_kmh,logdec\n", &af, &fp, err);
+  if (st != WR_OK) {
+    return st;
+  }
+  for (size_t k = 0; k < n; ++k) {
+    wr_csv_field(fp, 0, model);
+    wr_csv_field(fp, 1, contact);
+    fprintf(fp, ",%.6g,%.9g\n", V[k] * 3.6, delta[k]);
   }
   return wr_afile_commit(af, err);
 }
@@ -134,18 +179,17 @@ wr_status wr_hunting_cycles_write(const char *path, const char *model, const wr_
   if ((c == NULL && n > 0) || model == NULL) {
     return wr_error_set(err, WR_EINVAL, path, 0, "no cycles or model name");
   }
-  if (!csv_safe(model)) {
-    return wr_error_set(err, WR_EINVAL, path, 0, "model name with a comma or quote");
+  if (text_ok(path, "model", model, err) != WR_OK) {
+    return WR_EINVAL;
   }
   wr_afile *af;
   FILE *fp;
-  wr_status st = wr_afile_open(path, &af, &fp, err);
+  wr_status st = open_table(path, "model,speed_kmh,y_amp_mm,psi_amp_mrad,freq_Hz,fy_max_kN,fy_flange_max_kN,flange\n", &af, &fp, err);
   if (st != WR_OK) {
     return st;
   }
-  fputs("model,speed_kmh,y_amp_mm,psi_amp_mrad,freq_Hz,fy_max_kN,fy_flange_max_kN,flange\n", fp);
   for (size_t i = 0; i < n; ++i) {
-    fprintf(fp, "%s", model);
+    wr_csv_field(fp, 0, model);
     double v[6] = {c[i].V * 3.6, c[i].y_amp * 1e3,   c[i].psi_amp * 1e3,
                    c[i].freq,    c[i].fy_max * 1e-3, c[i].fyflange_max * 1e-3};
     for (int j = 0; j < 6; ++j) {

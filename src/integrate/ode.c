@@ -15,7 +15,8 @@
  * which gsl_odeiv2_evolve_apply restores the state and halves the step (the
  * fixed steppers halve themselves); max_retries such failures in a row give
  * up with WR_ENOCONV.  A fatal (< 0) return becomes GSL_EBADFUNC, which GSL
- * passes straight up: _advance returns WR_EINTR.
+ * passes straight up: _advance returns WR_EINTR.  A cancel request
+ * (wr_ode_set_cancel) is asked before each step: WR_EINTR too.
  *
  * GSL's error handler is the application's (integrate.h); every GSL return
  * code is checked. */
@@ -281,6 +282,15 @@ wr_status wr_ode_set_max_step(wr_ode *o, double hmax) {
   return WR_OK;
 }
 
+wr_status wr_ode_set_cancel(wr_ode *o, wr_ode_cancel_fn fn, void *user_data) {
+  if (o == NULL) {
+    return WR_EINVAL;
+  }
+  o->cancel = fn;
+  o->cancel_ud = user_data;
+  return WR_OK;
+}
+
 wr_status wr_ode_set_max_retries(wr_ode *o, int n) {
   if (o == NULL) {
     return WR_EINVAL;
@@ -477,6 +487,10 @@ wr_status wr_ode_advance(wr_ode *o, double tout, double *x) {
   }
   wr_status st = WR_OK;
   while (o->t < tout) {
+    if (o->cancel != NULL && o->cancel(o->cancel_ud)) {
+      st = wr_error_set(&o->err, WR_EINTR, NULL, 0, "interrupted at t = %.9g", o->t);
+      break;
+    }
     double t0 = o->t;
     memcpy(o->x0, o->x, o->n * sizeof *o->x);
     int gs = one_step(o, tout);

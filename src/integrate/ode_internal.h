@@ -41,6 +41,8 @@ struct wr_ode {
   double rtol, h0, hmax;
   double *atol, *scale_abs, *jscale;
   int autonomous, max_retries;
+  wr_ode_cancel_fn cancel; /* asked before each step (NULL: none) */
+  void *cancel_ud;
   gsl_odeiv2_system sys;
   gsl_odeiv2_driver *drv;
   /* integration state */

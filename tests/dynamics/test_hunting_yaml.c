@@ -186,8 +186,8 @@ static void test_writers(void) {
   printf("%s", text);
   CHECK_STATUS("critical.csv into a missing directory",
                wr_hunting_critical_write("/nonexistent/dir/critical.csv", rows, 2, &err), WR_EIO);
-  wr_hunting_critical_row bad = {"B,C", "x", 1.0};
-  CHECK_STATUS("model name with a comma", wr_hunting_critical_write(path, &bad, 1, &err),
+  wr_hunting_critical_row bad = {"B\001C", "x", 1.0}; /* a comma is quoted (RFC 4180) */
+  CHECK_STATUS("model name with a control byte", wr_hunting_critical_write(path, &bad, 1, &err),
                WR_EINVAL);
   CHECK("refused write left the previous file", access(path, R_OK) == 0);
 
