@@ -30,7 +30,7 @@
 #include "testutil.h"
 
 static const char model_yaml[] =
-    "name: \"B, \\\"soft\\\"\\nx,y\"\n"
+    "name: \"B, \\\"soft\\\" x,y\"\n"
     "wheelset: {mass: %s, yaw_inertia: 656, r0: 0.4566, l0: 0.7175, axle_load: 98915}\n"
     "contact: {conicity: 0.025, a: 5.667e-3, b: 4.284e-3, c11: 4.523, c22: 4.121}\n"
     "suspension: {spacing: 1.8, k1x: 135e3, k1y: 250e3}\n";
@@ -60,11 +60,14 @@ static void test_interrupts(const char *tmp) {
                   wr_test_count_tmp(dir) == 0 && dir_entries(dir) == 2);
   CHECK("  the message names the complete tables",
         file_has(log, "interrupted; logdec.csv, critical.csv in"));
-  /* inside the first speed's integration */
+  /* inside the first speed's integration: the full profile contact (milliseconds per
+   * simulated second; the flange provider's 1000 s take well under a second) */
   snprintf(dir, sizeof dir, "%s/int2", tmp);
   snprintf(log, sizeof log, "%s/int2.log", tmp);
-  a1[14] = dir;
-  rc = interrupt_when(a1, log, NULL, NULL, 0.5, SIGTERM, 0, &dt);
+  const char *a2[] = {"hunting", "--model", "C", "--nonlinear", "--contact", "profile", "--time",
+                      "1000", "--speed-from", "100", "--speed-to", "110", "--step", "10",
+                      "--no-plot", "-o", dir, NULL};
+  rc = interrupt_when(a2, log, NULL, NULL, 0.5, SIGTERM, 0, &dt);
   snprintf(what, sizeof what, "SIGTERM inside the sweep's first 1000 s run: exit 130 in %.2f s "
            "(got %d), nothing written", dt, rc);
   CHECK(what, rc == 130 && dt < 1.0 && dir_entries(dir) == 0);
@@ -147,14 +150,15 @@ static void test_csv_quoting(const char *tmp) {
   snprintf(dir, sizeof dir, "%s/evil", tmp);
   int rc = run("hunting --model '%s' --speed-from 200 --speed-to 260 --step 20 --time 3 --no-plot "
                "-o '%s'", p1, dir);
-  snprintf(what, sizeof what, "a model name with a comma, quote and newline: exit 0 [%.200s]", out);
+  snprintf(what, sizeof what, "a model name with commas and quotes: exit 0 [%.200s]", out);
   CHECK(what, rc == 0);
-  const char *quoted = "\"B, \"\"soft\"\"\nx,y\",";
+  /* (a newline in a name is refused by the model reader: tests/dynamics/test_hunting_yaml.c) */
+  const char *quoted = "\"B, \"\"soft\"\" x,y\",";
   const char *files[] = {"logdec.csv", "critical.csv", "damping.csv", "cycles.csv"};
   for (int k = 0; k < 4; ++k) {
     snprintf(path, sizeof path, "%s/%s", dir, files[k]);
     snprintf(what, sizeof what, "%s: the name is one RFC 4180 field", files[k]);
-    CHECK(what, file_contains(path, quoted) && !file_contains(path, "\nx,y,"));
+    CHECK(what, file_contains(path, quoted) && !file_contains(path, "\nB,"));
   }
 }
 
