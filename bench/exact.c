@@ -99,7 +99,9 @@ static void per_patch(int reps, const wr_material *mat) {
     double A, B;
     hertz_curv(cs[c].a, cs[c].b, cs[c].fn, mat->estar, &A, &B);
     wr_hertz_solve(A, B, cs[c].fn, mat->estar, &hz);
-    static wr_patch pa;
+    double pab[WR_PATCH_BUFLEN(64)]; /* the patch's storage */
+    wr_patch pa;
+    wr_patch_init(&pa, 64, pab);
     wr_hertz_fill_patch(&hz, 64, 0.0, 0.0, &pa);
     int nx, ny;
     double xc, yc;
@@ -164,7 +166,9 @@ static void rolling_step(int reps, const wr_material *mat) {
   double A, B;
   hertz_curv(a, b, fn, mat->estar, &A, &B);
   wr_hertz_solve(A, B, fn, mat->estar, &hz);
-  static wr_patch pa;
+  double pab[WR_PATCH_BUFLEN(64)]; /* the patch's storage */
+  wr_patch pa;
+  wr_patch_init(&pa, 64, pab);
   wr_hertz_fill_patch(&hz, 64, 0.0, 0.0, &pa);
   int nx, ny;
   double xc, yc;
@@ -328,9 +332,16 @@ static void solve_patch(slot *q, const wr_strips *s, double shift, const wr_patc
       out->nregrid++;
     }
     wr_exact_set_centre(q->ws, xc, yc);
+    /* the shifted gap: a view of s with a gap array of its own (a plain
+     * struct copy would share s's arrays) */
+    double hk[WR_STRIPS_MAX];
+    if (s->n > WR_STRIPS_MAX) {
+      return;
+    }
     wr_strips sk = *s;
+    sk.h = hk;
     for (int j = 0; j < sk.n; ++j) {
-      sk.h[j] -= shift;
+      hk[j] = s->h[j] - shift;
     }
     wr_exact_gap_from_strips(q->ws, &sk, h);
     wr_exact_normal_solve(q->ws, h, WR_EXACT_FORCE, pa->fn, &opt, &rn);
@@ -381,9 +392,20 @@ static void solve_patch(slot *q, const wr_strips *s, double shift, const wr_patc
 static void sweep(wr_geom *g, const wr_material *mat, unsigned flags, slot sl[2][SLOTS],
                   int verbose, sweep_stats *out) {
   const double Q = 54.5e3, dx = 0.2e-3;
-  static wr_strips s[SLOTS];
-  static wr_patch pa[SLOTS];
+  /* the strips and patches of a wheel's contacts, on heap storage (set up
+   * before the timed positions) */
+  wr_strips s[SLOTS];
+  wr_patch pa[SLOTS];
+  const size_t ns = WR_STRIPS_BUFLEN(WR_STRIPS_MAX), np = WR_PATCH_BUFLEN(WR_STRIPS_MAX);
+  double *store = malloc(SLOTS * (ns + np) * sizeof *store);
   memset(out, 0, sizeof *out);
+  if (store == NULL) {
+    return;
+  }
+  for (int k = 0; k < SLOTS; ++k) {
+    wr_strips_init(&s[k], WR_STRIPS_MAX, store + k * (ns + np));
+    wr_patch_init(&pa[k], WR_STRIPS_MAX, store + k * (ns + np) + ns);
+  }
   for (int pos = 0; pos < NPOS; ++pos) {
     double y = pos * 0.5e-3, t0 = bench_cpu_now();
     int np0 = out->npatch;
@@ -409,6 +431,7 @@ static void sweep(wr_geom *g, const wr_material *mat, unsigned flags, slot sl[2]
     out->t_pos[pos] = bench_cpu_now() - t0;
     out->np[pos] = out->npatch - np0;
   }
+  free(store);
 }
 
 /* Sweeps with workspaces made with the given FFTW flags: the first one from

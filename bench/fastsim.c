@@ -192,7 +192,10 @@ int main(int argc, char **argv) {
   wr_fastsim_opts_init(&c.fo);
 
   /* a 40-strip Hertzian patch for the strip-wise solve and the dispatch */
-  c.patch = calloc(1, sizeof *c.patch);
+  wr_patch patch;
+  double pbuf[WR_PATCH_BUFLEN(40)]; /* the patch's storage */
+  wr_patch_init(&patch, 40, pbuf);
+  c.patch = &patch;
   {
     wr_patch *p = c.patch;
     p->fn = c.fn;
@@ -238,7 +241,6 @@ int main(int argc, char **argv) {
   wr_creep_opts_init(&c.co, WR_CREEP_FASTSIM);
   printf("%-52s %10.3f\n", "dispatch -> FASTSIM 20x20", 1e6 * bench(run_dispatch, &c, 2000, nrep));
   wr_creeptable_free(c.tab);
-  free(c.patch);
   printf("\n(checksum %g)\n", sink);
   return 0;
 }

@@ -54,8 +54,12 @@ static void cpu_model(char *buf, size_t n) {
   fclose(f);
 }
 
-static wr_strips g_s;
-static wr_patch g_p;
+/* the gap and the patch the models are timed on (their storage: the heap, set
+ * up in main) */
+static struct {
+  wr_strips s;
+  wr_patch p;
+} g_bench;
 static wr_material g_m;
 static wr_normal_options g_o;
 static volatile double g_sink;
@@ -75,21 +79,21 @@ static void b_hertz_cached(int k) {
 }
 static void b_model(int k) {
   (void)k;
-  wr_normal_solve(&g_s, &g_m, &g_o, &g_p);
-  g_sink += g_p.fn;
+  wr_normal_solve(&g_bench.s, &g_m, &g_o, &g_bench.p);
+  g_sink += g_bench.p.fn;
 }
 static wr_hertz_shape g_cache;
 static void b_model_cached(int k) {
   (void)k;
   wr_normal_options o = g_o;
   o.cache = &g_cache;
-  wr_normal_solve(&g_s, &g_m, &o, &g_p);
-  g_sink += g_p.fn;
+  wr_normal_solve(&g_bench.s, &g_m, &o, &g_bench.p);
+  g_sink += g_bench.p.fn;
 }
 static void b_force(int k) {
   double sh;
-  wr_normal_solve_force(&g_s, &g_m, &g_o, 4e4 + k, &g_p, &sh);
-  g_sink += g_p.fn;
+  wr_normal_solve_force(&g_bench.s, &g_m, &g_o, 4e4 + k, &g_bench.p, &sh);
+  g_sink += g_bench.p.fn;
 }
 
 /* median time per call [s] over 41 batches of `per` calls */
@@ -112,22 +116,31 @@ static void make_gap(int n, double ab) {
   double B = A * gsl_sf_ellint_RD(0, 1, g * g, GSL_PREC_DOUBLE) /
              gsl_sf_ellint_RD(0, g * g, 1, GSL_PREC_DOUBLE);
   double du = 2.0 * 1.3 * sqrt(delta / B) / n;
-  g_s.n = n;
-  g_s.du = du;
-  g_s.iref = n / 2;
+  g_bench.s.n = n;
+  g_bench.s.du = du;
+  g_bench.s.iref = n / 2;
   for (int j = 0; j < n; ++j) {
     double u = (j - 0.5 * (n - 1)) * du;
-    g_s.u[j] = u;
-    g_s.h[j] = -delta + B * u * u;
-    g_s.ax[j] = A;
-    g_s.xc[j] = 0.0;
-    g_s.r[j] = 0.46;
-    g_s.ang[j] = 0.0;
+    g_bench.s.u[j] = u;
+    g_bench.s.h[j] = -delta + B * u * u;
+    g_bench.s.ax[j] = A;
+    g_bench.s.xc[j] = 0.0;
+    g_bench.s.r[j] = 0.46;
+    g_bench.s.ang[j] = 0.0;
   }
 }
 
 int main(int argc, char **argv) {
   int rep = argc > 1 ? atoi(argv[1]) : 1;
+  double *sbuf = malloc(WR_STRIPS_BUFLEN(WR_STRIPS_MAX) * sizeof *sbuf);
+  double *pbuf = malloc(WR_PATCH_BUFLEN(WR_STRIPS_MAX) * sizeof *pbuf);
+  if (sbuf == NULL || pbuf == NULL) {
+    free(sbuf);
+    free(pbuf);
+    return 1;
+  }
+  wr_strips_init(&g_bench.s, WR_STRIPS_MAX, sbuf);
+  wr_patch_init(&g_bench.p, WR_STRIPS_MAX, pbuf);
   if (rep < 1) {
     rep = 1;
   }
@@ -170,11 +183,13 @@ int main(int argc, char **argv) {
   }
   /* yawed strips (lead/lag xc = 0.01 u): no left/right symmetry in x to exploit */
   make_gap(200, 0.6);
-  for (int j = 0; j < g_s.n; ++j) {
-    g_s.xc[j] = 0.01 * g_s.u[j];
+  for (int j = 0; j < g_bench.s.n; ++j) {
+    g_bench.s.xc[j] = 0.01 * g_bench.s.u[j];
   }
   g_o.model = WR_NORMAL_KIK_PIOTROWSKI;
   printf("%-52s %12.4f\n", "kik-piotrowski, 200 strips, a/b 0.6, yawed: solve",
          1e6 * bench(b_model, 200 * rep));
+  free(sbuf);
+  free(pbuf);
   return g_sink == 12345.0;
 }

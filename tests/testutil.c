@@ -168,3 +168,23 @@ wr_exact *wr_test_hertz_ws(const wr_material *m, double a, double b, double N, i
   free(h);
   return ws;
 }
+
+double *wr_test_strips_storage(wr_strips *s, int cap) {
+  double *b = calloc(WR_STRIPS_BUFLEN(cap), sizeof *b);
+  if (b == NULL || wr_strips_init(s, cap, b) != WR_OK) {
+    CHECK("test storage: strips allocated", 0); /* (a check only when it fails) */
+    free(b);
+    return NULL;
+  }
+  return b;
+}
+
+double *wr_test_patch_storage(wr_patch *p, int cap) {
+  double *b = calloc(WR_PATCH_BUFLEN(cap), sizeof *b);
+  if (b == NULL || wr_patch_init(p, cap, b) != WR_OK) {
+    CHECK("test storage: patch allocated", 0);
+    free(b);
+    return NULL;
+  }
+  return b;
+}

@@ -64,6 +64,12 @@ void wr_test_hertz_gap(const wr_exact *ws, double A, double B, double *h);
 wr_exact *wr_test_hertz_ws(const wr_material *m, double a, double b, double N, int nx, int ny,
                            double fac);
 
+/* Zeroed heap storage of cap strips for s (p), set up by wr_strips_init
+ * (wr_patch_init): the returned buffer is the caller's, for free(); NULL (a
+ * failed check) when out of memory. */
+double *wr_test_strips_storage(wr_strips *s, int cap);
+double *wr_test_patch_storage(wr_patch *p, int cap);
+
 /* Exit code of the test program. */
 int wr_test_done(void);
 

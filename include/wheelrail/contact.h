@@ -32,22 +32,54 @@ typedef struct wr_material {
 /* E > 0, -1 < nu < 0.5; WR_EDOM otherwise (fields NaN). */
 wr_status wr_material_init(wr_material *m, double E, double nu);
 
+/* Storage.  A wr_strips or wr_patch holds pointers to arrays of `cap` doubles
+ * in storage that the caller provides and owns: one buffer of
+ * WR_STRIPS_BUFLEN(cap) (WR_PATCH_BUFLEN(cap)) doubles, handed to
+ * wr_strips_init (wr_patch_init), which must outlive the struct and is never
+ * freed by the library.  A producer writing more strips than the capacity
+ * returns WR_ERANGE.  Copying the struct (assignment, memcpy, return by value)
+ * gives a second view of the SAME arrays: use wr_strips_copy / wr_patch_copy
+ * for an independent copy.  Example (a stack buffer for 64 strips, or one
+ * malloc of WR_STRIPS_BUFLEN(cap) * sizeof(double) for large ones):
+ *
+ *   double sbuf[WR_STRIPS_BUFLEN(64)], pbuf[WR_PATCH_BUFLEN(64)];
+ *   wr_strips s;  wr_patch p;
+ *   wr_strips_init(&s, 64, sbuf);  wr_patch_init(&p, 64, pbuf);
+ *
+ * WR_STRIPS_MAX is the capacity of the strips and patches the library owns
+ * itself (a loaded wheelset's contacts, wheelrail/load.h); caller-provided
+ * storage may have any capacity >= 1. */
 #define WR_STRIPS_MAX 512
+#define WR_STRIPS_NARRAYS 7 /* u, h, ax, xc, r, ang, wslope */
+#define WR_PATCH_NARRAYS 4  /* u, xl, xr, pm */
+#define WR_STRIPS_BUFLEN(cap) ((size_t)(cap) * WR_STRIPS_NARRAYS) /* doubles */
+#define WR_PATCH_BUFLEN(cap) ((size_t)(cap) * WR_PATCH_NARRAYS)   /* doubles */
 
 typedef struct wr_strips {
-  int n;        /* number of strips, 1 .. WR_STRIPS_MAX */
+  int cap;      /* capacity of the arrays (wr_strips_init) */
+  int n;        /* number of strips, 1 .. cap */
   double du;    /* strip width (uniform spacing of u) [m] */
   int iref;     /* index of the reference strip (initial contact point) */
-  double u[WR_STRIPS_MAX];  /* lateral coordinate, increasing [m] */
-  double h[WR_STRIPS_MAX];  /* normal gap at x = xc [m]; < 0 is interpenetration */
-  double ax[WR_STRIPS_MAX]; /* longitudinal gap coefficient (half the relative curvature) [1/m] */
-  double xc[WR_STRIPS_MAX]; /* longitudinal position of the strip's minimum gap [m] */
-  double r[WR_STRIPS_MAX];  /* wheel rolling radius at the strip [m] */
-  double ang[WR_STRIPS_MAX]; /* contact angle of the strip's surface [rad] (for resolving forces) */
-  double wslope[WR_STRIPS_MAX]; /* slope d zeta / du of the wheel surface against the patch plane
-                                   (a rigid shift of the wheel by d_u along u changes h by
-                                   -wslope d_u) [-]; 0 where unknown */
+  double *u;    /* lateral coordinate, increasing [m] */
+  double *h;    /* normal gap at x = xc [m]; < 0 is interpenetration */
+  double *ax;   /* longitudinal gap coefficient (half the relative curvature) [1/m] */
+  double *xc;   /* longitudinal position of the strip's minimum gap [m] */
+  double *r;    /* wheel rolling radius at the strip [m] */
+  double *ang;  /* contact angle of the strip's surface [rad] (for resolving forces) */
+  double *wslope; /* slope d zeta / du of the wheel surface against the patch plane
+                     (a rigid shift of the wheel by d_u along u changes h by
+                     -wslope d_u) [-]; 0 where unknown */
 } wr_strips;
+
+/* Point s's arrays into buf (WR_STRIPS_BUFLEN(cap) doubles, caller-owned) and
+ * set n = 0, du = 0, iref = 0.  WR_EINVAL for NULL s or buf, WR_EDOM for
+ * cap < 1 (s then has cap 0 and NULL arrays). */
+wr_status wr_strips_init(wr_strips *s, int cap, double *buf);
+
+/* Deep copy: dst's scalars and the first src->n entries of each array from
+ * src, into dst's own storage.  WR_ERANGE (dst unchanged) when src->n >
+ * dst->cap, WR_EINVAL for NULL.  dst == src is a no-op. */
+wr_status wr_strips_copy(wr_strips *dst, const wr_strips *src);
 
 /* The normal-contact models (src/normal/). */
 typedef enum wr_normal_model {
@@ -81,12 +113,27 @@ typedef struct wr_patch {
   double stiffness; /* d fn / d delta at this state [N/m] (for load-sharing Newton iterations) */
   double u_p0, x_p0; /* position of the maximum pressure [m] */
   double u_c, x_c;   /* centroid of the pressure [m] */
-  int nstrip;
-  double du;
-  double u[WR_STRIPS_MAX];
-  double xl[WR_STRIPS_MAX], xr[WR_STRIPS_MAX];
-  double pm[WR_STRIPS_MAX];
+  int cap;        /* capacity of the strip arrays (wr_patch_init) */
+  int nstrip;     /* strips described, 0 .. cap */
+  double du;      /* strip width [m] */
+  double *u;      /* strip centres [m] */
+  double *xl, *xr; /* strip extent along x [m] */
+  double *pm;     /* strip's pressure maximum [Pa] */
 } wr_patch;
+
+/* Point p's strip arrays into buf (WR_PATCH_BUFLEN(cap) doubles,
+ * caller-owned) and zero every scalar (an empty patch, nstrip = 0).
+ * WR_EINVAL for NULL p or buf, WR_EDOM for cap < 1 (p then has cap 0 and
+ * NULL arrays).  Storage and copies: as for wr_strips above. */
+wr_status wr_patch_init(wr_patch *p, int cap, double *buf);
+
+/* Empty p (every scalar 0, nstrip = 0), keeping its storage.  p not NULL. */
+void wr_patch_clear(wr_patch *p);
+
+/* Deep copy: every scalar and the first src->nstrip strips, into dst's own
+ * storage.  WR_ERANGE (dst unchanged) when src->nstrip > dst->cap,
+ * WR_EINVAL for NULL.  dst == src is a no-op. */
+wr_status wr_patch_copy(wr_patch *dst, const wr_patch *src);
 
 /* Pressure of a patch at (x, u) from its strip description [Pa]. */
 double wr_patch_pressure(const wr_patch *p, double x, double u);

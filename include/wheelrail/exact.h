@@ -199,7 +199,7 @@ wr_status wr_exact_gap_from_strips(const wr_exact *ws, const wr_strips *s, doubl
  * elements of row j, x in [xl, xr], and pm is chosen so that the semi-elliptic
  * strip pressure carries the row's force.  delta is the maximum
  * interpenetration (approach minus the minimum gap); stiffness is the Hertzian
- * estimate 3 fn / (2 delta).  WR_ERANGE when ny > WR_STRIPS_MAX, WR_EINVAL
+ * estimate 3 fn / (2 delta).  WR_ERANGE when ny > out->cap, WR_EINVAL
  * when no normal solution exists in the workspace. */
 wr_status wr_exact_patch(const wr_exact *ws, wr_patch *out);
 

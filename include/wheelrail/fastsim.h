@@ -118,7 +118,7 @@ wr_status wr_fastsim_solve(const wr_fastsim_opts *o, double a, double b, double 
  * the origin.  Friction bound and area come from the strips (patch->fn is not
  * used).  o->ny, o->bound and o->layout are ignored; map->ny must equal
  * patch->nstrip.  Errors as wr_fastsim_solve, and WR_EDOM for a malformed
- * patch (nstrip outside 1..WR_STRIPS_MAX, du <= 0, xl > xr, pm < 0,
+ * patch (nstrip outside 1..patch->cap, du <= 0, xl > xr, pm < 0,
  * non-finite numbers, empty area). */
 wr_status wr_fastsim_strips(const wr_fastsim_opts *o, const wr_patch *patch, const wr_material *m,
                             double mu, const wr_creepage *c, wr_fastsim_map *map,

@@ -212,7 +212,10 @@ wr_status wr_geom_follow(wr_geom *g, const wr_geom_state *ref, double zc, double
  * contact-patch frame of that contact (wheelrail/contact.h): strips of width
  * du [m] across the rail, extending until the gap exceeds h_stop [m], the gap
  * passes a positive local maximum (the next contact's region), or half_width
- * [m] is reached.  Returns WR_OK, WR_EDOM, WR_ERANGE (more than WR_STRIPS_MAX strips). */
+ * [m] is reached; at most out->cap strips (out's storage: wr_strips_init, no
+ * allocation here).  Returns WR_OK, WR_NOCONTACT (n = 0), WR_EDOM, WR_ERANGE
+ * (the strips reach half_width or the capacity out->cap: the strips valid
+ * but perhaps cut; out->cap < 1: n = 0). */
 wr_status wr_geom_strips(const wr_geom *g, const wr_geom_state *st, int side, int k, double du,
                          double h_stop, double half_width, wr_strips *out);
 

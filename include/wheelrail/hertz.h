@@ -108,11 +108,12 @@ wr_status wr_hertz_solve_approach(double A, double B, double delta, double estar
  * theta in (0, pi/2] [rad] (pi/2: circle, m = n = 1).  WR_EDOM (NaN) otherwise. */
 wr_status wr_hertz_mn(double theta, double *m, double *n);
 
-/* Describe a Hertz solution as a wr_patch with nstrip (1 .. WR_STRIPS_MAX)
+/* Describe a Hertz solution as a wr_patch with nstrip (1 .. p->cap)
  * strips of width 2b/nstrip across the ellipse centred at (x0, u0) [m]: strip
  * j at u_j has half length a sqrt(1 - t^2) and pm = p0 sqrt(1 - t^2),
  * t = (u_j - u0)/b.  fn, area, p0 are the exact Hertz values (not the strip
- * sums).  fn == 0 gives an empty patch (nstrip = 0).  WR_EDOM on bad input. */
+ * sums).  fn == 0 gives an empty patch (nstrip = 0).  WR_EDOM on bad input,
+ * WR_ERANGE when nstrip > p->cap (patch NaN). */
 wr_status wr_hertz_fill_patch(const wr_hertz *h, int nstrip, double u0, double x0, wr_patch *p);
 
 #endif

@@ -95,9 +95,13 @@ const wr_geom_state *wr_load_rigid(const wr_load *L);
 const wr_geom_state *wr_load_state(const wr_load *L);
 /* Number of contact points on a side (patches may be empty: fn = 0). */
 int wr_load_count(const wr_load *L, int side);
-/* Patch of contact k on side (in its contact-patch frame); NULL if out of range. */
+/* Patch of contact k on side (in its contact-patch frame); NULL if out of range.
+ * Its arrays are L's own (capacity WR_STRIPS_MAX, allocated by wr_load_alloc),
+ * valid until the next solve or wr_load_free: keep one with wr_patch_copy
+ * into storage of your own, not by copying the struct. */
 const wr_patch *wr_load_patch(const wr_load *L, int side, int k);
-/* The strips the non-Hertzian patch was computed from (NULL for Hertz). */
+/* The strips the non-Hertzian patch was computed from (NULL for Hertz); L's
+ * storage, as for wr_load_patch (wr_strips_copy for a copy of your own). */
 const wr_strips *wr_load_strips(const wr_load *L, int side, int k);
 struct wr_exact;
 /* Exact creep (wheelrail/exact.h) on the patches of the last solve is set up

@@ -8,7 +8,8 @@
  *
  *   wr_normal_options opt;  wr_normal_options_default(&opt);
  *   opt.model = WR_NORMAL_KIK_PIOTROWSKI;
- *   static wr_patch p;                         // ~16 kB: not on a small stack
+ *   double pbuf[WR_PATCH_BUFLEN(128)];         // the patch's storage (the caller's)
+ *   wr_patch p;  wr_patch_init(&p, 128, pbuf); // capacity >= strips.n (and hertz_nstrip)
  *   st = wr_normal_solve(&strips, &mat, &opt, &p);          // approach from the gap
  *   st = wr_normal_solve_force(&strips, &mat, &opt, 10e3, &p, &shift); // fn prescribed
  *
@@ -54,9 +55,10 @@ void wr_normal_options_default(wr_normal_options *opt);
  * when the contact reaches the first or last strip, so that the strips may not
  * cover the whole patch.  Errors (patch NaN): WR_EINVAL (NULL, bad options,
  * unknown model), WR_EUNSUP (multi-Hertz/exact), WR_EDOM (n out of 1 ..
- * WR_STRIPS_MAX, du <= 0, iref out of range, non-finite data, Hertz with n < 3),
+ * s->cap, du <= 0, iref out of range, non-finite data, Hertz with n < 3),
  * WR_ENOTHERTZ (a strip in contact with ax <= 0; Hertz with B <= 0 at iref),
- * WR_ERANGE (Hertz ellipse ratio beyond WR_HERTZ_MAX_LOG_RATIO). */
+ * WR_ERANGE (the patch's capacity out->cap below the strips' n, or for Hertz
+ * below hertz_nstrip; Hertz ellipse ratio beyond WR_HERTZ_MAX_LOG_RATIO). */
 wr_status wr_normal_solve(const wr_strips *s, const wr_material *m, const wr_normal_options *opt,
                           wr_patch *out);
 

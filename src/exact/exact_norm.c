@@ -440,7 +440,7 @@ wr_status wr_exact_grid_for_patch(const wr_patch *p, double dx, double dy, doubl
   *nx = *ny = 0;
   *xc = *yc = 0.0;
   if (!(dx > 0.0) || !(dy > 0.0) || !isfinite(dx) || !isfinite(dy) || !(margin >= 0.0) ||
-      !isfinite(margin) || pad < 0 || p->nstrip < 0 || p->nstrip > WR_STRIPS_MAX ||
+      !isfinite(margin) || pad < 0 || p->nstrip < 0 || p->nstrip > p->cap ||
       !(p->du >= 0.0)) {
     return WR_EDOM;
   }
@@ -924,7 +924,7 @@ wr_status wr_exact_gap_from_strips(const wr_exact *ws, const wr_strips *s, doubl
     return WR_EINVAL;
   }
   size_t n = (size_t)ws->nx * (size_t)ws->ny;
-  int ok = s->n >= 1 && s->n <= WR_STRIPS_MAX && isfinite(s->du) && s->du > 0.0;
+  int ok = s->n >= 1 && s->n <= s->cap && isfinite(s->du) && s->du > 0.0;
   for (int k = 0; ok && k < s->n; ++k) {
     ok = isfinite(s->u[k]) && isfinite(s->h[k]) && isfinite(s->ax[k]) && isfinite(s->xc[k]) &&
          (k == 0 || s->u[k] > s->u[k - 1]);
@@ -982,11 +982,11 @@ wr_status wr_exact_patch(const wr_exact *ws, wr_patch *out) {
   if (ws == NULL || out == NULL) {
     return WR_EINVAL;
   }
-  memset(out, 0, sizeof *out);
+  wr_patch_clear(out);
   if (!ws->have_p) {
     return WR_EINVAL;
   }
-  if (ws->ny > WR_STRIPS_MAX) {
+  if (ws->ny > out->cap) {
     return WR_ERANGE;
   }
   const int nx = ws->nx, ny = ws->ny;

@@ -113,6 +113,9 @@ wr_status wr_geom_strips(const wr_geom *g, const wr_geom_state *st, int side, in
     return WR_EINVAL;
   }
   out->n = 0;
+  if (out->cap < 1) {
+    return WR_ERANGE; /* no storage (wr_strips_init) */
+  }
   if ((side != WR_LEFT && side != WR_RIGHT) || k < 0 || k >= st->n[side] || !(du > 0.0) ||
       !(h_stop > 0.0) || !(half_width > 0.0)) {
     return WR_EDOM;
@@ -131,14 +134,14 @@ wr_status wr_geom_strips(const wr_geom *g, const wr_geom_state *st, int side, in
   sil_point sp0;
   size_t h0 = wr_profile_segment(sd->wheel, c->s_wheel);
   wr_geom_sil_eval(g, sd, &p, c->s_wheel, &h0, &sp0);
-  /* march from the reference point to each side; store in a temporary order */
+  /* march from the reference point to each side, straight into out: the
+   * left march's strips first (outward, reversed at the end), then the right
+   * one's (at most kmax + (kmax + 1) <= cap strips) */
   static const int dirs[2] = {-1, 1};
-  double tu[2][WR_STRIPS_MAX], th[2][WR_STRIPS_MAX], tax[2][WR_STRIPS_MAX], txc[2][WR_STRIPS_MAX],
-      tr[2][WR_STRIPS_MAX], ta[2][WR_STRIPS_MAX], tw[2][WR_STRIPS_MAX];
   int cnt[2] = {0, 0};
   int kmax = (int)floor(half_width / du);
-  if (2 * kmax + 1 > WR_STRIPS_MAX) {
-    kmax = (WR_STRIPS_MAX - 1) / 2;
+  if (2 * kmax + 1 > out->cap) {
+    kmax = (out->cap - 1) / 2;
   }
   int truncated = 0;
   /* each march starts its Newton iterations from the extrapolation of the
@@ -198,43 +201,35 @@ wr_status wr_geom_strips(const wr_geom *g, const wr_geom_state *st, int side, in
       } else if (j > 1) {
         rising = 1;
       }
-      int m = cnt[d]++;
-      tu[d][m] = u;
-      th[d][m] = h;
+      int m = cnt[0] * d + cnt[d]++;
+      out->u[m] = u;
+      out->h[m] = h;
       double pty = sp.y1 / sqrt(sp.y1 * sp.y1 + sp.z1 * sp.z1); /* the unit tangent's y */
-      tax[d][m] = 0.5 * pty / sp.r;
-      txc[d][m] = sp.lead - sp0.lead;
-      tr[d][m] = sp.r;
-      ta[d][m] = ang;
+      out->ax[m] = 0.5 * pty / sp.r;
+      out->xc[m] = sp.lead - sp0.lead;
+      out->r[m] = sp.r;
+      out->ang[m] = ang;
       /* the wheel's slope in the patch frame: (W' . n) / (W' . t), n = (tz, -ty) */
       double wt = sp.dY * ty + sp.dZ * tz, wn = sp.dY * tz - sp.dZ * ty;
-      tw[d][m] = fabs(wt) > 0.0 ? wn / wt : 0.0;
+      out->wslope[m] = fabs(wt) > 0.0 ? wn / wt : 0.0;
       hprev = h;
       if (j == kmax) {
         truncated = 1;
       }
     }
   }
-  int n = 0;
-  for (int m = cnt[0] - 1; m >= 0; --m, ++n) {
-    out->u[n] = tu[0][m];
-    out->h[n] = th[0][m];
-    out->ax[n] = tax[0][m];
-    out->xc[n] = txc[0][m];
-    out->r[n] = tr[0][m];
-    out->ang[n] = ta[0][m];
-    out->wslope[n] = tw[0][m];
+  /* the left march into increasing u */
+  double *const arr[WR_STRIPS_NARRAYS] = {out->u, out->r, out->h, out->ax,
+                                          out->xc, out->ang, out->wslope};
+  for (int a = 0; a < WR_STRIPS_NARRAYS; ++a) {
+    for (int i = 0, m = cnt[0] - 1; i < m; ++i, --m) {
+      double t = arr[a][i];
+      arr[a][i] = arr[a][m];
+      arr[a][m] = t;
+    }
   }
-  out->iref = n;
-  for (int m = 0; m < cnt[1]; ++m, ++n) {
-    out->u[n] = tu[1][m];
-    out->h[n] = th[1][m];
-    out->ax[n] = tax[1][m];
-    out->xc[n] = txc[1][m];
-    out->r[n] = tr[1][m];
-    out->ang[n] = ta[1][m];
-    out->wslope[n] = tw[1][m];
-  }
+  out->iref = cnt[0];
+  int n = cnt[0] + cnt[1];
   if (rt.rolled) {
     for (int m = 0; m < n; ++m) {
       out->ang[m] -= rt.phi;

@@ -397,10 +397,14 @@ wr_status wr_hertz_mn(double theta, double *m, double *n) {
 }
 
 wr_status wr_hertz_fill_patch(const wr_hertz *h, int nstrip, double u0, double x0, wr_patch *p) {
-  if (nstrip < 1 || nstrip > WR_STRIPS_MAX || !isfinite(u0) || !isfinite(x0) || !isfinite(h->fn) ||
-      !isfinite(h->a) || !isfinite(h->b) || !isfinite(h->p0)) {
+  if (nstrip < 1 || !isfinite(u0) || !isfinite(x0) || !isfinite(h->fn) || !isfinite(h->a) ||
+      !isfinite(h->b) || !isfinite(h->p0)) {
     wr_patch_set_nan(p);
     return WR_EDOM;
+  }
+  if (nstrip > p->cap) {
+    wr_patch_set_nan(p);
+    return WR_ERANGE;
   }
   if (h->fn == 0.0) {
     wr_patch_set_empty(p, 0, NULL, 0.0);

@@ -255,6 +255,10 @@ wr_status wr_normal_kik_piotrowski_trusted(const wr_strips *s, double shift, dou
     wr_patch_set_nan(out);
     return WR_EDOM;
   }
+  if (s->n > out->cap) {
+    wr_patch_set_nan(out);
+    return WR_ERANGE;
+  }
   const int n = s->n;
   const double du = s->du;
   int j0;
@@ -267,7 +271,7 @@ wr_status wr_normal_kik_piotrowski_trusted(const wr_strips *s, double shift, dou
     return WR_NOCONTACT;
   }
   const double delta = -gmin, x0 = s->xc[j0];
-  double l[WR_STRIPS_MAX], pm[WR_STRIPS_MAX];
+  double *l = out->xr, *pm = out->pm; /* wr_patch_from_strips' input */
   double I = 0.0, dI = 0.0, S = 0.0, dS = 0.0;
   for (int j = 0; j < n; ++j) {
     double d = eps * delta - (s->h[j] - shift + delta);
@@ -306,7 +310,7 @@ wr_status wr_normal_kik_piotrowski_trusted(const wr_strips *s, double shift, dou
   for (int j = 0; j < n; ++j) {
     pm[j] = C * l[j];
   }
-  wr_patch_from_strips(s, l, pm, out);
+  wr_patch_from_strips(s, out);
   int edge = 0;
   out->b = 0.5 * wr_gap_width(s, shift, -(1.0 - eps) * delta, &edge, NULL);
   out->delta = delta;

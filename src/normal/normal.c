@@ -29,8 +29,7 @@ void wr_normal_options_default(wr_normal_options *opt) {
 
 static wr_status check_options(const wr_normal_options *o) {
   if (!(o->kp_epsilon > 0.0 && o->kp_epsilon <= 1.0) || o->hertz_nstrip < 1 ||
-      o->hertz_nstrip > WR_STRIPS_MAX || !(o->force_rtol > 0.0 && o->force_rtol < 1.0) ||
-      o->max_iter < 1) {
+      !(o->force_rtol > 0.0 && o->force_rtol < 1.0) || o->max_iter < 1) {
     return WR_EINVAL;
   }
   return WR_OK;
@@ -55,10 +54,13 @@ static wr_status hertz_curvatures(const wr_strips *s, double *A, double *B) {
 wr_status wr_normal_hertz(const wr_strips *s, double shift, double estar, int nstrip,
                           wr_hertz_shape *cache, wr_patch *out) {
   wr_status st = wr_strips_check(s);
-  if (st != WR_OK || !isfinite(shift) || !(estar > 0.0) || !isfinite(estar) || nstrip < 1 ||
-      nstrip > WR_STRIPS_MAX) {
+  if (st != WR_OK || !isfinite(shift) || !(estar > 0.0) || !isfinite(estar) || nstrip < 1) {
     wr_patch_set_nan(out);
     return st != WR_OK ? st : WR_EDOM;
+  }
+  if (s->n > out->cap || nstrip > out->cap) {
+    wr_patch_set_nan(out);
+    return WR_ERANGE;
   }
   double A, B;
   if ((st = hertz_curvatures(s, &A, &B)) != WR_OK) {

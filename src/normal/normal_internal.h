@@ -47,7 +47,7 @@ wr_status wr_normal_kik_piotrowski_trusted(const wr_strips *s, double shift, dou
 
 /* ---- strip gap helpers (strips.c) ---- */
 
-/* Validate a gap description: 1 <= n <= WR_STRIPS_MAX, du > 0 finite, 0 <= iref
+/* Validate a gap description: 1 <= n <= cap, du > 0 finite, 0 <= iref
  * < n, u, h, ax, xc finite, u uniformly spaced by du (to 1e-6 du).  WR_EDOM. */
 wr_status wr_strips_check(const wr_strips *s);
 
@@ -64,10 +64,10 @@ void wr_gap_min(const wr_strips *s, double shift, int *j, double *hmin, double *
  * (may be NULL) gets d width / d level = sum over the crossings of 1/|h'|. */
 double wr_gap_width(const wr_strips *s, double shift, double level, int *edge, double *dwidth);
 
-/* Fill the patch from strip half lengths l[j] >= 0 (0 outside) and maxima
- * pm[j] about xc[j]: strips, fn = sum (pi/2) pm l du, area = sum 2 l du,
- * p0 and u_p0 (vertex of the parabola through pm^2 of the largest strip and
+/* Fill the patch from strip half lengths l[j] >= 0 (0 outside), given in
+ * p->xr[j], and maxima pm[j], given in p->pm[j], about xc[j] (s->n <=
+ * p->cap): strips, fn = sum (pi/2) pm l du, area = sum 2 l du, p0 and u_p0 (vertex of the parabola through pm^2 of the largest strip and
  * its neighbours: exact for Hertz), x_p0, centroid, a (half length of the
  * bounding box, the largest l refined like p0).  b, delta, stiffness and
  * elliptic are left to the caller (set 0 here). */
-void wr_patch_from_strips(const wr_strips *s, const double *l, const double *pm, wr_patch *p);
+void wr_patch_from_strips(const wr_strips *s, wr_patch *p);

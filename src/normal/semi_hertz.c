@@ -60,6 +60,10 @@ wr_status wr_normal_semi_hertz_trusted(const wr_strips *s, double shift, double 
     wr_patch_set_nan(out);
     return WR_EDOM;
   }
+  if (s->n > out->cap) {
+    wr_patch_set_nan(out);
+    return WR_ERANGE;
+  }
   const int n = s->n;
   int j0;
   double gmin, u0;
@@ -101,7 +105,7 @@ wr_status wr_normal_semi_hertz_trusted(const wr_strips *s, double shift, double 
     return st;
   }
   const double lu = sh.lambda_u, rlam = sh.lambda_x / sh.lambda_u;
-  double l[WR_STRIPS_MAX], pm[WR_STRIPS_MAX];
+  double *l = out->xr, *pm = out->pm; /* wr_patch_from_strips' input */
   double dsum = 0.0;
   for (int j = 0; j < n; ++j) {
     double d = lu * delta - (s->h[j] - shift + delta);
@@ -119,7 +123,7 @@ wr_status wr_normal_semi_hertz_trusted(const wr_strips *s, double shift, double 
   }
   /* no strip with d > 0: the reduced penetration lies between strips (a patch
    * narrower than one strip): fn = 0, continuous with the onset of contact */
-  wr_patch_from_strips(s, l, pm, out);
+  wr_patch_from_strips(s, out);
   int edge_b = 0;
   out->b = 0.5 * wr_gap_width(s, shift, -(1.0 - lu) * delta, &edge_b, NULL);
   out->delta = delta;

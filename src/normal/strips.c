@@ -12,7 +12,7 @@
 #include "normal/normal_internal.h"
 
 wr_status wr_strips_check(const wr_strips *s) {
-  if (s->n < 1 || s->n > WR_STRIPS_MAX || !(s->du > 0.0) || !isfinite(s->du) || s->iref < 0 ||
+  if (s->n < 1 || s->n > s->cap || !(s->du > 0.0) || !isfinite(s->du) || s->iref < 0 ||
       s->iref >= s->n) {
     return WR_EDOM;
   }
@@ -152,37 +152,32 @@ static double vertex_max(double qm, double q0, double qp, double *t) {
   return q0;
 }
 
-void wr_patch_from_strips(const wr_strips *s, const double *l, const double *pm, wr_patch *p) {
+void wr_patch_from_strips(const wr_strips *s, wr_patch *p) {
   const int n = s->n;
   const double du = s->du;
+  /* on entry the half lengths l[j] in p->xr and the maxima in p->pm (the
+   * patch's own storage as scratch: no arrays on the stack) */
+  const double *l = p->xr, *pm = p->pm;
   double fn = 0.0, area = 0.0, fu = 0.0, fx = 0.0;
   double xmin = INFINITY, xmax = -INFINITY;
   int kp = -1, kl = -1;
-  p->nstrip = n;
-  p->du = du;
   for (int j = 0; j < n; ++j) {
-    p->u[j] = s->u[j];
     if (l[j] > 0.0) {
       double f = 0.5 * WR_PI * pm[j] * l[j] * du;
-      p->xl[j] = s->xc[j] - l[j];
-      p->xr[j] = s->xc[j] + l[j];
-      p->pm[j] = pm[j];
+      double xl = s->xc[j] - l[j], xr = s->xc[j] + l[j];
       fn += f;
       area += 2.0 * l[j] * du;
       fu += f * s->u[j];
       fx += f * s->xc[j];
       /* (finite values: plain comparisons, not the libm calls of fmin/fmax) */
-      xmin = p->xl[j] < xmin ? p->xl[j] : xmin;
-      xmax = p->xr[j] > xmax ? p->xr[j] : xmax;
+      xmin = xl < xmin ? xl : xmin;
+      xmax = xr > xmax ? xr : xmax;
       if (kp < 0 || pm[j] > pm[kp]) {
         kp = j;
       }
       if (kl < 0 || l[j] > l[kl]) {
         kl = j;
       }
-    } else {
-      p->xl[j] = p->xr[j] = s->xc[j];
-      p->pm[j] = 0.0;
     }
   }
   p->fn = fn;
@@ -193,20 +188,35 @@ void wr_patch_from_strips(const wr_strips *s, const double *l, const double *pm,
     p->p0 = p->a = 0.0;
     p->u_p0 = p->u_c = s->u[s->iref];
     p->x_p0 = p->x_c = s->xc[s->iref];
-    return;
+  } else {
+    double t = 0.0;
+    p->p0 = pm[kp];
+    if (kp > 0 && kp < n - 1 && l[kp - 1] > 0.0 && l[kp + 1] > 0.0) {
+      p->p0 =
+          sqrt(vertex_max(pm[kp - 1] * pm[kp - 1], pm[kp] * pm[kp], pm[kp + 1] * pm[kp + 1], &t));
+    }
+    p->u_p0 = s->u[kp] + t * du;
+    p->x_p0 = s->xc[kp];
+    p->u_c = fu / fn;
+    p->x_c = fx / fn;
+    double lmax = l[kl];
+    if (kl > 0 && kl < n - 1 && l[kl - 1] > 0.0 && l[kl + 1] > 0.0) {
+      lmax = sqrt(vertex_max(l[kl - 1] * l[kl - 1], l[kl] * l[kl], l[kl + 1] * l[kl + 1], &t));
+    }
+    p->a = fmax(0.5 * (xmax - xmin), lmax);
   }
-  double t = 0.0;
-  p->p0 = pm[kp];
-  if (kp > 0 && kp < n - 1 && l[kp - 1] > 0.0 && l[kp + 1] > 0.0) {
-    p->p0 = sqrt(vertex_max(pm[kp - 1] * pm[kp - 1], pm[kp] * pm[kp], pm[kp + 1] * pm[kp + 1], &t));
+  /* the strips themselves, l turned into the extent [xl, xr] */
+  p->nstrip = n;
+  p->du = du;
+  for (int j = 0; j < n; ++j) {
+    p->u[j] = s->u[j];
+    double lj = p->xr[j];
+    if (lj > 0.0) {
+      p->xl[j] = s->xc[j] - lj;
+      p->xr[j] = s->xc[j] + lj;
+    } else {
+      p->xl[j] = p->xr[j] = s->xc[j];
+      p->pm[j] = 0.0;
+    }
   }
-  p->u_p0 = s->u[kp] + t * du;
-  p->x_p0 = s->xc[kp];
-  p->u_c = fu / fn;
-  p->x_c = fx / fn;
-  double lmax = l[kl];
-  if (kl > 0 && kl < n - 1 && l[kl - 1] > 0.0 && l[kl + 1] > 0.0) {
-    lmax = sqrt(vertex_max(l[kl - 1] * l[kl - 1], l[kl] * l[kl], l[kl + 1] * l[kl + 1], &t));
-  }
-  p->a = fmax(0.5 * (xmax - xmin), lmax);
 }

@@ -114,9 +114,17 @@ static wr_creeptable *table_new(const wr_creeptable_spec *s) {
   return t;
 }
 
-/* A Hertzian patch a x b with normal force fn, strips filled. */
+/* The patch handed to a source, with its storage (2 kB: on the stack). */
+typedef struct source_patch {
+  wr_patch p;
+  double buf[WR_PATCH_BUFLEN(NSTRIP_SOURCE)];
+} source_patch;
+
+/* A Hertzian patch a x b with normal force fn, strips filled (p's storage
+ * holds NSTRIP_SOURCE strips). */
 static void hertz_patch(double a, double b, double fn, wr_patch *p) {
-  memset(p, 0, sizeof *p);
+  p->delta = p->stiffness = 0.0;
+  p->u_p0 = p->x_p0 = p->u_c = p->x_c = 0.0;
   p->fn = fn;
   p->a = a;
   p->b = b;
@@ -226,10 +234,10 @@ wr_status wr_creeptable_build(const wr_creeptable_spec *spec, wr_creep_source sr
     return wr_error_set(err, WR_EDOM, NULL, 0, "creep table spec: %s", why);
   }
   wr_creeptable *t = table_new(spec);
-  wr_patch *patch = malloc(sizeof *patch);
-  if (t == NULL || patch == NULL) {
-    wr_creeptable_free(t);
-    free(patch);
+  source_patch sp;
+  wr_patch *patch = &sp.p;
+  wr_patch_init(patch, NSTRIP_SOURCE, sp.buf);
+  if (t == NULL) {
     return wr_error_set(err, WR_ENOMEM, NULL, 0, "creep table: out of memory");
   }
   const wr_creeptable_spec *s = &t->spec;
@@ -246,7 +254,6 @@ wr_status wr_creeptable_build(const wr_creeptable_spec *spec, wr_creep_source sr
           wr_status st = sample(src, user, ratio, s->nu, cn, f, patch);
           if (st != WR_OK) {
             wr_creeptable_free(t);
-            free(patch);
             return wr_error_set(err, st, NULL, 0,
                                 "creep table: source failed (%s) at a/b %g, r %g, alpha %g, "
                                 "beta %g",
@@ -259,7 +266,6 @@ wr_status wr_creeptable_build(const wr_creeptable_spec *spec, wr_creep_source sr
       }
     }
   }
-  free(patch);
   *out = t;
   return WR_OK;
 }
@@ -386,10 +392,9 @@ wr_status wr_creeptable_check(const wr_creeptable *t, wr_creep_source src, void 
     return WR_EDOM;
   }
   const wr_creeptable_spec *s = &t->spec;
-  wr_patch *patch = malloc(sizeof *patch);
-  if (patch == NULL) {
-    return WR_ENOMEM;
-  }
+  source_patch sp;
+  wr_patch *patch = &sp.p;
+  wr_patch_init(patch, NSTRIP_SOURCE, sp.buf);
   wr_material m;
   wr_material_init(&m, REF_E, s->nu);
   uint64_t x = (uint64_t)seed * 2654435761ULL + 12345u;
@@ -402,21 +407,18 @@ wr_status wr_creeptable_check(const wr_creeptable *t, wr_creep_source src, void 
     coords_to_creep(s, r, al, be, cn, &rr);
     wr_status st = sample(src, user, ratio, s->nu, cn, fref, patch);
     if (st != WR_OK) {
-      free(patch);
       return st;
     }
     double sq = sqrt(ratio), a = REF_SIZE * sq, b = REF_SIZE / sq;
     norm nr;
     st = make_norm(a, b, REF_FN, &m, REF_MU, &nr);
     if (st != WR_OK) {
-      free(patch);
       return st;
     }
     wr_creepage c = {nr.kx * cn[0], nr.ke * cn[1], nr.ks * cn[2], 1.0};
     wr_creep_force f;
     st = wr_creeptable_eval(t, a, b, REF_FN, &m, REF_MU, &c, &f);
     if (st != WR_OK) {
-      free(patch);
       return st;
     }
     double ef = hypot(f.fx / nr.fm - fref[0], f.fy / nr.fm - fref[1]);
@@ -434,7 +436,6 @@ wr_status wr_creeptable_check(const wr_creeptable *t, wr_creep_source src, void 
       out->max_m = em;
     }
   }
-  free(patch);
   out->npts = npts;
   out->rms_f = sqrt(sf / npts);
   out->rms_m = sqrt(sm / npts);

@@ -360,7 +360,7 @@ wr_status wr_fastsim_solve(const wr_fastsim_opts *o, double a, double b, double 
 }
 
 static int patch_ok(const wr_patch *p) {
-  if (p->nstrip < 1 || p->nstrip > WR_STRIPS_MAX || !(p->du > 0.0) || !isfinite(p->du)) {
+  if (p->nstrip < 1 || p->nstrip > p->cap || !(p->du > 0.0) || !isfinite(p->du)) {
     return 0;
   }
   for (int j = 0; j < p->nstrip; ++j) {

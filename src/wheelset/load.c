@@ -72,6 +72,30 @@ void wr_load_options_default(wr_load_options *o) {
   o->equal_wheel_loads = 0;
 }
 
+/* The slots' patches and strips, and the blend patches, over one zeroed
+ * buffer of WR_STRIPS_MAX strips each (set up once: solves do not allocate). */
+static wr_status slots_storage(wr_load *L) {
+  const size_t np = WR_PATCH_BUFLEN(WR_STRIPS_MAX), ns = WR_STRIPS_BUFLEN(WR_STRIPS_MAX);
+  const size_t nslot = 2 * WR_GEOM_MAX_CONTACTS;
+  L->store = calloc(nslot * (np + 2 * ns) + WR_GEOM_MAX_CONTACTS * np, sizeof *L->store);
+  if (L->store == NULL) {
+    return WR_ENOMEM;
+  }
+  double *b = L->store;
+  for (int k = 0; k < 2; ++k) {
+    for (int j = 0; j < WR_GEOM_MAX_CONTACTS; ++j, b += np + 2 * ns) {
+      wr_load_slot *sl = &L->slot[k][j];
+      wr_patch_init(&sl->patch, WR_STRIPS_MAX, b);
+      wr_strips_init(&sl->strips, WR_STRIPS_MAX, b + np);
+      wr_strips_init(&sl->strips0, WR_STRIPS_MAX, b + np + ns);
+    }
+  }
+  for (int j = 0; j < WR_GEOM_MAX_CONTACTS; ++j, b += np) {
+    wr_patch_init(&L->blend[j], WR_STRIPS_MAX, b);
+  }
+  return WR_OK;
+}
+
 wr_status wr_load_alloc(wr_geom *g, const wr_material *m, const wr_load_options *o, wr_load **out) {
   *out = NULL;
   if (g == NULL || m == NULL) {
@@ -112,6 +136,10 @@ wr_status wr_load_alloc(wr_geom *g, const wr_material *m, const wr_load_options 
   L->nopt.kp_epsilon = o->kp_epsilon;
   L->nopt.hertz_nstrip = o->hertz_nstrip;
   L->stop_factor = WR_LOAD_STOP_FACTOR;
+  if (slots_storage(L) != WR_OK) {
+    wr_load_free(L);
+    return WR_ENOMEM;
+  }
   for (int k = 0; k < 2; ++k) {
     for (int j = 0; j < WR_GEOM_MAX_CONTACTS; ++j) {
       wr_hertz_shape_invalidate(&L->slot[k][j].cache);
@@ -132,6 +160,7 @@ void wr_load_free(wr_load *L) {
     }
   }
   free(L->gap);
+  free(L->store);
   free(L);
 }
 

@@ -18,9 +18,7 @@
 #include "wheelset/load_internal.h"
 
 void wr_load_empty_patch(wr_patch *p) {
-  memset(p, 0, offsetof(wr_patch, u));
-  p->a = p->b = p->p0 = p->area = p->fn = p->delta = 0.0;
-  p->nstrip = 0;
+  wr_patch_clear(p);
 }
 
 /* Hertz curvature coefficients at a contact point. */
@@ -136,9 +134,9 @@ static wr_status reference_strips(wr_load *L, int k, int j) {
   }
   wr_status st = wr_geom_strips(L->g, s, k, j, du, stop, L->opt.strip_half_width, sp);
   for (int wider = 0; st == WR_ERANGE && wider < WR_LOAD_STRIP_COARSENINGS &&
-                      2.0 * floor(L->opt.strip_half_width / du) + 1.0 > WR_STRIPS_MAX;
+                      2.0 * floor(L->opt.strip_half_width / du) + 1.0 > sp->cap;
        ++wider) {
-    /* more than WR_STRIPS_MAX strips would be needed: coarser strips
+    /* more than the capacity's strips would be needed: coarser strips
      * rather than a patch cut at the last one */
     du *= WR_LOAD_STRIP_COARSEN;
     st = wr_geom_strips(L->g, s, k, j, du, stop, L->opt.strip_half_width, sp);
@@ -216,7 +214,7 @@ wr_status wr_load_reference(wr_load *L, const wr_load_stage *sg, const double q[
 static void move_strips(wr_load *L, int k, int j, const double q[2], wr_strips *sp) {
   const wr_contact_point *c = &L->trial.c[k][j];
   const wr_strips *s0 = &L->slot[k][j].strips0;
-  /* copy the used part only (the arrays are WR_STRIPS_MAX long); all but the
+  /* copy the used part only (the arrays hold WR_STRIPS_MAX); all but the
    * gaps are the sampled strips' and stay from the last move of the same
    * sampling */
   size_t nb = (size_t)s0->n * sizeof(double);

@@ -29,7 +29,7 @@ static wr_status exact_grid(wr_load *L, int k, int j, const wr_patch *ap) {
   if (st != WR_OK) {
     return st;
   }
-  if (ny > WR_STRIPS_MAX) {
+  if (ny > L->slot[k][j].patch.cap) {
     return WR_ERANGE;
   }
   if (x->ws == NULL) {

@@ -131,7 +131,9 @@ typedef struct wr_load_exact_slot {
   wr_status prep;      /* wr_load_exact_prepare's status of the contact */
 } wr_load_exact_slot;
 
-/* Everything the solve keeps about one contact. */
+/* Everything the solve keeps about one contact.  Its patch and strips hold
+ * WR_STRIPS_MAX strips each, in the handle's storage (wr_load.store, set up by
+ * wr_load_alloc; a copy of a slot would share it). */
 typedef struct wr_load_slot {
   wr_patch patch;
   wr_strips strips;        /* the strips moved to the pose of the patch */
@@ -179,6 +181,9 @@ struct wr_load {
   double *gap;
   size_t gapcap;
   unsigned long prep_id;
+  /* wr_load_solve_wheels: the other side of a contact jump's patches */
+  wr_patch blend[WR_GEOM_MAX_CONTACTS];
+  double *store; /* the strip arrays of every slot and of blend (wr_load_alloc) */
 };
 
 /* Residuals and Jacobian of the equilibrium at a pose. */

@@ -214,7 +214,7 @@ static wr_status blend_jump(wr_load *L, const wr_load_stage *sg, int k, const do
   for (int j = 0; j < L->trial.n[k]; ++j) {
     if (L->slot[k][j].patch.fn > 0.0 && *nl < WR_GEOM_MAX_CONTACTS) {
       cl[*nl] = L->trial.c[k][j];
-      pl[*nl] = L->slot[k][j].patch;
+      (void)wr_patch_copy(&pl[*nl], &L->slot[k][j].patch); /* same capacity */
       sl[(*nl)++] = L->slot[k][j].pst;
     }
   }
@@ -248,7 +248,7 @@ wr_status wr_load_solve_wheels(wr_load *L, const wr_load_stage *sg) {
   }
   int k = jump[0] ? 0 : 1;
   wr_contact_point cl[WR_GEOM_MAX_CONTACTS];
-  wr_patch pl[WR_GEOM_MAX_CONTACTS];
+  wr_patch *pl = L->blend; /* the handle's (allocated with it) */
   wr_status sl[WR_GEOM_MAX_CONTACTS];
   int nl = 0;
   if (jump[k]) {
@@ -271,7 +271,7 @@ wr_status wr_load_solve_wheels(wr_load *L, const wr_load_stage *sg) {
   for (int i = 0; i < nl; ++i) {
     int j = L->state.n[k]++;
     L->state.c[k][j] = cl[i];
-    L->slot[k][j].patch = pl[i];
+    (void)wr_patch_copy(&L->slot[k][j].patch, &pl[i]); /* same capacity */
     L->slot[k][j].pst = sl[i];
     e.R[0] += pl[i].fn * cl[i].nz;
     e.R[1] += pl[i].fn * (k == WR_LEFT ? cl[i].nz : -cl[i].nz);

@@ -298,7 +298,9 @@ static void test_hertz(void) {
   CHECK("same contact area", r2.ncontact == r.ncontact);
 
   /* 9. gap from strips (rows of the grid) and the patch summary */
-  wr_strips *s = calloc(1, sizeof *s);
+  wr_strips s_; /* heap storage of our own */
+  double *s_store = wr_test_strips_storage(&s_, WR_STRIPS_MAX);
+  wr_strips *s = &s_;
   s->n = ny;
   s->du = dy;
   s->iref = ny / 2;
@@ -337,7 +339,9 @@ static void test_hertz(void) {
   CHECK_NEAR("gap from coarser strips, inside the strips: interpolation error <= B du^2/4", dmax,
              0.0, B_H * s->du * s->du / 4 * 1.0001);
   CHECK("rows beyond the strips are excluded (+inf)", ninf == 0 || ninf % nx == 0);
-  wr_patch *pa = calloc(1, sizeof *pa);
+  wr_patch pa_;
+  double *pa_store = wr_test_patch_storage(&pa_, WR_STRIPS_MAX);
+  wr_patch *pa = &pa_;
   CHECK_STATUS("patch summary", wr_exact_patch(ws, pa), WR_OK);
   CHECK_REL("patch fn = solved fn", pa->fn, r2.fn, 1e-12);
   CHECK("patch strips = grid rows", pa->nstrip == ny && pa->du == dy);
@@ -351,8 +355,8 @@ static void test_hertz(void) {
     fs += pa->pm[j] * HR_PI * 0.5 * (pa->xr[j] - pa->xl[j]) * 0.5 * pa->du;
   }
   CHECK_REL("patch strips carry the force", fs, r2.fn, 1e-12);
-  free(pa);
-  free(s);
+  free(pa_store);
+  free(s_store);
   free(h2);
   free(pf);
   free(h);
@@ -519,7 +523,10 @@ static void test_errors(void) {
     h[i] = 1e-4 * (i % 8 - 3.5) * (i % 8 - 3.5) + 1e-4 * (i / 8 - 3.5) * (i / 8 - 3.5);
   }
   wr_exact_normal r;
+  enum { CAP = 8 }; /* the error paths' strips and patch: storage on the stack */
+  double pab[WR_PATCH_BUFLEN(CAP)], sb[WR_STRIPS_BUFLEN(CAP)];
   wr_patch pa;
+  wr_patch_init(&pa, CAP, pab);
   CHECK_STATUS("patch before any solve: EINVAL", wr_exact_patch(ws, &pa), WR_EINVAL);
   CHECK_STATUS("solve fn < 0: EDOM", wr_exact_normal_solve(ws, h, WR_EXACT_FORCE, -1.0, NULL, &r),
                WR_EDOM);
@@ -547,7 +554,9 @@ static void test_errors(void) {
   double pbad[64] = {0};
   pbad[3] = -1.0;
   CHECK_STATUS("set_pressure negative: EDOM", wr_exact_set_pressure(ws, pbad), WR_EDOM);
-  wr_strips *s = calloc(1, sizeof *s);
+  wr_strips s_;
+  wr_strips_init(&s_, CAP, sb);
+  wr_strips *s = &s_;
   s->n = 0;
   CHECK_STATUS("gap from 0 strips: EDOM", wr_exact_gap_from_strips(ws, s, h), WR_EDOM);
   s->n = 2;
@@ -555,13 +564,17 @@ static void test_errors(void) {
   s->u[0] = 1e-3;
   s->u[1] = 0.0;
   CHECK_STATUS("gap from non-increasing strips: EDOM", wr_exact_gap_from_strips(ws, s, h), WR_EDOM);
-  free(s);
+  s->u[1] = 2e-3;
+  s->n = CAP + 1;
+  CHECK_STATUS("gap from more strips than their capacity: EDOM",
+               wr_exact_gap_from_strips(ws, s, h), WR_EDOM);
   wr_exact_free(ws);
-  wr_exact_alloc(2, WR_STRIPS_MAX + 1, 1e-3, 1e-4, &mat, WR_EXACT_ESTIMATE, &ws);
-  double *hh = calloc(2 * (WR_STRIPS_MAX + 1), sizeof *hh);
+  wr_exact_alloc(2, CAP + 1, 1e-3, 1e-4, &mat, WR_EXACT_ESTIMATE, &ws);
+  double *hh = calloc(2 * (CAP + 1), sizeof *hh);
   wr_exact_normal_solve(ws, hh, WR_EXACT_FORCE, 1e3, NULL, &r);
-  CHECK_STATUS("patch with more rows than WR_STRIPS_MAX: ERANGE", wr_exact_patch(ws, &pa),
+  CHECK_STATUS("patch with more rows than the patch's capacity: ERANGE", wr_exact_patch(ws, &pa),
                WR_ERANGE);
+  CHECK("... the patch keeps its storage", pa.cap == CAP && pa.u == pab && pa.nstrip == 0);
   free(hh);
   wr_exact_free(ws);
 }
@@ -572,7 +585,9 @@ static void test_grid_for_patch(void) {
   wr_hertz hz;
   CHECK_STATUS("Hertz patch", wr_hertz_solve(A_H, B_H, N_H, mat.estar, &hz), WR_OK);
   const double x0 = 0.7e-3, u0 = -1.3e-3, dx = 0.4e-3, dy = 0.5e-3;
-  wr_patch *pa = calloc(1, sizeof *pa);
+  wr_patch pa_;
+  double *pa_store = wr_test_patch_storage(&pa_, 64);
+  wr_patch *pa = &pa_;
   CHECK_STATUS("Hertz patch strips", wr_hertz_fill_patch(&hz, 64, u0, x0, pa), WR_OK);
   int nx, ny;
   double xc, yc;
@@ -646,7 +661,7 @@ static void test_grid_for_patch(void) {
   }
   CHECK_STATUS("grid for an empty patch: NOCONTACT",
                wr_exact_grid_for_patch(pa, dx, dy, 0.1, 2, &nx, &ny, &xc, &yc), WR_NOCONTACT);
-  free(pa);
+  free(pa_store);
 }
 
 /* ---- 12. re-gridding a workspace (wr_exact_resize) ---- */
@@ -703,12 +718,14 @@ static void test_resize(void) {
     wr_exact_free(fresh);
   }
   (void)fa;
-  wr_patch *pa = calloc(1, sizeof *pa);
+  wr_patch pa_;
+  double *pa_store = wr_test_patch_storage(&pa_, WR_STRIPS_MAX);
+  wr_patch *pa = &pa_;
   CHECK_STATUS("resize to the same size is a no-op", wr_exact_resize(ws, sz[2][0], sz[2][1]),
                WR_OK);
   CHECK_STATUS("... and keeps the solution (patch summary available)", wr_exact_patch(ws, pa),
                WR_OK);
-  free(pa);
+  free(pa_store);
   CHECK_STATUS("resize to 0 elements: EDOM", wr_exact_resize(ws, 0, 10), WR_EDOM);
   CHECK_STATUS("resize to 5000 elements: EDOM", wr_exact_resize(ws, 10, 5000), WR_EDOM);
   CHECK_STATUS("resize NULL: EINVAL", wr_exact_resize(NULL, 10, 10), WR_EINVAL);

@@ -14,6 +14,7 @@
  * S1002 / UIC60-MB generated, benchmark placement, max_gap 1 mm. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "testutil.h"
@@ -283,6 +284,9 @@ static int rotation_poses(const wr_geom *gn, const wr_geom *gr, double rot, wr_r
 
 /* (5) rolled rails == a geometry allocated with the rail profiles rotated */
 static void roll_vs_rotation(void) {
+  wr_strips sa_, sb_; /* heap storage of our own, WR_STRIPS_MAX strips */
+  double *sab = wr_test_strips_storage(&sa_, WR_STRIPS_MAX);
+  double *sbb = wr_test_strips_storage(&sb_, WR_STRIPS_MAX);
   const double rot = 20.0e-3;
   wr_track_params tr;
   wr_track_params_default(&tr);
@@ -294,6 +298,8 @@ static void roll_vs_rotation(void) {
       !CHECK_STATUS("set the rails", wr_geom_set_rails(gn, p), WR_OK)) {
     wr_geom_free(gr);
     wr_geom_free(gn);
+    free(sab);
+    free(sbb);
     return;
   }
   printf("     rail poses: right y %.6f mm z %.6f mm roll %.3f mrad\n", p[1].y * 1e3, p[1].z * 1e3,
@@ -311,7 +317,6 @@ static void roll_vs_rotation(void) {
     /* the rail points in their local systems differ by the placement; on the track they agree */
     worst_c = fmax(worst_c, contacts_diff(&a, &b, dy, dz, da, CD_PRIMARY | CD_NO_RAIL_LOCAL));
     for (int k = 0; k < 2; ++k) {
-      static wr_strips sa_, sb_;
       if (wr_geom_strips(gn, &a, k, 0, 0.1e-3, 1e-4, 0.03, &sa_) == WR_OK &&
           wr_geom_strips(gr, &b, k, 0, 0.1e-3, 1e-4, 0.03, &sb_) == WR_OK) {
         int n = sa_.n < sb_.n ? sa_.n : sb_.n;
@@ -337,6 +342,8 @@ static void roll_vs_rotation(void) {
              1e-9);
   wr_geom_free(gr);
   wr_geom_free(gn);
+  free(sab);
+  free(sbb);
 }
 
 /* (6) mirror symmetry: rails and wheelset mirrored swap the sides */
@@ -413,12 +420,31 @@ static void state_rails(void) {
   }
   wr_geom_state st, fo;
   wr_geom_solve(g, 3e-3, -2e-3, &st);
-  static wr_strips s1, s2;
+  wr_strips s1, s2, s3; /* heap storage of our own */
+  double *b1 = wr_test_strips_storage(&s1, WR_STRIPS_MAX);
+  double *b2 = wr_test_strips_storage(&s2, WR_STRIPS_MAX);
+  enum { SMALL = 21 };
+  double b3[WR_STRIPS_BUFLEN(SMALL)]; /* or on the stack: a small capacity */
+  wr_strips_init(&s3, SMALL, b3);
   wr_status a1 = wr_geom_strips(g, &st, WR_RIGHT, 0, 0.1e-3, 1e-4, 0.03, &s1);
+  wr_status a3 = wr_geom_strips(g, &st, WR_RIGHT, 0, 0.1e-3, 1e-4, 0.03, &s3);
   wr_geom_set_rails(g, NULL);
   wr_status a2 = wr_geom_strips(g, &st, WR_RIGHT, 0, 0.1e-3, 1e-4, 0.03, &s2);
   CHECK("strips: the state's rails after the rails were reset",
         a1 == a2 && s1.n == s2.n && memcmp(s1.h, s2.h, (size_t)s1.n * sizeof s1.h[0]) == 0);
+  /* capacity 21: the march stops 10 strips either side of the reference
+   * (WR_ERANGE), each strip the same as with room for 512 */
+  int same = a3 == WR_ERANGE && s3.n == SMALL && s3.iref == SMALL / 2 && s1.iref >= SMALL / 2 &&
+             s1.n - s1.iref > SMALL / 2;
+  for (int m = 0; same && m < s3.n; ++m) {
+    int m1 = m - s3.iref + s1.iref;
+    same = s3.u[m] == s1.u[m1] && s3.h[m] == s1.h[m1] && s3.ax[m] == s1.ax[m1] &&
+           s3.xc[m] == s1.xc[m1] && s3.r[m] == s1.r[m1] && s3.ang[m] == s1.ang[m1] &&
+           s3.wslope[m] == s1.wslope[m1];
+  }
+  CHECK("strips at capacity 21: WR_ERANGE, the middle 21 of the strips of capacity 512", same);
+  free(b1);
+  free(b2);
   wr_geom_follow(g, &st, st.zc, st.roll, &fo);
   double d = 0.0;
   for (int k = 0; k < 2; ++k) {
@@ -448,13 +474,19 @@ static void errors(void) {
   CHECK("after WR_EDOM the rails are as they were", cur[0].y == 1e-3 && cur[1].z == 0.0);
   CHECK_STATUS("set rails on NULL -> WR_EINVAL", wr_geom_set_rails(NULL, ok), WR_EINVAL);
   wr_geom_state st;
-  static wr_strips sp;
+  double spb[WR_STRIPS_BUFLEN(8)];
+  wr_strips sp, none = {0}; /* none: no storage */
+  wr_strips_init(&sp, 8, spb);
   CHECK_STATUS("solve NULL geometry -> WR_EINVAL", wr_geom_solve(NULL, 0.0, 0.0, &st), WR_EINVAL);
   CHECK_STATUS("solve NULL state -> WR_EINVAL", wr_geom_solve(g, 0.0, 0.0, NULL), WR_EINVAL);
   CHECK_STATUS("at_pose NULL -> WR_EINVAL", wr_geom_at_pose(NULL, 0, 0, 0, 0, 0, &st), WR_EINVAL);
   CHECK_STATUS("follow NULL -> WR_EINVAL", wr_geom_follow(g, NULL, 0.0, 0.0, &st), WR_EINVAL);
   CHECK_STATUS("strips NULL -> WR_EINVAL", wr_geom_strips(g, NULL, 0, 0, 1e-4, 1e-4, 0.03, &sp),
                WR_EINVAL);
+  wr_geom_solve(g, 0.0, 0.0, &st);
+  CHECK_STATUS("strips without storage (capacity 0) -> WR_ERANGE, n = 0",
+               wr_geom_strips(g, &st, WR_RIGHT, 0, 1e-4, 1e-4, 0.03, &none), WR_ERANGE);
+  CHECK("... n = 0", none.n == 0);
   wr_geom *out;
   wr_error err;
   CHECK_STATUS("alloc with NULL out -> WR_EINVAL",

@@ -44,7 +44,8 @@ static inline double gap_B_for_ratio(double A, double ab) {
 
 /* Mirror a gap u -> -u (strip order reversed, u negated, xc kept). */
 static inline void gap_mirror(const wr_strips *s, wr_strips *m) {
-  *m = *s;
+  m->n = s->n; /* (m has storage of its own: not *m = *s, which would share s's) */
+  m->du = s->du;
   for (int j = 0; j < s->n; ++j) {
     int k = s->n - 1 - j;
     m->u[j] = -s->u[k];
@@ -53,6 +54,7 @@ static inline void gap_mirror(const wr_strips *s, wr_strips *m) {
     m->xc[j] = s->xc[k];
     m->r[j] = s->r[k];
     m->ang[j] = -s->ang[k];
+    m->wslope[j] = s->wslope[j];
   }
   m->iref = s->n - 1 - s->iref;
 }

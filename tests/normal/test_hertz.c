@@ -270,7 +270,9 @@ int main(void) {
   /* --- error codes --- */
   {
     double m, n;
+    double pb[WR_PATCH_BUFLEN(4)]; /* a patch of 4 strips on the caller's storage */
     wr_patch p;
+    wr_patch_init(&p, 4, pb);
     CHECK_STATUS("A = 0 -> WR_ENOTHERTZ", wr_hertz_solve(0.0, 1.0, 1e3, mat.estar, &h),
                  WR_ENOTHERTZ);
     CHECK("... outputs NaN", isnan(h.a) && isnan(h.p0) && isnan(h.delta));
@@ -291,11 +293,18 @@ int main(void) {
     wr_hertz_solve(1.0, 2.0, 1e4, mat.estar, &h);
     CHECK_STATUS("fill_patch nstrip = 0 -> WR_EDOM", wr_hertz_fill_patch(&h, 0, 0, 0, &p), WR_EDOM);
     CHECK("... patch NaN", isnan(p.fn));
+    CHECK_STATUS("fill_patch nstrip > capacity 4 -> WR_ERANGE",
+                 wr_hertz_fill_patch(&h, 5, 0, 0, &p), WR_ERANGE);
+    CHECK("... patch NaN, no strips", isnan(p.fn) && p.nstrip == 0);
+    CHECK_STATUS("fill_patch nstrip = capacity 4 -> WR_OK", wr_hertz_fill_patch(&h, 4, 0, 0, &p),
+                 WR_OK);
   }
 
   /* --- the strip description of a Hertz patch --- */
   {
-    static wr_patch p;
+    double pb[WR_PATCH_BUFLEN(200)]; /* the caller's storage (6.4 kB) */
+    wr_patch p;
+    wr_patch_init(&p, 200, pb);
     wr_hertz_solve(0.8, 0.2814, 106.7e3, mat.estar, &h);
     CHECK_STATUS("fill_patch 200 strips", wr_hertz_fill_patch(&h, 200, 1e-3, -2e-3, &p), WR_OK);
     double f = 0.0, ar = 0.0;

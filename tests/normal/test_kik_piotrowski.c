@@ -16,6 +16,7 @@
  *    mirror symmetry, a non-Hertzian (quartic) gap, status codes. */
 #include <gsl/gsl_integration.h>
 #include <math.h>
+#include <stdlib.h>
 #include <stdio.h>
 
 #include "gaps.h"
@@ -23,8 +24,6 @@
 #include "wheelrail/hertz.h"
 #include "wheelrail/normal.h"
 
-static wr_strips s, s2;
-static wr_patch p, q;
 
 typedef struct {
   double l, X, v;
@@ -92,6 +91,13 @@ static void max_point(const wr_strips *g, double *x0, double *u0) {
 }
 
 int main(void) {
+  /* the strips and patches, with heap storage of their own */
+  wr_strips s, s2;
+  wr_patch p, q;
+  double *store[] = {wr_test_strips_storage(&s, WR_STRIPS_MAX),
+                     wr_test_strips_storage(&s2, WR_STRIPS_MAX),
+                     wr_test_patch_storage(&p, WR_STRIPS_MAX),
+                     wr_test_patch_storage(&q, WR_STRIPS_MAX)};
   wr_material mat;
   wr_material_init(&mat, 2.1e11, 0.28);
   const double A = 0.5 / 0.46, delta = 1e-4;
@@ -297,6 +303,9 @@ int main(void) {
     s.iref = 51;
     CHECK_STATUS("iref out of range -> WR_EDOM",
                  wr_normal_kik_piotrowski(&s, 0.0, mat.estar, 0.55, &p), WR_EDOM);
+  }
+  for (size_t i = 0; i < sizeof store / sizeof store[0]; ++i) {
+    free(store[i]);
   }
   return wr_test_done();
 }

@@ -12,6 +12,7 @@
  *  - equivalent ellipse definition; every status code of the entry points. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "gaps.h"
@@ -19,8 +20,6 @@
 #include "wheelrail/hertz.h"
 #include "wheelrail/normal.h"
 
-static wr_strips s;
-static wr_patch p, q;
 
 /* lateral gap between a rail arc of radius Rr and a wheel arc of radius Rw > Rr
  * (conformal, flange-root-like), exact circles: h = Rw - sqrt(Rw^2 - u^2) -
@@ -41,7 +40,86 @@ static void gap_conformal(wr_strips *g, int n, double du, double delta, double R
   }
 }
 
+/* The storage of strips and patches (wheelrail/contact.h): init, deep copy,
+ * clear, and their error paths. */
+static void storage(void) {
+  enum { CAP = 6 };
+  double sb[WR_STRIPS_BUFLEN(CAP)], sb2[WR_STRIPS_BUFLEN(CAP)], pb[WR_PATCH_BUFLEN(CAP)],
+      pb2[WR_PATCH_BUFLEN(CAP)], small[WR_PATCH_BUFLEN(2)];
+  wr_strips a, b;
+  wr_patch p, q, r;
+  CHECK_STATUS("strips init", wr_strips_init(&a, CAP, sb), WR_OK);
+  CHECK("... arrays laid out in the buffer, n = 0",
+        a.cap == CAP && a.n == 0 && a.u == sb && a.wslope == sb + 6 * CAP);
+  CHECK_STATUS("strips init NULL buffer -> WR_EINVAL", wr_strips_init(&b, CAP, NULL), WR_EINVAL);
+  CHECK_STATUS("strips init NULL -> WR_EINVAL", wr_strips_init(NULL, CAP, sb2), WR_EINVAL);
+  CHECK_STATUS("strips init cap 0 -> WR_EDOM", wr_strips_init(&b, 0, sb2), WR_EDOM);
+  CHECK("... no storage", b.cap == 0 && b.u == NULL);
+  wr_strips_init(&b, CAP, sb2);
+  gap_poly(&a, CAP, 1e-3, 0.0, 1e-4, 1.0, 2.0, 0.0);
+  for (int j = 0; j < CAP; ++j) {
+    a.wslope[j] = 0.1 * j;
+  }
+  CHECK_STATUS("strips copy", wr_strips_copy(&b, &a), WR_OK);
+  int same = b.n == a.n && b.du == a.du && b.iref == a.iref && b.u != a.u;
+  for (int j = 0; j < CAP; ++j) {
+    same = same && b.u[j] == a.u[j] && b.h[j] == a.h[j] && b.ax[j] == a.ax[j] &&
+           b.xc[j] == a.xc[j] && b.r[j] == a.r[j] && b.ang[j] == a.ang[j] &&
+           b.wslope[j] == a.wslope[j];
+  }
+  b.h[0] = 1.0;
+  CHECK("... deep: every field equal, own arrays (a change to the copy stays there)",
+        same && a.h[0] != 1.0);
+  CHECK_STATUS("strips copy onto itself", wr_strips_copy(&a, &a), WR_OK);
+  CHECK_STATUS("strips copy NULL -> WR_EINVAL", wr_strips_copy(&b, NULL), WR_EINVAL);
+  wr_strips c;
+  wr_strips_init(&c, 2, small);
+  CHECK_STATUS("strips copy into a smaller capacity -> WR_ERANGE", wr_strips_copy(&c, &a),
+               WR_ERANGE);
+  CHECK("... destination unchanged", c.n == 0);
+
+  CHECK_STATUS("patch init", wr_patch_init(&p, CAP, pb), WR_OK);
+  CHECK("... empty patch", p.cap == CAP && p.nstrip == 0 && p.fn == 0.0 && p.pm == pb + 3 * CAP);
+  CHECK_STATUS("patch init NULL buffer -> WR_EINVAL", wr_patch_init(&q, CAP, NULL), WR_EINVAL);
+  CHECK_STATUS("patch init NULL -> WR_EINVAL", wr_patch_init(NULL, CAP, pb2), WR_EINVAL);
+  CHECK_STATUS("patch init cap -1 -> WR_EDOM", wr_patch_init(&q, -1, pb2), WR_EDOM);
+  wr_patch_init(&q, CAP, pb2);
+  wr_patch_init(&r, 2, small);
+  wr_material mat;
+  wr_material_init(&mat, 2.1e11, 0.28);
+  CHECK_STATUS("semi-Hertz patch of 6 strips", wr_normal_semi_hertz(&a, 0.0, mat.estar, NULL, &p),
+               WR_EDGE);
+  CHECK_STATUS("patch copy", wr_patch_copy(&q, &p), WR_OK);
+  same = q.fn == p.fn && q.a == p.a && q.stiffness == p.stiffness && q.u_c == p.u_c &&
+         q.nstrip == p.nstrip && q.cap == CAP && q.u == pb2;
+  for (int j = 0; j < p.nstrip; ++j) {
+    same = same && q.u[j] == p.u[j] && q.xl[j] == p.xl[j] && q.xr[j] == p.xr[j] &&
+           q.pm[j] == p.pm[j];
+  }
+  CHECK("... deep: scalars and strips equal, own storage kept", same);
+  CHECK_STATUS("patch copy onto itself", wr_patch_copy(&p, &p), WR_OK);
+  CHECK_STATUS("patch copy NULL -> WR_EINVAL", wr_patch_copy(NULL, &p), WR_EINVAL);
+  CHECK_STATUS("patch copy into capacity 2 -> WR_ERANGE", wr_patch_copy(&r, &p), WR_ERANGE);
+  CHECK("... destination unchanged", r.nstrip == 0 && r.fn == 0.0);
+  CHECK_STATUS("semi-Hertz into capacity 2 < 6 strips -> WR_ERANGE",
+               wr_normal_semi_hertz(&a, 0.0, mat.estar, NULL, &r), WR_ERANGE);
+  CHECK("... patch NaN", isnan(r.fn) && r.nstrip == 0);
+  CHECK_STATUS("Kik-Piotrowski into capacity 2 -> WR_ERANGE",
+               wr_normal_kik_piotrowski(&a, 0.0, mat.estar, 0.55, &r), WR_ERANGE);
+  CHECK_STATUS("Hertz into capacity 2 -> WR_ERANGE",
+               wr_normal_hertz(&a, 0.0, mat.estar, 2, NULL, &r), WR_ERANGE);
+  wr_patch_clear(&q);
+  CHECK("clear: empty, storage kept", q.nstrip == 0 && q.fn == 0.0 && q.cap == CAP && q.u == pb2);
+}
+
 int main(void) {
+  storage();
+  /* the strips and patches, with heap storage of their own */
+  wr_strips s;
+  wr_patch p, q;
+  double *store[] = {wr_test_strips_storage(&s, WR_STRIPS_MAX),
+                     wr_test_patch_storage(&p, WR_STRIPS_MAX),
+                     wr_test_patch_storage(&q, WR_STRIPS_MAX)};
   wr_material mat;
   wr_material_init(&mat, 2.1e11, 0.28);
   const double A = 0.5 / 0.46, delta = 1e-4;
@@ -276,6 +354,9 @@ int main(void) {
                  WR_ENOTHERTZ);
     CHECK_STATUS("KP force, ax = 0 in contact -> WR_ENOTHERTZ",
                  wr_normal_solve_force(&s, &mat, &opt, 1e4, &p, &shift), WR_ENOTHERTZ);
+  }
+  for (size_t i = 0; i < sizeof store / sizeof store[0]; ++i) {
+    free(store[i]);
   }
   return wr_test_done();
 }

@@ -10,6 +10,7 @@
  *  - mirror symmetry u -> -u; continuity and monotonicity on non-Hertzian gaps
  *    (quartic, two-lobed, conformal); status codes. */
 #include <math.h>
+#include <stdlib.h>
 #include <stdio.h>
 
 #include "gaps.h"
@@ -17,10 +18,15 @@
 #include "wheelrail/hertz.h"
 #include "wheelrail/normal.h"
 
-static wr_strips s, s2;
-static wr_patch p, q;
 
 int main(void) {
+  /* the strips and patches, with heap storage of their own */
+  wr_strips s, s2;
+  wr_patch p, q;
+  double *store[] = {wr_test_strips_storage(&s, WR_STRIPS_MAX),
+                     wr_test_strips_storage(&s2, WR_STRIPS_MAX),
+                     wr_test_patch_storage(&p, WR_STRIPS_MAX),
+                     wr_test_patch_storage(&q, WR_STRIPS_MAX)};
   wr_material mat;
   wr_material_init(&mat, 2.1e11, 0.28);
   const double A = 0.5 / 0.46, delta = 1e-4;
@@ -191,6 +197,9 @@ int main(void) {
     s.u[10] += 0.3 * s.du;
     CHECK_STATUS("non-uniform u -> WR_EDOM", wr_normal_semi_hertz(&s, 0.0, mat.estar, NULL, &p),
                  WR_EDOM);
+  }
+  for (size_t i = 0; i < sizeof store / sizeof store[0]; ++i) {
+    free(store[i]);
   }
   return wr_test_done();
 }

@@ -24,8 +24,9 @@
 
 static const double PI = 3.14159265358979323846;
 
+/* A Hertzian patch of ny <= p->cap strips. */
 static void hertz_patch(double a, double b, double fn, int ny, wr_patch *p) {
-  memset(p, 0, sizeof *p);
+  wr_patch_clear(p);
   p->fn = fn;
   p->a = a;
   p->b = b;
@@ -48,8 +49,13 @@ int main(void) {
   wr_material m;
   wr_material_init(&m, 2.1e11, 0.28);
   const double a = 6e-3, b = 4.5e-3, fn = 8e4, mu = 0.3;
-  static wr_patch p;
-  hertz_patch(a, b, fn, 40, &p);
+  enum { NS = 40 }; /* strips of the patches (their storage: ours, on the stack) */
+  double pb[WR_PATCH_BUFLEN(NS)], qb[WR_PATCH_BUFLEN(NS)], pwb[WR_PATCH_BUFLEN(NS)];
+  wr_patch p, q, pw;
+  wr_patch_init(&p, NS, pb);
+  wr_patch_init(&q, NS, qb);
+  wr_patch_init(&pw, NS, pwb);
+  hertz_patch(a, b, fn, NS, &p);
 
   /* ---- names ---- */
   int rt = 1;
@@ -151,8 +157,7 @@ int main(void) {
 
   /* ---- non-elliptic patch ---- */
   {
-    static wr_patch q;
-    q = p;
+    CHECK_STATUS("wr_patch_copy: a patch of its own", wr_patch_copy(&q, &p), WR_OK);
     q.elliptic = 0;
     for (int j = 0; j < q.nstrip; ++j) { /* skew the strips: a non-elliptic patch */
       double sh = 0.3e-3 * q.u[j] / b;
@@ -175,6 +180,7 @@ int main(void) {
     CHECK("non-elliptic patch: SHE on the equivalent ellipse", f.fx == g.fx && f.fy == g.fy);
     wr_patch_equivalent_ellipse(&p, &ae, &be);
     CHECK_NEAR("equivalent ellipse of an ellipse is itself", ae, a, 1e-15);
+    CHECK("wr_patch_copy is deep: p's strips unskewed", p.xl[0] == -p.xr[0] && q.xl[0] != p.xl[0]);
     q.area = -1;
     CHECK_STATUS("equivalent ellipse: area < 0 -> WR_EDOM", wr_patch_equivalent_ellipse(&q, &ae, &be),
                  WR_EDOM);
@@ -192,8 +198,7 @@ int main(void) {
   CHECK_STATUS("table model without a table -> WR_EINVAL", wr_creep_forces(&o, &p, &m, mu, &c, &f),
                WR_EINVAL);
   o.table = tab;
-  wr_patch pw;
-  hertz_patch(a, 2 * a, fn, 40, &pw); /* a/b = 0.5, outside this table */
+  hertz_patch(a, 2 * a, fn, NS, &pw); /* a/b = 0.5, outside this table */
   CHECK_STATUS("table model passes the table's WR_ERANGE on",
                wr_creep_forces(&o, &pw, &m, mu, &c, &f), WR_ERANGE);
   wr_creep_opts_init(&o, (wr_creep_model)99);

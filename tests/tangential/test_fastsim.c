@@ -109,9 +109,10 @@ static void ref_fastsim(const wr_fastsim_opts *o, double a, double b, double fn,
   }
 }
 
-/* A Hertzian wr_patch with ny strips (as a normal model would describe it). */
+/* A Hertzian wr_patch with ny <= p->cap strips (as a normal model would
+ * describe it). */
 static void hertz_patch(double a, double b, double fn, int ny, wr_patch *p) {
-  memset(p, 0, sizeof *p);
+  wr_patch_clear(p);
   p->fn = fn;
   p->a = a;
   p->b = b;
@@ -344,7 +345,12 @@ int main(void) {
   /* ---- strip-wise FASTSIM ---- */
   {
     const double a = 6e-3, b = 4e-3, N = 5e4, mu = 0.3;
-    static wr_patch p;
+    enum { NQ = 40 }; /* the patches' capacity (their storage: ours, on the stack) */
+    double pb[WR_PATCH_BUFLEN(NQ)], qb[WR_PATCH_BUFLEN(NQ)], qsb[WR_PATCH_BUFLEN(NQ)];
+    wr_patch p, q, qs;
+    wr_patch_init(&p, NQ, pb);
+    wr_patch_init(&q, NQ, qb);
+    wr_patch_init(&qs, NQ, qsb);
     hertz_patch(a, b, N, 30, &p);
     wr_creepage c = {2e-4, -1e-4, 0.5, 0};
     wr_fastsim_opts_init(&o);
@@ -358,9 +364,7 @@ int main(void) {
               fabs(f.mz - f2.mz) <= 1e-10 * mu * N * a);
 
     /* non-elliptic patch: two lobes, strip lengths and centres varying */
-    static wr_patch q;
-    memset(&q, 0, sizeof q);
-    q.nstrip = 40;
+    q.nstrip = NQ;
     q.du = 0.25e-3;
     double area = 0, amax = 0, fn = 0;
     for (int j = 0; j < q.nstrip; ++j) {
@@ -398,8 +402,7 @@ int main(void) {
      * forces, mz transported.  (With spin the three-flexibility FASTSIM
      * depends on the reference point: xi/L1 - phi u/L3 is not invariant when
      * L1 != L3 -- a property of the method, see docs/tangential.md.) */
-    static wr_patch qs;
-    qs = q;
+    CHECK_STATUS("wr_patch_copy into a patch of its own", wr_patch_copy(&qs, &q), WR_OK);
     double X = 2e-3, U = -1.5e-3;
     for (int j = 0; j < q.nstrip; ++j) {
       qs.u[j] = q.u[j] + U;
@@ -449,7 +452,10 @@ int main(void) {
     q.nstrip = 0;
     CHECK_STATUS("strips: nstrip = 0 -> WR_EDOM", wr_fastsim_strips(&o, &q, m, mu, &c1, NULL, &f),
                  WR_EDOM);
-    q.nstrip = 40;
+    q.nstrip = NQ + 1;
+    CHECK_STATUS("strips: nstrip > capacity -> WR_EDOM",
+                 wr_fastsim_strips(&o, &q, m, mu, &c1, NULL, &f), WR_EDOM);
+    q.nstrip = NQ;
     q.area = 0;
     CHECK_STATUS("strips: zero area (equivalent ellipse) -> WR_EDOM",
                  wr_fastsim_strips(&o, &q, m, mu, &c1, NULL, &f), WR_EDOM);
