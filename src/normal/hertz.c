@@ -425,13 +425,16 @@ wr_status wr_hertz_fill_patch(const wr_hertz *h, int nstrip, double u0, double x
   p->x_p0 = p->x_c = x0;
   p->nstrip = nstrip;
   p->du = 2.0 * h->b / nstrip;
+  /* (locals: the stores through the patch's pointers might alias *h) */
+  const double a = h->a, b = h->b, p0 = h->p0;
+  double *u = p->u, *xl = p->xl, *xr = p->xr, *pm = p->pm;
   for (int j = 0; j < nstrip; ++j) {
     double t = -1.0 + (j + 0.5) * (2.0 / nstrip);
     double f = sqrt((1.0 - t) * (1.0 + t));
-    p->u[j] = u0 + t * h->b;
-    p->xl[j] = x0 - h->a * f;
-    p->xr[j] = x0 + h->a * f;
-    p->pm[j] = h->p0 * f;
+    u[j] = u0 + t * b;
+    xl[j] = x0 - a * f;
+    xr[j] = x0 + a * f;
+    pm[j] = p0 * f;
   }
   return WR_OK;
 }

@@ -106,6 +106,7 @@ wr_status wr_normal_semi_hertz_trusted(const wr_strips *s, double shift, double 
   }
   const double lu = sh.lambda_u, rlam = sh.lambda_x / sh.lambda_u;
   double *l = out->xr, *pm = out->pm; /* wr_patch_from_strips' input */
+  const double phi = sh.phi; /* (a local: the stores through l, pm might alias sh) */
   double dsum = 0.0;
   for (int j = 0; j < n; ++j) {
     double d = lu * delta - (s->h[j] - shift + delta);
@@ -118,7 +119,7 @@ wr_status wr_normal_semi_hertz_trusted(const wr_strips *s, double shift, double 
         return WR_ENOTHERTZ;
       }
       l[j] = sqrt(rlam * d / s->ax[j]);
-      pm[j] = estar * sh.phi * s->ax[j] * l[j];
+      pm[j] = estar * phi * s->ax[j] * l[j];
     }
   }
   /* no strip with d > 0: the reduced penetration lies between strips (a patch
