@@ -109,18 +109,19 @@ wr_status wr_normal_semi_hertz_trusted(const wr_strips *s, double shift, double 
   const double phi = sh.phi; /* (a local: the stores through l, pm might alias sh) */
   double dsum = 0.0;
   for (int j = 0; j < n; ++j) {
-    double d = lu * delta - (s->h[j] - shift + delta);
-    l[j] = 0.0;
-    pm[j] = 0.0;
+    double d = lu * delta - (s->h[j] - shift + delta), lj = 0.0, pmj = 0.0;
     if (d > 0.0) {
+      const double ax = s->ax[j];
       dsum += d;
-      if (!(s->ax[j] > 0.0)) {
+      if (!(ax > 0.0)) {
         wr_patch_set_nan(out);
         return WR_ENOTHERTZ;
       }
-      l[j] = sqrt(rlam * d / s->ax[j]);
-      pm[j] = estar * phi * s->ax[j] * l[j];
+      lj = sqrt(rlam * d / ax);
+      pmj = estar * phi * ax * lj;
     }
+    l[j] = lj; /* (one store each: l, pm may alias the strips) */
+    pm[j] = pmj;
   }
   /* no strip with d > 0: the reduced penetration lies between strips (a patch
    * narrower than one strip): fn = 0, continuous with the onset of contact */

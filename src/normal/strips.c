@@ -156,30 +156,51 @@ void wr_patch_from_strips(const wr_strips *s, wr_patch *p) {
   const int n = s->n;
   const double du = s->du;
   /* on entry the half lengths l[j] in p->xr and the maxima in p->pm (the
-   * patch's own storage as scratch: no arrays on the stack) */
-  const double *l = p->xr, *pm = p->pm;
+   * patch's own storage as scratch: no arrays on the stack), turned into the
+   * extent [xl, xr] in the same pass; the l the refinements of p0 and a need
+   * (the largest strips' neighbours) are kept on the way */
+  double *xl = p->xl, *xr = p->xr, *pm = p->pm;
   double fn = 0.0, area = 0.0, fu = 0.0, fx = 0.0;
   double xmin = INFINITY, xmax = -INFINITY;
   int kp = -1, kl = -1;
+  double lprev = 0.0, lkl = 0.0, kp_lm = 0.0, kp_lp = 0.0, kl_lm = 0.0, kl_lp = 0.0;
   for (int j = 0; j < n; ++j) {
-    if (l[j] > 0.0) {
-      double f = 0.5 * WR_PI * pm[j] * l[j] * du;
-      double xl = s->xc[j] - l[j], xr = s->xc[j] + l[j];
+    const double lj = xr[j];
+    if (j == kp + 1) {
+      kp_lp = lj;
+    }
+    if (j == kl + 1) {
+      kl_lp = lj;
+    }
+    p->u[j] = s->u[j];
+    if (lj > 0.0) {
+      double f = 0.5 * WR_PI * pm[j] * lj * du;
+      xl[j] = s->xc[j] - lj;
+      xr[j] = s->xc[j] + lj;
       fn += f;
-      area += 2.0 * l[j] * du;
+      area += 2.0 * lj * du;
       fu += f * s->u[j];
       fx += f * s->xc[j];
       /* (finite values: plain comparisons, not the libm calls of fmin/fmax) */
-      xmin = xl < xmin ? xl : xmin;
-      xmax = xr > xmax ? xr : xmax;
+      xmin = xl[j] < xmin ? xl[j] : xmin;
+      xmax = xr[j] > xmax ? xr[j] : xmax;
       if (kp < 0 || pm[j] > pm[kp]) {
         kp = j;
+        kp_lm = lprev;
       }
-      if (kl < 0 || l[j] > l[kl]) {
+      if (kl < 0 || lj > lkl) {
         kl = j;
+        lkl = lj;
+        kl_lm = lprev;
       }
+    } else {
+      xl[j] = xr[j] = s->xc[j];
+      pm[j] = 0.0;
     }
+    lprev = lj;
   }
+  p->nstrip = n;
+  p->du = du;
   p->fn = fn;
   p->area = area;
   p->elliptic = 0;
@@ -188,35 +209,20 @@ void wr_patch_from_strips(const wr_strips *s, wr_patch *p) {
     p->p0 = p->a = 0.0;
     p->u_p0 = p->u_c = s->u[s->iref];
     p->x_p0 = p->x_c = s->xc[s->iref];
-  } else {
-    double t = 0.0;
-    p->p0 = pm[kp];
-    if (kp > 0 && kp < n - 1 && l[kp - 1] > 0.0 && l[kp + 1] > 0.0) {
-      p->p0 =
-          sqrt(vertex_max(pm[kp - 1] * pm[kp - 1], pm[kp] * pm[kp], pm[kp + 1] * pm[kp + 1], &t));
-    }
-    p->u_p0 = s->u[kp] + t * du;
-    p->x_p0 = s->xc[kp];
-    p->u_c = fu / fn;
-    p->x_c = fx / fn;
-    double lmax = l[kl];
-    if (kl > 0 && kl < n - 1 && l[kl - 1] > 0.0 && l[kl + 1] > 0.0) {
-      lmax = sqrt(vertex_max(l[kl - 1] * l[kl - 1], l[kl] * l[kl], l[kl + 1] * l[kl + 1], &t));
-    }
-    p->a = fmax(0.5 * (xmax - xmin), lmax);
+    return;
   }
-  /* the strips themselves, l turned into the extent [xl, xr] */
-  p->nstrip = n;
-  p->du = du;
-  for (int j = 0; j < n; ++j) {
-    p->u[j] = s->u[j];
-    double lj = p->xr[j];
-    if (lj > 0.0) {
-      p->xl[j] = s->xc[j] - lj;
-      p->xr[j] = s->xc[j] + lj;
-    } else {
-      p->xl[j] = p->xr[j] = s->xc[j];
-      p->pm[j] = 0.0;
-    }
+  double t = 0.0;
+  p->p0 = pm[kp];
+  if (kp > 0 && kp < n - 1 && kp_lm > 0.0 && kp_lp > 0.0) {
+    p->p0 = sqrt(vertex_max(pm[kp - 1] * pm[kp - 1], pm[kp] * pm[kp], pm[kp + 1] * pm[kp + 1], &t));
   }
+  p->u_p0 = s->u[kp] + t * du;
+  p->x_p0 = s->xc[kp];
+  p->u_c = fu / fn;
+  p->x_c = fx / fn;
+  double lmax = lkl;
+  if (kl > 0 && kl < n - 1 && kl_lm > 0.0 && kl_lp > 0.0) {
+    lmax = sqrt(vertex_max(kl_lm * kl_lm, lkl * lkl, kl_lp * kl_lp, &t));
+  }
+  p->a = fmax(0.5 * (xmax - xmin), lmax);
 }
