@@ -217,19 +217,11 @@ static void move_strips(wr_load *L, int k, int j, const double q[2], wr_strips *
   /* copy the used part only (the arrays hold WR_STRIPS_MAX); all but the
    * gaps are the sampled strips' and stay from the last move of the same
    * sampling */
-  size_t nb = (size_t)s0->n * sizeof(double);
-  memcpy(sp->h, s0->h, nb);
   if (L->slot[k][j].moved_gen != L->strips_gen) {
-    sp->n = s0->n;
-    sp->du = s0->du;
-    sp->iref = s0->iref;
-    memcpy(sp->u, s0->u, nb);
-    memcpy(sp->ax, s0->ax, nb);
-    memcpy(sp->xc, s0->xc, nb);
-    memcpy(sp->r, s0->r, nb);
-    memcpy(sp->ang, s0->ang, nb);
-    memcpy(sp->wslope, s0->wslope, nb);
+    (void)wr_strips_copy(sp, s0); /* the same capacity */
     L->slot[k][j].moved_gen = L->strips_gen;
+  } else {
+    memcpy(sp->h, s0->h, (size_t)s0->n * sizeof(double));
   }
   double sgn = k == WR_RIGHT ? 1.0 : -1.0;
   double ty = L->slot[k][j].cang, tz = -L->slot[k][j].sang; /* side-local tangent */
