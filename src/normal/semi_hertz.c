@@ -60,6 +60,10 @@ wr_status wr_normal_semi_hertz_trusted(const wr_strips *s, double shift, double 
     wr_patch_set_nan(out);
     return WR_EDOM;
   }
+  if (s->n > out->cap) {
+    wr_patch_set_nan(out);
+    return WR_ERANGE;
+  }
   const int n = s->n;
   int j0;
   double gmin, u0;
@@ -101,25 +105,27 @@ wr_status wr_normal_semi_hertz_trusted(const wr_strips *s, double shift, double 
     return st;
   }
   const double lu = sh.lambda_u, rlam = sh.lambda_x / sh.lambda_u;
-  double l[WR_STRIPS_MAX], pm[WR_STRIPS_MAX];
+  double *l = out->xr, *pm = out->pm; /* wr_patch_from_strips' input */
+  const double phi = sh.phi; /* (a local: the stores through l, pm might alias sh) */
   double dsum = 0.0;
   for (int j = 0; j < n; ++j) {
-    double d = lu * delta - (s->h[j] - shift + delta);
-    l[j] = 0.0;
-    pm[j] = 0.0;
+    double d = lu * delta - (s->h[j] - shift + delta), lj = 0.0, pmj = 0.0;
     if (d > 0.0) {
+      const double ax = s->ax[j];
       dsum += d;
-      if (!(s->ax[j] > 0.0)) {
+      if (!(ax > 0.0)) {
         wr_patch_set_nan(out);
         return WR_ENOTHERTZ;
       }
-      l[j] = sqrt(rlam * d / s->ax[j]);
-      pm[j] = estar * sh.phi * s->ax[j] * l[j];
+      lj = sqrt(rlam * d / ax);
+      pmj = estar * phi * ax * lj;
     }
+    l[j] = lj; /* (one store each: l, pm may alias the strips) */
+    pm[j] = pmj;
   }
   /* no strip with d > 0: the reduced penetration lies between strips (a patch
    * narrower than one strip): fn = 0, continuous with the onset of contact */
-  wr_patch_from_strips(s, l, pm, out);
+  wr_patch_from_strips(s, out);
   int edge_b = 0;
   out->b = 0.5 * wr_gap_width(s, shift, -(1.0 - lu) * delta, &edge_b, NULL);
   out->delta = delta;
