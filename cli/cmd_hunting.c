@@ -96,10 +96,17 @@ typedef struct {
   double vc_lin, vc_nl;
   char done[160]; /* the tables written so far, for an interrupt's message */
   wr_error err;
+  char *path;   /* room for "<dir>/<longest output name>" (any length of -o) */
+  size_t npath;
 } hunt_run;
 
-static int path_join(char *buf, size_t n, const char *dir, const char *name) {
-  return snprintf(buf, n, "%s/%s", dir, name) >= (int)n ? -1 : 0;
+/* The longest output file name ("response_below.csv"), with room to spare. */
+#define HUNT_NAME_ROOM 64
+
+/* h->path = "<-o>/<name>" (name shorter than HUNT_NAME_ROOM). */
+static const char *out_path(hunt_run *h, const char *name) {
+  snprintf(h->path, h->npath, "%s/%s", h->a->dir, name);
+  return h->path;
 }
 
 /* The solver's cancel request: SIGINT or SIGTERM came (checked every step). */
@@ -276,7 +283,6 @@ static int setup(hunt_run *h) {
 /* The linear model: damping.csv and the linear critical speed. */
 static int run_linear(hunt_run *h) {
   const hunt_args *a = h->a;
-  char path[2048];
   size_t nv = a->nv;
   int rc = EXIT_OK;
   wr_hunting_modes *modes = malloc(nv * sizeof *modes);
@@ -287,7 +293,7 @@ static int run_linear(hunt_run *h) {
   if (st != WR_OK) {
     rc = cli_failf("hunting: damping table of model %s: %s", h->m.name, wr_strerror(st));
   } else {
-    path_join(path, sizeof path, a->dir, "damping.csv");
+    const char *path = out_path(h, "damping.csv");
     if (wr_hunting_damping_write(path, h->m.name, modes, nv, &h->err) != WR_OK) {
       rc = cli_fail("hunting", &h->err);
     } else {
@@ -380,8 +386,7 @@ static int run_sweep(hunt_run *h) {
     fprintf(stderr, "wheelrail: hunting: the nonlinear wheelset does not decay at %.4g km/h\n",
             h->V[first] * 3.6);
   }
-  char path[2048];
-  path_join(path, sizeof path, a->dir, "logdec.csv");
+  const char *path = out_path(h, "logdec.csv");
   if (rc == EXIT_OK) {
     if (wr_hunting_logdec_write(path, h->m.name, h->contact, h->V, delta, nv, &h->err) != WR_OK) {
       rc = cli_fail("hunting", &h->err);
@@ -402,8 +407,7 @@ static int run_sweep(hunt_run *h) {
 }
 
 static int write_critical(hunt_run *h) {
-  char path[2048];
-  path_join(path, sizeof path, h->a->dir, "critical.csv");
+  const char *path = out_path(h, "critical.csv");
   if (wr_hunting_critical_write(path, h->rows, h->nrows, &h->err) != WR_OK) {
     return cli_fail("hunting", &h->err);
   }
@@ -420,8 +424,7 @@ static wr_status write_sample(const wr_hunting_sample *smp, void *fp) {
 /* One response, streamed into its file (kept when it has rows, even if the
  * run stopped early; removed on an interrupt). */
 static int run_response(hunt_run *h, double V, const char *name) {
-  char path[2048];
-  path_join(path, sizeof path, h->a->dir, name);
+  const char *path = out_path(h, name);
   wr_afile *af;
   FILE *fp;
   if (wr_afile_open(path, &af, &fp, &h->err) != WR_OK) {
@@ -475,8 +478,7 @@ static int run_cycles(hunt_run *h, double vc) {
               wr_hunting_sim_last_error(h->sim)->msg);
     }
   }
-  char path[2048];
-  path_join(path, sizeof path, h->a->dir, "cycles.csv");
+  const char *path = out_path(h, "cycles.csv");
   if (wr_hunting_cycles_write(path, h->m.name, cyc, nc, &h->err) != WR_OK) {
     return cli_fail("hunting", &h->err);
   }
@@ -578,11 +580,17 @@ int cmd_hunting(int argc, char **argv) {
   hunt_run h;
   memset(&h, 0, sizeof h);
   h.a = &a;
+  h.npath = strlen(a.dir) + HUNT_NAME_ROOM;
+  h.path = malloc(h.npath);
+  if (h.path == NULL) {
+    return cli_failf("hunting: out of memory");
+  }
   h.vc_lin = h.vc_nl = NAN;
   wr_error_clear(&h.err);
   rc = run(&h);
   wr_hunting_sim_free(h.sim);
   wr_hunting_profile_contact_free(h.pc);
   free(h.V);
+  free(h.path);
   return rc;
 }
