@@ -6,6 +6,7 @@
 
 #include <signal.h>
 #include <stddef.h>
+#include <stdio.h>
 
 #include "wheelrail/wheelrail.h"
 
@@ -14,6 +15,13 @@ enum { EXIT_OK = 0, EXIT_FAIL = 1, EXIT_USAGE = 2, EXIT_INTERRUPTED = 130 };
 
 extern volatile sig_atomic_t cli_interrupted;
 void cli_install_signals(void);
+
+/* s on fp with each control byte (< 0x20 but TAB, and 0x7f) written as \xNN,
+ * so that an argument or a file line quoted in a message cannot move the
+ * cursor or recolour the terminal (the library's readers escape file lines
+ * the same way).  cli_fail, cli_failf and cli_usage_error write their whole
+ * text so (their own line ends excepted). */
+void cli_fputs_escaped(const char *s, FILE *fp);
 
 /* Print "wheelrail: <what>: <message>" for an error report. */
 int cli_fail(const char *what, const wr_error *err);
@@ -34,14 +42,36 @@ int cli_usage_error(const char *cmd, const char *fmt, ...)
 int cli_opt(int argc, char **argv, int *i, const char *name, const char **value);
 int cli_flag(char **argv, int i, const char *name);
 
-/* Numbers: 0 ok, -1 (message printed) when not a finite number. */
+/* Numbers: the one parser of every numeric option.  0 ok; -1 (usage error
+ * printed, naming the option) unless s is a decimal number and nothing else:
+ * [+-] digits [. digits] [e [+-] digits] -- no blanks, hexadecimal, inf, nan
+ * or trailing text -- within the range of a double. */
 int cli_number(const char *cmd, const char *opt, const char *s, double *out);
-/* Inclination "1:40", "1/40" or a slope "0.025". */
+
+/* Accepted values of an option, in its unit: lo < x (lo <= x when lo_in) and
+ * x < hi (x <= hi when hi_in); +-INFINITY for no bound. */
+typedef struct cli_range {
+  double lo, hi;
+  int lo_in, hi_in;
+  const char *unit; /* "mm", "" */
+} cli_range;
+int cli_in_range(const cli_range *r, double x);
+/* The usage error "<opt>: <s> is out of range: accepted [lo, hi) unit"; returns EXIT_USAGE. */
+int cli_range_error(const char *cmd, const char *opt, const char *s, const cli_range *r);
+/* cli_number, then the range: 0 ok, -1 (usage error printed) otherwise. */
+int cli_number_in(const char *cmd, const char *opt, const char *s, const cli_range *r, double *out);
+/* Inclination "1:40", "1/40" or a slope "0.025", in [0, 0.2] (1:5; the rail
+ * cants wr_profile_generate accepts). */
 int cli_inclination(const char *cmd, const char *s, double *out);
+/* The next item of a sep-separated list being split in place: returns the
+ * item at *cursor (possibly empty: "1,,2" has an empty second item) and ends
+ * it, NULL after the last one.  Start with *cursor = a writable copy. */
+char *cli_next_item(char **cursor, char sep);
 /* List "1:6" (step 1), "1:0.5:6" or "1,2,3.5" of any length, into *out
- * (malloc'd, *n values; the caller frees it).  More than max values is a
- * usage error naming the option (nothing is cut off); 0 ok, -1 (message
- * printed) otherwise. */
+ * (malloc'd, *n values; the caller frees it).  More than max values, an
+ * empty list or an empty element ("1,,2", "1::6") is a usage error naming
+ * the option (nothing is cut off or skipped); 0 ok, -1 (message printed)
+ * otherwise. */
 int cli_list(const char *cmd, const char *opt, const char *s, double **out, size_t max, size_t *n);
 
 /* A wheel or rail given as a file or a standard name; generated rails get
@@ -55,7 +85,9 @@ wr_status cli_load_profile(const char *spec, wr_profile_kind kind, double inclin
 /* The same for a file only (profile check). */
 wr_status cli_load_file(const char *path, wr_profile_kind kind, wr_profile **out, wr_error *err);
 
-/* The geometry options shared by geometry/conicity/manchester. */
+/* The geometry options shared by geometry/conicity/manchester; the numbers
+ * are range-checked here with wr_geom_alloc's ranges (a usage error naming
+ * the option and the range). */
 typedef struct cli_geom_args {
   const char *wheel, *rail, *wheel_left, *rail_left;
   double inclination;

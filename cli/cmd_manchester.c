@@ -60,8 +60,14 @@ static int parse_models(const char *v, unsigned *mask) {
     return -1;
   }
   *mask = 0;
-  for (char *t = strtok(buf, ","); t; t = strtok(NULL, ",")) {
+  char *cur = buf;
+  for (char *t; (t = cli_next_item(&cur, ',')) != NULL;) {
     wr_normal_model m;
+    if (t[0] == '\0') {
+      cli_usage_error("manchester", "--normal: \"%s\" has an empty element (a list is a,b,c)", v);
+      free(buf);
+      return -1;
+    }
     if (wr_normal_model_parse(t, &m) != WR_OK) {
       cli_usage_error("manchester", "--normal: unknown model \"%s\" (hertz, multi-hertz, "
                                     "semi-hertz, kik-piotrowski, exact, all)", t);
@@ -87,8 +93,14 @@ static int parse_tangential(const char *v, unsigned *mask) {
     return -1;
   }
   *mask = 0;
-  for (char *t = strtok(buf, ","); t; t = strtok(NULL, ",")) {
+  char *cur = buf;
+  for (char *t; (t = cli_next_item(&cur, ',')) != NULL;) {
     wr_creep_model m;
+    if (t[0] == '\0') {
+      cli_usage_error("manchester", "--tangential: \"%s\" has an empty element (a list is a,b,c)", v);
+      free(buf);
+      return -1;
+    }
     if (wr_creep_model_parse(t, &m) != WR_OK) {
       cli_usage_error("manchester", "--tangential: unknown model \"%s\" (linear, johnson-vermeulen, "
                                     "shen-hedrick-elkins, polach, fastsim, table, exact, all)", t);
@@ -253,8 +265,9 @@ int cmd_manchester(int argc, char **argv) {
   wr_profile_free(r);
   if (st != WR_OK) {
     if (st == WR_EINTR) {
-      fprintf(stderr, "wheelrail: interrupted; the finished combinations are in %s/, the "
-                      "unfinished outputs and report.md were not written\n", dir);
+      fputs("wheelrail: interrupted; the finished combinations are in ", stderr);
+      cli_fputs_escaped(dir, stderr);
+      fputs("/, the unfinished outputs and report.md were not written\n", stderr);
       return EXIT_INTERRUPTED;
     }
     return cli_fail("manchester", &err);

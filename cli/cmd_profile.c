@@ -12,10 +12,10 @@ static const char usage[] =
     "generate: a standard profile from its published definition\n"
     "  NAME   S1002 (EN 13715 wheel), UIC60 = 60E1 (EN 13674-1 rail), UIC60-MB\n"
     "         (the Manchester benchmark's UIC60: R300/R80 join at +-10.5 mm), 54E1\n"
-    "  --inclination 1:N       rail cant (default 1:40; 0 for upright)\n"
+    "  --inclination 1:N       rail cant, 0 ... 1:5 (default 1:40; 0 for upright)\n"
     "  --flange-height MM      S1002 flange height h, 28 ... 32 (default 28)\n"
     "  --flange-thickness MM   S1002 flange thickness e, 28.5 ... 32.5 (default 32.5)\n"
-    "  --step MM               sampling step along the curve (default 0.2)\n"
+    "  --step MM               sampling step along the curve, 0.001 ... 5 (default 0.2)\n"
     "  -o FILE                 output; the format follows the extension: .prw/.prr\n"
     "                          SIMPACK, .ban/.whl MiniProf, else a plain y_mm z_mm table\n"
     "check: read and validate a profile file (plain, SIMPACK, MiniProf) and print\n"
@@ -24,6 +24,29 @@ static const char usage[] =
     "  point: docs/profiles.md) fails unless --no-profile-check; reader warnings\n"
     "  (e.g. unknown SIMPACK keys) are printed\n";
 
+/* 1 when argv[*i] was a numeric option of generate (stored in g, in metres),
+ * 0 when not, -1 on error.  The ranges are those wr_profile_generate accepts
+ * (EN 13715's for S1002's flange; the sampling step), in mm. */
+static int gen_number(int argc, char **argv, int *i, wr_profile_gen *g) {
+  struct { const char *name; double *dst; cli_range range; } num[] = {
+      {"--flange-height", &g->flange_height, {28.0, 32.0, 1, 1, "mm"}},
+      {"--flange-thickness", &g->flange_thickness, {28.5, 32.5, 1, 1, "mm"}},
+      {"--step", &g->ds, {0.001, 5.0, 1, 1, "mm"}}};
+  for (size_t k = 0; k < sizeof num / sizeof num[0]; ++k) {
+    const char *v;
+    int r = cli_opt(argc, argv, i, num[k].name, &v);
+    double x;
+    if (r != 0) {
+      if (r < 0 || cli_number_in("profile generate", num[k].name, v, &num[k].range, &x)) {
+        return -1;
+      }
+      *num[k].dst = x * 1e-3;
+      return 1;
+    }
+  }
+  return 0;
+}
+
 static int generate(int argc, char **argv) {
   const char *name = NULL, *out = NULL;
   wr_profile_gen g;
@@ -31,7 +54,6 @@ static int generate(int argc, char **argv) {
   for (int i = 1; i < argc; ++i) {
     const char *v;
     int r;
-    double x;
     if (cli_flag(argv, i, "--help") || cli_flag(argv, i, "-h")) {
       fputs(usage, stdout);
       return EXIT_OK;
@@ -44,21 +66,10 @@ static int generate(int argc, char **argv) {
       if (r < 0 || cli_inclination("profile generate", v, &g.inclination)) {
         return EXIT_USAGE;
       }
-    } else if ((r = cli_opt(argc, argv, &i, "--flange-height", &v))) {
-      if (r < 0 || cli_number("profile generate", "--flange-height", v, &x)) {
+    } else if ((r = gen_number(argc, argv, &i, &g))) {
+      if (r < 0) {
         return EXIT_USAGE;
       }
-      g.flange_height = x * 1e-3;
-    } else if ((r = cli_opt(argc, argv, &i, "--flange-thickness", &v))) {
-      if (r < 0 || cli_number("profile generate", "--flange-thickness", v, &x)) {
-        return EXIT_USAGE;
-      }
-      g.flange_thickness = x * 1e-3;
-    } else if ((r = cli_opt(argc, argv, &i, "--step", &v))) {
-      if (r < 0 || cli_number("profile generate", "--step", v, &x)) {
-        return EXIT_USAGE;
-      }
-      g.ds = x * 1e-3;
     } else if (argv[i][0] == '-') {
       return cli_usage_error("profile generate", "unknown option %s", argv[i]);
     } else if (name == NULL) {
@@ -109,8 +120,10 @@ static int check(int argc, char **argv) {
       cli_profile_unchecked = 1;
     } else if (argv[i][0] == '-') {
       return cli_usage_error("profile check", "unknown option %s", argv[i]);
-    } else {
+    } else if (file == NULL) {
       file = argv[i];
+    } else {
+      return cli_usage_error("profile check", "unexpected argument %s (one file at a time)", argv[i]);
     }
   }
   if (file == NULL) {

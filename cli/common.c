@@ -35,14 +35,58 @@ void cli_install_signals(void) {
   sigaction(SIGTERM, &sa, NULL);
 }
 
+void cli_fputs_escaped(const char *s, FILE *fp) {
+  static const char hex[] = "0123456789abcdef";
+  for (; *s; ++s) {
+    unsigned char c = (unsigned char)*s;
+    if ((c < 0x20 && c != '\t') || c == 0x7f) {
+      fputc('\\', fp);
+      fputc('x', fp);
+      fputc(hex[c >> 4], fp);
+      fputc(hex[c & 15], fp);
+    } else {
+      fputc(c, fp);
+    }
+  }
+}
+
+/* A message bigger than this is formatted into a malloc'd buffer. */
+#define CLI_MSG_SMALL 512
+
+/* vfprintf(stderr, fmt, ap) through cli_fputs_escaped. */
+static void veprint_escaped(const char *fmt, va_list ap) {
+  char small[CLI_MSG_SMALL];
+  va_list aq;
+  va_copy(aq, ap);
+  int n = vsnprintf(small, sizeof small, fmt, ap);
+  char *msg = small;
+  if (n >= (int)sizeof small) {
+    msg = malloc((size_t)n + 1);
+    if (msg != NULL) {
+      vsnprintf(msg, (size_t)n + 1, fmt, aq);
+    } else {
+      msg = small; /* out of memory: the message cut off */
+    }
+  }
+  va_end(aq);
+  if (n >= 0) {
+    cli_fputs_escaped(msg, stderr);
+  }
+  if (msg != small) {
+    free(msg);
+  }
+}
+
 int cli_fail(const char *what, const wr_error *err) {
   char buf[1200];
   wr_error_format(err, buf, sizeof buf);
+  fputs("wheelrail: ", stderr);
   if (what && what[0]) {
-    fprintf(stderr, "wheelrail: %s: %s\n", what, buf);
-  } else {
-    fprintf(stderr, "wheelrail: %s\n", buf);
+    cli_fputs_escaped(what, stderr);
+    fputs(": ", stderr);
   }
+  cli_fputs_escaped(buf, stderr);
+  fputc('\n', stderr);
   return err && err->status == WR_EINTR ? EXIT_INTERRUPTED : EXIT_FAIL;
 }
 
@@ -50,7 +94,7 @@ int cli_failf(const char *fmt, ...) {
   va_list ap;
   va_start(ap, fmt);
   fputs("wheelrail: ", stderr);
-  vfprintf(stderr, fmt, ap);
+  veprint_escaped(fmt, ap);
   fputc('\n', stderr);
   va_end(ap);
   return EXIT_FAIL;
@@ -60,7 +104,7 @@ int cli_usage_error(const char *cmd, const char *fmt, ...) {
   va_list ap;
   va_start(ap, fmt);
   fprintf(stderr, "wheelrail %s: ", cmd);
-  vfprintf(stderr, fmt, ap);
+  veprint_escaped(fmt, ap);
   fprintf(stderr, "\n(see: wheelrail %s --help)\n", cmd);
   va_end(ap);
   return EXIT_USAGE;
@@ -89,17 +133,87 @@ int cli_opt(int argc, char **argv, int *i, const char *name, const char **value)
 
 int cli_flag(char **argv, int i, const char *name) { return strcmp(argv[i], name) == 0; }
 
+/* s is a decimal number and nothing else: [+-] digits [. digits] [(e|E) [+-]
+ * digits], with at least one digit before the exponent; no blanks, no
+ * hexadecimal, no inf or nan (the profile readers' numbers, docs/profiles.md). */
+static int is_decimal(const char *s) {
+  size_t digits = 0;
+  s += *s == '+' || *s == '-';
+  for (; *s >= '0' && *s <= '9'; ++s) {
+    ++digits;
+  }
+  if (*s == '.') {
+    for (++s; *s >= '0' && *s <= '9'; ++s) {
+      ++digits;
+    }
+  }
+  if (digits == 0) {
+    return 0;
+  }
+  if (*s == 'e' || *s == 'E') {
+    ++s;
+    s += *s == '+' || *s == '-';
+    if (!(*s >= '0' && *s <= '9')) {
+      return 0;
+    }
+    while (*s >= '0' && *s <= '9') {
+      ++s;
+    }
+  }
+  return *s == '\0';
+}
+
 int cli_number(const char *cmd, const char *opt, const char *s, double *out) {
-  char *end;
-  errno = 0;
-  double v = strtod(s, &end);
-  if (end == s || *end != '\0' || !isfinite(v)) {
-    cli_usage_error(cmd, "%s: \"%s\" is not a finite number", opt, s);
+  if (!is_decimal(s)) {
+    cli_usage_error(cmd, "%s: \"%s\" is not a decimal number", opt, s);
+    return -1;
+  }
+  double v = strtod(s, NULL);
+  if (!isfinite(v)) {
+    cli_usage_error(cmd, "%s: \"%s\" is beyond the range of a number", opt, s);
     return -1;
   }
   *out = v;
   return 0;
 }
+
+/* "(500, 2500)", "[0, 50)", ">= 0": the accepted values of r, in buf. */
+static const char *range_text(const cli_range *r, char *buf, size_t n) {
+  if (isinf(r->hi)) {
+    snprintf(buf, n, "%s %g", r->lo_in ? ">=" : ">", r->lo);
+  } else if (isinf(r->lo)) {
+    snprintf(buf, n, "%s %g", r->hi_in ? "<=" : "<", r->hi);
+  } else {
+    snprintf(buf, n, "%c%g, %g%c", r->lo_in ? '[' : '(', r->lo, r->hi, r->hi_in ? ']' : ')');
+  }
+  return buf;
+}
+
+int cli_in_range(const cli_range *r, double x) {
+  return (r->lo_in ? x >= r->lo : x > r->lo) && (r->hi_in ? x <= r->hi : x < r->hi);
+}
+
+int cli_range_error(const char *cmd, const char *opt, const char *s, const cli_range *r) {
+  char text[64];
+  return cli_usage_error(cmd, "%s: %s is out of range: accepted %s%s%s", opt, s,
+                         range_text(r, text, sizeof text), r->unit[0] ? " " : "", r->unit);
+}
+
+int cli_number_in(const char *cmd, const char *opt, const char *s, const cli_range *r, double *out) {
+  double x;
+  if (cli_number(cmd, opt, s, &x)) {
+    return -1;
+  }
+  if (!cli_in_range(r, x)) {
+    cli_range_error(cmd, opt, s, r);
+    return -1;
+  }
+  *out = x;
+  return 0;
+}
+
+/* The rail inclination wr_profile_generate accepts, as a slope (wheelrail/profile.h). */
+static const cli_range inclination_range = {0.0, 0.2, 1, 1, ""};
 
 int cli_inclination(const char *cmd, const char *s, double *out) {
   const char *sep = strpbrk(s, ":/");
@@ -121,14 +235,104 @@ int cli_inclination(const char *cmd, const char *s, double *out) {
       return -1;
     }
     *out = p / q;
-    return 0;
+  } else if (cli_number(cmd, "--inclination", s, out)) {
+    return -1;
   }
-  return cli_number(cmd, "--inclination", s, out);
+  if (!cli_in_range(&inclination_range, *out)) {
+    char text[64];
+    cli_usage_error(cmd, "--inclination: %s is out of range: accepted %s (a slope: 1:40 = 0.025)", s,
+                    range_text(&inclination_range, text, sizeof text));
+    return -1;
+  }
+  return 0;
+}
+
+char *cli_next_item(char **cursor, char sep) {
+  char *item = *cursor;
+  if (item == NULL) {
+    return NULL;
+  }
+  char *end = strchr(item, sep);
+  if (end != NULL) {
+    *end = '\0';
+    *cursor = end + 1;
+  } else {
+    *cursor = NULL;
+  }
+  return item;
+}
+
+/* "from:to" or "from:step:to" in buf (s: the option's value, for messages). */
+static int list_range(const char *cmd, const char *opt, const char *s, char *buf, double **out,
+                      size_t max, size_t *n) {
+  double v[3];
+  int k = 0;
+  char *cur = buf;
+  for (char *tok; (tok = cli_next_item(&cur, ':')) != NULL; ++k) {
+    if (k >= 3 || tok[0] == '\0') {
+      cli_usage_error(cmd, "%s: \"%s\" is not from:to or from:step:to", opt, s);
+      return -1;
+    }
+    if (cli_number(cmd, opt, tok, &v[k])) {
+      return -1;
+    }
+  }
+  double a = v[0], step = k == 3 ? v[1] : 1.0, b = k == 3 ? v[2] : v[1];
+  if (k < 2 || !(step > 0.0) || b < a) {
+    cli_usage_error(cmd, "%s: \"%s\" is not from:to or from:step:to", opt, s);
+    return -1;
+  }
+  double count = floor((b - a) / step + 1e-9) + 1.0;
+  if (!(count <= (double)max)) {
+    cli_usage_error(cmd, "%s: \"%s\" gives %.4g values, at most %zu", opt, s, count, max);
+    return -1;
+  }
+  *out = malloc(((size_t)count + 1) * sizeof **out);
+  if (*out == NULL) {
+    cli_failf("%s: out of memory", cmd);
+    return -1;
+  }
+  for (double x = a; x <= b + 1e-9 * step && *n < (size_t)count + 1; x += step) {
+    (*out)[(*n)++] = x;
+  }
+  return 0;
+}
+
+/* "1,2,3.5" in buf: every element a number (none empty). */
+static int list_values(const char *cmd, const char *opt, const char *s, char *buf, double **out,
+                       size_t max, size_t *n) {
+  size_t cap = 1;
+  for (const char *c = s; *c; ++c) {
+    cap += *c == ',';
+  }
+  if (cap > max) {
+    cli_usage_error(cmd, "%s: %zu values, at most %zu", opt, cap, max);
+    return -1;
+  }
+  *out = malloc(cap * sizeof **out);
+  if (*out == NULL) {
+    cli_failf("%s: out of memory", cmd);
+    return -1;
+  }
+  char *cur = buf;
+  for (char *tok; (tok = cli_next_item(&cur, ',')) != NULL; ++*n) {
+    if (tok[0] == '\0') {
+      cli_usage_error(cmd, "%s: \"%s\" has an empty element (a list is 1,2,3.5)", opt, s);
+      return -1;
+    }
+    if (cli_number(cmd, opt, tok, &(*out)[*n])) {
+      return -1;
+    }
+  }
+  return 0;
 }
 
 int cli_list(const char *cmd, const char *opt, const char *s, double **out, size_t max, size_t *n) {
   *n = 0;
   *out = NULL;
+  if (s[0] == '\0') {
+    return cli_usage_error(cmd, "%s: empty list", opt), -1;
+  }
   size_t len = strlen(s);
   char *buf = malloc(len + 1);
   if (buf == NULL) {
@@ -136,65 +340,8 @@ int cli_list(const char *cmd, const char *opt, const char *s, double **out, size
     return -1;
   }
   memcpy(buf, s, len + 1);
-  int rc = -1;
-  if (strchr(buf, ':')) {
-    double v[3];
-    int k = 0;
-    for (char *tok = strtok(buf, ":"); tok; tok = strtok(NULL, ":")) {
-      if (k >= 3 || cli_number(cmd, opt, tok, &v[k])) {
-        if (k >= 3) {
-          cli_usage_error(cmd, "%s: \"%s\" is not from:to or from:step:to", opt, s);
-        }
-        goto done;
-      }
-      ++k;
-    }
-    double a = v[0], step = k == 3 ? v[1] : 1.0, b = k == 3 ? v[2] : v[1];
-    if (k < 2 || !(step > 0.0) || b < a) {
-      cli_usage_error(cmd, "%s: \"%s\" is not from:to or from:step:to", opt, s);
-      goto done;
-    }
-    double count = floor((b - a) / step + 1e-9) + 1.0;
-    if (!(count <= (double)max)) {
-      cli_usage_error(cmd, "%s: \"%s\" gives %.4g values, at most %zu", opt, s, count, max);
-      goto done;
-    }
-    *out = malloc(((size_t)count + 1) * sizeof **out);
-    if (*out == NULL) {
-      cli_failf("%s: out of memory", cmd);
-      goto done;
-    }
-    for (double x = a; x <= b + 1e-9 * step && *n < (size_t)count + 1; x += step) {
-      (*out)[(*n)++] = x;
-    }
-    rc = 0;
-    goto done;
-  }
-  size_t cap = 1;
-  for (const char *c = s; *c; ++c) {
-    cap += *c == ',';
-  }
-  if (cap > max) {
-    cli_usage_error(cmd, "%s: %zu values, at most %zu", opt, cap, max);
-    goto done;
-  }
-  *out = malloc(cap * sizeof **out);
-  if (*out == NULL) {
-    cli_failf("%s: out of memory", cmd);
-    goto done;
-  }
-  for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
-    if (cli_number(cmd, opt, tok, &(*out)[*n])) {
-      goto done;
-    }
-    (*n)++;
-  }
-  if (*n == 0) {
-    cli_usage_error(cmd, "%s: empty list", opt);
-    goto done;
-  }
-  rc = 0;
-done:
+  int rc = strchr(buf, ':') ? list_range(cmd, opt, s, buf, out, max, n)
+                            : list_values(cmd, opt, s, buf, out, max, n);
   free(buf);
   if (rc != 0) {
     free(*out);
@@ -251,17 +398,20 @@ const char *const cli_geom_usage =
     "  --rail FILE|NAME      rail profile (both sides); default UIC60-MB (generated,\n"
     "                        the Manchester benchmark's UIC60)\n"
     "  --wheel-left, --rail-left FILE|NAME   a different profile on the left side\n"
-    "  --inclination 1:N     cant of generated rails (default 1:40); rail files are\n"
-    "                        taken as already inclined\n"
+    "  --inclination 1:N     cant of generated rails, 0 ... 1:5 (default 1:40); rail\n"
+    "                        files are taken as already inclined\n"
     "  --rail-rotation MRAD  extra rotation of the rails (positive cants the head\n"
-    "                        toward the track centre); default 0\n"
-    "  --gauge MM            track gauge (default 1435)\n"
-    "  --gauge-depth MM      depth of the gauge points below the top (default 14)\n"
-    "  --flange-back MM      flange-back spacing (default 1360)\n"
-    "  --tape-radius MM      rolling radius at the tape circle (default 460)\n"
-    "  --tape-offset MM      tape circle distance from the flange back (default 70)\n"
-    "  --max-gap MM          also report secondary contacts whose gap is below this\n"
-    "                        (default 0: only touching points)\n"
+    "                        toward the track centre), in (-300, 300); default 0\n"
+    "  --gauge MM            track gauge, in (500, 2500) (default 1435)\n"
+    "  --gauge-depth MM      depth of the gauge points below the top, in [0, 50)\n"
+    "                        (default 14)\n"
+    "  --flange-back MM      flange-back spacing, in (500, 2500) (default 1360)\n"
+    "  --tape-radius MM      rolling radius at the tape circle, in (100, 2000)\n"
+    "                        (default 460)\n"
+    "  --tape-offset MM      tape circle distance from the flange back, in [0, 300)\n"
+    "                        (default 70)\n"
+    "  --max-gap MM          also report secondary contacts whose gap is below this,\n"
+    "                        >= 0 (default 0: only touching points)\n"
     "  --no-profile-check    use profile files that do not look like a wheel or a rail\n"
     "                        (extent, flange side, highest point: docs/profiles.md)\n";
 
@@ -298,15 +448,19 @@ int cli_geom_option(const char *cmd, int argc, char **argv, int *i, cli_geom_arg
   if ((r = cli_opt(argc, argv, i, "--inclination", &v))) {
     return r < 0 || cli_inclination(cmd, v, &a->inclination) ? -1 : 1;
   }
-  struct { const char *name; double *dst; double scale; } num[] = {
-      {"--rail-rotation", &a->tr.rail_rotation, 1e-3}, {"--gauge", &a->tr.gauge, 1e-3},
-      {"--gauge-depth", &a->tr.gauge_depth, 1e-3},     {"--flange-back", &a->ws.flange_back_spacing, 1e-3},
-      {"--tape-radius", &a->ws.tape_radius, 1e-3},     {"--tape-offset", &a->ws.tape_offset, 1e-3},
-      {"--max-gap", &a->go.max_gap, 1e-3}};
+  /* wr_geom_alloc's accepted ranges (wheelrail/geometry.h), in the options' units */
+  struct { const char *name; double *dst; double scale; cli_range range; } num[] = {
+      {"--rail-rotation", &a->tr.rail_rotation, 1e-3, {-300.0, 300.0, 0, 0, "mrad"}},
+      {"--gauge", &a->tr.gauge, 1e-3, {500.0, 2500.0, 0, 0, "mm"}},
+      {"--gauge-depth", &a->tr.gauge_depth, 1e-3, {0.0, 50.0, 1, 0, "mm"}},
+      {"--flange-back", &a->ws.flange_back_spacing, 1e-3, {500.0, 2500.0, 0, 0, "mm"}},
+      {"--tape-radius", &a->ws.tape_radius, 1e-3, {100.0, 2000.0, 0, 0, "mm"}},
+      {"--tape-offset", &a->ws.tape_offset, 1e-3, {0.0, 300.0, 1, 0, "mm"}},
+      {"--max-gap", &a->go.max_gap, 1e-3, {0.0, INFINITY, 1, 0, "mm"}}};
   for (size_t k = 0; k < sizeof num / sizeof num[0]; ++k) {
     if ((r = cli_opt(argc, argv, i, num[k].name, &v))) {
       double x;
-      if (r < 0 || cli_number(cmd, num[k].name, v, &x)) {
+      if (r < 0 || cli_number_in(cmd, num[k].name, v, &num[k].range, &x)) {
         return -1;
       }
       *num[k].dst = x * num[k].scale;

@@ -54,6 +54,8 @@ int main(int argc, char **argv) {
   if (strcmp(cmd, "hunting") == 0) {
     return cmd_hunting(argc - 1, argv + 1);
   }
-  fprintf(stderr, "wheelrail: unknown command \"%s\"\n\n%s", cmd, usage);
+  fputs("wheelrail: unknown command \"", stderr);
+  cli_fputs_escaped(cmd, stderr);
+  fprintf(stderr, "\"\n\n%s", usage);
   return EXIT_USAGE;
 }
