@@ -11,16 +11,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
-#include <unistd.h>
 
 #include "core/internal.h"
-#include "wheelrail/csv.h"
 #include "wheelrail/io.h"
 #include "wheelrail/creeptable.h"
 #include "wheelrail/exact.h"
-#include "wheelrail/fastsim.h"
-#include "wheelrail/manchester.h"
+#include "cases/manchester_internal.h"
 
 static const char *const case_names[WR_MB_NCASES] = {"A1.1", "A1.2", "A2.1", "A2.2"};
 
@@ -81,43 +77,7 @@ static void summary_add(wr_mb_summary *sum, const char *base, int failed, wr_sta
   }
 }
 
-static double cpu_seconds(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
-/* ",%.9g" or "," for NaN (wheelrail/csv.h) */
-static void num(FILE *fp, double v) { wr_csv_number(fp, 1, v, 9); }
-
-/* The leading key fields of a row: case, model[, tangential], step[, side,
- * contact], through the CSV writer (RFC 4180 text fields). */
-static void row_keys(FILE *fp, wr_mb_case c, wr_normal_model m, const char *tang, int step,
-                     const char *side, int contact) {
-  wr_csv_field(fp, 0, wr_mb_case_name(c));
-  wr_csv_field(fp, 1, wr_normal_model_name(m));
-  if (tang != NULL) {
-    wr_csv_field(fp, 1, tang);
-  }
-  fprintf(fp, ",%d", step);
-  if (side != NULL) {
-    wr_csv_field(fp, 1, side);
-    fprintf(fp, ",%d", contact);
-  }
-}
-
-static void csv_header(FILE *fp, int a2) {
-  fputs("case,model,step,y_mm,yaw_mrad,side,contact,roll_mrad,dz_mm,x_mm,y_wheel_mm,z_wheel_mm,"
-        "y_rail_mm,z_rail_mm,angle_mrad,rolling_radius_mm,delta_r_mm,fn_N,area_mm2,a_mm,b_mm,"
-        "a_over_b,p0_MPa,elliptic,approach_mm,x_p0_mm,u_p0_mm,balance,status",
-        fp);
-  if (a2) {
-    fputs(",tangential,omega_rad_s,xi,eta,phi_1pm,fx_N,fy_N,mz_Nm,fx_track_N,fy_track_N,"
-          "fz_track_N,creep_status",
-          fp);
-  }
-  fputc('\n', fp);
-}
 
 typedef struct run_ctx {
   wr_progress_fn progress;
@@ -150,288 +110,6 @@ static wr_status table_source(const wr_patch *patch, const wr_material *m, doubl
   return wr_creeptable_fastsim_source(patch, m, mu, c, out, NULL);
 }
 
-/* One row per loaded patch of the current solution. */
-static void csv_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, const wr_load *L,
-                     wr_status st, int tang, const wr_rolling_result *rr, wr_status rst) {
-  static const char *const side_name[2] = {"left", "right"};
-  const wr_geom_state *s = wr_load_state(L);
-  wr_load_info info;
-  wr_load_get_info(L, &info);
-  int rows = 0;
-  for (int k = 0; k < 2; ++k) {
-    for (int j = 0; j < wr_load_count(L, k); ++j) {
-      const wr_patch *p = wr_load_patch(L, k, j);
-      if (!(p->fn > 0.0) && !(j == 0 && wr_is_error(st))) {
-        continue;
-      }
-      const wr_contact_point *cp = &s->c[k][j];
-      row_keys(fp, c, m, NULL, step, NULL, 0);
-      num(fp, s->y * 1e3);
-      num(fp, s->yaw * 1e3);
-      wr_csv_field(fp, 1, side_name[k]);
-      fprintf(fp, ",%d", j + 1);
-      num(fp, s->roll * 1e3);
-      num(fp, s->dz * 1e3);
-      num(fp, cp->x * 1e3 + 0.0);
-      num(fp, cp->y_wheel * 1e3);
-      num(fp, cp->z_wheel * 1e3);
-      num(fp, cp->y_rail * 1e3);
-      num(fp, cp->z_rail * 1e3);
-      num(fp, cp->angle * 1e3);
-      num(fp, cp->rolling_radius * 1e3);
-      num(fp, s->delta_r * 1e3);
-      num(fp, p->fn);
-      num(fp, p->area * 1e6);
-      num(fp, p->a * 1e3);
-      num(fp, p->b * 1e3);
-      num(fp, p->elliptic ? p->a / p->b : NAN);
-      num(fp, p->p0 * 1e-6);
-      fprintf(fp, ",%d", p->elliptic ? 1 : 0);
-      num(fp, p->delta * 1e3);
-      num(fp, p->x_p0 * 1e3 + 0.0);
-      num(fp, p->u_p0 * 1e3 + 0.0);
-      wr_csv_field(fp, 1, info.balance == WR_LOAD_FULL ? (m == WR_NORMAL_HERTZ ? "statics" : "full")
-                                                        : "vertical");
-      fprintf(fp, ",%d", (int)(wr_is_error(st) ? st : wr_load_patch_status(L, k, j)));
-      if (tang >= 0) {
-        const wr_rolling_contact *rc = &rr->c[k][j];
-        int ok = !wr_is_error(rst) && !wr_is_error(rc->status) && rc->status != WR_NOCONTACT;
-        wr_csv_field(fp, 1, wr_creep_model_name((wr_creep_model)tang));
-        num(fp, ok ? rr->omega : NAN);
-        num(fp, ok ? rc->creep.xi : NAN);
-        num(fp, ok ? rc->creep.eta : NAN);
-        num(fp, ok ? rc->creep.phi : NAN);
-        num(fp, ok ? rc->f.fx : NAN);
-        num(fp, ok ? rc->f.fy : NAN);
-        num(fp, ok ? rc->f.mz : NAN);
-        num(fp, ok ? rc->f_track[0] : NAN);
-        num(fp, ok ? rc->f_track[1] : NAN);
-        num(fp, ok ? rc->f_track[2] : NAN);
-        fprintf(fp, ",%d", (int)(wr_is_error(rst) ? rst : rc->status));
-      }
-      fputc('\n', fp);
-      rows++;
-    }
-  }
-  if (rows == 0) {
-    row_keys(fp, c, m, NULL, step, NULL, 0);
-    num(fp, s->y * 1e3);
-    num(fp, s->yaw * 1e3);
-    fprintf(fp, ",,0,,,,,,,,,,,,,,,,,,,,,,,%d", (int)st);
-    if (tang >= 0) {
-      wr_csv_field(fp, 1, wr_creep_model_name((wr_creep_model)tang));
-      fprintf(fp, ",,,,,,,,,,,%d", (int)rst);
-    }
-    fputc('\n', fp);
-  }
-}
-
-/* FASTSIM's traction map of every loaded patch (case A-2, fastsim). */
-static void traction_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, wr_load *L,
-                          const wr_material *mat, const wr_rolling_options *ro,
-                          const wr_rolling_result *rr) {
-  static const char *const side_name[2] = {"left", "right"};
-  for (int k = 0; k < 2; ++k) {
-    for (int j = 0; j < wr_load_count(L, k); ++j) {
-      const wr_patch *p = wr_load_patch(L, k, j);
-      if (!(p->fn > 0.0)) {
-        continue;
-      }
-      wr_fastsim_opts fo;
-      wr_fastsim_opts_init(&fo);
-      if (ro->creep.fastsim) {
-        fo = *ro->creep.fastsim;
-      }
-      int ny = p->elliptic ? fo.ny : p->nstrip;
-      wr_fastsim_map *map = NULL;
-      if (wr_fastsim_map_alloc(fo.nx, ny, &map) != WR_OK) {
-        continue;
-      }
-      wr_rolling_options o = *ro;
-      o.creep.map = map;
-      wr_rolling_contact rc;
-      if (wr_rolling_patch_forces(L, mat, &o, k, j, rr->omega, &rc) == WR_OK) {
-        for (int e = 0; e < map->nx * map->ny; ++e) {
-          if (map->state[e] == WR_FASTSIM_EXTERIOR || !(map->da[e] > 0.0)) {
-            continue;
-          }
-          row_keys(fp, c, m, "fastsim", step, side_name[k], j + 1);
-          fprintf(fp, ",%.6g,%.6g,%.6g,%.6g,%.6g", map->x[e] * 1e3, map->u[e] * 1e3,
-                  map->pn[e] * 1e-6, map->px[e] * 1e-6, map->py[e] * 1e-6);
-          wr_csv_field(fp, 1, map->state[e] == WR_FASTSIM_ADHESION ? "adhesion" : "slip");
-          fputc('\n', fp);
-        }
-      }
-      wr_fastsim_map_free(map);
-    }
-  }
-}
-
-/* Exact creep: the traction of every element in contact (the workspaces
- * hold the solution at the free-rolling Omega). */
-static void exact_traction_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step,
-                                const wr_load *L) {
-  static const char *const side_name[2] = {"left", "right"};
-  for (int k = 0; k < 2; ++k) {
-    for (int j = 0; j < wr_load_count(L, k); ++j) {
-      const wr_exact *ws = wr_load_exact_solution(L, k, j);
-      if (ws == NULL) {
-        continue; /* no tangential solution of this position */
-      }
-      int nx, ny;
-      double dx, dy;
-      wr_exact_grid(ws, &nx, &ny, &dx, &dy);
-      const double *p = wr_exact_pressure(ws), *qx = wr_exact_traction_x(ws),
-                   *qy = wr_exact_traction_y(ws);
-      const unsigned char *es = wr_exact_state(ws);
-      for (int jj = 0; jj < ny; ++jj) {
-        for (int ii = 0; ii < nx; ++ii) {
-          size_t e = (size_t)ii + (size_t)nx * (size_t)jj;
-          if (es[e] == WR_EXACT_EXTERIOR || !(p[e] > 0.0)) {
-            continue;
-          }
-          row_keys(fp, c, m, "exact", step, side_name[k], j + 1);
-          fprintf(fp, ",%.6g,%.6g,%.6g,%.6g,%.6g", wr_exact_x(ws, ii) * 1e3,
-                  wr_exact_y(ws, jj) * 1e3, p[e] * 1e-6, qx[e] * 1e-6, qy[e] * 1e-6);
-          wr_csv_field(fp, 1, es[e] == WR_EXACT_ADHESION ? "adhesion" : "slip");
-          fputc('\n', fp);
-        }
-      }
-    }
-  }
-}
-
-static void patch_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, const wr_load *L) {
-  static const char *const side_name[2] = {"left", "right"};
-  for (int k = 0; k < 2; ++k) {
-    for (int j = 0; j < wr_load_count(L, k); ++j) {
-      const wr_patch *p = wr_load_patch(L, k, j);
-      if (!(p->fn > 0.0)) {
-        continue;
-      }
-      for (int i = 0; i < p->nstrip; ++i) {
-        if (!(p->pm[i] > 0.0) || !(p->xr[i] > p->xl[i])) {
-          continue;
-        }
-        row_keys(fp, c, m, NULL, step, side_name[k], j + 1);
-        fprintf(fp, ",%.6g,%.6g,%.6g,%.6g,%.6g\n", p->u[i] * 1e3, p->du * 1e3, p->xl[i] * 1e3,
-                p->xr[i] * 1e3, p->pm[i] * 1e-6);
-      }
-    }
-  }
-}
-
-/* Report section of one sub-case and model. */
-static void report_rows(FILE *rp, const wr_load *L, int step, wr_status st, wr_normal_model m) {
-  const wr_geom_state *s = wr_load_state(L);
-  wr_load_info info;
-  wr_load_get_info(L, &info);
-  fprintf(rp, "| %d | %.1f | %.1f | %.4f | %.4f | %.4f |", step, s->y * 1e3, s->yaw * 1e3,
-          s->roll * 1e3, s->dz * 1e3, s->delta_r * 1e3);
-  for (int k = 0; k < 2; ++k) {
-    int any = 0;
-    for (int j = 0; j < wr_load_count(L, k); ++j) {
-      const wr_patch *p = wr_load_patch(L, k, j);
-      if (!(p->fn > 0.0)) {
-        continue;
-      }
-      const wr_contact_point *c = &s->c[k][j];
-      fprintf(rp, "%s%d: w(%.2f, %.2f) r(%.2f, %.2f) %.0f mrad, %.0f N, %.1f mm², %s, p0 %.0f MPa",
-              any ? "<br>" : " ", j + 1, c->y_wheel * 1e3, c->z_wheel * 1e3, c->y_rail * 1e3,
-              c->z_rail * 1e3, c->angle * 1e3, p->fn, p->area * 1e6,
-              p->elliptic ? "elliptic" : "non-elliptic", p->p0 * 1e-6);
-      if (p->elliptic) {
-        fprintf(rp, ", a/b %.3f", p->a / p->b);
-      }
-      if (c->x * 1e3 > 0.05 || c->x * 1e3 < -0.05) {
-        fprintf(rp, ", x %.2f mm", c->x * 1e3);
-      }
-      any = 1;
-    }
-    fprintf(rp, "%s |", any ? "" : " —");
-  }
-  if (wr_is_error(st) || st == WR_NOCONTACT) {
-    fprintf(rp, " %s |\n", wr_strerror(st));
-  } else {
-    fprintf(rp, " %s |\n", info.balance == WR_LOAD_FULL ? (m == WR_NORMAL_HERTZ ? "statics" : "full")
-                                                         : "vertical only");
-  }
-}
-
-static void report_rows_a2(FILE *rp, const wr_load *L, int step, wr_status ls,
-                           const wr_rolling_result *rr, wr_status rs) {
-  const wr_geom_state *s = wr_load_state(L);
-  fprintf(rp, "| %d | %.1f | %.1f | %.6f |", step, s->y * 1e3, s->yaw * 1e3, rr->omega);
-  for (int k = 0; k < 2; ++k) {
-    int any = 0;
-    for (int j = 0; j < wr_load_count(L, k) && !wr_is_error(ls) && !wr_is_error(rs); ++j) {
-      const wr_rolling_contact *c = &rr->c[k][j];
-      if (c->status == WR_NOCONTACT || wr_is_error(c->status)) {
-        continue;
-      }
-      fprintf(rp, "%s%d: xi %.3e, eta %.3e, phi %.4f; Fx %.0f, Fy %.0f N, Mz %.3f N m; track (%.0f, %.0f, %.0f) N",
-              any ? "<br>" : " ", j + 1, c->creep.xi, c->creep.eta, c->creep.phi, c->f.fx, c->f.fy,
-              c->f.mz, c->f_track[0], c->f_track[1], c->f_track[2]);
-      any = 1;
-    }
-    if (!any) {
-      fprintf(rp, " %s", wr_is_error(ls) ? wr_strerror(ls) : wr_is_error(rs) ? wr_strerror(rs) : "—");
-    }
-    fprintf(rp, " |");
-  }
-  fputc('\n', rp);
-}
-
-static void computer(FILE *rp) {
-  char cpu[256] = "unknown";
-  long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
-  FILE *fp = fopen("/proc/cpuinfo", "r");
-  if (fp) {
-    char line[512];
-    while (fgets(line, sizeof line, fp)) {
-      if (strncmp(line, "model name", 10) == 0) {
-        char *c = strchr(line, ':');
-        if (c) {
-          c += 2;
-          c[strcspn(c, "\n")] = '\0';
-          snprintf(cpu, sizeof cpu, "%s", c);
-        }
-        break;
-      }
-    }
-    fclose(fp);
-  }
-  double mem = NAN;
-  fp = fopen("/proc/meminfo", "r");
-  if (fp) {
-    char line[256];
-    while (fgets(line, sizeof line, fp)) {
-      long kb;
-      if (sscanf(line, "MemTotal: %ld kB", &kb) == 1) {
-        mem = (double)kb / (1024.0 * 1024.0);
-        break;
-      }
-    }
-    fclose(fp);
-  }
-  fprintf(rp, "## Computer\n\n");
-  fprintf(rp, "* CPU: %s, %ld logical cores online; runs use one core (single thread)\n", cpu, ncpu);
-  fprintf(rp, "* RAM: %.1f GiB\n", mem);
-  fprintf(rp, "* program: wheelrail (C11 library and command-line tool), compiled with %s, flags \"%s\"\n",
-#ifdef WR_COMPILER_ID
-          WR_COMPILER_ID,
-#else
-          "unknown",
-#endif
-#ifdef WR_COMPILE_FLAGS
-          WR_COMPILE_FLAGS
-#else
-          ""
-#endif
-  );
-  fprintf(rp, "* timing: CPU time of the process for the repeated runs (clock_gettime"
-              "(CLOCK_PROCESS_CPUTIME_ID)), profiles and set-up excluded\n\n");
-}
 
 /* "dir/name", malloc'd (a directory of any length: no fixed buffer). */
 static char *join_path(const char *dir, const char *name) {
@@ -675,7 +353,7 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
           wr_load_free(L);
           break;
         }
-        csv_header(cp, t >= 0);
+        mb_csv_header(cp, t >= 0);
         if (pp) {
           fputs("case,model,step,side,contact,u_mm,du_mm,xl_mm,xr_mm,pmax_MPa\n", pp);
         }
@@ -709,21 +387,21 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
           if ((wr_is_error(ls) || wr_is_error(rs)) && failures++ == 0) {
             first_failure = wr_is_error(ls) ? ls : rs;
           }
-          csv_rows(cp, (wr_mb_case)c, lo.model, k, L, ls, t, &rr, rs);
+          mb_csv_rows(cp, (wr_mb_case)c, lo.model, k, L, ls, t, &rr, rs);
           if (pp) {
-            patch_rows(pp, (wr_mb_case)c, lo.model, k, L);
+            mb_patch_rows(pp, (wr_mb_case)c, lo.model, k, L);
           }
           if (tp && !wr_is_error(rs)) {
             if (t == WR_CREEP_EXACT) {
-              exact_traction_rows(tp, (wr_mb_case)c, lo.model, k, L);
+              mb_exact_traction_rows(tp, (wr_mb_case)c, lo.model, k, L);
             } else {
-              traction_rows(tp, (wr_mb_case)c, lo.model, k, L, &mat, &ro, &rr);
+              mb_traction_rows(tp, (wr_mb_case)c, lo.model, k, L, &mat, &ro, &rr);
             }
           }
           if (t < 0) {
-            report_rows(rp, L, k, ls, lo.model);
+            mb_report_rows(rp, L, k, ls, lo.model);
           } else {
-            report_rows_a2(rp, L, k, ls, &rr, rs);
+            mb_report_rows_a2(rp, L, k, ls, &rr, rs);
           }
           if (tick(&rc, 1)) {
             st = WR_EINTR;
@@ -740,7 +418,7 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
         /* timing: the whole sub-case, repeated */
         int nruns = runs_of(o, m, t);
         if (st == WR_OK && nruns > 0) {
-          double t0 = cpu_seconds();
+          double t0 = mb_cpu_seconds();
           for (int r = 0; r < nruns && st == WR_OK; ++r) {
             for (int k = 0; k < WR_MB_NPOS && st == WR_OK; ++k) {
               double y, yaw;
@@ -757,7 +435,7 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
               }
             }
           }
-          double dt = cpu_seconds() - t0;
+          double dt = mb_cpu_seconds() - t0;
           timings[c][m][t + 1] = st == WR_OK ? dt * 1000.0 / nruns : NAN;
         }
         wr_load_free(L);
@@ -806,7 +484,7 @@ wr_status wr_mb_run(const wr_profile *wheel, const wr_profile *rail, const wr_mb
       }
     }
     fputc('\n', rp);
-    computer(rp);
+    mb_computer(rp);
     st = wr_afile_commit(raf, err);
   } else {
     wr_afile_abort(raf);
