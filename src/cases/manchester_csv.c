@@ -1,12 +1,16 @@
 /* manchester_csv.c -- the Manchester benchmark's CSV rows (wheelrail/manchester.h):
  * one row per contact patch (case A-1 columns, plus the creep columns of case
  * A-2), the patches strip by strip, and the tangential stress of every
- * element from FASTSIM and from Kalker's exact theory.  Numbers through the
+ * element from FASTSIM and from Kalker's exact theory; the files of a
+ * combination, opened and committed atomically (wheelrail/io.h).  Numbers through the
  * CSV writer (wheelrail/csv.h: NaN as an empty field, %.9g). */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include "cases/manchester_internal.h"
+#include "core/internal.h"
 #include "wheelrail/csv.h"
 #include "wheelrail/exact.h"
 #include "wheelrail/fastsim.h"
@@ -41,6 +45,25 @@ void mb_csv_header(FILE *fp, int a2) {
           fp);
   }
   fputc('\n', fp);
+}
+
+/* The creep columns of a row (case A-2): model tang's result rc of patch
+ * within rr (creep solve status rst); empty where it has none. */
+static void creep_columns(FILE *fp, int tang, const wr_rolling_result *rr,
+                          const wr_rolling_contact *rc, wr_status rst) {
+  int ok = !wr_is_error(rst) && !wr_is_error(rc->status) && rc->status != WR_NOCONTACT;
+  wr_csv_field(fp, 1, wr_creep_model_name((wr_creep_model)tang));
+  num(fp, ok ? rr->omega : NAN);
+  num(fp, ok ? rc->creep.xi : NAN);
+  num(fp, ok ? rc->creep.eta : NAN);
+  num(fp, ok ? rc->creep.phi : NAN);
+  num(fp, ok ? rc->f.fx : NAN);
+  num(fp, ok ? rc->f.fy : NAN);
+  num(fp, ok ? rc->f.mz : NAN);
+  num(fp, ok ? rc->f_track[0] : NAN);
+  num(fp, ok ? rc->f_track[1] : NAN);
+  num(fp, ok ? rc->f_track[2] : NAN);
+  fprintf(fp, ",%d", (int)(wr_is_error(rst) ? rst : rc->status));
 }
 
 /* One row per loaded patch of the current solution. */
@@ -87,20 +110,7 @@ void mb_csv_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, const wr_l
                                                         : "vertical");
       fprintf(fp, ",%d", (int)(wr_is_error(st) ? st : wr_load_patch_status(L, k, j)));
       if (tang >= 0) {
-        const wr_rolling_contact *rc = &rr->c[k][j];
-        int ok = !wr_is_error(rst) && !wr_is_error(rc->status) && rc->status != WR_NOCONTACT;
-        wr_csv_field(fp, 1, wr_creep_model_name((wr_creep_model)tang));
-        num(fp, ok ? rr->omega : NAN);
-        num(fp, ok ? rc->creep.xi : NAN);
-        num(fp, ok ? rc->creep.eta : NAN);
-        num(fp, ok ? rc->creep.phi : NAN);
-        num(fp, ok ? rc->f.fx : NAN);
-        num(fp, ok ? rc->f.fy : NAN);
-        num(fp, ok ? rc->f.mz : NAN);
-        num(fp, ok ? rc->f_track[0] : NAN);
-        num(fp, ok ? rc->f_track[1] : NAN);
-        num(fp, ok ? rc->f_track[2] : NAN);
-        fprintf(fp, ",%d", (int)(wr_is_error(rst) ? rst : rc->status));
+        creep_columns(fp, tang, rr, &rr->c[k][j], rst);
       }
       fputc('\n', fp);
       rows++;
@@ -210,6 +220,101 @@ void mb_patch_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, const wr
         fprintf(fp, ",%.6g,%.6g,%.6g,%.6g,%.6g\n", p->u[i] * 1e3, p->du * 1e3, p->xl[i] * 1e3,
                 p->xr[i] * 1e3, p->pm[i] * 1e-6);
       }
+    }
+  }
+}
+
+/* "dir/name", malloc'd (a directory of any length: no fixed buffer). */
+static char *join_path(const char *dir, const char *name) {
+  size_t n = strlen(dir) + strlen(name) + 2;
+  char *path = malloc(n);
+  if (path != NULL) {
+    snprintf(path, n, "%s/%s", dir, name);
+  }
+  return path;
+}
+
+wr_status mb_open_in(const char *dir, const char *name, wr_afile **af, FILE **fp, wr_error *err) {
+  *af = NULL;
+  char *path = join_path(dir, name);
+  if (path == NULL) {
+    return wr_error_set(err, WR_ENOMEM, dir, 0, "out of memory");
+  }
+  wr_status st = wr_afile_open(path, af, fp, err);
+  free(path);
+  return st;
+}
+
+wr_status mb_write_profile(const wr_profile *p, const char *dir, const char *name, wr_error *err) {
+  char *path = join_path(dir, name);
+  if (path == NULL) {
+    return wr_error_set(err, WR_ENOMEM, dir, 0, "out of memory");
+  }
+  wr_status st = wr_profile_write(p, path, err);
+  free(path);
+  return st;
+}
+
+wr_status mb_files_open(mb_files *f, const char *dir, const mb_combo *cb, const char *base,
+                        wr_error *err) {
+  char name[200];
+  memset(f, 0, sizeof *f);
+  snprintf(name, sizeof name, "%s.csv", base);
+  wr_status st = mb_open_in(dir, name, &f->caf, &f->cp, err);
+  if (st == WR_OK && cb->t < 0) {
+    snprintf(name, sizeof name, "%s_patches.csv", base);
+    st = mb_open_in(dir, name, &f->paf, &f->pp, err);
+  }
+  if (st == WR_OK && (cb->t == WR_CREEP_FASTSIM || cb->t == WR_CREEP_EXACT)) {
+    snprintf(name, sizeof name, "%s_%s_%s_traction.csv", wr_mb_case_name(cb->c),
+             wr_normal_model_name(cb->m), wr_creep_model_name((wr_creep_model)cb->t));
+    st = mb_open_in(dir, name, &f->taf, &f->tp, err);
+  }
+  if (st != WR_OK) {
+    mb_files_abort(f);
+    return st;
+  }
+  mb_csv_header(f->cp, cb->t >= 0);
+  if (f->pp) {
+    fputs("case,model,step,side,contact,u_mm,du_mm,xl_mm,xr_mm,pmax_MPa\n", f->pp);
+  }
+  if (f->tp) {
+    fputs("case,model,tangential,step,side,contact,x_mm,u_mm,p_MPa,px_MPa,py_MPa,state\n", f->tp);
+  }
+  return WR_OK;
+}
+
+wr_status mb_files_commit(mb_files *f, wr_error *err) {
+  wr_afile **af[3] = {&f->caf, &f->paf, &f->taf};
+  wr_status st = WR_OK;
+  for (int i = 0; i < 3; ++i) {
+    if (st == WR_OK && *af[i] != NULL) {
+      st = wr_afile_commit(*af[i], err);
+      *af[i] = NULL;
+    }
+  }
+  mb_files_abort(f);
+  return st;
+}
+
+void mb_files_abort(mb_files *f) {
+  wr_afile_abort(f->caf);
+  wr_afile_abort(f->paf);
+  wr_afile_abort(f->taf);
+  memset(f, 0, sizeof *f);
+}
+
+void mb_rows(const mb_files *f, const mb_combo *cb, int k, wr_status ls,
+             const wr_rolling_result *rr, wr_status rs) {
+  mb_csv_rows(f->cp, cb->c, cb->m, k, cb->L, ls, cb->t, rr, rs);
+  if (f->pp) {
+    mb_patch_rows(f->pp, cb->c, cb->m, k, cb->L);
+  }
+  if (f->tp && !wr_is_error(rs)) {
+    if (cb->t == WR_CREEP_EXACT) {
+      mb_exact_traction_rows(f->tp, cb->c, cb->m, k, cb->L);
+    } else {
+      mb_traction_rows(f->tp, cb->c, cb->m, k, cb->L, cb->mat, &cb->ro, rr);
     }
   }
 }
