@@ -55,8 +55,10 @@ if(WR_HAVE_NO_SEMANTIC_INTERPOSITION)
 endif()
 string(TOUPPER "${CMAKE_BUILD_TYPE}" WR_BUILD_TYPE_UC)
 string(STRIP "${CMAKE_C_FLAGS} ${CMAKE_C_FLAGS_${WR_BUILD_TYPE_UC}} -fno-math-errno" WR_FLAGS_STR)
-target_compile_definitions(wheelrail_objects PRIVATE _POSIX_C_SOURCE=200809L
-  WR_COMPILER_ID="${CMAKE_C_COMPILER_ID} ${CMAKE_C_COMPILER_VERSION}"
+target_compile_definitions(wheelrail_objects PRIVATE _POSIX_C_SOURCE=200809L)
+# The compiler and the library's flags, for the machine description the CLI and the
+# benchmarks give with their timings (cli/machine.c; the library never reads the machine).
+set(WR_MACHINE_DEFINITIONS WR_COMPILER_ID="${CMAKE_C_COMPILER_ID} ${CMAKE_C_COMPILER_VERSION}"
   "WR_COMPILE_FLAGS=\"${WR_FLAGS_STR}, ${CMAKE_BUILD_TYPE} build\"")
 target_link_libraries(wheelrail_objects PUBLIC PkgConfig::WR_DEPS m)
 # -fno-math-errno (above): the library never reads errno after a libm call, and
@@ -86,7 +88,8 @@ target_compile_options(wheelrail_cli PRIVATE ${WR_WARNINGS})
 file(RELATIVE_PATH WR_TOOLS_RELDIR ${CMAKE_INSTALL_FULL_BINDIR}
      ${CMAKE_INSTALL_FULL_DATADIR}/wheelrail/tools)
 target_compile_definitions(wheelrail_cli PRIVATE _POSIX_C_SOURCE=200809L
-  WR_TOOLS_DIR="${CMAKE_SOURCE_DIR}/tools" WR_TOOLS_RELDIR="${WR_TOOLS_RELDIR}")
+  WR_TOOLS_DIR="${CMAKE_SOURCE_DIR}/tools" WR_TOOLS_RELDIR="${WR_TOOLS_RELDIR}"
+  ${WR_MACHINE_DEFINITIONS})
 target_link_libraries(wheelrail_cli PRIVATE wheelrail)
 
 # Installation (cmake --install BUILD [--prefix DIR]): both libraries, the public headers,
@@ -110,12 +113,13 @@ install(FILES ${CMAKE_BINARY_DIR}/wheelrail.pc DESTINATION ${CMAKE_INSTALL_LIBDI
 file(GLOB WR_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.c)
 foreach(src ${WR_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
-  add_executable(bench_${name} ${src})
+  add_executable(bench_${name} ${src} ${CMAKE_SOURCE_DIR}/cli/machine.c)
+  target_include_directories(bench_${name} PRIVATE ${CMAKE_SOURCE_DIR}/cli)
   set_target_properties(bench_${name} PROPERTIES OUTPUT_NAME ${name}
                         RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
   target_compile_options(bench_${name} PRIVATE ${WR_WARNINGS})
   target_compile_definitions(bench_${name} PRIVATE _POSIX_C_SOURCE=200809L
-    WR_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+    WR_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared" ${WR_MACHINE_DEFINITIONS})
   target_link_libraries(bench_${name} PRIVATE wheelrail)
 endforeach()
 

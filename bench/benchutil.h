@@ -1,5 +1,6 @@
 /* benchutil.h -- timing helpers shared by the benchmark programs: CPU time,
- * medians, and the machine description printed with every result. */
+ * medians, and the machine description printed with every result (the CPU
+ * model read by cli/machine.c, which every benchmark compiles). */
 #ifndef WR_BENCHUTIL_H
 #define WR_BENCHUTIL_H
 
@@ -8,6 +9,8 @@
 #include <string.h>
 #include <sys/utsname.h>
 #include <time.h>
+
+#include "machine.h"
 
 static inline double bench_cpu_now(void) {
   struct timespec ts;
@@ -26,26 +29,8 @@ static inline double bench_median(double *v, size_t n) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-static inline void bench_cpu_model(char *buf, size_t n) {
-  snprintf(buf, n, "unknown");
-  FILE *fp = fopen("/proc/cpuinfo", "r");
-  if (fp == NULL) {
-    return;
-  }
-  char line[512];
-  while (fgets(line, sizeof line, fp) != NULL) {
-    if (strncmp(line, "model name", 10) == 0) {
-      char *c = strchr(line, ':');
-      if (c != NULL) {
-        c += 2;
-        c[strcspn(c, "\n")] = '\0';
-        snprintf(buf, n, "%s", c);
-      }
-      break;
-    }
-  }
-  fclose(fp);
-}
+/* The CPU model name (cli/machine.c, shared with the CLI). */
+static inline void bench_cpu_model(char *buf, size_t n) { machine_cpu_model(buf, n); }
 
 /* "# machine: <cpu>, <kernel>, compiler <id>" */
 static inline void bench_print_machine(FILE *fp) {

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "machine.h"
 
 static const char usage[] =
     "usage: wheelrail manchester [--case A1.1|A1.2|A1|A2.1|A2.2|A2|all] [--normal LIST|all]\n"
@@ -247,6 +248,9 @@ int cmd_manchester(int argc, char **argv) {
   mo.rail_name = ga.rail;
   static wr_mb_summary sum; /* large: not on the stack */
   mo.summary = &sum;
+  char machine[1024]; /* report.md's "Computer" section: the library does not read the machine */
+  machine_describe(machine, sizeof machine);
+  mo.machine = machine;
   wr_status st = wr_mb_run(w, r, &mo, dir, cli_progress, (void *)"manchester", &err);
   cli_progress_end();
   wr_profile_free(w);

@@ -23,6 +23,7 @@
  *   wheel.txt, rail.txt         the placed profiles (local coordinates)
  *   report.md                   every item of table 6.3 per sub-case and model,
  *                               the time of repeated runs, the computer
+ *                               (as the caller describes it: wr_mb_options.machine)
  * Plots are made from these by tools/plot_manchester.py (the CLI runs it). */
 #ifndef WHEELRAIL_MANCHESTER_H
 #define WHEELRAIL_MANCHESTER_H
@@ -86,6 +87,10 @@ typedef struct wr_mb_options {
   wr_track_params tr;                 /* default: the benchmark's */
   const char *wheel_name, *rail_name; /* for the report */
   wr_mb_summary *summary;             /* optional output (default NULL): failed positions */
+  /* the computer the times are measured on, for report.md's "Computer" section:
+   * Markdown list lines ("* CPU: ...\n* RAM: ...\n"), printed as given; default NULL:
+   * the section says the machine was not described (the library does not read it) */
+  const char *machine;
 } wr_mb_options;
 
 void wr_mb_options_default(wr_mb_options *o);

@@ -66,6 +66,7 @@ void wr_mb_options_default(wr_mb_options *o) {
   o->wheel_name = "S1002";
   o->rail_name = "UIC60-MB";
   o->summary = NULL;
+  o->machine = NULL;
 }
 
 /* Note the failed positions of the combination `base` in the summary (may be NULL). */
@@ -379,7 +380,7 @@ static wr_status run_report(mb_run *run, wr_afile *raf, const wr_profile *wheel,
     return st;
   }
   mb_report_timing(run->rp, run->o, &run->timings);
-  mb_computer(run->rp);
+  mb_computer(run->rp, run->o->machine);
   return wr_afile_commit(raf, run->err);
 }
 

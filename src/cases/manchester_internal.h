@@ -96,8 +96,9 @@ void mb_report_section(FILE *rp, const mb_combo *cb);
 void mb_report_failures(FILE *rp, int failures);
 /* The "Computational time for 1000 runs" section. */
 void mb_report_timing(FILE *rp, const wr_mb_options *o, const mb_timings *tm);
-/* The "Computer" section. */
-void mb_computer(FILE *rp);
+/* The "Computer" section: the caller's description (wr_mb_options.machine,
+ * NULL: says it was not described) and how the times were measured. */
+void mb_computer(FILE *rp, const char *machine);
 
 /* manchester_time.c */
 /* CPU time of the process [s]. */

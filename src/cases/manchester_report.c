@@ -4,8 +4,6 @@
  * timing table and the computer the times were measured on. */
 #include <math.h>
 #include <stdio.h>
-#include <string.h>
-#include <unistd.h>
 
 #include "cases/manchester_internal.h"
 
@@ -70,53 +68,9 @@ void mb_report_rows_a2(FILE *rp, const wr_load *L, int step, wr_status ls,
   fputc('\n', rp);
 }
 
-void mb_computer(FILE *rp) {
-  char cpu[256] = "unknown";
-  long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
-  FILE *fp = fopen("/proc/cpuinfo", "r");
-  if (fp) {
-    char line[512];
-    while (fgets(line, sizeof line, fp)) {
-      if (strncmp(line, "model name", 10) == 0) {
-        char *c = strchr(line, ':');
-        if (c) {
-          c += 2;
-          c[strcspn(c, "\n")] = '\0';
-          snprintf(cpu, sizeof cpu, "%s", c);
-        }
-        break;
-      }
-    }
-    fclose(fp);
-  }
-  double mem = NAN;
-  fp = fopen("/proc/meminfo", "r");
-  if (fp) {
-    char line[256];
-    while (fgets(line, sizeof line, fp)) {
-      long kb;
-      if (sscanf(line, "MemTotal: %ld kB", &kb) == 1) {
-        mem = (double)kb / (1024.0 * 1024.0);
-        break;
-      }
-    }
-    fclose(fp);
-  }
+void mb_computer(FILE *rp, const char *machine) {
   fprintf(rp, "## Computer\n\n");
-  fprintf(rp, "* CPU: %s, %ld logical cores online; runs use one core (single thread)\n", cpu, ncpu);
-  fprintf(rp, "* RAM: %.1f GiB\n", mem);
-  fprintf(rp, "* program: wheelrail (C11 library and command-line tool), compiled with %s, flags \"%s\"\n",
-#ifdef WR_COMPILER_ID
-          WR_COMPILER_ID,
-#else
-          "unknown",
-#endif
-#ifdef WR_COMPILE_FLAGS
-          WR_COMPILE_FLAGS
-#else
-          ""
-#endif
-  );
+  fputs(machine != NULL ? machine : "* machine: not described (wr_mb_options.machine not set)\n", rp);
   fprintf(rp, "* timing: CPU time of the process for the repeated runs (clock_gettime"
               "(CLOCK_PROCESS_CPUTIME_ID)), profiles and set-up excluded\n\n");
 }

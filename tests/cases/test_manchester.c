@@ -325,8 +325,13 @@ static void check_report(const char *dir, int runs) {
   CHECK("report.md: the timing section (table 6.3: time for 1000 runs), once", timing_sect == 1);
   snprintf(what, sizeof what, "report.md: says the times were %s", over_s);
   CHECK(what, over == 1);
+  int given = 0;
+  for (int i = 0; i < t.n; ++i) {
+    given += strcmp(t.line[i], "* CPU: test CPU, 2 logical cores online") == 0;
+  }
   CHECK("report.md: computer section with CPU, RAM, program and timing lines (table 6.3)",
         computer == 1 && cpu == 1 && ram == 1 && prog_line == 1 && tline == 1);
+  CHECK("report.md: the caller's machine description printed as given", given == 1);
   free_text(&t);
 }
 
@@ -364,7 +369,9 @@ int main(void) {
         o.cases == 15u && o.normal == 31u && o.tangential == 127u && o.load == 20e3 &&
             o.E == 2.1e11 && o.nu == 0.28 && o.speed == 2.0 && o.mu == 0.3 &&
             o.timing_runs == 1000 && o.exact_timing_runs == 20 && o.exact_element == 0.2e-3 &&
-            o.exact_rolling_step == 0.0);
+            o.exact_rolling_step == 0.0 && o.machine == NULL);
+  /* the caller describes the machine (the CLI reads it: cli/machine.c) */
+  o.machine = "* CPU: test CPU, 2 logical cores online\n* RAM: 1.0 GiB\n* program: wheelrail test\n";
   o.cases = 3u;  /* case A-1 here; case A-2 has its own checks */
   o.normal = 15u; /* the exact model has its own checks */
   o.timing_runs = 2;
@@ -415,6 +422,13 @@ int main(void) {
       trows += strncmp(t.line[i], "| A1.", 5) == 0;
     }
     CHECK("  report.md: one section, no timing rows (0 runs)", sect == 1 && trows == 0);
+    int undescribed = 0, cpu = 0;
+    for (int i = 0; i < t.n; ++i) {
+      undescribed += strncmp(t.line[i], "* machine: not described", 24) == 0;
+      cpu += strncmp(t.line[i], "* CPU: ", 7) == 0;
+    }
+    CHECK("  report.md: no machine given -> \"not described\", no CPU line (the library reads none)",
+          undescribed == 1 && cpu == 0);
     free_text(&t);
   }
 
