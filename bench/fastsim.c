@@ -15,6 +15,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "machine.h"
 #include "wheelrail/creep.h"
 #include "wheelrail/creeptable.h"
 
@@ -120,27 +121,6 @@ static void run_dispatch(int i, void *p) {
   sink += f.fx;
 }
 
-static void cpu_model(char *buf, size_t n) {
-  snprintf(buf, n, "unknown");
-  FILE *fp = fopen("/proc/cpuinfo", "r");
-  if (fp == NULL) {
-    return;
-  }
-  char line[512];
-  while (fgets(line, sizeof line, fp) != NULL) {
-    if (strncmp(line, "model name", 10) == 0) {
-      char *p = strchr(line, ':');
-      if (p != NULL) {
-        p += 2;
-        p[strcspn(p, "\n")] = '\0';
-        snprintf(buf, n, "%s", p);
-      }
-      break;
-    }
-  }
-  fclose(fp);
-}
-
 int main(int argc, char **argv) {
   gsl_set_error_handler_off(); /* the application's choice (wheelrail/status.h) */
   int nrep = argc > 1 ? atoi(argv[1]) : 201;
@@ -149,7 +129,7 @@ int main(int argc, char **argv) {
     return 2;
   }
   char cpu[256];
-  cpu_model(cpu, sizeof cpu);
+  machine_cpu_model(cpu, sizeof cpu); /* cli/machine.c */
   printf("CPU: %s\n", cpu);
   printf("median of %d repetitions, single thread; 16 creepage states cycled\n\n", nrep);
 
