@@ -74,8 +74,9 @@ typedef struct recorder {
   size_t n, cap;
 } recorder;
 
-static int recording_provider(const wr_hunting_model *model, const wr_hunting_kin *kin,
-                              wr_hunting_forces *out, void *user_data) {
+static wr_hunting_rc recording_provider(const wr_hunting_model *model,
+                                        const wr_hunting_kin *kin, wr_hunting_forces *out,
+                                        void *user_data) {
   recorder *r = user_data;
   if (r->n < r->cap) {
     r->k[r->n++] = *kin;

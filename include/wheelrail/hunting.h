@@ -207,42 +207,51 @@ typedef struct wr_hunting_forces {
   double fy;                 /* lateral force on the wheelset [N] */
   double mz;                 /* yaw moment about the wheelset centre, positive as psi [N m] */
   wr_hunting_wheel wheel[2]; /* 0 left, 1 right; filled when kin->detail != 0 */
+  wr_status status;          /* with WR_HUNTING_FATAL: why (a wr_status error; the solver
+                                preset it to WR_EINVAL) */
 } wr_hunting_forces;
 
+/* What a contact provider returns (its own codes, not wr_status ranges). */
+typedef enum wr_hunting_rc {
+  WR_HUNTING_OK = 0,     /* out->fy and out->mz (and, if kin->detail, out->wheel[]) are set */
+  WR_HUNTING_RETRY = 1,  /* recoverable at this trial state (a contact search that did not
+                            converge, no contact): the integrator retries with a smaller step
+                            (at most WR_HUNTING_MAX_RETRIES halvings in a row) */
+  WR_HUNTING_DERAIL = 2, /* the state is beyond a derailment limit: retried with smaller steps
+                            like WR_HUNTING_RETRY; the solver returns WR_EDERAIL when no
+                            smaller step avoids it */
+  WR_HUNTING_FATAL = -1  /* stop: the solver returns out->status */
+} wr_hunting_rc;
+
 /* The contact provider callback.  Contract (as SUNDIALS' right-hand sides):
- *  - return 0 when out->fy and out->mz (and, if kin->detail, out->wheel[]) are set;
- *  - return > 0 for a recoverable failure at this trial state (e.g. a contact
- *    search that did not converge, or WR_NOCONTACT): the integrator retries with
- *    a smaller step (at most WR_HUNTING_MAX_RETRIES halvings in a row);
- *  - return < 0 for a fatal failure: the solver stops and returns that value
- *    (a wr_status error code; other negative values become WR_EINVAL);
- *    except WR_EDERAIL (the state is beyond a derailment limit): retried
- *    with smaller steps like a recoverable failure, the solver returns
- *    WR_EDERAIL when no smaller step avoids it.
+ * it returns a wr_hunting_rc (above): WR_HUNTING_OK with the forces set,
+ * WR_HUNTING_RETRY or WR_HUNTING_DERAIL at a trial state to be retried with a
+ * smaller step, WR_HUNTING_FATAL with out->status set to stop the run.
  * The provider may be called at trial states that are later rejected, and in
  * any order of time; it must not keep state that assumes monotonic time unless
  * it is only a hint (e.g. a warm start).  It must not allocate if it is to be
  * used in real-time runs.  model is the solver's copy of the model; user_data
  * is the pointer given to wr_hunting_sim_create (profiles, geometry tables,
  * contact workspaces...).  Non-finite fy or mz are treated as recoverable. */
-typedef int (*wr_hunting_contact_fn)(const wr_hunting_model *model, const wr_hunting_kin *kin,
-                                     wr_hunting_forces *out, void *user_data);
+typedef wr_hunting_rc (*wr_hunting_contact_fn)(const wr_hunting_model *model,
+                                               const wr_hunting_kin *kin,
+                                               wr_hunting_forces *out, void *user_data);
 
 #define WR_HUNTING_MAX_RETRIES 30
 
 /* Built-in provider (a): the linear conical contact, exactly the wheel-rail
  * terms of eq. (16) (creep forces, spin and gravitational terms per the model's
  * options).  user_data is ignored. */
-int wr_hunting_contact_linear(const wr_hunting_model *model, const wr_hunting_kin *kin,
-                              wr_hunting_forces *out, void *user_data);
+wr_hunting_rc wr_hunting_contact_linear(const wr_hunting_model *model, const wr_hunting_kin *kin,
+                            wr_hunting_forces *out, void *user_data);
 
 /* Built-in provider (b): conical tread (rolling radii r0 +- lambda y), Kalker
  * linear creep with Johnson-Vermeulen saturation (seed 002 eq. 13; normal load
  * W/2 per wheel, friction mu), the model's gravity and spin options, and, when
  * model->flange, a flange as a lateral spring of stiffness flange_k acting
  * beyond the play flange_gap.  user_data is ignored. */
-int wr_hunting_contact_flange(const wr_hunting_model *model, const wr_hunting_kin *kin,
-                              wr_hunting_forces *out, void *user_data);
+wr_hunting_rc wr_hunting_contact_flange(const wr_hunting_model *model, const wr_hunting_kin *kin,
+                            wr_hunting_forces *out, void *user_data);
 
 /* Built-in provider (c): the library's full wheel-rail contact of real
  * profiles -- the rigid contact search with every contact point (tread,
@@ -255,7 +264,7 @@ int wr_hunting_contact_flange(const wr_hunting_model *model, const wr_hunting_ki
  * radius of the centred wheelset on the profiles (kin->omega = V / r0 is not
  * used: a mismatch would drive or brake the wheelset; docs/hunting.md).
  * Beyond the derailment limit of |y| (wr_hunting_profile_contact_flange_limits)
- * it returns WR_EDERAIL.  user_data: a wr_hunting_profile_contact. */
+ * it returns WR_HUNTING_DERAIL.  user_data: a wr_hunting_profile_contact. */
 typedef struct wr_hunting_profile_contact wr_hunting_profile_contact;
 
 /* Wheel and rail profiles (the same on both sides), wheelset and track
@@ -293,7 +302,7 @@ double wr_hunting_profile_contact_rolling_radius(const wr_hunting_profile_contac
  * steepest angle (beyond it the wheel climbs its flange), and *y_derail [m],
  * where the climbing contact's angle has fallen to half the steepest one (or
  * the contact is lost).  A provider call with |y| > y_derail returns
- * WR_EDERAIL; the solver takes it at a trial state as a reason for a smaller
+ * WR_HUNTING_DERAIL; the solver takes it at a trial state as a reason for a smaller
  * step, and when the motion itself reaches the limit stops with WR_EDERAIL
  * (wr_hunting_sim_last_error says when and where).  The steepest angle counts
  * once above 0.5 rad (a flange's); profiles whose contact angle never gets
@@ -311,8 +320,8 @@ long wr_hunting_profile_contact_solves(const wr_hunting_profile_contact *c);
  * multi-Hertz blends; or a failed solve): a force step at those poses.  The
  * CLI reports them. */
 long wr_hunting_profile_contact_fallbacks(const wr_hunting_profile_contact *c);
-int wr_hunting_contact_profile(const wr_hunting_model *model, const wr_hunting_kin *kin,
-                               wr_hunting_forces *out, void *user_data);
+wr_hunting_rc wr_hunting_contact_profile(const wr_hunting_model *model, const wr_hunting_kin *kin,
+                            wr_hunting_forces *out, void *user_data);
 
 /* ------------------------------------------------------------------------- */
 /* Time-domain solver                                                         */

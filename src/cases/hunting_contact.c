@@ -65,11 +65,12 @@ static void wheel_nan(wr_hunting_wheel *w) {
 
 /* Shared by (a) and (b): creep forces per wheel, optionally saturated, plus
  * the flange when model->flange and `flange` are set. */
-static int conical_forces(const wr_hunting_model *m, const wr_hunting_kin *k,
-                          wr_hunting_forces *out, int saturate, int flange) {
+static wr_hunting_rc conical_forces(const wr_hunting_model *m, const wr_hunting_kin *k,
+                                    wr_hunting_forces *out, int saturate, int flange) {
   wr_hunting_coef c;
   if (!(k->V > 0.0)) {
-    return WR_EDOM;
+    out->status = WR_EDOM;
+    return WR_HUNTING_FATAL;
   }
   wr_hunting_coef_fast(m, &c); /* the solver's model copy was checked at create */
   double V = k->V;
@@ -118,14 +119,15 @@ static int conical_forces(const wr_hunting_model *m, const wr_hunting_kin *k,
   }
   out->fy = fy;
   out->mz = mz;
-  return 0;
+  return WR_HUNTING_OK;
 }
 
-int wr_hunting_contact_linear(const wr_hunting_model *model, const wr_hunting_kin *kin,
-                              wr_hunting_forces *out, void *user_data) {
+wr_hunting_rc wr_hunting_contact_linear(const wr_hunting_model *model,
+                                        const wr_hunting_kin *kin, wr_hunting_forces *out,
+                                        void *user_data) {
   (void)user_data;
   if (model == NULL || kin == NULL || out == NULL) {
-    return WR_EINVAL;
+    return WR_HUNTING_FATAL; /* the solver's preset status: WR_EINVAL */
   }
   if (kin->detail) {
     wheel_nan(&out->wheel[0]);
@@ -134,11 +136,12 @@ int wr_hunting_contact_linear(const wr_hunting_model *model, const wr_hunting_ki
   return conical_forces(model, kin, out, 0, 0);
 }
 
-int wr_hunting_contact_flange(const wr_hunting_model *model, const wr_hunting_kin *kin,
-                              wr_hunting_forces *out, void *user_data) {
+wr_hunting_rc wr_hunting_contact_flange(const wr_hunting_model *model,
+                                        const wr_hunting_kin *kin, wr_hunting_forces *out,
+                                        void *user_data) {
   (void)user_data;
   if (model == NULL || kin == NULL || out == NULL) {
-    return WR_EINVAL;
+    return WR_HUNTING_FATAL; /* the solver's preset status: WR_EINVAL */
   }
   if (kin->detail) {
     wheel_nan(&out->wheel[0]);

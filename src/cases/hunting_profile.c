@@ -296,13 +296,14 @@ long wr_hunting_profile_contact_fallbacks(const wr_hunting_profile_contact *c) {
   return c->fallbacks;
 }
 
-int wr_hunting_contact_profile(const wr_hunting_model *model, const wr_hunting_kin *kin,
-                               wr_hunting_forces *out, void *user_data) {
+wr_hunting_rc wr_hunting_contact_profile(const wr_hunting_model *model,
+                                         const wr_hunting_kin *kin, wr_hunting_forces *out,
+                                         void *user_data) {
   wr_hunting_profile_contact *c = user_data;
   (void)model;
   c->calls++;
   if (fabs(kin->y) > c->y_derail) {
-    return (int)WR_EDERAIL; /* riding up the flange towards its tip: stop (header) */
+    return WR_HUNTING_DERAIL; /* riding up the flange towards its tip: stop (header) */
   }
   if (!(c->have_pose && kin->y == c->pose_y && kin->psi == c->pose_psi)) {
     c->have_pose = 0;
@@ -312,7 +313,11 @@ int wr_hunting_contact_profile(const wr_hunting_model *model, const wr_hunting_k
       c->failures++;
       /* a wheel lifting off or no contact at a trial state: let the integrator
        * retry with a smaller step; errors of the arguments are fatal */
-      return st == WR_EDOM || st == WR_EINVAL ? (int)st : 1;
+      if (st == WR_EDOM || st == WR_EINVAL) {
+        out->status = st;
+        return WR_HUNTING_FATAL;
+      }
+      return WR_HUNTING_RETRY;
     }
     wr_load_info info;
     wr_load_get_info(c->L, &info);
@@ -325,7 +330,7 @@ int wr_hunting_contact_profile(const wr_hunting_model *model, const wr_hunting_k
   wr_wrforce_result *res = &c->res;
   if (wr_is_error(wr_wrforce_eval(c->F, &v, NULL, res))) {
     c->failures++;
-    return 1;
+    return WR_HUNTING_RETRY;
   }
   const wr_geom_state *s = wr_load_state(c->L);
   double fy = 0.0, mz = 0.0;
@@ -376,5 +381,5 @@ int wr_hunting_contact_profile(const wr_hunting_model *model, const wr_hunting_k
   }
   out->fy = fy;
   out->mz = mz;
-  return 0;
+  return WR_HUNTING_OK;
 }

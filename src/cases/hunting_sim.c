@@ -25,11 +25,11 @@
  * JAC_SCALE_POS, JAC_SCALE_VEL; the problem is autonomous.  The stepper
  * choice is measured in bench/hunting.c and discussed in docs/hunting.md.
  *
- * Callback contract: the provider's > 0 return is recoverable (the driver
- * halves the step, at most WR_HUNTING_MAX_RETRIES times in a row); WR_EDERAIL
- * too, at a trial state, and when the driver gives up after it the run stops
- * with WR_EDERAIL; a < 0 return stops the run with that code.  Non-finite
- * forces are recoverable.
+ * Callback contract (wr_hunting_rc): WR_HUNTING_RETRY is recoverable (the
+ * driver halves the step, at most WR_HUNTING_MAX_RETRIES times in a row);
+ * WR_HUNTING_DERAIL too, at a trial state, and when the driver gives up after
+ * it the run stops with WR_EDERAIL; WR_HUNTING_FATAL stops the run with the
+ * provider's out->status.  Non-finite forces are recoverable.
  *
  * Peaks: the driver's peak event on y (rate yd), positive maxima only,
  * located on the cubic Hermite interpolant within the step.  All allocation
@@ -82,7 +82,7 @@ struct wr_hunting_sim {
   int ready;
   double V;
   long nforces; /* provider calls of _forces since _init */
-  int last_rc;  /* the provider's last recoverable code */
+  wr_hunting_rc last_rc; /* the provider's last recoverable code */
   wr_status fatal; /* the provider's fatal code */
   wr_hunting_cancel_fn cancel; /* the caller's cancel request (NULL: none) */
   void *cancel_ud;
@@ -133,11 +133,12 @@ static int rhs(double t, const double *x, double *dxdt, void *p) {
   wr_hunting_kin k = {t, s->V, s->V / s->m.r0, x[0], x[1], x[2], x[3], 0};
   wr_hunting_forces f;
   f.fy = f.mz = NAN;
-  int rc = s->fn(&s->m, &k, &f, s->ud);
-  if (rc == 0 && (!isfinite(f.fy) || !isfinite(f.mz))) {
-    rc = 1; /* non-finite forces at a trial state: try a smaller step */
+  f.status = WR_EINVAL;
+  wr_hunting_rc rc = s->fn(&s->m, &k, &f, s->ud);
+  if (rc == WR_HUNTING_OK && (!isfinite(f.fy) || !isfinite(f.mz))) {
+    rc = WR_HUNTING_RETRY; /* non-finite forces at a trial state: try a smaller step */
   }
-  if (rc == WR_EDERAIL) {
+  if (rc == WR_HUNTING_DERAIL) {
     /* beyond the derailment limit: a trial step may overshoot it; only
      * when the motion itself gets there (no smaller step helps) is it one */
     s->derail_t = t;
@@ -146,15 +147,15 @@ static int rhs(double t, const double *x, double *dxdt, void *p) {
     s->last_rc = rc;
     return HUNT_RETRY_DERAIL;
   }
-  if (rc > 0) {
+  if (rc == WR_HUNTING_RETRY) {
     s->last_rc = rc;
     return HUNT_RETRY;
   }
-  if (rc < 0) {
-    s->fatal = rc >= WR_EDERAIL ? (wr_status)rc : WR_EINVAL;
+  if (rc != WR_HUNTING_OK) {
+    s->fatal = wr_is_error(f.status) ? f.status : WR_EINVAL;
     wr_error_set(&s->err, s->fatal, NULL, 0,
-                 "contact provider failed (code %d) at t = %.9g s, y = %.6g m, psi = %.6g rad", rc,
-                 t, x[0], x[1]);
+                 "contact provider failed (%s) at t = %.9g s, y = %.6g m, psi = %.6g rad",
+                 wr_strerror(s->fatal), t, x[0], x[1]);
     return WR_ODE_FATAL;
   }
   const double ext[WR_MBS_NCOORD] = {0.0, f.fy, 0.0, 0.0, 0.0, f.mz};
@@ -393,8 +394,8 @@ static wr_status failure(wr_hunting_sim *s, wr_status st) {
   }
   const wr_error *e = wr_ode_last_error(s->ode);
   if (st == WR_ENOCONV && wr_ode_last_retry(s->ode) != 0) {
-    return wr_error_set(&s->err, st, NULL, 0, "contact provider failed (code %d): %s", s->last_rc,
-                        e->msg);
+    return wr_error_set(&s->err, st, NULL, 0, "contact provider failed (%s at trial states): %s",
+                        s->last_rc == WR_HUNTING_DERAIL ? "derailment" : "retry", e->msg);
   }
   return wr_error_set(&s->err, st, NULL, 0, "%s", e->msg);
 }
@@ -425,19 +426,21 @@ wr_status wr_hunting_sim_forces(wr_hunting_sim *s, double t, const double x[4],
   }
   wr_hunting_kin k = {t, V, V / s->m.r0, x[0], x[1], x[2], x[3], 1};
   s->nforces++;
-  int rc = s->fn(&s->m, &k, f, s->ud);
-  if (rc == WR_EDERAIL) {
+  f->status = WR_EINVAL;
+  wr_hunting_rc rc = s->fn(&s->m, &k, f, s->ud);
+  if (rc == WR_HUNTING_DERAIL) {
     return wr_error_set(&s->err, WR_EDERAIL, NULL, 0,
                         "derailment: a wheel climbed its flange at t = %.9g s, y = %.6g mm, "
                         "psi = %.6g mrad (beyond the provider's limit)",
                         t, x[0] * 1e3, x[1] * 1e3);
   }
-  if (rc != 0) {
-    wr_status st = rc < 0 && rc >= WR_EDERAIL ? (wr_status)rc : WR_ENOCONV;
+  if (rc != WR_HUNTING_OK) {
+    wr_status st = rc == WR_HUNTING_FATAL && wr_is_error(f->status) ? f->status : WR_ENOCONV;
     return wr_error_set(&s->err, st, NULL, 0,
-                        "contact provider failed (code %d) at t = %.9g s, y = %.6g m, psi = %.6g "
+                        "contact provider failed (%s) at t = %.9g s, y = %.6g m, psi = %.6g "
                         "rad (forces at an accepted state)",
-                        rc, t, x[0], x[1]);
+                        rc == WR_HUNTING_RETRY ? "no contact solution" : wr_strerror(st), t, x[0],
+                        x[1]);
   }
   return WR_OK;
 }

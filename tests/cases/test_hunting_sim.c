@@ -202,18 +202,19 @@ typedef struct fault {
   double t_fail;
 } fault;
 
-static int faulty(const wr_hunting_model *m, const wr_hunting_kin *k, wr_hunting_forces *f,
-                  void *ud) {
+static wr_hunting_rc faulty(const wr_hunting_model *m, const wr_hunting_kin *k,
+                            wr_hunting_forces *f, void *ud) {
   fault *q = ud;
   q->calls++;
   if (q->mode == 0 && q->calls % q->every == 0) {
-    return 1;
+    return WR_HUNTING_RETRY;
   }
   if (q->mode == 1 && k->t > q->t_fail) {
-    return WR_ENOCONV;
+    f->status = WR_ENOCONV;
+    return WR_HUNTING_FATAL;
   }
   if (q->mode == 2) {
-    return WR_NOCONTACT;
+    return WR_HUNTING_RETRY; /* e.g. no contact at any state */
   }
   return wr_hunting_contact_linear(m, k, f, NULL);
 }

@@ -26,7 +26,7 @@
  *  - flange climb and derailment: y_steep is the rigid contact's steepest
  *    angle (against a finer scan written here), the angle falls past it, the
  *    derailment limit is where it has halved; a call beyond it (either side)
- *    is WR_EDERAIL, a run started beyond it stops with WR_EDERAIL and says so;
+ *    is WR_HUNTING_DERAIL, a run started beyond it stops with WR_EDERAIL and says so;
  *    a wheel without a flange has no limit;
  *  - S1002 / UIC60-MB in the time domain (issue 6 point 4): a critical speed
  *    between a decaying motion at 15 m/s and a growing one at 30 m/s (22.98
@@ -128,11 +128,11 @@ typedef struct fault {
   long calls, every;
 } fault;
 
-static int faulty(const wr_hunting_model *m, const wr_hunting_kin *k, wr_hunting_forces *f,
-                  void *ud) {
+static wr_hunting_rc faulty(const wr_hunting_model *m, const wr_hunting_kin *k,
+                            wr_hunting_forces *f, void *ud) {
   fault *q = ud;
   if (++q->calls % q->every == 0) {
-    return 1;
+    return WR_HUNTING_RETRY;
   }
   return wr_hunting_contact_linear(m, k, f, NULL);
 }
@@ -410,10 +410,11 @@ static void test_profile_derail(void) {
   CHECK("climbing, before the limit: forces", wr_hunting_contact_profile(&m, &k, &f, pc) == 0 &&
                                                    isfinite(f.fy) && f.fy < 0.0);
   k.y = yd + 1e-4;
-  CHECK("beyond the limit: WR_EDERAIL", wr_hunting_contact_profile(&m, &k, &f, pc) == WR_EDERAIL);
+  CHECK("beyond the limit: WR_HUNTING_DERAIL",
+        wr_hunting_contact_profile(&m, &k, &f, pc) == WR_HUNTING_DERAIL);
   k.y = -(yd + 1e-4);
-  CHECK("beyond the limit, other side: WR_EDERAIL",
-        wr_hunting_contact_profile(&m, &k, &f, pc) == WR_EDERAIL);
+  CHECK("beyond the limit, other side: WR_HUNTING_DERAIL",
+        wr_hunting_contact_profile(&m, &k, &f, pc) == WR_HUNTING_DERAIL);
   wr_hunting_sim *s = NULL;
   CHECK_STATUS("sim", wr_hunting_sim_create(&m, wr_hunting_contact_profile, pc, &s), WR_OK);
   wr_hunting_sim_set_stepper(s, WR_HUNTING_SPLIT);
@@ -455,8 +456,8 @@ static void test_profile_derail(void) {
   printf("tread-only wheel: y_steep %g, y_derail %g\n", ys, yd);
   CHECK("no flange: no flange climb (NaN) and no derailment limit (inf)", isnan(ys) && isinf(yd));
   wr_hunting_kin kt = {0.0, 30.0, 30.0 / m.r0, 15e-3, 0.0, 0.0, 0.0, 0};
-  CHECK("no flange: no WR_EDERAIL at 15 mm", wr_hunting_contact_profile(&m, &kt, &f, pt) !=
-                                                 WR_EDERAIL);
+  CHECK("no flange: no WR_HUNTING_DERAIL at 15 mm",
+        wr_hunting_contact_profile(&m, &kt, &f, pt) != WR_HUNTING_DERAIL);
   wr_hunting_profile_contact_free(pt);
   wr_profile_free(tread);
   wr_profile_free(wp);
