@@ -1,4 +1,4 @@
-/* test_catalogue.c -- the bad-input catalogue (issue 19 section 3): every
+/* test_catalogue.c -- the bad-input catalogue: every
  * tests/catalogue/NAME.cases file is a list of cases, each a wheelrail command
  * line with its input files, the exit code it must give, substrings its
  * message must contain and the files it may leave; this program runs them all
@@ -59,7 +59,7 @@
 #include "testutil.h"
 
 enum {
-  MIN_CASES = 200,           /* issue 19 section 3: at least the ~200 cases of the probe */
+  MIN_CASES = 200,           /* the catalogue's aim: at least the ~200 cases of the probe */
   DEFAULT_TIMEOUT_S = 20,    /* a case that runs longer is a hang */
   DEFAULT_JOBS = 2,          /* the machine has two cores */
   MAX_DECODED = 64 << 20,    /* bound on any decoded text (file contents, {rep:}) */
@@ -67,7 +67,7 @@ enum {
   FILE_SIZE_LIMIT_MB = 512,  /* RLIMIT_FSIZE of a command: a runaway writer is stopped */
   POLL_US = 5000             /* how often the worker looks at its command */
 };
-static const double DEFAULT_SIGNAL_WITHIN_S = 1.0; /* issue 19 item 6: within a second */
+static const double DEFAULT_SIGNAL_WITHIN_S = 1.0; /* Ctrl-C honoured within a second */
 static const double SANITIZER_SLOWDOWN = 10.0;     /* a -O0 sanitizer build's delays scale */
 static const double HANDLER_WAIT_S = 5.0; /* a signal's countdown starts at the latest then */
 
@@ -1770,7 +1770,7 @@ int main(void) {
   CHECK("the catalogue files are well formed", catalogue_errors == 0);
   if (only == NULL) {
     char what[128];
-    snprintf(what, sizeof what, "at least %d cases (issue 19 section 3): %zu", MIN_CASES, ncases);
+    snprintf(what, sizeof what, "at least %d cases (the catalogue's aim): %zu", MIN_CASES, ncases);
     CHECK(what, ncases >= MIN_CASES);
   }
   CHECK("every case without a pending tag passes", total[R_FAIL] == 0);
