@@ -1,5 +1,5 @@
-/* test_hunting_cancel.c -- what issue 19 asked of the hunting case's library
- * side (wheelrail/hunting.h, integrate.h):
+/* test_hunting_cancel.c -- what the reliability requirements ask of the hunting case's
+ * library side (wheelrail/hunting.h, integrate.h):
  *
  *  - a cancel request is asked every step: after N looks it stops
  *    wr_ode_advance, wr_hunting_sim_advance, _run, _stream,

@@ -1,12 +1,12 @@
 /* test_hunting_linear.c -- the linear suspended wheelset (wheelrail/hunting.h).
  *
  * Against closed forms:
- *  - Kalker coefficients f11 = G a b c11, f22 = G a b c22 (seed 002 eq. 14);
+ *  - Kalker coefficients f11 = G a b c11, f22 = G a b c22 ([Iwnicki2003] eq. (14));
  *  - the critical speed from the Hurwitz condition of the quartic
  *    characteristic polynomial (no damping, no spin), derived below;
- *  - Klingel's kinematic frequency w = V sqrt(lambda / (r0 l0)) (seed 002 eq. 3)
+ *  - Klingel's kinematic frequency w = V sqrt(lambda / (r0 l0)) ([Iwnicki2003] eq. (3))
  *    and mode shape psi/y = w/V at low speed, where creep forces dominate.
- * Published case: models A, B, C of seed 000 sec. 4.3 (REFERENCES.md sec. 5);
+ * Published case: models A, B, C of [MontenegroCalcada2023] sec. 4.3 (the table of sec. 4.3.2);
  * model A (no suspension) must be unstable at every speed.
  * Properties: the state matrix equals the linear contact provider plus the
  * suspension; the damping ratio of the least-damped mode changes sign at vc. */
@@ -44,7 +44,7 @@ static void test_coefficients(void) {
   CHECK_STATUS("coef B", wr_hunting_model_coef(&m, &c), WR_OK);
   double G = 2.1e11 / (2.0 * 1.28), ab = 5.667e-3 * 4.284e-3;
   CHECK_REL("G = E / 2(1+nu) [Pa]", c.G, G, 1e-14);
-  CHECK_REL("f11 = G a b c11 (seed 002 eq. 14) [N]", c.f11, G * ab * 4.523, 1e-14);
+  CHECK_REL("f11 = G a b c11 ([Iwnicki2003] eq. (14)) [N]", c.f11, G * ab * 4.523, 1e-14);
   CHECK_REL("f22 = G a b c22 [N]", c.f22, G * ab * 4.121, 1e-14);
   CHECK_REL("f11 by hand: 9.0076e6 N", c.f11, 9.0076e6, 1e-4);
   CHECK_REL("kpsi = 2 k1x (l/2)^2 = 218.7 kN m/rad", c.kpsi, 2.0 * 135e3 * 0.81, 1e-14);
@@ -54,7 +54,8 @@ static void test_coefficients(void) {
   m.gravity = 1;
   m.spin = 1;
   wr_hunting_model_coef(&m, &c);
-  CHECK_REL("kg = W lambda / l0 (seed 002 eq. 8) [N/m]", c.kg, 98915.0 * 0.025 / 0.7175, 1e-14);
+  CHECK_REL("kg = W lambda / l0 ([Iwnicki2003] eq. (8)) [N/m]", c.kg,
+            98915.0 * 0.025 / 0.7175, 1e-14);
   CHECK_REL("f23 = G (ab)^1.5 c23 [N m]", c.f23, G * pow(ab, 1.5) * 1.861, 1e-13);
   CHECK_REL("f33 = G (ab)^2 c33 [N m^2]", c.f33, G * ab * ab * 0.996, 1e-13);
 }
@@ -124,7 +125,7 @@ static void test_model_A(void) {
   CHECK_STATUS("A: no critical speed (unstable at vmin)",
                wr_hunting_linear_critical(&m, 1.0 / 3.6, 600.0 / 3.6, 100, &vc, NULL), WR_ERANGE);
   CHECK("A: vc is NaN", isnan(vc));
-  /* Klingel's kinematic frequency at low speed (seed 002 eq. 3). */
+  /* Klingel's kinematic frequency at low speed ([Iwnicki2003] eq. (3)). */
   wr_hunting_modes md;
   wr_hunting_linear_modes(&m, 5.0, &md);
   double kin = sqrt(0.025 / (0.4566 * 0.7175));

@@ -6,9 +6,9 @@
  *  - logarithmic decrement of the simulated peaks against the eigenvalue:
  *    delta = -2 pi Re / Im (closed form for a linear mode);
  *  - critical speed by the decrement's zero crossing against the linear
- *    eigenvalue critical speed: within 2 % (the brief's requirement; seed 000
- *    sec. 4.3.5), for the linear provider and for the saturated flanged one at
- *    small amplitude, conicity 0.025 (model B / C);
+ *    eigenvalue critical speed: within 2 % (the requirement for this comparison;
+ *    [MontenegroCalcada2023] sec. 4.3.5), for the linear provider and for the
+ *    saturated flanged one at small amplitude, conicity 0.025 (model B / C);
  *  - limit cycles of model C above the critical speed: amplitude just above
  *    the flange play, rising with speed, flange force appearing abruptly;
  *  - the callback contract: recoverable failures (retry, same answer), fatal

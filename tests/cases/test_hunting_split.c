@@ -28,7 +28,7 @@
  *    derailment limit is where it has halved; a call beyond it (either side)
  *    is WR_EDERAIL, a run started beyond it stops with WR_EDERAIL and says so;
  *    a wheel without a flange has no limit;
- *  - S1002 / UIC60-MB in the time domain (issue 6 point 4): a critical speed
+ *  - S1002 / UIC60-MB in the time domain: a critical speed
  *    between a decaying motion at 15 m/s and a growing one at 30 m/s (22.98
  *    m/s in the reference run, rkf45 1e-6 on FASTSIM 40 x 40: within 1 %); a
  *    tread limit cycle at 30 m/s; at 60 m/s a limit cycle bounded by the

@@ -1,5 +1,5 @@
 /* test_manchester.c -- the Manchester benchmark driver, case A-1
- * (wheelrail/manchester.h; seed 001 sec. 6.1, tables 6.2 and 6.3).
+ * (wheelrail/manchester.h; [MCB-Spec] sec. 6.1, tables 6.2 and 6.3).
  *
  * wr_mb_run with the defaults (A1.1 and A1.2, hertz, multi-hertz, semi-hertz,
  * kik-piotrowski, S1002 / UIC60-MB generated) and timing_runs = 2 into a
@@ -7,7 +7,7 @@
  *  - every file exists (<case>_<model>.csv, _patches.csv, wheel.txt, rail.txt,
  *    report.md), no temporary (*.tmp.*) is left;
  *  - the CSV header begins with exactly the columns of the benchmark outputs
- *    (table 6.3 as the issue lists them), each once; 21 steps per file, at the
+ *    (table 6.3 as [MCB-Spec] lists them), each once; 21 steps per file, at the
  *    positions of table 6.2;
  *  - the rows against physics and their own definitions: the vertical
  *    components fn cos(angle) of each step add up to the axle load, a/b and

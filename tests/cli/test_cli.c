@@ -485,7 +485,7 @@ int main(void) {
     const char *d2 = strstr(out, "decay at 300 km/h: derailment");
     snprintf(what, sizeof what, "hunting C --contact profile at 290, 300 km/h: logdec.csv, a "
              "derailment message per speed naming t and y, \"2 of 2 speeds failed\", exit 1 (no "
-             "speed succeeded; issue 19) [%.200s]", out);
+             "speed succeeded) [%.200s]", out);
     CHECK(what, rc == 1 && exists(p4) && d1 != NULL && d2 != NULL && strstr(d1, "y = ") != NULL &&
                     strstr(out, "2 of 2 speeds failed") != NULL);
   }

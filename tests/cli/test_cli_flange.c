@@ -1,4 +1,4 @@
-/* test_cli_flange.c -- issue 19 item 9, last part: `wheelrail geometry` and
+/* test_cli_flange.c -- implausible positions: `wheelrail geometry` and
  * `wheelrail conicity` say when the wheelset stands on its flange tip or is
  * beyond the derailment limit (they reported such positions as status 0 and
  * nothing else), run as a program ($WHEELRAIL_BIN, set by CTest):

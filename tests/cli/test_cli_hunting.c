@@ -1,9 +1,9 @@
-/* test_cli_hunting.c -- `wheelrail hunting` against the items of issue 19
- * that were left for it, each with the issue's command ($WHEELRAIL_BIN, set
- * by CTest):
+/* test_cli_hunting.c -- `wheelrail hunting` against the bad inputs that the
+ * reliability work left for it, each with the command that showed the defect
+ * ($WHEELRAIL_BIN, set by CTest):
  *
  *  item 1  SIGINT after the sweep of `--time 1000` (in the responses; the
- *          issue used 3000 s, the same path) and
+ *          defect was seen at 3000 s, the same path) and
  *          SIGTERM inside the first speed's long integration: exit 130
  *          within a second, no temporary left, the finished tables kept
  *          (and only those); SIGINT while plotting: exit 130, no traceback;
@@ -43,7 +43,7 @@ static void write_model(const char *path, const char *mass) {
 
 static void test_interrupts(const char *tmp) {
   static char dir[1200], log[1300], what[2048], logdec[1300];
-  /* in the responses after the sweep (the issue: exit 0 after hundreds of MB) */
+  /* in the responses after the sweep (regression: exit 0 after hundreds of MB) */
   snprintf(dir, sizeof dir, "%s/int1", tmp);
   snprintf(log, sizeof log, "%s/int1.log", tmp);
   snprintf(logdec, sizeof logdec, "%s/logdec.csv", dir);

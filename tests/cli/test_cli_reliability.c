@@ -1,27 +1,27 @@
-/* test_cli_reliability.c -- the wheelrail command against the inputs of
- * issue 19 ("nothing a user feeds in crashes, hangs, lies or destroys"), run
- * as a program ($WHEELRAIL_BIN, set by CTest), each with the issue's command:
+/* test_cli_reliability.c -- the wheelrail command against bad inputs ("nothing
+ * a user feeds in crashes, hangs, lies or destroys"), run as a program
+ * ($WHEELRAIL_BIN, set by CTest), each with the command that showed the defect:
  *
- *  item 2  -o a FIFO or a directory is refused with a message and left as it
+ *  outputs -o a FIFO or a directory is refused with a message and left as it
  *          was; -o a symbolic link writes the file it names, the link stays;
- *  item 4  conicity --amplitudes 1:0.001:6 writes all 5001 rows (was 256); a
+ *  cuts    conicity --amplitudes 1:0.001:6 writes all 5001 rows (was 256); a
  *          514-character list is read whole (was cut at 511 characters); a
  *          manchester --normal list longer than 256 characters likewise;
- *  item 6  SIGINT / SIGTERM during geometry, conicity and manchester's
+ *  signals SIGINT / SIGTERM during geometry, conicity and manchester's
  *          timing loop, and while a plotting script runs (to wheelrail alone
  *          and to the whole process group, as Ctrl-C does): exit 130 within
  *          a second, no Python traceback, no output or temporary left;
- *  item 7  geometry with 1e7 positions is refused naming --step (it asked
+ *  bounds  geometry with 1e7 positions is refused naming --step (it asked
  *          for 20 GB); a /dev/zero profile is refused as such, not "empty";
- *  item 8  geometry --y-from 1000 --y-to 1001 --step 1 and --yaw -300 are
+ *  failure geometry --y-from 1000 --y-to 1001 --step 1 and --yaw -300 are
  *          refused naming the option; a range where no position touches
  *          exits 1 saying so; manchester --element 0.001 exits 1 and counts
  *          the failed positions on stderr;
- *  item 9  a wheel in metres, an upside-down wheel, a SIMPACK wheel with
+ *  checks  a wheel in metres, an upside-down wheel, a SIMPACK wheel with
  *          units.len.f = 1 and a wheel file given as --rail are refused
  *          (exit 1) saying what looks wrong and naming --no-profile-check,
  *          which lets them through;
- *  item 10 the plotting Python is checked without a shell: a
+ *  other   the plotting Python is checked without a shell: a
  *          WHEELRAIL_PYTHON with shell syntax runs nothing; profile check
  *          warns about an unknown SIMPACK key; profile generate --step 0.002
  *          writes points 0.002 mm apart (not 0.004). */
@@ -70,7 +70,7 @@ int main(void) {
   const char *tmp = wr_test_tmpdir();
   static char p1[1200], p2[1300], p3[4000], what[4096];
 
-  /* ---- item 2: what -o may replace ---- */
+  /* ---- what -o may replace ---- */
   {
     snprintf(p1, sizeof p1, "%s/out.fifo", tmp);
     mkfifo(p1, 0600);
@@ -96,7 +96,7 @@ int main(void) {
               wr_test_count_tmp(tmp) == 0);
   }
 
-  /* ---- item 4: no silent truncation ---- */
+  /* ---- no silent truncation ---- */
   {
     snprintf(p1, sizeof p1, "%s/c5001.csv", tmp);
     int rc = run("conicity --amplitudes 1:0.001:6 -o '%s'", p1);
@@ -124,7 +124,7 @@ int main(void) {
           rc == 2 && strstr(out, "bogus") != NULL);
   }
 
-  /* ---- items 7, 8: bounds and failures ---- */
+  /* ---- bounds and failures ---- */
   {
     snprintf(p1, sizeof p1, "%s/g.csv", tmp);
     int rc = run("geometry --y-from -100 --y-to 100 --step 0.00002 --no-plot -o '%s'", p1);
@@ -149,7 +149,7 @@ int main(void) {
     CHECK(what, rc == 1 && strstr(out, "line longer than") != NULL && strstr(out, "empty") == NULL);
   }
 
-  /* ---- item 9: implausible profiles ---- */
+  /* ---- implausible profiles ---- */
   {
     snprintf(p1, sizeof p1, "%s/w.txt", tmp);
     run("profile generate S1002 -o '%s'", p1);
@@ -185,7 +185,7 @@ int main(void) {
     CHECK("  profile check --no-profile-check: exit 0", rc == 0);
   }
 
-  /* ---- item 10: warnings, generate step ---- */
+  /* ---- warnings, generate step ---- */
   {
     snprintf(p1, sizeof p1, "%s/w.txt", tmp);
     snprintf(p2, sizeof p2, "%s/w_key.prw", tmp);
@@ -220,7 +220,7 @@ int main(void) {
     CHECK(what, rc == 0 && n > 50000 && dmax < 0.0021);
   }
 
-  /* ---- item 6: interrupts within a second ---- */
+  /* ---- interrupts within a second ---- */
   {
     double dt;
     snprintf(p1, sizeof p1, "%s/int_geom.csv", tmp);
@@ -248,7 +248,7 @@ int main(void) {
     CHECK(what, rc == 130 && dt < 1.0 && !exists(p3) && wr_test_count_tmp(p1) == 0);
   }
 
-  /* ---- items 6, 10: the plotting Python ---- */
+  /* ---- the plotting Python ---- */
   {
     int have_py = system("/usr/bin/python3 -c 'import matplotlib, numpy' >/dev/null 2>&1") == 0;
     if (!have_py) {
@@ -286,7 +286,7 @@ int main(void) {
                         dir_entries(p3) == 1);
       }
       unsetenv("WHEELRAIL_TOOLS");
-      /* item 10: no shell around the Python check */
+      /* no shell around the Python check */
       snprintf(p1, sizeof p1, "%s/injected", tmp);
       snprintf(p2, sizeof p2, "x'; touch '%s'; echo '", p1);
       setenv("WHEELRAIL_PYTHON", p2, 1);

@@ -3,7 +3,7 @@
  * Checks against RFC 4180 sec. 2 (rules 5-7) written out by hand: plain
  * fields as they are; fields with a comma, a double quote, CR or LF quoted
  * with the quotes doubled; a model name "B, soft\nx" (the logdec.csv
- * injection of issue 19 item 5) stays one field of one row when read back by
+ * injection, a regression) stays one field of one row when read back by
  * an RFC 4180 parser written here; control bytes refused and written empty
  * (the row keeps its columns); numbers %.*g, empty when not finite. */
 #include <math.h>

@@ -1,7 +1,7 @@
 /* test_io.c -- the atomic output writer and the bounded line reader
  * (src/core/io.c, wheelrail/io.h, core/internal.h).
  *
- * Checks (issue 19, items 2 and 7):
+ * Checks (what an output may replace; bounded input lines):
  *  - a regular file is replaced, with no temporary left;
  *  - a symbolic link is written through: the file it names gets the new
  *    content, the link stays a link; the same for a relative link into

@@ -12,7 +12,7 @@
 #include "wheelrail/hunting.h"
 
 static const char *model_b =
-    "# model B of seed 000 sec. 4.3\n"   /* 1 */
+    "# model B of [MontenegroCalcada2023] sec. 4.3\n"   /* 1 */
     "name: B\n"                          /* 2 */
     "wheelset:\n"                        /* 3 */
     "  mass: 1568          # kg\n"       /* 4 */
@@ -163,8 +163,8 @@ static void test_read_errors(void) {
   expect_error("YAML syntax error", variant("e14.yaml", 12, "  b: [4.284e-3\n"), WR_EPARSE, 13,
                "syntax");
   expect_error("not a mapping", write_file("e15.yaml", "- 1\n- 2\n"), WR_EPARSE, 1, "mapping");
-  /* Numbers are decimal only (issue 19, item 10): the profile readers refuse
-   * hexadecimal too; overflow is out of range, not infinity. */
+  /* Numbers are decimal only (regression: YAML accepted hexadecimal, which the
+   * profile readers refuse); overflow is out of range, not infinity. */
   expect_error("hexadecimal number", variant("e16.yaml", 4, "  mass: 0x620\n"), WR_EPARSE, 4,
                "decimal");
   expect_error("hexadecimal float", variant("e17.yaml", 6, "  r0: 0x1.d3p-2\n"), WR_EPARSE, 6,
@@ -193,7 +193,7 @@ static void test_read_errors(void) {
                wr_hunting_model_read(write_file("ok1.yaml", two), &m2, &err), WR_OK);
 }
 
-/* The defects of issue 19 item 1 under libfyaml 0.7.12: each must now be a
+/* Regression: the hang, crash and leak of libfyaml 0.7.12: each must now be a
  * prompt WR_EPARSE naming the file and line (a hang would time the test out;
  * the leak shows under the sanitizer build). */
 static void test_defects(void) {

@@ -98,7 +98,7 @@ int main(void) {
   CHECK("the sweep meets climbing, tip and over-the-apex positions",
         n_climb > 0 && n_tip > 0 && n_over > 0);
 
-  /* the positions the issue names */
+  /* the positions of the regression (tip, climb) */
   wr_geom_state st;
   wr_geom_solve(g, 0.0, 0.0, &st);
   CHECK("centred: no flange zone on either side",

@@ -1,7 +1,7 @@
 /* test_generate.c -- generated standard profiles against the published files
  * and the standards' dimensions.
  *  - S1002 (Netter sections) vs S1002.txt (Manchester benchmark v3): <= 1e-4 mm
- *    normal distance (issue 2.5; SOURCES.md reports 1.6e-6 mm for the analytic form).
+ *    normal distance (SOURCES.md reports 1.6e-6 mm for the analytic form).
  *  - UIC60-MB vs UIC60.txt (benchmark, canted 1:40): <= 0.05 mm.
  *  - 60E1 vs 60E1_head_analytic_cant1in40.txt (shared, generated from the same
  *    EN 13674-1 arcs): <= 1e-3 mm.
@@ -10,7 +10,7 @@
  *    at 10 mm above the tape circle (EN 13715 definition of e).
  *  - EN 13715 parametric flange: G1, Fm and F1 against the standard's tabulated
  *    values at h = 30 and 32 mm (3 decimals: tolerance 2e-3 mm).
- *  - A fine step keeps its points (issue 19 item 10: --step 0.002 gave
+ *  - A fine step keeps its points (regression: --step 0.002 gave
  *    0.004 mm spacing, every other point dropped as a "join"): S1002 and
  *    UIC60-MB at 0.002 mm have consecutive points 0.5 ... 1.05 steps apart and
  *    as many as length / step; a step below 0.001 mm is WR_EDOM. */

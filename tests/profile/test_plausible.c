@@ -5,7 +5,7 @@
  *    and the files of ../shared/data/profiles (S1002, EN 15302 wheels A, B,
  *    H, I and rail A, UIC60, 60E1 heads, a worn wheel and rail), each as its
  *    own kind;
- *  - every wrong form of issue 19 item 9 fails with WR_EPROFILE and a
+ *  - every implausible input (wrong unit, kind or side) fails with WR_EPROFILE and a
  *    message that names the problem: S1002 in metres ("metres"), S1002 read
  *    from a SIMPACK file with units.len.f = 1 ("units.len.f"), S1002 upside
  *    down (z negated) and mirrored (y negated: "upside down or mirrored"),

@@ -69,7 +69,7 @@ int main(void) {
                wr_profile_read_mem("x.txt", "1 2\n3\n", 6, WR_PROFILE_UNKNOWN, NULL, &p, &err),
                WR_EPARSE);
   CHECK_NEAR("  ... line 2", (double)err.line, 2.0, 0.0);
-  /* XYPoints beyond a long was an undefined conversion, accepted (fuzzing, issue 19 item 3). */
+  /* XYPoints beyond a long was an undefined conversion, accepted (regression, found by fuzzing). */
   static const char xy[] = "XYPoints=1e300\nColumnDef=X,Y\n0 0\n";
   CHECK_STATUS("MiniProf XYPoints=1e300",
                wr_profile_read_mem("x.ban", xy, sizeof xy - 1, WR_PROFILE_UNKNOWN, NULL, &p, &err),

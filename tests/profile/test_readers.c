@@ -479,7 +479,7 @@ static void test_parse_errors(void) {
   read_fails("MiniProf text after the data", write_text("after.ban", buf), WR_EPARSE, 24);
   read_fails("MiniProf bad XYPoints", write_text("xyp.ban", "XYPoints=many\nColumnDef=X,Y\n"),
              WR_EPARSE, 1);
-  /* issue 19 item 3: a count beyond long was converted with (long)x (undefined,
+  /* regression: a count beyond long was converted with (long)x (undefined,
    * on x86 LONG_MIN, i.e. "no count given") and accepted */
   strcpy(buf, "XYPoints=1e300\nColumnDef=X,Y\n");
   arc_lines(buf, sizeof buf, 21, "%.7E\t%.7E\n");
@@ -491,7 +491,7 @@ static void test_parse_errors(void) {
   arc_lines(buf, sizeof buf, 21, "%.7E\t%.7E\n");
   read_fails("MiniProf XYPoints=2e6 (beyond the readers' point limit)", write_text("xyp2e6.ban", buf),
              WR_EPARSE, 1);
-  /* issue 19 item 7: an endless line grew memory without bound (then "empty
+  /* regression: an endless line grew memory without bound (then "empty
    * file"); a file of more points than the readers take */
   read_fails("/dev/zero (an endless line of NUL bytes)", "/dev/zero", WR_EPARSE, 1);
   {
