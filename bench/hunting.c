@@ -14,7 +14,7 @@
  * repetitions; RHS evaluations per simulated second.
  *
  * Part 3, the full online contact of real profiles (S1002 / UIC60, provider
- * wr_hunting_contact_profile; issue aim <= 20 ms CPU per simulated second
+ * wr_hunting_contact_profile; aim: <= 20 ms CPU per simulated second
  * with multi-Hertz + FASTSIM): the library default (rkf45 1e-4) against the
  * split steppers and FASTSIM grids, below the critical speed (15 m/s, a
  * decaying motion), on a tread limit cycle (30 m/s) and on a flange-contact
@@ -301,7 +301,7 @@ static void part3(const wr_hunting_model *m, int reps) {
   free(bd);
   wr_profile_free(wp);
   wr_profile_free(rp);
-  printf("\nAim (issue 6 sec. 6): <= 20 ms CPU per simulated second with multi-Hertz + FASTSIM.\n");
+  printf("\nAim: <= 20 ms CPU per simulated second with multi-Hertz + FASTSIM.\n");
 }
 
 int main(int argc, char **argv) {
@@ -377,7 +377,7 @@ int main(int argc, char **argv) {
   printf("| C, flanged provider, 80 m/s, rk4-fixed h = 5 ms | %ld | %.1f |\n", r.nrhs, r.cpu * 1e6);
   wr_hunting_sim_free(s);
 
-  /* Part 3: the full online contact of real profiles (issue target <= 20 ms
+  /* Part 3: the full online contact of real profiles (aim: <= 20 ms
    * CPU per simulated second with multi-Hertz + FASTSIM) */
   part3(&m, reps);
   return 0;

@@ -1,5 +1,5 @@
 /* cmd_hunting.c -- wheelrail hunting: stability of a suspended wheelset
- * (seed 000 sec. 4.3, seed 002 eq. 16; docs/hunting.md). */
+ * ([MontenegroCalcada2023] sec. 4.3, [Iwnicki2003] eq. (16); docs/hunting.md). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

@@ -1,5 +1,5 @@
 /* cmd_manchester.c -- wheelrail manchester: the Manchester contact benchmark,
- * case A (seed 001 sec. 6) on the built-in defaults or given profiles. */
+ * case A ([MCB-Spec] sec. 6) on the built-in defaults or given profiles. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>

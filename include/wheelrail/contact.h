@@ -2,7 +2,7 @@
  * models: materials, the undeformed gap around a contact point (strips), and
  * the contact patch that a normal model returns.
  *
- * The contact-patch frame (Manchester benchmark, seed 001 sec. 6.3): x along
+ * The contact-patch frame (Manchester benchmark, [MCB-Spec] sec. 6.3): x along
  * the rail in the direction of rolling, u (the patch y axis) in the tangent
  * plane across the rail, pointing to the field side in the side's local
  * (mirrored for the left) frame, n the normal.  Origin at the reference point

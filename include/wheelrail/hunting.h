@@ -2,20 +2,20 @@
  *
  * The two-degree-of-freedom wheelset (lateral displacement y, yaw psi) of
  * Iwnicki (2003), "Simulation of wheel-rail contact forces", Fatigue Fract.
- * Engng Mater. Struct. 26, 887-900 (seed document 002), eq. (16):
+ * Engng Mater. Struct. 26, 887-900 ([Iwnicki2003]), eq. (16):
  *
  *   m ydd  + 2 f22 (yd/V - psi) + 2 f23 psid/V + W lambda y / l0 + Fsusp_y = 0
  *   Iz psidd - 2 f23 (yd/V - psi) + 2 f33 psid/V + 2 f11 l0^2 psid/V
  *            + 2 f11 l0 lambda y / r0 + Msusp_z = 0
  *
  * with f11 = G a b c11, f22 = G a b c22, f23 = G (ab)^1.5 c23, f33 = G (ab)^2 c33
- * (Kalker's linear theory, seed 002 eqs (12), (14)), the gravitational stiffness
- * W lambda / l0 (seed 002 eqs (4)-(8)) and a primary suspension of two
+ * (Kalker's linear theory, [Iwnicki2003] eqs (12), (14)), the gravitational stiffness
+ * W lambda / l0 ([Iwnicki2003] eqs (4)-(8)) and a primary suspension of two
  * axleboxes at lateral semi-spacing l/2, each with longitudinal stiffness k1x,
  * damping c1x and lateral stiffness k1y, damping c1y:
  *   Fsusp_y = 2 k1y y + 2 c1y yd,   Msusp_z = 2 (l/2)^2 (k1x psi + c1x psid).
- * The validation case is the suspended wheelset of seed document 000, sec. 4.3
- * (models A, B, C; see docs/hunting.md and REFERENCES.md sec. 5).
+ * The validation case is the suspended wheelset of [MontenegroCalcada2023] sec.
+ * 4.3 (models A, B, C; parameters in its sec. 4.3.2; see docs/hunting.md).
  *
  * Three things are offered:
  *  - the linear model: state matrix, eigenvalues (GSL), damping ratio of each
@@ -107,9 +107,9 @@ typedef struct wr_hunting_coef {
   double kg;         /* gravitational stiffness W lambda / l0 [N/m] (0 when gravity = 0) */
 } wr_hunting_coef;
 
-/* Fill *m with a built-in model: "A", "B" or "C" of seed document 000 sec. 4.3
+/* Fill *m with a built-in model: "A", "B" or "C" of [MontenegroCalcada2023] sec. 4.3
  * (A: no suspension; B: suspended, conical tread; C: as B with a flange, for
- * the flange-contact study), with the parameters of REFERENCES.md sec. 5 and the
+ * the flange-contact study), with the parameters of [MontenegroCalcada2023] sec. 4.3.2 and the
  * defaults documented in docs/hunting.md.  WR_EINVAL for an unknown name. */
 wr_status wr_hunting_model_builtin(const char *name, wr_hunting_model *m);
 
@@ -237,7 +237,7 @@ int wr_hunting_contact_linear(const wr_hunting_model *model, const wr_hunting_ki
                               wr_hunting_forces *out, void *user_data);
 
 /* Built-in provider (b): conical tread (rolling radii r0 +- lambda y), Kalker
- * linear creep with Johnson-Vermeulen saturation (seed 002 eq. 13; normal load
+ * linear creep with Johnson-Vermeulen saturation ([Iwnicki2003] eq. (13); normal load
  * W/2 per wheel, friction mu), the model's gravity and spin options, and, when
  * model->flange, a flange as a lateral spring of stiffness flange_k acting
  * beyond the play flange_gap.  user_data is ignored. */

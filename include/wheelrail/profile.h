@@ -7,7 +7,7 @@
  * end conditions, on the chord-length parameter), evaluated with Hermite
  * segments so that evaluation is reentrant and does not allocate.
  *
- * Local conventions (Manchester benchmark, seed 001 sec. 6.3; docs/conventions.md):
+ * Local conventions (Manchester benchmark, [MCB-Spec] sec. 6.3; docs/conventions.md):
  *   wheel: y = 0 on the tape circle, flange at y < 0, wheel back at y = -70 mm
  *          (by default); z = 0 on the surface at the tape circle, z positive
  *          toward the flange tip (radius increase, i.e. downward at the contact).

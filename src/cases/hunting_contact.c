@@ -1,26 +1,26 @@
 /* hunting_contact.c -- the two built-in contact providers of the hunting solver
- * (wheelrail/hunting.h): (a) the linear conical contact of Iwnicki (2003, seed
- * 002) eq. (16), (b) a conical tread with saturated creep and a flange spring.
+ * (wheelrail/hunting.h): (a) the linear conical contact of
+ * [Iwnicki2003] eq. (16), (b) a conical tread with saturated creep and a flange spring.
  *
  * Kinematics of wheel i (side s = -1 left, +1 right, contact at y = s l0), after
- * seed 002 eqs (10)-(11) on straight track, small angles, axle spin V/r0:
+ * [Iwnicki2003] eqs (10)-(11) on straight track, small angles, axle spin V/r0:
  *   rolling radius  r_i  = r0 + s lambda y
  *   longitudinal    xi_i = (V - s l0 psid - (V/r0) r_i) / V = -s (l0 psid/V + lambda y/r0)
  *   lateral         eta  = yd/V - psi                         (both wheels)
  *   spin            phi_i = psid/V - s lambda/r0              (tread contact angle +-lambda)
- * Kalker's linear law (REFERENCES.md sec. 1, seed 002 eq. 12):
+ * Kalker's linear law ([Kalker1990] Table E.3, [Iwnicki2003] eq. (12)):
  *   Fx = -f11 xi,  Fy = -f22 eta - f23 phi,  Mz = f23 eta - f33 phi
  * Resultants on the wheelset (yaw moment of the longitudinal forces about the
  * centre: a force Fx at y = s l0 gives -s l0 Fx):
  *   fy = sum Fy_i - kg y,   mz = sum (-s l0 Fx_i + Mz_i)
- * which for the linear law is exactly seed 002 eq. (15) and the contact terms of
+ * which for the linear law is exactly [Iwnicki2003] eq. (15) and the contact terms of
  * eq. (16) (the constant spins -s lambda/r0 cancel between the wheels).  The
- * gravitational stiffness -kg y (seed 002 eq. 8) is shared equally by the wheels
+ * gravitational stiffness -kg y ([Iwnicki2003] eq. (8)) is shared equally by the wheels
  * in the per-wheel output.
  *
  * Provider (b) adds, per wheel:
- *  - Johnson-Vermeulen saturation as in Shen-Hedrick-Elkins (seed 002 eq. 13,
- *    REFERENCES.md sec. 4): F = |(Fx, Fy)|, F' = mu N [u - u^2/3 + u^3/27],
+ *  - Johnson-Vermeulen saturation as in Shen-Hedrick-Elkins ([Iwnicki2003] eq. (13),
+ *    [Shen1983]): F = |(Fx, Fy)|, F' = mu N [u - u^2/3 + u^3/27],
  *    u = F/(mu N), for u <= 3, else F' = mu N; Fx, Fy and Mz are scaled by F'/F.
  *    Normal load N = W/2 per wheel (the tread normal force is not varied).
  *    >>> LOCAL STAND-IN: replace creep_saturate() by the library's wr_creep_*
@@ -40,7 +40,7 @@
 #include "wheelrail/hunting.h"
 
 /* Local stand-in of the Johnson-Vermeulen / Shen-Hedrick-Elkins saturation
- * (seed 002 eq. 13): the factor F'/F by which the linear creep forces are scaled.
+ * ([Iwnicki2003] eq. (13)): the factor F'/F by which the linear creep forces are scaled.
  * f: magnitude of the linear tangential force [N]; mun: mu N [N]. */
 static double creep_saturate(double f, double mun) {
   if (!(mun > 0.0)) {

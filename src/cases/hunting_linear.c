@@ -1,5 +1,5 @@
-/* hunting_linear.c -- the linear two-degree-of-freedom wheelset of Iwnicki
- * (2003, seed 002) eq. (16) with a primary suspension: state matrix,
+/* hunting_linear.c -- the linear two-degree-of-freedom wheelset of
+ * [Iwnicki2003] eq. (16) with a primary suspension: state matrix,
  * eigenvalues, damping of each mode against speed, and the critical speed.
  *
  * Eq. (16) plus suspension, written M q'' + C q' + K q = 0 with q = (y, psi):

@@ -1,20 +1,21 @@
 /* hunting_model.c -- parameters of the suspended-wheelset hunting model: the
- * built-in models A, B, C of seed document 000 sec. 4.3, validation, and the
- * coefficients of Iwnicki (2003, seed 002) eq. (16).
+ * built-in models A, B, C of [MontenegroCalcada2023] sec. 4.3, validation, and the
+ * coefficients of [Iwnicki2003] eq. (16).
  *
- * Derived coefficients (seed 002 eqs (12), (14), with G in place of E as in
- * Kalker's linear theory, REFERENCES.md sec. 1):
+ * Derived coefficients ([Iwnicki2003] eqs (12), (14), with G in place of E as in
+ * Kalker's linear theory, [Kalker1990] Table E.3):
  *   f11 = G a b c11, f22 = G a b c22, f23 = G (ab)^1.5 c23, f33 = G (ab)^2 c33,
- *   kg = W lambda / l0 (seed 002 eq. 8),
+ *   kg = W lambda / l0 ([Iwnicki2003] eq. (8)),
  *   ky = 2 k1y, kpsi = 2 k1x (l/2)^2 (two axleboxes at lateral semi-spacing l/2).
  *
- * Built-in values not in the seed's table (docs/hunting.md explains each):
- *   W = 98.92 kN: the Hertz load that gives the seed's ellipse (a = 5.667 mm,
+ * Built-in values not in the table of [MontenegroCalcada2023] sec. 4.3.2
+ * (docs/hunting.md explains each):
+ *   W = 98.92 kN: the Hertz load that gives the table's ellipse (a = 5.667 mm,
  *     b = 4.284 mm) between a wheel of radius r0 and a rail crown of 300 mm
  *     (49.46 kN per wheel; the back-calculation gives R_rail = 300.0 mm exactly);
  *   c23 = 1.861, c33 = 0.996: Kalker's table at b/a = 0.756, nu = 0.28,
  *     interpolated as CONTACT does (the same scheme gives c11 = 4.544,
- *     c22 = 4.134 against the seed's 4.523, 4.121);
+ *     c22 = 4.134 against the table's 4.523, 4.121);
  *   mu = 0.3; flange play 7 mm, flange stiffness 14.6 MN/m (model C only). */
 #include <math.h>
 #include <stdio.h>

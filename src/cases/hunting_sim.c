@@ -11,7 +11,7 @@
  * and moment on the body; ky = 2 k1y, kpsi = 2 k1x (l/2)^2 etc.
  * (hunting_model.c) as one linear spring-damper to the track at the
  * wheelset centre, in y and about z.  The body moves in y and yaw only.  With
- * wr_hunting_contact_linear this is Iwnicki (2003, seed 002) eq. (16).  The
+ * wr_hunting_contact_linear this is [Iwnicki2003] eq. (16).  The
  * multibody layer sums the forces in this order (mbs.h), so the
  * accelerations are those of the formula above to the last bit.
  *

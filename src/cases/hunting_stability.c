@@ -2,7 +2,7 @@
  * logarithmic decrement of successive peaks, critical speed from its zero
  * crossing, and limit cycles above the critical speed (wheelrail/hunting.h).
  *
- * Logarithmic decrement (seed document 000 sec. 4.3.4: the critical speed of the
+ * Logarithmic decrement ([MontenegroCalcada2023] sec. 4.3.4: the critical speed of the
  * nonlinear model is where the decrement of the free response vanishes) of
  * the positive maxima of y(t), and its zero crossing against speed: the
  * analysis layer (wheelrail/analysis.h: wr_logdec, wr_logdec_critical).  For

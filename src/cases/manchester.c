@@ -1,5 +1,5 @@
 /* manchester.c -- the Manchester contact benchmark, case A: A-1 normal
- * contact, A-2 tangential contact at 2 m/s (seed 001 sec. 6.1-6.2, tables
+ * contact, A-2 tangential contact at 2 m/s ([MCB-Spec] sec. 6.1-6.2, tables
  * 6.2-6.4; wheelrail/manchester.h).
  *
  * For each selected sub-case and normal model the 21 positions are solved in
