@@ -2,22 +2,22 @@
  * reliability work left for it, each with the command that showed the defect
  * ($WHEELRAIL_BIN, set by CTest):
  *
- *  item 1  SIGINT after the sweep of `--time 1000` (in the responses; the
+ *  signals SIGINT after the sweep of `--time 1000` (in the responses; the
  *          defect was seen at 3000 s, the same path) and
  *          SIGTERM inside the first speed's long integration: exit 130
  *          within a second, no temporary left, the finished tables kept
  *          (and only those); SIGINT while plotting: exit 130, no traceback;
- *  item 2  --time 1e5 (a 5 GB buffer before) refused naming --time;
- *  item 3  --rtol 1e-300 refused naming --rtol; a one-speed sweep refused
+ *  bounds  --time 1e5 (a 5 GB buffer before) refused naming --time;
+ *  failure --rtol 1e-300 refused naming --rtol; a one-speed sweep refused
  *          saying so; `mass: 1e-300` in a model file refused naming mass
  *          (damping.csv was skipped silently); a sweep where no speed gives
  *          a decrement exits 1 saying so (failed speeds counted on stderr and
  *          exit 1 when all derail: tests/cli/test_cli.c);
- *  item 4  --normal, --tangential, --contact and profile errors found before
+ *  usage   --normal, --tangential, --contact and profile errors found before
  *          any output (damping.csv was written first);
- *  item 5  a model name with a comma, a quote and a newline stays one
+ *  csv     a model name with a comma, a quote and a newline stays one
  *          quoted field in logdec.csv, critical.csv, damping.csv, cycles.csv;
- *  item 6  --no-profile-check: an upside-down wheel file is refused without
+ *  checks  --no-profile-check: an upside-down wheel file is refused without
  *          it (naming it) and used with it; in --help. */
 #include <math.h>
 #include <signal.h>

@@ -692,9 +692,10 @@ static void test_writers(void) {
   wr_profile_free(r);
 }
 
-/* Issue 19 item 10: unknown SIMPACK keys are warned about (through the
- * profile's warnings: the library does not print), the keys of SIMPACK's own
- * files are not; control bytes of a bad line are escaped in the message. */
+/* Unknown SIMPACK keys are warned about (regression: they were
+ * ignored silently) through the profile's warnings (the library does not
+ * print); the keys of SIMPACK's own files are not; control bytes of a bad
+ * line are escaped in the message. */
 static void test_warnings_and_escapes(void) {
   const int n = 21;
   wr_profile *p = read_ok("SIMPACK with SIMPACK's own unapplied keys (approx.smooth, comment, file)",

@@ -1,4 +1,4 @@
-# model B of seed 000 sec. 4.3
+# model B of [MontenegroCalcada2023] sec. 4.3
 name: B
 wheelset:
   mass: 1568          # kg
