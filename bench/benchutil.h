@@ -30,7 +30,9 @@ static inline double bench_median(double *v, size_t n) {
 }
 
 /* The CPU model name (cli/machine.c, shared with the CLI). */
-static inline void bench_cpu_model(char *buf, size_t n) { machine_cpu_model(buf, n); }
+static inline void bench_cpu_model(char *buf, size_t n) {
+  machine_cpu_model(buf, n);
+}
 
 /* "# machine: <cpu>, <kernel>, compiler <id>" */
 static inline void bench_print_machine(FILE *fp) {

@@ -6,9 +6,9 @@
  * calls cycling through 16 creepage states (adhesion-dominated to full
  * slip, with and without spin), divided by the batch size.  Single thread.
  * Prints the CPU model from /proc/cpuinfo.  Usage: fastsim [nrep] */
-#include <gsl/gsl_errno.h>
 #include "wheelrail/fastsim.h"
 
+#include <gsl/gsl_errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

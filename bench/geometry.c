@@ -60,7 +60,8 @@ int main(int argc, char **argv) {
   }
   wr_error err;
   wr_profile *w, *r;
-  if (wr_profile_generate("S1002", NULL, &w, &err) || wr_profile_generate("UIC60-MB", NULL, &r, &err)) {
+  if (wr_profile_generate("S1002", NULL, &w, &err) ||
+      wr_profile_generate("UIC60-MB", NULL, &r, &err)) {
     fprintf(stderr, "geometry: cannot generate the profiles\n");
     return 1;
   }
@@ -108,7 +109,8 @@ int main(int argc, char **argv) {
     }
     t[k] = acc / COLD;
   }
-  printf("%-32s %8.2f us per position\n", "random positions, cold", bench_median(t, (size_t)reps) * 1e6);
+  printf("%-32s %8.2f us per position\n", "random positions, cold",
+         bench_median(t, (size_t)reps) * 1e6);
   free(t);
   wr_geom_free(g);
   wr_profile_free(w);

@@ -74,9 +74,8 @@ typedef struct recorder {
   size_t n, cap;
 } recorder;
 
-static wr_hunting_rc recording_provider(const wr_hunting_model *model,
-                                        const wr_hunting_kin *kin, wr_hunting_forces *out,
-                                        void *user_data) {
+static wr_hunting_rc recording_provider(const wr_hunting_model *model, const wr_hunting_kin *kin,
+                                        wr_hunting_forces *out, void *user_data) {
   recorder *r = user_data;
   if (r->n < r->cap) {
     r->k[r->n++] = *kin;
@@ -89,10 +88,10 @@ typedef struct setting {
   const char *label;
   wr_normal_model normal;
   wr_hunting_stepper stepper;
-  double rtol;    /* adaptive steppers (atol = 1e-3 rtol m, 1e-2 rtol m/s as the defaults) */
-  double h;       /* fixed steps [s] */
-  int fs_n;       /* FASTSIM grid n x n (0: the provider's default, 12 x 12 midpoint) */
-  int fs_mid;     /* FASTSIM midpoint scheme */
+  double rtol; /* adaptive steppers (atol = 1e-3 rtol m, 1e-2 rtol m/s as the defaults) */
+  double h;    /* fixed steps [s] */
+  int fs_n;    /* FASTSIM grid n x n (0: the provider's default, 12 x 12 midpoint) */
+  int fs_mid;  /* FASTSIM midpoint scheme */
 } setting;
 
 static wr_hunting_profile_contact *make_provider(const setting *g, const wr_hunting_model *m,
@@ -147,7 +146,7 @@ static breakdown replay(const recorder *r, const setting *g, const wr_hunting_mo
   wr_load_options_default(&lo);
   lo.model = g->normal;
   lo.load = m->W;
-  lo.tol = 1e-8;             /* as hunting_profile.c */
+  lo.tol = 1e-8;            /* as hunting_profile.c */
   lo.equal_wheel_loads = 1; /* as hunting_profile.c */
   wr_load *L = NULL;
   wr_hunting_profile_contact *pc = make_provider(g, m, wp, rp);
@@ -214,8 +213,8 @@ static void part3(const wr_hunting_model *m, int reps) {
       {"before: rkf45 1e-4, FASTSIM 20 orig", WR_NORMAL_MULTI_HERTZ, WR_HUNTING_RKF45, 1e-4, 0, 20,
        0},
       {"split 1e-4, FASTSIM 20 orig", WR_NORMAL_MULTI_HERTZ, WR_HUNTING_SPLIT, 1e-4, 0, 20, 0},
-      {"split 1e-4, FASTSIM 12 mid (CLI default)", WR_NORMAL_MULTI_HERTZ, WR_HUNTING_SPLIT, 1e-4,
-       0, 0, 0},
+      {"split 1e-4, FASTSIM 12 mid (CLI default)", WR_NORMAL_MULTI_HERTZ, WR_HUNTING_SPLIT, 1e-4, 0,
+       0, 0},
       {"split 1e-3, FASTSIM 12 mid", WR_NORMAL_MULTI_HERTZ, WR_HUNTING_SPLIT, 1e-3, 0, 0, 0},
       {"split-fixed 2 ms, FASTSIM 12 mid", WR_NORMAL_MULTI_HERTZ, WR_HUNTING_SPLIT_FIXED, 0, 2e-3,
        0, 0},
@@ -225,15 +224,18 @@ static void part3(const wr_hunting_model *m, int reps) {
   const int nset = (int)(sizeof set / sizeof set[0]);
   enum { NV = 3 };
   const double vv[NV] = {15.0, 30.0, 60.0}, yy[NV] = {3e-3, 3e-3, 6e-3};
-  printf("\n## Full online contact: S1002 / UIC60-MB, rigid search + load sharing + FASTSIM, "
-         "model C's wheelset and suspension, 1 s from (y0, 0, 0, 0)\n\n");
-  printf("Critical speed 23.0 m/s (82.6 km/h).  15 m/s, y0 = 3 mm: the motion decays; 30 m/s, "
-         "y0 = 3 mm: a tread limit cycle (|y| 3.3 mm); 60 m/s, y0 = 6 mm: a flange-contact "
-         "limit cycle (|y| 6.6 mm, lateral wheel force 132 kN at the flange).  The accuracy "
-         "of each setting: docs/hunting.md.  Median of %d runs, all in this run.\n\n",
-         rr);
-  printf("| normal | setting | V [m/s] | calls per s | solves per s | steps per s | rejected "
-         "per s | CPU per simulated s [ms] | vs before |\n");
+  printf(
+      "\n## Full online contact: S1002 / UIC60-MB, rigid search + load sharing + FASTSIM, "
+      "model C's wheelset and suspension, 1 s from (y0, 0, 0, 0)\n\n");
+  printf(
+      "Critical speed 23.0 m/s (82.6 km/h).  15 m/s, y0 = 3 mm: the motion decays; 30 m/s, "
+      "y0 = 3 mm: a tread limit cycle (|y| 3.3 mm); 60 m/s, y0 = 6 mm: a flange-contact "
+      "limit cycle (|y| 6.6 mm, lateral wheel force 132 kN at the flange).  The accuracy "
+      "of each setting: docs/hunting.md.  Median of %d runs, all in this run.\n\n",
+      rr);
+  printf(
+      "| normal | setting | V [m/s] | calls per s | solves per s | steps per s | rejected "
+      "per s | CPU per simulated s [ms] | vs before |\n");
   printf("|---|---|---|---|---|---|---|---|---|\n");
   breakdown *bd = calloc((size_t)nset * NV, sizeof *bd);
   double before[NV] = {NAN, NAN, NAN};
@@ -280,13 +282,15 @@ static void part3(const wr_hunting_model *m, int reps) {
     wr_hunting_sim_free(s);
     wr_hunting_profile_contact_free(pc);
   }
-  printf("\nCost split by replaying the recorded calls of one run in order (same warm starts): "
-         "rigid search = wr_geom_solve and load sharing = wr_load_solve minus it, at each new "
-         "pose (solve); creep = a second provider call at the same pose (creepages, FASTSIM, "
-         "resultants), at every call.  Per simulated second: solves x (search + sharing) + "
-         "calls x creep.\n\n");
-  printf("| normal | setting | V [m/s] | solves | calls | search [us/solve] | sharing [us/solve] | "
-         "creep [us/call] | search [ms/s] | sharing [ms/s] | creep [ms/s] | sum [ms/s] |\n");
+  printf(
+      "\nCost split by replaying the recorded calls of one run in order (same warm starts): "
+      "rigid search = wr_geom_solve and load sharing = wr_load_solve minus it, at each new "
+      "pose (solve); creep = a second provider call at the same pose (creepages, FASTSIM, "
+      "resultants), at every call.  Per simulated second: solves x (search + sharing) + "
+      "calls x creep.\n\n");
+  printf(
+      "| normal | setting | V [m/s] | solves | calls | search [us/solve] | sharing [us/solve] | "
+      "creep [us/call] | search [ms/s] | sharing [ms/s] | creep [ms/s] | sum [ms/s] |\n");
   printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (int a = 0; a < nset; ++a) {
     for (int k = 0; k < NV; ++k) {

@@ -9,6 +9,8 @@
  * batch for the exact models); the median time per run is scaled to 1000 runs.
  *
  * usage: manchester [reps]   (default 11) */
+#include "wheelrail/manchester.h"
+
 #include <gsl/gsl_errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -16,10 +18,10 @@
 
 #include "benchutil.h"
 #include "wheelrail/load.h"
-#include "wheelrail/manchester.h"
 #include "wheelrail/rolling.h"
 
-static wr_status one_run(wr_load *L, const wr_material *m, wr_mb_case c, const wr_rolling_options *ro) {
+static wr_status one_run(wr_load *L, const wr_material *m, wr_mb_case c,
+                         const wr_rolling_options *ro) {
   wr_status worst = WR_OK;
   for (int k = 0; k < WR_MB_NPOS; ++k) {
     double y, yaw;
@@ -103,9 +105,10 @@ int main(int argc, char **argv) {
   wr_material m;
   wr_material_init(&m, 2.1e11, 0.28);
   bench_print_machine(stdout);
-  printf("# S1002 / UIC60-MB generated, benchmark wheelset and track, 20 kN, mu 0.3, 2 m/s;\n"
-         "# time for 1000 runs of the sub-case (21 positions), median of %d repetitions, one core\n",
-         reps);
+  printf(
+      "# S1002 / UIC60-MB generated, benchmark wheelset and track, 20 kN, mu 0.3, 2 m/s;\n"
+      "# time for 1000 runs of the sub-case (21 positions), median of %d repetitions, one core\n",
+      reps);
   printf("%-5s %-15s %-9s %12s %23s\n", "case", "normal", "tangent.", "1000 runs", "");
   combo(g, &m, WR_MB_A11, WR_NORMAL_HERTZ, -1, 20, reps, 0.3);
   combo(g, &m, WR_MB_A11, WR_NORMAL_MULTI_HERTZ, -1, 10, reps, 0.3);

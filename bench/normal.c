@@ -12,9 +12,9 @@
  * well under 5 us per STRIPES/KP evaluation and under 0.5 us per Hertz solve.
  *
  * Usage: build/bench/normal [repetition factor, default 1] */
-#include <gsl/gsl_errno.h>
 #include "wheelrail/normal.h"
 
+#include <gsl/gsl_errno.h>
 #include <gsl/gsl_sf_ellint.h>
 #include <math.h>
 #include <stdio.h>

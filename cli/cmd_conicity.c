@@ -88,8 +88,8 @@ static wr_status conicity_reach(wr_conicity_method method, const double *y, cons
   for (int level = WR_FLANGE_NONE; level < top; ++level) {
     size_t lo, hi;
     zone_range(y, zone, n, level, &lo, &hi);
-    wr_status st = lo > hi ? WR_OK : conicity_each(method, y + lo, dr + lo, hi - lo + 1, amp,
-                                                   namp, tg2, ast2);
+    wr_status st =
+        lo > hi ? WR_OK : conicity_each(method, y + lo, dr + lo, hi - lo + 1, amp, namp, tg2, ast2);
     if (st != WR_OK) {
       return st;
     }
@@ -130,8 +130,10 @@ static void conicity_report_flange(const double *amp, size_t namp, const int *re
       fprintf(stderr, " (%zu in all)", c);
     }
     if (c > 0) {
-      fprintf(stderr, " mm: the oscillation reaches %s; tan_gamma_e = nan (EN 15302 defines it "
-                      "within the running range", what[z]);
+      fprintf(stderr,
+              " mm: the oscillation reaches %s; tan_gamma_e = nan (EN 15302 defines it "
+              "within the running range",
+              what[z]);
       if (lo <= hi) {
         fprintf(stderr, ", here y = %.4g ... %.4g mm", y[lo] * 1e3, y[hi] * 1e3);
       }
@@ -238,7 +240,8 @@ int cmd_conicity(int argc, char **argv) {
         rc = EXIT_USAGE;
       }
       table = v;
-    } else if ((r = cli_opt(argc, argv, &i, "-o", &v)) || (r = cli_opt(argc, argv, &i, "--output", &v))) {
+    } else if ((r = cli_opt(argc, argv, &i, "-o", &v)) ||
+               (r = cli_opt(argc, argv, &i, "--output", &v))) {
       if (r < 0) {
         rc = EXIT_USAGE;
       }
@@ -271,13 +274,15 @@ static int conicity_run(const cli_geom_args *ga, wr_conicity_method method, doub
     return cli_usage_error("conicity", "--dy must be in (0, 0.5] mm");
   }
   if (!(amax + CONICITY_MARGIN_MM < CONICITY_MAX_Y_MM)) {
-    return cli_usage_error("conicity", "--amplitudes: %g mm is beyond the contact search's "
-                           "domain (|y| < %g mm, less %g mm margin)", amax, CONICITY_MAX_Y_MM,
-                           CONICITY_MARGIN_MM);
+    return cli_usage_error("conicity",
+                           "--amplitudes: %g mm is beyond the contact search's "
+                           "domain (|y| < %g mm, less %g mm margin)",
+                           amax, CONICITY_MAX_Y_MM, CONICITY_MARGIN_MM);
   }
   double npos = 2.0 * (amax + CONICITY_MARGIN_MM) / dy;
   if (!(npos <= CONICITY_MAX_POSITIONS)) {
-    return cli_usage_error("conicity", "--dy: %.4g positions of the delta_r table over +-%g mm, "
+    return cli_usage_error("conicity",
+                           "--dy: %.4g positions of the delta_r table over +-%g mm, "
                            "at most %.0f (use a larger --dy or smaller --amplitudes)",
                            npos, amax + CONICITY_MARGIN_MM, CONICITY_MAX_POSITIONS);
   }
@@ -288,8 +293,8 @@ static int conicity_run(const cli_geom_args *ga, wr_conicity_method method, doub
   /* delta_r table over +-(amax + 3 mm): room for asymmetric turning points */
   double ymax = (amax + CONICITY_MARGIN_MM) * 1e-3;
   wr_geom_table t;
-  wr_status st = wr_geom_table_compute(g, -ymax, ymax, dy * 1e-3, 0.0, cli_progress,
-                                       (void *)"conicity", &t);
+  wr_status st =
+      wr_geom_table_compute(g, -ymax, ymax, dy * 1e-3, 0.0, cli_progress, (void *)"conicity", &t);
   cli_progress_end();
   wr_geom_free(g);
   if (st != WR_OK) {
@@ -332,8 +337,8 @@ static int conicity_solve(const wr_geom_table *t, wr_conicity_method method, con
       ampm[k] = amp[k] * 1e-3;
     }
     if (n < t->n) {
-      fprintf(stderr, "wheelrail: conicity: %zu of %zu positions had no valid contact\n",
-              t->n - n, t->n);
+      fprintf(stderr, "wheelrail: conicity: %zu of %zu positions had no valid contact\n", t->n - n,
+              t->n);
     }
     wr_status st = conicity_each(method, y, dr, n, ampm, namp, tg, ast);
     if (st == WR_OK) {
@@ -346,8 +351,9 @@ static int conicity_solve(const wr_geom_table *t, wr_conicity_method method, con
       fprintf(stderr, "wheelrail: interrupted; nothing written\n");
       rc = EXIT_INTERRUPTED;
     } else if (st != WR_OK) {
-      rc = cli_failf("conicity: %s%s", wr_strerror(st),
-                     st == WR_ERANGE ? " (amplitude beyond the delta_r table: flange climbing?)" : "");
+      rc = cli_failf(
+          "conicity: %s%s", wr_strerror(st),
+          st == WR_ERANGE ? " (amplitude beyond the delta_r table: flange climbing?)" : "");
     } else {
       conicity_report_flange(amp, namp, reach, tg, y, zone, n, &n_flange);
     }
@@ -355,15 +361,16 @@ static int conicity_solve(const wr_geom_table *t, wr_conicity_method method, con
   /* a failure writes nothing: when every amplitude reaches into the flange there is no
    * conicity to report, and an all-nan table would pass for a result */
   if (rc == EXIT_OK && n_flange == namp) {
-    rc = cli_failf("conicity: every amplitude reaches into the flange: nothing written "
-                   "(use smaller --amplitudes)");
+    rc = cli_failf(
+        "conicity: every amplitude reaches into the flange: nothing written "
+        "(use smaller --amplitudes)");
   }
   if (rc == EXIT_OK && table) {
     rc = write_pairs(table, "y_mm,delta_r_mm,flange", y, 1e3, "%.9g", dr, 1e3, "%.9g", zone, n);
   }
   if (rc == EXIT_OK) {
-    rc = write_pairs(out, "amplitude_mm,tan_gamma_e", amp, 1.0, "%.9g", tg, 1.0, "%.6f", NULL,
-                     namp);
+    rc =
+        write_pairs(out, "amplitude_mm,tan_gamma_e", amp, 1.0, "%.9g", tg, 1.0, "%.6f", NULL, namp);
   }
   free(y);
   free(dr);

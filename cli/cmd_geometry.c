@@ -94,13 +94,17 @@ static void geometry_report_flange(const geom_counts *cnt, size_t n) {
   if (z[WR_FLANGE_CLIMB] + z[WR_FLANGE_TIP] + z[WR_FLANGE_OVER] == 0) {
     return;
   }
-  fprintf(stderr, "wheelrail: geometry: of %zu position(s), %zu beyond the derailment limit "
-                  "(flange climb), %zu on the flange tip", n, z[WR_FLANGE_CLIMB], z[WR_FLANGE_TIP]);
+  fprintf(stderr,
+          "wheelrail: geometry: of %zu position(s), %zu beyond the derailment limit "
+          "(flange climb), %zu on the flange tip",
+          n, z[WR_FLANGE_CLIMB], z[WR_FLANGE_TIP]);
   if (z[WR_FLANGE_OVER]) {
     fprintf(stderr, ", %zu beyond the flange apex", z[WR_FLANGE_OVER]);
   }
-  fputs(" (flange column: climb, tip, over; their rows are kept, status 0: the geometry is "
-        "valid)\n", stderr);
+  fputs(
+      " (flange column: climb, tip, over; their rows are kept, status 0: the geometry is "
+      "valid)\n",
+      stderr);
 }
 
 /* The PNG of the table `out` (default: out with .png), from the placed
@@ -177,8 +181,10 @@ int cmd_geometry(int argc, char **argv) {
       }
       continue;
     }
-    struct { const char *name; double *dst; } num[] = {
-        {"--y-from", &y_from}, {"--y-to", &y_to}, {"--step", &step}, {"--yaw", &yaw}};
+    struct {
+      const char *name;
+      double *dst;
+    } num[] = {{"--y-from", &y_from}, {"--y-to", &y_to}, {"--step", &step}, {"--yaw", &yaw}};
     int done = 0;
     for (size_t k = 0; k < sizeof num / sizeof num[0] && !done; ++k) {
       if ((r = cli_opt(argc, argv, &i, num[k].name, &v))) {
@@ -214,18 +220,24 @@ int cmd_geometry(int argc, char **argv) {
     return cli_usage_error("geometry", "need --step > 0 and --y-to >= --y-from");
   }
   if (!(fabs(y_from) < GEOM_MAX_Y_MM && fabs(y_to) < GEOM_MAX_Y_MM)) {
-    return cli_usage_error("geometry", "--y-from, --y-to: |y| must be below %g mm (the contact "
-                           "search's domain; the flanges touch within about 10 mm)", GEOM_MAX_Y_MM);
+    return cli_usage_error("geometry",
+                           "--y-from, --y-to: |y| must be below %g mm (the contact "
+                           "search's domain; the flanges touch within about 10 mm)",
+                           GEOM_MAX_Y_MM);
   }
   if (!(fabs(yaw) < GEOM_MAX_YAW_MRAD)) {
-    return cli_usage_error("geometry", "--yaw: |yaw| must be below %g mrad (the contact search's "
-                           "domain)", GEOM_MAX_YAW_MRAD);
+    return cli_usage_error("geometry",
+                           "--yaw: |yaw| must be below %g mrad (the contact search's "
+                           "domain)",
+                           GEOM_MAX_YAW_MRAD);
   }
   /* the count of wr_geom_table_compute, in metres like it */
   double count = floor((y_to * 1e-3 - y_from * 1e-3) / (step * 1e-3) * (1.0 + 1e-12) + 1e-6) + 1.0;
   if (!(count <= GEOM_MAX_POSITIONS)) {
-    return cli_usage_error("geometry", "--step: %.4g positions from --y-from to --y-to, at most "
-                           "%.0f (use a larger --step)", count, GEOM_MAX_POSITIONS);
+    return cli_usage_error("geometry",
+                           "--step: %.4g positions from --y-from to --y-to, at most "
+                           "%.0f (use a larger --step)",
+                           count, GEOM_MAX_POSITIONS);
   }
   if (out == NULL) {
     return cli_usage_error("geometry", "missing -o FILE.csv");
@@ -246,23 +258,29 @@ int cmd_geometry(int argc, char **argv) {
   size_t bad = cnt.bad;
   if (bad == n) {
     wr_geom_free(g);
-    return cli_failf("geometry: none of the %zu position(s) has a valid contact (first: %s); "
-                     "the table %s has their status", n, wr_strerror(cnt.first_bad), out);
+    return cli_failf(
+        "geometry: none of the %zu position(s) has a valid contact (first: %s); "
+        "the table %s has their status",
+        n, wr_strerror(cnt.first_bad), out);
   }
   geometry_report_flange(&cnt, n);
   if (bad + cnt.zone[WR_FLANGE_TIP] + cnt.zone[WR_FLANGE_OVER] == n) {
     /* a wheelset standing on its flange tip is derailed: no position is a running one */
     wr_geom_free(g);
-    return cli_failf("geometry: every position has a wheel on its flange tip or beyond (derailed) "
-                     "or no valid contact; the table %s has them (flange column)", out);
+    return cli_failf(
+        "geometry: every position has a wheel on its flange tip or beyond (derailed) "
+        "or no valid contact; the table %s has them (flange column)",
+        out);
   }
   if (!no_plot) {
     rc = geometry_plot(g, out, plot);
   }
   wr_geom_free(g);
   if (rc == EXIT_OK && bad) {
-    fprintf(stderr, "wheelrail: geometry: %zu of %zu position(s) without a valid contact (status "
-                    "column)\n", bad, n);
+    fprintf(stderr,
+            "wheelrail: geometry: %zu of %zu position(s) without a valid contact (status "
+            "column)\n",
+            bad, n);
   }
   return rc;
 }

@@ -8,9 +8,11 @@
 #include "cli.h"
 
 static const char usage[] =
-    "usage: wheelrail hunting [--model A|B|C|FILE.yaml] [--speed-from KMH --speed-to KMH --step KMH]\n"
+    "usage: wheelrail hunting [--model A|B|C|FILE.yaml] [--speed-from KMH --speed-to KMH --step "
+    "KMH]\n"
     "                         [--linear|--nonlinear] [--contact linear|flange|profile]\n"
-    "                         [--stepper NAME] [--rtol X] [--no-profile-check] [--no-plot] [-o DIR]\n"
+    "                         [--stepper NAME] [--rtol X] [--no-profile-check] [--no-plot] [-o "
+    "DIR]\n"
     "\n"
     "Hunting of the suspended wheelset: the linear 2-DOF model (eigenvalues, damping\n"
     "against speed, critical speed) and the nonlinear wheelset in the time domain\n"
@@ -96,7 +98,7 @@ typedef struct {
   double vc_lin, vc_nl;
   char done[160]; /* the tables written so far, for an interrupt's message */
   wr_error err;
-  char *path;   /* room for "<dir>/<longest output name>" (any length of -o) */
+  char *path; /* room for "<dir>/<longest output name>" (any length of -o) */
   size_t npath;
 } hunt_run;
 
@@ -140,13 +142,23 @@ static int parse_args(int argc, char **argv, hunt_args *a) {
       fputs(usage, stdout);
       return EXIT_OK;
     }
-    struct { const char *name; const char **dst; } str[] = {
-        {"--model", &a->model_arg}, {"--contact", &a->contact}, {"--wheel", &a->wheel},
-        {"--rail", &a->rail},       {"--normal", &a->normal},   {"--tangential", &a->tang},
-        {"-o", &a->dir},            {"--output", &a->dir},      {"--stepper", &a->stepper}};
-    struct { const char *name; double *dst; } num[] = {
-        {"--speed-from", &a->v0}, {"--speed-to", &a->v1}, {"--step", &a->dv}, {"--y0", &a->y0},
-        {"--time", &a->tend},     {"--rtol", &a->rtol}};
+    struct {
+      const char *name;
+      const char **dst;
+    } str[] = {{"--model", &a->model_arg},
+               {"--contact", &a->contact},
+               {"--wheel", &a->wheel},
+               {"--rail", &a->rail},
+               {"--normal", &a->normal},
+               {"--tangential", &a->tang},
+               {"-o", &a->dir},
+               {"--output", &a->dir},
+               {"--stepper", &a->stepper}};
+    struct {
+      const char *name;
+      double *dst;
+    } num[] = {{"--speed-from", &a->v0}, {"--speed-to", &a->v1}, {"--step", &a->dv},
+               {"--y0", &a->y0},         {"--time", &a->tend},   {"--rtol", &a->rtol}};
     int done = 0;
     for (size_t k = 0; k < sizeof str / sizeof str[0] && !done; ++k) {
       if ((r = cli_opt(argc, argv, &i, str[k].name, &v))) {
@@ -187,13 +199,17 @@ static int parse_args(int argc, char **argv, hunt_args *a) {
 
 /* Every option's range and name (EXIT_OK or a usage error). */
 static int check_args(hunt_args *a) {
-  if (!(a->v0 > 0.0) || !(a->v1 > a->v0) || !(a->dv > 0.0) || (a->v1 - a->v0) / a->dv > MAX_SPEEDS) {
-    return cli_usage_error("hunting", "need 0 < --speed-from < --speed-to and --step > 0, "
-                                      "at most %d speeds", MAX_SPEEDS);
+  if (!(a->v0 > 0.0) || !(a->v1 > a->v0) || !(a->dv > 0.0) ||
+      (a->v1 - a->v0) / a->dv > MAX_SPEEDS) {
+    return cli_usage_error("hunting",
+                           "need 0 < --speed-from < --speed-to and --step > 0, "
+                           "at most %d speeds",
+                           MAX_SPEEDS);
   }
   a->nv = (size_t)floor((a->v1 - a->v0) / a->dv + SPEED_COUNT_TOL) + 1;
   if (a->nv < 2) {
-    return cli_usage_error("hunting", "--speed-from %g --speed-to %g --step %g is one speed; a "
+    return cli_usage_error("hunting",
+                           "--speed-from %g --speed-to %g --step %g is one speed; a "
                            "critical speed needs two or more (--step at most %g)",
                            a->v0, a->v1, a->dv, a->v1 - a->v0);
   }
@@ -204,25 +220,30 @@ static int check_args(hunt_args *a) {
     return cli_usage_error("hunting", "--time: need %g < S <= %g s", MIN_TIME, MAX_TIME);
   }
   if (!(a->rtol >= WR_HUNTING_RTOL_MIN && a->rtol <= WR_HUNTING_RTOL_MAX)) {
-    return cli_usage_error("hunting", "--rtol: a tolerance in [%g, %g] (a smaller one is below "
+    return cli_usage_error("hunting",
+                           "--rtol: a tolerance in [%g, %g] (a smaller one is below "
                            "the round-off of a step and cannot converge)",
                            WR_HUNTING_RTOL_MIN, WR_HUNTING_RTOL_MAX);
   }
   if (a->stepper != NULL && (wr_hunting_stepper_parse(a->stepper, &a->stp) != WR_OK ||
                              a->stp == WR_HUNTING_RK4_FIXED || a->stp == WR_HUNTING_SPLIT_FIXED)) {
-    return cli_usage_error("hunting", "--stepper: rkf45, rkck, rk8pd, rk4, rk4imp, msbdf or split, "
-                                      "not \"%s\"", a->stepper);
+    return cli_usage_error("hunting",
+                           "--stepper: rkf45, rkck, rk8pd, rk4, rk4imp, msbdf or split, "
+                           "not \"%s\"",
+                           a->stepper);
   }
   if (a->contact != NULL && strcmp(a->contact, "linear") != 0 &&
       strcmp(a->contact, "flange") != 0 && strcmp(a->contact, "profile") != 0) {
-    return cli_usage_error("hunting", "--contact: linear, flange or profile, not \"%s\"", a->contact);
+    return cli_usage_error("hunting", "--contact: linear, flange or profile, not \"%s\"",
+                           a->contact);
   }
   if (wr_normal_model_parse(a->normal, &a->nm) != WR_OK || a->nm == WR_NORMAL_EXACT) {
     return cli_usage_error("hunting", "--normal: hertz, multi-hertz, semi-hertz or kik-piotrowski");
   }
   if (wr_creep_model_parse(a->tang, &a->cm) != WR_OK) {
-    return cli_usage_error("hunting", "--tangential: linear, johnson-vermeulen, shen-hedrick-elkins, "
-                                      "polach or fastsim");
+    return cli_usage_error("hunting",
+                           "--tangential: linear, johnson-vermeulen, shen-hedrick-elkins, "
+                           "polach or fastsim");
   }
   return EXIT_OK;
 }
@@ -255,7 +276,7 @@ static int setup(hunt_run *h) {
   h->contact = a->contact != NULL ? a->contact : h->m.flange ? "flange" : "linear";
   h->fn = strcmp(h->contact, "linear") == 0   ? wr_hunting_contact_linear
           : strcmp(h->contact, "flange") == 0 ? wr_hunting_contact_flange
-                                               : wr_hunting_contact_profile;
+                                              : wr_hunting_contact_profile;
   if (!a->do_nl) {
     return EXIT_OK;
   }
@@ -313,10 +334,12 @@ static int run_linear(hunt_run *h) {
   snprintf(h->rows[h->nrows].method, sizeof h->rows[h->nrows].method, "linear-eigenvalue");
   h->rows[h->nrows++].vc = h->vc_lin;
   if (st == WR_ERANGE) {
-    fprintf(stderr, "wheelrail: hunting: model %s has no linear critical speed in %.4g ... %.4g km/h%s\n",
+    fprintf(stderr,
+            "wheelrail: hunting: model %s has no linear critical speed in %.4g ... %.4g km/h%s\n",
             h->m.name, a->v0, a->v1,
             isnan(h->vc_lin) && wr_hunting_linear_growth(&h->m, h->V[0]) > 0.0
-                ? " (unstable at every speed)" : "");
+                ? " (unstable at every speed)"
+                : "");
   }
   return EXIT_OK;
 }
@@ -375,8 +398,8 @@ static int run_sweep(hunt_run *h) {
     rc = cli_failf("hunting: nonlinear critical speed: %s", wr_strerror(lc));
   }
   if (rc == EXIT_OK && sw.failed > 0) {
-    fprintf(stderr, "wheelrail: hunting: %zu of %zu speeds failed (nan in logdec.csv)\n",
-            sw.failed, nv);
+    fprintf(stderr, "wheelrail: hunting: %zu of %zu speeds failed (nan in logdec.csv)\n", sw.failed,
+            nv);
   }
   size_t first = 0; /* the first speed with a decrement */
   while (first < nv && isnan(delta[first])) {
@@ -396,9 +419,10 @@ static int run_sweep(hunt_run *h) {
   }
   free(delta);
   if (rc == EXIT_OK && first == nv) {
-    return cli_failf("hunting: no speed gave a decrement (%zu failed, %zu with fewer than %zu "
-                     "peaks above %g mm within --time %g s)",
-                     sw.failed, sw.few, dop.skip + 2, dop.p_floor * 1e3, a->tend);
+    return cli_failf(
+        "hunting: no speed gave a decrement (%zu failed, %zu with fewer than %zu "
+        "peaks above %g mm within --time %g s)",
+        sw.failed, sw.few, dop.skip + 2, dop.p_floor * 1e3, a->tend);
   }
   snprintf(h->rows[h->nrows].model, sizeof h->rows[h->nrows].model, "%s", h->m.name);
   snprintf(h->rows[h->nrows].method, sizeof h->rows[h->nrows].method, "logdec-%s", h->contact);
@@ -566,9 +590,27 @@ static int run(hunt_run *h) {
 }
 
 int cmd_hunting(int argc, char **argv) {
-  hunt_args a = {"B", "hunting", NULL, "S1002", "UIC60-MB", "multi-hertz", "fastsim", NULL,
-                 50, 400, 10, 1.0, 6.0, 1e-4, 1, 1, 0, WR_HUNTING_RKF45, WR_NORMAL_HERTZ,
-                 WR_CREEP_FASTSIM, 0};
+  hunt_args a = {"B",
+                 "hunting",
+                 NULL,
+                 "S1002",
+                 "UIC60-MB",
+                 "multi-hertz",
+                 "fastsim",
+                 NULL,
+                 50,
+                 400,
+                 10,
+                 1.0,
+                 6.0,
+                 1e-4,
+                 1,
+                 1,
+                 0,
+                 WR_HUNTING_RKF45,
+                 WR_NORMAL_HERTZ,
+                 WR_CREEP_FASTSIM,
+                 0};
   int rc = parse_args(argc, argv, &a);
   if (rc >= 0) {
     return rc;

@@ -51,9 +51,8 @@ static char *strdup_or_fail(const char *v) {
 
 static int parse_models(const char *v, unsigned *mask) {
   if (strcmp(v, "all") == 0) {
-    *mask = (1u << WR_NORMAL_HERTZ) | (1u << WR_NORMAL_MULTI_HERTZ) |
-            (1u << WR_NORMAL_SEMI_HERTZ) | (1u << WR_NORMAL_KIK_PIOTROWSKI) |
-            (1u << WR_NORMAL_EXACT);
+    *mask = (1u << WR_NORMAL_HERTZ) | (1u << WR_NORMAL_MULTI_HERTZ) | (1u << WR_NORMAL_SEMI_HERTZ) |
+            (1u << WR_NORMAL_KIK_PIOTROWSKI) | (1u << WR_NORMAL_EXACT);
     return 0;
   }
   char *buf = strdup_or_fail(v);
@@ -70,8 +69,10 @@ static int parse_models(const char *v, unsigned *mask) {
       return -1;
     }
     if (wr_normal_model_parse(t, &m) != WR_OK) {
-      cli_usage_error("manchester", "--normal: unknown model \"%s\" (hertz, multi-hertz, "
-                                    "semi-hertz, kik-piotrowski, exact, all)", t);
+      cli_usage_error("manchester",
+                      "--normal: unknown model \"%s\" (hertz, multi-hertz, "
+                      "semi-hertz, kik-piotrowski, exact, all)",
+                      t);
       free(buf);
       return -1;
     }
@@ -98,13 +99,16 @@ static int parse_tangential(const char *v, unsigned *mask) {
   for (char *t; (t = cli_next_item(&cur, ',')) != NULL;) {
     wr_creep_model m;
     if (t[0] == '\0') {
-      cli_usage_error("manchester", "--tangential: \"%s\" has an empty element (a list is a,b,c)", v);
+      cli_usage_error("manchester", "--tangential: \"%s\" has an empty element (a list is a,b,c)",
+                      v);
       free(buf);
       return -1;
     }
     if (wr_creep_model_parse(t, &m) != WR_OK) {
-      cli_usage_error("manchester", "--tangential: unknown model \"%s\" (linear, johnson-vermeulen, "
-                                    "shen-hedrick-elkins, polach, fastsim, table, exact, all)", t);
+      cli_usage_error("manchester",
+                      "--tangential: unknown model \"%s\" (linear, johnson-vermeulen, "
+                      "shen-hedrick-elkins, polach, fastsim, table, exact, all)",
+                      t);
       free(buf);
       return -1;
     }
@@ -173,7 +177,8 @@ int cmd_manchester(int argc, char **argv) {
       } else if (wr_mb_case_parse(v, &c) == WR_OK) {
         mo.cases = 1u << c;
       } else {
-        return cli_usage_error("manchester", "--case: A1.1, A1.2, A2.1, A2.2, A1, A2 or all, not \"%s\"", v);
+        return cli_usage_error("manchester",
+                               "--case: A1.1, A1.2, A2.1, A2.2, A1, A2 or all, not \"%s\"", v);
       }
     } else if ((r = cli_opt(argc, argv, &i, "--tangential", &v))) {
       if (r < 0 || parse_tangential(v, &mo.tangential)) {
@@ -220,13 +225,14 @@ int cmd_manchester(int argc, char **argv) {
         return EXIT_USAGE;
       }
       if (!(x > 0.0 && x <= 10.0)) {
-        return cli_usage_error("manchester",
-                               "--rolling-step: a length in mm, from a tenth of --element up to it");
+        return cli_usage_error(
+            "manchester", "--rolling-step: a length in mm, from a tenth of --element up to it");
       }
       mo.exact_rolling_step = x * 1e-3;
     } else if (cli_flag(argv, i, "--no-plot")) {
       no_plot = 1;
-    } else if ((r = cli_opt(argc, argv, &i, "-o", &v)) || (r = cli_opt(argc, argv, &i, "--output", &v))) {
+    } else if ((r = cli_opt(argc, argv, &i, "-o", &v)) ||
+               (r = cli_opt(argc, argv, &i, "--output", &v))) {
       if (r < 0) {
         return EXIT_USAGE;
       }
@@ -283,15 +289,18 @@ int cmd_manchester(int argc, char **argv) {
     if (pr != 0) {
       return pr == CLI_PYTHON_INTERRUPTED
                  ? cli_interrupted_plot(dir)
-                 : cli_failf("manchester: the plots were not made (the tables and report in %s "
-                             "are complete)", dir);
+                 : cli_failf(
+                       "manchester: the plots were not made (the tables and report in %s "
+                       "are complete)",
+                       dir);
     }
   }
   printf("wheelrail: Manchester benchmark written to %s/ (report.md)\n", dir);
   if (empty) {
-    return cli_failf("manchester: %d of %d combination(s) solved no position (see above and "
-                     "the status columns): nothing of them is a result",
-                     empty, sum.combinations);
+    return cli_failf(
+        "manchester: %d of %d combination(s) solved no position (see above and "
+        "the status columns): nothing of them is a result",
+        empty, sum.combinations);
   }
   return EXIT_OK;
 }

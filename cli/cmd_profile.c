@@ -28,10 +28,13 @@ static const char usage[] =
  * 0 when not, -1 on error.  The ranges are those wr_profile_generate accepts
  * (EN 13715's for S1002's flange; the sampling step), in mm. */
 static int gen_number(int argc, char **argv, int *i, wr_profile_gen *g) {
-  struct { const char *name; double *dst; cli_range range; } num[] = {
-      {"--flange-height", &g->flange_height, {28.0, 32.0, 1, 1, "mm"}},
-      {"--flange-thickness", &g->flange_thickness, {28.5, 32.5, 1, 1, "mm"}},
-      {"--step", &g->ds, {0.001, 5.0, 1, 1, "mm"}}};
+  struct {
+    const char *name;
+    double *dst;
+    cli_range range;
+  } num[] = {{"--flange-height", &g->flange_height, {28.0, 32.0, 1, 1, "mm"}},
+             {"--flange-thickness", &g->flange_thickness, {28.5, 32.5, 1, 1, "mm"}},
+             {"--step", &g->ds, {0.001, 5.0, 1, 1, "mm"}}};
   for (size_t k = 0; k < sizeof num / sizeof num[0]; ++k) {
     const char *v;
     int r = cli_opt(argc, argv, i, num[k].name, &v);
@@ -57,7 +60,8 @@ static int generate(int argc, char **argv) {
     if (cli_flag(argv, i, "--help") || cli_flag(argv, i, "-h")) {
       fputs(usage, stdout);
       return EXIT_OK;
-    } else if ((r = cli_opt(argc, argv, &i, "-o", &v)) || (r = cli_opt(argc, argv, &i, "--output", &v))) {
+    } else if ((r = cli_opt(argc, argv, &i, "-o", &v)) ||
+               (r = cli_opt(argc, argv, &i, "--output", &v))) {
       if (r < 0) {
         return EXIT_USAGE;
       }
@@ -79,7 +83,8 @@ static int generate(int argc, char **argv) {
     }
   }
   if (name == NULL) {
-    return cli_usage_error("profile generate", "which profile? (S1002, UIC60, UIC60-MB, 60E1, 54E1)");
+    return cli_usage_error("profile generate",
+                           "which profile? (S1002, UIC60, UIC60-MB, 60E1, 54E1)");
   }
   if (out == NULL) {
     return cli_usage_error("profile generate", "missing -o FILE");
@@ -123,7 +128,8 @@ static int check(int argc, char **argv) {
     } else if (file == NULL) {
       file = argv[i];
     } else {
-      return cli_usage_error("profile check", "unexpected argument %s (one file at a time)", argv[i]);
+      return cli_usage_error("profile check", "unexpected argument %s (one file at a time)",
+                             argv[i]);
     }
   }
   if (file == NULL) {
@@ -148,7 +154,10 @@ static int check(int argc, char **argv) {
   wr_profile_highest(p, NULL, &hy, &hz);
   kind = wr_profile_get_kind(p);
   printf("%s: %s profile, %zu points, valid\n", file,
-         kind == WR_PROFILE_WHEEL ? "wheel" : kind == WR_PROFILE_RAIL ? "rail" : "unknown-kind", n);
+         kind == WR_PROFILE_WHEEL  ? "wheel"
+         : kind == WR_PROFILE_RAIL ? "rail"
+                                   : "unknown-kind",
+         n);
   printf("  y from %.4f to %.4f mm, z from %.4f to %.4f mm, length %.4f mm\n", ymin * 1e3,
          ymax * 1e3, zmin * 1e3, zmax * 1e3, wr_profile_length(p) * 1e3);
   printf("  highest point (min z): y = %.4f mm, z = %.6f mm\n", hy * 1e3, hz * 1e3);
@@ -160,8 +169,8 @@ static int check(int argc, char **argv) {
       wr_profile_point a, b;
       wr_profile_eval(p, s[0], &a);
       wr_profile_eval(p, s[nc - 1], &b);
-      printf("  14 mm below the top: y from %.4f to %.4f mm, width %.4f mm\n", a.y * 1e3,
-             b.y * 1e3, (b.y - a.y) * 1e3);
+      printf("  14 mm below the top: y from %.4f to %.4f mm, width %.4f mm\n", a.y * 1e3, b.y * 1e3,
+             (b.y - a.y) * 1e3);
     }
   } else if (kind == WR_PROFILE_WHEEL) {
     printf("  flange height (max z - z at y = 0): %.4f mm\n", zmax * 1e3);

@@ -1,8 +1,8 @@
 /* common.c -- option parsing, profile loading, errors, progress, interrupts
  * and the plotting scripts for the wheelrail command (cli.h). */
 #include <errno.h>
-#include <limits.h>
 #include <fcntl.h>
+#include <limits.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -131,7 +131,9 @@ int cli_opt(int argc, char **argv, int *i, const char *name, const char **value)
   return 1;
 }
 
-int cli_flag(char **argv, int i, const char *name) { return strcmp(argv[i], name) == 0; }
+int cli_flag(char **argv, int i, const char *name) {
+  return strcmp(argv[i], name) == 0;
+}
 
 /* s is a decimal number and nothing else: [+-] digits [. digits] [(e|E) [+-]
  * digits], with at least one digit before the exponent; no blanks, no
@@ -199,7 +201,8 @@ int cli_range_error(const char *cmd, const char *opt, const char *s, const cli_r
                          range_text(r, text, sizeof text), r->unit[0] ? " " : "", r->unit);
 }
 
-int cli_number_in(const char *cmd, const char *opt, const char *s, const cli_range *r, double *out) {
+int cli_number_in(const char *cmd, const char *opt, const char *s, const cli_range *r,
+                  double *out) {
   double x;
   if (cli_number(cmd, opt, s, &x)) {
     return -1;
@@ -240,8 +243,8 @@ int cli_inclination(const char *cmd, const char *s, double *out) {
   }
   if (!cli_in_range(&inclination_range, *out)) {
     char text[64];
-    cli_usage_error(cmd, "--inclination: %s is out of range: accepted %s (a slope: 1:40 = 0.025)", s,
-                    range_text(&inclination_range, text, sizeof text));
+    cli_usage_error(cmd, "--inclination: %s is out of range: accepted %s (a slope: 1:40 = 0.025)",
+                    s, range_text(&inclination_range, text, sizeof text));
     return -1;
   }
   return 0;
@@ -392,7 +395,6 @@ wr_status cli_load_file(const char *path, wr_profile_kind kind, wr_profile **out
 
 int cli_profile_unchecked = 0;
 
-
 const char *const cli_geom_usage =
     "  --wheel FILE|NAME     wheel profile (both sides); default S1002 (generated)\n"
     "  --rail FILE|NAME      rail profile (both sides); default UIC60-MB (generated,\n"
@@ -449,14 +451,18 @@ int cli_geom_option(const char *cmd, int argc, char **argv, int *i, cli_geom_arg
     return r < 0 || cli_inclination(cmd, v, &a->inclination) ? -1 : 1;
   }
   /* wr_geom_alloc's accepted ranges (wheelrail/geometry.h), in the options' units */
-  struct { const char *name; double *dst; double scale; cli_range range; } num[] = {
-      {"--rail-rotation", &a->tr.rail_rotation, 1e-3, {-300.0, 300.0, 0, 0, "mrad"}},
-      {"--gauge", &a->tr.gauge, 1e-3, {500.0, 2500.0, 0, 0, "mm"}},
-      {"--gauge-depth", &a->tr.gauge_depth, 1e-3, {0.0, 50.0, 1, 0, "mm"}},
-      {"--flange-back", &a->ws.flange_back_spacing, 1e-3, {500.0, 2500.0, 0, 0, "mm"}},
-      {"--tape-radius", &a->ws.tape_radius, 1e-3, {100.0, 2000.0, 0, 0, "mm"}},
-      {"--tape-offset", &a->ws.tape_offset, 1e-3, {0.0, 300.0, 1, 0, "mm"}},
-      {"--max-gap", &a->go.max_gap, 1e-3, {0.0, INFINITY, 1, 0, "mm"}}};
+  struct {
+    const char *name;
+    double *dst;
+    double scale;
+    cli_range range;
+  } num[] = {{"--rail-rotation", &a->tr.rail_rotation, 1e-3, {-300.0, 300.0, 0, 0, "mrad"}},
+             {"--gauge", &a->tr.gauge, 1e-3, {500.0, 2500.0, 0, 0, "mm"}},
+             {"--gauge-depth", &a->tr.gauge_depth, 1e-3, {0.0, 50.0, 1, 0, "mm"}},
+             {"--flange-back", &a->ws.flange_back_spacing, 1e-3, {500.0, 2500.0, 0, 0, "mm"}},
+             {"--tape-radius", &a->ws.tape_radius, 1e-3, {100.0, 2000.0, 0, 0, "mm"}},
+             {"--tape-offset", &a->ws.tape_offset, 1e-3, {0.0, 300.0, 1, 0, "mm"}},
+             {"--max-gap", &a->go.max_gap, 1e-3, {0.0, INFINITY, 1, 0, "mm"}}};
   for (size_t k = 0; k < sizeof num / sizeof num[0]; ++k) {
     if ((r = cli_opt(argc, argv, i, num[k].name, &v))) {
       double x;
@@ -483,11 +489,13 @@ wr_geom *cli_geom_build(const cli_geom_args *a) {
     cli_fail("rail", &err);
     goto done;
   }
-  if (a->wheel_left && cli_load_profile(a->wheel_left, WR_PROFILE_WHEEL, a->inclination, &wl, &err) != WR_OK) {
+  if (a->wheel_left &&
+      cli_load_profile(a->wheel_left, WR_PROFILE_WHEEL, a->inclination, &wl, &err) != WR_OK) {
     cli_fail("left wheel", &err);
     goto done;
   }
-  if (a->rail_left && cli_load_profile(a->rail_left, WR_PROFILE_RAIL, a->inclination, &rl, &err) != WR_OK) {
+  if (a->rail_left &&
+      cli_load_profile(a->rail_left, WR_PROFILE_RAIL, a->inclination, &rl, &err) != WR_OK) {
     cli_fail("left rail", &err);
     goto done;
   }
@@ -613,8 +621,10 @@ static int run_child(const char *const *argv, int quiet) {
     struct timespec poll = {0, CLI_CHILD_POLL_NS};
     nanosleep(&poll, NULL);
   }
-  int by_signal = WIFSIGNALED(status) && (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM);
-  if (cli_interrupted || by_signal || (WIFEXITED(status) && WEXITSTATUS(status) == EXIT_INTERRUPTED)) {
+  int by_signal =
+      WIFSIGNALED(status) && (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM);
+  if (cli_interrupted || by_signal ||
+      (WIFEXITED(status) && WEXITSTATUS(status) == EXIT_INTERRUPTED)) {
     return CLI_PYTHON_INTERRUPTED;
   }
   return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? 0 : -1;
@@ -668,8 +678,9 @@ int cli_run_python(const char *script, const char *const *args) {
     }
   }
   if (use == NULL) {
-    fprintf(stderr, "wheelrail: no Python 3 with matplotlib found for the plots "
-                    "(apt-get install python3-matplotlib, or set WHEELRAIL_PYTHON)\n");
+    fprintf(stderr,
+            "wheelrail: no Python 3 with matplotlib found for the plots "
+            "(apt-get install python3-matplotlib, or set WHEELRAIL_PYTHON)\n");
     return -1;
   }
   char dir[PATH_MAX];

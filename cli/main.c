@@ -1,10 +1,9 @@
 /* main.c -- the wheelrail command: dispatch to the subcommands.
  * The CLI uses only the public API (include/wheelrail/). */
+#include <gsl/gsl_errno.h>
 #include <limits.h>
 #include <stdio.h>
 #include <string.h>
-
-#include <gsl/gsl_errno.h>
 
 #include "cli.h"
 

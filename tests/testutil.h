@@ -17,16 +17,21 @@ extern int wr_test_failures;
 extern int wr_test_checks;
 
 /* |got - want| <= tol; prints both and the source. */
-int wr_check_near(const char *what, double got, double want, double tol, const char *file, int line);
+int wr_check_near(const char *what, double got, double want, double tol, const char *file,
+                  int line);
 /* |got - want| <= rtol * |want| */
-int wr_check_rel(const char *what, double got, double want, double rtol, const char *file, int line);
+int wr_check_rel(const char *what, double got, double want, double rtol, const char *file,
+                 int line);
 int wr_check_true(const char *what, int cond, const char *file, int line);
 int wr_check_status(const char *what, int got, int want, const char *file, int line);
 
-#define CHECK_NEAR(what, got, want, tol) wr_check_near((what), (got), (want), (tol), __FILE__, __LINE__)
-#define CHECK_REL(what, got, want, rtol) wr_check_rel((what), (got), (want), (rtol), __FILE__, __LINE__)
+#define CHECK_NEAR(what, got, want, tol) \
+  wr_check_near((what), (got), (want), (tol), __FILE__, __LINE__)
+#define CHECK_REL(what, got, want, rtol) \
+  wr_check_rel((what), (got), (want), (rtol), __FILE__, __LINE__)
 #define CHECK(what, cond) wr_check_true((what), (cond), __FILE__, __LINE__)
-#define CHECK_STATUS(what, got, want) wr_check_status((what), (int)(got), (int)(want), __FILE__, __LINE__)
+#define CHECK_STATUS(what, got, want) \
+  wr_check_status((what), (int)(got), (int)(want), __FILE__, __LINE__)
 
 /* Path of a file in ../shared/data/profiles, or NULL (with a message) when
  * the shared data is not present: tests then skip that part. */

@@ -50,22 +50,22 @@ wr_status wr_material_init(wr_material *m, double E, double nu);
  * itself (a loaded wheelset's contacts, wheelrail/load.h); caller-provided
  * storage may have any capacity >= 1. */
 #define WR_STRIPS_MAX 512
-#define WR_STRIPS_NARRAYS 7 /* u, h, ax, xc, r, ang, wslope */
-#define WR_PATCH_NARRAYS 4  /* u, xl, xr, pm */
-#define WR_STRIPS_BUFLEN(cap) ((size_t)(cap) * WR_STRIPS_NARRAYS) /* doubles */
-#define WR_PATCH_BUFLEN(cap) ((size_t)(cap) * WR_PATCH_NARRAYS)   /* doubles */
+#define WR_STRIPS_NARRAYS 7                                     /* u, h, ax, xc, r, ang, wslope */
+#define WR_PATCH_NARRAYS 4                                      /* u, xl, xr, pm */
+#define WR_STRIPS_BUFLEN(cap) ((size_t)(cap)*WR_STRIPS_NARRAYS) /* doubles */
+#define WR_PATCH_BUFLEN(cap) ((size_t)(cap)*WR_PATCH_NARRAYS)   /* doubles */
 
 typedef struct wr_strips {
-  int cap;      /* capacity of the arrays (wr_strips_init) */
-  int n;        /* number of strips, 1 .. cap */
-  double du;    /* strip width (uniform spacing of u) [m] */
-  int iref;     /* index of the reference strip (initial contact point) */
-  double *u;    /* lateral coordinate, increasing [m] */
-  double *h;    /* normal gap at x = xc [m]; < 0 is interpenetration */
-  double *ax;   /* longitudinal gap coefficient (half the relative curvature) [1/m] */
-  double *xc;   /* longitudinal position of the strip's minimum gap [m] */
-  double *r;    /* wheel rolling radius at the strip [m] */
-  double *ang;  /* contact angle of the strip's surface [rad] (for resolving forces) */
+  int cap;        /* capacity of the arrays (wr_strips_init) */
+  int n;          /* number of strips, 1 .. cap */
+  double du;      /* strip width (uniform spacing of u) [m] */
+  int iref;       /* index of the reference strip (initial contact point) */
+  double *u;      /* lateral coordinate, increasing [m] */
+  double *h;      /* normal gap at x = xc [m]; < 0 is interpenetration */
+  double *ax;     /* longitudinal gap coefficient (half the relative curvature) [1/m] */
+  double *xc;     /* longitudinal position of the strip's minimum gap [m] */
+  double *r;      /* wheel rolling radius at the strip [m] */
+  double *ang;    /* contact angle of the strip's surface [rad] (for resolving forces) */
   double *wslope; /* slope d zeta / du of the wheel surface against the patch plane
                      (a rigid shift of the wheel by d_u along u changes h by
                      -wslope d_u) [-]; 0 where unknown */
@@ -103,22 +103,22 @@ wr_status wr_normal_model_parse(const char *name, wr_normal_model *m);
  * patch have xl = xr and pm = 0.  The exact model fills a grid instead
  * (wheelrail/exact.h) and its strips summarise that grid. */
 typedef struct wr_patch {
-  double fn;      /* normal force [N] */
-  double area;    /* contact area [m^2] */
-  double p0;      /* maximum pressure [Pa] */
-  double a, b;    /* semi-axes along x and u [m]; for non-elliptic patches the
-                     half length and half width of the area's bounding box */
-  int elliptic;   /* 1: Hertzian ellipsoidal pressure; 0: not elliptic */
-  double delta;   /* approach (maximum interpenetration of the undeformed surfaces) [m] */
-  double stiffness; /* d fn / d delta at this state [N/m] (for load-sharing Newton iterations) */
+  double fn;         /* normal force [N] */
+  double area;       /* contact area [m^2] */
+  double p0;         /* maximum pressure [Pa] */
+  double a, b;       /* semi-axes along x and u [m]; for non-elliptic patches the
+                        half length and half width of the area's bounding box */
+  int elliptic;      /* 1: Hertzian ellipsoidal pressure; 0: not elliptic */
+  double delta;      /* approach (maximum interpenetration of the undeformed surfaces) [m] */
+  double stiffness;  /* d fn / d delta at this state [N/m] (for load-sharing Newton iterations) */
   double u_p0, x_p0; /* position of the maximum pressure [m] */
   double u_c, x_c;   /* centroid of the pressure [m] */
-  int cap;        /* capacity of the strip arrays (wr_patch_init) */
-  int nstrip;     /* strips described, 0 .. cap */
-  double du;      /* strip width [m] */
-  double *u;      /* strip centres [m] */
-  double *xl, *xr; /* strip extent along x [m] */
-  double *pm;     /* strip's pressure maximum [Pa] */
+  int cap;           /* capacity of the strip arrays (wr_patch_init) */
+  int nstrip;        /* strips described, 0 .. cap */
+  double du;         /* strip width [m] */
+  double *u;         /* strip centres [m] */
+  double *xl, *xr;   /* strip extent along x [m] */
+  double *pm;        /* strip's pressure maximum [Pa] */
 } wr_patch;
 
 /* Point p's strip arrays into buf (WR_PATCH_BUFLEN(cap) doubles,

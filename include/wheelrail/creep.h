@@ -185,7 +185,7 @@ void wr_creep_opts_init(wr_creep_opts *o, wr_creep_model model);
 wr_status wr_creep_forces(const wr_creep_opts *o, const wr_patch *patch, const wr_material *m,
                           double mu, const wr_creepage *c, wr_creep_force *out);
 
-/* The equivalent ellipse of a non-elliptic patch: wr_patch_equivalent_ellipse (wheelrail/normal.h). */
-
+/* The equivalent ellipse of a non-elliptic patch: wr_patch_equivalent_ellipse (wheelrail/normal.h).
+ */
 
 #endif

@@ -72,8 +72,8 @@ typedef struct wr_track_params {
 typedef struct wr_geom_options {
   double max_gap;  /* report secondary contacts whose vertical gap is <= max_gap [m]; default 0 */
   double env_step; /* grid of the rail's top envelope used by the scan [m]; default 0.02e-3 */
-  double tol;      /* tolerance of the contact conditions (gap equality, tangency) [m]; default 1e-11 */
-  int max_iter;    /* roll iterations; default 50 */
+  double tol; /* tolerance of the contact conditions (gap equality, tangency) [m]; default 1e-11 */
+  int max_iter; /* roll iterations; default 50 */
 } wr_geom_options;
 
 void wr_wheelset_params_default(wr_wheelset_params *w);
@@ -137,23 +137,23 @@ void wr_geom_get_rails(const wr_geom *g, wr_rail_pose rails[2]);
 #define WR_GEOM_MAX_CONTACTS 6
 
 typedef struct wr_contact_point {
-  double gap;            /* vertical gap at this point [m]: 0 at rigid contact, < 0 interpenetration
-                            (along the rail's own z axis when it is rolled: wr_rail_pose) */
-  double gap_n;          /* the same, measured along the contact normal [m] */
-  double x;              /* lead of the contact point relative to the wheel centre [m] */
-  double x_track;        /* x in the track system (relative to the axle centre) [m] */
+  double gap;     /* vertical gap at this point [m]: 0 at rigid contact, < 0 interpenetration
+                     (along the rail's own z axis when it is rolled: wr_rail_pose) */
+  double gap_n;   /* the same, measured along the contact normal [m] */
+  double x;       /* lead of the contact point relative to the wheel centre [m] */
+  double x_track; /* x in the track system (relative to the axle centre) [m] */
   double y_track, z_track; /* contact point on the rail in the track system [m] */
   double y_wheel, z_wheel; /* contact point in the wheel's local profile coordinates [m] */
   double y_rail, z_rail;   /* contact point in the rail's local coordinates [m] */
   double s_wheel, s_rail;  /* profile parameters of the points */
-  double theta;          /* angular position on the wheel circle (0 = below the centre) [rad] */
-  double angle;          /* contact angle [rad] (see the conventions above) */
-  double rolling_radius; /* wheel radius at the contact point [m] */
-  double k_wheel_lat;    /* wheel profile curvature, convex > 0 [1/m] */
-  double k_wheel_roll;   /* wheel curvature in the rolling direction, cos(gamma)/r [1/m] */
-  double k_rail_lat;     /* rail profile curvature, convex > 0 [1/m] */
-  double dgap_droll;     /* d gap / d roll at this point (fixed material point) [m/rad] */
-  double ny, nz;         /* unit normal from rail into wheel in the track system */
+  double theta;            /* angular position on the wheel circle (0 = below the centre) [rad] */
+  double angle;            /* contact angle [rad] (see the conventions above) */
+  double rolling_radius;   /* wheel radius at the contact point [m] */
+  double k_wheel_lat;      /* wheel profile curvature, convex > 0 [1/m] */
+  double k_wheel_roll;     /* wheel curvature in the rolling direction, cos(gamma)/r [1/m] */
+  double k_rail_lat;       /* rail profile curvature, convex > 0 [1/m] */
+  double dgap_droll;       /* d gap / d roll at this point (fixed material point) [m/rad] */
+  double ny, nz;           /* unit normal from rail into wheel in the track system */
 } wr_contact_point;
 
 /* Where a wheel's primary contact lies on its flange (wr_geom_state.flange),
@@ -173,17 +173,17 @@ typedef enum wr_flange_zone {
 } wr_flange_zone;
 
 typedef struct wr_geom_state {
-  double y, yaw;   /* prescribed [m], [rad] */
-  double roll;     /* [rad] */
-  double zc, dz;   /* centre height and its change from the centred position [m] */
-  double delta_r;  /* r_left - r_right of the primary contacts [m] */
-  int n[2];        /* contacts per side (index WR_LEFT, WR_RIGHT), primary first */
+  double y, yaw;  /* prescribed [m], [rad] */
+  double roll;    /* [rad] */
+  double zc, dz;  /* centre height and its change from the centred position [m] */
+  double delta_r; /* r_left - r_right of the primary contacts [m] */
+  int n[2];       /* contacts per side (index WR_LEFT, WR_RIGHT), primary first */
   wr_contact_point c[2][WR_GEOM_MAX_CONTACTS];
-  int iterations;  /* roll iterations used */
+  int iterations;        /* roll iterations used */
   wr_rail_pose rails[2]; /* the rail poses of this state (wr_geom_set_rails) */
-  int flange[2];   /* wr_flange_zone of each side's primary contact (0 without contact):
-                      the status of a position beyond the derailment limit, while the
-                      returned wr_status says whether the geometry is valid (it is) */
+  int flange[2];         /* wr_flange_zone of each side's primary contact (0 without contact):
+                            the status of a position beyond the derailment limit, while the
+                            returned wr_status says whether the geometry is valid (it is) */
 } wr_geom_state;
 
 /* Rigid contact at lateral displacement y [m] (|y| < 0.2) and yaw [rad]
@@ -197,8 +197,8 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out);
 /* Contacts at a prescribed pose (zc, roll): every local minimum of the vertical
  * gap with gap <= max_gap (may be negative: interpenetration, for the elastic
  * models).  Same returns as wr_geom_solve. */
-wr_status wr_geom_at_pose(wr_geom *g, double y, double yaw, double zc, double roll,
-                          double max_gap, wr_geom_state *out);
+wr_status wr_geom_at_pose(wr_geom *g, double y, double yaw, double zc, double roll, double max_gap,
+                          wr_geom_state *out);
 
 /* The contacts of ref followed to the pose (zc, roll) at ref's y and yaw: each
  * is refined from its position in ref (no scan), so the numbering is kept; a

@@ -234,8 +234,8 @@ typedef enum wr_hunting_rc {
  * is the pointer given to wr_hunting_sim_create (profiles, geometry tables,
  * contact workspaces...).  Non-finite fy or mz are treated as recoverable. */
 typedef wr_hunting_rc (*wr_hunting_contact_fn)(const wr_hunting_model *model,
-                                               const wr_hunting_kin *kin,
-                                               wr_hunting_forces *out, void *user_data);
+                                               const wr_hunting_kin *kin, wr_hunting_forces *out,
+                                               void *user_data);
 
 #define WR_HUNTING_MAX_RETRIES 30
 
@@ -243,7 +243,7 @@ typedef wr_hunting_rc (*wr_hunting_contact_fn)(const wr_hunting_model *model,
  * terms of eq. (16) (creep forces, spin and gravitational terms per the model's
  * options).  user_data is ignored. */
 wr_hunting_rc wr_hunting_contact_linear(const wr_hunting_model *model, const wr_hunting_kin *kin,
-                            wr_hunting_forces *out, void *user_data);
+                                        wr_hunting_forces *out, void *user_data);
 
 /* Built-in provider (b): conical tread (rolling radii r0 +- lambda y), Kalker
  * linear creep with Johnson-Vermeulen saturation ([Iwnicki2003] eq. (13); normal load
@@ -251,7 +251,7 @@ wr_hunting_rc wr_hunting_contact_linear(const wr_hunting_model *model, const wr_
  * model->flange, a flange as a lateral spring of stiffness flange_k acting
  * beyond the play flange_gap.  user_data is ignored. */
 wr_hunting_rc wr_hunting_contact_flange(const wr_hunting_model *model, const wr_hunting_kin *kin,
-                            wr_hunting_forces *out, void *user_data);
+                                        wr_hunting_forces *out, void *user_data);
 
 /* Built-in provider (c): the library's full wheel-rail contact of real
  * profiles -- the rigid contact search with every contact point (tread,
@@ -272,10 +272,9 @@ typedef struct wr_hunting_profile_contact wr_hunting_profile_contact;
  * and the closed-form laws), axle load W [N], E [Pa], nu, mu.  Errors:
  * WR_EDOM, WR_EUNSUP (exact normal model, table or exact tangential), the geometry's errors. */
 wr_status wr_hunting_profile_contact_alloc(const wr_profile *wheel, const wr_profile *rail,
-                                           const wr_wheelset_params *ws,
-                                           const wr_track_params *tr, wr_normal_model normal,
-                                           wr_creep_model tangential, double load, double E,
-                                           double nu, double mu,
+                                           const wr_wheelset_params *ws, const wr_track_params *tr,
+                                           wr_normal_model normal, wr_creep_model tangential,
+                                           double load, double E, double nu, double mu,
                                            wr_hunting_profile_contact **out, wr_error *err);
 void wr_hunting_profile_contact_free(wr_hunting_profile_contact *c); /* NULL: no-op */
 /* Calls of the provider, and how many were refused (recoverable failures). */
@@ -286,8 +285,8 @@ struct wr_fastsim_opts;
  * NULL: the provider's default, 12 x 12 with the midpoint scheme, which it
  * starts with -- limit cycles within 1.3 % of the converged FASTSIM's (the
  * library's 20 x 20 original grid: 1.9 %) at about half its cost per patch.  The
- * accuracy and cost of the grids in the time domain: docs/hunting.md.  WR_EINVAL (c NULL), WR_EDOM (an option out of range, grid
- * above 1000). */
+ * accuracy and cost of the grids in the time domain: docs/hunting.md.  WR_EINVAL (c NULL), WR_EDOM
+ * (an option out of range, grid above 1000). */
 wr_status wr_hunting_profile_contact_set_fastsim(wr_hunting_profile_contact *c,
                                                  const struct wr_fastsim_opts *o);
 /* The free-rolling radius r_roll [m] of the centred wheelset (y = psi = 0,
@@ -321,24 +320,24 @@ long wr_hunting_profile_contact_solves(const wr_hunting_profile_contact *c);
  * CLI reports them. */
 long wr_hunting_profile_contact_fallbacks(const wr_hunting_profile_contact *c);
 wr_hunting_rc wr_hunting_contact_profile(const wr_hunting_model *model, const wr_hunting_kin *kin,
-                            wr_hunting_forces *out, void *user_data);
+                                         wr_hunting_forces *out, void *user_data);
 
 /* ------------------------------------------------------------------------- */
 /* Time-domain solver                                                         */
 
 typedef enum wr_hunting_stepper {
-  WR_HUNTING_RKF45 = 0, /* adaptive Runge-Kutta-Fehlberg 4(5) (default; see docs) */
-  WR_HUNTING_RKCK,      /* adaptive Cash-Karp 4(5) */
-  WR_HUNTING_RK8PD,     /* adaptive Prince-Dormand 8(9) */
-  WR_HUNTING_RK4,       /* classical RK4, adaptive by step doubling */
-  WR_HUNTING_RK4_FIXED, /* classical RK4 at the fixed step of _set_step (real time) */
-  WR_HUNTING_RK4IMP,    /* implicit Gauss 4th order, adaptive (finite-difference Jacobian) */
-  WR_HUNTING_MSBDF,     /* variable-order BDF (finite-difference Jacobian) */
-  WR_HUNTING_SPLIT,     /* adaptive, second order, one new pose (y, psi) per step: the
-                           pose-dependent forces linear in time over the step, the
-                           velocities' response (the fast creep relaxation) exact; for the
-                           profile provider (see docs/hunting.md); 3 calls at the start,
-                           1 per trial step, 3 more at the pose of an accepted step */
+  WR_HUNTING_RKF45 = 0,  /* adaptive Runge-Kutta-Fehlberg 4(5) (default; see docs) */
+  WR_HUNTING_RKCK,       /* adaptive Cash-Karp 4(5) */
+  WR_HUNTING_RK8PD,      /* adaptive Prince-Dormand 8(9) */
+  WR_HUNTING_RK4,        /* classical RK4, adaptive by step doubling */
+  WR_HUNTING_RK4_FIXED,  /* classical RK4 at the fixed step of _set_step (real time) */
+  WR_HUNTING_RK4IMP,     /* implicit Gauss 4th order, adaptive (finite-difference Jacobian) */
+  WR_HUNTING_MSBDF,      /* variable-order BDF (finite-difference Jacobian) */
+  WR_HUNTING_SPLIT,      /* adaptive, second order, one new pose (y, psi) per step: the
+                            pose-dependent forces linear in time over the step, the
+                            velocities' response (the fast creep relaxation) exact; for the
+                            profile provider (see docs/hunting.md); 3 calls at the start,
+                            1 per trial step, 3 more at the pose of an accepted step */
   WR_HUNTING_SPLIT_FIXED /* the same at the fixed step of _set_step (real time) */
 } wr_hunting_stepper;
 

@@ -68,14 +68,14 @@ typedef int (*wr_ode_fn)(double t, const double *x, double *dxdt, void *user_dat
 typedef double (*wr_ode_event_fn)(double t, const double *x, void *user_data);
 
 typedef enum wr_ode_stepper {
-  WR_ODE_RKF45 = 0, /* adaptive Runge-Kutta-Fehlberg 4(5) */
-  WR_ODE_RKCK,      /* adaptive Cash-Karp 4(5) */
-  WR_ODE_RK8PD,     /* adaptive Prince-Dormand 8(9) */
-  WR_ODE_RK4,       /* classical RK4, adaptive by step doubling */
-  WR_ODE_RK4_FIXED, /* classical RK4 at the fixed step of _set_step */
-  WR_ODE_RK4IMP,    /* implicit Gauss 4th order (finite-difference Jacobian) */
-  WR_ODE_MSBDF,     /* variable-order BDF (finite-difference Jacobian) */
-  WR_ODE_SPLIT,     /* adaptive split stepper (see above; needs _set_split) */
+  WR_ODE_RKF45 = 0,  /* adaptive Runge-Kutta-Fehlberg 4(5) */
+  WR_ODE_RKCK,       /* adaptive Cash-Karp 4(5) */
+  WR_ODE_RK8PD,      /* adaptive Prince-Dormand 8(9) */
+  WR_ODE_RK4,        /* classical RK4, adaptive by step doubling */
+  WR_ODE_RK4_FIXED,  /* classical RK4 at the fixed step of _set_step */
+  WR_ODE_RK4IMP,     /* implicit Gauss 4th order (finite-difference Jacobian) */
+  WR_ODE_MSBDF,      /* variable-order BDF (finite-difference Jacobian) */
+  WR_ODE_SPLIT,      /* adaptive split stepper (see above; needs _set_split) */
   WR_ODE_SPLIT_FIXED /* the split stepper at the fixed step of _set_step */
 } wr_ode_stepper;
 

@@ -44,12 +44,12 @@
 #include "wheelrail/status.h"
 
 typedef struct wr_load_options {
-  wr_normal_model model;   /* default WR_NORMAL_MULTI_HERTZ */
-  double load;             /* vertical axle load at the axle centre [N]; default 20e3 */
-  double tol;              /* equilibrium: |residuals| <= tol * load (moment: * 1 m); default 1e-9 */
-  int max_iter;            /* Newton iterations; default 40 */
-  double strip_width;      /* strips of the non-Hertzian models [m]; default 0.1e-3 */
-  double strip_stop;       /* strips end where the gap exceeds this [m]; default 0.5e-3 */
+  wr_normal_model model; /* default WR_NORMAL_MULTI_HERTZ */
+  double load;           /* vertical axle load at the axle centre [N]; default 20e3 */
+  double tol;            /* equilibrium: |residuals| <= tol * load (moment: * 1 m); default 1e-9 */
+  int max_iter;          /* Newton iterations; default 40 */
+  double strip_width;    /* strips of the non-Hertzian models [m]; default 0.1e-3 */
+  double strip_stop;     /* strips end where the gap exceeds this [m]; default 0.5e-3 */
   double strip_half_width; /* and at most this far from the contact point [m]; default 25e-3 */
   int hertz_nstrip;        /* strips across a Hertz ellipse in its patch; default 48 */
   double kp_epsilon;       /* Kik-Piotrowski penetration reduction; default 0.55 */
@@ -137,18 +137,18 @@ const struct wr_exact *wr_load_exact_solution(const wr_load *L, int side, int k)
 wr_status wr_load_patch_status(const wr_load *L, int side, int k);
 
 typedef enum wr_load_balance {
-  WR_LOAD_FULL = 0,    /* vertical force and roll moment balanced */
+  WR_LOAD_FULL = 0,     /* vertical force and roll moment balanced */
   WR_LOAD_VERTICAL = 1, /* vertical force only; roll from the rigid contact */
   WR_LOAD_WHEELS = 2    /* equal vertical wheel loads (equal_wheel_loads) */
 } wr_load_balance;
 
 typedef struct wr_load_info {
-  double fz_residual; /* W + sum of the vertical contact forces [N] */
-  double mx_residual; /* roll moment about the axle centre [N m]; WR_LOAD_WHEELS: right minus
-                         left vertical wheel load [N] */
-  int iterations;     /* Newton iterations on the linearised geometry */
-  int outer;          /* exact geometry evaluations (re-linearisations) */
-  double fy_total;    /* lateral force of the rails on the wheelset [N] */
+  double fz_residual;      /* W + sum of the vertical contact forces [N] */
+  double mx_residual;      /* roll moment about the axle centre [N m]; WR_LOAD_WHEELS: right minus
+                              left vertical wheel load [N] */
+  int iterations;          /* Newton iterations on the linearised geometry */
+  int outer;               /* exact geometry evaluations (re-linearisations) */
+  double fy_total;         /* lateral force of the rails on the wheelset [N] */
   wr_load_balance balance; /* which equilibrium the solution satisfies */
   int blended;             /* WR_LOAD_WHEELS, Hertz patches: 1 if a wheel's load jumps over W/2
                               at a contact jump (the deepest point of a near-conformal flange

@@ -61,9 +61,9 @@ typedef struct wr_mb_failure {
 /* What a run could not solve (filled by wr_mb_run when wr_mb_options.summary
  * is set; also on WR_EINTR, for what was done). */
 typedef struct wr_mb_summary {
-  int combinations;                              /* combinations solved */
-  int nfailed;                                   /* entries of failed[] */
-  wr_mb_failure failed[WR_MB_MAX_COMBINATIONS];  /* in the order of the run */
+  int combinations;                             /* combinations solved */
+  int nfailed;                                  /* entries of failed[] */
+  wr_mb_failure failed[WR_MB_MAX_COMBINATIONS]; /* in the order of the run */
 } wr_mb_summary;
 
 typedef struct wr_mb_options {

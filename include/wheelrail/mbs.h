@@ -130,8 +130,8 @@ wr_status wr_mbs_add_series_damper(wr_mbs *m, const wr_mbs_link *l, const double
  * d [m] along n given at np >= 2 breakpoints d[i] (strictly increasing) with
  * values g[i] (copied); the end segments are extended.  The force on b is
  * -g(d) n. */
-wr_status wr_mbs_add_pwl_spring(wr_mbs *m, const wr_mbs_link *l, const double n[3],
-                                const double *d, const double *g, size_t np, int *id);
+wr_status wr_mbs_add_pwl_spring(wr_mbs *m, const wr_mbs_link *l, const double n[3], const double *d,
+                                const double *g, size_t np, int *id);
 
 /* Bump stop: a piecewise-linear spring with no force for |d| <= gap [m] (>= 0)
  * and stiffness k [N/m] (> 0) beyond. */

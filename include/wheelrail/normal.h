@@ -66,8 +66,8 @@ wr_status wr_normal_solve(const wr_strips *s, const wr_material *m, const wr_nor
  * approach shift `shift` [m] (the solved gap is h[j] - shift) with
  * |fn(shift) - fn| <= force_rtol fn by Brent's method (GSL) on fn^(2/3), which
  * is nearly linear in the shift, in a narrow bracket around the prediction of
- * that law from one trial approach (3-6 evaluations).  *shift may be NULL.  fn == 0 returns WR_NOCONTACT with an
- * empty patch and *shift = min h (first touch).  Hertz is solved directly.
+ * that law from one trial approach (3-6 evaluations).  *shift may be NULL.  fn == 0 returns
+ * WR_NOCONTACT with an empty patch and *shift = min h (first touch).  Hertz is solved directly.
  * Errors as wr_normal_solve, plus WR_EDOM (fn < 0 or not finite) and
  * WR_ENOCONV (max_iter reached, or fn not reachable: with Kik-Piotrowski fn
  * rises like 1/ln(du/l) when the first strip enters, so forces below that

@@ -34,13 +34,13 @@
 #include "wheelrail/status.h"
 
 typedef struct wr_rolling_options {
-  double speed;      /* forward speed V [m/s] (> 0); default 2 (benchmark case A-2) */
-  double mu;         /* coefficient of friction; default 0.3 */
+  double speed;        /* forward speed V [m/s] (> 0); default 2 (benchmark case A-2) */
+  double mu;           /* coefficient of friction; default 0.3 */
   wr_creep_opts creep; /* tangential model and its options; default FASTSIM */
-  int free_rolling;  /* 1 (default): solve Omega for zero torque; 0: use omega */
-  double omega;      /* prescribed Omega [rad/s] when free_rolling == 0 */
-  double tol;        /* free rolling: |torque| <= tol * mu * load * r0; default 1e-10 */
-  int max_iter;      /* default 60 */
+  int free_rolling;    /* 1 (default): solve Omega for zero torque; 0: use omega */
+  double omega;        /* prescribed Omega [rad/s] when free_rolling == 0 */
+  double tol;          /* free rolling: |torque| <= tol * mu * load * r0; default 1e-10 */
+  int max_iter;        /* default 60 */
 } wr_rolling_options;
 
 void wr_rolling_options_default(wr_rolling_options *o);
@@ -57,16 +57,16 @@ wr_status wr_rolling_creepage_vel(const wr_geom_state *s, int side, int k, doubl
                                   double yd, double psid, wr_creepage *out);
 
 typedef struct wr_rolling_contact {
-  wr_creepage creep;   /* creepages at the patch origin */
-  wr_creep_force f;    /* creep forces on the wheel, patch frame [N], [N m] */
-  double f_track[3];   /* the creep force (fx, fy) resolved in the track system [N] */
-  wr_status status;    /* WR_NOCONTACT: not loaded */
+  wr_creepage creep; /* creepages at the patch origin */
+  wr_creep_force f;  /* creep forces on the wheel, patch frame [N], [N m] */
+  double f_track[3]; /* the creep force (fx, fy) resolved in the track system [N] */
+  wr_status status;  /* WR_NOCONTACT: not loaded */
 } wr_rolling_contact;
 
 typedef struct wr_rolling_result {
-  double omega;        /* angular velocity of the wheelset about its axle [rad/s] */
-  double torque;       /* moment of the creep forces about the axle [N m] */
-  double ref_omega;    /* V / r0 for comparison [rad/s] */
+  double omega;     /* angular velocity of the wheelset about its axle [rad/s] */
+  double torque;    /* moment of the creep forces about the axle [N m] */
+  double ref_omega; /* V / r0 for comparison [rad/s] */
   int iterations;
   int n[2];
   wr_rolling_contact c[2][WR_GEOM_MAX_CONTACTS];
@@ -85,8 +85,7 @@ wr_status wr_rolling_solve(wr_load *L, const wr_material *m, const wr_rolling_op
 
 /* Creep forces of one patch of L at angular velocity Omega (for traction maps
  * of single patches after the solve). */
-wr_status wr_rolling_patch_forces(wr_load *L, const wr_material *m,
-                                  const wr_rolling_options *o, int side, int k, double Omega,
-                                  wr_rolling_contact *out);
+wr_status wr_rolling_patch_forces(wr_load *L, const wr_material *m, const wr_rolling_options *o,
+                                  int side, int k, double Omega, wr_rolling_contact *out);
 
 #endif

@@ -46,7 +46,9 @@ typedef enum wr_status {
 const char *wr_strerror(wr_status s);
 
 /* Non-zero when s is an error (as opposed to WR_OK or a signal). */
-static inline int wr_is_error(wr_status s) { return s < 0; }
+static inline int wr_is_error(wr_status s) {
+  return s < 0;
+}
 
 /* Where and why: filled by readers and validators.  file may be "" when the
  * data did not come from a file, line is 0 when no line applies.  A file

@@ -20,9 +20,9 @@
 typedef int (*wr_progress_fn)(void *user, size_t done, size_t total);
 
 typedef struct wr_geom_table {
-  size_t n;            /* positions */
-  wr_geom_state *st;   /* state at each position */
-  wr_status *status;   /* status of each position's solve */
+  size_t n;          /* positions */
+  wr_geom_state *st; /* state at each position */
+  wr_status *status; /* status of each position's solve */
 } wr_geom_table;
 
 /* Rigid contact at y = y_from, y_from + step, ... up to y_to (inclusive within

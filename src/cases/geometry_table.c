@@ -1,6 +1,6 @@
 /* geometry_table.c -- contact geometry over a range of wheelset positions, and
- * its CSV form (wheelrail/tables.h; text fields through wheelrail/csv.h).  The sweep runs in order of y so that each
- * solve starts from the previous one (the geometry's warm start). */
+ * its CSV form (wheelrail/tables.h; text fields through wheelrail/csv.h).  The sweep runs in order
+ * of y so that each solve starts from the previous one (the geometry's warm start). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -77,10 +77,11 @@ wr_flange_zone wr_geom_flange_worst(const wr_geom_state *st) {
 }
 
 void wr_geom_csv_header(FILE *fp) {
-  fputs("y_mm,yaw_mrad,side,contact,roll_mrad,dz_mm,x_mm,y_wheel_mm,z_wheel_mm,y_rail_mm,"
-        "z_rail_mm,angle_mrad,rolling_radius_mm,delta_r_mm,gap_mm,x_track_mm,y_track_mm,"
-        "z_track_mm,theta_mrad,k_wheel_lat_1pm,k_wheel_roll_1pm,k_rail_lat_1pm,status,flange",
-        fp);
+  fputs(
+      "y_mm,yaw_mrad,side,contact,roll_mrad,dz_mm,x_mm,y_wheel_mm,z_wheel_mm,y_rail_mm,"
+      "z_rail_mm,angle_mrad,rolling_radius_mm,delta_r_mm,gap_mm,x_track_mm,y_track_mm,"
+      "z_track_mm,theta_mrad,k_wheel_lat_1pm,k_wheel_roll_1pm,k_rail_lat_1pm,status,flange",
+      fp);
 }
 
 void wr_geom_csv_rows(FILE *fp, const wr_geom_state *st, wr_status status) {
@@ -97,11 +98,11 @@ void wr_geom_csv_rows(FILE *fp, const wr_geom_state *st, wr_status status) {
       fprintf(fp,
               ",%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
               "%.9g,%.9g,%.9g,%.9g,%.9g,%d",
-              j + 1, st->roll * 1e3, st->dz * 1e3,
-              c->x * 1e3 + 0.0, c->y_wheel * 1e3, c->z_wheel * 1e3, c->y_rail * 1e3, c->z_rail * 1e3,
-              c->angle * 1e3, c->rolling_radius * 1e3, st->delta_r * 1e3, c->gap * 1e3,
-              c->x_track * 1e3 + 0.0, c->y_track * 1e3, c->z_track * 1e3, c->theta * 1e3 + 0.0,
-              c->k_wheel_lat, c->k_wheel_roll, c->k_rail_lat, (int)status);
+              j + 1, st->roll * 1e3, st->dz * 1e3, c->x * 1e3 + 0.0, c->y_wheel * 1e3,
+              c->z_wheel * 1e3, c->y_rail * 1e3, c->z_rail * 1e3, c->angle * 1e3,
+              c->rolling_radius * 1e3, st->delta_r * 1e3, c->gap * 1e3, c->x_track * 1e3 + 0.0,
+              c->y_track * 1e3, c->z_track * 1e3, c->theta * 1e3 + 0.0, c->k_wheel_lat,
+              c->k_wheel_roll, c->k_rail_lat, (int)status);
       wr_csv_field(fp, 1, wr_flange_zone_name(st->flange[k]));
       fputc('\n', fp);
     }

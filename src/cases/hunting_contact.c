@@ -35,8 +35,8 @@
 #include <math.h>
 #include <string.h>
 
-#include "core/internal.h"
 #include "cases/hunting_internal.h"
+#include "core/internal.h"
 #include "wheelrail/hunting.h"
 
 /* Local stand-in of the Johnson-Vermeulen / Shen-Hedrick-Elkins saturation
@@ -122,9 +122,8 @@ static wr_hunting_rc conical_forces(const wr_hunting_model *m, const wr_hunting_
   return WR_HUNTING_OK;
 }
 
-wr_hunting_rc wr_hunting_contact_linear(const wr_hunting_model *model,
-                                        const wr_hunting_kin *kin, wr_hunting_forces *out,
-                                        void *user_data) {
+wr_hunting_rc wr_hunting_contact_linear(const wr_hunting_model *model, const wr_hunting_kin *kin,
+                                        wr_hunting_forces *out, void *user_data) {
   (void)user_data;
   if (model == NULL || kin == NULL || out == NULL) {
     return WR_HUNTING_FATAL; /* the solver's preset status: WR_EINVAL */
@@ -136,9 +135,8 @@ wr_hunting_rc wr_hunting_contact_linear(const wr_hunting_model *model,
   return conical_forces(model, kin, out, 0, 0);
 }
 
-wr_hunting_rc wr_hunting_contact_flange(const wr_hunting_model *model,
-                                        const wr_hunting_kin *kin, wr_hunting_forces *out,
-                                        void *user_data) {
+wr_hunting_rc wr_hunting_contact_flange(const wr_hunting_model *model, const wr_hunting_kin *kin,
+                                        wr_hunting_forces *out, void *user_data) {
   (void)user_data;
   if (model == NULL || kin == NULL || out == NULL) {
     return WR_HUNTING_FATAL; /* the solver's preset status: WR_EINVAL */

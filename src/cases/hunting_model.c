@@ -21,8 +21,8 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "core/internal.h"
 #include "cases/hunting_internal.h"
+#include "core/internal.h"
 #include "wheelrail/hunting.h"
 
 static void model_base(wr_hunting_model *m) {

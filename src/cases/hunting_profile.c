@@ -296,9 +296,8 @@ long wr_hunting_profile_contact_fallbacks(const wr_hunting_profile_contact *c) {
   return c->fallbacks;
 }
 
-wr_hunting_rc wr_hunting_contact_profile(const wr_hunting_model *model,
-                                         const wr_hunting_kin *kin, wr_hunting_forces *out,
-                                         void *user_data) {
+wr_hunting_rc wr_hunting_contact_profile(const wr_hunting_model *model, const wr_hunting_kin *kin,
+                                         wr_hunting_forces *out, void *user_data) {
   wr_hunting_profile_contact *c = user_data;
   (void)model;
   c->calls++;

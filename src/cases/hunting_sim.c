@@ -76,14 +76,14 @@ struct wr_hunting_sim {
   wr_hunting_stepper stepper;
   double rtol, atol_pos, atol_vel, h0;
   size_t cappk;
-  wr_mbs *mbs;  /* the wheelset: one body (y, yaw), its suspension */
-  wr_ode *ode;  /* the integrator, with the peak event peak_id */
+  wr_mbs *mbs; /* the wheelset: one body (y, yaw), its suspension */
+  wr_ode *ode; /* the integrator, with the peak event peak_id */
   int peak_id;
   int ready;
   double V;
-  long nforces; /* provider calls of _forces since _init */
-  wr_hunting_rc last_rc; /* the provider's last recoverable code */
-  wr_status fatal; /* the provider's fatal code */
+  long nforces;                /* provider calls of _forces since _init */
+  wr_hunting_rc last_rc;       /* the provider's last recoverable code */
+  wr_status fatal;             /* the provider's fatal code */
   wr_hunting_cancel_fn cancel; /* the caller's cancel request (NULL: none) */
   void *cancel_ud;
   /* the last refused call said WR_EDERAIL, at (derail_t, derail_x) */
@@ -116,9 +116,9 @@ wr_status wr_hunting_stepper_parse(const char *name, wr_hunting_stepper *s) {
 
 /* The driver's stepper of each of ours (the same list). */
 static int ode_stepper(wr_hunting_stepper s, wr_ode_stepper *o) {
-  static const wr_ode_stepper map[] = {WR_ODE_RKF45,  WR_ODE_RKCK,  WR_ODE_RK8PD,
-                                       WR_ODE_RK4,    WR_ODE_RK4_FIXED, WR_ODE_RK4IMP,
-                                       WR_ODE_MSBDF,  WR_ODE_SPLIT, WR_ODE_SPLIT_FIXED};
+  static const wr_ode_stepper map[] = {WR_ODE_RKF45, WR_ODE_RKCK,      WR_ODE_RK8PD,
+                                       WR_ODE_RK4,   WR_ODE_RK4_FIXED, WR_ODE_RK4IMP,
+                                       WR_ODE_MSBDF, WR_ODE_SPLIT,     WR_ODE_SPLIT_FIXED};
   if ((int)s < 0 || (size_t)s >= sizeof map / sizeof map[0]) {
     return 0;
   }
@@ -296,8 +296,8 @@ wr_status wr_hunting_sim_set_tolerances(wr_hunting_sim *s, double rtol, double a
   if (s == NULL) {
     return WR_EINVAL;
   }
-  if (!(rtol >= WR_HUNTING_RTOL_MIN && rtol <= WR_HUNTING_RTOL_MAX) || !(atol_pos > 0.0) || !(atol_vel > 0.0) ||
-      !isfinite(atol_pos) || !isfinite(atol_vel)) {
+  if (!(rtol >= WR_HUNTING_RTOL_MIN && rtol <= WR_HUNTING_RTOL_MAX) || !(atol_pos > 0.0) ||
+      !(atol_vel > 0.0) || !isfinite(atol_pos) || !isfinite(atol_vel)) {
     return WR_EDOM;
   }
   s->rtol = rtol;

@@ -21,8 +21,8 @@
 #include "wheelrail/hunting.h"
 
 /* Defaults of wr_hunting_decay_opts (hunting.h). */
-#define DECAY_Y0 1e-3      /* [m] */
-#define DECAY_T_END 6.0    /* [s] */
+#define DECAY_Y0 1e-3   /* [m] */
+#define DECAY_T_END 6.0 /* [s] */
 #define DECAY_SKIP 2
 #define DECAY_MAX_PEAKS 8
 #define DECAY_P_FLOOR 1e-6 /* [m]: 10 x the default absolute tolerance on y */

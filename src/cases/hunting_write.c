@@ -80,7 +80,8 @@ wr_status wr_hunting_damping_write(const char *path, const char *model,
   }
   wr_afile *af;
   FILE *fp;
-  wr_status st = open_table(path, "model,speed_kmh,mode,re_1ps,im_radps,freq_Hz,zeta\n", &af, &fp, err);
+  wr_status st =
+      open_table(path, "model,speed_kmh,mode,re_1ps,im_radps,freq_Hz,zeta\n", &af, &fp, err);
   if (st != WR_OK) {
     return st;
   }
@@ -184,7 +185,9 @@ wr_status wr_hunting_cycles_write(const char *path, const char *model, const wr_
   }
   wr_afile *af;
   FILE *fp;
-  wr_status st = open_table(path, "model,speed_kmh,y_amp_mm,psi_amp_mrad,freq_Hz,fy_max_kN,fy_flange_max_kN,flange\n", &af, &fp, err);
+  wr_status st = open_table(
+      path, "model,speed_kmh,y_amp_mm,psi_amp_mrad,freq_Hz,fy_max_kN,fy_flange_max_kN,flange\n",
+      &af, &fp, err);
   if (st != WR_OK) {
     return st;
   }

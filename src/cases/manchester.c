@@ -127,8 +127,12 @@ static int selected(const wr_mb_options *o, int c, int m, int t) {
 }
 
 /* The tangential models of sub-case c: -1 (none) for case A-1, else all. */
-static int first_tangential(int c) { return c == WR_MB_A21 || c == WR_MB_A22 ? 0 : -1; }
-static int last_tangential(int c) { return c == WR_MB_A21 || c == WR_MB_A22 ? WR_CREEP_EXACT : -1; }
+static int first_tangential(int c) {
+  return c == WR_MB_A21 || c == WR_MB_A22 ? 0 : -1;
+}
+static int last_tangential(int c) {
+  return c == WR_MB_A21 || c == WR_MB_A22 ? WR_CREEP_EXACT : -1;
+}
 
 /* Positions to solve, timing runs included (for the progress). */
 static size_t count_work(const wr_mb_options *o) {
@@ -149,14 +153,16 @@ static size_t count_work(const wr_mb_options *o) {
 static wr_status check_options(const wr_mb_options *o, wr_material *mat, wr_error *err) {
   if (wr_material_init(mat, o->E, o->nu) != WR_OK || !(o->load > 0.0) || o->timing_runs < 0 ||
       o->exact_timing_runs < 0 || !(o->speed > 0.0) || !(o->mu >= 0.0)) {
-    return wr_error_set(err, WR_EDOM, NULL, 0, "material, load, speed, friction or run count out of range");
+    return wr_error_set(err, WR_EDOM, NULL, 0,
+                        "material, load, speed, friction or run count out of range");
   }
   if (!(o->exact_element >= 1e-6 && o->exact_element <= 1e-2)) {
-    return wr_error_set(err, WR_EDOM, NULL, 0, "exact element size %g m out of range (1e-6 ... 1e-2)",
-                        o->exact_element);
+    return wr_error_set(err, WR_EDOM, NULL, 0,
+                        "exact element size %g m out of range (1e-6 ... 1e-2)", o->exact_element);
   }
-  if (!(o->exact_rolling_step == 0.0 || (o->exact_rolling_step >= WR_EXACT_MIN_STEP * o->exact_element &&
-                                          o->exact_rolling_step <= o->exact_element))) {
+  if (!(o->exact_rolling_step == 0.0 ||
+        (o->exact_rolling_step >= WR_EXACT_MIN_STEP * o->exact_element &&
+         o->exact_rolling_step <= o->exact_element))) {
     return wr_error_set(err, WR_EDOM, NULL, 0,
                         "exact rolling step %g m out of range (0 = the element size, else a tenth "
                         "of the element size %g m up to the element size)",
@@ -229,8 +235,8 @@ typedef struct mb_run {
   wr_material mat;
   wr_creeptable *table;
   mb_progress rc;
-  FILE *rp;            /* report.md */
-  mb_timings timings;  /* [case][normal][tangential + 1] ms per run, NaN: not timed */
+  FILE *rp;           /* report.md */
+  mb_timings timings; /* [case][normal][tangential + 1] ms per run, NaN: not timed */
   wr_error *err;
 } mb_run;
 
@@ -257,7 +263,8 @@ static wr_status combo_setup(mb_run *run, mb_combo *cb) {
   cb->mat = &run->mat;
   wr_status st = wr_load_alloc(run->g, &run->mat, &lo, &cb->L);
   if (st != WR_OK) {
-    return wr_error_set(run->err, st, NULL, 0, "cannot set up the %s model", wr_normal_model_name(lo.model));
+    return wr_error_set(run->err, st, NULL, 0, "cannot set up the %s model",
+                        wr_normal_model_name(lo.model));
   }
   wr_rolling_options_default(&cb->ro);
   cb->ro.speed = o->speed;
@@ -271,8 +278,8 @@ static wr_status combo_setup(mb_run *run, mb_combo *cb) {
 
 /* Solve position k of the combination (the load, then in case A-2 the creep
  * forces) into *ls, *rs and rr, written to the files and the report. */
-static void solve_position(mb_run *run, const mb_combo *cb, const mb_files *f, int k,
-                           wr_status *ls, wr_rolling_result *rr, wr_status *rs) {
+static void solve_position(mb_run *run, const mb_combo *cb, const mb_files *f, int k, wr_status *ls,
+                           wr_rolling_result *rr, wr_status *rs) {
   double y, yaw;
   wr_mb_position(cb->c, k, &y, &yaw);
   *ls = wr_load_solve(cb->L, y, yaw);

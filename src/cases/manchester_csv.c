@@ -16,7 +16,9 @@
 #include "wheelrail/fastsim.h"
 
 /* ",%.9g" or "," for NaN (wheelrail/csv.h) */
-static void num(FILE *fp, double v) { wr_csv_number(fp, 1, v, 9); }
+static void num(FILE *fp, double v) {
+  wr_csv_number(fp, 1, v, 9);
+}
 
 /* The leading key fields of a row: case, model[, tangential], step[, side,
  * contact], through the CSV writer (RFC 4180 text fields). */
@@ -35,14 +37,16 @@ static void row_keys(FILE *fp, wr_mb_case c, wr_normal_model m, const char *tang
 }
 
 void mb_csv_header(FILE *fp, int a2) {
-  fputs("case,model,step,y_mm,yaw_mrad,side,contact,roll_mrad,dz_mm,x_mm,y_wheel_mm,z_wheel_mm,"
-        "y_rail_mm,z_rail_mm,angle_mrad,rolling_radius_mm,delta_r_mm,fn_N,area_mm2,a_mm,b_mm,"
-        "a_over_b,p0_MPa,elliptic,approach_mm,x_p0_mm,u_p0_mm,balance,status",
-        fp);
+  fputs(
+      "case,model,step,y_mm,yaw_mrad,side,contact,roll_mrad,dz_mm,x_mm,y_wheel_mm,z_wheel_mm,"
+      "y_rail_mm,z_rail_mm,angle_mrad,rolling_radius_mm,delta_r_mm,fn_N,area_mm2,a_mm,b_mm,"
+      "a_over_b,p0_MPa,elliptic,approach_mm,x_p0_mm,u_p0_mm,balance,status",
+      fp);
   if (a2) {
-    fputs(",tangential,omega_rad_s,xi,eta,phi_1pm,fx_N,fy_N,mz_Nm,fx_track_N,fy_track_N,"
-          "fz_track_N,creep_status",
-          fp);
+    fputs(
+        ",tangential,omega_rad_s,xi,eta,phi_1pm,fx_N,fy_N,mz_Nm,fx_track_N,fy_track_N,"
+        "fz_track_N,creep_status",
+        fp);
   }
   fputc('\n', fp);
 }
@@ -68,7 +72,7 @@ static void creep_columns(FILE *fp, int tang, const wr_rolling_result *rr,
 
 /* One row per loaded patch of the current solution. */
 void mb_csv_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, const wr_load *L,
-                     wr_status st, int tang, const wr_rolling_result *rr, wr_status rst) {
+                 wr_status st, int tang, const wr_rolling_result *rr, wr_status rst) {
   static const char *const side_name[2] = {"left", "right"};
   const wr_geom_state *s = wr_load_state(L);
   wr_load_info info;
@@ -106,8 +110,9 @@ void mb_csv_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, const wr_l
       num(fp, p->delta * 1e3);
       num(fp, p->x_p0 * 1e3 + 0.0);
       num(fp, p->u_p0 * 1e3 + 0.0);
-      wr_csv_field(fp, 1, info.balance == WR_LOAD_FULL ? (m == WR_NORMAL_HERTZ ? "statics" : "full")
-                                                        : "vertical");
+      wr_csv_field(
+          fp, 1,
+          info.balance == WR_LOAD_FULL ? (m == WR_NORMAL_HERTZ ? "statics" : "full") : "vertical");
       fprintf(fp, ",%d", (int)(wr_is_error(st) ? st : wr_load_patch_status(L, k, j)));
       if (tang >= 0) {
         creep_columns(fp, tang, rr, &rr->c[k][j], rst);
@@ -131,8 +136,8 @@ void mb_csv_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, const wr_l
 
 /* FASTSIM's traction map of every loaded patch (case A-2, fastsim). */
 void mb_traction_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, wr_load *L,
-                          const wr_material *mat, const wr_rolling_options *ro,
-                          const wr_rolling_result *rr) {
+                      const wr_material *mat, const wr_rolling_options *ro,
+                      const wr_rolling_result *rr) {
   static const char *const side_name[2] = {"left", "right"};
   for (int k = 0; k < 2; ++k) {
     for (int j = 0; j < wr_load_count(L, k); ++j) {
@@ -172,8 +177,7 @@ void mb_traction_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, wr_lo
 
 /* Exact creep: the traction of every element in contact (the workspaces
  * hold the solution at the free-rolling Omega). */
-void mb_exact_traction_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step,
-                                const wr_load *L) {
+void mb_exact_traction_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, const wr_load *L) {
   static const char *const side_name[2] = {"left", "right"};
   for (int k = 0; k < 2; ++k) {
     for (int j = 0; j < wr_load_count(L, k); ++j) {

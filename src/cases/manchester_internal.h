@@ -29,10 +29,10 @@ int mb_tick(mb_progress *r, size_t n);
 typedef struct mb_combo {
   wr_mb_case c;
   wr_normal_model m;
-  int t;                  /* tangential model (wr_creep_model); -1 in case A-1 */
-  wr_load *L;             /* owned by the driver */
+  int t;      /* tangential model (wr_creep_model); -1 in case A-1 */
+  wr_load *L; /* owned by the driver */
   const wr_material *mat;
-  wr_rolling_options ro;  /* case A-2 */
+  wr_rolling_options ro; /* case A-2 */
 } mb_combo;
 
 /* Times of the combinations [ms per run]: [case][normal][tangential + 1], NaN: not timed. */
@@ -74,8 +74,7 @@ void mb_traction_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, wr_lo
                       const wr_material *mat, const wr_rolling_options *ro,
                       const wr_rolling_result *rr);
 /* Kalker's exact traction of every element in contact (case A-2, exact). */
-void mb_exact_traction_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step,
-                            const wr_load *L);
+void mb_exact_traction_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, const wr_load *L);
 /* The loaded patches strip by strip (case A-1). */
 void mb_patch_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, const wr_load *L);
 

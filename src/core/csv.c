@@ -24,7 +24,9 @@ wr_status wr_csv_check_text(const char *s) {
   return WR_OK;
 }
 
-int wr_csv_needs_quotes(const char *s) { return s != NULL && strpbrk(s, ",\"\r\n") != NULL; }
+int wr_csv_needs_quotes(const char *s) {
+  return s != NULL && strpbrk(s, ",\"\r\n") != NULL;
+}
 
 wr_status wr_csv_field(FILE *fp, int sep, const char *s) {
   if (sep) {

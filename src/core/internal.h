@@ -9,8 +9,8 @@
 #define WR_PI 3.14159265358979323846
 
 /* Fill err (may be NULL) and return s. */
-wr_status wr_error_set(wr_error *err, wr_status s, const char *file, long line,
-                       const char *fmt, ...)
+wr_status wr_error_set(wr_error *err, wr_status s, const char *file, long line, const char *fmt,
+                       ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 5, 6)))
 #endif

@@ -175,9 +175,9 @@ wr_status wr_afile_commit(wr_afile *af, wr_error *err) {
   struct stat ts; /* the target may have changed since wr_afile_open */
   if (stat(af->path, &ts) == 0 && !S_ISREG(ts.st_mode)) {
     unlink(af->tmp);
-    wr_status s = wr_error_set(err, WR_EIO, af->user, 0,
-                               "is %s, not a regular file: refusing to replace it",
-                               file_type_name(ts.st_mode));
+    wr_status s =
+        wr_error_set(err, WR_EIO, af->user, 0, "is %s, not a regular file: refusing to replace it",
+                     file_type_name(ts.st_mode));
     afile_free(af);
     return s;
   }
@@ -201,7 +201,9 @@ void wr_afile_abort(wr_afile *af) {
   afile_free(af);
 }
 
-const char *wr_afile_tmppath(const wr_afile *af) { return af ? af->tmp : NULL; }
+const char *wr_afile_tmppath(const wr_afile *af) {
+  return af ? af->tmp : NULL;
+}
 
 wr_status wr_mkdir_p(const char *path, wr_error *err) {
   size_t n = strlen(path);
@@ -216,7 +218,8 @@ wr_status wr_mkdir_p(const char *path, wr_error *err) {
       buf[i] = '\0';
       if (mkdir(buf, 0777) != 0 && errno != EEXIST) {
         int e = errno;
-        wr_status s = wr_error_set(err, WR_EIO, path, 0, "cannot create directory: %s", strerror(e));
+        wr_status s =
+            wr_error_set(err, WR_EIO, path, 0, "cannot create directory: %s", strerror(e));
         free(buf);
         return s;
       }

@@ -1,29 +1,45 @@
 /* status.c -- texts of the status codes and the error report helpers.
  * See wheelrail/status.h for the contract. */
 #include "wheelrail/status.h"
-#include "core/internal.h"
 
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
+#include "core/internal.h"
+
 const char *wr_strerror(wr_status s) {
   switch (s) {
-    case WR_OK: return "success";
-    case WR_NOCONTACT: return "no contact found (wheel lifted off the rail?)";
-    case WR_EDGE: return "contact at the end of a profile's data";
-    case WR_EDOM: return "argument out of range or not finite";
-    case WR_EINVAL: return "invalid argument";
-    case WR_ENOMEM: return "out of memory";
-    case WR_EIO: return "input/output error";
-    case WR_EPARSE: return "malformed input";
-    case WR_EPROFILE: return "invalid profile geometry";
-    case WR_ENOCONV: return "iteration did not converge";
-    case WR_ENOTHERTZ: return "Hertz theory does not apply";
-    case WR_ERANGE: return "outside the range covered";
-    case WR_EUNSUP: return "unsupported";
-    case WR_EINTR: return "interrupted";
-    case WR_EDERAIL: return "derailment (a wheel climbed its flange onto the rail)";
+    case WR_OK:
+      return "success";
+    case WR_NOCONTACT:
+      return "no contact found (wheel lifted off the rail?)";
+    case WR_EDGE:
+      return "contact at the end of a profile's data";
+    case WR_EDOM:
+      return "argument out of range or not finite";
+    case WR_EINVAL:
+      return "invalid argument";
+    case WR_ENOMEM:
+      return "out of memory";
+    case WR_EIO:
+      return "input/output error";
+    case WR_EPARSE:
+      return "malformed input";
+    case WR_EPROFILE:
+      return "invalid profile geometry";
+    case WR_ENOCONV:
+      return "iteration did not converge";
+    case WR_ENOTHERTZ:
+      return "Hertz theory does not apply";
+    case WR_ERANGE:
+      return "outside the range covered";
+    case WR_EUNSUP:
+      return "unsupported";
+    case WR_EINTR:
+      return "interrupted";
+    case WR_EDERAIL:
+      return "derailment (a wheel climbed its flange onto the rail)";
   }
   return "unknown status";
 }
@@ -65,8 +81,8 @@ static void mark_cut(char *buf, size_t size, int len) {
   }
 }
 
-wr_status wr_error_set(wr_error *err, wr_status s, const char *file, long line,
-                       const char *fmt, ...) {
+wr_status wr_error_set(wr_error *err, wr_status s, const char *file, long line, const char *fmt,
+                       ...) {
   if (err == NULL) {
     return s;
   }

@@ -3,4 +3,6 @@
  * build. */
 #include "wheelrail/version.h"
 
-const char *wr_version(void) { return WR_VERSION_STRING; }
+const char *wr_version(void) {
+  return WR_VERSION_STRING;
+}

@@ -91,8 +91,9 @@ static int text_check(const unsigned char *s, size_t n, int in_file, size_t *off
       return -1;
     }
     if (cp == 0) {
-      snprintf(why, cap, in_file ? "NUL byte: not a text file (binary, or UTF-16?)"
-                                 : "NUL character in a text");
+      snprintf(
+          why, cap,
+          in_file ? "NUL byte: not a text file (binary, or UTF-16?)" : "NUL character in a text");
       return -1;
     }
     int ok = cp == '\t' || cp == '\n' || (cp >= 0x20 && cp < 0x7F) || cp > 0x9F;
@@ -101,14 +102,14 @@ static int text_check(const unsigned char *s, size_t n, int in_file, size_t *off
     }
     if (!ok) {
       snprintf(why, cap,
-               cp == '\r' ? "carriage return not followed by a line feed (use LF or CR LF line ends)"
-                          : "control character U+%04X (only tab and line ends are allowed)",
+               cp == '\r'
+                   ? "carriage return not followed by a line feed (use LF or CR LF line ends)"
+                   : "control character U+%04X (only tab and line ends are allowed)",
                (unsigned)cp);
       return -1;
     }
     if (cp == 0x2028 || cp == 0x2029) {
-      snprintf(why, cap, "Unicode line separator U+%04X (use LF or CR LF line ends)",
-               (unsigned)cp);
+      snprintf(why, cap, "Unicode line separator U+%04X (use LF or CR LF line ends)", (unsigned)cp);
       return -1;
     }
     if (cp == 0xFEFF && !(in_file && i == 0)) {
@@ -208,7 +209,7 @@ static wr_status attach(builder *b, slot *s) {
 }
 
 static int key_cmp(const void *a, const void *b) {
-  wr_yaml_node *const *x = *(wr_yaml_node **const *)a, *const *y = *(wr_yaml_node **const *)b;
+  wr_yaml_node *const *x = *(wr_yaml_node * *const *)a, *const *y = *(wr_yaml_node * *const *)b;
   int c = strcmp((*x)->text, (*y)->text);
   return c != 0 ? c : (x > y) - (x < y); /* equal keys in file order */
 }
@@ -237,8 +238,8 @@ static wr_status check_keys(builder *b, wr_yaml_node *m) {
   if (dup != NULL) {
     char show[80];
     st = wr_error_set(b->err, WR_EPARSE, b->name, (*dup)->line,
-                      "duplicate key '%s' (first at line %ld)", wr_yaml_show(*dup, show, sizeof show),
-                      (*first)->line);
+                      "duplicate key '%s' (first at line %ld)",
+                      wr_yaml_show(*dup, show, sizeof show), (*first)->line);
   }
   free(keys);
   return st;
@@ -313,8 +314,8 @@ static wr_status on_event(builder *b, const yaml_event_t *ev, int *docs, int *do
   const unsigned char *anchor, *tag;
   anchor_tag(ev, &anchor, &tag);
   if (anchor != NULL || tag != NULL) {
-    return wr_error_set(b->err, WR_EPARSE, b->name, line,
-                        "YAML %s are not supported here", anchor != NULL ? "anchors (&name)" : "tags (!name)");
+    return wr_error_set(b->err, WR_EPARSE, b->name, line, "YAML %s are not supported here",
+                        anchor != NULL ? "anchors (&name)" : "tags (!name)");
   }
   switch (ev->type) {
     case YAML_DOCUMENT_START_EVENT:
@@ -397,7 +398,9 @@ void wr_yaml_free(wr_yaml_doc *doc) {
   free(doc);
 }
 
-const wr_yaml_node *wr_yaml_root(const wr_yaml_doc *doc) { return doc ? doc->root : NULL; }
+const wr_yaml_node *wr_yaml_root(const wr_yaml_doc *doc) {
+  return doc ? doc->root : NULL;
+}
 
 wr_status wr_yaml_read_mem(const char *name, const char *buf, size_t n, wr_yaml_doc **out,
                            wr_error *err) {
@@ -541,7 +544,9 @@ const char *wr_yaml_show(const wr_yaml_node *n, char *buf, size_t cap) {
   }
   if (n == NULL || n->kind != WR_YAML_SCALAR) {
     snprintf(buf, cap, "%s",
-             n == NULL ? "nothing" : n->kind == WR_YAML_MAPPING ? "a mapping" : "a sequence");
+             n == NULL                    ? "nothing"
+             : n->kind == WR_YAML_MAPPING ? "a mapping"
+                                          : "a sequence");
     return buf;
   }
   const size_t ell = 4; /* "..." and the NUL */

@@ -61,11 +61,11 @@ typedef enum wr_yaml_kind { WR_YAML_SCALAR, WR_YAML_MAPPING, WR_YAML_SEQUENCE } 
 typedef struct wr_yaml_node wr_yaml_node;
 struct wr_yaml_node {
   wr_yaml_kind kind;
-  long line;          /* 1-based line of its first character */
-  int quoted;         /* scalar written in quotes or as a block (not plain) */
-  const char *text;   /* scalar: its text, NUL-terminated (no NUL inside) */
-  size_t len;         /* scalar: strlen(text) */
-  size_t n;           /* mapping: number of pairs; sequence: number of items */
+  long line;            /* 1-based line of its first character */
+  int quoted;           /* scalar written in quotes or as a block (not plain) */
+  const char *text;     /* scalar: its text, NUL-terminated (no NUL inside) */
+  size_t len;           /* scalar: strlen(text) */
+  size_t n;             /* mapping: number of pairs; sequence: number of items */
   wr_yaml_node **items; /* mapping: key 0, value 0, key 1, ...; sequence: items */
 };
 

@@ -90,7 +90,9 @@ typedef struct reader {
   long section_line[NSECTIONS];
 } reader;
 
-static long node_line(const wr_yaml_node *n) { return n != NULL ? n->line : 0; }
+static long node_line(const wr_yaml_node *n) {
+  return n != NULL ? n->line : 0;
+}
 
 static wr_status set_value(reader *r, size_t k, const wr_yaml_node *val) {
   const key_rule *ru = &rules[k];
@@ -125,8 +127,8 @@ static wr_status set_value(reader *r, size_t k, const wr_yaml_node *val) {
                           ru->section, ru->key, show, ru->closed ? ">=" : ">", ru->lo);
     }
     return wr_error_set(r->err, WR_EDOM, r->path, line,
-                        "%s.%s = %s out of range (must be in %s%g, %g))", ru->section, ru->key, show,
-                        ru->closed ? "[" : "(", ru->lo, ru->hi);
+                        "%s.%s = %s out of range (must be in %s%g, %g))", ru->section, ru->key,
+                        show, ru->closed ? "[" : "(", ru->lo, ru->hi);
   }
   *(double *)((char *)r->m + ru->off) = v;
   return WR_OK;
@@ -142,9 +144,8 @@ static wr_status read_section(reader *r, size_t si, const wr_yaml_node *sec, lon
     size_t k = rule_index(sections[si], kn->text);
     if (k == NRULES) {
       char show[SHOW_MAX];
-      return wr_error_set(r->err, WR_EPARSE, r->path, kn->line,
-                          "unknown key '%s' in section '%s'", wr_yaml_show(kn, show, sizeof show),
-                          sections[si]);
+      return wr_error_set(r->err, WR_EPARSE, r->path, kn->line, "unknown key '%s' in section '%s'",
+                          wr_yaml_show(kn, show, sizeof show), sections[si]);
     }
     r->seen[k] = 1;
     wr_status st = set_value(r, k, sec->items[2 * i + 1]);

@@ -7,8 +7,8 @@
  * (influence.c).  A depends only on the index offset, so u = A p is a 2-D
  * linear (Toeplitz) convolution, evaluated exactly with FFTs after zero padding
  * to an lx x ly grid, lx >= 2 nx - 1 ([LiuWangLiu2000], "DC-FFT"; not
- * [PolonskyKeer1999], which accelerates by multi-level multi-summation): one r2c transform, a pointwise product
- * with the precomputed kernel spectrum, one c2r transform.  No aliasing occurs
+ * [PolonskyKeer1999], which accelerates by multi-level multi-summation): one r2c transform, a
+ * pointwise product with the precomputed kernel spectrum, one c2r transform.  No aliasing occurs
  * because all offsets -(n-1) .. n-1 have distinct residues modulo l.
  *
  * Solver: [PolonskyKeer1999] sec. 2, the constrained
@@ -440,8 +440,7 @@ wr_status wr_exact_grid_for_patch(const wr_patch *p, double dx, double dy, doubl
   *nx = *ny = 0;
   *xc = *yc = 0.0;
   if (!(dx > 0.0) || !(dy > 0.0) || !isfinite(dx) || !isfinite(dy) || !(margin >= 0.0) ||
-      !isfinite(margin) || pad < 0 || p->nstrip < 0 || p->nstrip > p->cap ||
-      !(p->du >= 0.0)) {
+      !isfinite(margin) || pad < 0 || p->nstrip < 0 || p->nstrip > p->cap || !(p->du >= 0.0)) {
     return WR_EDOM;
   }
   double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;

@@ -25,11 +25,10 @@
  * (the symmetric interval makes y and 1 orthogonal).  Weighting the fit by the
  * dwell density of a sinusoid, 1/sqrt(amp^2 - y^2), would instead give the
  * harmonic linearisation, which is close to (C3). */
-#include <math.h>
-#include <stdlib.h>
-
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
+#include <math.h>
+#include <stdlib.h>
 
 #include "core/internal.h"
 #include "wheelrail/geometry.h"

@@ -33,14 +33,14 @@ enum {
   ENV_NEWTON_MAX = 20,  /* Newton's steps for the envelope's exact parameters */
   GAUGE_CROSS_MAX = 64  /* crossings of the gauge level looked at */
 };
-static const double RAIL_Y_TOL = 1e-13;  /* wr_geom_rail_at: |y(s) - yr| [m] */
-static const double ENV_Y_TOL = 1e-15;   /* the envelope's exact parameters: |y(s) - y_k| [m] */
-static const double ENV_DY_MIN = 1e-3;   /* |dy/ds| below which the rail is too steep for them */
-static const double ENV_JUMP = 4.0;      /* a parameter change over one envelope step of more
-                                            than this many steps: a jump between branches */
-static const double ENV_BRACKET = 2.0;   /* wr_geom_rail_at's bracket beyond the envelope's
-                                            parameters, in envelope steps */
-static const double ENV_SUBSTEP = 0.25;  /* spline sampling for the envelope, in envelope steps */
+static const double RAIL_Y_TOL = 1e-13;   /* wr_geom_rail_at: |y(s) - yr| [m] */
+static const double ENV_Y_TOL = 1e-15;    /* the envelope's exact parameters: |y(s) - y_k| [m] */
+static const double ENV_DY_MIN = 1e-3;    /* |dy/ds| below which the rail is too steep for them */
+static const double ENV_JUMP = 4.0;       /* a parameter change over one envelope step of more
+                                             than this many steps: a jump between branches */
+static const double ENV_BRACKET = 2.0;    /* wr_geom_rail_at's bracket beyond the envelope's
+                                             parameters, in envelope steps */
+static const double ENV_SUBSTEP = 0.25;   /* spline sampling for the envelope, in envelope steps */
 static const double TIP_ANGLE_FRAC = 0.5; /* the flange tip: inclined less than this fraction of
                                              the flank's steepest angle (wr_flange_zone) */
 
@@ -757,11 +757,15 @@ static int bad_side(const wr_geom *g, int side) {
   return g == NULL || (side != WR_LEFT && side != WR_RIGHT);
 }
 
-double wr_geom_zc0(const wr_geom *g) { return g != NULL ? g->zc0 : NAN; }
+double wr_geom_zc0(const wr_geom *g) {
+  return g != NULL ? g->zc0 : NAN;
+}
 double wr_geom_rail_origin(const wr_geom *g, int side) {
   return bad_side(g, side) ? NAN : g->sd[side].sign * g->sd[side].yr0;
 }
-double wr_geom_tape_radius(const wr_geom *g) { return g != NULL ? g->r0 : NAN; }
+double wr_geom_tape_radius(const wr_geom *g) {
+  return g != NULL ? g->r0 : NAN;
+}
 const wr_profile *wr_geom_wheel(const wr_geom *g, int side) {
   return bad_side(g, side) ? NULL : g->sd[side].wheel;
 }

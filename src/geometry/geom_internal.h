@@ -21,13 +21,13 @@
 typedef struct side_data {
   wr_profile *wheel, *rail; /* owned local copies (rail re-origined at its top) */
   double sign;              /* +1 right, -1 left */
-  double q0;                /* lateral position of the wheel's local origin from the wheelset centre [m] */
-  double yr0;               /* lateral position of the rail's local origin (side-local track) [m] */
+  double q0;  /* lateral position of the wheel's local origin from the wheelset centre [m] */
+  double yr0; /* lateral position of the rail's local origin (side-local track) [m] */
   /* top envelope of the rail: e_z[k] = min z of the rail at y = e_y0 + k e_h (local) */
   size_t ne;
   double e_y0, e_h;
   double *e_z, *e_s;
-  double *e_d;          /* e_z[k + 1] - e_z[k]; INFINITY where either is (the scan's form) */
+  double *e_d; /* e_z[k + 1] - e_z[k]; INFINITY where either is (the scan's form) */
   /* the rail parameter exactly at y = e_y0 + k e_h on the envelope's branch and
    * ds/dy there (NaN where unknown): the cubic Hermite start of
    * wr_geom_rail_at's Newton iteration (its first evaluation usually meets
@@ -37,13 +37,13 @@ typedef struct side_data {
    * u = N_q / N_r of the outward normal (NaN where the meridian is vertical
    * or overhanging: no silhouette point) */
   double *kq, *kr, *ku;
-  int kmono;            /* q increases strictly over the knots [kv0, kv1] and u is finite there */
+  int kmono; /* q increases strictly over the knots [kv0, kv1] and u is finite there */
   size_t kv0, kv1;
-  double krmin, krmax;  /* range of r over the knots */
+  double krmin, krmax; /* range of r over the knots */
   /* the flange (wr_flange_zone): wheel-local y of the flank's steepest point,
    * of the start of its tip and of its apex (-INFINITY: no flange found) */
   double fl_steep, fl_tip, fl_apex;
-  double *wt, *wz;      /* scan scratch: envelope coordinate and Z per knot */
+  double *wt, *wz; /* scan scratch: envelope coordinate and Z per knot */
   /* the silhouette at the knots before roll and translation (Yw, Zw of
    * wr_geom_sil_eval) for the side-local yaw whose cos, sin are kcy, ksy:
    * the scan's yaw-dependent part, kept while the yaw does not change (the
@@ -61,11 +61,11 @@ typedef struct side_data {
  * (wr_geom_pose_side), and the reported rail points and angles are turned
  * back (rail_to_track in search.c). */
 typedef struct rail_tf {
-  int moved;        /* any displacement or roll (0: the nominal rail, bit for bit) */
-  int rolled;       /* phi != 0 */
-  double dy, dz;    /* side-local displacement of the origin [m] */
-  double phi;       /* side-local roll [rad] */
-  double c, s;      /* cos, sin of phi */
+  int moved;     /* any displacement or roll (0: the nominal rail, bit for bit) */
+  int rolled;    /* phi != 0 */
+  double dy, dz; /* side-local displacement of the origin [m] */
+  double phi;    /* side-local roll [rad] */
+  double c, s;   /* cos, sin of phi */
 } rail_tf;
 
 /* The flange zone (wr_flange_zone) of a contact at wheel-local y. */
@@ -87,12 +87,13 @@ struct wr_geom {
   int have_last;
   double last2_roll, last2_y, last2_yaw; /* the solve before the last */
   int have_last2;
-  int prev_n[2];      /* contacts of the last solve: warm start of the next */
+  int prev_n[2]; /* contacts of the last solve: warm start of the next */
   double prev_s[2][WR_GEOM_PREV];
   double prev_fs[2][WR_GEOM_PREV]; /* their d^2 gap / ds^2 (refine's secant slope) */
-  int prev2_n[2];       /* the contacts of the solve before (sweep extrapolation) */
+  int prev2_n[2];                  /* the contacts of the solve before (sweep extrapolation) */
   double prev2_s[2][WR_GEOM_PREV];
-  double fol_s[2][WR_GEOM_PREV], fol_fs[2][WR_GEOM_PREV]; /* wr_geom_follow's last points and their slopes */
+  double fol_s[2][WR_GEOM_PREV],
+      fol_fs[2][WR_GEOM_PREV]; /* wr_geom_follow's last points and their slopes */
 };
 
 /* A point of the silhouette, continuous in the wheel profile parameter s,
@@ -100,22 +101,22 @@ struct wr_geom {
  * cr/sr = cos/sin of side-local roll, zc); yaw enters via cy/sy/ty = cos, sin,
  * tan of the side-local yaw. */
 typedef struct sil_point {
-  int ok;             /* 0 when no point of this wheel circle has n_x = 0 */
-  double Y, Z;        /* position (side-local track frame) [m] */
-  double dY, dZ;      /* derivatives with respect to s */
-  double Yw, Zw;      /* before roll and translation (wheelset frame) */
-  double lead;        /* x relative to the wheel centre [m] */
-  double xt;          /* x in the track frame (relative to the axle centre) [m] */
+  int ok;        /* 0 when no point of this wheel circle has n_x = 0 */
+  double Y, Z;   /* position (side-local track frame) [m] */
+  double dY, dZ; /* derivatives with respect to s */
+  double Yw, Zw; /* before roll and translation (wheelset frame) */
+  double lead;   /* x relative to the wheel centre [m] */
+  double xt;     /* x in the track frame (relative to the axle centre) [m] */
   double sin_theta;
-  double q, r;        /* axial position and radius */
+  double q, r;         /* axial position and radius */
   wr_profile_point pp; /* the profile point */
   double y1, z1;       /* profile derivative d(y, z)/ds (wr_geom_sil_cross) */
 } sil_point;
 
 typedef struct pose {
-  double yl, zc;      /* side-local lateral displacement, centre height */
-  double cr, sr;      /* cos, sin of side-local roll */
-  double cy, sy, ty;  /* cos, sin, tan of side-local yaw */
+  double yl, zc;     /* side-local lateral displacement, centre height */
+  double cr, sr;     /* cos, sin of side-local roll */
+  double cy, sy, ty; /* cos, sin, tan of side-local yaw */
 } pose;
 
 void wr_geom_pose_init(pose *p, double sign, double y, double yaw, double zc, double roll);

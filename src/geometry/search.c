@@ -49,28 +49,28 @@ enum {
   HEIGHT_ITER_MAX = 20, /* Newton's steps on a side's height (rolled rail) */
   KNOWN_KNOTS = 2       /* a scanned minimum within this many knots of a candidate is known */
 };
-static const double SLOPE_TOL = 1e-12;   /* |d gap / ds| at a refined minimum (s within
-                                            1e-12 m / relative curvature [1/m] of it) */
-static const double STEP_TOL = 1e-14;    /* a refinement's last step or bracket in s [m] */
-static const double NEWTON_REACH = 5e-3; /* a warm Newton step longer than this has left the
-                                            minimum's neighbourhood [m] */
-static const double SCAN_SLACK = 1e-4;   /* margin of the scan's knot range [m] */
-static const double LAZY_MARGIN = 1e-5;  /* a predicted gap this far above the lowest (plus
-                                            2 |d roll| m) is not refined (refine_all) [m] */
-static const double SAME_MIN = 1e-7;     /* two minima closer in s are one (s converges to
-                                            << 1e-7 m) [m] */
-static const double WINDOW = 3e-3;       /* candidates of a scan within this of the lowest
-                                            gap (what a roll change can bring) [m] */
-static const double ROLL_MAX = 0.03;     /* half width of the roll bracket [rad] */
-static const double WARM_DY = 2e-3;      /* the last solve starts the next one unless y ... [m] */
-static const double WARM_DYAW = 10e-3;   /* ... or the yaw jumped farther [rad] */
-static const double SWEEP_RTOL = 1e-6;   /* two steps equal to this (relative): a sweep */
-static const double EXTRAP_MAX = 5e-3;   /* a contact that moved farther between the last two
-                                            solves is not extrapolated [m] */
-static const double BRACKET_MIN = 1e-13; /* a narrower roll bracket has collapsed [rad] */
+static const double SLOPE_TOL = 1e-12;    /* |d gap / ds| at a refined minimum (s within
+                                             1e-12 m / relative curvature [1/m] of it) */
+static const double STEP_TOL = 1e-14;     /* a refinement's last step or bracket in s [m] */
+static const double NEWTON_REACH = 5e-3;  /* a warm Newton step longer than this has left the
+                                             minimum's neighbourhood [m] */
+static const double SCAN_SLACK = 1e-4;    /* margin of the scan's knot range [m] */
+static const double LAZY_MARGIN = 1e-5;   /* a predicted gap this far above the lowest (plus
+                                             2 |d roll| m) is not refined (refine_all) [m] */
+static const double SAME_MIN = 1e-7;      /* two minima closer in s are one (s converges to
+                                             << 1e-7 m) [m] */
+static const double WINDOW = 3e-3;        /* candidates of a scan within this of the lowest
+                                             gap (what a roll change can bring) [m] */
+static const double ROLL_MAX = 0.03;      /* half width of the roll bracket [rad] */
+static const double WARM_DY = 2e-3;       /* the last solve starts the next one unless y ... [m] */
+static const double WARM_DYAW = 10e-3;    /* ... or the yaw jumped farther [rad] */
+static const double SWEEP_RTOL = 1e-6;    /* two steps equal to this (relative): a sweep */
+static const double EXTRAP_MAX = 5e-3;    /* a contact that moved farther between the last two
+                                             solves is not extrapolated [m] */
+static const double BRACKET_MIN = 1e-13;  /* a narrower roll bracket has collapsed [rad] */
 static const double NEW_MIN_SLACK = 1e-9; /* the final scan refines minima up to max_gap + this
                                              above the contact [m] */
-static const double HEIGHT_TOL = 0.25;   /* the height steps' gap tolerance, in units of opt.tol */
+static const double HEIGHT_TOL = 0.25;    /* the height steps' gap tolerance, in units of opt.tol */
 
 typedef struct cand {
   size_t seg;       /* wheel segment containing s */
@@ -88,8 +88,8 @@ typedef struct gp_ctx {
   const wr_geom *g;
   const side_data *sd;
   const pose *p;
-  double sr;            /* last rail parameter (starting guess) */
-  size_t whint, rhint;  /* segment hints on wheel and rail */
+  double sr;           /* last rail parameter (starting guess) */
+  size_t whint, rhint; /* segment hints on wheel and rail */
   /* the last successful evaluation: wheel parameter, silhouette point, rail
    * height and slope there (the refined candidate without re-evaluating) */
   int lok;
@@ -458,8 +458,8 @@ static int scan(side_data *sd, const pose *p, size_t *idx, double *gap, int max)
   for (size_t i = i0; i < i1; ++i) {
     double gi = INFINITY, t = wt[i];
     if (t >= 0.0 && t < tmax) { /* false for NaN */
-      long k = (long)t; /* signed: one instruction (unsigned is a branchy sequence) */
-      double dz = ed[k]; /* ez[k + 1] - ez[k], INFINITY where either is */
+      long k = (long)t;         /* signed: one instruction (unsigned is a branchy sequence) */
+      double dz = ed[k];        /* ez[k + 1] - ez[k], INFINITY where either is */
       if (dz != INFINITY) {
         gi = ez[k] + (t - (double)k) * dz - wz[i];
       }
@@ -759,7 +759,9 @@ static int side_refine(wr_geom *g, int k, const pose *p, int fresh, int lazy, do
 
 /* -d gap / d zc at a candidate on a rolled rail (the wheelset's descent seen
  * in the rail's frame: rot(-phi) (0, 1)); 1 on an unrolled one. */
-static double height_slope(const rail_tf *t, const cand *c) { return t->c - c->slope * t->s; }
+static double height_slope(const rail_tf *t, const cand *c) {
+  return t->c - c->slope * t->s;
+}
 
 /* The lowest candidate of each side at roll, after refining (lazy: see
  * refine_all) or, with fresh set, after a new scan, at the wheelset heights
@@ -885,8 +887,8 @@ wr_status wr_geom_solve(wr_geom *g, double y, double yaw, wr_geom_state *out) {
      * F (a candidate jumping between minima): go robust */
     for (int it = 0; it < g->opt.max_iter && (robust || it < TRACKED_MAX); ++it, ++iter) {
       int fresh = robust;
-      if (eval_roll(g, y, yaw, roll, prev_roll, lazy, fresh, robust ? INFINITY : window, zk, pz,
-                    c, nc, best) != 0) {
+      if (eval_roll(g, y, yaw, roll, prev_roll, lazy, fresh, robust ? INFINITY : window, zk, pz, c,
+                    nc, best) != 0) {
         /* a wheel has no rail under it at this roll: treat its gap as +inf */
         int right_missing = best[1] < 0;
         F = right_missing ? INFINITY : -INFINITY;

@@ -15,8 +15,8 @@
 #include "core/internal.h"
 #include "geometry/geom_internal.h"
 
-enum { CROSS_ITER_MAX = 40 };             /* Newton's steps of a crossing */
-static const double CROSS_TOL = 1e-13;     /* a crossing's distance from the strip's line [m] */
+enum { CROSS_ITER_MAX = 40 };               /* Newton's steps of a crossing */
+static const double CROSS_TOL = 1e-13;      /* a crossing's distance from the strip's line [m] */
 static const double CROSS_SLOPE_MIN = 1e-6; /* |d distance / ds| below which the line is (nearly)
                                               tangent to the curve: no crossing */
 
@@ -46,8 +46,8 @@ static void push(double *hr, double *hw, int *nh, double sr, double sw) {
 }
 
 /* Solve (R(s) - Q) . t = 0 on the rail near s; returns zeta = (R - Q) . n. */
-static int rail_cross(const side_data *sd, double Qy, double Qz, double ty, double tz,
-                      double *s, size_t *hint, double *zeta, double *ang) {
+static int rail_cross(const side_data *sd, double Qy, double Qz, double ty, double tz, double *s,
+                      size_t *hint, double *zeta, double *ang) {
   const wr_profile *r = sd->rail;
   double L = r->s[r->n - 1], ss = *s;
   double y, z, y1, z1;
@@ -219,7 +219,7 @@ wr_status wr_geom_strips(const wr_geom *g, const wr_geom_state *st, int side, in
     }
   }
   /* the left march into increasing u */
-  double *const arr[WR_STRIPS_NARRAYS] = {out->u, out->r, out->h, out->ax,
+  double *const arr[WR_STRIPS_NARRAYS] = {out->u,  out->r,   out->h,     out->ax,
                                           out->xc, out->ang, out->wslope};
   for (int a = 0; a < WR_STRIPS_NARRAYS; ++a) {
     for (int i = 0, m = cnt[0] - 1; i < m; ++i, --m) {

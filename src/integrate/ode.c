@@ -472,8 +472,8 @@ static int one_step(wr_ode *o, double tout) {
     return gs;
   }
   unsigned long nf = o->drv->e->failed_steps;
-  int gs = gsl_odeiv2_evolve_apply(o->drv->e, o->drv->c, o->drv->s, &o->sys, &o->t, tout, &o->h,
-                                   o->x);
+  int gs =
+      gsl_odeiv2_evolve_apply(o->drv->e, o->drv->c, o->drv->s, &o->sys, &o->t, tout, &o->h, o->x);
   o->nfailed += (long)(o->drv->e->failed_steps - nf);
   return gs;
 }
@@ -518,9 +518,15 @@ wr_status wr_ode_advance(wr_ode *o, double tout, double *x) {
   return st;
 }
 
-double wr_ode_time(const wr_ode *o) { return o != NULL ? o->t : NAN; }
-const double *wr_ode_state(const wr_ode *o) { return o != NULL ? o->x : NULL; }
-int wr_ode_last_retry(const wr_ode *o) { return o != NULL ? o->retry_code : 0; }
+double wr_ode_time(const wr_ode *o) {
+  return o != NULL ? o->t : NAN;
+}
+const double *wr_ode_state(const wr_ode *o) {
+  return o != NULL ? o->x : NULL;
+}
+int wr_ode_last_retry(const wr_ode *o) {
+  return o != NULL ? o->retry_code : 0;
+}
 
 wr_status wr_ode_get_stats(const wr_ode *o, wr_ode_stats *st) {
   if (o == NULL || st == NULL) {

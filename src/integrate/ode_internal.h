@@ -8,13 +8,13 @@
 
 /* One recorded event kind. */
 typedef struct ode_event {
-  int peak;            /* 1: maximum of x[i] (rate x[di]); 0: zero of g */
+  int peak; /* 1: maximum of x[i] (rate x[di]); 0: zero of g */
   size_t i, di;
   double floor;
   wr_ode_event_fn g;
   void *ud;
   int dir;
-  double g0;           /* g at the start of the current step */
+  double g0; /* g at the start of the current step */
   double *t, *val;
   size_t n, cap;
   int lost;
@@ -23,14 +23,14 @@ typedef struct ode_event {
 /* The split steppers' workspace (nw = n - nq). */
 typedef struct ode_split {
   size_t nq, nw;
-  double *dw;          /* forward-difference steps of w */
-  int ready, have_r;   /* a, J valid at the current state; r valid */
-  double hlast;        /* the last accepted step */
-  double *a, *J, *r;   /* a(q, w), d a / d w, rate of the pose part */
-  double *P;           /* phi_1 .. phi_4 of h J, 4 nw^2 */
-  double *mat;         /* matrix scratch, 9 nw^2 (phi, hJ, error matrices, new J) */
-  double *vec;         /* vector scratch, 11 nw */
-  double *x1, *f0, *f1;/* state scratch, n each */
+  double *dw;           /* forward-difference steps of w */
+  int ready, have_r;    /* a, J valid at the current state; r valid */
+  double hlast;         /* the last accepted step */
+  double *a, *J, *r;    /* a(q, w), d a / d w, rate of the pose part */
+  double *P;            /* phi_1 .. phi_4 of h J, 4 nw^2 */
+  double *mat;          /* matrix scratch, 9 nw^2 (phi, hJ, error matrices, new J) */
+  double *vec;          /* vector scratch, 11 nw */
+  double *x1, *f0, *f1; /* state scratch, n each */
 } ode_split;
 
 struct wr_ode {
@@ -55,7 +55,7 @@ struct wr_ode {
   /* counters and failure */
   long nrhs, nsteps, nfailed, nretries;
   int retry_run, retry_code;
-  wr_status fatal;     /* status to return after GSL_EBADFUNC */
+  wr_status fatal; /* status to return after GSL_EBADFUNC */
   wr_error err;
 };
 

@@ -293,7 +293,9 @@ static int split_start(wr_ode *o) {
   return gs;
 }
 
-void wr_ode_split_reset(wr_ode *o) { o->sp.ready = o->sp.have_r = 0; }
+void wr_ode_split_reset(wr_ode *o) {
+  o->sp.ready = o->sp.have_r = 0;
+}
 
 int wr_ode_split_fixed(wr_ode *o, double t, double h, double *x) {
   ode_split *sp = &o->sp;
@@ -352,8 +354,8 @@ int wr_ode_split_apply(wr_ode *o, double tout) {
     memcpy(o->x, x1, o->n * sizeof *x1);
     /* a step cut short by tout leaves the step size as it was */
     if (!last || h > o->h) {
-      double grow = err > 0.0 ? fmin(SPLIT_GROW_MAX, SPLIT_SAFETY * pow(err, SPLIT_ERR_EXP))
-                              : SPLIT_GROW_MAX;
+      double grow =
+          err > 0.0 ? fmin(SPLIT_GROW_MAX, SPLIT_SAFETY * pow(err, SPLIT_ERR_EXP)) : SPLIT_GROW_MAX;
       o->h = fmin(o->hmax, h * grow);
     }
     return GSL_SUCCESS;

@@ -236,14 +236,21 @@ wr_status wr_mbs_finalize(wr_mbs *m) {
   return WR_OK;
 }
 
-size_t wr_mbs_dim(const wr_mbs *m) { return m != NULL && m->final ? 2 * m->nq + m->nz : 0; }
-size_t wr_mbs_nq(const wr_mbs *m) { return m != NULL && m->final ? m->nq : 0; }
-size_t wr_mbs_nz(const wr_mbs *m) { return m != NULL && m->final ? m->nz : 0; }
-size_t wr_mbs_nbodies(const wr_mbs *m) { return m != NULL ? m->nb : 0; }
+size_t wr_mbs_dim(const wr_mbs *m) {
+  return m != NULL && m->final ? 2 * m->nq + m->nz : 0;
+}
+size_t wr_mbs_nq(const wr_mbs *m) {
+  return m != NULL && m->final ? m->nq : 0;
+}
+size_t wr_mbs_nz(const wr_mbs *m) {
+  return m != NULL && m->final ? m->nz : 0;
+}
+size_t wr_mbs_nbodies(const wr_mbs *m) {
+  return m != NULL ? m->nb : 0;
+}
 
 long wr_mbs_qindex(const wr_mbs *m, int body, int c) {
-  if (m == NULL || !m->final || body < 0 || (size_t)body >= m->nb || c < 0 ||
-      c >= WR_MBS_NCOORD) {
+  if (m == NULL || !m->final || body < 0 || (size_t)body >= m->nb || c < 0 || c >= WR_MBS_NCOORD) {
     return -1;
   }
   return m->body[body].q[c];
@@ -302,8 +309,8 @@ void wr_mbs_point(const double u[6], const double v[6], const double r[3], doubl
   v_p[2] = v[2] + (v[3] * r[1] - v[4] * r[0]);
 }
 
-void wr_mbs_apply(const wr_mbs *m, int b, const double r[3], const double f[3],
-                  const double mom[3], double sign, double *Q) {
+void wr_mbs_apply(const wr_mbs *m, int b, const double r[3], const double f[3], const double mom[3],
+                  double sign, double *Q) {
   if (b == WR_MBS_GROUND) {
     return;
   }

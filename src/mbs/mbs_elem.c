@@ -146,8 +146,8 @@ wr_status wr_mbs_add_series_damper(wr_mbs *m, const wr_mbs_link *l, const double
   return elem_done(m, id);
 }
 
-wr_status wr_mbs_add_pwl_spring(wr_mbs *m, const wr_mbs_link *l, const double n[3],
-                                const double *d, const double *g, size_t np, int *id) {
+wr_status wr_mbs_add_pwl_spring(wr_mbs *m, const wr_mbs_link *l, const double n[3], const double *d,
+                                const double *g, size_t np, int *id) {
   double u[3];
   if (n == NULL || d == NULL || g == NULL) {
     return WR_EINVAL;
@@ -290,7 +290,9 @@ static void bushing(const wr_mbs *m, const mbs_elem *e, const double *x, double 
 }
 
 /* Coordinate c of the body whose indices are q (0 when not a DOF). */
-static double coord(const long *q, int c, const double *x) { return q[c] >= 0 ? x[q[c]] : 0.0; }
+static double coord(const long *q, int c, const double *x) {
+  return q[c] >= 0 ? x[q[c]] : 0.0;
+}
 
 /* Q[qb] += t, Q[qa] -= t for the coordinates c0 .. c0 + 2. */
 static void add_pair(const mbs_elem *e, int c0, const double t[3], double *Q) {

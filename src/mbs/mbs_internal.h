@@ -9,7 +9,7 @@
 
 typedef struct mbs_body {
   wr_mbs_body p;
-  double spin; /* nominal spin about y [rad/s] (wr_mbs_set_spin) */
+  double spin;           /* nominal spin about y [rad/s] (wr_mbs_set_spin) */
   long q[WR_MBS_NCOORD]; /* index of each coordinate in q, -1: not selected */
   /* selected rotations whose inertia block has off-diagonal terms: their
    * coordinates (3 .. 5) and the inverse of that block (row-major) */
@@ -22,17 +22,17 @@ typedef enum mbs_kind { MBS_BUSHING, MBS_SERIES, MBS_PWL } mbs_kind;
 
 typedef struct mbs_elem {
   mbs_kind kind;
-  int a, b;              /* bodies (WR_MBS_GROUND allowed) */
-  double ra[3], rb[3];   /* the point's offset from a's and b's centre of mass [m] */
-  double k[6], c[6];     /* bushing */
-  double f0[6];          /* bushing preload (wr_mbs_set_preload) */
-  int preload;           /* 1 when f0 is set */
-  double n[3];           /* unit direction (series damper, pwl spring) */
-  double ks, cd;         /* series damper */
-  long z;                /* internal state index in x, -1: none */
-  long qa[6], qb[6];     /* the bodies' coordinate indices in q (-1: none), at _finalize */
-  int centred;           /* both points at the centres of mass (no moment arms) */
-  double *d, *g;         /* pwl breakpoints (owned) */
+  int a, b;            /* bodies (WR_MBS_GROUND allowed) */
+  double ra[3], rb[3]; /* the point's offset from a's and b's centre of mass [m] */
+  double k[6], c[6];   /* bushing */
+  double f0[6];        /* bushing preload (wr_mbs_set_preload) */
+  int preload;         /* 1 when f0 is set */
+  double n[3];         /* unit direction (series damper, pwl spring) */
+  double ks, cd;       /* series damper */
+  long z;              /* internal state index in x, -1: none */
+  long qa[6], qb[6];   /* the bodies' coordinate indices in q (-1: none), at _finalize */
+  int centred;         /* both points at the centres of mass (no moment arms) */
+  double *d, *g;       /* pwl breakpoints (owned) */
   size_t np;
 } mbs_elem;
 
@@ -69,8 +69,8 @@ void wr_mbs_point(const double u[6], const double v[6], const double r[3], doubl
 /* Add the force f[3] (and moment mom[3], may be NULL) at offset r of body b
  * to the generalised forces Q (indexed like the velocities, nq entries);
  * nothing for the ground or unselected DOFs.  sign: +1 or -1 (reaction). */
-void wr_mbs_apply(const wr_mbs *m, int b, const double r[3], const double f[3],
-                  const double mom[3], double sign, double *Q);
+void wr_mbs_apply(const wr_mbs *m, int b, const double r[3], const double f[3], const double mom[3],
+                  double sign, double *Q);
 
 /* The element's contribution to Q and to the internal states' rates zdot
  * (indexed as x); its potential energy into *pot when pot != NULL. */

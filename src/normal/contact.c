@@ -18,8 +18,8 @@ wr_status wr_material_init(wr_material *m, double E, double nu) {
   return WR_OK;
 }
 
-static const char *const normal_names[] = {"hertz", "multi-hertz", "semi-hertz",
-                                           "kik-piotrowski", "exact"};
+static const char *const normal_names[] = {"hertz", "multi-hertz", "semi-hertz", "kik-piotrowski",
+                                           "exact"};
 
 const char *wr_normal_model_name(wr_normal_model m) {
   if ((int)m < 0 || (size_t)m >= sizeof normal_names / sizeof normal_names[0]) {

@@ -66,8 +66,8 @@ double wr_gap_width(const wr_strips *s, double shift, double level, int *edge, d
 
 /* Fill the patch from strip half lengths l[j] >= 0 (0 outside), given in
  * p->xr[j], and maxima pm[j], given in p->pm[j], about xc[j] (s->n <=
- * p->cap): strips, fn = sum (pi/2) pm l du, area = sum 2 l du, p0 and u_p0 (vertex of the parabola through pm^2 of the largest strip and
- * its neighbours: exact for Hertz), x_p0, centroid, a (half length of the
- * bounding box, the largest l refined like p0).  b, delta, stiffness and
- * elliptic are left to the caller (set 0 here). */
+ * p->cap): strips, fn = sum (pi/2) pm l du, area = sum 2 l du, p0 and u_p0 (vertex of the parabola
+ * through pm^2 of the largest strip and its neighbours: exact for Hertz), x_p0, centroid, a (half
+ * length of the bounding box, the largest l refined like p0).  b, delta, stiffness and elliptic are
+ * left to the caller (set 0 here). */
 void wr_patch_from_strips(const wr_strips *s, wr_patch *p);

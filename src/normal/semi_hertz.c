@@ -106,7 +106,7 @@ wr_status wr_normal_semi_hertz_trusted(const wr_strips *s, double shift, double 
   }
   const double lu = sh.lambda_u, rlam = sh.lambda_x / sh.lambda_u;
   double *l = out->xr, *pm = out->pm; /* wr_patch_from_strips' input */
-  const double phi = sh.phi; /* (a local: the stores through l, pm might alias sh) */
+  const double phi = sh.phi;          /* (a local: the stores through l, pm might alias sh) */
   double dsum = 0.0;
   for (int j = 0; j < n; ++j) {
     double d = lu * delta - (s->h[j] - shift + delta), lj = 0.0, pmj = 0.0;

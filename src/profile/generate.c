@@ -146,14 +146,16 @@ static double s1002_B(double y) {
 }
 
 static double s1002_C(double y) {
-  const double AC = 4.320221063e+03, BC = 1.038384026e+03, CC = 1.065501873e+02,
-               DC = 6.051367875, EC = 2.054332446e-01, FC = 4.169739389e-03,
-               GC = 4.687195829e-05, HC = 2.252755540e-07;
+  const double AC = 4.320221063e+03, BC = 1.038384026e+03, CC = 1.065501873e+02, DC = 6.051367875,
+               EC = 2.054332446e-01, FC = 4.169739389e-03, GC = 4.687195829e-05,
+               HC = 2.252755540e-07;
   return -AC - BC * y - CC * pow(y, 2) - DC * pow(y, 3) - EC * pow(y, 4) - FC * pow(y, 5) -
          GC * pow(y, 6) - HC * pow(y, 7);
 }
 
-static double s1002_A(double y) { return 1.364323640 - 0.066666667 * y; }
+static double s1002_A(double y) {
+  return 1.364323640 - 0.066666667 * y;
+}
 
 /* Netter's constants of the circular and straight flange sections. */
 static const double AH = 9.519259302, CH = 49.5, BH = 20.5;
@@ -164,7 +166,9 @@ static const double AD = 16.446, CD = 26.210665, BD = 13.0;
 static const double Y_HG = -62.764705882, Y_GF = -49.662510381, Y_FE = -39.764473993,
                     Y_ED = -38.426669071, Y_DC = -35.0, Y_CB = -26.0, Y_BA = 32.15796;
 
-static double ang(double cy, double cz, double y, double z) { return atan2(z - cz, y - cy); }
+static double ang(double cy, double cz, double y, double z) {
+  return atan2(z - cz, y - cy);
+}
 
 /* The flange and running surface for flange height h, thickness e [mm]. */
 static void s1002_build(sampler *s, double h, double e, double ds) {
@@ -172,7 +176,7 @@ static void s1002_build(sampler *s, double h, double e, double ds) {
   int netter = fabs(dh) < 1e-12 && fabs(d) < 1e-12;
   /* H: back arc R20.5 from the vertical back face at y = -70 */
   double hy = -CH, hz = AH + dh;
-  double gy = -CG, gz = AG + dh;  /* RI: tip arc on the back side */
+  double gy = -CG, gz = AG + dh;     /* RI: tip arc on the back side */
   double ry = -CG - d, rz = AG + dh; /* RE: tip arc on the face side */
   /* H1: tangency of R20.5 and RI */
   double dy = gy - hy, dz = gz - hz, dl = hypot(dy, dz);
@@ -244,10 +248,10 @@ static void s1002_build(sampler *s, double h, double e, double ds) {
 /* --- rails (upright, y and z down in mm, origin at the crown top) ---------- */
 
 typedef struct rail_def {
-  double y300;          /* end of the R300 crown (> 0) */
-  double c80y, c80z;    /* R80 centre (gauge side, y < 0; z down) */
-  double c13y, c13z;    /* R13 centre */
-  double side_depth;    /* side line down to this depth */
+  double y300;       /* end of the R300 crown (> 0) */
+  double c80y, c80z; /* R80 centre (gauge side, y < 0; z down) */
+  double c13y, c13z; /* R13 centre */
+  double side_depth; /* side line down to this depth */
 } rail_def;
 
 /* Side line of EN 13674-1 heads: slope 1:20, unit direction downward (gauge side). */
@@ -391,7 +395,8 @@ wr_status wr_profile_generate(const char *name, const wr_profile_gen *g, wr_prof
     }
   } else {
     return wr_error_set(err, WR_EINVAL, NULL, 0,
-                        "unknown standard profile \"%s\" (S1002, UIC60, UIC60-MB, 60E1, 54E1)", name);
+                        "unknown standard profile \"%s\" (S1002, UIC60, UIC60-MB, 60E1, 54E1)",
+                        name);
   }
   if (s.oom) {
     free(s.y);

@@ -94,11 +94,12 @@ wr_status wr_profile_check_plausible(const wr_profile *p, wr_profile_kind kind, 
                           ytop * 1e3);
     }
     if (!(fabs(ytop) <= WR_PLAUSIBLE_RAIL_TOP_Y)) {
-      return wr_error_set(err, WR_EPROFILE, file, 0,
-                          "implausible rail: its highest point is at y = %.4g mm, more than %.0f mm "
-                          "from the origin (the rail's origin is at its highest point): a wheel "
-                          "profile, or shifted?",
-                          ytop * 1e3, WR_PLAUSIBLE_RAIL_TOP_Y * 1e3);
+      return wr_error_set(
+          err, WR_EPROFILE, file, 0,
+          "implausible rail: its highest point is at y = %.4g mm, more than %.0f mm "
+          "from the origin (the rail's origin is at its highest point): a wheel "
+          "profile, or shifted?",
+          ytop * 1e3, WR_PLAUSIBLE_RAIL_TOP_Y * 1e3);
     }
   }
   return WR_OK;

@@ -71,7 +71,9 @@ void wr_profile_free(wr_profile *p) {
   free(p);
 }
 
-size_t wr_profile_warning_count(const wr_profile *p) { return p ? p->nwarnings : 0; }
+size_t wr_profile_warning_count(const wr_profile *p) {
+  return p ? p->nwarnings : 0;
+}
 
 const char *wr_profile_warning(const wr_profile *p, size_t i) {
   return p && i < p->nwarnings ? p->warnings[i] : NULL;

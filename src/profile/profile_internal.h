@@ -12,7 +12,7 @@ struct wr_profile {
   double *s;       /* chord-length parameter at the knots, s[0] = 0 [m] */
   double *dy, *dz; /* spline derivatives d/ds at the knots (Hermite form) */
   char name[128];
-  char **warnings;  /* the reader's warnings (malloc'd strings), NULL when none */
+  char **warnings; /* the reader's warnings (malloc'd strings), NULL when none */
   size_t nwarnings;
 };
 
@@ -44,13 +44,13 @@ static inline void wr_profile_eval_seg1(const wr_profile *p, size_t i, double s,
 /* Evaluate on a known segment i (no search): position, first and second
  * derivatives with respect to s. */
 static inline void wr_profile_eval_seg(const wr_profile *p, size_t i, double s, double *y,
-                                       double *z, double *y1, double *z1, double *y2,
-                                       double *z2) {
+                                       double *z, double *y1, double *z1, double *y2, double *z2) {
   double h = p->s[i + 1] - p->s[i];
   double t = (s - p->s[i]) / h;
   double t2 = t * t, t3 = t2 * t;
   double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + t, h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
-  double d00 = 6 * t2 - 6 * t, d10 = 3 * t2 - 4 * t + 1, d01 = -6 * t2 + 6 * t, d11 = 3 * t2 - 2 * t;
+  double d00 = 6 * t2 - 6 * t, d10 = 3 * t2 - 4 * t + 1, d01 = -6 * t2 + 6 * t,
+         d11 = 3 * t2 - 2 * t;
   double e00 = 12 * t - 6, e10 = 6 * t - 4, e01 = -12 * t + 6, e11 = 6 * t - 2;
   double ya = p->y[i], yb = p->y[i + 1], za = p->z[i], zb = p->z[i + 1];
   double ma = h * p->dy[i], mb = h * p->dy[i + 1], na = h * p->dz[i], nb = h * p->dz[i + 1];

@@ -487,8 +487,8 @@ typedef enum sp_block { SP_NONE, SP_HEADER, SP_SPLINE, SP_POINTS } sp_block;
  * files have them; approx.smooth is SIMPACK's smoothing, not applied): read
  * without a word.  Any other key not handled is warned about. */
 static int simpack_known_key(const char *key) {
-  static const char *const known[] = {"version", "approx.smooth", "comment",  "file",
-                                      "file.mtime", "units.len",  "units.ang"};
+  static const char *const known[] = {"version",    "approx.smooth", "comment",  "file",
+                                      "file.mtime", "units.len",     "units.ang"};
   for (size_t i = 0; i < sizeof known / sizeof known[0]; ++i) {
     if (strcmp(key, known[i]) == 0) {
       return 1;
@@ -755,11 +755,10 @@ static wr_status read_miniprof(rd *r, pts *out, wr_error *err) {
                               SHOWN(v, e));
         }
         if (x != 0.0) {
-          return wr_error_set(
-              err, WR_EUNSUP, r->path, r->lineno,
-              "MiniProf %s=%s is not supported (only 0 or empty): it is not known "
-              "whether the points already include it",
-              key, SHOWN(v, e));
+          return wr_error_set(err, WR_EUNSUP, r->path, r->lineno,
+                              "MiniProf %s=%s is not supported (only 0 or empty): it is not known "
+                              "whether the points already include it",
+                              key, SHOWN(v, e));
         }
       }
       continue;

@@ -20,13 +20,13 @@
  * unbounded update stayed within the bound; with zero creepage all tractions
  * vanish.  Odd in the creepages: p(-c) = -p(c) exactly. */
 #include "wheelrail/fastsim.h"
-#include "wheelrail/normal.h"
 
 #include <math.h>
 #include <stdlib.h>
 
 #include "core/internal.h"
 #include "tangential/tangential_internal.h"
+#include "wheelrail/normal.h"
 
 #define NMAX 1000000 /* largest nx or ny: a sanity bound, not a memory one */
 

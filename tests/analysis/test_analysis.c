@@ -113,8 +113,7 @@ static void test_critical(void) {
                WR_ERANGE);
   CHECK("  vc NaN", isnan(vc));
   CHECK_STATUS("stable to vmax", wr_critical_speed(growth, e, 0.5, 1.5, 10, 1e-12, &vc), WR_ERANGE);
-  CHECK_STATUS("NaN growth", wr_critical_speed(nan_fn, NULL, 0.5, 5.0, 10, 1e-12, &vc),
-               WR_ENOCONV);
+  CHECK_STATUS("NaN growth", wr_critical_speed(nan_fn, NULL, 0.5, 5.0, 10, 1e-12, &vc), WR_ENOCONV);
   CHECK_STATUS("bad range", wr_critical_speed(growth, e, 5.0, 1.0, 10, 1e-12, &vc), WR_EDOM);
   CHECK_STATUS("no function", wr_critical_speed(NULL, e, 0.5, 5.0, 10, 1e-12, &vc), WR_EINVAL);
   wr_eigen_free(e);

@@ -52,7 +52,8 @@ static void test_ode_cancel(void) {
   CHECK_STATUS("advance: interrupted", wr_ode_advance(o, 1e3, NULL), WR_EINTR);
   wr_ode_get_stats(o, &st);
   CHECK("interrupted after 5 steps (6 looks)", st.nsteps == 5 && c.looks == 6);
-  CHECK("message says interrupted", strstr(wr_ode_last_error(o)->msg, "interrupted at t =") != NULL);
+  CHECK("message says interrupted",
+        strstr(wr_ode_last_error(o)->msg, "interrupted at t =") != NULL);
   CHECK_STATUS("advance after the interrupt: _init first", wr_ode_advance(o, 1e3, NULL), WR_EINVAL);
   wr_ode_set_cancel(o, NULL, NULL);
   wr_ode_init(o, 0.0, &x0);
@@ -122,10 +123,10 @@ static int same_sample(const wr_hunting_sample *a, const wr_hunting_sample *b) {
              memcmp(&a->f.mz, &b->f.mz, sizeof a->f.mz) == 0;
   for (int w = 0; w < 2; ++w) {
     const wr_hunting_wheel *p = &a->f.wheel[w], *q = &b->f.wheel[w];
-    const double u[11] = {p->fn, p->fx, p->fy, p->mz, p->xi, p->eta, p->phi, p->r,
-                          p->fy_flange, p->fn_flange, p->fy_total};
-    const double v[11] = {q->fn, q->fx, q->fy, q->mz, q->xi, q->eta, q->phi, q->r,
-                          q->fy_flange, q->fn_flange, q->fy_total};
+    const double u[11] = {p->fn,  p->fx, p->fy,        p->mz,        p->xi,      p->eta,
+                          p->phi, p->r,  p->fy_flange, p->fn_flange, p->fy_total};
+    const double v[11] = {q->fn,  q->fx, q->fy,        q->mz,        q->xi,      q->eta,
+                          q->phi, q->r,  q->fy_flange, q->fn_flange, q->fy_total};
     same = same && memcmp(u, v, sizeof u) == 0 && p->flange == q->flange;
   }
   return same;
@@ -154,16 +155,18 @@ static void test_stream(void) {
   k.n = 0;
   k.limit = 10;
   wr_hunting_sim_init(s, 80.0, x0);
-  CHECK_STATUS("a sink's error stops the stream", wr_hunting_sim_stream(s, 2.0, 5e-3, keep, &k, &nb),
-               WR_EIO);
+  CHECK_STATUS("a sink's error stops the stream",
+               wr_hunting_sim_stream(s, 2.0, 5e-3, keep, &k, &nb), WR_EIO);
   CHECK("  10 samples handed over", nb == 10);
-  CHECK_STATUS("stream without a sink", wr_hunting_sim_stream(s, 2.0, 5e-3, NULL, &k, &nb), WR_EINVAL);
+  CHECK_STATUS("stream without a sink", wr_hunting_sim_stream(s, 2.0, 5e-3, NULL, &k, &nb),
+               WR_EINVAL);
   wr_hunting_sim_init(s, 80.0, x0);
   CHECK_STATUS("run into no room", wr_hunting_sim_run(s, 2.0, 5e-3, a, 3, &na), WR_ERANGE);
   CHECK("  3 samples", na == 3);
-  CHECK_STATUS("rtol 1e-300 refused", wr_hunting_sim_set_tolerances(s, 1e-300, 1e-7, 1e-6), WR_EDOM);
-  CHECK_STATUS("rtol at the minimum", wr_hunting_sim_set_tolerances(s, WR_HUNTING_RTOL_MIN, 1e-7, 1e-6),
-               WR_OK);
+  CHECK_STATUS("rtol 1e-300 refused", wr_hunting_sim_set_tolerances(s, 1e-300, 1e-7, 1e-6),
+               WR_EDOM);
+  CHECK_STATUS("rtol at the minimum",
+               wr_hunting_sim_set_tolerances(s, WR_HUNTING_RTOL_MIN, 1e-7, 1e-6), WR_OK);
   wr_hunting_sim_free(s);
 }
 
@@ -178,7 +181,8 @@ static void test_model_ranges(void) {
   wr_hunting_model_builtin("B", &m);
   m.m = 1e-300;
   CHECK_STATUS("mass 1e-300 kg refused", wr_hunting_model_check(&m, &err), WR_EDOM);
-  CHECK("  message names mass and the range", strstr(err.msg, "mass = 1e-300") && strstr(err.msg, "kg"));
+  CHECK("  message names mass and the range",
+        strstr(err.msg, "mass = 1e-300") && strstr(err.msg, "kg"));
   wr_hunting_model_builtin("B", &m);
   m.k1y = 1e300;
   CHECK_STATUS("k1y 1e300 N/m refused", wr_hunting_model_check(&m, &err), WR_EDOM);
@@ -210,20 +214,23 @@ static void test_writers_quote(void) {
   CHECK_STATUS("logdec.csv with a comma, quote and newline in the name",
                wr_hunting_logdec_write(path, evil, "linear", V, d, 2, &err), WR_OK);
   CHECK("  one quoted field per row (RFC 4180)",
-        file_is(path, "model,contact,speed_kmh,logdec\n"
-                      "\"B, \"\"soft\"\"\nx,y\",linear,50,0.5\n"
-                      "\"B, \"\"soft\"\"\nx,y\",linear,60,nan\n"));
+        file_is(path,
+                "model,contact,speed_kmh,logdec\n"
+                "\"B, \"\"soft\"\"\nx,y\",linear,50,0.5\n"
+                "\"B, \"\"soft\"\"\nx,y\",linear,60,nan\n"));
   wr_hunting_critical_row row = {"", "logdec-linear", 65.0};
   snprintf(row.model, sizeof row.model, "%s", evil);
   snprintf(path, sizeof path, "%s/critical_q.csv", tmp);
   CHECK_STATUS("critical.csv", wr_hunting_critical_write(path, &row, 1, &err), WR_OK);
-  CHECK("  quoted", file_is(path, "model,method,critical_speed_kmh\n"
-                                  "\"B, \"\"soft\"\"\nx,y\",logdec-linear,234\n"));
+  CHECK("  quoted", file_is(path,
+                            "model,method,critical_speed_kmh\n"
+                            "\"B, \"\"soft\"\"\nx,y\",logdec-linear,234\n"));
   wr_hunting_cycle cy = {60.0 / 3.6, 7e-3, 1e-3, 2.0, 1e4, 5e3, 1, {0, 0, 0, 0}};
   snprintf(path, sizeof path, "%s/cycles_q.csv", tmp);
   CHECK_STATUS("cycles.csv", wr_hunting_cycles_write(path, evil, &cy, 1, &err), WR_OK);
-  CHECK("  quoted", file_is(path, "model,speed_kmh,y_amp_mm,psi_amp_mrad,freq_Hz,fy_max_kN,"
-                                  "fy_flange_max_kN,flange\n\"B, \"\"soft\"\"\nx,y\",60,7,1,2,10,5,1\n"));
+  CHECK("  quoted", file_is(path,
+                            "model,speed_kmh,y_amp_mm,psi_amp_mrad,freq_Hz,fy_max_kN,"
+                            "fy_flange_max_kN,flange\n\"B, \"\"soft\"\"\nx,y\",60,7,1,2,10,5,1\n"));
   wr_hunting_model m;
   wr_hunting_model_builtin("B", &m);
   wr_hunting_modes md;
@@ -239,14 +246,19 @@ static void test_writers_quote(void) {
   }
   CHECK("  quoted", strcmp(line, "\"B, \"\"soft\"\"\n") == 0);
   snprintf(path, sizeof path, "%s/ctl.csv", tmp);
-  CHECK_STATUS("a name with an ESC byte refused", wr_hunting_logdec_write(path, "B\x1b", "linear", V,
-                                                                          d, 2, &err), WR_EINVAL);
+  CHECK_STATUS("a name with an ESC byte refused",
+               wr_hunting_logdec_write(path, "B\x1b", "linear", V, d, 2, &err), WR_EINVAL);
   CHECK("  no file, message names the field", access(path, F_OK) != 0 && strstr(err.msg, "model"));
-  CHECK_STATUS("  in critical.csv too", wr_hunting_critical_write(path, &(wr_hunting_critical_row){"B\x01", "x", 1.0}, 1, &err), WR_EINVAL);
-  CHECK_STATUS("  in cycles.csv too", wr_hunting_cycles_write(path, "B\x7f", &cy, 1, &err), WR_EINVAL);
-  CHECK_STATUS("  in damping.csv too", wr_hunting_damping_write(path, "B\x02", &md, 1, &err), WR_EINVAL);
-  CHECK_STATUS("contact name refused too", wr_hunting_logdec_write(path, "B", "l\x03", V, d, 2, &err),
+  CHECK_STATUS(
+      "  in critical.csv too",
+      wr_hunting_critical_write(path, &(wr_hunting_critical_row){"B\x01", "x", 1.0}, 1, &err),
+      WR_EINVAL);
+  CHECK_STATUS("  in cycles.csv too", wr_hunting_cycles_write(path, "B\x7f", &cy, 1, &err),
                WR_EINVAL);
+  CHECK_STATUS("  in damping.csv too", wr_hunting_damping_write(path, "B\x02", &md, 1, &err),
+               WR_EINVAL);
+  CHECK_STATUS("contact name refused too",
+               wr_hunting_logdec_write(path, "B", "l\x03", V, d, 2, &err), WR_EINVAL);
   CHECK_STATUS("logdec without arrays", wr_hunting_logdec_write(path, "B", "l", NULL, d, 2, &err),
                WR_EINVAL);
   CHECK("still no file", access(path, F_OK) != 0);

@@ -54,8 +54,8 @@ static void test_coefficients(void) {
   m.gravity = 1;
   m.spin = 1;
   wr_hunting_model_coef(&m, &c);
-  CHECK_REL("kg = W lambda / l0 ([Iwnicki2003] eq. (8)) [N/m]", c.kg,
-            98915.0 * 0.025 / 0.7175, 1e-14);
+  CHECK_REL("kg = W lambda / l0 ([Iwnicki2003] eq. (8)) [N/m]", c.kg, 98915.0 * 0.025 / 0.7175,
+            1e-14);
   CHECK_REL("f23 = G (ab)^1.5 c23 [N m]", c.f23, G * pow(ab, 1.5) * 1.861, 1e-13);
   CHECK_REL("f33 = G (ab)^2 c33 [N m^2]", c.f33, G * ab * ab * 0.996, 1e-13);
 }

@@ -279,17 +279,18 @@ static void test_profile_reuse(void) {
 /* Generated S1002 / UIC60-MB, model C, and the profile provider on them
  * (multi-Hertz + FASTSIM, its defaults). */
 static wr_hunting_profile_contact *profile_provider(wr_hunting_model *m, wr_profile **wp,
-                                                   wr_profile **rp) {
+                                                    wr_profile **rp) {
   wr_error err;
   *wp = *rp = NULL;
   CHECK_STATUS("S1002", wr_profile_generate("S1002", NULL, wp, &err), WR_OK);
   CHECK_STATUS("UIC60-MB", wr_profile_generate("UIC60-MB", NULL, rp, &err), WR_OK);
   wr_hunting_model_builtin("C", m);
   wr_hunting_profile_contact *pc = NULL;
-  CHECK_STATUS("provider",
-               wr_hunting_profile_contact_alloc(*wp, *rp, NULL, NULL, WR_NORMAL_MULTI_HERTZ,
-                                                WR_CREEP_FASTSIM, m->W, m->E, m->nu, m->mu, &pc, &err),
-               WR_OK);
+  CHECK_STATUS(
+      "provider",
+      wr_hunting_profile_contact_alloc(*wp, *rp, NULL, NULL, WR_NORMAL_MULTI_HERTZ,
+                                       WR_CREEP_FASTSIM, m->W, m->E, m->nu, m->mu, &pc, &err),
+      WR_OK);
   return pc;
 }
 
@@ -332,9 +333,10 @@ static void test_profile_spin(void) {
   ro.creep.fastsim = &fo;
   wr_rolling_result res;
   CHECK_STATUS("free rolling", wr_rolling_solve(L, &mat, &ro, &res), WR_OK);
-  printf("profile provider: r_roll %.6f m (free rolling of the centred wheelset; model r0 %.4f, "
-         "tape circle 0.46)\n",
-         rr, m.r0);
+  printf(
+      "profile provider: r_roll %.6f m (free rolling of the centred wheelset; model r0 %.4f, "
+      "tape circle 0.46)\n",
+      rr, m.r0);
   CHECK_NEAR("r_roll = V / Omega of the centred wheelset's free rolling", rr, 1.0 / res.omega,
              1e-12);
   CHECK("r_roll within 0.1 mm of the tape circle (S1002 / UIC60-MB, centred)",
@@ -345,8 +347,8 @@ static void test_profile_spin(void) {
   CHECK("centred call", wr_hunting_contact_profile(&m, &k, &f1, pc) == 0);
   k.omega = 30.0 / 0.5;
   CHECK("centred call, other omega", wr_hunting_contact_profile(&m, &k, &f2, pc) == 0);
-  CHECK("kin->omega is not used", f1.fy == f2.fy && f1.mz == f2.mz &&
-                                      f1.wheel[0].fx == f2.wheel[0].fx);
+  CHECK("kin->omega is not used",
+        f1.fy == f2.fy && f1.mz == f2.mz && f1.wheel[0].fx == f2.wheel[0].fx);
   printf("centred: tread creepage xi %.2e / %.2e, fx %.0f / %.0f N (left / right)\n",
          f1.wheel[0].xi, f1.wheel[1].xi, f1.wheel[0].fx, f1.wheel[1].fx);
   CHECK("centred: tread creepage of the two-point contact only (|xi| < 5e-4)",
@@ -407,8 +409,8 @@ static void test_profile_derail(void) {
         ys > 6e-3 && ys < 7e-3 && yd > 10e-3 && yd < 20e-3);
   wr_hunting_kin k = {0.0, 30.0, 30.0 / m.r0, yd - 1e-4, 0.0, 0.0, 0.0, 0};
   wr_hunting_forces f;
-  CHECK("climbing, before the limit: forces", wr_hunting_contact_profile(&m, &k, &f, pc) == 0 &&
-                                                   isfinite(f.fy) && f.fy < 0.0);
+  CHECK("climbing, before the limit: forces",
+        wr_hunting_contact_profile(&m, &k, &f, pc) == 0 && isfinite(f.fy) && f.fy < 0.0);
   k.y = yd + 1e-4;
   CHECK("beyond the limit: WR_HUNTING_DERAIL",
         wr_hunting_contact_profile(&m, &k, &f, pc) == WR_HUNTING_DERAIL);
@@ -444,8 +446,8 @@ static void test_profile_derail(void) {
     }
   }
   wr_profile *tread = NULL;
-  CHECK_STATUS("tread-only wheel", wr_profile_from_points(WR_PROFILE_WHEEL, ty, tz, nt, NULL, NULL,
-                                                          NULL, &tread, &err),
+  CHECK_STATUS("tread-only wheel",
+               wr_profile_from_points(WR_PROFILE_WHEEL, ty, tz, nt, NULL, NULL, NULL, &tread, &err),
                WR_OK);
   wr_hunting_profile_contact *pt = NULL;
   CHECK_STATUS("provider on the tread-only wheel",
@@ -481,22 +483,25 @@ static void test_profile_cycle(void) {
     fq[i] = wr_hunting_contact_profile(&m, &k, &f, pc) == 0 ? f.wheel[WR_RIGHT].fy_total : NAN;
   }
   double k_tread = (fq[0] - fq[1]) / (yq[1] - yq[0]), k_flange = (fq[2] - fq[3]) / (yq[3] - yq[2]);
-  printf("quasi-static lateral stiffness of the right wheel: %.1f kN/mm on the tread (4.0-4.4 mm), "
-         "%.1f kN/mm as the flange gap closes (5.9-6.2 mm; flange climb from %.2f mm)\n",
-         k_tread * 1e-6, k_flange * 1e-6, ys * 1e3);
-  CHECK("the flange gap closes: lateral stiffness > 5 x the tread's", k_flange > 5.0 * k_tread &&
-                                                                          k_tread > 0.0);
+  printf(
+      "quasi-static lateral stiffness of the right wheel: %.1f kN/mm on the tread (4.0-4.4 mm), "
+      "%.1f kN/mm as the flange gap closes (5.9-6.2 mm; flange climb from %.2f mm)\n",
+      k_tread * 1e-6, k_flange * 1e-6, ys * 1e3);
+  CHECK("the flange gap closes: lateral stiffness > 5 x the tread's",
+        k_flange > 5.0 * k_tread && k_tread > 0.0);
   {
     wr_hunting_kin k = {0.0, 30.0, 30.0 / m.r0, ys, 0.0, 0.0, 0.0, 1};
     wr_hunting_forces f;
     CHECK("at the steepest point", wr_hunting_contact_profile(&m, &k, &f, pc) == 0);
     double nadal = 0.5 * m.W * tan(1.18); /* the flange's steepest contact angle (rigid scan) */
-    printf("at y_steep %.2f mm: lateral force of the right wheel %.1f kN, (W/2) tan(1.18) = %.1f kN\n",
-           ys * 1e3, f.wheel[WR_RIGHT].fy_total * 1e-3, nadal * 1e-3);
-    CHECK_REL("at the steepest point the flange's lateral force is about (W/2) tan(delta) of the "
-              "rigid steepest angle (15 %: under load the contact sits at 1.22 rad, tan 11 % "
-              "higher; the creep forces make the rest)",
-              -f.wheel[WR_RIGHT].fy_total, nadal, 0.15);
+    printf(
+        "at y_steep %.2f mm: lateral force of the right wheel %.1f kN, (W/2) tan(1.18) = %.1f kN\n",
+        ys * 1e3, f.wheel[WR_RIGHT].fy_total * 1e-3, nadal * 1e-3);
+    CHECK_REL(
+        "at the steepest point the flange's lateral force is about (W/2) tan(delta) of the "
+        "rigid steepest angle (15 %: under load the contact sits at 1.22 rad, tan 11 % "
+        "higher; the creep forces make the rest)",
+        -f.wheel[WR_RIGHT].fy_total, nadal, 0.15);
   }
 
   wr_hunting_sim *s = NULL;
@@ -508,8 +513,10 @@ static void test_profile_cycle(void) {
   double V[2] = {15.0, 30.0}, delta[2], vc = NAN;
   CHECK_STATUS("critical speed bracketed between 15 and 30 m/s",
                wr_hunting_logdec_critical(s, V, 2, &o, delta, &vc), WR_OK);
-  printf("S1002 / UIC60-MB, model C: logdec %.4f at 15 m/s, %.4f at 30 m/s; critical speed %.3f "
-         "m/s (%.1f km/h)\n", delta[0], delta[1], vc, vc * 3.6);
+  printf(
+      "S1002 / UIC60-MB, model C: logdec %.4f at 15 m/s, %.4f at 30 m/s; critical speed %.3f "
+      "m/s (%.1f km/h)\n",
+      delta[0], delta[1], vc, vc * 3.6);
   CHECK("decays at 15 m/s, grows at 30 m/s", delta[0] > 0.0 && delta[1] < 0.0);
   CHECK_REL("critical speed: the reference run's 22.98 m/s within 1 %", vc, 22.98, 0.01);
   double x3[4] = {3e-3, 0.0, 0.0, 0.0}, x6[4] = {6e-3, 0.0, 0.0, 0.0};
@@ -518,12 +525,13 @@ static void test_profile_cycle(void) {
                WR_OK);
   CHECK_STATUS("flange cycle at 60 m/s", wr_hunting_limit_cycle(s, 60.0, x6, 3.0, 2.0, 1e-3, &c60),
                WR_OK);
-  printf("limit cycles: 30 m/s |y| %.3f mm, %.3f Hz, max wheel lateral force %.1f kN, flange %d; "
-         "60 m/s |y| %.3f mm, %.3f Hz, %.1f kN, flange %d\n",
-         c30.y_amp * 1e3, c30.freq, c30.fy_max * 1e-3, c30.flange, c60.y_amp * 1e3, c60.freq,
-         c60.fy_max * 1e-3, c60.flange);
-  CHECK("30 m/s: a tread cycle short of the flange", c30.y_amp > 2e-3 && c30.y_amp < ys - 1e-3 &&
-                                                          !c30.flange);
+  printf(
+      "limit cycles: 30 m/s |y| %.3f mm, %.3f Hz, max wheel lateral force %.1f kN, flange %d; "
+      "60 m/s |y| %.3f mm, %.3f Hz, %.1f kN, flange %d\n",
+      c30.y_amp * 1e3, c30.freq, c30.fy_max * 1e-3, c30.flange, c60.y_amp * 1e3, c60.freq,
+      c60.fy_max * 1e-3, c60.flange);
+  CHECK("30 m/s: a tread cycle short of the flange",
+        c30.y_amp > 2e-3 && c30.y_amp < ys - 1e-3 && !c30.flange);
   CHECK("60 m/s: bounded by the flange -- past its steepest point, short of derailment",
         c60.y_amp > ys && c60.y_amp < yd && c60.flange);
   CHECK("60 m/s: the lateral wheel force of flange contact, > 5 x the tread cycle's",

@@ -35,11 +35,12 @@
 
 #define WR_PI 3.14159265358979323846
 
-static const char *const required[] = {
-    "case",       "model",      "step",      "y_mm",      "yaw_mrad",     "side",
-    "contact",    "roll_mrad",  "dz_mm",     "x_mm",      "y_wheel_mm",   "z_wheel_mm",
-    "y_rail_mm",  "z_rail_mm",  "angle_mrad", "rolling_radius_mm", "delta_r_mm", "fn_N",
-    "area_mm2",   "a_mm",       "b_mm",      "a_over_b",  "p0_MPa",       "elliptic"};
+static const char *const required[] = {"case",       "model",     "step",       "y_mm",
+                                       "yaw_mrad",   "side",      "contact",    "roll_mrad",
+                                       "dz_mm",      "x_mm",      "y_wheel_mm", "z_wheel_mm",
+                                       "y_rail_mm",  "z_rail_mm", "angle_mrad", "rolling_radius_mm",
+                                       "delta_r_mm", "fn_N",      "area_mm2",   "a_mm",
+                                       "b_mm",       "a_over_b",  "p0_MPa",     "elliptic"};
 #define NREQ ((int)(sizeof required / sizeof required[0]))
 static const char *const models[4] = {"hertz", "multi-hertz", "semi-hertz", "kik-piotrowski"};
 static const char *const cases[2] = {"A1.1", "A1.2"};
@@ -153,8 +154,10 @@ static void check_csv(const char *dir, int c, int m, double W) {
       once &= strcmp(h[i], h[j]) != 0;
     }
   }
-  snprintf(what, sizeof what, "%s: header begins with the %d required columns in order, each once "
-           "(%d more after them)", name, NREQ, nh - NREQ);
+  snprintf(what, sizeof what,
+           "%s: header begins with the %d required columns in order, each once "
+           "(%d more after them)",
+           name, NREQ, nh - NREQ);
   CHECK(what, prefix && once);
   int istep = col(h, nh, "step"), iy = col(h, nh, "y_mm"), iyaw = col(h, nh, "yaw_mrad");
   int iside = col(h, nh, "side"), icon = col(h, nh, "contact"), izw = col(h, nh, "z_wheel_mm");
@@ -229,18 +232,26 @@ static void check_csv(const char *dir, int c, int m, double W) {
   CHECK(what, status_ok);
   snprintf(what, sizeof what, "%s: a_over_b empty exactly where elliptic = 0", name);
   CHECK(what, ab_empty_ok);
-  snprintf(what, sizeof what, "%s: per step, sum fn cos(angle) = axle load (equilibrium 1e-6 W; "
-           "printed to 9 digits): max rel. error", name);
+  snprintf(what, sizeof what,
+           "%s: per step, sum fn cos(angle) = axle load (equilibrium 1e-6 W; "
+           "printed to 9 digits): max rel. error",
+           name);
   CHECK_NEAR(what, w_vert, 0.0, 2e-6);
-  snprintf(what, sizeof what, "%s: rolling radius = 460 mm + z_wheel [mm] (radius printed to 9 digits: "
-           "6 decimals, 5e-7)", name);
+  snprintf(what, sizeof what,
+           "%s: rolling radius = 460 mm + z_wheel [mm] (radius printed to 9 digits: "
+           "6 decimals, 5e-7)",
+           name);
   CHECK_NEAR(what, w_rr, 0.0, 1e-6);
-  snprintf(what, sizeof what, "%s: delta_r = r_left - r_right of the primary points [mm] (two "
-           "radii rounded to 5e-7 each)", name);
+  snprintf(what, sizeof what,
+           "%s: delta_r = r_left - r_right of the primary points [mm] (two "
+           "radii rounded to 5e-7 each)",
+           name);
   CHECK_NEAR(what, w_dr, 0.0, 1.5e-6);
   if (m <= 1) {
-    snprintf(what, sizeof what, "%s: Hertz ellipses: a_over_b = a/b, area = pi a b, "
-             "p0 = 3 fn / (2 pi a b) (9 printed digits): max rel. error", name);
+    snprintf(what, sizeof what,
+             "%s: Hertz ellipses: a_over_b = a/b, area = pi a b, "
+             "p0 = 3 fn / (2 pi a b) (9 printed digits): max rel. error",
+             name);
     CHECK_NEAR(what, fmax(w_ab, fmax(w_area, w_p0)), 0.0, 1e-7);
   }
   free_text(&t);
@@ -248,10 +259,13 @@ static void check_csv(const char *dir, int c, int m, double W) {
   /* the strips of _patches.csv integrate to the patch force: pi/2 pm l du */
   snprintf(name, sizeof name, "%s_%s_patches.csv", cases[c], models[m]);
   t = read_text(dir, name);
-  snprintf(what, sizeof what, "%s: header case,model,step,side,contact,u_mm,du_mm,xl_mm,xr_mm,"
-           "pmax_MPa", name);
-  CHECK(what, t.n > 1 &&
-                  strcmp(t.line[0], "case,model,step,side,contact,u_mm,du_mm,xl_mm,xr_mm,pmax_MPa") == 0);
+  snprintf(what, sizeof what,
+           "%s: header case,model,step,side,contact,u_mm,du_mm,xl_mm,xr_mm,"
+           "pmax_MPa",
+           name);
+  CHECK(what,
+        t.n > 1 &&
+            strcmp(t.line[0], "case,model,step,side,contact,u_mm,du_mm,xl_mm,xr_mm,pmax_MPa") == 0);
   double sumf[WR_MB_NPOS] = {0};
   for (int r = 1; r < t.n; ++r) {
     char copy[1024], *f[16];
@@ -271,8 +285,10 @@ static void check_csv(const char *dir, int c, int m, double W) {
   }
   /* strip models: the patch is its strips (exact up to the 6 printed
    * digits); Hertz: 48 strips across the ellipse, midpoint rule ~2e-4 */
-  snprintf(what, sizeof what, "%s: strips integrate to the step's total fn of the CSV: max rel. "
-           "error", name);
+  snprintf(what, sizeof what,
+           "%s: strips integrate to the step's total fn of the CSV: max rel. "
+           "error",
+           name);
   CHECK_NEAR(what, w_int, 0.0, m <= 1 ? 1e-3 : 1e-5);
 }
 
@@ -294,8 +310,8 @@ static void check_report(const char *dir, int runs) {
         }
         if (strncmp(t.line[i], trow, strlen(trow)) == 0) {
           double s, us;
-          timing += sscanf(t.line[i] + strlen(trow), "%lf | %lf |", &s, &us) == 2 && s > 0.0 &&
-                    us > 0.0;
+          timing +=
+              sscanf(t.line[i] + strlen(trow), "%lf | %lf |", &s, &us) == 2 && s > 0.0 && us > 0.0;
         }
       }
       for (int i = found + 1; found >= 0 && i < t.n && strncmp(t.line[i], "## ", 3) != 0; ++i) {
@@ -364,21 +380,24 @@ int main(void) {
   /* ---- the full run ---- */
   wr_mb_options o;
   wr_mb_options_default(&o);
-  CHECK("defaults: A1.1, A1.2, A2.1, A2.2, all five normal and seven tangential models, 20 kN, E = 2.1e11, nu = 0.28, "
-        "V = 2 m/s, mu = 0.3, 1000 runs",
-        o.cases == 15u && o.normal == 31u && o.tangential == 127u && o.load == 20e3 &&
-            o.E == 2.1e11 && o.nu == 0.28 && o.speed == 2.0 && o.mu == 0.3 &&
-            o.timing_runs == 1000 && o.exact_timing_runs == 20 && o.exact_element == 0.2e-3 &&
-            o.exact_rolling_step == 0.0 && o.machine == NULL);
+  CHECK(
+      "defaults: A1.1, A1.2, A2.1, A2.2, all five normal and seven tangential models, 20 kN, E = "
+      "2.1e11, nu = 0.28, "
+      "V = 2 m/s, mu = 0.3, 1000 runs",
+      o.cases == 15u && o.normal == 31u && o.tangential == 127u && o.load == 20e3 &&
+          o.E == 2.1e11 && o.nu == 0.28 && o.speed == 2.0 && o.mu == 0.3 && o.timing_runs == 1000 &&
+          o.exact_timing_runs == 20 && o.exact_element == 0.2e-3 && o.exact_rolling_step == 0.0 &&
+          o.machine == NULL);
   /* the caller describes the machine (the CLI reads it: cli/machine.c) */
-  o.machine = "* CPU: test CPU, 2 logical cores online\n* RAM: 1.0 GiB\n* program: wheelrail test\n";
-  o.cases = 3u;  /* case A-1 here; case A-2 has its own checks */
+  o.machine =
+      "* CPU: test CPU, 2 logical cores online\n* RAM: 1.0 GiB\n* program: wheelrail test\n";
+  o.cases = 3u;   /* case A-1 here; case A-2 has its own checks */
   o.normal = 15u; /* the exact model has its own checks */
   o.timing_runs = 2;
   snprintf(dir, sizeof dir, "%s/mb", tmp);
   prog pg = {0, 0, 0, 0, 1};
-  if (CHECK_STATUS("wr_mb_run, defaults, 2 timing runs", wr_mb_run(w, r, &o, dir, on_progress, &pg, &err),
-                   WR_OK)) {
+  if (CHECK_STATUS("wr_mb_run, defaults, 2 timing runs",
+                   wr_mb_run(w, r, &o, dir, on_progress, &pg, &err), WR_OK)) {
     size_t total = 2 * 4 * WR_MB_NPOS * (1 + 2);
     CHECK("progress: monotone, same total, ends at done = total = 2 x 4 x 21 x 3",
           pg.monotone && pg.last == total && pg.total == total);
@@ -410,8 +429,8 @@ int main(void) {
     s.normal = 1u << WR_NORMAL_SEMI_HERTZ;
     s.timing_runs = 0;
     snprintf(dir, sizeof dir, "%s/sel", tmp);
-    CHECK_STATUS("wr_mb_run, A1.2 semi-hertz only, no timing", wr_mb_run(w, r, &s, dir, NULL, NULL, &err),
-                 WR_OK);
+    CHECK_STATUS("wr_mb_run, A1.2 semi-hertz only, no timing",
+                 wr_mb_run(w, r, &s, dir, NULL, NULL, &err), WR_OK);
     CHECK("  writes A1.2_semi-hertz.csv, not A1.1_* nor other models",
           exists(dir, "A1.2_semi-hertz.csv") && !exists(dir, "A1.1_semi-hertz.csv") &&
               !exists(dir, "A1.2_hertz.csv"));
@@ -427,8 +446,9 @@ int main(void) {
       undescribed += strncmp(t.line[i], "* machine: not described", 24) == 0;
       cpu += strncmp(t.line[i], "* CPU: ", 7) == 0;
     }
-    CHECK("  report.md: no machine given -> \"not described\", no CPU line (the library reads none)",
-          undescribed == 1 && cpu == 0);
+    CHECK(
+        "  report.md: no machine given -> \"not described\", no CPU line (the library reads none)",
+        undescribed == 1 && cpu == 0);
     free_text(&t);
   }
 
@@ -445,8 +465,8 @@ int main(void) {
                  wr_mb_run(w, r, &s, dir, NULL, NULL, &err), WR_OK);
     static const char *const a2c[2] = {"A2.1", "A2.2"}, *const nm[2] = {"multi-hertz", "exact"},
                              *const tm[2] = {"fastsim", "exact"};
-    const char *a2cols[] = {"omega_rad_s", "xi", "eta", "phi_1pm", "fx_N", "fy_N", "mz_Nm",
-                            "fx_track_N", "fy_track_N", "fz_track_N"};
+    const char *a2cols[] = {"omega_rad_s", "xi",    "eta",        "phi_1pm",    "fx_N",
+                            "fy_N",        "mz_Nm", "fx_track_N", "fy_track_N", "fz_track_N"};
     for (int c = 0; c < 2; ++c) {
       for (int m = 0; m < 2; ++m) {
         /* per row: forces of the two creep models on the same patches */
@@ -502,8 +522,8 @@ int main(void) {
           snprintf(what, sizeof what, "%s: %d loaded rows, |(fx, fy)| <= mu fn (%s)", name, rows,
                    t == 0 ? "0.5 %" : "1e-6");
           CHECK(what, rows >= 2 * WR_MB_NPOS && wsat <= (t == 0 ? 5e-3 : 1e-6));
-          snprintf(what, sizeof what, "%s: the track-system force has the patch force's magnitude [N]",
-                   name);
+          snprintf(what, sizeof what,
+                   "%s: the track-system force has the patch force's magnitude [N]", name);
           CHECK_NEAR(what, wrot, 0.0, 1e-3);
           free_text(&tx);
         }
@@ -520,8 +540,8 @@ int main(void) {
           }
         }
         char what[200];
-        snprintf(what, sizeof what, "%s %s: exact vs FASTSIM creep force on the primary patches [N]",
-                 a2c[c], nm[m]);
+        snprintf(what, sizeof what,
+                 "%s %s: exact vs FASTSIM creep force on the primary patches [N]", a2c[c], nm[m]);
         CHECK_NEAR(what, d, 0.0, 0.15 * s.mu * 0.5 * s.load * 1.7);
       }
     }
@@ -535,15 +555,15 @@ int main(void) {
     snprintf(dir, sizeof dir, "%s/intr", tmp);
     /* hertz, A1.1 takes ticks 1 .. 63; stop inside multi-hertz's first pass */
     prog p = {0, 0, 80, 0, 1};
-    CHECK_STATUS("interrupted at progress 80 -> WR_EINTR", wr_mb_run(w, r, &s, dir, on_progress, &p, &err),
-                 WR_EINTR);
+    CHECK_STATUS("interrupted at progress 80 -> WR_EINTR",
+                 wr_mb_run(w, r, &s, dir, on_progress, &p, &err), WR_EINTR);
     CHECK("  the error report says WR_EINTR", err.status == WR_EINTR);
     CHECK("  no report.md", !exists(dir, "report.md"));
     CHECK("  no temporary (*.tmp.*) left", wr_test_count_tmp(dir) == 0);
     CHECK("  the unfinished A1.1_multi-hertz.csv and its patches absent",
           !exists(dir, "A1.1_multi-hertz.csv") && !exists(dir, "A1.1_multi-hertz_patches.csv"));
-    CHECK("  nothing of the later models/cases", !exists(dir, "A1.1_semi-hertz.csv") &&
-                                                     !exists(dir, "A1.2_hertz.csv"));
+    CHECK("  nothing of the later models/cases",
+          !exists(dir, "A1.1_semi-hertz.csv") && !exists(dir, "A1.2_hertz.csv"));
     snprintf(dir, sizeof dir, "%s/intr2", tmp);
     p = (prog){0, 0, 30, 0, 1}; /* inside hertz's timing runs */
     CHECK_STATUS("interrupted during the timing runs -> WR_EINTR",
@@ -565,8 +585,8 @@ int main(void) {
     fclose(fp);
     snprintf(bad, sizeof bad, "%s/sub", file);
     wr_error_clear(&err);
-    CHECK_STATUS("output dir whose parent is a file -> WR_EIO", wr_mb_run(w, r, &s, bad, NULL, NULL, &err),
-                 WR_EIO);
+    CHECK_STATUS("output dir whose parent is a file -> WR_EIO",
+                 wr_mb_run(w, r, &s, bad, NULL, NULL, &err), WR_EIO);
     wr_error_format(&err, msg, sizeof msg);
     printf("     message: %s\n", msg);
     CHECK("  the message names the path", strstr(msg, "plainfile") != NULL);
@@ -594,8 +614,8 @@ int main(void) {
       mkdir(dir, 0777);
       chmod(dir, 0555);
       wr_error_clear(&err);
-      CHECK_STATUS("read-only output directory -> WR_EIO", wr_mb_run(w, r, &s, dir, NULL, NULL, &err),
-                   WR_EIO);
+      CHECK_STATUS("read-only output directory -> WR_EIO",
+                   wr_mb_run(w, r, &s, dir, NULL, NULL, &err), WR_EIO);
       wr_error_format(&err, msg, sizeof msg);
       printf("     message: %s\n", msg);
       CHECK("  the message names the directory", strstr(msg, "readonly") != NULL);

@@ -59,13 +59,13 @@
 #include "testutil.h"
 
 enum {
-  MIN_CASES = 200,           /* the catalogue's aim: at least the ~200 cases of the probe */
-  DEFAULT_TIMEOUT_S = 20,    /* a case that runs longer is a hang */
-  DEFAULT_JOBS = 2,          /* the machine has two cores */
-  MAX_DECODED = 64 << 20,    /* bound on any decoded text (file contents, {rep:}) */
-  REPORT_CHARS = 400,        /* characters of a message quoted in a report */
-  FILE_SIZE_LIMIT_MB = 512,  /* RLIMIT_FSIZE of a command: a runaway writer is stopped */
-  POLL_US = 5000             /* how often the worker looks at its command */
+  MIN_CASES = 200,          /* the catalogue's aim: at least the ~200 cases of the probe */
+  DEFAULT_TIMEOUT_S = 20,   /* a case that runs longer is a hang */
+  DEFAULT_JOBS = 2,         /* the machine has two cores */
+  MAX_DECODED = 64 << 20,   /* bound on any decoded text (file contents, {rep:}) */
+  REPORT_CHARS = 400,       /* characters of a message quoted in a report */
+  FILE_SIZE_LIMIT_MB = 512, /* RLIMIT_FSIZE of a command: a runaway writer is stopped */
+  POLL_US = 5000            /* how often the worker looks at its command */
 };
 static const double DEFAULT_SIGNAL_WITHIN_S = 1.0; /* Ctrl-C honoured within a second */
 static const double SANITIZER_SLOWDOWN = 10.0;     /* a -O0 sanitizer build's delays scale */
@@ -107,7 +107,9 @@ static void buf_add(buf *b, const void *s, size_t n) {
   b->p[b->n] = '\0';
 }
 
-static void buf_adds(buf *b, const char *s) { buf_add(b, s, strlen(s)); }
+static void buf_adds(buf *b, const char *s) {
+  buf_add(b, s, strlen(s));
+}
 
 static void buf_vprintf(buf *b, const char *fmt, va_list ap) {
   char tmp[4096];
@@ -174,13 +176,13 @@ static size_t ncases;
 static int catalogue_errors;
 
 /* keys of a case; setup keys are applied in order before the run */
-static const char *const setup_keys[] = {"file",    "append", "fill",  "exec",  "mkdir", "fifo",
-                                         "symlink", "chmod",  "edit",  "setup", "copy",  "chardev",
-                                         NULL};
-static const char *const other_keys[] = {"run",  "exit",   "msg",    "nomsg", "out",   "creates",
-                                         "may",  "changes", "grep",  "nogrep", "lines", "signal",
-                                         "timeout", "limit-mem", "needs", "pending", "why", "env",
-                                         "feed", NULL};
+static const char *const setup_keys[] = {"file", "append",  "fill",  "exec", "mkdir",
+                                         "fifo", "symlink", "chmod", "edit", "setup",
+                                         "copy", "chardev", NULL};
+static const char *const other_keys[] = {"run",     "exit",   "msg",     "nomsg",     "out",
+                                         "creates", "may",    "changes", "grep",      "nogrep",
+                                         "lines",   "signal", "timeout", "limit-mem", "needs",
+                                         "pending", "why",    "env",     "feed",      NULL};
 
 static int key_in(const char *k, const char *const *list) {
   for (size_t i = 0; list[i]; ++i) {
@@ -333,8 +335,8 @@ static void load_catalogue(const char *dir) {
 static const char *case_dir; /* the worker's case directory (absolute) */
 
 /* Decode s[0..n) into out: \n \t \r \0 \\ \s (blank) \' \" \{ \} \xHH escapes,
- * {dir} (the case directory), {src} (tests/catalogue in the source tree) and {rep:N:TEXT} (TEXT, itself decoded, N times).
- * 0 on success; -1 with a message in err. */
+ * {dir} (the case directory), {src} (tests/catalogue in the source tree) and {rep:N:TEXT} (TEXT,
+ * itself decoded, N times). 0 on success; -1 with a message in err. */
 static int decode_n(const char *s, size_t n, buf *out, char *err, size_t errn) {
   for (size_t i = 0; i < n; ++i) {
     char c = s[i];
@@ -345,37 +347,53 @@ static int decode_n(const char *s, size_t n, buf *out, char *err, size_t errn) {
       }
       char e = s[++i], v;
       switch (e) {
-      case 'n': v = '\n'; break;
-      case 't': v = '\t'; break;
-      case 'r': v = '\r'; break;
-      case '0': v = '\0'; break;
-      case 's': v = ' '; break;
-      case '\\': case '\'': case '"': case '{': case '}': v = e; break;
-      case 'x': {
-        unsigned x = 0;
-        int k;
-        for (k = 0; k < 2 && i + 1 < n; ++k) {
-          char h = s[i + 1];
-          unsigned d = h >= '0' && h <= '9' ? (unsigned)(h - '0')
-                       : h >= 'a' && h <= 'f' ? (unsigned)(h - 'a' + 10)
-                       : h >= 'A' && h <= 'F' ? (unsigned)(h - 'A' + 10)
-                                              : 16u;
-          if (d == 16u) {
-            break;
+        case 'n':
+          v = '\n';
+          break;
+        case 't':
+          v = '\t';
+          break;
+        case 'r':
+          v = '\r';
+          break;
+        case '0':
+          v = '\0';
+          break;
+        case 's':
+          v = ' ';
+          break;
+        case '\\':
+        case '\'':
+        case '"':
+        case '{':
+        case '}':
+          v = e;
+          break;
+        case 'x': {
+          unsigned x = 0;
+          int k;
+          for (k = 0; k < 2 && i + 1 < n; ++k) {
+            char h = s[i + 1];
+            unsigned d = h >= '0' && h <= '9'   ? (unsigned)(h - '0')
+                         : h >= 'a' && h <= 'f' ? (unsigned)(h - 'a' + 10)
+                         : h >= 'A' && h <= 'F' ? (unsigned)(h - 'A' + 10)
+                                                : 16u;
+            if (d == 16u) {
+              break;
+            }
+            x = x * 16u + d;
+            ++i;
           }
-          x = x * 16u + d;
-          ++i;
+          if (k != 2) {
+            snprintf(err, errn, "\\x needs two hex digits");
+            return -1;
+          }
+          v = (char)x;
+          break;
         }
-        if (k != 2) {
-          snprintf(err, errn, "\\x needs two hex digits");
+        default:
+          snprintf(err, errn, "unknown escape \\%c", e);
           return -1;
-        }
-        v = (char)x;
-        break;
-      }
-      default:
-        snprintf(err, errn, "unknown escape \\%c", e);
-        return -1;
       }
       buf_add(out, &v, 1);
     } else if (c == '{' && n - i >= 5 && strncmp(s + i, "{dir}", 5) == 0) {
@@ -596,9 +614,13 @@ static const entry *snap_find(const snap *s, const char *path) {
 }
 
 static const char *type_name(mode_t t) {
-  return t == S_IFREG ? "a regular file" : t == S_IFDIR ? "a directory" : t == S_IFLNK ? "a symlink"
-         : t == S_IFIFO ? "a FIFO" : t == S_IFCHR ? "a character device" : t == S_IFSOCK ? "a socket"
-                                                                          : "something else";
+  return t == S_IFREG    ? "a regular file"
+         : t == S_IFDIR  ? "a directory"
+         : t == S_IFLNK  ? "a symlink"
+         : t == S_IFIFO  ? "a FIFO"
+         : t == S_IFCHR  ? "a character device"
+         : t == S_IFSOCK ? "a socket"
+                         : "something else";
 }
 
 /* A path for a report: long ones elided in the middle. */
@@ -704,12 +726,12 @@ static void sleep_us(long us) {
 }
 
 typedef struct run_spec {
-  char **argv;        /* without the binary */
-  char **env;         /* NAME=VALUE */
+  char **argv; /* without the binary */
+  char **env;  /* NAME=VALUE */
   const char *out, *err;
   double timeout;
-  long limit_mb;      /* RLIMIT_AS, 0: none */
-  int sig;            /* signal to send, 0: none */
+  long limit_mb; /* RLIMIT_AS, 0: none */
+  int sig;       /* signal to send, 0: none */
   double sig_at;
   int sig_group;
   const char *sig_after; /* the countdown starts when this path exists (NULL: at the start) */
@@ -903,9 +925,16 @@ static int parse_codes(const char *s, unsigned char set[256]) {
 }
 
 static const char *sig_name(int s) {
-  return s == SIGINT ? "INT" : s == SIGTERM ? "TERM" : s == SIGKILL ? "KILL" : s == SIGSEGV ? "SEGV"
-         : s == SIGABRT ? "ABRT" : s == SIGBUS ? "BUS" : s == SIGFPE ? "FPE" : s == SIGXFSZ ? "XFSZ"
-         : s == SIGPIPE ? "PIPE" : "?";
+  return s == SIGINT    ? "INT"
+         : s == SIGTERM ? "TERM"
+         : s == SIGKILL ? "KILL"
+         : s == SIGSEGV ? "SEGV"
+         : s == SIGABRT ? "ABRT"
+         : s == SIGBUS  ? "BUS"
+         : s == SIGFPE  ? "FPE"
+         : s == SIGXFSZ ? "XFSZ"
+         : s == SIGPIPE ? "PIPE"
+                        : "?";
 }
 
 /* The line-wise edits (affine, lines, swap, delete, insert) of text into out. */
@@ -941,7 +970,8 @@ static int edit_lines(const buf *text, char **w, buf *out, char *err, size_t err
   }
   for (size_t i = 0; i < nl; ++i) {
     long no = (long)i + 1;
-    if ((strcmp(op, "lines") == 0 && (no < l1 || no > l2)) || (strcmp(op, "delete") == 0 && no == l1)) {
+    if ((strcmp(op, "lines") == 0 && (no < l1 || no > l2)) ||
+        (strcmp(op, "delete") == 0 && no == l1)) {
       continue;
     }
     if (strcmp(op, "insert") == 0 && no == l1) {
@@ -1014,7 +1044,9 @@ static int edit_file(const char *path, char **w, char *err, size_t errn) {
   return rc;
 }
 
-static int is_root(void) { return geteuid() == 0; }
+static int is_root(void) {
+  return geteuid() == 0;
+}
 
 /* "setup ARGS": wheelrail ARGS in the case directory, which must exit 0. */
 static int setup_command(const char *arg, const char *logbase, char *err, size_t errn) {
@@ -1404,8 +1436,8 @@ static void check_run(const run_spec *rs, const run_result *rr, const expect *ex
     failf(o, "took %.2f s after SIG%s (at most %.2f s)", rr->after_signal, sig_name(rs->sig),
           within);
   }
-  static const char *const never[] = {"AddressSanitizer", "LeakSanitizer", "runtime error:",
-                                      "Traceback (most recent call last)", NULL};
+  static const char *const never[] = {"AddressSanitizer", "LeakSanitizer",
+                                      "runtime error:", "Traceback (most recent call last)", NULL};
   for (size_t k = 0; never[k]; ++k) {
     if (contains_any(se, never[k]) || contains_any(so, never[k])) {
       failf(o, "the output has \"%s\"", never[k]);
@@ -1457,8 +1489,8 @@ static void check_items(const wcase *c, const run_result *rr, const buf *so, con
       continue;
     }
     buf t = {0};
-    int text = strcmp(x->key, "msg") == 0 || strcmp(x->key, "nomsg") == 0 ||
-               strcmp(x->key, "out") == 0;
+    int text =
+        strcmp(x->key, "msg") == 0 || strcmp(x->key, "nomsg") == 0 || strcmp(x->key, "out") == 0;
     if ((text || strcmp(x->key, "creates") == 0) && decode(x->arg, &t, err, sizeof err) != 0) {
       failf(o, "catalogue %s:%d: %s", c->file, x->line, err);
     } else if (text) {
@@ -1624,7 +1656,7 @@ static void run_all(const char *root, int jobs, const char *only, int *result, d
         size_t k = slot_case[slot];
         int code = WIFEXITED(status) ? WEXITSTATUS(status) : 1;
         const char *pend = case_pending(&cases[k]);
-        result[k] = code == 3 ? R_SKIP
+        result[k] = code == 3   ? R_SKIP
                     : code == 0 ? (pend ? R_PENDING_PASS : R_PASS)
                                 : (pend ? R_PENDING : R_FAIL);
         took[k] = now_s() - slot_t0[slot];
@@ -1671,7 +1703,10 @@ static void print_cases(const char *root, const int *result, group *groups, size
       printf("ok   %s -- pending but passing: remove the tag \"pending %s\" (%s:%d)\n", c->id, pend,
              c->file, c->line);
     } else {
-      printf("%s %s [%s:%d]%s%s%s\n%s", r == R_FAIL ? "FAIL" : r == R_PENDING ? "pend" : "skip",
+      printf("%s %s [%s:%d]%s%s%s\n%s",
+             r == R_FAIL      ? "FAIL"
+             : r == R_PENDING ? "pend"
+                              : "skip",
              c->id, c->file, c->line, pend ? " (pending " : "", pend ? pend : "", pend ? ")" : "",
              why.p);
     }
@@ -1681,8 +1716,8 @@ static void print_cases(const char *root, const int *result, group *groups, size
 
 /* The table per file, the pending cases by branch, the slowest cases. */
 static void print_summary(const int *result, double *took, const group *groups, size_t ng) {
-  printf("\n%-20s %6s %6s %6s %8s %8s %6s\n", "file", "cases", "pass", "FAIL", "pending",
-         "pend-ok", "skip");
+  printf("\n%-20s %6s %6s %6s %8s %8s %6s\n", "file", "cases", "pass", "FAIL", "pending", "pend-ok",
+         "skip");
   for (size_t g = 0; g < ng; ++g) {
     const int *n = groups[g].n;
     printf("%-20s %6d %6d %6d %8d %8d %6d\n", groups[g].name,
@@ -1756,11 +1791,12 @@ int main(void) {
   int total[5] = {0};
   print_cases(root, result, groups, &ng, total);
   print_summary(result, took, groups, ng);
-  printf("%d cases run in %.1f s: %d pass, %d FAIL, %d pending, %d pending but passing, %d "
-         "skipped\n",
-         total[R_PASS] + total[R_FAIL] + total[R_PENDING] + total[R_PENDING_PASS] + total[R_SKIP],
-         now_s() - t0, total[R_PASS], total[R_FAIL], total[R_PENDING], total[R_PENDING_PASS],
-         total[R_SKIP]);
+  printf(
+      "%d cases run in %.1f s: %d pass, %d FAIL, %d pending, %d pending but passing, %d "
+      "skipped\n",
+      total[R_PASS] + total[R_FAIL] + total[R_PENDING] + total[R_PENDING_PASS] + total[R_SKIP],
+      now_s() - t0, total[R_PASS], total[R_FAIL], total[R_PENDING], total[R_PENDING_PASS],
+      total[R_SKIP]);
   if (getenv("WR_CATALOGUE_KEEP") == NULL) {
     remove_tree(root);
     rmdir(wr_test_tmpdir());

@@ -37,7 +37,9 @@ static int run(const char *fmt, ...) {
   return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
-static int exists(const char *path) { return access(path, F_OK) == 0; }
+static int exists(const char *path) {
+  return access(path, F_OK) == 0;
+}
 
 static void write_file(const char *path, const char *text) {
   FILE *fp = fopen(path, "w");

@@ -28,6 +28,7 @@
  *    tests/dynamics/test_hunting_linear.c); the profile contact at 290 and
  *    300 km/h, above the derailment speed of S1002 / UIC60-MB, exits 0 with
  *    the tables and says "derailment", with time and position, per speed. */
+#include <gsl/gsl_errno.h>
 #include <math.h>
 #include <signal.h>
 #include <stdarg.h>
@@ -38,8 +39,6 @@
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
-
-#include <gsl/gsl_errno.h>
 
 #include "cli_run.h"
 #include "testutil.h"
@@ -80,9 +79,10 @@ static void check_usage_error(const char *args, const char *token) {
   snprintf(first, sizeof first, "%.*s", (int)strcspn(out, "\n"), out);
   const char *second = strchr(out, '\n');
   int shape = strncmp(first, "wheelrail", 9) == 0 &&
-              (lines(out) == 1 || (lines(out) == 2 && second && strncmp(second + 1, "(see: wheelrail", 15) == 0));
-  snprintf(what, sizeof what, "\"wheelrail %s\": exit 2, one message line naming \"%s\" [%.300s]", args,
-           token, first);
+              (lines(out) == 1 ||
+               (lines(out) == 2 && second && strncmp(second + 1, "(see: wheelrail", 15) == 0));
+  snprintf(what, sizeof what, "\"wheelrail %s\": exit 2, one message line naming \"%s\" [%.300s]",
+           args, token, first);
   CHECK(what, rc == 2 && shape && strstr(first, token) != NULL);
 }
 
@@ -112,32 +112,52 @@ int main(void) {
 
   /* ---- help ---- */
   {
-    const char *top[] = {"manchester", "geometry", "conicity", "profile", "hunting", "--help", NULL};
+    const char *top[] = {"manchester", "geometry", "conicity", "profile",
+                         "hunting",    "--help",   NULL};
     check_help("--help", top);
-    const char *geo[] = {"--wheel", "--rail", "--wheel-left", "--rail-left", "--inclination",
-                         "--rail-rotation", "--gauge", "--gauge-depth", "--flange-back",
-                         "--tape-radius", "--tape-offset", "--max-gap", NULL};
-    const char *geom[] = {"--y-from", "--y-to", "--step", "--yaw", "-o", "--plot", "--no-plot", NULL};
+    const char *geo[] = {"--wheel",
+                         "--rail",
+                         "--wheel-left",
+                         "--rail-left",
+                         "--inclination",
+                         "--rail-rotation",
+                         "--gauge",
+                         "--gauge-depth",
+                         "--flange-back",
+                         "--tape-radius",
+                         "--tape-offset",
+                         "--max-gap",
+                         NULL};
+    const char *geom[] = {"--y-from", "--y-to", "--step",    "--yaw",
+                          "-o",       "--plot", "--no-plot", NULL};
     check_help("geometry --help", geom);
     check_help("geometry --help", geo);
-    const char *con[] = {"--amplitudes", "--method", "wavelength", "regression", "--dy", "--table",
-                         "-o", NULL};
+    const char *con[] = {"--amplitudes", "--method", "wavelength", "regression",
+                         "--dy",         "--table",  "-o",         NULL};
     check_help("conicity --help", con);
     check_help("conicity --help", geo);
-    const char *man[] = {"--case", "A1.1", "A1.2", "--normal", "hertz", "multi-hertz", "semi-hertz",
-                         "kik-piotrowski", "exact", "--tangential", "fastsim", "--element",
-                         "--exact-runs", "--speed", "--mu", "--wheel", "--rail", "--inclination",
-                         "--runs", "--no-plot", "-o", NULL};
+    const char *man[] = {"--case",      "A1.1",       "A1.2",           "--normal", "hertz",
+                         "multi-hertz", "semi-hertz", "kik-piotrowski", "exact",    "--tangential",
+                         "fastsim",     "--element",  "--exact-runs",   "--speed",  "--mu",
+                         "--wheel",     "--rail",     "--inclination",  "--runs",   "--no-plot",
+                         "-o",          NULL};
     check_help("manchester --help", man);
-    const char *pro[] = {"generate", "check", "--inclination", "--flange-height",
-                         "--flange-thickness", "--step", "-o", "--kind", NULL};
+    const char *pro[] = {"generate",
+                         "check",
+                         "--inclination",
+                         "--flange-height",
+                         "--flange-thickness",
+                         "--step",
+                         "-o",
+                         "--kind",
+                         NULL};
     check_help("profile --help", pro);
     check_help("profile generate --help", pro);
     check_help("profile check --help", pro);
     CHECK("\"wheelrail --version\": exit 0, prints the version",
           run("--version") == 0 && strncmp(out, "wheelrail ", 10) == 0);
-    CHECK("\"wheelrail\" without a command: exit 2 and the usage", run("") == 2 &&
-                                                                       strstr(out, "usage:") != NULL);
+    CHECK("\"wheelrail\" without a command: exit 2 and the usage",
+          run("") == 2 && strstr(out, "usage:") != NULL);
   }
 
   /* ---- bad usage: exit 2 ---- */
@@ -212,22 +232,25 @@ int main(void) {
     size_t np = g ? wr_profile_npoints(g) : 0;
     wr_profile_free(g);
     snprintf(p1, sizeof p1, "%s/s1002.txt", tmp);
-    CHECK("profile generate S1002 -o s1002.txt: exit 0", run("profile generate S1002 -o '%s'", p1) == 0);
+    CHECK("profile generate S1002 -o s1002.txt: exit 0",
+          run("profile generate S1002 -o '%s'", p1) == 0);
     char pts[128];
     snprintf(pts, sizeof pts, "wheel profile, %zu points, valid", np);
     int rc = run("profile check '%s' --kind wheel", p1);
     snprintf(what, sizeof what, "profile check --kind wheel accepts it: \"%s\"", pts);
     CHECK(what, rc == 0 && strstr(out, pts) != NULL);
-    CHECK("profile check without --kind accepts it too", run("profile check '%s'", p1) == 0 &&
-                                                             strstr(out, "valid") != NULL);
+    CHECK("profile check without --kind accepts it too",
+          run("profile check '%s'", p1) == 0 && strstr(out, "valid") != NULL);
     snprintf(p2, sizeof p2, "%s/uic60mb.prr", tmp);
     CHECK("profile generate UIC60-MB -o uic60mb.prr (SIMPACK): exit 0",
           run("profile generate UIC60-MB -o '%s'", p2) == 0);
     rc = run("profile check '%s'", p2);
     CHECK("profile check reads it as a rail, with the width 14 mm below the top",
-          rc == 0 && strstr(out, "rail profile") != NULL && strstr(out, "14 mm below the top") != NULL);
+          rc == 0 && strstr(out, "rail profile") != NULL &&
+              strstr(out, "14 mm below the top") != NULL);
     CHECK("the generated wheel serves as --wheel input of geometry",
-          run("geometry --wheel '%s' --y-from 0 --y-to 0 --step 1 --no-plot -o '%s/g_own.csv'", p1, tmp) == 0);
+          run("geometry --wheel '%s' --y-from 0 --y-to 0 --step 1 --no-plot -o '%s/g_own.csv'", p1,
+              tmp) == 0);
   }
 
   /* ---- geometry: documented columns, the library's numbers ---- */
@@ -238,10 +261,11 @@ int main(void) {
     char hdr[2048];
     first_line(p1, hdr, sizeof hdr);
     CHECK("geometry CSV header = the columns documented in wheelrail/tables.h",
-          strcmp(hdr, "y_mm,yaw_mrad,side,contact,roll_mrad,dz_mm,x_mm,y_wheel_mm,z_wheel_mm,"
-                      "y_rail_mm,z_rail_mm,angle_mrad,rolling_radius_mm,delta_r_mm,gap_mm,"
-                      "x_track_mm,y_track_mm,z_track_mm,theta_mrad,k_wheel_lat_1pm,"
-                      "k_wheel_roll_1pm,k_rail_lat_1pm,status,flange") == 0);
+          strcmp(hdr,
+                 "y_mm,yaw_mrad,side,contact,roll_mrad,dz_mm,x_mm,y_wheel_mm,z_wheel_mm,"
+                 "y_rail_mm,z_rail_mm,angle_mrad,rolling_radius_mm,delta_r_mm,gap_mm,"
+                 "x_track_mm,y_track_mm,z_track_mm,theta_mrad,k_wheel_lat_1pm,"
+                 "k_wheel_roll_1pm,k_rail_lat_1pm,status,flange") == 0);
     /* the library at y = 1.5 mm, yaw = -3 mrad (defaults: S1002, UIC60-MB 1:40) */
     wr_error err;
     wr_profile *w = NULL, *r = NULL;
@@ -267,9 +291,11 @@ int main(void) {
           fabs(y - 1.5) < 1e-9 && contact == 1) {
         int k = strcmp(side, "right") == 0 ? WR_RIGHT : WR_LEFT;
         const wr_contact_point *c = &s.c[k][0];
-        double d[9] = {roll - s.roll * 1e3, dz - s.dz * 1e3,          x - c->x * 1e3,
-                       yw - c->y_wheel * 1e3, zw - c->z_wheel * 1e3, yr - c->y_rail * 1e3,
-                       ang - c->angle * 1e3, rr - c->rolling_radius * 1e3, dr - s.delta_r * 1e3};
+        double d[9] = {roll - s.roll * 1e3,   dz - s.dz * 1e3,
+                       x - c->x * 1e3,        yw - c->y_wheel * 1e3,
+                       zw - c->z_wheel * 1e3, yr - c->y_rail * 1e3,
+                       ang - c->angle * 1e3,  rr - c->rolling_radius * 1e3,
+                       dr - s.delta_r * 1e3};
         for (int i = 0; i < 9; ++i) {
           worst = fmax(worst, fabs(d[i]));
         }
@@ -281,8 +307,10 @@ int main(void) {
     }
     CHECK("geometry CSV: 9 positions x 2 wheels (+ header)", rows >= 19);
     CHECK("geometry CSV: the y = 1.5 mm rows of both wheels found", found == 2);
-    CHECK_NEAR("geometry CSV = wr_geom_solve at y = 1.5 mm, yaw = -3 mrad (roll, dz, x, contact "
-               "points, angle, radius, delta_r; 9 printed digits) [mm, mrad]", worst, 0.0, 1e-6);
+    CHECK_NEAR(
+        "geometry CSV = wr_geom_solve at y = 1.5 mm, yaw = -3 mrad (roll, dz, x, contact "
+        "points, angle, radius, delta_r; 9 printed digits) [mm, mrad]",
+        worst, 0.0, 1e-6);
     wr_geom_free(g);
     wr_profile_free(w);
     wr_profile_free(r);
@@ -307,9 +335,11 @@ int main(void) {
       CHECK("conicity, EN 15302 wheel A / rail A, gauge 1435.16 mm: exit 0", rc == 0);
       char hdr[256];
       first_line(p1, hdr, sizeof hdr);
-      CHECK("conicity CSV header amplitude_mm,tan_gamma_e", strcmp(hdr, "amplitude_mm,tan_gamma_e") == 0);
+      CHECK("conicity CSV header amplitude_mm,tan_gamma_e",
+            strcmp(hdr, "amplitude_mm,tan_gamma_e") == 0);
       first_line(p2, hdr, sizeof hdr);
-      CHECK("--table CSV header y_mm,delta_r_mm,flange", strcmp(hdr, "y_mm,delta_r_mm,flange") == 0);
+      CHECK("--table CSV header y_mm,delta_r_mm,flange",
+            strcmp(hdr, "y_mm,delta_r_mm,flange") == 0);
       /* the library on the same table: delta_r every 0.01 mm over +-9 mm */
       wr_error err;
       wr_profile *w = NULL, *r = NULL;
@@ -347,10 +377,14 @@ int main(void) {
         fclose(fp);
       }
       CHECK("conicity CSV: amplitudes 1 .. 6 mm (the default)", n == 6);
-      CHECK_NEAR("conicity CSV = wr_conicity on the library's delta_r table (printed to 6 "
-                 "decimals)", wlib, 0.0, 1e-6);
-      CHECK_NEAR("conicity CSV vs EN 15302 case E1: max |diff| / min(0.05, 0.5 tan g) (the "
-                 "standard's tolerance)", wstd, 0.0, 1.0);
+      CHECK_NEAR(
+          "conicity CSV = wr_conicity on the library's delta_r table (printed to 6 "
+          "decimals)",
+          wlib, 0.0, 1e-6);
+      CHECK_NEAR(
+          "conicity CSV vs EN 15302 case E1: max |diff| / min(0.05, 0.5 tan g) (the "
+          "standard's tolerance)",
+          wstd, 0.0, 1.0);
       wr_geom_free(g);
       wr_profile_free(w);
       wr_profile_free(r);
@@ -368,7 +402,8 @@ int main(void) {
     CHECK("  A1.1_hertz.csv and report.md written", exists(p2) && exists(p3));
     char hdr[1024];
     first_line(p2, hdr, sizeof hdr);
-    CHECK("  the CSV has the benchmark columns", strncmp(hdr, "case,model,step,y_mm,yaw_mrad,side", 34) == 0);
+    CHECK("  the CSV has the benchmark columns",
+          strncmp(hdr, "case,model,step,y_mm,yaw_mrad,side", 34) == 0);
     snprintf(p2, sizeof p2, "%s/A1.2_hertz.csv", p1);
     snprintf(p3, sizeof p3, "%s/A1.1_multi-hertz.csv", p1);
     CHECK("  nothing of A1.2 or other models", !exists(p2) && !exists(p3));
@@ -384,7 +419,8 @@ int main(void) {
           rc == 1 && lines(out) == 1 && strstr(out, "nodir/sub/g.csv") != NULL && !exists(p2));
     snprintf(p1, sizeof p1, "%s/nodir/c.csv", tmp);
     rc = run("conicity -o '%s'", p1);
-    CHECK("conicity -o into a non-existent directory: exit 1, nothing created", rc == 1 && !exists(p2));
+    CHECK("conicity -o into a non-existent directory: exit 1, nothing created",
+          rc == 1 && !exists(p2));
     snprintf(p1, sizeof p1, "%s/nodir/s.txt", tmp);
     rc = run("profile generate S1002 -o '%s'", p1);
     CHECK("profile generate -o into a non-existent directory: exit 1, nothing created",
@@ -397,7 +433,8 @@ int main(void) {
     snprintf(p1, sizeof p1, "%s/afile", tmp);
     write_file(p1, "keep\n");
     rc = run("manchester --case A1.1 --normal hertz --runs 0 --no-plot -o '%s/out'", p1);
-    CHECK("manchester -o under a file: exit 1, names the path", rc == 1 && strstr(out, "afile") != NULL);
+    CHECK("manchester -o under a file: exit 1, names the path",
+          rc == 1 && strstr(out, "afile") != NULL);
     CHECK("  the file is untouched", file_size(p1) == 5);
     /* a failed run does not clobber an earlier result */
     snprintf(p1, sizeof p1, "%s/keep.csv", tmp);
@@ -405,8 +442,8 @@ int main(void) {
     long before = file_size(p1);
     snprintf(p2, sizeof p2, "%s/bad_profile.txt", tmp);
     rc = run("geometry --wheel '%s' --y-from 0 --y-to 5 --step 0.5 --no-plot -o '%s'", p2, p1);
-    CHECK("a failed run leaves the earlier output as it was", rc == 1 && before > 0 &&
-                                                                  file_size(p1) == before);
+    CHECK("a failed run leaves the earlier output as it was",
+          rc == 1 && before > 0 && file_size(p1) == before);
   }
 
   /* ---- interrupt: SIGINT during a long run (all models, 1000 timing runs:
@@ -447,10 +484,10 @@ int main(void) {
 
   /* ---- hunting ---- */
   {
-    const char *hun[] = {"--model", "--speed-from", "--speed-to", "--step", "--linear",
-                         "--nonlinear", "--contact", "--wheel", "--rail", "--normal",
-                         "--tangential", "--y0", "--time", "--stepper", "--rtol", "--no-plot", "-o",
-                         NULL};
+    const char *hun[] = {"--model",      "--speed-from", "--speed-to", "--step",    "--linear",
+                         "--nonlinear",  "--contact",    "--wheel",    "--rail",    "--normal",
+                         "--tangential", "--y0",         "--time",     "--stepper", "--rtol",
+                         "--no-plot",    "-o",           NULL};
     check_help("hunting --help", hun);
     check_usage_error("hunting --contact foo", "--contact");
     check_usage_error("hunting --speed-from 100 --speed-to 50", "--speed-from");
@@ -460,32 +497,41 @@ int main(void) {
     CHECK("hunting --model MISSING.yaml: exit 1, names the file",
           rc == 1 && strstr(out, "no-such-model.yaml") != NULL);
     snprintf(p2, sizeof p2, "%s/hunting-B", tmp);
-    rc = run("hunting --model B --linear --speed-from 200 --speed-to 260 --step 10 --no-plot -o '%s'",
-             p2);
+    rc = run(
+        "hunting --model B --linear --speed-from 200 --speed-to 260 --step 10 --no-plot -o '%s'",
+        p2);
     char p4[2100];
     snprintf(p4, sizeof p4, "%s/critical.csv", p2);
     char line[256] = "";
     FILE *fp = fopen(p4, "r");
     double vc = NAN;
     if (fp != NULL) {
-      if (fgets(line, sizeof line, fp) != NULL && strncmp(line, "model,method,critical_speed_kmh", 31) == 0 &&
+      if (fgets(line, sizeof line, fp) != NULL &&
+          strncmp(line, "model,method,critical_speed_kmh", 31) == 0 &&
           fgets(line, sizeof line, fp) != NULL) {
         sscanf(line, "B,linear-eigenvalue,%lf", &vc);
       }
       fclose(fp);
     }
-    snprintf(what, sizeof what, "hunting --model B --linear: exit 0, critical.csv row "
-             "B,linear-eigenvalue,234.956 (got %.6g)", vc);
+    snprintf(what, sizeof what,
+             "hunting --model B --linear: exit 0, critical.csv row "
+             "B,linear-eigenvalue,234.956 (got %.6g)",
+             vc);
     CHECK(what, rc == 0 && fabs(vc - 234.956) < 1e-3);
     snprintf(p2, sizeof p2, "%s/hunting-derail", tmp);
-    rc = run("hunting --model C --nonlinear --contact profile --speed-from 290 --speed-to 300 "
-             "--step 10 --time 1 --no-plot -o '%s'", p2);
+    rc =
+        run("hunting --model C --nonlinear --contact profile --speed-from 290 --speed-to 300 "
+            "--step 10 --time 1 --no-plot -o '%s'",
+            p2);
     snprintf(p4, sizeof p4, "%s/logdec.csv", p2);
-    const char *d1 = strstr(out, "decay at 290 km/h: derailment: a wheel climbed its flange at t = ");
+    const char *d1 =
+        strstr(out, "decay at 290 km/h: derailment: a wheel climbed its flange at t = ");
     const char *d2 = strstr(out, "decay at 300 km/h: derailment");
-    snprintf(what, sizeof what, "hunting C --contact profile at 290, 300 km/h: logdec.csv, a "
+    snprintf(what, sizeof what,
+             "hunting C --contact profile at 290, 300 km/h: logdec.csv, a "
              "derailment message per speed naming t and y, \"2 of 2 speeds failed\", exit 1 (no "
-             "speed succeeded) [%.200s]", out);
+             "speed succeeded) [%.200s]",
+             out);
     CHECK(what, rc == 1 && exists(p4) && d1 != NULL && d2 != NULL && strstr(d1, "y = ") != NULL &&
                     strstr(out, "2 of 2 speeds failed") != NULL);
   }

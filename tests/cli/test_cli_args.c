@@ -43,7 +43,8 @@ int main(void) {
     return 77;
   }
   const char *tmp = wr_test_tmpdir();
-  if (chdir(tmp) != 0) { /* the relative outputs below (refused, or by an old binary not) go there */
+  if (chdir(tmp) !=
+      0) { /* the relative outputs below (refused, or by an old binary not) go there */
     CHECK("chdir to the test's directory", 0);
     return wr_test_done();
   }
@@ -93,13 +94,19 @@ int main(void) {
   remove(o);
 
   /* ---- wheelset and track options: wr_geom_alloc's ranges ---- */
-  struct { const char *opt, *value, *range; } bad[] = {
-      {"--gauge", "0", "(500, 2500) mm"},       {"--gauge", "-1435", "(500, 2500) mm"},
-      {"--gauge", "2500", "(500, 2500) mm"},    {"--flange-back", "0", "(500, 2500) mm"},
-      {"--tape-radius", "0", "(100, 2000) mm"}, {"--tape-radius", "2000", "(100, 2000) mm"},
-      {"--tape-offset", "-1", "[0, 300) mm"},   {"--tape-offset", "300", "[0, 300) mm"},
-      {"--gauge-depth", "50", "[0, 50) mm"},    {"--rail-rotation", "-300", "(-300, 300) mrad"},
-      {"--max-gap", "-1", ">= 0 mm"}};
+  struct {
+    const char *opt, *value, *range;
+  } bad[] = {{"--gauge", "0", "(500, 2500) mm"},
+             {"--gauge", "-1435", "(500, 2500) mm"},
+             {"--gauge", "2500", "(500, 2500) mm"},
+             {"--flange-back", "0", "(500, 2500) mm"},
+             {"--tape-radius", "0", "(100, 2000) mm"},
+             {"--tape-radius", "2000", "(100, 2000) mm"},
+             {"--tape-offset", "-1", "[0, 300) mm"},
+             {"--tape-offset", "300", "[0, 300) mm"},
+             {"--gauge-depth", "50", "[0, 50) mm"},
+             {"--rail-rotation", "-300", "(-300, 300) mrad"},
+             {"--max-gap", "-1", ">= 0 mm"}};
   for (size_t k = 0; k < sizeof bad / sizeof bad[0]; ++k) {
     snprintf(args, sizeof args, "%s %s %s", geo, bad[k].opt, bad[k].value);
     USAGE(args, bad[k].opt, bad[k].range);
@@ -147,13 +154,14 @@ int main(void) {
   CHECK("--y-from 1<ESC>[2J: the message shows \\x1b, not the byte",
         strstr(out, "\\x1b[2J") != NULL && strchr(out, '\033') == NULL);
   run("geometry --bogus-\033[31m");
-  CHECK("an unknown option with ESC: shown as \\x1b", strstr(out, "\\x1b[31m") != NULL &&
-                                                          strchr(out, '\033') == NULL);
+  CHECK("an unknown option with ESC: shown as \\x1b",
+        strstr(out, "\\x1b[31m") != NULL && strchr(out, '\033') == NULL);
   run("'frob\033]0;x\007'");
   CHECK("an unknown command with OSC and BEL: shown as \\x1b and \\x07",
         strstr(out, "\\x1b]0;x\\x07") != NULL && strchr(out, '\033') == NULL &&
             strchr(out, '\007') == NULL);
-  run("geometry --wheel '/nonexistent/w\033[2J.txt' --y-from 0 --y-to 1 --step 1 --no-plot -o x.csv");
+  run("geometry --wheel '/nonexistent/w\033[2J.txt' --y-from 0 --y-to 1 --step 1 --no-plot -o "
+      "x.csv");
   CHECK("a missing --wheel file with ESC in its name: named with \\x1b",
         strstr(out, "\\x1b[2J") != NULL && strchr(out, '\033') == NULL);
   run("manchester --case 'A\tB\001' --no-plot -o m");

@@ -77,16 +77,20 @@ static void check_geometry(wr_geom *g, const char *tmp) {
   int rows, cnt[4];
   snprintf(p, sizeof p, "%s/g40.csv", tmp);
   int rc = run("geometry --y-from -40 --y-to 40 --step 80 --no-plot -o '%s'", p);
-  snprintf(what, sizeof what, "geometry at y = +-40 mm (both on the flange tip): exit 1, "
-           "\"2 on the flange tip\", \"derailed\" [%.300s]", out);
+  snprintf(what, sizeof what,
+           "geometry at y = +-40 mm (both on the flange tip): exit 1, "
+           "\"2 on the flange tip\", \"derailed\" [%.300s]",
+           out);
   CHECK(what, rc == 1 && strstr(out, "2 on the flange tip") && strstr(out, "derailed"));
   CHECK("geometry at y = +-40 mm: the table is written, each row's flange = the library's zone",
         exists(p) && table_agrees(g, p, &rows, cnt) && rows == 4 && cnt[WR_FLANGE_TIP] == 2);
 
   snprintf(p, sizeof p, "%s/g8.csv", tmp);
   rc = run("geometry --y-from 8 --y-to 8 --step 1 --no-plot -o '%s'", p);
-  snprintf(what, sizeof what, "geometry at y = 8 mm: exit 0, \"1 beyond the derailment limit "
-           "(flange climb)\" [%.300s]", out);
+  snprintf(what, sizeof what,
+           "geometry at y = 8 mm: exit 0, \"1 beyond the derailment limit "
+           "(flange climb)\" [%.300s]",
+           out);
   CHECK(what, rc == 0 && strstr(out, "1 beyond the derailment limit (flange climb), 0 on"));
   CHECK("geometry at y = 8 mm: right wheel climb, left none, as the library",
         table_agrees(g, p, &rows, cnt) && rows == 2 && cnt[WR_FLANGE_CLIMB] == 1);
@@ -96,15 +100,19 @@ static void check_geometry(wr_geom *g, const char *tmp) {
   int agree = table_agrees(g, p, &rows, cnt);
   snprintf(msg, sizeof msg, "%d beyond the derailment limit (flange climb), %d on the flange tip",
            cnt[WR_FLANGE_CLIMB], cnt[WR_FLANGE_TIP]);
-  snprintf(what, sizeof what, "geometry -40 ... 0 mm: exit 0 (some positions run), every row as "
-           "the library, stderr \"%s\" (library: climb from 7, tip from 14 mm) [%.300s]", msg, out);
+  snprintf(what, sizeof what,
+           "geometry -40 ... 0 mm: exit 0 (some positions run), every row as "
+           "the library, stderr \"%s\" (library: climb from 7, tip from 14 mm) [%.300s]",
+           msg, out);
   CHECK(what, rc == 0 && agree && strstr(out, msg) && cnt[WR_FLANGE_CLIMB] == 7 &&
                   cnt[WR_FLANGE_TIP] == 27);
 
   snprintf(p, sizeof p, "%s/gtread.csv", tmp);
   rc = run("geometry --y-from -5 --y-to 5 --step 0.5 --no-plot -o '%s'", p);
-  snprintf(what, sizeof what, "geometry -5 ... 5 mm (tread): exit 0, nothing about the flange "
-           "[%.300s]", out);
+  snprintf(what, sizeof what,
+           "geometry -5 ... 5 mm (tread): exit 0, nothing about the flange "
+           "[%.300s]",
+           out);
   CHECK(what, rc == 0 && strstr(out, "flange") == NULL && table_agrees(g, p, &rows, cnt) &&
                   cnt[WR_FLANGE_NONE] == 21);
 }
@@ -136,14 +144,18 @@ static void check_conicity(wr_geom *g, const char *tmp) {
   for (int k = 0; k < n; ++k) {
     finite = finite && isfinite(tg[k]);
   }
-  snprintf(what, sizeof what, "conicity 1 ... 6 mm (running range): exit 0, 6 numbers, nothing "
-           "about the flange [%.300s]", out);
+  snprintf(what, sizeof what,
+           "conicity 1 ... 6 mm (running range): exit 0, 6 numbers, nothing "
+           "about the flange [%.300s]",
+           out);
   CHECK(what, rc == 0 && finite && strstr(out, "flange") == NULL);
 
   rc = run("conicity --amplitudes 6.2,6.3,8 -o '%s' --table '%s'", p, t);
   n = read_conicity(p, tg, 8);
-  snprintf(what, sizeof what, "conicity 6.2, 6.3, 8 mm: exit 0, 6.2 a number, 6.3 and 8 nan, "
-           "stderr names them and the flange climb [%.300s]", out);
+  snprintf(what, sizeof what,
+           "conicity 6.2, 6.3, 8 mm: exit 0, 6.2 a number, 6.3 and 8 nan, "
+           "stderr names them and the flange climb [%.300s]",
+           out);
   CHECK(what, rc == 0 && n == 3 && isfinite(tg[0]) && isnan(tg[1]) && isnan(tg[2]) &&
                   strstr(out, "amplitude(s) 6.3, 8 mm") && strstr(out, "flange climb") &&
                   strstr(out, "y = -6.25 ... 6.25 mm"));
@@ -165,19 +177,23 @@ static void check_conicity(wr_geom *g, const char *tmp) {
   if (fp) {
     fclose(fp);
   }
-  CHECK("conicity --table: header y_mm,delta_r_mm,flange, the flange column = the library's "
-        "zones (climb rows among them)", ok && rows > 40 && climb > 0);
+  CHECK(
+      "conicity --table: header y_mm,delta_r_mm,flange, the flange column = the library's "
+      "zones (climb rows among them)",
+      ok && rows > 40 && climb > 0);
 
   rc = run("conicity --method regression --amplitudes 6,7 -o '%s'", p);
   n = read_conicity(p, tg, 8);
   snprintf(what, sizeof what, "conicity --method regression 6, 7 mm: exit 0, 7 nan [%.300s]", out);
-  CHECK(what, rc == 0 && n == 2 && isfinite(tg[0]) && isnan(tg[1]) &&
-                  strstr(out, "amplitude(s) 7 mm"));
+  CHECK(what,
+        rc == 0 && n == 2 && isfinite(tg[0]) && isnan(tg[1]) && strstr(out, "amplitude(s) 7 mm"));
 
   remove(p);
   rc = run("conicity --amplitudes 20,30 -o '%s'", p);
-  snprintf(what, sizeof what, "conicity 20, 30 mm: exit 1, \"onto the flange tip\", "
-           "\"every amplitude\", nothing written [%.300s]", out);
+  snprintf(what, sizeof what,
+           "conicity 20, 30 mm: exit 1, \"onto the flange tip\", "
+           "\"every amplitude\", nothing written [%.300s]",
+           out);
   CHECK(what, rc == 1 && access(p, F_OK) != 0 && strstr(out, "onto the flange tip") &&
                   strstr(out, "every amplitude"));
 }

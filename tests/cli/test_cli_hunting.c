@@ -47,12 +47,15 @@ static void test_interrupts(const char *tmp) {
   snprintf(dir, sizeof dir, "%s/int1", tmp);
   snprintf(log, sizeof log, "%s/int1.log", tmp);
   snprintf(logdec, sizeof logdec, "%s/logdec.csv", dir);
-  const char *a1[] = {"hunting", "--model", "C", "--nonlinear", "--time", "1000", "--speed-from",
-                      "100", "--speed-to", "110", "--step", "10", "--no-plot", "-o", dir, NULL};
+  const char *a1[] = {"hunting",      "--model", "C",          "--nonlinear", "--time", "1000",
+                      "--speed-from", "100",     "--speed-to", "110",         "--step", "10",
+                      "--no-plot",    "-o",      dir,          NULL};
   double dt;
   int rc = interrupt_when(a1, log, NULL, logdec, 0.3, SIGINT, 0, &dt);
-  snprintf(what, sizeof what, "SIGINT after the sweep of --time 1000: exit 130 in %.2f s (got %d), "
-           "logdec.csv and critical.csv kept, no response file, no temporary", dt, rc);
+  snprintf(what, sizeof what,
+           "SIGINT after the sweep of --time 1000: exit 130 in %.2f s (got %d), "
+           "logdec.csv and critical.csv kept, no response file, no temporary",
+           dt, rc);
   static char crit[1300], resp[1300];
   snprintf(crit, sizeof crit, "%s/critical.csv", dir);
   snprintf(resp, sizeof resp, "%s/response_below.csv", dir);
@@ -64,12 +67,15 @@ static void test_interrupts(const char *tmp) {
    * simulated second; the flange provider's 1000 s take well under a second) */
   snprintf(dir, sizeof dir, "%s/int2", tmp);
   snprintf(log, sizeof log, "%s/int2.log", tmp);
-  const char *a2[] = {"hunting", "--model", "C", "--nonlinear", "--contact", "profile", "--time",
-                      "1000", "--speed-from", "100", "--speed-to", "110", "--step", "10",
-                      "--no-plot", "-o", dir, NULL};
+  const char *a2[] = {"hunting",    "--model", "C",      "--nonlinear",  "--contact",
+                      "profile",    "--time",  "1000",   "--speed-from", "100",
+                      "--speed-to", "110",     "--step", "10",           "--no-plot",
+                      "-o",         dir,       NULL};
   rc = interrupt_when(a2, log, NULL, NULL, 0.5, SIGTERM, 0, &dt);
-  snprintf(what, sizeof what, "SIGTERM inside the sweep's first 1000 s run: exit 130 in %.2f s "
-           "(got %d), nothing written", dt, rc);
+  snprintf(what, sizeof what,
+           "SIGTERM inside the sweep's first 1000 s run: exit 130 in %.2f s "
+           "(got %d), nothing written",
+           dt, rc);
   CHECK(what, rc == 130 && dt < 1.0 && dir_entries(dir) == 0);
   CHECK("  the message says nothing was written", file_has(log, "interrupted; nothing written"));
 }
@@ -100,11 +106,14 @@ static void test_plot_interrupt(const char *tmp) {
   const char *a[] = {"hunting", "--linear", "-o", dir, NULL};
   double dt;
   int rc = interrupt(a, log, "plotting", 0.0, SIGINT, 1, &dt);
-  snprintf(what, sizeof what, "SIGINT while plotting (to the process group, as Ctrl-C): exit 130 in "
-           "%.2f s (got %d), no traceback, the tables kept, no temporary PNG", dt, rc);
+  snprintf(what, sizeof what,
+           "SIGINT while plotting (to the process group, as Ctrl-C): exit 130 in "
+           "%.2f s (got %d), no traceback, the tables kept, no temporary PNG",
+           dt, rc);
   CHECK(what, rc == 130 && dt < 1.0 && !file_has(log, "Traceback") && exists(crit) &&
                   dir_entries(dir) == 2);
-  CHECK("  says the tables are complete", file_has(log, "interrupted while plotting; the tables in"));
+  CHECK("  says the tables are complete",
+        file_has(log, "interrupted while plotting; the tables in"));
   unsetenv("WHEELRAIL_TOOLS");
 }
 
@@ -126,8 +135,10 @@ static void test_refusals(const char *tmp) {
   snprintf(what, sizeof what, "mass: 1e-300: exit 1 naming mass, no damping.csv [%.200s]", out);
   CHECK(what, rc == 1 && strstr(out, "mass = 1e-300") && !exists(dir));
   rc = run("hunting --y0 1e-4 --nonlinear --speed-from 100 --speed-to 120 --no-plot -o '%s'", dir);
-  snprintf(what, sizeof what, "no speed gives a decrement (y0 below the noise floor): exit 1 saying "
-           "so [%.300s]", out);
+  snprintf(what, sizeof what,
+           "no speed gives a decrement (y0 below the noise floor): exit 1 saying "
+           "so [%.300s]",
+           out);
   CHECK(what, rc == 1 && strstr(out, "no speed gave a decrement (0 failed, 3 with fewer"));
   /* usage errors before any output */
   const char *bad[] = {"--normal foo", "--tangential foo", "--contact foo", "--stepper foo",
@@ -141,15 +152,19 @@ static void test_refusals(const char *tmp) {
   }
 }
 
-static int file_contains(const char *path, const char *text) { return file_has(path, text) != 0; }
+static int file_contains(const char *path, const char *text) {
+  return file_has(path, text) != 0;
+}
 
 static void test_csv_quoting(const char *tmp) {
   static char p1[1300], dir[1200], path[1300], what[512];
   snprintf(p1, sizeof p1, "%s/evil.yaml", tmp);
   write_model(p1, "1568");
   snprintf(dir, sizeof dir, "%s/evil", tmp);
-  int rc = run("hunting --model '%s' --speed-from 200 --speed-to 260 --step 20 --time 3 --no-plot "
-               "-o '%s'", p1, dir);
+  int rc =
+      run("hunting --model '%s' --speed-from 200 --speed-to 260 --step 20 --time 3 --no-plot "
+          "-o '%s'",
+          p1, dir);
   snprintf(what, sizeof what, "a model name with commas and quotes: exit 0 [%.200s]", out);
   CHECK(what, rc == 0);
   /* (a newline in a name is refused by the model reader: tests/dynamics/test_hunting_yaml.c) */
@@ -170,16 +185,24 @@ static void test_no_profile_check(const char *tmp) {
   snprintf(cmd, sizeof cmd, "awk '!/^#/{print $1, -$2}' '%s' > '%s'", w, wud);
   CHECK("an upside-down wheel made (awk)", system(cmd) == 0);
   snprintf(dir, sizeof dir, "%s/npc", tmp);
-  int rc = run("hunting --contact profile --nonlinear --wheel '%s' --time 1 --speed-from 60 "
-               "--speed-to 80 --step 20 --no-plot -o '%s'", wud, dir);
-  snprintf(what, sizeof what, "hunting with an upside-down wheel: exit 1, \"upside down\" and "
-           "\"--no-profile-check\", nothing written [%.300s]", out);
-  CHECK(what, rc == 1 && strstr(out, "upside down") && strstr(out, "--no-profile-check") &&
-                  !exists(dir));
-  rc = run("hunting --contact profile --nonlinear --wheel '%s' --no-profile-check --time 1 "
-           "--speed-from 60 --speed-to 80 --step 20 --no-plot -o '%s'", wud, dir);
-  snprintf(what, sizeof what, "  with --no-profile-check it is used (no plausibility message, not "
-           "a usage error; got %d) [%.300s]", rc, out);
+  int rc =
+      run("hunting --contact profile --nonlinear --wheel '%s' --time 1 --speed-from 60 "
+          "--speed-to 80 --step 20 --no-plot -o '%s'",
+          wud, dir);
+  snprintf(what, sizeof what,
+           "hunting with an upside-down wheel: exit 1, \"upside down\" and "
+           "\"--no-profile-check\", nothing written [%.300s]",
+           out);
+  CHECK(what,
+        rc == 1 && strstr(out, "upside down") && strstr(out, "--no-profile-check") && !exists(dir));
+  rc =
+      run("hunting --contact profile --nonlinear --wheel '%s' --no-profile-check --time 1 "
+          "--speed-from 60 --speed-to 80 --step 20 --no-plot -o '%s'",
+          wud, dir);
+  snprintf(what, sizeof what,
+           "  with --no-profile-check it is used (no plausibility message, not "
+           "a usage error; got %d) [%.300s]",
+           rc, out);
   CHECK(what, rc != 2 && strstr(out, "upside down") == NULL);
   rc = run("hunting --help");
   CHECK("--help names --no-profile-check, --time's bound and the interrupt",

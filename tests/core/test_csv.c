@@ -113,15 +113,18 @@ int main(void) {
     CHECK("  field 1 is the whole name, field 2 the number",
           strcmp(f[0], "B, soft \"x\"\nC,linear") == 0 && strcmp(f[1], "234.956") == 0);
     n = parse_record(&p, f);
-    CHECK("  and the second record is \"next\" alone (no injected row)", n == 1 && strcmp(f[0], "next") == 0);
+    CHECK("  and the second record is \"next\" alone (no injected row)",
+          n == 1 && strcmp(f[0], "next") == 0);
   }
   free(s);
 
   CHECK("needs quotes: , \" CR LF yes; plain text no",
         wr_csv_needs_quotes("a,b") && wr_csv_needs_quotes("a\"b") && wr_csv_needs_quotes("a\rb") &&
-            wr_csv_needs_quotes("a\nb") && !wr_csv_needs_quotes("left") && !wr_csv_needs_quotes(NULL));
+            wr_csv_needs_quotes("a\nb") && !wr_csv_needs_quotes("left") &&
+            !wr_csv_needs_quotes(NULL));
   CHECK_STATUS("check_text(NULL) = WR_EINVAL", wr_csv_check_text(NULL), WR_EINVAL);
   CHECK_STATUS("check_text(DEL) = WR_EINVAL", wr_csv_check_text("a\x7f"), WR_EINVAL);
-  CHECK_STATUS("check_text(UTF-8 \"Kalker–Piotrowski\") = WR_OK", wr_csv_check_text("Kalker\xe2\x80\x93P"), WR_OK);
+  CHECK_STATUS("check_text(UTF-8 \"Kalker–Piotrowski\") = WR_OK",
+               wr_csv_check_text("Kalker\xe2\x80\x93P"), WR_OK);
   return wr_test_done();
 }

@@ -56,8 +56,11 @@ static int is_type(const char *path, char type) {
   if (lstat(path, &st) != 0) {
     return 0;
   }
-  char t = S_ISLNK(st.st_mode) ? 'l' : S_ISREG(st.st_mode) ? 'f' : S_ISFIFO(st.st_mode) ? 'p'
-           : S_ISDIR(st.st_mode) ? 'd' : '?';
+  char t = S_ISLNK(st.st_mode)    ? 'l'
+           : S_ISREG(st.st_mode)  ? 'f'
+           : S_ISFIFO(st.st_mode) ? 'p'
+           : S_ISDIR(st.st_mode)  ? 'd'
+                                  : '?';
   return t == type;
 }
 
@@ -73,7 +76,8 @@ int main(void) {
   snprintf(a, sizeof a, "%s/plain.csv", dir);
   CHECK_STATUS("a new regular file is written", put(a, "one\n", &err), WR_OK);
   CHECK_STATUS("an existing regular file is replaced", put(a, "two\n", &err), WR_OK);
-  CHECK("  with the new content, no temporary left", content_is(a, "two\n") && wr_test_count_tmp(dir) == 0);
+  CHECK("  with the new content, no temporary left",
+        content_is(a, "two\n") && wr_test_count_tmp(dir) == 0);
 
   /* a symbolic link to a regular file in another directory, relative */
   snprintf(a, sizeof a, "%s/target.csv", sub);
@@ -84,7 +88,8 @@ int main(void) {
   CHECK_STATUS("writing through the (relative) link", put(b, "new\n", &err), WR_OK);
   CHECK("  the link stays a link", is_type(b, 'l'));
   CHECK("  the file it names has the new content", content_is(a, "new\n"));
-  CHECK("  no temporary in either directory", wr_test_count_tmp(dir) == 0 && wr_test_count_tmp(sub) == 0);
+  CHECK("  no temporary in either directory",
+        wr_test_count_tmp(dir) == 0 && wr_test_count_tmp(sub) == 0);
 
   /* a chain of links, absolute */
   snprintf(c, sizeof c, "%s/link2.csv", dir);
@@ -111,7 +116,8 @@ int main(void) {
   wr_error_clear(&err);
   int st = put(a, "x\n", &err);
   snprintf(what, sizeof what, "a FIFO as output: WR_EIO, the message says so [%s]", err.msg);
-  CHECK(what, st == WR_EIO && strstr(err.msg, "FIFO") != NULL && strstr(err.msg, "refusing") != NULL);
+  CHECK(what,
+        st == WR_EIO && strstr(err.msg, "FIFO") != NULL && strstr(err.msg, "refusing") != NULL);
   CHECK("  the FIFO is still a FIFO, no temporary", is_type(a, 'p') && wr_test_count_tmp(dir) == 0);
   snprintf(b, sizeof b, "%s/fifolink", dir);
   unlink(b);
@@ -119,15 +125,15 @@ int main(void) {
   wr_error_clear(&err);
   st = put(b, "x\n", &err);
   CHECK("a link to a FIFO: WR_EIO naming the link, the FIFO and the link untouched",
-        st == WR_EIO && strstr(err.file, "fifolink") != NULL && is_type(a, 'p') &&
-            is_type(b, 'l'));
+        st == WR_EIO && strstr(err.file, "fifolink") != NULL && is_type(a, 'p') && is_type(b, 'l'));
 
   /* a directory */
   wr_error_clear(&err);
   st = put(sub, "x\n", &err);
   snprintf(what, sizeof what, "a directory as output: WR_EIO \"a directory\" [%s]", err.msg);
   CHECK(what, st == WR_EIO && strstr(err.msg, "a directory") != NULL);
-  CHECK("  it is still a directory, no temporary next to it", is_type(sub, 'd') && wr_test_count_tmp(dir) == 0);
+  CHECK("  it is still a directory, no temporary next to it",
+        is_type(sub, 'd') && wr_test_count_tmp(dir) == 0);
 
   /* a loop of links */
   snprintf(a, sizeof a, "%s/loop1", dir);
@@ -174,9 +180,9 @@ int main(void) {
   size_t cap = 0, len = 99;
   if (rf) {
     CHECK("line 1 \"ab\\n\"", wr_read_line(rf, &buf, &cap, 1000, &len) == WR_OK && len == 3 &&
-                                strcmp(buf, "ab\n") == 0);
-    CHECK("line 2 with a NUL byte: length 3", wr_read_line(rf, &buf, &cap, 1000, &len) == WR_OK &&
-                                                  len == 3 && buf[0] == '\0');
+                                  strcmp(buf, "ab\n") == 0);
+    CHECK("line 2 with a NUL byte: length 3",
+          wr_read_line(rf, &buf, &cap, 1000, &len) == WR_OK && len == 3 && buf[0] == '\0');
     CHECK("line 3 \"last\\n\"", wr_read_line(rf, &buf, &cap, 1000, &len) == WR_OK && len == 5);
     CHECK_STATUS("line 4 (4999 bytes) beyond a bound of 1000: WR_ERANGE",
                  wr_read_line(rf, &buf, &cap, 1000, &len), WR_ERANGE);

@@ -37,10 +37,16 @@ static void test_front_checks(void) {
   REFUSED("NUL byte", "a: 1\0\n", 1, "NUL");
   REFUSED("control byte", "a: 1\nb: \x01\n", 2, "U+0001");
   REFUSED("DEL", "a: \x7f\n", 1, "U+007F");
-  REFUSED("C1 control (NEL)", "a: 1\xc2\x85" "b: 2\n", 1, "U+0085");
+  REFUSED("C1 control (NEL)",
+          "a: 1\xc2\x85"
+          "b: 2\n",
+          1, "U+0085");
   REFUSED("bare CR", "a: 1\rb: 2\n", 1, "carriage return");
   REFUSED("line separator", "a: 1\xe2\x80\xa8", 1, "U+2028");
-  REFUSED("BOM inside", "a: 1\n\xef\xbb\xbf" "b: 2\n", 2, "byte-order mark");
+  REFUSED("BOM inside",
+          "a: 1\n\xef\xbb\xbf"
+          "b: 2\n",
+          2, "byte-order mark");
   REFUSED("empty", "", 0, "no YAML document");
   REFUSED("only a comment", "# nothing\n", 0, "no YAML document");
   REFUSED("second document", "a: 1\n---\nb: 2\n", 2, "second YAML document");
@@ -107,15 +113,16 @@ static void test_front_checks(void) {
 }
 
 static void test_tree(void) {
-  static const char text[] = "\xef\xbb\xbf# a BOM first and CR LF line ends are fine\r\n"
-                             "a: 1.5\r\n"
-                             "b:\r\n"
-                             "  - x\r\n"
-                             "  - 'y z'\r\n"
-                             "c: {d: true, e: -2e-3}\r\n"
-                             "f: |\r\n"
-                             "  two\r\n"
-                             "  lines\r\n";
+  static const char text[] =
+      "\xef\xbb\xbf# a BOM first and CR LF line ends are fine\r\n"
+      "a: 1.5\r\n"
+      "b:\r\n"
+      "  - x\r\n"
+      "  - 'y z'\r\n"
+      "c: {d: true, e: -2e-3}\r\n"
+      "f: |\r\n"
+      "  two\r\n"
+      "  lines\r\n";
   wr_yaml_doc *doc;
   wr_error err;
   CHECK_STATUS("read", wr_yaml_read_mem("t.yaml", text, sizeof text - 1, &doc, &err), WR_OK);
@@ -123,11 +130,12 @@ static void test_tree(void) {
     return;
   }
   const wr_yaml_node *r = wr_yaml_root(doc);
-  CHECK("root: a mapping of 4 pairs at line 2", r->kind == WR_YAML_MAPPING && r->n == 4 && r->line == 2);
+  CHECK("root: a mapping of 4 pairs at line 2",
+        r->kind == WR_YAML_MAPPING && r->n == 4 && r->line == 2);
   double v = 0.0;
   int bv = 0;
-  CHECK("a = 1.5 at line 2", wr_yaml_number(r->items[1], &v) == WR_YAML_NUM_OK && v == 1.5 &&
-                                 r->items[1]->line == 2);
+  CHECK("a = 1.5 at line 2",
+        wr_yaml_number(r->items[1], &v) == WR_YAML_NUM_OK && v == 1.5 && r->items[1]->line == 2);
   const wr_yaml_node *b = r->items[3];
   CHECK("b: a sequence of 2 from line 4", b->kind == WR_YAML_SEQUENCE && b->n == 2 && b->line == 4);
   CHECK("b[1] quoted 'y z' at line 5",
@@ -166,14 +174,12 @@ static void test_numbers(void) {
     const char *text;
     int want;
     double v;
-  } cases[] = {{"0", 0, 0.0},         {"-12", 0, -12.0},      {"+.5", 0, 0.5},
-               {"5.", 0, 5.0},        {"1e3", 0, 1e3},        {"2.5E-2", 0, 2.5e-2},
-               {"0x10", -1, 0},       {"0x1p3", -1, 0},       {".inf", -1, 0},
-               {"inf", -1, 0},        {"nan", -1, 0},         {".NaN", -1, 0},
-               {"1_000", -1, 0},      {"0o17", -1, 0},        {"1e", -1, 0},
-               {"1e+", -1, 0},        {".", -1, 0},           {"+", -1, 0},
-               {"", -1, 0},           {"1.5 m", -1, 0},       {"1,5", -1, 0},
-               {"1e999", -2, 0},      {"-1e999", -2, 0},      {"1e-400", 0, 0.0}};
+  } cases[] = {{"0", 0, 0.0},    {"-12", 0, -12.0},     {"+.5", 0, 0.5},   {"5.", 0, 5.0},
+               {"1e3", 0, 1e3},  {"2.5E-2", 0, 2.5e-2}, {"0x10", -1, 0},   {"0x1p3", -1, 0},
+               {".inf", -1, 0},  {"inf", -1, 0},        {"nan", -1, 0},    {".NaN", -1, 0},
+               {"1_000", -1, 0}, {"0o17", -1, 0},       {"1e", -1, 0},     {"1e+", -1, 0},
+               {".", -1, 0},     {"+", -1, 0},          {"", -1, 0},       {"1.5 m", -1, 0},
+               {"1,5", -1, 0},   {"1e999", -2, 0},      {"-1e999", -2, 0}, {"1e-400", 0, 0.0}};
   for (size_t i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
     char text[64];
     int len = snprintf(text, sizeof text, "k: %s\n", cases[i].text);

@@ -12,34 +12,34 @@
 #include "wheelrail/hunting.h"
 
 static const char *model_b =
-    "# model B of [MontenegroCalcada2023] sec. 4.3\n"   /* 1 */
-    "name: B\n"                          /* 2 */
-    "wheelset:\n"                        /* 3 */
-    "  mass: 1568          # kg\n"       /* 4 */
-    "  yaw_inertia: 656    # kg m^2\n"   /* 5 */
-    "  r0: 0.4566          # m\n"        /* 6 */
-    "  l0: 0.7175          # m\n"        /* 7 */
-    "  axle_load: 98915    # N\n"        /* 8 */
-    "contact:\n"                         /* 9 */
-    "  conicity: 0.025\n"                /* 10 */
-    "  a: 5.667e-3\n"                    /* 11 */
-    "  b: 4.284e-3\n"                    /* 12 */
-    "  c11: 4.523\n"                     /* 13 */
-    "  c22: 4.121\n"                     /* 14 */
-    "  c23: 1.861\n"                     /* 15 */
-    "  c33: 0.996\n"                     /* 16 */
-    "  E: 2.1e11\n"                      /* 17 */
-    "  nu: 0.28\n"                       /* 18 */
-    "  mu: 0.3\n"                        /* 19 */
-    "suspension:\n"                      /* 20 */
-    "  spacing: 1.8\n"                   /* 21 */
-    "  k1x: 135e3\n"                     /* 22 */
-    "  c1x: 0\n"                         /* 23 */
-    "  k1y: 250e3\n"                     /* 24 */
-    "  c1y: 0\n"                         /* 25 */
-    "options:\n"                         /* 26 */
-    "  gravitational_stiffness: false\n" /* 27 */
-    "  spin: false\n";                   /* 28 */
+    "# model B of [MontenegroCalcada2023] sec. 4.3\n" /* 1 */
+    "name: B\n"                                       /* 2 */
+    "wheelset:\n"                                     /* 3 */
+    "  mass: 1568          # kg\n"                    /* 4 */
+    "  yaw_inertia: 656    # kg m^2\n"                /* 5 */
+    "  r0: 0.4566          # m\n"                     /* 6 */
+    "  l0: 0.7175          # m\n"                     /* 7 */
+    "  axle_load: 98915    # N\n"                     /* 8 */
+    "contact:\n"                                      /* 9 */
+    "  conicity: 0.025\n"                             /* 10 */
+    "  a: 5.667e-3\n"                                 /* 11 */
+    "  b: 4.284e-3\n"                                 /* 12 */
+    "  c11: 4.523\n"                                  /* 13 */
+    "  c22: 4.121\n"                                  /* 14 */
+    "  c23: 1.861\n"                                  /* 15 */
+    "  c33: 0.996\n"                                  /* 16 */
+    "  E: 2.1e11\n"                                   /* 17 */
+    "  nu: 0.28\n"                                    /* 18 */
+    "  mu: 0.3\n"                                     /* 19 */
+    "suspension:\n"                                   /* 20 */
+    "  spacing: 1.8\n"                                /* 21 */
+    "  k1x: 135e3\n"                                  /* 22 */
+    "  c1x: 0\n"                                      /* 23 */
+    "  k1y: 250e3\n"                                  /* 24 */
+    "  c1y: 0\n"                                      /* 25 */
+    "options:\n"                                      /* 26 */
+    "  gravitational_stiffness: false\n"              /* 27 */
+    "  spin: false\n";                                /* 28 */
 
 static const char *write_file(const char *name, const char *text) {
   static char path[1200];
@@ -176,11 +176,12 @@ static void test_read_errors(void) {
   expect_error("overflowing number", variant("e20.yaml", 6, "  r0: 1e999\n"), WR_EDOM, 6, "r0");
   expect_error("name on two lines", variant("e21.yaml", 2, "name: \"B\\nC\"\n"), WR_EPARSE, 2,
                "one-line");
-  expect_error("name too long",
-               variant("e22.yaml", 2,
-                       "name: xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx"
-                       "xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx\n"),
-               WR_EPARSE, 2, "one-line");
+  expect_error(
+      "name too long",
+      variant("e22.yaml", 2,
+              "name: xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx"
+              "xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx\n"),
+      WR_EPARSE, 2, "one-line");
   expect_error("value a mapping", variant("e23.yaml", 28, "  spin: {a: 1}\n"), WR_EPARSE, 28,
                "boolean");
   /* Exactly one document: a second one is refused, not ignored. */
@@ -207,13 +208,13 @@ static void test_defects(void) {
     size_t n;
     long line;
     const char *word;
-  } cases[] = {{"'%\\xff' (hung libfyaml)", hang, sizeof hang - 1, 1, "UTF-8"},
-               {"'? y: \\t\\0' (crashed libfyaml)", segv, sizeof segv - 1, 1, "NUL"},
-               {"a key of 72 single quotes (leaked in libfyaml)", quotes, strlen(quotes), 1,
-                "mapping"},
-               /* the same without the bytes the front checks refuse: libyaml's turn */
-               {"'%' alone", "%", 1, 1, "directive"},
-               {"'? y: \\t'", "? y: \t", 6, 1, "key must be a text"}};
+  } cases[] = {
+      {"'%\\xff' (hung libfyaml)", hang, sizeof hang - 1, 1, "UTF-8"},
+      {"'? y: \\t\\0' (crashed libfyaml)", segv, sizeof segv - 1, 1, "NUL"},
+      {"a key of 72 single quotes (leaked in libfyaml)", quotes, strlen(quotes), 1, "mapping"},
+      /* the same without the bytes the front checks refuse: libyaml's turn */
+      {"'%' alone", "%", 1, 1, "directive"},
+      {"'? y: \\t'", "? y: \t", 6, 1, "key must be a text"}};
   for (size_t i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
     char name[64];
     snprintf(name, sizeof name, "defect%zu.yaml", i);

@@ -31,9 +31,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "hertz_ref.h"
 #include "exact/exact_internal.h"
 #include "exact/influence.h"
+#include "hertz_ref.h"
 #include "testutil.h"
 #include "wheelrail/exact.h"
 #include "wheelrail/hertz.h"
@@ -568,8 +568,8 @@ static void test_errors(void) {
   CHECK_STATUS("gap from non-increasing strips: EDOM", wr_exact_gap_from_strips(ws, s, h), WR_EDOM);
   s->u[1] = 2e-3;
   s->n = CAP + 1;
-  CHECK_STATUS("gap from more strips than their capacity: EDOM",
-               wr_exact_gap_from_strips(ws, s, h), WR_EDOM);
+  CHECK_STATUS("gap from more strips than their capacity: EDOM", wr_exact_gap_from_strips(ws, s, h),
+               WR_EDOM);
   wr_exact_free(ws);
   wr_exact_alloc(2, CAP + 1, 1e-3, 1e-4, &mat, WR_EXACT_ESTIMATE, &ws);
   double *hh = calloc(2 * (CAP + 1), sizeof *hh);

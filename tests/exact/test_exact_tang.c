@@ -30,9 +30,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "hertz_ref.h"
 #include "exact/exact_internal.h"
 #include "exact/influence.h"
+#include "hertz_ref.h"
 #include "testutil.h"
 #include "wheelrail/exact.h"
 

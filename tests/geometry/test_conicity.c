@@ -8,11 +8,10 @@
  *    within the standard's tolerance +-min(0.05, 0.5 tan g) with both methods
  *    ([EN15302] Annex E);
  *  - errors: table too short (WR_ERANGE), wrong sign (WR_ENOCONV), bad input. */
+#include <gsl/gsl_errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
-
-#include <gsl/gsl_errno.h>
 
 #include "testutil.h"
 #include "wheelrail/geometry.h"
@@ -113,7 +112,8 @@ int main(void) {
       }
       const double ref[6] = {0.125, 0.155, 0.188, 0.216, 0.254, 0.303};
       for (int m = 0; m < 2; ++m) {
-        CHECK_STATUS("E1 conicity", wr_conicity((wr_conicity_method)m, yy, d, M, amp, 6, tg), WR_OK);
+        CHECK_STATUS("E1 conicity", wr_conicity((wr_conicity_method)m, yy, d, M, amp, 6, tg),
+                     WR_OK);
         for (int k = 0; k < 6; ++k) {
           char what[160];
           snprintf(what, sizeof what, "E1 %s, amplitude %d mm, tolerance min(0.05, 0.5 tan g)",
@@ -132,18 +132,25 @@ int main(void) {
     dr[i] = -2.0 * 0.15 * y[i];
   }
   double big = 0.02;
-  CHECK_STATUS("amplitude beyond the table -> WR_ERANGE", wr_conicity(WR_CONICITY_WAVELENGTH, y, dr, N, &big, 1, tg), WR_ERANGE);
+  CHECK_STATUS("amplitude beyond the table -> WR_ERANGE",
+               wr_conicity(WR_CONICITY_WAVELENGTH, y, dr, N, &big, 1, tg), WR_ERANGE);
   CHECK("and NaN output", isnan(tg[0]));
-  CHECK_STATUS("regression beyond the table -> WR_ERANGE", wr_conicity(WR_CONICITY_REGRESSION, y, dr, N, &big, 1, tg), WR_ERANGE);
+  CHECK_STATUS("regression beyond the table -> WR_ERANGE",
+               wr_conicity(WR_CONICITY_REGRESSION, y, dr, N, &big, 1, tg), WR_ERANGE);
   for (int i = 0; i < N; ++i) {
     dr[i] = 2.0 * 0.15 * y[i]; /* anti-restoring */
   }
-  CHECK_STATUS("delta_r of the wrong sign -> WR_ENOCONV", wr_conicity(WR_CONICITY_WAVELENGTH, y, dr, N, amp, 1, tg), WR_ENOCONV);
+  CHECK_STATUS("delta_r of the wrong sign -> WR_ENOCONV",
+               wr_conicity(WR_CONICITY_WAVELENGTH, y, dr, N, amp, 1, tg), WR_ENOCONV);
   double yb[3] = {0.0, -1.0, 1.0}, db[3] = {0, 0, 0};
-  CHECK_STATUS("y not increasing -> WR_EDOM", wr_conicity(WR_CONICITY_WAVELENGTH, yb, db, 3, amp, 1, tg), WR_EDOM);
+  CHECK_STATUS("y not increasing -> WR_EDOM",
+               wr_conicity(WR_CONICITY_WAVELENGTH, yb, db, 3, amp, 1, tg), WR_EDOM);
   double z = 0.0;
-  CHECK_STATUS("zero amplitude -> WR_EDOM", wr_conicity(WR_CONICITY_WAVELENGTH, y, dr, N, &z, 1, tg), WR_EDOM);
-  CHECK_STATUS("NULL table -> WR_EINVAL", wr_conicity(WR_CONICITY_WAVELENGTH, NULL, dr, N, amp, 1, tg), WR_EINVAL);
-  CHECK_STATUS("NULL output -> WR_EINVAL", wr_conicity(WR_CONICITY_REGRESSION, y, dr, N, amp, 1, NULL), WR_EINVAL);
+  CHECK_STATUS("zero amplitude -> WR_EDOM",
+               wr_conicity(WR_CONICITY_WAVELENGTH, y, dr, N, &z, 1, tg), WR_EDOM);
+  CHECK_STATUS("NULL table -> WR_EINVAL",
+               wr_conicity(WR_CONICITY_WAVELENGTH, NULL, dr, N, amp, 1, tg), WR_EINVAL);
+  CHECK_STATUS("NULL output -> WR_EINVAL",
+               wr_conicity(WR_CONICITY_REGRESSION, y, dr, N, amp, 1, NULL), WR_EINVAL);
   return wr_test_done();
 }

@@ -110,7 +110,8 @@ int main(void) {
         st.flange[WR_RIGHT] == WR_FLANGE_CLIMB);
   wr_status s40 = wr_geom_solve(g, 40e-3, 0.0, &st);
   CHECK("y = 40 mm: the geometry is valid (status WR_OK)", s40 == WR_OK);
-  CHECK("y = 40 mm: the right wheel stands on its flange tip", st.flange[WR_RIGHT] == WR_FLANGE_TIP);
+  CHECK("y = 40 mm: the right wheel stands on its flange tip",
+        st.flange[WR_RIGHT] == WR_FLANGE_TIP);
   wr_geom_solve(g, -40e-3, 0.0, &st);
   CHECK("y = -40 mm (mirror): the left wheel on its flange tip, the right on its tread",
         st.flange[WR_LEFT] == WR_FLANGE_TIP && st.flange[WR_RIGHT] == WR_FLANGE_NONE);

@@ -101,8 +101,8 @@ static double bf_gap(const bf_ctx *c, int k, double y, double yaw, double roll, 
 }
 
 /* grid search of one stage around (s0, th0) */
-static void bf_stage(const bf_ctx *c, int k, double y, double yaw, double roll, double s0, double hs,
-                     double ds, double th0, double ht, double dt, bf_min *best) {
+static void bf_stage(const bf_ctx *c, int k, double y, double yaw, double roll, double s0,
+                     double hs, double ds, double th0, double ht, double dt, bf_min *best) {
   double L = wr_profile_length(c->wheel);
   for (double s = s0 - hs; s <= s0 + hs; s += ds) {
     if (s < 0 || s > L) {
@@ -164,7 +164,8 @@ int main(void) {
   wr_geom_options opt;
   wr_geom_options_default(&opt);
   opt.max_gap = 1e-3;
-  if (!CHECK_STATUS("alloc S1002 / UIC60-MB wheelset", wr_geom_alloc(w, w, r, r, NULL, NULL, &opt, &g, &err), WR_OK)) {
+  if (!CHECK_STATUS("alloc S1002 / UIC60-MB wheelset",
+                    wr_geom_alloc(w, w, r, r, NULL, NULL, &opt, &g, &err), WR_OK)) {
     return wr_test_done();
   }
 
@@ -178,7 +179,8 @@ int main(void) {
     wr_profile_eval(rr, s[0], &pt);
     double yg_r = wr_geom_rail_origin(g, WR_RIGHT) + pt.y;
     double yg_l = wr_geom_rail_origin(g, WR_LEFT) - pt.y;
-    CHECK_NEAR("gauge [mm] between the gauge points (definition, 1435)", (yg_r - yg_l) * 1e3, 1435.0, 1e-9);
+    CHECK_NEAR("gauge [mm] between the gauge points (definition, 1435)", (yg_r - yg_l) * 1e3,
+               1435.0, 1e-9);
     double ztop;
     wr_profile_highest(rr, NULL, NULL, &ztop);
     CHECK_NEAR("placed rail's highest point at the local origin [mm]", ztop * 1e3, 0.0, 1e-9);
@@ -226,7 +228,8 @@ int main(void) {
       }
     }
     if (near2) {
-      printf("     (y=%.3f mm yaw=%.2f mrad: near two-point contact, skipped)\n", y * 1e3, yaw * 1e3);
+      printf("     (y=%.3f mm yaw=%.2f mrad: near two-point contact, skipped)\n", y * 1e3,
+             yaw * 1e3);
       continue;
     }
     bf_min m[2];
@@ -247,9 +250,11 @@ int main(void) {
     compared++;
   }
   CHECK("brute force compared at >= 8 random positions", compared >= 8);
-  CHECK_NEAR("max |roll - brute force| [rad] (bisection to 1e-10, grid gap error 1e-10 m)", worst_roll, 0.0, 1e-8);
+  CHECK_NEAR("max |roll - brute force| [rad] (bisection to 1e-10, grid gap error 1e-10 m)",
+             worst_roll, 0.0, 1e-8);
   CHECK_NEAR("max |height - brute force| [m]", worst_dz, 0.0, 1e-8);
-  CHECK_NEAR("max |contact y on wheel - brute force| [mm] (grid resolution ~0.02 mm)", worst_pos * 1e3, 0.0, 0.05);
+  CHECK_NEAR("max |contact y on wheel - brute force| [mm] (grid resolution ~0.02 mm)",
+             worst_pos * 1e3, 0.0, 0.05);
   CHECK_NEAR("max |lead x - brute force| [mm] (theta grid 1e-5 rad x r)", worst_x * 1e3, 0.0, 0.05);
   CHECK_NEAR("max |delta_r - brute force| / (position tolerance x slope)", worst_dr, 0.0, 1.0);
 
@@ -291,7 +296,8 @@ int main(void) {
     CHECK("rail poses: brute force compared at >= 5 random poses", posed >= 5);
     CHECK_NEAR("rail poses: brute-force minimum gap at the solved pose [m] (grid error 1e-10 m)",
                worst_gap, 0.0, 1e-9);
-    CHECK_NEAR("rail poses: contact y on wheel - brute force [mm] (grid ~0.02 mm)", worst_pp * 1e3, 0.0, 0.05);
+    CHECK_NEAR("rail poses: contact y on wheel - brute force [mm] (grid ~0.02 mm)", worst_pp * 1e3,
+               0.0, 0.05);
     CHECK_NEAR("rail poses: lead x - brute force [mm]", worst_px * 1e3, 0.0, 0.05);
     wr_geom_free(gp);
   }
@@ -305,7 +311,8 @@ int main(void) {
     wr_geom_solve(g, -y, -yaw, &b);
     double d = fabs(a.roll + b.roll) + fabs(a.zc - b.zc) + fabs(a.delta_r + b.delta_r);
     for (int k = 0; k < 2; ++k) {
-      d += fabs(a.c[k][0].y_wheel - b.c[1 - k][0].y_wheel) + fabs(a.c[k][0].y_rail - b.c[1 - k][0].y_rail) +
+      d += fabs(a.c[k][0].y_wheel - b.c[1 - k][0].y_wheel) +
+           fabs(a.c[k][0].y_rail - b.c[1 - k][0].y_rail) +
            fabs(a.c[k][0].angle - b.c[1 - k][0].angle) * 1e-3 + fabs(a.c[k][0].x - b.c[1 - k][0].x);
     }
     worst_mirror = fmax(worst_mirror, d);
@@ -337,7 +344,8 @@ int main(void) {
           double mid = 0.5 * (a + b);
           wr_geom_state sm;
           wr_geom_solve(g, mid, 0.0, &sm);
-          if (fabs(sm.c[1][0].y_wheel - sa.c[1][0].y_wheel) < fabs(sm.c[1][0].y_wheel - sb.c[1][0].y_wheel)) {
+          if (fabs(sm.c[1][0].y_wheel - sa.c[1][0].y_wheel) <
+              fabs(sm.c[1][0].y_wheel - sb.c[1][0].y_wheel)) {
             a = mid;
             sa = sm;
           } else {
@@ -395,23 +403,28 @@ int main(void) {
     wr_geom_at_pose(g, 0.0043, -0.011, st.zc, st.roll, 1e-3, &sp);
     CHECK_NEAR("at_pose at the solved pose: right primary gap [m]", sp.c[1][0].gap, 0.0, 1e-12);
     CHECK_NEAR("at_pose at the solved pose: left primary gap [m]", sp.c[0][0].gap, 0.0, 1e-12);
-    CHECK_NEAR("at_pose: same contact point [m]", sp.c[1][0].y_wheel - st.c[1][0].y_wheel, 0.0, 1e-10);
+    CHECK_NEAR("at_pose: same contact point [m]", sp.c[1][0].y_wheel - st.c[1][0].y_wheel, 0.0,
+               1e-10);
   }
   /* errors */
   {
     wr_geom_state st;
     CHECK_STATUS("non-finite y -> WR_EDOM", wr_geom_solve(g, NAN, 0.0, &st), WR_EDOM);
     CHECK("and NaN outputs", isnan(st.roll) && isnan(st.delta_r));
-    CHECK_STATUS("wheel far off the rail -> WR_NOCONTACT", wr_geom_solve(g, 0.15, 0.0, &st), WR_NOCONTACT);
+    CHECK_STATUS("wheel far off the rail -> WR_NOCONTACT", wr_geom_solve(g, 0.15, 0.0, &st),
+                 WR_NOCONTACT);
     wr_geom *bad;
-    CHECK_STATUS("rail given as wheel -> WR_EINVAL", wr_geom_alloc(r, r, r, r, NULL, NULL, NULL, &bad, &err), WR_EINVAL);
+    CHECK_STATUS("rail given as wheel -> WR_EINVAL",
+                 wr_geom_alloc(r, r, r, r, NULL, NULL, NULL, &bad, &err), WR_EINVAL);
     wr_track_params tr;
     wr_track_params_default(&tr);
     tr.gauge_depth = 0.045;
-    CHECK_STATUS("no gauge point at 45 mm -> WR_EPROFILE", wr_geom_alloc(w, w, r, r, NULL, &tr, NULL, &bad, &err), WR_EPROFILE);
+    CHECK_STATUS("no gauge point at 45 mm -> WR_EPROFILE",
+                 wr_geom_alloc(w, w, r, r, NULL, &tr, NULL, &bad, &err), WR_EPROFILE);
     wr_track_params_default(&tr);
     tr.gauge = -1;
-    CHECK_STATUS("negative gauge -> WR_EDOM", wr_geom_alloc(w, w, r, r, NULL, &tr, NULL, &bad, &err), WR_EDOM);
+    CHECK_STATUS("negative gauge -> WR_EDOM",
+                 wr_geom_alloc(w, w, r, r, NULL, &tr, NULL, &bad, &err), WR_EDOM);
   }
   free(bc.rail.y);
   free(bc.rail.z);

@@ -77,9 +77,10 @@ int main(void) {
     wr_geom *g1 = fresh(), *g2 = fresh();
     wr_geom_solve(g1, y - 0.05e-3, yaw, &a);
     wr_geom_solve(g2, y + 0.05e-3, yaw, &b);
-    CHECK_NEAR("fresh solve: roll against the mean of fresh solves 0.05 mm either side [mrad] "
-               "(the roll changes by ~0.13 mrad per 0.1 mm here)",
-               (s.roll - 0.5 * (a.roll + b.roll)) * 1e3, 0.0, 0.05);
+    CHECK_NEAR(
+        "fresh solve: roll against the mean of fresh solves 0.05 mm either side [mrad] "
+        "(the roll changes by ~0.13 mrad per 0.1 mm here)",
+        (s.roll - 0.5 * (a.roll + b.roll)) * 1e3, 0.0, 0.05);
     wr_geom_free(g);
     wr_geom_free(g1);
     wr_geom_free(g2);
@@ -124,9 +125,10 @@ int main(void) {
       pen += bad_a + bad_b;
       differ += sa == WR_OK && sb == WR_OK && !bad_a && !bad_b && fabs(a.roll - b.roll) > 1e-9;
       if (bad_a || bad_b) {
-        printf("     penetration: prev (%.6f mm, %.6f mrad) -> (%.6f mm, %.6f mrad): fresh %.3g mm,"
-               " warm %.3g mm\n", y0 * 1e3, w0 * 1e3, y1 * 1e3, w1 * 1e3, min_gap(&a) * 1e3,
-               min_gap(&b) * 1e3);
+        printf(
+            "     penetration: prev (%.6f mm, %.6f mrad) -> (%.6f mm, %.6f mrad): fresh %.3g mm,"
+            " warm %.3g mm\n",
+            y0 * 1e3, w0 * 1e3, y1 * 1e3, w1 * 1e3, min_gap(&a) * 1e3, min_gap(&b) * 1e3);
       }
     }
     printf("     %d pairs: %d solves with WR_ENOCONV (allowed, but inside the working range)\n", n,

@@ -10,7 +10,6 @@
  * equal to the last digit). */
 #include <stdio.h>
 #include <string.h>
-
 #include <wheelrail/wheelrail.h>
 
 #define STR_(x) #x

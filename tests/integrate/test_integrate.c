@@ -31,7 +31,7 @@
 #define PI 3.14159265358979323846
 
 typedef struct {
-  int mode;     /* 0 plain; 1 recoverable once in a window; 2 always recoverable; 3 fatal */
+  int mode; /* 0 plain; 1 recoverable once in a window; 2 always recoverable; 3 fatal */
   int failed;
   long calls;
 } osc_ctx;
@@ -78,8 +78,8 @@ static void test_steppers(void) {
     wr_ode_stepper st;
     const char *name;
     double tol;
-  } s[] = {{WR_ODE_RKF45, "rkf45", 1e-7},  {WR_ODE_RKCK, "rkck", 1e-7},
-           {WR_ODE_RK8PD, "rk8pd", 1e-7},  {WR_ODE_RK4, "rk4", 1e-7},
+  } s[] = {{WR_ODE_RKF45, "rkf45", 1e-7},   {WR_ODE_RKCK, "rkck", 1e-7},
+           {WR_ODE_RK8PD, "rk8pd", 1e-7},   {WR_ODE_RK4, "rk4", 1e-7},
            {WR_ODE_RK4IMP, "rk4imp", 1e-6}, {WR_ODE_MSBDF, "msbdf", 1e-5},
            {WR_ODE_SPLIT, "split", 1e-5}};
   for (size_t i = 0; i < sizeof s / sizeof s[0]; ++i) {
@@ -237,7 +237,8 @@ static void test_contract(void) {
     CHECK_STATUS("always failing: WR_ENOCONV", wr_ode_advance(o, 3.0, x), WR_ENOCONV);
     CHECK("the callback's last code kept", wr_ode_last_retry(o) == 5);
     CHECK("a message", strlen(wr_ode_last_error(o)->msg) > 0);
-    CHECK("state of the last accepted step", x[0] == wr_ode_state(o)[0] && wr_ode_time(o) <= 1.0 + 1e-3);
+    CHECK("state of the last accepted step",
+          x[0] == wr_ode_state(o)[0] && wr_ode_time(o) <= 1.0 + 1e-3);
     CHECK_STATUS("after a failure: init again", wr_ode_advance(o, 3.0, x), WR_EINVAL);
     c.mode = 3;
     wr_ode_init(o, 0.0, x0);

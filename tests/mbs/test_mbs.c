@@ -56,8 +56,8 @@ static void test_sdof(void) {
   int id = -1;
   CHECK_STATUS("body", wr_mbs_add_body(mb, &b, &id), WR_OK);
   const double p[3] = {0, 0, 0}, kk[6] = {0, k, 0, 0, 0, 0}, cc[6] = {0, c, 0, 0, 0, 0};
-  CHECK_STATUS("spring-damper", wr_mbs_add_spring_damper(mb, LINK(WR_MBS_GROUND, id, p), kk, cc, NULL),
-               WR_OK);
+  CHECK_STATUS("spring-damper",
+               wr_mbs_add_spring_damper(mb, LINK(WR_MBS_GROUND, id, p), kk, cc, NULL), WR_OK);
   CHECK_STATUS("finalize", wr_mbs_finalize(mb), WR_OK);
   CHECK("dim 2", wr_mbs_dim(mb) == 2 && wr_mbs_nq(mb) == 1 && wr_mbs_nz(mb) == 0);
   CHECK("y is q[0]", wr_mbs_qindex(mb, id, 1) == 0 && wr_mbs_qindex(mb, id, 0) == -1);
@@ -118,8 +118,8 @@ static void test_energy(void) {
   wr_mbs_add_body(mb, &b2, &i2);
   const double k[6] = {1e3, 2e3, 1.5e3, 50, 80, 60}, c0[6] = {0};
   const double pa[3] = {0.3, -0.4, 0.1}, pb[3] = {0.6, 0.25, -0.1}, pc[3] = {1.2, 0.1, 0.3};
-  CHECK_STATUS("spring ground-1", wr_mbs_add_spring_damper(mb, LINK(WR_MBS_GROUND, i1, pa), k, c0, NULL),
-               WR_OK);
+  CHECK_STATUS("spring ground-1",
+               wr_mbs_add_spring_damper(mb, LINK(WR_MBS_GROUND, i1, pa), k, c0, NULL), WR_OK);
   /* between two different points of the bodies */
   const wr_mbs_link l12 = {i1, {0.6, 0.25, -0.1}, i2, {0.9, -0.3, 0.2}};
   CHECK_STATUS("spring 1-2", wr_mbs_add_spring_damper(mb, &l12, k, c0, NULL), WR_OK);
@@ -238,11 +238,14 @@ static void test_bump_stop(void) {
   wr_mbs_add_body(mb, &b, NULL);
   const double p[3] = {0, 0, 0}, n[3] = {2.0, 0, 0};
   const double gap = 0.02, k = 5e5;
-  CHECK_STATUS("bump stop", wr_mbs_add_bump_stop(mb, LINK(WR_MBS_GROUND, 0, p), n, gap, k, NULL), WR_OK);
-  CHECK_STATUS("bad gap", wr_mbs_add_bump_stop(mb, LINK(WR_MBS_GROUND, 0, p), n, -1.0, k, NULL), WR_EDOM);
-  CHECK_STATUS("zero direction",
-               wr_mbs_add_bump_stop(mb, LINK(WR_MBS_GROUND, 0, p), (double[3]){0, 0, 0}, gap, k, NULL),
+  CHECK_STATUS("bump stop", wr_mbs_add_bump_stop(mb, LINK(WR_MBS_GROUND, 0, p), n, gap, k, NULL),
+               WR_OK);
+  CHECK_STATUS("bad gap", wr_mbs_add_bump_stop(mb, LINK(WR_MBS_GROUND, 0, p), n, -1.0, k, NULL),
                WR_EDOM);
+  CHECK_STATUS(
+      "zero direction",
+      wr_mbs_add_bump_stop(mb, LINK(WR_MBS_GROUND, 0, p), (double[3]){0, 0, 0}, gap, k, NULL),
+      WR_EDOM);
   wr_mbs_finalize(mb);
   CHECK_NEAR("no force inside the clearance", axial_force(mb, 0.5 * gap), 0.0, 0.0);
   CHECK_NEAR("no force inside the clearance (-)", axial_force(mb, -0.9 * gap), 0.0, 0.0);
@@ -291,8 +294,8 @@ static void test_series(void) {
   wr_mbs_add_body(mb, &b, NULL);
   const double p[3] = {0, 0, 0}, n[3] = {1, 0, 0};
   int id;
-  CHECK_STATUS("series damper", wr_mbs_add_series_damper(mb, LINK(WR_MBS_GROUND, 0, p), n, ks, c, &id),
-               WR_OK);
+  CHECK_STATUS("series damper",
+               wr_mbs_add_series_damper(mb, LINK(WR_MBS_GROUND, 0, p), n, ks, c, &id), WR_OK);
   CHECK_STATUS("bad ks", wr_mbs_add_series_damper(mb, LINK(WR_MBS_GROUND, 0, p), n, 0.0, c, NULL),
                WR_EDOM);
   wr_mbs_finalize(mb);
@@ -321,8 +324,8 @@ static void test_series(void) {
       double want = -(kre * D * sin(dr.w * tj) + kim * D * cos(dr.w * tj));
       err = fmax(err, fabs(f[0] - want));
     }
-    CHECK_NEAR("series damper: steady force = -Re(K* D e^(iwt))", err / (hypot(kre, kim) * D),
-               0.0, 1e-6);
+    CHECK_NEAR("series damper: steady force = -Re(K* D e^(iwt))", err / (hypot(kre, kim) * D), 0.0,
+               1e-6);
     wr_ode_free(o);
   }
   wr_mbs_free(mb);
@@ -428,15 +431,17 @@ static void test_errors(void) {
   b.I[0] = b.I[4] = 0.5; /* singular coupled block */
   wr_mbs_add_body(mb, &b, NULL);
   const double p[3] = {0, 0, 0}, k[6] = {1, 1, 1, 1, 1, 1}, kneg[6] = {-1, 0, 0, 0, 0, 0};
-  CHECK_STATUS("element to itself", wr_mbs_add_spring_damper(mb, LINK(0, 0, p), k, k, NULL), WR_EINVAL);
-  CHECK_STATUS("element to a missing body", wr_mbs_add_spring_damper(mb, LINK(WR_MBS_GROUND, 3, p), k, k, NULL),
+  CHECK_STATUS("element to itself", wr_mbs_add_spring_damper(mb, LINK(0, 0, p), k, k, NULL),
                WR_EINVAL);
+  CHECK_STATUS("element to a missing body",
+               wr_mbs_add_spring_damper(mb, LINK(WR_MBS_GROUND, 3, p), k, k, NULL), WR_EINVAL);
   CHECK_STATUS("negative stiffness",
                wr_mbs_add_spring_damper(mb, LINK(WR_MBS_GROUND, 0, p), kneg, k, NULL), WR_EDOM);
   const double d[2] = {1.0, 0.0}, g[2] = {0.0, 1.0};
-  CHECK_STATUS("pwl: decreasing breakpoints",
-               wr_mbs_add_pwl_spring(mb, LINK(WR_MBS_GROUND, 0, p), (double[3]){1, 0, 0}, d, g, 2, NULL),
-               WR_EDOM);
+  CHECK_STATUS(
+      "pwl: decreasing breakpoints",
+      wr_mbs_add_pwl_spring(mb, LINK(WR_MBS_GROUND, 0, p), (double[3]){1, 0, 0}, d, g, 2, NULL),
+      WR_EDOM);
   CHECK_STATUS("singular inertia", wr_mbs_finalize(mb), WR_EDOM);
   double x[4] = {0}, f[4];
   CHECK_STATUS("rhs before finalize", wr_mbs_rhs(mb, x, NULL, f), WR_EINVAL);

@@ -16,14 +16,13 @@
  *    mirror symmetry, a non-Hertzian (quartic) gap, status codes. */
 #include <gsl/gsl_integration.h>
 #include <math.h>
-#include <stdlib.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "gaps.h"
 #include "testutil.h"
 #include "wheelrail/hertz.h"
 #include "wheelrail/normal.h"
-
 
 typedef struct {
   double l, X, v;
@@ -94,10 +93,9 @@ int main(void) {
   /* the strips and patches, with heap storage of their own */
   wr_strips s, s2;
   wr_patch p, q;
-  double *store[] = {wr_test_strips_storage(&s, WR_STRIPS_MAX),
-                     wr_test_strips_storage(&s2, WR_STRIPS_MAX),
-                     wr_test_patch_storage(&p, WR_STRIPS_MAX),
-                     wr_test_patch_storage(&q, WR_STRIPS_MAX)};
+  double *store[] = {
+      wr_test_strips_storage(&s, WR_STRIPS_MAX), wr_test_strips_storage(&s2, WR_STRIPS_MAX),
+      wr_test_patch_storage(&p, WR_STRIPS_MAX), wr_test_patch_storage(&q, WR_STRIPS_MAX)};
   wr_material mat;
   wr_material_init(&mat, 2.1e11, 0.28);
   const double A = 0.5 / 0.46, delta = 1e-4;

@@ -20,7 +20,6 @@
 #include "wheelrail/hertz.h"
 #include "wheelrail/normal.h"
 
-
 /* lateral gap between a rail arc of radius Rr and a wheel arc of radius Rw > Rr
  * (conformal, flange-root-like), exact circles: h = Rw - sqrt(Rw^2 - u^2) -
  * (Rr - sqrt(Rr^2 - u^2)) < 0 curvature difference, minimum at u = 0. */
@@ -93,8 +92,8 @@ static void storage(void) {
   same = q.fn == p.fn && q.a == p.a && q.stiffness == p.stiffness && q.u_c == p.u_c &&
          q.nstrip == p.nstrip && q.cap == CAP && q.u == pb2;
   for (int j = 0; j < p.nstrip; ++j) {
-    same = same && q.u[j] == p.u[j] && q.xl[j] == p.xl[j] && q.xr[j] == p.xr[j] &&
-           q.pm[j] == p.pm[j];
+    same =
+        same && q.u[j] == p.u[j] && q.xl[j] == p.xl[j] && q.xr[j] == p.xr[j] && q.pm[j] == p.pm[j];
   }
   CHECK("... deep: scalars and strips equal, own storage kept", same);
   CHECK_STATUS("patch copy onto itself", wr_patch_copy(&p, &p), WR_OK);

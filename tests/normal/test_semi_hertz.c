@@ -10,23 +10,21 @@
  *  - mirror symmetry u -> -u; continuity and monotonicity on non-Hertzian gaps
  *    (quartic, two-lobed, conformal); status codes. */
 #include <math.h>
-#include <stdlib.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "gaps.h"
 #include "testutil.h"
 #include "wheelrail/hertz.h"
 #include "wheelrail/normal.h"
 
-
 int main(void) {
   /* the strips and patches, with heap storage of their own */
   wr_strips s, s2;
   wr_patch p, q;
-  double *store[] = {wr_test_strips_storage(&s, WR_STRIPS_MAX),
-                     wr_test_strips_storage(&s2, WR_STRIPS_MAX),
-                     wr_test_patch_storage(&p, WR_STRIPS_MAX),
-                     wr_test_patch_storage(&q, WR_STRIPS_MAX)};
+  double *store[] = {
+      wr_test_strips_storage(&s, WR_STRIPS_MAX), wr_test_strips_storage(&s2, WR_STRIPS_MAX),
+      wr_test_patch_storage(&p, WR_STRIPS_MAX), wr_test_patch_storage(&q, WR_STRIPS_MAX)};
   wr_material mat;
   wr_material_init(&mat, 2.1e11, 0.28);
   const double A = 0.5 / 0.46, delta = 1e-4;

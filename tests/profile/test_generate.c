@@ -113,7 +113,8 @@ int main(void) {
   const char *f = wr_test_shared_profile("S1002.txt");
   if (f) {
     wr_profile *file;
-    if (CHECK_STATUS("read S1002.txt", wr_profile_read(f, WR_PROFILE_WHEEL, NULL, &file, &err), WR_OK)) {
+    if (CHECK_STATUS("read S1002.txt", wr_profile_read(f, WR_PROFILE_WHEEL, NULL, &file, &err),
+                     WR_OK)) {
       double wy = 0;
       double d = max_dist(s1002, file, -1, 1, 1, &wy);
       CHECK_NEAR("generated S1002 vs S1002.txt, max normal distance [mm]", d * 1e3, 0.0, 1e-4);
@@ -123,7 +124,8 @@ int main(void) {
   f = wr_test_shared_profile("UIC60.txt");
   if (f) {
     wr_profile *file;
-    if (CHECK_STATUS("read UIC60.txt", wr_profile_read(f, WR_PROFILE_RAIL, NULL, &file, &err), WR_OK)) {
+    if (CHECK_STATUS("read UIC60.txt", wr_profile_read(f, WR_PROFILE_RAIL, NULL, &file, &err),
+                     WR_OK)) {
       double wy = 0;
       double d = max_dist(mb, file, -1, 1, 0.037, &wy);
       CHECK_NEAR("generated UIC60-MB vs UIC60.txt, max normal distance [mm]", d * 1e3, 0.0, 0.05);
@@ -138,10 +140,12 @@ int main(void) {
   f = wr_test_shared_profile("60E1_head_analytic_cant1in40.txt");
   if (f) {
     wr_profile *file;
-    if (CHECK_STATUS("read 60E1 canted", wr_profile_read(f, WR_PROFILE_RAIL, NULL, &file, &err), WR_OK)) {
+    if (CHECK_STATUS("read 60E1 canted", wr_profile_read(f, WR_PROFILE_RAIL, NULL, &file, &err),
+                     WR_OK)) {
       double wy = 0;
       double d = max_dist(e60, file, -1, 1, 0.036, &wy);
-      CHECK_NEAR("generated 60E1 1:40 vs 60E1_head_analytic_cant1in40.txt [mm]", d * 1e3, 0.0, 1e-3);
+      CHECK_NEAR("generated 60E1 1:40 vs 60E1_head_analytic_cant1in40.txt [mm]", d * 1e3, 0.0,
+                 1e-3);
       wr_profile_free(file);
     }
   }
@@ -164,8 +168,8 @@ int main(void) {
         dmax = fmax(dmax, d);
         len += d;
       }
-      snprintf(what, sizeof what, "  %s: spacing %.6g ... %.6g mm within 0.5 ... 1.05 steps", fine[k],
-               dmin * 1e3, dmax * 1e3);
+      snprintf(what, sizeof what, "  %s: spacing %.6g ... %.6g mm within 0.5 ... 1.05 steps",
+               fine[k], dmin * 1e3, dmax * 1e3);
       CHECK(what, dmin >= 0.5 * gf.ds && dmax <= 1.05 * gf.ds);
       snprintf(what, sizeof what, "  %s: %zu points for %.3f mm of curve (one a step)", fine[k], n,
                len * 1e3);

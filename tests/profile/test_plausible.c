@@ -76,10 +76,17 @@ int main(void) {
       wr_profile_free(p);
     }
   }
-  const char *files[] = {"S1002.txt", "S1002_analytic.txt", "EN15302_WheelA.txt",
-                         "EN15302_WheelB.txt", "EN15302_WheelH.txt", "EN15302_WheelI.txt",
-                         "worn_wheel_NA_heavyhaul.txt", "EN15302_RailA.txt", "UIC60.txt",
-                         "60E1_head_analytic.txt", "60E1_head_analytic_cant1in40.txt",
+  const char *files[] = {"S1002.txt",
+                         "S1002_analytic.txt",
+                         "EN15302_WheelA.txt",
+                         "EN15302_WheelB.txt",
+                         "EN15302_WheelH.txt",
+                         "EN15302_WheelI.txt",
+                         "worn_wheel_NA_heavyhaul.txt",
+                         "EN15302_RailA.txt",
+                         "UIC60.txt",
+                         "60E1_head_analytic.txt",
+                         "60E1_head_analytic_cant1in40.txt",
                          "worn_rail_NA_heavyhaul_high.txt"};
   for (int k = 0; k < 12; ++k) {
     const char *f = wr_test_shared_profile(files[k]);
@@ -119,21 +126,24 @@ int main(void) {
     snprintf(path, sizeof path, "%s/lenf1.prw", wr_test_tmpdir());
     FILE *fp = fopen(path, "w");
     if (fp) {
-      fprintf(fp, "header.begin\n type = 1\nheader.end\nspline.begin\n units.len.f = 1\n point.begin\n");
+      fprintf(
+          fp,
+          "header.begin\n type = 1\nheader.end\nspline.begin\n units.len.f = 1\n point.begin\n");
       for (size_t i = 0; i < wr_profile_npoints(s1002); ++i) {
-        fprintf(fp, "%.10g %.10g\n", wr_profile_ydata(s1002)[i] * 1e3, wr_profile_zdata(s1002)[i] * 1e3);
+        fprintf(fp, "%.10g %.10g\n", wr_profile_ydata(s1002)[i] * 1e3,
+                wr_profile_zdata(s1002)[i] * 1e3);
       }
       fprintf(fp, " point.end\nspline.end\n");
       fclose(fp);
     }
     wr_profile *q = NULL;
-    CHECK_STATUS("read the units.len.f = 1 file", wr_profile_read(path, WR_PROFILE_WHEEL, NULL, &q, &err),
-                 WR_OK);
+    CHECK_STATUS("read the units.len.f = 1 file",
+                 wr_profile_read(path, WR_PROFILE_WHEEL, NULL, &q, &err), WR_OK);
     fails("SIMPACK units.len.f = 1 with mm data", q, WR_PROFILE_WHEEL, "units.len.f = 1");
     wr_profile_free(q);
   }
-  CHECK_STATUS("NULL profile: WR_EINVAL", wr_profile_check_plausible(NULL, WR_PROFILE_WHEEL, NULL, &err),
-               WR_EINVAL);
+  CHECK_STATUS("NULL profile: WR_EINVAL",
+               wr_profile_check_plausible(NULL, WR_PROFILE_WHEEL, NULL, &err), WR_EINVAL);
   wr_profile_free(s1002);
   wr_profile_free(mb);
   return wr_test_done();

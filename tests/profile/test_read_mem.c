@@ -62,7 +62,8 @@ int main(void) {
     same_as_file(w, "whl");
   }
   wr_profile *p = (wr_profile *)1;
-  CHECK_STATUS("empty text", wr_profile_read_mem("e.txt", NULL, 0, WR_PROFILE_UNKNOWN, NULL, &p, &err),
+  CHECK_STATUS("empty text",
+               wr_profile_read_mem("e.txt", NULL, 0, WR_PROFILE_UNKNOWN, NULL, &p, &err),
                WR_EPROFILE);
   CHECK("  ... no profile, the name in the message", p == NULL && strcmp(err.file, "e.txt") == 0);
   CHECK_STATUS("a line error names the line",

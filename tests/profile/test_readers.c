@@ -489,8 +489,8 @@ static void test_parse_errors(void) {
   read_fails("MiniProf XYPoints=1e19 (beyond long)", write_text("xyp19.ban", buf), WR_EPARSE, 1);
   strcpy(buf, "XYPoints=2e6\nColumnDef=X,Y\n");
   arc_lines(buf, sizeof buf, 21, "%.7E\t%.7E\n");
-  read_fails("MiniProf XYPoints=2e6 (beyond the readers' point limit)", write_text("xyp2e6.ban", buf),
-             WR_EPARSE, 1);
+  read_fails("MiniProf XYPoints=2e6 (beyond the readers' point limit)",
+             write_text("xyp2e6.ban", buf), WR_EPARSE, 1);
   /* regression: an endless line grew memory without bound (then "empty
    * file"); a file of more points than the readers take */
   read_fails("/dev/zero (an endless line of NUL bytes)", "/dev/zero", WR_EPARSE, 1);
@@ -698,11 +698,10 @@ static void test_writers(void) {
  * line are escaped in the message. */
 static void test_warnings_and_escapes(void) {
   const int n = 21;
-  wr_profile *p = read_ok("SIMPACK with SIMPACK's own unapplied keys (approx.smooth, comment, file)",
-                          simpack_file("known.prr",
-                                       "  approx.smooth = 0.0\n  comment = 'x'\n  file = 'a.txt'\n",
-                                       n),
-                          WR_PROFILE_UNKNOWN);
+  wr_profile *p = read_ok(
+      "SIMPACK with SIMPACK's own unapplied keys (approx.smooth, comment, file)",
+      simpack_file("known.prr", "  approx.smooth = 0.0\n  comment = 'x'\n  file = 'a.txt'\n", n),
+      WR_PROFILE_UNKNOWN);
   if (p) {
     CHECK("  no warning", wr_profile_warning_count(p) == 0 && wr_profile_warning(p, 0) == NULL);
     wr_profile_free(p);
@@ -713,7 +712,8 @@ static void test_warnings_and_escapes(void) {
     const char *w0 = wr_profile_warning(p, 0), *w1 = wr_profile_warning(p, 1);
     char head[1100], what[2400];
     snprintf(head, sizeof head, "%s:6: unknown SIMPACK key \"units.len.g\"", f);
-    snprintf(what, sizeof what, "  two warnings, the first \"%s ...\" [%s]", head, w0 ? w0 : "none");
+    snprintf(what, sizeof what, "  two warnings, the first \"%s ...\" [%s]", head,
+             w0 ? w0 : "none");
     CHECK(what, wr_profile_warning_count(p) == 2 && w0 && strncmp(w0, head, strlen(head)) == 0 &&
                     w1 && strstr(w1, "\"smoth\"") != NULL);
     wr_profile_free(p);
@@ -727,7 +727,8 @@ static void test_warnings_and_escapes(void) {
       snprintf(l, sizeof l, "  key%d = 1\n", k);
       strcat(flags, l);
     }
-    p = read_ok("SIMPACK with 30 unknown keys", simpack_file("many.prr", flags, n), WR_PROFILE_UNKNOWN);
+    p = read_ok("SIMPACK with 30 unknown keys", simpack_file("many.prr", flags, n),
+                WR_PROFILE_UNKNOWN);
     if (p) {
       size_t c = wr_profile_warning_count(p);
       const char *last = wr_profile_warning(p, c ? c - 1 : 0);
@@ -743,8 +744,10 @@ static void test_warnings_and_escapes(void) {
   wr_error_clear(&err);
   wr_status st = wr_profile_read(bad, WR_PROFILE_UNKNOWN, NULL, &q, &err);
   char what[1200];
-  snprintf(what, sizeof what, "a line with ESC and BEL: WR_EPARSE, the message has \\x1b and \\x07, no "
-           "raw control byte [%s]", err.msg);
+  snprintf(what, sizeof what,
+           "a line with ESC and BEL: WR_EPARSE, the message has \\x1b and \\x07, no "
+           "raw control byte [%s]",
+           err.msg);
   int raw = 0;
   for (const char *c = err.msg; *c; ++c) {
     raw |= (unsigned char)*c < 0x20 && *c != '\t';

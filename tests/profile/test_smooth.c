@@ -539,7 +539,8 @@ static void test_errors(void) {
 }
 
 int main(void) {
-  gsl_set_error_handler_off(); /* as an application does (wheelrail/profile.h): a singular fit is a status */
+  gsl_set_error_handler_off(); /* as an application does (wheelrail/profile.h): a singular fit is a
+                                  status */
   test_vs_dense();
   test_reproduce();
   test_noise();

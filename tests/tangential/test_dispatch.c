@@ -18,9 +18,9 @@
 
 #include "testutil.h"
 #include "wheelrail/creep.h"
-#include "wheelrail/normal.h"
 #include "wheelrail/creeptable.h"
 #include "wheelrail/fastsim.h"
+#include "wheelrail/normal.h"
 
 static const double PI = 3.14159265358979323846;
 
@@ -182,12 +182,12 @@ int main(void) {
     CHECK_NEAR("equivalent ellipse of an ellipse is itself", ae, a, 1e-15);
     CHECK("wr_patch_copy is deep: p's strips unskewed", p.xl[0] == -p.xr[0] && q.xl[0] != p.xl[0]);
     q.area = -1;
-    CHECK_STATUS("equivalent ellipse: area < 0 -> WR_EDOM", wr_patch_equivalent_ellipse(&q, &ae, &be),
-                 WR_EDOM);
+    CHECK_STATUS("equivalent ellipse: area < 0 -> WR_EDOM",
+                 wr_patch_equivalent_ellipse(&q, &ae, &be), WR_EDOM);
     CHECK_STATUS("dispatch passes the equivalent ellipse's WR_EDOM on",
                  wr_creep_forces(&o, &q, &m, mu, &c, &f), WR_EDOM);
-    CHECK_STATUS("equivalent ellipse: NULL -> WR_EINVAL", wr_patch_equivalent_ellipse(NULL, &ae, &be),
-                 WR_EINVAL);
+    CHECK_STATUS("equivalent ellipse: NULL -> WR_EINVAL",
+                 wr_patch_equivalent_ellipse(NULL, &ae, &be), WR_EINVAL);
   }
 
   /* ---- statuses ---- */

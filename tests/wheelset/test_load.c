@@ -87,17 +87,19 @@ static wr_load *new_load(wr_geom *g, wr_normal_model m, double load, double stri
 }
 
 /* Sign of the side: the right side's local y is the track's y, the left's is mirrored. */
-static double side_sign(int k) { return k == WR_RIGHT ? 1.0 : -1.0; }
+static double side_sign(int k) {
+  return k == WR_RIGHT ? 1.0 : -1.0;
+}
 
 /* Resultants recomputed from the patches of the last solve. */
 typedef struct resultant {
-  double fz;        /* W + sum N n_z [N] */
-  double mx;        /* sum N ((Y - y) n_z - (Z - zc) n_y) about the axle centre [N m] */
-  double vert[2];   /* vertical load carried per wheel, -sum N n_z [N] */
-  double force[2];  /* sum of the normal forces per wheel [N] */
-  double uc[2];     /* centroid offset of the (first) loaded patch [m] */
-  int loaded[2];    /* loaded patches per wheel */
-  double worst_fn;  /* max |strip integral - patch fn| / fn (strip models) */
+  double fz;       /* W + sum N n_z [N] */
+  double mx;       /* sum N ((Y - y) n_z - (Z - zc) n_y) about the axle centre [N m] */
+  double vert[2];  /* vertical load carried per wheel, -sum N n_z [N] */
+  double force[2]; /* sum of the normal forces per wheel [N] */
+  double uc[2];    /* centroid offset of the (first) loaded patch [m] */
+  int loaded[2];   /* loaded patches per wheel */
+  double worst_fn; /* max |strip integral - patch fn| / fn (strip models) */
 } resultant;
 
 static resultant recompute(const wr_load *L, double W) {
@@ -301,8 +303,10 @@ int main(void) {
     CHECK_NEAR(what, wf_vert, 0.0, 1e-6);
     snprintf(what, sizeof what, "%s, vertical only: roll = the rigid contact's [rad]", mn);
     CHECK_NEAR(what, w_roll, 0.0, 1e-15);
-    snprintf(what, sizeof what, "%s: info residuals = the recomputed ones (incl. the constraint "
-             "moment of vertical-only positions) / W", mn);
+    snprintf(what, sizeof what,
+             "%s: info residuals = the recomputed ones (incl. the constraint "
+             "moment of vertical-only positions) / W",
+             mn);
     CHECK_NEAR(what, w_info, 0.0, 1e-6);
     if (m >= WR_NORMAL_SEMI_HERTZ) {
       snprintf(what, sizeof what, "%s: patch fn = integral of its strip pressures (rounding)", mn);
@@ -310,15 +314,19 @@ int main(void) {
     }
     wr_load_free(L);
   }
-  CHECK_NEAR("contact normals (ny, nz) = (-/+ sin g, -cos g) from the contact angle", worst_nrm, 0.0,
-             1e-15);
+  CHECK_NEAR("contact normals (ny, nz) = (-/+ sin g, -cos g) from the contact angle", worst_nrm,
+             0.0, 1e-15);
   CHECK("Hertz: vertical-only exactly where the closed-form statics needs a pulling wheel",
         statics_balance_ok);
   CHECK("Hertz: some positions are vertical-only (steep flange contact, load.h)", nvert_hertz > 0);
-  CHECK_NEAR("Hertz statics: max |N - closed form (moments about the left contact)| / N "
-             "(rounding x condition of the 2x2)", worst_h_rel, 0.0, 1e-10);
-  CHECK_NEAR("Hertz vertical-only: max |N - K (d cos g)^1.5| / N, K from the elliptic integrals "
-             "(hertz_ref root solve ~1e-13)", worst_vsplit, 0.0, 1e-9);
+  CHECK_NEAR(
+      "Hertz statics: max |N - closed form (moments about the left contact)| / N "
+      "(rounding x condition of the 2x2)",
+      worst_h_rel, 0.0, 1e-10);
+  CHECK_NEAR(
+      "Hertz vertical-only: max |N - K (d cos g)^1.5| / N, K from the elliptic integrals "
+      "(hertz_ref root solve ~1e-13)",
+      worst_vsplit, 0.0, 1e-9);
   CHECK_NEAR("Hertz patches: max rel. error of a + b against hertz_ref", worst_hz_a, 0.0, 1e-9);
   CHECK_NEAR("Hertz patches: max rel. error of p0 against hertz_ref", worst_hz_p0, 0.0, 1e-9);
 
@@ -349,8 +357,10 @@ int main(void) {
       }
     }
     CHECK("vertical-only positions with one multi-Hertz patch per wheel exist", n > 0);
-    CHECK_NEAR("vertical only: multi-Hertz forces = the Hertz split formula (same points, same "
-               "roll; Newton to 1e-9 W)", worst, 0.0, 1e-6);
+    CHECK_NEAR(
+        "vertical only: multi-Hertz forces = the Hertz split formula (same points, same "
+        "roll; Newton to 1e-9 W)",
+        worst, 0.0, 1e-6);
   }
 
   /* ---- the centred wheelset: W/2 per wheel ---- */
@@ -358,8 +368,10 @@ int main(void) {
     const posres *p = &res[m][WR_MB_A11][0];
     char what[200];
     const char *mn = wr_normal_model_name((wr_normal_model)m);
-    snprintf(what, sizeof what, "%s centred: left wheel carries W/2 vertically [N] (equilibrium "
-             "1e-6 W)", mn);
+    snprintf(what, sizeof what,
+             "%s centred: left wheel carries W/2 vertically [N] (equilibrium "
+             "1e-6 W)",
+             mn);
     CHECK_NEAR(what, p->vert[WR_LEFT], 0.5 * W, 1e-6 * W);
     snprintf(what, sizeof what, "%s centred: right wheel carries W/2 vertically [N]", mn);
     CHECK_NEAR(what, p->vert[WR_RIGHT], 0.5 * W, 1e-6 * W);
@@ -385,8 +397,8 @@ int main(void) {
     for (int c = 0; c < 2; ++c) {
       for (int k = 0; k < WR_MB_NPOS; ++k) {
         const posres *a = &res[m][c][k], *b = &res[WR_NORMAL_MULTI_HERTZ][c][k];
-        int ok = a->st == WR_OK && b->st == WR_OK && a->bal == WR_LOAD_FULL &&
-                 b->bal == WR_LOAD_FULL;
+        int ok =
+            a->st == WR_OK && b->st == WR_OK && a->bal == WR_LOAD_FULL && b->bal == WR_LOAD_FULL;
         for (int sd = 0; sd < 2 && ok; ++sd) {
           ok = a->loaded[sd] == 1 && b->loaded[sd] == 1 && b->ab[sd] > 0.2 && b->ab[sd] < 5.0;
         }
@@ -461,8 +473,10 @@ int main(void) {
       }
       char what[200];
       const char *mn = wr_normal_model_name((wr_normal_model)m);
-      snprintf(what, sizeof what, "%s mirror: same statuses, contact counts and loaded patches "
-               "(%d position pairs)", mn, n);
+      snprintf(what, sizeof what,
+               "%s mirror: same statuses, contact counts and loaded patches "
+               "(%d position pairs)",
+               mn, n);
       CHECK(what, structure && n == 2 * (WR_MB_NPOS - 1));
       snprintf(what, sizeof what, "%s mirror: max |fn_left(y) - fn_right(-y)| / W", mn);
       CHECK_NEAR(what, wfn, 0.0, 1e-9);
@@ -474,7 +488,8 @@ int main(void) {
       CHECK_NEAR(what, wp0, 0.0, 1e-8);
       snprintf(what, sizeof what, "%s mirror: contact positions on wheel and rail, lead x [m]", mn);
       CHECK_NEAR(what, wpos, 0.0, 1e-12);
-      snprintf(what, sizeof what, "%s mirror: roll and delta_r change sign, dz equal [rad + m]", mn);
+      snprintf(what, sizeof what, "%s mirror: roll and delta_r change sign, dz equal [rad + m]",
+               mn);
       CHECK_NEAR(what, wroll, 0.0, 1e-12);
       wr_load_free(A);
       wr_load_free(B);
@@ -518,8 +533,10 @@ int main(void) {
         wr_geom_free(gr);
       }
       char what[200];
-      snprintf(what, sizeof what, "refinement at y = %.1f mm, yaw = %.1f mrad: solved, patches "
-               "inside their strips", y * 1e3, yaw * 1e3);
+      snprintf(what, sizeof what,
+               "refinement at y = %.1f mm, yaw = %.1f mrad: solved, patches "
+               "inside their strips",
+               y * 1e3, yaw * 1e3);
       CHECK(what, valid);
       for (int sd = 0; sd < 2; ++sd) {
         double wfn = 0.0, warea = 0.0, wp0 = 0.0;
@@ -532,8 +549,10 @@ int main(void) {
         printf("     %s wheel: du %.4f .. %.4f mm, area %.4f .. %.4f mm^2, b %.3f mm\n",
                sd ? "right" : "left", du[0][sd] * 1e3, du[3][sd] * 1e3, area[0][sd] * 1e6,
                area[3][sd] * 1e6, b[3][sd] * 1e3);
-        snprintf(what, sizeof what, "  %s wheel: fn converged (statics): max rel. diff to the "
-                 "finest", sd ? "right" : "left");
+        snprintf(what, sizeof what,
+                 "  %s wheel: fn converged (statics): max rel. diff to the "
+                 "finest",
+                 sd ? "right" : "left");
         CHECK_NEAR(what, wfn, 0.0, 1e-5);
         snprintf(what, sizeof what, "  %s wheel: area: max |diff to finest| / (2 (du/b)^1.5 A)",
                  sd ? "right" : "left");
@@ -547,7 +566,8 @@ int main(void) {
 
   /* ---- other loads: the statics are linear in W; equilibrium holds ---- */
   {
-    wr_load *L1 = new_load(g, WR_NORMAL_HERTZ, 1e3, 0.0), *L20 = new_load(g, WR_NORMAL_HERTZ, W, 0.0);
+    wr_load *L1 = new_load(g, WR_NORMAL_HERTZ, 1e3, 0.0),
+            *L20 = new_load(g, WR_NORMAL_HERTZ, W, 0.0);
     double worst = 0.0;
     for (int k = 0; k < WR_MB_NPOS; ++k) {
       double y, yaw;
@@ -559,8 +579,10 @@ int main(void) {
         worst = fmax(worst, fabs(20.0 * wr_load_patch(L1, sd, 0)->fn - f20) / f20);
       }
     }
-    CHECK_NEAR("Hertz statics: N(1 kN) x 20 = N(20 kN) (linear statics; the vertical-only split "
-               "is linear too: d^1.5 ~ W; rounding of pow)", worst, 0.0, 1e-11);
+    CHECK_NEAR(
+        "Hertz statics: N(1 kN) x 20 = N(20 kN) (linear statics; the vertical-only split "
+        "is linear too: d^1.5 ~ W; rounding of pow)",
+        worst, 0.0, 1e-11);
     wr_load_free(L1);
     wr_load_free(L20);
     const double loads[2] = {2e3, 100e3};
@@ -585,9 +607,10 @@ int main(void) {
           }
         }
         char what[200];
-        snprintf(what, sizeof what, "%s at W = %.0f kN, A1.2: solved, max |fz| / W and "
-                 "|mx| / (W 1 m) <= 1e-6", wr_normal_model_name((wr_normal_model)m),
-                 loads[il] * 1e-3);
+        snprintf(what, sizeof what,
+                 "%s at W = %.0f kN, A1.2: solved, max |fz| / W and "
+                 "|mx| / (W 1 m) <= 1e-6",
+                 wr_normal_model_name((wr_normal_model)m), loads[il] * 1e-3);
         CHECK(what, nok == WR_MB_NPOS && wf <= 1e-6 && wm <= 1e-6);
         wr_load_free(L);
       }
@@ -605,11 +628,18 @@ int main(void) {
     CHECK_STATUS("alloc: no geometry -> WR_EINVAL", wr_load_alloc(NULL, &mat, &o, &L), WR_EINVAL);
     CHECK("  and *out = NULL", L == NULL);
     CHECK_STATUS("alloc: no material -> WR_EINVAL", wr_load_alloc(g, NULL, &o, &L), WR_EINVAL);
-    struct { const char *what; double *field; double value; } bad[] = {
-        {"load = 0", &o.load, 0.0},           {"load < 0", &o.load, -1.0},
-        {"load NaN", &o.load, NAN},           {"load inf", &o.load, INFINITY},
-        {"tol = 0", &o.tol, 0.0},             {"strip_width = 0", &o.strip_width, 0.0},
-        {"strip_stop < 0", &o.strip_stop, -1e-3}, {"strip_half_width NaN", &o.strip_half_width, NAN}};
+    struct {
+      const char *what;
+      double *field;
+      double value;
+    } bad[] = {{"load = 0", &o.load, 0.0},
+               {"load < 0", &o.load, -1.0},
+               {"load NaN", &o.load, NAN},
+               {"load inf", &o.load, INFINITY},
+               {"tol = 0", &o.tol, 0.0},
+               {"strip_width = 0", &o.strip_width, 0.0},
+               {"strip_stop < 0", &o.strip_stop, -1e-3},
+               {"strip_half_width NaN", &o.strip_half_width, NAN}};
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
       wr_load_options_default(&o);
       *bad[i].field = bad[i].value;
@@ -661,8 +691,10 @@ int main(void) {
       snprintf(what, sizeof what, "%s:   and no contact points", mn);
       CHECK(what, wr_load_count(L, WR_LEFT) == 0 && wr_load_count(L, WR_RIGHT) == 0);
       CHECK_STATUS("a good position again", wr_load_solve(L, 0.002, 0.0), WR_OK);
-      snprintf(what, sizeof what, "%s: accessors out of range: NULL patch/strips, WR_EDOM status, "
-               "0 contacts", mn);
+      snprintf(what, sizeof what,
+               "%s: accessors out of range: NULL patch/strips, WR_EDOM status, "
+               "0 contacts",
+               mn);
       CHECK(what, wr_load_patch(L, 2, 0) == NULL && wr_load_patch(L, WR_LEFT, -1) == NULL &&
                       wr_load_patch(L, WR_LEFT, wr_load_count(L, WR_LEFT)) == NULL &&
                       wr_load_strips(L, -1, 0) == NULL && wr_load_count(L, 5) == 0 &&
@@ -697,9 +729,9 @@ int main(void) {
         }
       }
       wr_profile *cut = NULL;
-      CHECK_STATUS("wheel cut at y_w = 4 mm", wr_profile_from_points(WR_PROFILE_WHEEL, cy, cz, m,
-                                                                     NULL, NULL, NULL, &cut, &err),
-                   WR_OK);
+      CHECK_STATUS(
+          "wheel cut at y_w = 4 mm",
+          wr_profile_from_points(WR_PROFILE_WHEEL, cy, cz, m, NULL, NULL, NULL, &cut, &err), WR_OK);
       free(cy);
       free(cz);
       if (cut) {
@@ -711,7 +743,8 @@ int main(void) {
           snprintf(what, sizeof what, "%s, cut wheel, y = -1 mm: WR_EDGE (signal)", mn);
           CHECK_STATUS(what, wr_load_solve(L, -1e-3, 0.0), WR_EDGE);
           resultant R = recompute(L, W);
-          snprintf(what, sizeof what, "%s, cut wheel:   result valid: |fz| / W, |mx| / (W 1 m)", mn);
+          snprintf(what, sizeof what, "%s, cut wheel:   result valid: |fz| / W, |mx| / (W 1 m)",
+                   mn);
           CHECK_NEAR(what, fmax(fabs(R.fz), fabs(R.mx)) / W, 0.0, 1e-6);
           wr_load_free(L);
         }

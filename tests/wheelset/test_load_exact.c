@@ -83,7 +83,7 @@ int main(void) {
     const struct {
       wr_mb_case c;
       int step;
-    } pos[] = {{WR_MB_A11, 0}, {WR_MB_A11, 4}, {WR_MB_A11, 10}, {WR_MB_A11, 14},
+    } pos[] = {{WR_MB_A11, 0},  {WR_MB_A11, 4},  {WR_MB_A11, 10}, {WR_MB_A11, 14},
                {WR_MB_A11, 16}, {WR_MB_A11, 20}, {WR_MB_A12, 10}, {WR_MB_A12, 20}};
     double wf = 0.0, wm = 0.0, wg = 0.0, wl = 0.0, wa = 0.0;
     int nok = 0, npos = (int)(sizeof pos / sizeof pos[0]);
@@ -93,8 +93,8 @@ int main(void) {
       wr_status st = wr_load_solve(L, y, yaw);
       wr_status ss = wr_load_solve(S, y, yaw);
       if (wr_is_error(st) || wr_is_error(ss)) {
-        printf("     %s step %d: exact %d, semi-Hertz %d\n", wr_mb_case_name(pos[i].c),
-               pos[i].step, st, ss);
+        printf("     %s step %d: exact %d, semi-Hertz %d\n", wr_mb_case_name(pos[i].c), pos[i].step,
+               st, ss);
         continue;
       }
       nok++;

@@ -49,8 +49,10 @@ int main(void) {
       wr_load_free(L);
     }
     char what[200];
-    snprintf(what, sizeof what, "kp_epsilon = %g (outside (0, 1]): alloc %d, solve %d -- want "
-             "WR_EDOM from alloc, or WR_EDOM/WR_EINVAL from solve", eps[i], sa, ss);
+    snprintf(what, sizeof what,
+             "kp_epsilon = %g (outside (0, 1]): alloc %d, solve %d -- want "
+             "WR_EDOM from alloc, or WR_EDOM/WR_EINVAL from solve",
+             eps[i], sa, ss);
     CHECK(what, sa == WR_EDOM || (sa == WR_OK && (ss == WR_EDOM || ss == WR_EINVAL)));
   }
 
@@ -117,7 +119,8 @@ int main(void) {
     }
     char what[200];
     snprintf(what, sizeof what, "%s at y = 6.25 mm after 7 other poses: the same balance (%s)",
-             wr_normal_model_name((wr_normal_model)m), ref.balance == WR_LOAD_FULL ? "full" : "vertical");
+             wr_normal_model_name((wr_normal_model)m),
+             ref.balance == WR_LOAD_FULL ? "full" : "vertical");
     CHECK(what, same_balance);
     /* the strip models sample their strips within 5 um / 5 urad of the
      * solution, at a pose that depends on the iteration path: the strip

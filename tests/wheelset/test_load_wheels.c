@@ -109,18 +109,21 @@ int main(void) {
           double da = fmax(fabs(A[0] - Am[1]), fabs(A[1] - Am[0]));
           double dm = fmax(dy, da);
           if (dm > 1e-5) {
-            printf("  mirror y %.2f mm psi %.1f mrad: Y %.1f / %.1f kN, mirror %.1f / %.1f kN; "
-                   "angles %.4f / %.4f, mirror %.4f / %.4f\n", y * 1e3, psi * 1e3, Y[0] * 1e-3,
-                   Y[1] * 1e-3, Ym[0] * 1e-3, Ym[1] * 1e-3, A[0], A[1], Am[0], Am[1]);
+            printf(
+                "  mirror y %.2f mm psi %.1f mrad: Y %.1f / %.1f kN, mirror %.1f / %.1f kN; "
+                "angles %.4f / %.4f, mirror %.4f / %.4f\n",
+                y * 1e3, psi * 1e3, Y[0] * 1e-3, Y[1] * 1e-3, Ym[0] * 1e-3, Ym[1] * 1e-3, A[0],
+                A[1], Am[0], Am[1]);
           }
           worst_mirror = fmax(worst_mirror, fmax(fabs(Y[0] + Ym[1]), fabs(Y[1] + Ym[0])) / W);
           worst_mirror = fmax(worst_mirror, fmax(fabs(A[0] - Am[1]), fabs(A[1] - Am[0])));
         }
       }
     }
-    printf("%s, equal wheel loads: %d poses, %d failed; max |Q - W/2| / W = %.2e; mirror: max "
-           "lateral-force / W or angle [rad] difference %.2e\n",
-           wr_normal_model_name(lo.model), n, nfail, worst, worst_mirror);
+    printf(
+        "%s, equal wheel loads: %d poses, %d failed; max |Q - W/2| / W = %.2e; mirror: max "
+        "lateral-force / W or angle [rad] difference %.2e\n",
+        wr_normal_model_name(lo.model), n, nfail, worst, worst_mirror);
     CHECK("every pose solved", nfail == 0);
     CHECK("each wheel carries W/2 (patch sums, 2e-6 W)", worst <= 2e-6);
     CHECK("mirror symmetry (1e-5 W, 1e-6 rad)", worst_mirror <= 1e-5);
@@ -153,9 +156,10 @@ int main(void) {
     rise = fabs(Y[WR_RIGHT] - first);
     prev = Y[WR_RIGHT];
   }
-  printf("band 6.20 .. 6.45 mm: %d blended poses, %d failed, max |Q - W/2| / W = %.2e, lateral force "
-         "of the right wheel rises by %.1f kN, max change %.1f kN per 0.01 mm\n",
-         blended, nfail, worst, rise * 1e-3, maxstep * 1e-3);
+  printf(
+      "band 6.20 .. 6.45 mm: %d blended poses, %d failed, max |Q - W/2| / W = %.2e, lateral force "
+      "of the right wheel rises by %.1f kN, max change %.1f kN per 0.01 mm\n",
+      blended, nfail, worst, rise * 1e-3, maxstep * 1e-3);
   /* mirror and history: each band pose at 0.5 mrad of yaw solved after a
    * pose on the other flange, after the centre and after its neighbour, and
    * its mirror image -- the same forces (cold starts: no history) */
@@ -185,8 +189,10 @@ int main(void) {
       worst_mir = INFINITY;
     }
   }
-  printf("band at 0.54 mrad: %d blended solves; history (after -6.3 mm, 0, y - 0.05 mm): max lateral "
-         "force difference %.2e W; mirror %.2e W\n", nblend2, worst_hist, worst_mir);
+  printf(
+      "band at 0.54 mrad: %d blended solves; history (after -6.3 mm, 0, y - 0.05 mm): max lateral "
+      "force difference %.2e W; mirror %.2e W\n",
+      nblend2, worst_hist, worst_mir);
   /* blended poses: the jump located to 1 nm from brackets that depend on
    * the (cold) start and the blend weight moving with it: ~1e-4 W */
   CHECK("band: the same forces whatever was solved before (5e-4 W)", worst_hist <= 5e-4);
@@ -232,12 +238,14 @@ int main(void) {
   wheel_sums(L, Q, Y, A);
   CHECK_STATUS("vertical only at 7 mm", wr_load_solve(Lv, 7e-3, 0.0), WR_OK);
   wheel_sums(Lv, Qv, Yv, Av);
-  printf("7 mm (flange): right wheel Q %.1f kN, Y %.1f kN, Q tan(delta) %.1f kN (equal loads); "
-         "vertical only: Q %.1f kN, Y %.1f kN\n",
-         Q[1] * 1e-3, Y[1] * 1e-3, Q[1] * tan(A[1]) * 1e-3, Qv[1] * 1e-3, Yv[1] * 1e-3);
-  CHECK("flange contact, equal loads: Y/Q of the flanging wheel above Nadal's limit for "
-        "70 deg, mu 0.3 (1.34): the flange, not friction, holds the wheelset",
-        -Y[1] / Q[1] > 1.34);
+  printf(
+      "7 mm (flange): right wheel Q %.1f kN, Y %.1f kN, Q tan(delta) %.1f kN (equal loads); "
+      "vertical only: Q %.1f kN, Y %.1f kN\n",
+      Q[1] * 1e-3, Y[1] * 1e-3, Q[1] * tan(A[1]) * 1e-3, Qv[1] * 1e-3, Yv[1] * 1e-3);
+  CHECK(
+      "flange contact, equal loads: Y/Q of the flanging wheel above Nadal's limit for "
+      "70 deg, mu 0.3 (1.34): the flange, not friction, holds the wheelset",
+      -Y[1] / Q[1] > 1.34);
   CHECK("vertical only unloads the flanging wheel", Qv[1] < 0.5 * Q[1]);
   wr_load_free(Lv);
   wr_load_free(L);

@@ -117,7 +117,8 @@ int main(void) {
   {
     wr_load_solve(L, 0.0, 0.0);
     wr_rolling_result rr;
-    CHECK_STATUS("free rolling, centred, hertz + linear", wr_rolling_solve(L, &mat, &ro, &rr), WR_OK);
+    CHECK_STATUS("free rolling, centred, hertz + linear", wr_rolling_solve(L, &mat, &ro, &rr),
+                 WR_OK);
     /* closed form: per wheel the torque about the axle is r Fx + Mz sin(delta)
      * (the spin moment about the tilted normal has an axle component), with
      * the linear law Fx = -G a b C11 xi and Mz = -G (ab)^2 C33 phi (eta = 0):
@@ -174,9 +175,11 @@ int main(void) {
       }
     }
     char what[160];
-    snprintf(what, sizeof what, "%s: free rolling, |torque| / (mu W r0)", wr_creep_model_name(models[mi]));
+    snprintf(what, sizeof what, "%s: free rolling, |torque| / (mu W r0)",
+             wr_creep_model_name(models[mi]));
     CHECK_NEAR(what, worst_T, 0.0, 1e-9);
-    snprintf(what, sizeof what, "%s: mirror symmetry of Omega, creepages, forces", wr_creep_model_name(models[mi]));
+    snprintf(what, sizeof what, "%s: mirror symmetry of Omega, creepages, forces",
+             wr_creep_model_name(models[mi]));
     CHECK_NEAR(what, worst_mirror, 0.0, 1e-7);
     if (models[mi] != WR_CREEP_LINEAR) {
       /* exact for SHE; Polach's spin term adds to the saturated creep force
@@ -196,8 +199,10 @@ int main(void) {
     wr_geom_state st;
     wr_geom_solve(g, 0.0, 0.0, &st);
     wr_creepage cr;
-    CHECK_STATUS("creepage: V <= 0 -> WR_EDOM", wr_rolling_creepage(&st, WR_RIGHT, 0, 0.0, 1.0, &cr), WR_EDOM);
-    CHECK_STATUS("creepage: bad contact index -> WR_EDOM", wr_rolling_creepage(&st, WR_RIGHT, 9, 2.0, 1.0, &cr), WR_EDOM);
+    CHECK_STATUS("creepage: V <= 0 -> WR_EDOM",
+                 wr_rolling_creepage(&st, WR_RIGHT, 0, 0.0, 1.0, &cr), WR_EDOM);
+    CHECK_STATUS("creepage: bad contact index -> WR_EDOM",
+                 wr_rolling_creepage(&st, WR_RIGHT, 9, 2.0, 1.0, &cr), WR_EDOM);
     wr_rolling_options bad = ro;
     bad.speed = -1;
     wr_rolling_result rr;

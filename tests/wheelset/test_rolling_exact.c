@@ -97,9 +97,11 @@ int main(void) {
           double d = hypot(rr.c[k][j].f.fx - rfs.c[k][j].f.fx, rr.c[k][j].f.fy - rfs.c[k][j].f.fy) /
                      (mu * p->fn);
           wfs = fmax(wfs, d);
-          printf("     step %2d %s %d: exact fx %8.1f fy %8.1f  FASTSIM fx %8.1f fy %8.1f N  "
-                 "(mu N %.0f)\n", steps[i], k ? "right" : "left", j + 1, rr.c[k][j].f.fx,
-                 rr.c[k][j].f.fy, rfs.c[k][j].f.fx, rfs.c[k][j].f.fy, mu * p->fn);
+          printf(
+              "     step %2d %s %d: exact fx %8.1f fy %8.1f  FASTSIM fx %8.1f fy %8.1f N  "
+              "(mu N %.0f)\n",
+              steps[i], k ? "right" : "left", j + 1, rr.c[k][j].f.fx, rr.c[k][j].f.fy,
+              rfs.c[k][j].f.fx, rfs.c[k][j].f.fy, mu * p->fn);
         }
       }
     }
@@ -152,8 +154,10 @@ int main(void) {
         wr_creep_linear(p->a, p->b, &mat, &cx, &lx);
         wr_creep_linear(p->a, p->b, &mat, &cy, &ly);
         char what[200];
-        snprintf(what, sizeof what, "y = %.0f mm, %s wheel (a/b = %.3f): fx(xi = 1e-6) against "
-                 "-G a b C11 xi", ys[i] * 1e3, k ? "right" : "left", p->a / p->b);
+        snprintf(what, sizeof what,
+                 "y = %.0f mm, %s wheel (a/b = %.3f): fx(xi = 1e-6) against "
+                 "-G a b C11 xi",
+                 ys[i] * 1e3, k ? "right" : "left", p->a / p->b);
         CHECK_REL(what, ok ? tx.fx : NAN, lx.fx, 0.03);
         snprintf(what, sizeof what, "y = %.0f mm, %s wheel: fy(eta = 1e-6) against -G a b C22 eta",
                  ys[i] * 1e3, k ? "right" : "left");
