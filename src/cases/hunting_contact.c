@@ -122,9 +122,10 @@ static wr_hunting_rc conical_forces(const wr_hunting_model *m, const wr_hunting_
   return WR_HUNTING_OK;
 }
 
-wr_hunting_rc wr_hunting_contact_linear(const wr_hunting_model *model, const wr_hunting_kin *kin,
-                                        wr_hunting_forces *out, void *user_data) {
-  (void)user_data;
+/* The built-in providers' common entry: arguments checked, per-wheel details
+ * cleared, then the conical forces (saturated creep and flange for (b)). */
+static wr_hunting_rc conical_entry(const wr_hunting_model *model, const wr_hunting_kin *kin,
+                                   wr_hunting_forces *out, int nonlinear) {
   if (model == NULL || kin == NULL || out == NULL) {
     return WR_HUNTING_FATAL; /* the solver's preset status: WR_EINVAL */
   }
@@ -132,18 +133,17 @@ wr_hunting_rc wr_hunting_contact_linear(const wr_hunting_model *model, const wr_
     wheel_nan(&out->wheel[0]);
     wheel_nan(&out->wheel[1]);
   }
-  return conical_forces(model, kin, out, 0, 0);
+  return conical_forces(model, kin, out, nonlinear, nonlinear);
+}
+
+wr_hunting_rc wr_hunting_contact_linear(const wr_hunting_model *model, const wr_hunting_kin *kin,
+                                        wr_hunting_forces *out, void *user_data) {
+  (void)user_data;
+  return conical_entry(model, kin, out, 0);
 }
 
 wr_hunting_rc wr_hunting_contact_flange(const wr_hunting_model *model, const wr_hunting_kin *kin,
                                         wr_hunting_forces *out, void *user_data) {
   (void)user_data;
-  if (model == NULL || kin == NULL || out == NULL) {
-    return WR_HUNTING_FATAL; /* the solver's preset status: WR_EINVAL */
-  }
-  if (kin->detail) {
-    wheel_nan(&out->wheel[0]);
-    wheel_nan(&out->wheel[1]);
-  }
-  return conical_forces(model, kin, out, 1, 1);
+  return conical_entry(model, kin, out, 1);
 }
