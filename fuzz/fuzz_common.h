@@ -5,6 +5,7 @@
 #ifndef WR_FUZZ_COMMON_H
 #define WR_FUZZ_COMMON_H
 
+#include <gsl/gsl_errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -22,6 +23,13 @@ static inline void wr_fuzz_require(int ok, const char *what) {
   }
 }
 
+/* As every application of the library: GSL's errors are return codes
+ * (wheelrail/status.h), not an abort.  Called by every harness per input
+ * (it sets one pointer). */
+static inline void wr_fuzz_init(void) {
+  gsl_set_error_handler_off();
+}
+
 /* An error report of a failed read: the status, a message, the name. */
 static inline void wr_fuzz_check_error(wr_status st, const wr_error *err, const char *name) {
   wr_fuzz_require(wr_is_error(st), "a failed read returns an error status");
@@ -34,6 +42,7 @@ static inline void wr_fuzz_check_error(wr_status st, const wr_error *err, const 
 /* wr_profile_read_mem on the input under the given name: a profile obeys its
  * contract (finite points, at least 4, increasing y), a failure leaves NULL. */
 static inline void wr_fuzz_profile(const unsigned char *data, size_t size, const char *name) {
+  wr_fuzz_init();
   static char sentinel;
   wr_profile *p = (wr_profile *)(void *)&sentinel; /* must become NULL on failure */
   wr_error err;

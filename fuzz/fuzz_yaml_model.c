@@ -46,6 +46,7 @@ static void visit(const wr_yaml_node *n, long lines, int depth) {
 }
 
 int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size) {
+  wr_fuzz_init();
   const char *text = (const char *)data;
   long lines = 1;
   for (size_t i = 0; i < size; ++i) {
