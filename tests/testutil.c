@@ -119,6 +119,36 @@ void wr_test_hunting_linear_exact(const wr_hunting_model *m, double V, const dou
   }
 }
 
+char *wr_test_read_file(const char *path) {
+  FILE *fp = fopen(path, "rb");
+  if (fp == NULL) {
+    return NULL;
+  }
+  size_t n = 0, cap = 4096;
+  char *buf = malloc(cap);
+  while (buf != NULL) {
+    n += fread(buf + n, 1, cap - 1 - n, fp);
+    if (n < cap - 1) {
+      break; /* end of file (or an error: checked below) */
+    }
+    char *grown = realloc(buf, 2 * cap);
+    if (grown == NULL) {
+      free(buf);
+    }
+    buf = grown;
+    cap *= 2;
+  }
+  if (buf != NULL && ferror(fp)) {
+    free(buf);
+    buf = NULL;
+  }
+  fclose(fp);
+  if (buf != NULL) {
+    buf[n] = '\0';
+  }
+  return buf;
+}
+
 int wr_test_count_tmp(const char *dir) {
   DIR *d = opendir(dir);
   int n = 0;

@@ -57,6 +57,10 @@ void wr_test_hunting_linear_exact(const wr_hunting_model *m, double V, const dou
  * be opened. */
 int wr_test_count_tmp(const char *dir);
 
+/* The whole content of the file at path, NUL-terminated, malloc'd (free it);
+ * NULL when it cannot be read. */
+char *wr_test_read_file(const char *path);
+
 /* The gap A x^2 + B y^2 [m] (A, B [1/m]) at the element centres of ws into h
  * (nx*ny entries, x fastest). */
 void wr_test_hertz_gap(const wr_exact *ws, double A, double B, double *h);

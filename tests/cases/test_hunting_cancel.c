@@ -16,6 +16,7 @@
 #include <gsl/gsl_errno.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -193,15 +194,10 @@ static void test_model_ranges(void) {
 }
 
 static int file_is(const char *path, const char *want) {
-  static char buf[4096];
-  FILE *fp = fopen(path, "r");
-  if (fp == NULL) {
-    return 0;
-  }
-  size_t n = fread(buf, 1, sizeof buf - 1, fp);
-  buf[n] = '\0';
-  fclose(fp);
-  return strcmp(buf, want) == 0;
+  char *buf = wr_test_read_file(path);
+  int same = buf != NULL && strcmp(buf, want) == 0;
+  free(buf);
+  return same;
 }
 
 static void test_writers_quote(void) {

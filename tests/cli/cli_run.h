@@ -15,6 +15,8 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "testutil.h"
+
 static const char *bin;
 static char out[1 << 16]; /* output of the last run (stdout and stderr) */
 
@@ -75,15 +77,10 @@ static inline void nap(double s) {
 }
 
 static inline int file_has(const char *path, const char *text) {
-  static char buf[1 << 16];
-  FILE *fp = fopen(path, "r");
-  if (fp == NULL) {
-    return 0;
-  }
-  size_t n = fread(buf, 1, sizeof buf - 1, fp);
-  buf[n] = '\0';
-  fclose(fp);
-  return strstr(buf, text) != NULL;
+  char *buf = wr_test_read_file(path);
+  int has = buf != NULL && strstr(buf, text) != NULL;
+  free(buf);
+  return has;
 }
 
 /* Start wheelrail with argv (NULL-terminated, argv[0] = the subcommand) in a

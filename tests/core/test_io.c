@@ -38,15 +38,10 @@ static int put(const char *path, const char *text, wr_error *err) {
 }
 
 static int content_is(const char *path, const char *text) {
-  char buf[256] = "";
-  FILE *fp = fopen(path, "r");
-  if (fp == NULL) {
-    return 0;
-  }
-  size_t n = fread(buf, 1, sizeof buf - 1, fp);
-  buf[n] = '\0';
-  fclose(fp);
-  return strcmp(buf, text) == 0;
+  char *buf = wr_test_read_file(path);
+  int same = buf != NULL && strcmp(buf, text) == 0;
+  free(buf);
+  return same;
 }
 
 /* type of path without following a link: 'l' link, 'f' regular file,
