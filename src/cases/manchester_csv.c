@@ -15,6 +15,9 @@
 #include "wheelrail/exact.h"
 #include "wheelrail/fastsim.h"
 
+/* The CSVs' side column, index WR_LEFT, WR_RIGHT. */
+static const char *const side_name[2] = {"left", "right"};
+
 /* ",%.9g" or "," for NaN (wheelrail/csv.h) */
 static void num(FILE *fp, double v) {
   wr_csv_number(fp, 1, v, 9);
@@ -73,7 +76,6 @@ static void creep_columns(FILE *fp, int tang, const wr_rolling_result *rr,
 /* One row per loaded patch of the current solution. */
 void mb_csv_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, const wr_load *L,
                  wr_status st, int tang, const wr_rolling_result *rr, wr_status rst) {
-  static const char *const side_name[2] = {"left", "right"};
   const wr_geom_state *s = wr_load_state(L);
   wr_load_info info;
   wr_load_get_info(L, &info);
@@ -138,7 +140,6 @@ void mb_csv_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, const wr_l
 void mb_traction_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, wr_load *L,
                       const wr_material *mat, const wr_rolling_options *ro,
                       const wr_rolling_result *rr) {
-  static const char *const side_name[2] = {"left", "right"};
   for (int k = 0; k < 2; ++k) {
     for (int j = 0; j < wr_load_count(L, k); ++j) {
       const wr_patch *p = wr_load_patch(L, k, j);
@@ -178,7 +179,6 @@ void mb_traction_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, wr_lo
 /* Exact creep: the traction of every element in contact (the workspaces
  * hold the solution at the free-rolling Omega). */
 void mb_exact_traction_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, const wr_load *L) {
-  static const char *const side_name[2] = {"left", "right"};
   for (int k = 0; k < 2; ++k) {
     for (int j = 0; j < wr_load_count(L, k); ++j) {
       const wr_exact *ws = wr_load_exact_solution(L, k, j);
@@ -209,7 +209,6 @@ void mb_exact_traction_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step,
 }
 
 void mb_patch_rows(FILE *fp, wr_mb_case c, wr_normal_model m, int step, const wr_load *L) {
-  static const char *const side_name[2] = {"left", "right"};
   for (int k = 0; k < 2; ++k) {
     for (int j = 0; j < wr_load_count(L, k); ++j) {
       const wr_patch *p = wr_load_patch(L, k, j);
