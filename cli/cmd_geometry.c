@@ -9,8 +9,8 @@
 #include "cli.h"
 
 /* The domain of wr_geom_solve (wheelrail/geometry.h: WR_EDOM outside it). */
-#define GEOM_MAX_Y_MM 200.0
-#define GEOM_MAX_YAW_MRAD 300.0
+#define GEOM_MAX_Y_MM (WR_GEOM_MAX_Y * 1e3)       /* wr_geom_solve's bound, in mm */
+#define GEOM_MAX_YAW_MRAD (WR_GEOM_MAX_YAW * 1e3) /* in mrad */
 /* Most positions of one table: the CSV is streamed, but 1e6 positions are
  * already ~0.5 GB of rows and minutes of solving; beyond is a mistake of
  * --step (1e7 positions used to ask for 20 GB of memory). */

@@ -32,9 +32,16 @@ static int gen_number(int argc, char **argv, int *i, wr_profile_gen *g) {
     const char *name;
     double *dst;
     cli_range range;
-  } num[] = {{"--flange-height", &g->flange_height, {28.0, 32.0, 1, 1, "mm"}},
-             {"--flange-thickness", &g->flange_thickness, {28.5, 32.5, 1, 1, "mm"}},
-             {"--step", &g->ds, {0.001, 5.0, 1, 1, "mm"}}};
+  } num[] = {
+      {"--flange-height",
+       &g->flange_height,
+       {WR_S1002_FLANGE_HEIGHT_MIN * 1e3, WR_S1002_FLANGE_HEIGHT_MAX * 1e3, 1, 1, "mm"}},
+      {"--flange-thickness",
+       &g->flange_thickness,
+       {WR_S1002_FLANGE_THICKNESS_MIN * 1e3, WR_S1002_FLANGE_THICKNESS_MAX * 1e3, 1, 1, "mm"}},
+      {"--step",
+       &g->ds,
+       {WR_PROFILE_GEN_STEP_MIN * 1e3, WR_PROFILE_GEN_STEP_MAX * 1e3, 1, 1, "mm"}}};
   for (size_t k = 0; k < sizeof num / sizeof num[0]; ++k) {
     const char *v;
     int r = cli_opt(argc, argv, i, num[k].name, &v);

@@ -216,7 +216,7 @@ int cli_number_in(const char *cmd, const char *opt, const char *s, const cli_ran
 }
 
 /* The rail inclination wr_profile_generate accepts, as a slope (wheelrail/profile.h). */
-static const cli_range inclination_range = {0.0, 0.2, 1, 1, ""};
+static const cli_range inclination_range = {0.0, WR_PROFILE_GEN_INCLINATION_MAX, 1, 1, ""};
 
 int cli_inclination(const char *cmd, const char *s, double *out) {
   const char *sep = strpbrk(s, ":/");
@@ -450,19 +450,33 @@ int cli_geom_option(const char *cmd, int argc, char **argv, int *i, cli_geom_arg
   if ((r = cli_opt(argc, argv, i, "--inclination", &v))) {
     return r < 0 || cli_inclination(cmd, v, &a->inclination) ? -1 : 1;
   }
-  /* wr_geom_alloc's accepted ranges (wheelrail/geometry.h), in the options' units */
+  /* wr_geom_alloc's accepted ranges (WR_GEOM_* of wheelrail/geometry.h), in the options'
+   * units (mm, mrad) */
   struct {
     const char *name;
     double *dst;
     double scale;
     cli_range range;
-  } num[] = {{"--rail-rotation", &a->tr.rail_rotation, 1e-3, {-300.0, 300.0, 0, 0, "mrad"}},
-             {"--gauge", &a->tr.gauge, 1e-3, {500.0, 2500.0, 0, 0, "mm"}},
-             {"--gauge-depth", &a->tr.gauge_depth, 1e-3, {0.0, 50.0, 1, 0, "mm"}},
-             {"--flange-back", &a->ws.flange_back_spacing, 1e-3, {500.0, 2500.0, 0, 0, "mm"}},
-             {"--tape-radius", &a->ws.tape_radius, 1e-3, {100.0, 2000.0, 0, 0, "mm"}},
-             {"--tape-offset", &a->ws.tape_offset, 1e-3, {0.0, 300.0, 1, 0, "mm"}},
-             {"--max-gap", &a->go.max_gap, 1e-3, {0.0, INFINITY, 1, 0, "mm"}}};
+  } num[] = {
+      {"--rail-rotation",
+       &a->tr.rail_rotation,
+       1e-3,
+       {-WR_GEOM_RAIL_ROTATION_MAX * 1e3, WR_GEOM_RAIL_ROTATION_MAX * 1e3, 0, 0, "mrad"}},
+      {"--gauge",
+       &a->tr.gauge,
+       1e-3,
+       {WR_GEOM_SPACING_MIN * 1e3, WR_GEOM_SPACING_MAX * 1e3, 0, 0, "mm"}},
+      {"--gauge-depth", &a->tr.gauge_depth, 1e-3, {0.0, WR_GEOM_GAUGE_DEPTH_MAX * 1e3, 1, 0, "mm"}},
+      {"--flange-back",
+       &a->ws.flange_back_spacing,
+       1e-3,
+       {WR_GEOM_SPACING_MIN * 1e3, WR_GEOM_SPACING_MAX * 1e3, 0, 0, "mm"}},
+      {"--tape-radius",
+       &a->ws.tape_radius,
+       1e-3,
+       {WR_GEOM_RADIUS_MIN * 1e3, WR_GEOM_RADIUS_MAX * 1e3, 0, 0, "mm"}},
+      {"--tape-offset", &a->ws.tape_offset, 1e-3, {0.0, WR_GEOM_TAPE_OFFSET_MAX * 1e3, 1, 0, "mm"}},
+      {"--max-gap", &a->go.max_gap, 1e-3, {0.0, INFINITY, 1, 0, "mm"}}};
   for (size_t k = 0; k < sizeof num / sizeof num[0]; ++k) {
     if ((r = cli_opt(argc, argv, i, num[k].name, &v))) {
       double x;

@@ -82,6 +82,19 @@ void wr_geom_options_default(wr_geom_options *o);
 
 typedef struct wr_geom wr_geom;
 
+/* The parameter ranges wr_geom_alloc accepts (open intervals unless noted) and
+ * the poses the solves accept: one definition for the library and for callers
+ * that validate their input first (the CLI). */
+#define WR_GEOM_SPACING_MIN 0.5       /* flange-back spacing and gauge [m] */
+#define WR_GEOM_SPACING_MAX 2.5       /* [m] */
+#define WR_GEOM_RADIUS_MIN 0.1        /* tape-circle radius [m] */
+#define WR_GEOM_RADIUS_MAX 2.0        /* [m] */
+#define WR_GEOM_TAPE_OFFSET_MAX 0.3   /* tape-circle offset, [0, max) [m] */
+#define WR_GEOM_GAUGE_DEPTH_MAX 0.05  /* gauge depth, [0, max) [m] */
+#define WR_GEOM_RAIL_ROTATION_MAX 0.3 /* |rail_rotation| [rad] */
+#define WR_GEOM_MAX_Y 0.2             /* |y| of wr_geom_solve [m] */
+#define WR_GEOM_MAX_YAW 0.3           /* |yaw| of the solves [rad] */
+
 /* The pose of one rail relative to its nominal placement by wr_geom_alloc
  * (gauge, gauge depth, rail_rotation), in the track system: the rail's
  * local origin (its nominal highest point) moves by (y, z) and the rail
@@ -108,10 +121,10 @@ typedef struct wr_rail_pose {
  * benchmark's rail system), then placed so that the gauge points are `gauge`
  * apart.  The profiles are copied: the caller may free them afterwards.
  * NULL parameter structs take the defaults (the Manchester benchmark's).
- * Accepted: flange_back_spacing and gauge in (0.5, 2.5) m, tape_radius in
- * (0.1, 2) m, tape_offset in [0, 0.3) m, gauge_depth in [0, 0.05) m,
- * |rail_rotation| < 0.3 rad, env_step in (0, 1e-3) m, tol > 0, max_iter >= 1,
- * max_gap >= 0.
+ * Accepted (the WR_GEOM_* limits below): flange_back_spacing and gauge in
+ * (0.5, 2.5) m, tape_radius in (0.1, 2) m, tape_offset in [0, 0.3) m,
+ * gauge_depth in [0, 0.05) m, |rail_rotation| < 0.3 rad, env_step in
+ * (0, 1e-3) m, tol > 0, max_iter >= 1, max_gap >= 0.
  * Errors: WR_EINVAL (a NULL profile or out, wrong profile kinds), WR_EDOM
  * (parameters), WR_EPROFILE (no gauge point at gauge_depth), WR_ENOMEM. */
 wr_status wr_geom_alloc(const wr_profile *wheel_left, const wr_profile *wheel_right,

@@ -191,6 +191,18 @@ typedef struct wr_profile_gen {
 
 void wr_profile_gen_default(wr_profile_gen *g);
 
+/* The values wr_profile_generate accepts (closed intervals): one definition for
+ * the library and for callers that validate their input first (the CLI). */
+#define WR_S1002_FLANGE_HEIGHT_MIN 0.028     /* EN 13715 [m] */
+#define WR_S1002_FLANGE_HEIGHT_MAX 0.032     /* [m] */
+#define WR_S1002_FLANGE_THICKNESS_MIN 0.0285 /* EN 13715 [m] */
+#define WR_S1002_FLANGE_THICKNESS_MAX 0.0325 /* [m] */
+/* the smallest sampling step [m]: a quarter of it (the generator's join tolerance) stays above
+ * the 1.2e-4 mm mismatch of Netter's sections */
+#define WR_PROFILE_GEN_STEP_MIN 1e-6
+#define WR_PROFILE_GEN_STEP_MAX 5e-3       /* [m] */
+#define WR_PROFILE_GEN_INCLINATION_MAX 0.2 /* rail cant, from 0 (upright) [-] */
+
 /* name: "S1002" (EN 13715 wheel), "60E1" or "UIC60" (EN 13674-1 rail),
  * "UIC60-MB" (the Manchester benchmark variant: R300/R80 join at +-10.5 mm),
  * "54E1" (EN 13674-1).  Rails are inclined by g->inclination and put with the

@@ -44,13 +44,8 @@ static const double ENV_SUBSTEP = 0.25;   /* spline sampling for the envelope, i
 static const double TIP_ANGLE_FRAC = 0.5; /* the flange tip: inclined less than this fraction of
                                              the flank's steepest angle (wr_flange_zone) */
 
-/* The parameter ranges wr_geom_alloc accepts (geometry.h) */
-static const double SPACING_MIN = 0.5, SPACING_MAX = 2.5; /* flange-back spacing, gauge [m] */
-static const double RADIUS_MIN = 0.1, RADIUS_MAX = 2.0;   /* tape-circle radius [m] */
-static const double TAPE_OFFSET_MAX = 0.3;                /* [m] */
-static const double GAUGE_DEPTH_MAX = 0.05;               /* [m] */
-static const double RAIL_ROTATION_MAX = 0.3;              /* [rad] */
-static const double ENV_STEP_MAX = 1e-3;                  /* [m] */
+/* The largest envelope step wr_geom_alloc accepts (the other ranges: WR_GEOM_* in geometry.h) */
+static const double ENV_STEP_MAX = 1e-3; /* [m] */
 
 void wr_wheelset_params_default(wr_wheelset_params *w) {
   w->flange_back_spacing = 1.360;
@@ -625,12 +620,13 @@ wr_status wr_geom_alloc(const wr_profile *wheel_left, const wr_profile *wheel_ri
     wr_geom_options_default(&g->opt);
   }
   wr_status st = WR_OK;
-  if (!(g->ws.flange_back_spacing > SPACING_MIN && g->ws.flange_back_spacing < SPACING_MAX) ||
-      !(g->ws.tape_radius > RADIUS_MIN && g->ws.tape_radius < RADIUS_MAX) ||
-      !(g->ws.tape_offset >= 0.0 && g->ws.tape_offset < TAPE_OFFSET_MAX) ||
-      !(g->tr.gauge > SPACING_MIN && g->tr.gauge < SPACING_MAX) ||
-      !(g->tr.gauge_depth >= 0.0 && g->tr.gauge_depth < GAUGE_DEPTH_MAX) ||
-      !(fabs(g->tr.rail_rotation) < RAIL_ROTATION_MAX) ||
+  if (!(g->ws.flange_back_spacing > WR_GEOM_SPACING_MIN &&
+        g->ws.flange_back_spacing < WR_GEOM_SPACING_MAX) ||
+      !(g->ws.tape_radius > WR_GEOM_RADIUS_MIN && g->ws.tape_radius < WR_GEOM_RADIUS_MAX) ||
+      !(g->ws.tape_offset >= 0.0 && g->ws.tape_offset < WR_GEOM_TAPE_OFFSET_MAX) ||
+      !(g->tr.gauge > WR_GEOM_SPACING_MIN && g->tr.gauge < WR_GEOM_SPACING_MAX) ||
+      !(g->tr.gauge_depth >= 0.0 && g->tr.gauge_depth < WR_GEOM_GAUGE_DEPTH_MAX) ||
+      !(fabs(g->tr.rail_rotation) < WR_GEOM_RAIL_ROTATION_MAX) ||
       !(g->opt.env_step > 0.0 && g->opt.env_step < ENV_STEP_MAX) || !(g->opt.tol > 0.0) ||
       g->opt.max_iter < 1 || !(g->opt.max_gap >= 0.0)) {
     wr_geom_free(g);

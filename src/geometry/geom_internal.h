@@ -14,8 +14,6 @@
 
 /* The pose range the solves accept (validated at the API) */
 #define WR_GEOM_MAX_ROLL 0.3 /* |roll| [rad] */
-#define WR_GEOM_MAX_YAW 0.3  /* |yaw| [rad] */
-#define WR_GEOM_MAX_Y 0.2    /* |y| of wr_geom_solve [m] */
 #define WR_GEOM_PREV 8       /* contacts per side kept from the last solves (warm starts) */
 
 typedef struct side_data {

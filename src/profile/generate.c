@@ -45,9 +45,8 @@ void wr_profile_gen_default(wr_profile_gen *g) {
 /* ... but never more than this fraction of the sampling step, so that a fine
  * step keeps its points (--step 0.002 gave 0.004 mm spacing) */
 #define WR_GEN_JOIN_FRAC 0.25
-/* Smallest sampling step [m]: a quarter of it (the join tolerance) stays
- * above the 1.2e-4 mm mismatch of Netter's sections */
-#define WR_GEN_MIN_STEP 1e-6
+/* Rounding allowed at the ends of the flange ranges (the mm values are scaled from metres) [mm] */
+#define WR_GEN_RANGE_TOL 1e-9
 
 typedef struct sampler {
   double *y, *z;
@@ -353,9 +352,9 @@ wr_status wr_profile_generate(const char *name, const wr_profile_gen *g, wr_prof
     wr_profile_gen_default(&def);
     g = &def;
   }
-  if (!(g->ds >= WR_GEN_MIN_STEP && g->ds <= 5e-3)) {
-    return wr_error_set(err, WR_EDOM, NULL, 0, "sampling step must be in [%g, 5] mm",
-                        WR_GEN_MIN_STEP * 1e3);
+  if (!(g->ds >= WR_PROFILE_GEN_STEP_MIN && g->ds <= WR_PROFILE_GEN_STEP_MAX)) {
+    return wr_error_set(err, WR_EDOM, NULL, 0, "sampling step must be in [%g, %g] mm",
+                        WR_PROFILE_GEN_STEP_MIN * 1e3, WR_PROFILE_GEN_STEP_MAX * 1e3);
   }
   double ds = g->ds * 1e3;
   sampler s = {0};
@@ -364,19 +363,25 @@ wr_status wr_profile_generate(const char *name, const wr_profile_gen *g, wr_prof
   char label[128];
   if (kind == WR_PROFILE_WHEEL) {
     double h = g->flange_height * 1e3, e = g->flange_thickness * 1e3;
-    if (!(h >= 28.0 - 1e-9 && h <= 32.0 + 1e-9)) {
+    const double hmin = WR_S1002_FLANGE_HEIGHT_MIN * 1e3, hmax = WR_S1002_FLANGE_HEIGHT_MAX * 1e3;
+    const double emin = WR_S1002_FLANGE_THICKNESS_MIN * 1e3,
+                 emax = WR_S1002_FLANGE_THICKNESS_MAX * 1e3;
+    if (!(h >= hmin - WR_GEN_RANGE_TOL && h <= hmax + WR_GEN_RANGE_TOL)) {
       return wr_error_set(err, WR_EDOM, NULL, 0,
-                          "S1002 flange height %.4g mm outside EN 13715's 28 ... 32 mm", h);
+                          "S1002 flange height %.4g mm outside EN 13715's %g ... %g mm", h, hmin,
+                          hmax);
     }
-    if (!(e >= 28.5 - 1e-9 && e <= 32.5 + 1e-9)) {
+    if (!(e >= emin - WR_GEN_RANGE_TOL && e <= emax + WR_GEN_RANGE_TOL)) {
       return wr_error_set(err, WR_EDOM, NULL, 0,
-                          "S1002 flange thickness %.4g mm outside EN 13715's 28.5 ... 32.5 mm", e);
+                          "S1002 flange thickness %.4g mm outside EN 13715's %g ... %g mm", e, emin,
+                          emax);
     }
     s1002_build(&s, h, e, ds);
     snprintf(label, sizeof label, "S1002 h%.4g e%.4g", h, e);
   } else if (kind == WR_PROFILE_RAIL) {
-    if (!(g->inclination >= 0.0 && g->inclination <= 0.2)) {
-      return wr_error_set(err, WR_EDOM, NULL, 0, "rail inclination must be in [0, 0.2]");
+    if (!(g->inclination >= 0.0 && g->inclination <= WR_PROFILE_GEN_INCLINATION_MAX)) {
+      return wr_error_set(err, WR_EDOM, NULL, 0, "rail inclination must be in [0, %g]",
+                          WR_PROFILE_GEN_INCLINATION_MAX);
     }
     rail_def r;
     if (strcmp(name, "54E1") == 0) {
