@@ -16,12 +16,10 @@ enum { EXIT_OK = 0, EXIT_FAIL = 1, EXIT_USAGE = 2, EXIT_INTERRUPTED = 130 };
 extern volatile sig_atomic_t cli_interrupted;
 void cli_install_signals(void);
 
-/* s on fp with each control byte (< 0x20 but TAB, and 0x7f) written as \xNN,
- * so that an argument or a file line quoted in a message cannot move the
- * cursor or recolour the terminal (the library's readers escape file lines
- * the same way).  cli_fail, cli_failf and cli_usage_error write their whole
- * text so (their own line ends excepted). */
-void cli_fputs_escaped(const char *s, FILE *fp);
+/* cli_fail, cli_failf and cli_usage_error write their whole text through
+ * wr_fputs_escaped (wheelrail/io.h; their own line ends excepted), so that an
+ * argument or a file line quoted in a message cannot move the cursor or
+ * recolour the terminal. */
 
 /* Print "wheelrail: <what>: <message>" for an error report. */
 int cli_fail(const char *what, const wr_error *err);

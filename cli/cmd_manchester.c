@@ -276,7 +276,7 @@ int cmd_manchester(int argc, char **argv) {
   if (st != WR_OK) {
     if (st == WR_EINTR) {
       fputs("wheelrail: interrupted; the finished combinations are in ", stderr);
-      cli_fputs_escaped(dir, stderr);
+      wr_fputs_escaped(dir, stderr);
       fputs("/, the unfinished outputs and report.md were not written\n", stderr);
       return EXIT_INTERRUPTED;
     }

@@ -35,25 +35,10 @@ void cli_install_signals(void) {
   sigaction(SIGTERM, &sa, NULL);
 }
 
-void cli_fputs_escaped(const char *s, FILE *fp) {
-  static const char hex[] = "0123456789abcdef";
-  for (; *s; ++s) {
-    unsigned char c = (unsigned char)*s;
-    if ((c < 0x20 && c != '\t') || c == 0x7f) {
-      fputc('\\', fp);
-      fputc('x', fp);
-      fputc(hex[c >> 4], fp);
-      fputc(hex[c & 15], fp);
-    } else {
-      fputc(c, fp);
-    }
-  }
-}
-
 /* A message bigger than this is formatted into a malloc'd buffer. */
 #define CLI_MSG_SMALL 512
 
-/* vfprintf(stderr, fmt, ap) through cli_fputs_escaped. */
+/* vfprintf(stderr, fmt, ap) through wr_fputs_escaped. */
 static void veprint_escaped(const char *fmt, va_list ap) {
   char small[CLI_MSG_SMALL];
   va_list aq;
@@ -70,7 +55,7 @@ static void veprint_escaped(const char *fmt, va_list ap) {
   }
   va_end(aq);
   if (n >= 0) {
-    cli_fputs_escaped(msg, stderr);
+    wr_fputs_escaped(msg, stderr);
   }
   if (msg != small) {
     free(msg);
@@ -82,10 +67,10 @@ int cli_fail(const char *what, const wr_error *err) {
   wr_error_format(err, buf, sizeof buf);
   fputs("wheelrail: ", stderr);
   if (what && what[0]) {
-    cli_fputs_escaped(what, stderr);
+    wr_fputs_escaped(what, stderr);
     fputs(": ", stderr);
   }
-  cli_fputs_escaped(buf, stderr);
+  wr_fputs_escaped(buf, stderr);
   fputc('\n', stderr);
   return err && err->status == WR_EINTR ? EXIT_INTERRUPTED : EXIT_FAIL;
 }

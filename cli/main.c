@@ -54,7 +54,7 @@ int main(int argc, char **argv) {
     return cmd_hunting(argc - 1, argv + 1);
   }
   fputs("wheelrail: unknown command \"", stderr);
-  cli_fputs_escaped(cmd, stderr);
+  wr_fputs_escaped(cmd, stderr);
   fprintf(stderr, "\"\n\n%s", usage);
   return EXIT_USAGE;
 }

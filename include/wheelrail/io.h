@@ -46,4 +46,10 @@ const char *wr_afile_tmppath(const wr_afile *af);
 /* Create a directory and its parents (like mkdir -p).  WR_EIO on failure. */
 wr_status wr_mkdir_p(const char *path, wr_error *err);
 
+/* s on fp with each control byte (< 0x20 but TAB, and 0x7f) written as \xNN,
+ * so that text from a file or a command line quoted in a message cannot move
+ * the cursor or recolour a terminal: the rule of the library's own messages
+ * (the readers quote file lines so), for an application's messages. */
+void wr_fputs_escaped(const char *s, FILE *fp);
+
 #endif

@@ -299,22 +299,35 @@ void wr_linereader_free(wr_linereader *lr) {
   lr->cap = 0;
 }
 
-const char *wr_escape(const char *s, size_t max, char *buf, size_t n) {
+/* Byte c as shown in a message, into out (no NUL): c itself, or \xNN for a
+ * control byte (< 0x20 but TAB, and 0x7f).  Returns the bytes written (1 or 4). */
+static size_t escape_byte(unsigned char c, char out[4]) {
   static const char hex[] = "0123456789abcdef";
+  if ((c < 0x20 && c != '\t') || c == 0x7f) {
+    out[0] = '\\';
+    out[1] = 'x';
+    out[2] = hex[c >> 4];
+    out[3] = hex[c & 15];
+    return 4;
+  }
+  out[0] = (char)c;
+  return 1;
+}
+
+void wr_fputs_escaped(const char *s, FILE *fp) {
+  char e[4];
+  for (; *s; ++s) {
+    fwrite(e, 1, escape_byte((unsigned char)*s, e), fp);
+  }
+}
+
+const char *wr_escape(const char *s, size_t max, char *buf, size_t n) {
   size_t k = 0, i = 0;
   if (n == 0) {
     return buf;
   }
   for (; s[i] != '\0' && i < max && k + 5 < n; ++i) {
-    unsigned char c = (unsigned char)s[i];
-    if ((c < 0x20 && c != '\t') || c == 0x7f) {
-      buf[k++] = '\\';
-      buf[k++] = 'x';
-      buf[k++] = hex[c >> 4];
-      buf[k++] = hex[c & 15];
-    } else {
-      buf[k++] = (char)c;
-    }
+    k += escape_byte((unsigned char)s[i], buf + k);
   }
   if (s[i] != '\0' && k + 4 <= n) {
     memcpy(buf + k, "...", 3);

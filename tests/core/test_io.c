@@ -59,6 +59,20 @@ static int is_type(const char *path, char type) {
   return t == type;
 }
 
+/* wr_fputs_escaped: control bytes (ESC, CR, DEL, SOH) as \xNN,
+ * TAB and printable bytes (UTF-8 included) as they are. */
+static void test_escaped(const char *dir) {
+  char path[1200];
+  snprintf(path, sizeof path, "%s/escaped.txt", dir);
+  FILE *fp = fopen(path, "w");
+  if (fp != NULL) {
+    wr_fputs_escaped("a\tb\x1b[2J\rc\x7f\x01 \xc3\xa9", fp);
+    fclose(fp);
+  }
+  CHECK("wr_fputs_escaped: control bytes as \\xNN, TAB and UTF-8 kept",
+        content_is(path, "a\tb\\x1b[2J\\x0dc\\x7f\\x01 \xc3\xa9"));
+}
+
 int main(void) {
   char dir[1024], sub[1100], a[1200], b[1200], c[1200], what[2048];
   snprintf(dir, sizeof dir, "%s/io", wr_test_tmpdir());
@@ -66,6 +80,7 @@ int main(void) {
   wr_mkdir_p(dir, &err);
   snprintf(sub, sizeof sub, "%s/sub", dir);
   wr_mkdir_p(sub, &err);
+  test_escaped(dir);
 
   /* a regular file */
   snprintf(a, sizeof a, "%s/plain.csv", dir);
