@@ -120,47 +120,16 @@ int cli_flag(char **argv, int i, const char *name) {
   return strcmp(argv[i], name) == 0;
 }
 
-/* s is a decimal number and nothing else: [+-] digits [. digits] [(e|E) [+-]
- * digits], with at least one digit before the exponent; no blanks, no
- * hexadecimal, no inf or nan (the profile readers' numbers, docs/profiles.md). */
-static int is_decimal(const char *s) {
-  size_t digits = 0;
-  s += *s == '+' || *s == '-';
-  for (; *s >= '0' && *s <= '9'; ++s) {
-    ++digits;
-  }
-  if (*s == '.') {
-    for (++s; *s >= '0' && *s <= '9'; ++s) {
-      ++digits;
-    }
-  }
-  if (digits == 0) {
-    return 0;
-  }
-  if (*s == 'e' || *s == 'E') {
-    ++s;
-    s += *s == '+' || *s == '-';
-    if (!(*s >= '0' && *s <= '9')) {
-      return 0;
-    }
-    while (*s >= '0' && *s <= '9') {
-      ++s;
-    }
-  }
-  return *s == '\0';
-}
-
 int cli_number(const char *cmd, const char *opt, const char *s, double *out) {
-  if (!is_decimal(s)) {
-    cli_usage_error(cmd, "%s: \"%s\" is not a decimal number", opt, s);
-    return -1;
-  }
-  double v = strtod(s, NULL);
-  if (!isfinite(v)) {
+  wr_status st = wr_parse_decimal(s, out); /* wheelrail/io.h: no hex, inf, nan, blanks */
+  if (st == WR_ERANGE) {
     cli_usage_error(cmd, "%s: \"%s\" is beyond the range of a number", opt, s);
     return -1;
   }
-  *out = v;
+  if (st != WR_OK) {
+    cli_usage_error(cmd, "%s: \"%s\" is not a decimal number", opt, s);
+    return -1;
+  }
   return 0;
 }
 

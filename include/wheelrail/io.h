@@ -46,6 +46,14 @@ const char *wr_afile_tmppath(const wr_afile *af);
 /* Create a directory and its parents (like mkdir -p).  WR_EIO on failure. */
 wr_status wr_mkdir_p(const char *path, wr_error *err);
 
+/* s as a decimal number and nothing else: [+-] digits [. digits] [(e|E) [+-]
+ * digits] with at least one digit before the exponent; no blanks, no
+ * hexadecimal, no inf or nan, no digit separators.  The strict grammar of the
+ * command line's and the YAML files' numbers.  WR_OK with *out set;
+ * WR_EPARSE when s is not such a number; WR_ERANGE when it is one beyond the
+ * range of a double (1e999).  *out is untouched on error. */
+wr_status wr_parse_decimal(const char *s, double *out);
+
 /* s on fp with each control byte (< 0x20 but TAB, and 0x7f) written as \xNN,
  * so that text from a file or a command line quoted in a message cannot move
  * the cursor or recolour a terminal: the rule of the library's own messages

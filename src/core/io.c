@@ -344,6 +344,48 @@ const char *wr_skip_blanks(const char *p) {
   return p;
 }
 
+static const char *skip_digits(const char *p, int *count) {
+  *count = 0;
+  while (*p >= '0' && *p <= '9') {
+    ++p;
+    ++*count;
+  }
+  return p;
+}
+
+wr_status wr_parse_decimal(const char *s, double *out) {
+  if (s == NULL || out == NULL) {
+    return WR_EINVAL;
+  }
+  const char *p = s;
+  int whole, frac = 0, ex;
+  p += *p == '+' || *p == '-';
+  p = skip_digits(p, &whole);
+  if (*p == '.') {
+    p = skip_digits(p + 1, &frac);
+  }
+  if (whole + frac == 0) {
+    return WR_EPARSE;
+  }
+  if (*p == 'e' || *p == 'E') {
+    ++p;
+    p += *p == '+' || *p == '-';
+    p = skip_digits(p, &ex);
+    if (ex == 0) {
+      return WR_EPARSE;
+    }
+  }
+  if (*p != '\0') {
+    return WR_EPARSE;
+  }
+  double x = strtod(s, NULL); /* the grammar above is a subset of strtod's */
+  if (!isfinite(x)) {
+    return WR_ERANGE;
+  }
+  *out = x;
+  return WR_OK;
+}
+
 int wr_parse_double(const char **p, double *out) {
   const char *s = wr_skip_blanks(*p);
   char *end = NULL;

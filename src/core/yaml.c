@@ -19,6 +19,7 @@
 
 #include "core/internal.h"
 #include "core/yaml_internal.h"
+#include "wheelrail/io.h"
 
 #define READ_CHUNK 4096 /* first size of the file buffer (doubled as needed) */
 
@@ -481,50 +482,12 @@ wr_status wr_yaml_read_file(const char *path, wr_yaml_doc **out, wr_error *err) 
 
 /* ---- values --------------------------------------------------------------- */
 
-static const char *skip_digits(const char *p, int *count) {
-  *count = 0;
-  while (*p >= '0' && *p <= '9') {
-    ++p;
-    ++*count;
-  }
-  return p;
-}
-
 int wr_yaml_number(const wr_yaml_node *n, double *v) {
   if (n == NULL || n->kind != WR_YAML_SCALAR || n->quoted) {
     return WR_YAML_NUM_NONE;
   }
-  const char *p = n->text;
-  int whole, frac = 0, ex;
-  if (*p == '+' || *p == '-') {
-    ++p;
-  }
-  p = skip_digits(p, &whole);
-  if (*p == '.') {
-    p = skip_digits(p + 1, &frac);
-  }
-  if (whole + frac == 0) {
-    return WR_YAML_NUM_NONE;
-  }
-  if (*p == 'e' || *p == 'E') {
-    ++p;
-    if (*p == '+' || *p == '-') {
-      ++p;
-    }
-    p = skip_digits(p, &ex);
-    if (ex == 0) {
-      return WR_YAML_NUM_NONE;
-    }
-  }
-  if (*p != '\0') {
-    return WR_YAML_NUM_NONE;
-  }
-  double x = strtod(n->text, NULL); /* the grammar above is a subset of strtod's */
-  if (!isfinite(x)) {
-    return WR_YAML_NUM_NONFINITE;
-  }
-  *v = x;
-  return WR_YAML_NUM_OK;
+  wr_status st = wr_parse_decimal(n->text, v); /* wheelrail/io.h: the strict grammar */
+  return st == WR_OK ? WR_YAML_NUM_OK : st == WR_ERANGE ? WR_YAML_NUM_NONFINITE : WR_YAML_NUM_NONE;
 }
 
 int wr_yaml_bool(const wr_yaml_node *n, int *v) {

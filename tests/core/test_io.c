@@ -16,6 +16,7 @@
  *    0 at the end, and refuses a line longer than its bound (WR_ERANGE)
  *    instead of growing without end. */
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -73,6 +74,29 @@ static void test_escaped(const char *dir) {
         content_is(path, "a\tb\\x1b[2J\\x0dc\\x7f\\x01 \xc3\xa9"));
 }
 
+/* wr_parse_decimal: the strict grammar, whole string; 1e999 beyond a double. */
+static void test_decimal(void) {
+  const char *good[] = {"-.5", "+1.", "5e-1", "12", "1.25E+2", "-0"};
+  const double want[] = {-0.5, 1.0, 0.5, 12.0, 125.0, 0.0};
+  for (size_t k = 0; k < sizeof good / sizeof good[0]; ++k) {
+    double x = NAN;
+    char what[128];
+    snprintf(what, sizeof what, "wr_parse_decimal(\"%s\") = %g", good[k], want[k]);
+    CHECK(what, wr_parse_decimal(good[k], &x) == WR_OK && x == want[k]);
+  }
+  const char *bad[] = {"0x1", "0x1p3", "inf", "nan", " 1", "1 ", "1e", ".", "", "1_0", "e5", "--1"};
+  for (size_t k = 0; k < sizeof bad / sizeof bad[0]; ++k) {
+    double x = 7.0;
+    char what[128];
+    snprintf(what, sizeof what, "wr_parse_decimal(\"%s\"): WR_EPARSE, output untouched", bad[k]);
+    CHECK(what, wr_parse_decimal(bad[k], &x) == WR_EPARSE && x == 7.0);
+  }
+  double x = 7.0;
+  CHECK("wr_parse_decimal(\"1e999\"): WR_ERANGE",
+        wr_parse_decimal("1e999", &x) == WR_ERANGE && x == 7.0);
+  CHECK_STATUS("wr_parse_decimal(NULL)", wr_parse_decimal(NULL, &x), WR_EINVAL);
+}
+
 int main(void) {
   char dir[1024], sub[1100], a[1200], b[1200], c[1200], what[2048];
   snprintf(dir, sizeof dir, "%s/io", wr_test_tmpdir());
@@ -81,6 +105,7 @@ int main(void) {
   snprintf(sub, sizeof sub, "%s/sub", dir);
   wr_mkdir_p(sub, &err);
   test_escaped(dir);
+  test_decimal();
 
   /* a regular file */
   snprintf(a, sizeof a, "%s/plain.csv", dir);
